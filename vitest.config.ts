@@ -1,0 +1,9 @@
+import { defineConfig } from 'vitest/config';
+
+export default defineConfig({
+  test: {
+    include: ['src/**/*.test.ts', 'web/**/*.test.ts', 'firmware/**/*.test.ts', 'scripts/**/*.test.ts'],
+    environment: 'node',
+    reporters: ['default'],
+  },
+});
