@@ -1,0 +1,90 @@
+import { describe, expect, it } from 'vitest';
+import {
+  PAPER,
+  PAPER_PEN_HOLDER,
+  PRESETS,
+  armById,
+  assertArm,
+  deg,
+  toDeg,
+  validateArm,
+  wrapAngle,
+} from './index';
+import { InputError } from '../errors';
+
+describe('presets', () => {
+  it('PAPER is Table 1 with joint 2 reversed', () => {
+    expect(PAPER.links).toEqual([10.5, 9.8, 1]);
+    expect(PAPER.limits.map((r) => r.map((v) => +toDeg(v).toFixed(9)))).toEqual([
+      [0, 180],
+      [-120, 0],
+      [0, 150],
+    ]);
+    expect(PAPER.limits[0][1]).toBe(Math.PI);
+    expect(PAPER.home).toEqual([0, 0, 0]);
+  });
+  it('every preset validates and is listed, default first', () => {
+    expect(PRESETS[0]).toBe(PAPER);
+    expect(PRESETS).toContain(PAPER_PEN_HOLDER);
+    for (const p of PRESETS) expect(validateArm(p).ok).toBe(true);
+    expect(armById('paper')).toBe(PAPER);
+    expect(armById('Paper, 10 cm pen holder')).toBe(PAPER_PEN_HOLDER);
+    expect(armById('nope')).toBeUndefined();
+  });
+});
+
+describe('validateArm', () => {
+  const bad = (patch: Record<string, unknown>) => {
+    const v = validateArm({ ...PAPER, ...patch });
+    expect(v.ok).toBe(false);
+    return v.ok ? [] : v.errors;
+  };
+  it('names the field, the value and what is allowed', () => {
+    expect(bad({ links: [10.5, 9.8, -1] })).toEqual([
+      'links[2] must be a positive finite length in cm, got -1',
+    ]);
+    expect(bad({ links: [NaN, 9.8, 1] })).toEqual([
+      'links[0] must be a positive finite length in cm, got NaN',
+    ]);
+    expect(bad({ links: [10, Infinity, 1] })).toEqual([
+      'links[1] must be a positive finite length in cm, got Infinity',
+    ]);
+    expect(bad({ links: [10, 9.8] })).toEqual(['links must have exactly 3 entries (one per joint), got 2']);
+    expect(bad({ maxSpeed: [1, 0, 1] })[0]).toMatch(
+      /^maxSpeed\[1\] must be a positive finite speed in rad\/s, got 0/,
+    );
+    expect(bad({ name: '' })[0]).toMatch(/^name must be a non-empty string/);
+  });
+  it('checks min < max and home within limits', () => {
+    const e = bad({ limits: [PAPER.limits[0], [0, 0], PAPER.limits[2]] });
+    expect(e[0]).toMatch(/^limits\[1\] min must be less than max, got min = 0 rad/);
+    expect(bad({ limits: [PAPER.limits[0], PAPER.limits[1]] })[0]).toMatch(/limits must have exactly 3/);
+    expect(bad({ home: [deg(-10), 0, 0] })[0]).toMatch(/^home\[0\] must lie within limits\[0\]/);
+  });
+  it('rejects non-objects and reports every problem at once', () => {
+    expect(validateArm(null)).toEqual({ ok: false, errors: ['arm model must be an object, got null'] });
+    expect(bad({ links: [0, 0, 0], maxAccel: 'fast' })).toHaveLength(4);
+  });
+  it('assertArm throws an InputError carrying every message', () => {
+    try {
+      assertArm({ ...PAPER, links: [1, 2, -3] });
+      expect.unreachable();
+    } catch (e) {
+      expect(e).toBeInstanceOf(InputError);
+      expect((e as InputError).message).toContain('links[2]');
+      expect((e as InputError).field).toBe('arm');
+    }
+  });
+});
+
+describe('units', () => {
+  it('converts and wraps', () => {
+    expect(deg(180)).toBe(Math.PI);
+    expect(toDeg(Math.PI / 2)).toBe(90);
+    expect(wrapAngle(Math.PI)).toBe(Math.PI);
+    expect(wrapAngle(-Math.PI)).toBe(Math.PI);
+    expect(wrapAngle(3 * Math.PI)).toBeCloseTo(Math.PI, 14);
+    expect(wrapAngle(deg(190))).toBeCloseTo(deg(-170), 14);
+    expect(wrapAngle(1)).toBe(1);
+  });
+});

@@ -1,0 +1,16 @@
+/** The arm model: types, presets, validation, units. */
+export type { Vec3, JointVector, JointRange, Pose, ArmModel } from './model';
+export {
+  PAPER,
+  PAPER_PEN_HOLDER,
+  PRESETS,
+  PRESET_IDS,
+  armById,
+  MG995_SPEED_RAD_S,
+  MG995_ACCEL_RAD_S2,
+} from './presets';
+export type { PresetId } from './presets';
+export { validateArm, assertArm, ensureArm } from './validate';
+export type { ArmValidation } from './validate';
+export { deg, toDeg, wrapAngle, angleDiff, TWO_PI } from './units';
+export { InputError } from '../errors';

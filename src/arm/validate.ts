@@ -1,0 +1,143 @@
+/**
+ * Validation of arm models: every message names the field, what it was and what is allowed
+ * ("links[2] must be a positive finite length in cm, got -1").
+ */
+import { InputError, describeValue } from '../errors';
+import type { ArmModel, JointRange, Vec3 } from './model';
+import { toDeg } from './units';
+
+export type ArmValidation = { ok: true; arm: ArmModel } | { ok: false; errors: string[] };
+
+const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+
+const fmtRad = (rad: number) => `${+rad.toPrecision(6)} rad (${+toDeg(rad).toFixed(2)} deg)`;
+
+function checkVec3(
+  errors: string[],
+  value: unknown,
+  field: string,
+  what: string,
+  positive: boolean,
+): Vec3 | null {
+  if (!Array.isArray(value) && !ArrayBuffer.isView(value)) {
+    errors.push(`${field} must be an array of 3 ${what}, got ${describeValue(value)}`);
+    return null;
+  }
+  const arr = value as ArrayLike<unknown>;
+  if (arr.length !== 3) {
+    errors.push(`${field} must have exactly 3 entries (one per joint), got ${arr.length}`);
+    return null;
+  }
+  let ok = true;
+  for (let i = 0; i < 3; i++) {
+    const v = arr[i];
+    if (!isFiniteNumber(v) || (positive && v <= 0)) {
+      errors.push(
+        `${field}[${i}] must be a ${positive ? 'positive ' : ''}finite ${what}, got ${describeValue(v)}`,
+      );
+      ok = false;
+    }
+  }
+  return ok ? ([arr[0], arr[1], arr[2]] as unknown as Vec3) : null;
+}
+
+/**
+ * Checks that `model` is a usable {@link ArmModel}: a non-empty name; links, maxSpeed and maxAccel
+ * three positive finite numbers; limits three [min, max] pairs of finite radians with min < max;
+ * home three finite radians within the limits. Returns a frozen copy, or every problem found.
+ */
+export function validateArm(model: unknown): ArmValidation {
+  const errors: string[] = [];
+  if (typeof model !== 'object' || model === null || Array.isArray(model)) {
+    return { ok: false, errors: [`arm model must be an object, got ${describeValue(model)}`] };
+  }
+  const m = model as Record<string, unknown>;
+  if (typeof m.name !== 'string' || m.name.trim() === '') {
+    errors.push(`name must be a non-empty string, got ${describeValue(m.name)}`);
+  }
+  const links = checkVec3(errors, m.links, 'links', 'length in cm', true);
+  const maxSpeed = checkVec3(errors, m.maxSpeed, 'maxSpeed', 'speed in rad/s', true);
+  const maxAccel = checkVec3(errors, m.maxAccel, 'maxAccel', 'acceleration in rad/s^2', true);
+  const home = checkVec3(errors, m.home, 'home', 'angle in radians', false);
+
+  let limits: [JointRange, JointRange, JointRange] | null = null;
+  if (!Array.isArray(m.limits)) {
+    errors.push(`limits must be an array of 3 [min, max] pairs in radians, got ${describeValue(m.limits)}`);
+  } else if (m.limits.length !== 3) {
+    errors.push(`limits must have exactly 3 [min, max] pairs (one per joint), got ${m.limits.length}`);
+  } else {
+    const out: JointRange[] = [];
+    for (let i = 0; i < 3; i++) {
+      const r: unknown = m.limits[i];
+      if (!Array.isArray(r) || r.length !== 2) {
+        errors.push(`limits[${i}] must be a [min, max] pair in radians, got ${describeValue(r)}`);
+        continue;
+      }
+      const [lo, hi] = r as unknown[];
+      let pairOk = true;
+      if (!isFiniteNumber(lo)) {
+        errors.push(`limits[${i}][0] (min) must be a finite angle in radians, got ${describeValue(lo)}`);
+        pairOk = false;
+      }
+      if (!isFiniteNumber(hi)) {
+        errors.push(`limits[${i}][1] (max) must be a finite angle in radians, got ${describeValue(hi)}`);
+        pairOk = false;
+      }
+      if (pairOk && !((lo as number) < (hi as number))) {
+        errors.push(
+          `limits[${i}] min must be less than max, got min = ${fmtRad(lo as number)}, max = ${fmtRad(hi as number)}`,
+        );
+        pairOk = false;
+      }
+      if (pairOk) out.push(Object.freeze([lo as number, hi as number] as const));
+    }
+    if (out.length === 3) limits = [out[0]!, out[1]!, out[2]!];
+  }
+
+  if (home && limits) {
+    for (let i = 0; i < 3; i++) {
+      const [lo, hi] = limits[i]!;
+      const h = home[i]!;
+      if (h < lo || h > hi) {
+        errors.push(
+          `home[${i}] must lie within limits[${i}] = [${fmtRad(lo)}, ${fmtRad(hi)}], got ${fmtRad(h)}`,
+        );
+      }
+    }
+  }
+
+  if (errors.length > 0 || !links || !maxSpeed || !maxAccel || !home || !limits) return { ok: false, errors };
+  const arm: ArmModel = Object.freeze({
+    name: m.name as string,
+    links: Object.freeze(links),
+    limits: Object.freeze(limits),
+    maxSpeed: Object.freeze(maxSpeed),
+    maxAccel: Object.freeze(maxAccel),
+    home: Object.freeze(home),
+  });
+  validated.add(arm);
+  return { ok: true, arm };
+}
+
+/** Like {@link validateArm} but returns the checked copy or throws an {@link InputError} listing every problem. */
+export function assertArm(model: unknown): ArmModel {
+  const v = validateArm(model);
+  if (!v.ok) throw new InputError(v.errors, 'arm');
+  return v.arm;
+}
+
+/** Models already checked (by identity). Models are treated as immutable values. */
+const validated = new WeakSet<object>();
+
+/**
+ * Used by the kinematics entry points: checks `arm` once (results cached by object identity, so the
+ * hot paths pay one WeakSet lookup) and throws an {@link InputError} if it is not a valid model.
+ * Models must be treated as immutable: mutating one after first use is not detected.
+ */
+export function ensureArm(arm: ArmModel): ArmModel {
+  if (validated.has(arm)) return arm;
+  const v = validateArm(arm);
+  if (!v.ok) throw new InputError(v.errors, 'arm');
+  validated.add(arm);
+  return arm;
+}
