@@ -1,0 +1,32 @@
+/** Settings: schema and validation, JSON export/import, share links, saved settings. */
+export {
+  DEFAULT_SETTINGS,
+  ELBOWS,
+  PROFILES,
+  SPACES,
+  MAX_VIAS,
+  RULES,
+  SETTINGS_FORMAT,
+  SETTINGS_VERSION,
+  PRESET_ID_LIST,
+  defaultMove,
+  presetIdOf,
+  readSettingsDocument,
+  toDocument,
+} from './schema';
+export type {
+  Elbow,
+  Profile,
+  Space,
+  MovePlan,
+  Settings,
+  SettingsDocument,
+  SettingsResult,
+  MoveDocument,
+  ArmDocument,
+} from './schema';
+export { settingsToJson, settingsFromJson, MAX_SETTINGS_CHARS } from './file';
+export { encodeShareFragment, decodeShareFragment, isShareFragment, MAX_FRAGMENT_CHARS } from './share';
+export type { ShareResult } from './share';
+export { loadSettings, saveSettings, clearSettings, STORAGE_KEY } from './storage';
+export type { KeyValueStore, LoadedSettings } from './storage';

@@ -1,0 +1,472 @@
+/**
+ * The settings the page keeps: the arm (a preset or a custom model) and the planned move.
+ *
+ * Two forms:
+ * - {@link Settings}: what the page holds, in the library's units (cm, radians, seconds), the arm
+ *   as a validated {@link ArmModel}.
+ * - {@link SettingsDocument}: what is written to localStorage and to an exported JSON file, in the
+ *   UI's units with the unit in every field name (cm, degrees, seconds), so a student can read
+ *   and edit it:
+ *
+ * ```json
+ * {
+ *   "format": "arm3r-settings", "version": 1,
+ *   "arm": { "preset": "paper" },
+ *   "move": {
+ *     "startDeg": [0, 0, 0],
+ *     "target": { "xCm": 12, "yCm": 10, "phiDeg": 90 },
+ *     "elbow": "nearest", "profile": "quintic", "space": "joint", "durationS": 3,
+ *     "lspbCruise": null, "qd0DegPerS": null, "qdfDegPerS": null,
+ *     "qdd0DegPerS2": null, "qddfDegPerS2": null, "vias": []
+ *   }
+ * }
+ * ```
+ * A custom arm is written in full instead of `{ "preset": ... }`:
+ * `{ "name", "linksCm": [3], "limitsDeg": [[min, max] x 3], "maxSpeedDegPerS": [3],
+ * "maxAccelDegPerS2": [3], "homeDeg": [3] }`.
+ *
+ * {@link readSettingsDocument} checks a parsed document field by field (unknown fields and
+ * prototype-polluting keys refused, every number finite and within a stated range, names without
+ * markup) and returns every problem with the field's path and what is allowed.
+ */
+import { PRESET_IDS, validateArm, deg, toDeg } from '../arm';
+import type { ArmModel, JointVector, Pose, PresetId } from '../arm';
+import {
+  Problems,
+  checkChoice,
+  checkName,
+  checkNumber,
+  checkNumbers,
+  describe,
+  isRecord,
+  ownFields,
+  type NumberRule,
+} from './check';
+
+export const SETTINGS_FORMAT = 'arm3r-settings';
+export const SETTINGS_VERSION = 1;
+
+export const ELBOWS = ['nearest', 'up', 'down'] as const;
+export const PROFILES = ['cubic', 'quintic', 'lspb'] as const;
+export const SPACES = ['joint', 'cartesian'] as const;
+export type Elbow = (typeof ELBOWS)[number];
+export type Profile = (typeof PROFILES)[number];
+export type Space = (typeof SPACES)[number];
+
+/** Most via points a move may carry. */
+export const MAX_VIAS = 32;
+
+/** A planned move, in library units (cm, radians, seconds). */
+export interface MovePlan {
+  /** Joint angles (rad) the move starts from; null: wherever the arm is when it is planned. */
+  readonly start: JointVector | null;
+  /** The goal pose of the pen (cm, cm, rad). */
+  readonly target: Pose;
+  /** Which IK branch to aim for. */
+  readonly elbow: Elbow;
+  readonly profile: Profile;
+  readonly space: Space;
+  /** Duration in seconds, or 'auto': as fast as the servos allow. */
+  readonly duration: number | 'auto';
+  /**
+   * LSPB cruise velocity as a multiple of the mean velocity |qf - q0| / T, in [1, 2]
+   * (1: no blend, 2: a triangle); null: the toolbox default 1.5.
+   */
+  readonly lspbCruise: number | null;
+  /** Boundary velocities (rad/s) and accelerations (rad/s^2) per joint; null: zero. */
+  readonly qd0: JointVector | null;
+  readonly qdf: JointVector | null;
+  readonly qdd0: JointVector | null;
+  readonly qddf: JointVector | null;
+  /** Via points between start and target, in order. */
+  readonly vias: readonly Pose[];
+}
+
+export interface Settings {
+  /** Which preset the arm is, or null for a custom arm. */
+  readonly preset: PresetId | null;
+  /** The arm model (the preset's own object when preset is set). */
+  readonly arm: ArmModel;
+  /** The planned move, or null when none is planned. */
+  readonly move: MovePlan | null;
+}
+
+/** The settings of a fresh page: the paper's arm, nothing planned. */
+export const DEFAULT_SETTINGS: Settings = Object.freeze({
+  preset: 'paper',
+  arm: PRESET_IDS.paper,
+  move: null,
+});
+
+/** A move with the page's defaults for everything but the target. */
+export function defaultMove(target: Pose, start: JointVector | null = null): MovePlan {
+  return {
+    start,
+    target,
+    elbow: 'nearest',
+    profile: 'quintic',
+    space: 'joint',
+    duration: 'auto',
+    lspbCruise: null,
+    qd0: null,
+    qdf: null,
+    qdd0: null,
+    qddf: null,
+    vias: [],
+  };
+}
+
+export const PRESET_ID_LIST = Object.keys(PRESET_IDS) as PresetId[];
+
+/** The preset id whose model is this very object (or deep-equal to it), else null. */
+export function presetIdOf(arm: ArmModel): PresetId | null {
+  for (const id of PRESET_ID_LIST) {
+    const p = PRESET_IDS[id];
+    if (p === arm || sameArm(p, arm)) return id;
+  }
+  return null;
+}
+
+function sameArm(a: ArmModel, b: ArmModel): boolean {
+  const eq = (x: readonly number[], y: readonly number[]) =>
+    x.length === y.length && x.every((v, i) => v === y[i]);
+  return (
+    a.name === b.name &&
+    eq(a.links, b.links) &&
+    a.limits.every((r, i) => eq(r, b.limits[i]!)) &&
+    eq(a.maxSpeed, b.maxSpeed) &&
+    eq(a.maxAccel, b.maxAccel) &&
+    eq(a.home, b.home)
+  );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ranges (UI units). Generous enough for any classroom arm, small enough to refuse nonsense.
+
+export const RULES = {
+  linkCm: { min: 0, minExclusive: true, max: 200, unit: 'cm', what: 'a link length' },
+  limitDeg: { min: -360, max: 360, unit: 'deg', what: 'a joint limit' },
+  jointDeg: { min: -360, max: 360, unit: 'deg', what: 'a joint angle' },
+  speedDegPerS: { min: 0, minExclusive: true, max: 3600, unit: 'deg/s', what: 'a joint speed' },
+  accelDegPerS2: { min: 0, minExclusive: true, max: 36000, unit: 'deg/s^2', what: 'a joint acceleration' },
+  boundaryVelDegPerS: { min: -3600, max: 3600, unit: 'deg/s', what: 'a boundary velocity' },
+  boundaryAccDegPerS2: { min: -36000, max: 36000, unit: 'deg/s^2', what: 'a boundary acceleration' },
+  positionCm: { min: -1000, max: 1000, unit: 'cm', what: 'a position' },
+  phiDeg: { min: -360, max: 360, unit: 'deg', what: 'an orientation' },
+  durationS: { min: 0, minExclusive: true, max: 3600, unit: 's', what: 'a duration' },
+  lspbCruise: { min: 1, max: 2, unit: '', what: 'a cruise factor (times the mean velocity)' },
+} as const satisfies Record<string, NumberRule>;
+
+// ---------------------------------------------------------------------------------------------
+// Document form (JSON)
+
+export interface PoseDocument {
+  xCm: number;
+  yCm: number;
+  phiDeg: number;
+}
+
+export type ArmDocument =
+  | { preset: PresetId }
+  | {
+      name: string;
+      linksCm: number[];
+      limitsDeg: number[][];
+      maxSpeedDegPerS: number[];
+      maxAccelDegPerS2: number[];
+      homeDeg: number[];
+    };
+
+export interface MoveDocument {
+  startDeg: number[] | null;
+  target: PoseDocument;
+  elbow: Elbow;
+  profile: Profile;
+  space: Space;
+  durationS: number | 'auto';
+  lspbCruise: number | null;
+  qd0DegPerS: number[] | null;
+  qdfDegPerS: number[] | null;
+  qdd0DegPerS2: number[] | null;
+  qddfDegPerS2: number[] | null;
+  vias: PoseDocument[];
+}
+
+export interface SettingsDocument {
+  format: typeof SETTINGS_FORMAT;
+  version: typeof SETTINGS_VERSION;
+  arm: ArmDocument;
+  move: MoveDocument | null;
+}
+
+const vecDeg = (v: readonly number[]) => v.map(toDeg);
+const vecRad = (v: readonly number[]) => v.map(deg) as unknown as JointVector;
+const poseDoc = (p: Pose): PoseDocument => ({ xCm: p.x, yCm: p.y, phiDeg: toDeg(p.phi) });
+
+/** Settings to the JSON document form (cm, degrees, seconds). */
+export function toDocument(s: Settings): SettingsDocument {
+  const arm: ArmDocument =
+    s.preset !== null
+      ? { preset: s.preset }
+      : {
+          name: s.arm.name,
+          linksCm: [...s.arm.links],
+          limitsDeg: s.arm.limits.map((r) => vecDeg(r)),
+          maxSpeedDegPerS: vecDeg(s.arm.maxSpeed),
+          maxAccelDegPerS2: vecDeg(s.arm.maxAccel),
+          homeDeg: vecDeg(s.arm.home),
+        };
+  const m = s.move;
+  const move: MoveDocument | null =
+    m === null
+      ? null
+      : {
+          startDeg: m.start ? vecDeg(m.start) : null,
+          target: poseDoc(m.target),
+          elbow: m.elbow,
+          profile: m.profile,
+          space: m.space,
+          durationS: m.duration,
+          lspbCruise: m.lspbCruise,
+          qd0DegPerS: m.qd0 ? vecDeg(m.qd0) : null,
+          qdfDegPerS: m.qdf ? vecDeg(m.qdf) : null,
+          qdd0DegPerS2: m.qdd0 ? vecDeg(m.qdd0) : null,
+          qddfDegPerS2: m.qddf ? vecDeg(m.qddf) : null,
+          vias: m.vias.map(poseDoc),
+        };
+  return { format: SETTINGS_FORMAT, version: SETTINGS_VERSION, arm, move };
+}
+
+export type SettingsResult = { ok: true; settings: Settings } | { ok: false; errors: string[] };
+
+/**
+ * Checks a parsed (untrusted) document and converts it to {@link Settings}. Never throws; on any
+ * problem returns every problem found (up to a dozen), each naming the field and what is allowed.
+ */
+export function readSettingsDocument(doc: unknown): SettingsResult {
+  const problems = new Problems();
+  if (!isRecord(doc)) {
+    return { ok: false, errors: [`settings must be a JSON object; got ${describe(doc)}`] };
+  }
+  const get = ownFields(doc, 'settings', ['format', 'version', 'arm', 'move'], problems);
+  if (get('format') !== SETTINGS_FORMAT) {
+    problems.add(`settings.format must be "${SETTINGS_FORMAT}"; got ${describe(get('format'))}`);
+  }
+  const version = get('version');
+  if (version !== SETTINGS_VERSION) {
+    const newer = typeof version === 'number' && version > SETTINGS_VERSION;
+    problems.add(
+      newer
+        ? `settings.version ${describe(version)} is newer than this page understands (version ${SETTINGS_VERSION})`
+        : `settings.version must be ${SETTINGS_VERSION}; got ${describe(version)}`,
+    );
+  }
+  const armPart = readArm(get('arm'), 'settings.arm', problems);
+  const moveRaw = get('move');
+  const move =
+    moveRaw === null || moveRaw === undefined ? null : readMove(moveRaw, 'settings.move', problems);
+  if (!problems.ok || armPart === undefined || move === undefined)
+    return { ok: false, errors: problems.list };
+  return { ok: true, settings: { preset: armPart.preset, arm: armPart.arm, move } };
+}
+
+/** The fields of a custom arm, used by the share link too. */
+export interface CustomArmFields {
+  name: string;
+  linksCm: readonly number[];
+  limitsDeg: readonly (readonly number[])[];
+  maxSpeedDegPerS: readonly number[];
+  maxAccelDegPerS2: readonly number[];
+  homeDeg: readonly number[];
+}
+
+/** Builds and validates a custom arm from UI-unit fields already range-checked. */
+export function buildCustomArm(f: CustomArmFields, path: string, problems: Problems): ArmModel | undefined {
+  const limitsRad = f.limitsDeg.map((r) => [deg(r[0]!), deg(r[1]!)]);
+  f.limitsDeg.forEach((r, i) => {
+    if (!(r[0]! < r[1]!))
+      problems.add(
+        `${path} joint ${i + 1} limits must have min less than max; got min ${r[0]} deg, max ${r[1]} deg`,
+      );
+  });
+  if (!problems.ok) return undefined;
+  const v = validateArm({
+    name: f.name,
+    links: [...f.linksCm],
+    limits: limitsRad,
+    maxSpeed: vecRad(f.maxSpeedDegPerS),
+    maxAccel: vecRad(f.maxAccelDegPerS2),
+    home: vecRad(f.homeDeg),
+  });
+  if (!v.ok) {
+    for (const e of v.errors) problems.add(`${path}: ${e}`);
+    return undefined;
+  }
+  return v.arm;
+}
+
+function readArm(
+  raw: unknown,
+  path: string,
+  problems: Problems,
+): { preset: PresetId | null; arm: ArmModel } | undefined {
+  if (!isRecord(raw)) {
+    problems.add(
+      `${path} must be an object: { "preset": one of ${PRESET_ID_LIST.join(', ')} } or a custom arm; got ${describe(raw)}`,
+    );
+    return undefined;
+  }
+  if (Object.prototype.hasOwnProperty.call(raw, 'preset')) {
+    const get = ownFields(raw, path, ['preset'], problems);
+    const id = checkChoice(get('preset'), `${path}.preset`, PRESET_ID_LIST, problems);
+    return id === undefined ? undefined : { preset: id, arm: PRESET_IDS[id] };
+  }
+  const get = ownFields(
+    raw,
+    path,
+    ['name', 'linksCm', 'limitsDeg', 'maxSpeedDegPerS', 'maxAccelDegPerS2', 'homeDeg'],
+    problems,
+  );
+  const name = checkName(get('name'), `${path}.name`, problems);
+  const linksCm = checkNumbers(get('linksCm'), `${path}.linksCm`, 3, RULES.linkCm, problems);
+  const limitsRaw = get('limitsDeg');
+  let limitsDeg: number[][] | undefined;
+  if (!Array.isArray(limitsRaw) || limitsRaw.length !== 3) {
+    problems.add(
+      `${path}.limitsDeg must be a list of 3 [min, max] pairs in degrees; got ${describe(limitsRaw)}`,
+    );
+  } else {
+    const pairs = limitsRaw.map((r, i) =>
+      checkNumbers(r, `${path}.limitsDeg[${i}]`, 2, RULES.limitDeg, problems),
+    );
+    if (pairs.every((p) => p !== undefined)) limitsDeg = pairs as number[][];
+  }
+  const maxSpeedDegPerS = checkNumbers(
+    get('maxSpeedDegPerS'),
+    `${path}.maxSpeedDegPerS`,
+    3,
+    RULES.speedDegPerS,
+    problems,
+  );
+  const maxAccelDegPerS2 = checkNumbers(
+    get('maxAccelDegPerS2'),
+    `${path}.maxAccelDegPerS2`,
+    3,
+    RULES.accelDegPerS2,
+    problems,
+  );
+  const homeDeg = checkNumbers(get('homeDeg'), `${path}.homeDeg`, 3, RULES.jointDeg, problems);
+  if (!name || !linksCm || !limitsDeg || !maxSpeedDegPerS || !maxAccelDegPerS2 || !homeDeg || !problems.ok)
+    return undefined;
+  const arm = buildCustomArm(
+    { name, linksCm, limitsDeg, maxSpeedDegPerS, maxAccelDegPerS2, homeDeg },
+    path,
+    problems,
+  );
+  if (arm === undefined) return undefined;
+  const id = presetIdOf(arm);
+  return id === null ? { preset: null, arm } : { preset: id, arm: PRESET_IDS[id] };
+}
+
+function readPose(raw: unknown, path: string, problems: Problems): Pose | undefined {
+  if (!isRecord(raw)) {
+    problems.add(`${path} must be an object { "xCm", "yCm", "phiDeg" }; got ${describe(raw)}`);
+    return undefined;
+  }
+  const get = ownFields(raw, path, ['xCm', 'yCm', 'phiDeg'], problems);
+  const x = checkNumber(get('xCm'), `${path}.xCm`, RULES.positionCm, problems);
+  const y = checkNumber(get('yCm'), `${path}.yCm`, RULES.positionCm, problems);
+  const phi = checkNumber(get('phiDeg'), `${path}.phiDeg`, RULES.phiDeg, problems);
+  if (x === undefined || y === undefined || phi === undefined) return undefined;
+  return { x, y, phi: deg(phi) };
+}
+
+/** A list of 3 numbers or null/absent (meaning "none"); undefined on a problem. */
+function optionalVec(
+  raw: unknown,
+  path: string,
+  rule: NumberRule,
+  problems: Problems,
+): JointVector | null | undefined {
+  if (raw === null || raw === undefined) return null;
+  const v = checkNumbers(raw, path, 3, rule, problems);
+  return v === undefined ? undefined : vecRad(v);
+}
+
+function readMove(raw: unknown, path: string, problems: Problems): MovePlan | undefined {
+  if (!isRecord(raw)) {
+    problems.add(`${path} must be an object with at least a "target", or null; got ${describe(raw)}`);
+    return undefined;
+  }
+  const get = ownFields(
+    raw,
+    path,
+    [
+      'startDeg',
+      'target',
+      'elbow',
+      'profile',
+      'space',
+      'durationS',
+      'lspbCruise',
+      'qd0DegPerS',
+      'qdfDegPerS',
+      'qdd0DegPerS2',
+      'qddfDegPerS2',
+      'vias',
+    ],
+    problems,
+  );
+  const before = problems.list.length;
+  const start = optionalVec(get('startDeg'), `${path}.startDeg`, RULES.jointDeg, problems);
+  const target = readPose(get('target'), `${path}.target`, problems);
+  const or = <T>(v: unknown, d: T) => (v === undefined ? d : v);
+  const elbow = checkChoice(or(get('elbow'), 'nearest'), `${path}.elbow`, ELBOWS, problems);
+  const profile = checkChoice(or(get('profile'), 'quintic'), `${path}.profile`, PROFILES, problems);
+  const space = checkChoice(or(get('space'), 'joint'), `${path}.space`, SPACES, problems);
+  const durRaw = or(get('durationS'), 'auto');
+  const duration: number | 'auto' | undefined =
+    durRaw === 'auto' ? 'auto' : checkDuration(durRaw, `${path}.durationS`, problems);
+  const cruiseRaw = get('lspbCruise');
+  const lspbCruise =
+    cruiseRaw === null || cruiseRaw === undefined
+      ? null
+      : checkNumber(cruiseRaw, `${path}.lspbCruise`, RULES.lspbCruise, problems);
+  const qd0 = optionalVec(get('qd0DegPerS'), `${path}.qd0DegPerS`, RULES.boundaryVelDegPerS, problems);
+  const qdf = optionalVec(get('qdfDegPerS'), `${path}.qdfDegPerS`, RULES.boundaryVelDegPerS, problems);
+  const qdd0 = optionalVec(get('qdd0DegPerS2'), `${path}.qdd0DegPerS2`, RULES.boundaryAccDegPerS2, problems);
+  const qddf = optionalVec(get('qddfDegPerS2'), `${path}.qddfDegPerS2`, RULES.boundaryAccDegPerS2, problems);
+  const viasRaw = or(get('vias'), []);
+  const vias: Pose[] = [];
+  if (!Array.isArray(viasRaw) || viasRaw.length > MAX_VIAS) {
+    problems.add(`${path}.vias must be a list of at most ${MAX_VIAS} poses; got ${describe(viasRaw)}`);
+  } else {
+    viasRaw.forEach((v, i) => {
+      const p = readPose(v, `${path}.vias[${i}]`, problems);
+      if (p) vias.push(p);
+    });
+  }
+  if (problems.list.length > before) return undefined;
+  return {
+    start: start!,
+    target: target!,
+    elbow: elbow!,
+    profile: profile!,
+    space: space!,
+    duration: duration!,
+    lspbCruise: lspbCruise!,
+    qd0: qd0!,
+    qdf: qdf!,
+    qdd0: qdd0!,
+    qddf: qddf!,
+    vias,
+  };
+}
+
+function checkDuration(raw: unknown, path: string, problems: Problems): number | undefined {
+  if (typeof raw === 'number') return checkNumber(raw, path, RULES.durationS, problems);
+  problems.add(
+    `${path} must be "auto" (as fast as the servos allow) or a duration more than 0 and at most 3600 s; got ${describe(raw)}`,
+  );
+  return undefined;
+}
