@@ -1,0 +1,17 @@
+/**
+ * Trajectories for the 3R arm, after the Robotics Toolbox's trajectory module: cubic, quintic and
+ * LSPB (trapezoidal) profiles, multi-joint jtraj, Cartesian straight lines (ctraj), via-point paths
+ * (viaPath, like mstraj) and time scaling to the servos' speed and acceleration limits.
+ * Every generator returns plain data {t, q, qd, qdd}: time-major, seconds from 0, radians / cm.
+ */
+export type { Phase, Trajectory1, TrajectoryN, Profile } from './types';
+export { PROFILES } from './types';
+export { time, timeVector, fixedRateDuration } from './time';
+export { cubic } from './cubic';
+export type { CubicOptions } from './cubic';
+export { quintic } from './quintic';
+export type { QuinticOptions } from './quintic';
+export { lspb, trapezoidal, lspbProfile, lspbSpeedRange } from './lspb';
+export type { LspbOptions, LspbProfile } from './lspb';
+export { jtraj } from './jtraj';
+export type { JtrajOptions } from './jtraj';

@@ -1,0 +1,142 @@
+import { InputError } from '../errors';
+import { evalLspb, lspbPhases, lspbProfile, type LspbProfile } from './lspb';
+import { evalQuintic, evalQuinticD, evalQuinticDD, quinticCoefficients } from './quintic';
+import type { Phase, Profile, TrajectoryN } from './types';
+import { profile as checkProfile, timeVector, vector } from './validate';
+
+export interface JtrajOptions {
+  /** The time profile every joint follows (default 'quintic', as the toolbox's jtraj). */
+  readonly profile?: Profile;
+  /** Initial joint velocities, per second (cubic, quintic; default zeros). */
+  readonly qd0?: readonly number[];
+  /** Final joint velocities, per second (cubic, quintic; default zeros). */
+  readonly qdf?: readonly number[];
+  /** Initial joint accelerations, per second squared (quintic only; default zeros). */
+  readonly qdd0?: readonly number[];
+  /** Final joint accelerations, per second squared (quintic only; default zeros). */
+  readonly qddf?: readonly number[];
+  /**
+   * Cruise velocity of each joint (lspb only), each used as |V_j| sign(qf_j - q0_j) and each within
+   * [|D_j| / tf, 2 |D_j| / tf]; default 1.5 D_j / tf for every joint.
+   */
+  readonly V?: readonly number[];
+}
+
+/**
+ * Joint-space trajectory: every joint from q0[j] to qf[j] with the same profile over the same sample
+ * times `t` (seconds from 0, tf = last sample), so all joints start and arrive together. Rows of the
+ * result are samples, columns joints (radians, rad/s, rad/s^2 for an arm).
+ *
+ * - 'quintic' (default): {@link quintic} per joint; with zero boundary accelerations this is the
+ *   Robotics Toolbox's `jtraj(q0, qf, t, qd0, qd1)` and matches it to 1e-12 (fixture test).
+ * - 'cubic': {@link cubic} per joint (boundary velocities only).
+ * - 'lspb': {@link lspb} per joint with its own V; each joint's phases carry `joint`.
+ *
+ * For velocity and acceleration limits use {@link scaledJtraj}, which picks the duration.
+ *
+ * @throws InputError for mismatched lengths, non-finite values, a bad time vector, options that do
+ *   not apply to the profile, or a V out of range.
+ */
+export function jtraj(
+  q0: readonly number[],
+  qf: readonly number[],
+  t: readonly number[],
+  options: JtrajOptions = {},
+): TrajectoryN {
+  const a = vector(q0, 'q0');
+  const nj = a.length;
+  const b = vector(qf, 'qf', nj);
+  const tf = timeVector(t);
+  const prof = checkProfile(options.profile, 'profile', 'quintic');
+  const zeros = new Array<number>(nj).fill(0);
+  const opt = (name: 'qd0' | 'qdf' | 'qdd0' | 'qddf' | 'V', allowed: readonly Profile[]) => {
+    const v = options[name];
+    if (v === undefined) return undefined;
+    if (!allowed.includes(prof)) {
+      throw new InputError(
+        `${name} applies to the ${allowed.join(' and ')} profile${allowed.length > 1 ? 's' : ''} only, not '${prof}'`,
+        name,
+      );
+    }
+    return vector(v, name, nj);
+  };
+  const qd0 = opt('qd0', ['cubic', 'quintic']) ?? zeros;
+  const qdf = opt('qdf', ['cubic', 'quintic']) ?? zeros;
+  const qdd0 = opt('qdd0', ['quintic']) ?? zeros;
+  const qddf = opt('qddf', ['quintic']) ?? zeros;
+  const V = opt('V', ['lspb']);
+
+  const n = t.length;
+  const q: number[][] = new Array(n);
+  const qd: number[][] = new Array(n);
+  const qdd: number[][] = new Array(n);
+  let phases: Phase[] | undefined;
+
+  if (prof === 'lspb') {
+    const profiles: LspbProfile[] = [];
+    phases = [];
+    for (let j = 0; j < nj; j++) {
+      let p: LspbProfile;
+      try {
+        p = lspbProfile(a[j]!, b[j]!, tf, V?.[j]);
+      } catch (e) {
+        if (e instanceof InputError) throw new InputError(`joint ${j}: ${e.message}`, `V[${j}]`);
+        throw e;
+      }
+      profiles.push(p);
+      phases.push(...lspbPhases(p, j));
+    }
+    const out = [0, 0, 0];
+    for (let k = 0; k < n; k++) {
+      const rq = new Array<number>(nj);
+      const rqd = new Array<number>(nj);
+      const rqdd = new Array<number>(nj);
+      for (let j = 0; j < nj; j++) {
+        evalLspb(profiles[j]!, t[k]!, out);
+        rq[j] = out[0]!;
+        rqd[j] = out[1]!;
+        rqdd[j] = out[2]!;
+      }
+      q[k] = rq;
+      qd[k] = rqd;
+      qdd[k] = rqdd;
+    }
+  } else {
+    // A cubic is a quintic whose tau^4 and tau^5 terms vanish: same evaluation, other coefficients.
+    const coeffs = a.map((_, j) => {
+      const D = b[j]! - a[j]!;
+      const v0 = qd0[j]! * tf;
+      const vf = qdf[j]! * tf;
+      return prof === 'cubic'
+        ? [a[j]!, v0, 3 * D - 2 * v0 - vf, -2 * D + v0 + vf, 0, 0]
+        : quinticCoefficients(a[j]!, b[j]!, tf, qd0[j]!, qdf[j]!, qdd0[j]!, qddf[j]!);
+    });
+    const tf2 = tf * tf;
+    for (let k = 0; k < n; k++) {
+      const s = t[k]! / tf;
+      const rq = new Array<number>(nj);
+      const rqd = new Array<number>(nj);
+      const rqdd = new Array<number>(nj);
+      for (let j = 0; j < nj; j++) {
+        const c = coeffs[j]!;
+        rq[j] = evalQuintic(c, s);
+        rqd[j] = evalQuinticD(c, s) / tf;
+        rqdd[j] = evalQuinticDD(c, s) / tf2;
+      }
+      q[k] = rq;
+      qd[k] = rqd;
+      qdd[k] = rqdd;
+    }
+    // Boundary values exactly.
+    q[0] = [...a];
+    qd[0] = [...qd0];
+    q[n - 1] = [...b];
+    qd[n - 1] = [...qdf];
+    if (prof === 'quintic') {
+      qdd[0] = [...qdd0];
+      qdd[n - 1] = [...qddf];
+    }
+  }
+  const result: TrajectoryN = { t: [...t], q, qd, qdd, source: 'jtraj' };
+  return phases ? { ...result, phases } : result;
+}

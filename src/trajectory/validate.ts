@@ -1,0 +1,87 @@
+/** Input checks shared by the trajectory generators; each throws an InputError that says what is allowed. */
+import { InputError, describeValue } from '../errors';
+import { PROFILES, type Profile } from './types';
+
+export function finite(value: unknown, field: string, what = 'a finite number'): number {
+  if (typeof value !== 'number' || !Number.isFinite(value)) {
+    throw new InputError(`${field} must be ${what}, got ${describeValue(value)}`, field);
+  }
+  return value;
+}
+
+export function positive(value: unknown, field: string, unit: string): number {
+  if (typeof value !== 'number' || !Number.isFinite(value) || value <= 0) {
+    throw new InputError(
+      `${field} must be a positive finite number in ${unit}, got ${describeValue(value)}`,
+      field,
+    );
+  }
+  return value;
+}
+
+export function optionalFinite(value: unknown, field: string, fallback: number): number {
+  return value === undefined ? fallback : finite(value, field);
+}
+
+/** A finite vector; `length` when given is the required number of elements. */
+export function vector(value: unknown, field: string, length?: number): number[] {
+  if (!Array.isArray(value) && !ArrayBuffer.isView(value)) {
+    throw new InputError(`${field} must be an array of finite numbers, got ${describeValue(value)}`, field);
+  }
+  const v = Array.from(value as ArrayLike<unknown>);
+  if (length !== undefined && v.length !== length) {
+    throw new InputError(
+      `${field} must have ${length} element${length === 1 ? '' : 's'} (one per joint), got ${v.length}`,
+      field,
+    );
+  }
+  if (v.length === 0) throw new InputError(`${field} must not be empty`, field);
+  v.forEach((x, i) => finite(x, `${field}[${i}]`));
+  return v as number[];
+}
+
+/**
+ * A time vector: at least two samples, finite, starting at exactly 0, strictly increasing.
+ * Returns the duration tf = t[t.length - 1].
+ */
+export function timeVector(t: unknown, field = 't'): number {
+  if (!Array.isArray(t) && !ArrayBuffer.isView(t)) {
+    throw new InputError(
+      `${field} must be an array of sample times in seconds starting at 0 (use time(tf, dt) or timeVector(tf, n)), got ${describeValue(t)}`,
+      field,
+    );
+  }
+  const a = t as ArrayLike<unknown>;
+  if (a.length < 2) {
+    throw new InputError(`${field} must have at least 2 samples (0 and tf), got ${a.length}`, field);
+  }
+  let prev = -Infinity;
+  for (let k = 0; k < a.length; k++) {
+    const x = a[k];
+    if (typeof x !== 'number' || !Number.isFinite(x)) {
+      throw new InputError(`${field}[${k}] must be a finite time in seconds, got ${describeValue(x)}`, field);
+    }
+    if (k === 0 && x !== 0) {
+      throw new InputError(`${field} must start at 0 s, got ${field}[0] = ${describeValue(x)}`, field);
+    }
+    if (x <= prev) {
+      throw new InputError(
+        `${field} must be strictly increasing, got ${field}[${k}] = ${x} after ${field}[${k - 1}] = ${prev}`,
+        field,
+      );
+    }
+    prev = x;
+  }
+  return prev;
+}
+
+export function profile(value: unknown, field = 'profile', fallback: Profile = 'quintic'): Profile {
+  if (value === undefined) return fallback;
+  if (!PROFILES.includes(value as Profile)) {
+    throw new InputError(
+      `${field} must be one of ${PROFILES.join(', ')}, got ${describeValue(value)}`,
+      field,
+    );
+  }
+  return value as Profile;
+}
