@@ -16,14 +16,16 @@
  *     "startDeg": [0, 0, 0],
  *     "target": { "xCm": 12, "yCm": 10, "phiDeg": 90 },
  *     "elbow": "nearest", "profile": "quintic", "space": "joint", "durationS": 3,
- *     "lspbCruise": null, "qd0DegPerS": null, "qdfDegPerS": null,
+ *     "lspbV": null, "qd0DegPerS": null, "qdfDegPerS": null,
  *     "qdd0DegPerS2": null, "qddfDegPerS2": null, "vias": []
  *   }
  * }
  * ```
  * A custom arm is written in full instead of `{ "preset": ... }`:
  * `{ "name", "linksCm": [3], "limitsDeg": [[min, max] x 3], "maxSpeedDegPerS": [3],
- * "maxAccelDegPerS2": [3], "homeDeg": [3] }`.
+ * "maxAccelDegPerS2": [3], "homeDeg": [3] }`. An LSPB cruise speed is written with its unit, which
+ * follows the space: `"lspbV": { "value": 30, "unit": "deg/s" }` (joint space: the joint that
+ * travels farthest) or `{ "value": 5, "unit": "cm/s" }` (Cartesian: along the line).
  *
  * {@link readSettingsDocument} checks a parsed document field by field (unknown fields and
  * prototype-polluting keys refused, every number finite and within a stated range, names without
@@ -69,10 +71,11 @@ export interface MovePlan {
   /** Duration in seconds, or 'auto': as fast as the servos allow. */
   readonly duration: number | 'auto';
   /**
-   * LSPB cruise velocity as a multiple of the mean velocity |qf - q0| / T, in [1, 2]
-   * (1: no blend, 2: a triangle); null: the toolbox default 1.5.
+   * LSPB cruise speed, or null for the toolbox default 1.5 D / T (as src/app/plan.ts): joint space,
+   * rad/s of the joint that travels farthest (the others scale with their travel); Cartesian space,
+   * cm/s along the line.
    */
-  readonly lspbCruise: number | null;
+  readonly lspbV: number | null;
   /** Boundary velocities (rad/s) and accelerations (rad/s^2) per joint; null: zero. */
   readonly qd0: JointVector | null;
   readonly qdf: JointVector | null;
@@ -107,7 +110,7 @@ export function defaultMove(target: Pose, start: JointVector | null = null): Mov
     profile: 'quintic',
     space: 'joint',
     duration: 'auto',
-    lspbCruise: null,
+    lspbV: null,
     qd0: null,
     qdf: null,
     qdd0: null,
@@ -154,7 +157,8 @@ export const RULES = {
   positionCm: { min: -1000, max: 1000, unit: 'cm', what: 'a position' },
   phiDeg: { min: -360, max: 360, unit: 'deg', what: 'an orientation' },
   durationS: { min: 0, minExclusive: true, max: 3600, unit: 's', what: 'a duration' },
-  lspbCruise: { min: 1, max: 2, unit: '', what: 'a cruise factor (times the mean velocity)' },
+  lspbVDegPerS: { min: 0, minExclusive: true, max: 3600, unit: 'deg/s', what: 'an LSPB cruise speed' },
+  lspbVCmPerS: { min: 0, minExclusive: true, max: 1000, unit: 'cm/s', what: 'an LSPB cruise speed' },
 } as const satisfies Record<string, NumberRule>;
 
 // ---------------------------------------------------------------------------------------------
@@ -184,7 +188,7 @@ export interface MoveDocument {
   profile: Profile;
   space: Space;
   durationS: number | 'auto';
-  lspbCruise: number | null;
+  lspbV: { value: number; unit: 'deg/s' | 'cm/s' } | null;
   qd0DegPerS: number[] | null;
   qdfDegPerS: number[] | null;
   qdd0DegPerS2: number[] | null;
@@ -227,7 +231,12 @@ export function toDocument(s: Settings): SettingsDocument {
           profile: m.profile,
           space: m.space,
           durationS: m.duration,
-          lspbCruise: m.lspbCruise,
+          lspbV:
+            m.lspbV === null
+              ? null
+              : m.space === 'joint'
+                ? { value: toDeg(m.lspbV), unit: 'deg/s' }
+                : { value: m.lspbV, unit: 'cm/s' },
           qd0DegPerS: m.qd0 ? vecDeg(m.qd0) : null,
           qdfDegPerS: m.qdf ? vecDeg(m.qdf) : null,
           qdd0DegPerS2: m.qdd0 ? vecDeg(m.qdd0) : null,
@@ -408,7 +417,7 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
       'profile',
       'space',
       'durationS',
-      'lspbCruise',
+      'lspbV',
       'qd0DegPerS',
       'qdfDegPerS',
       'qdd0DegPerS2',
@@ -427,11 +436,7 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
   const durRaw = or(get('durationS'), 'auto');
   const duration: number | 'auto' | undefined =
     durRaw === 'auto' ? 'auto' : checkDuration(durRaw, `${path}.durationS`, problems);
-  const cruiseRaw = get('lspbCruise');
-  const lspbCruise =
-    cruiseRaw === null || cruiseRaw === undefined
-      ? null
-      : checkNumber(cruiseRaw, `${path}.lspbCruise`, RULES.lspbCruise, problems);
+  const lspbV = space === undefined ? undefined : readLspbV(get('lspbV'), `${path}.lspbV`, space, problems);
   const qd0 = optionalVec(get('qd0DegPerS'), `${path}.qd0DegPerS`, RULES.boundaryVelDegPerS, problems);
   const qdf = optionalVec(get('qdfDegPerS'), `${path}.qdfDegPerS`, RULES.boundaryVelDegPerS, problems);
   const qdd0 = optionalVec(get('qdd0DegPerS2'), `${path}.qdd0DegPerS2`, RULES.boundaryAccDegPerS2, problems);
@@ -454,7 +459,7 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
     profile: profile!,
     space: space!,
     duration: duration!,
-    lspbCruise: lspbCruise!,
+    lspbV: lspbV!,
     qd0: qd0!,
     qdf: qdf!,
     qdd0: qdd0!,
@@ -469,4 +474,24 @@ function checkDuration(raw: unknown, path: string, problems: Problems): number |
     `${path} must be "auto" (as fast as the servos allow) or a duration more than 0 and at most 3600 s; got ${describe(raw)}`,
   );
   return undefined;
+}
+
+/** `null`, or `{ value, unit }` with the unit the space calls for; returns the library's units. */
+function readLspbV(raw: unknown, path: string, space: Space, problems: Problems): number | null | undefined {
+  if (raw === null || raw === undefined) return null;
+  const unit = space === 'joint' ? 'deg/s' : 'cm/s';
+  if (!isRecord(raw)) {
+    problems.add(
+      `${path} must be null (the default speed) or { "value": number, "unit": "${unit}" }; got ${describe(raw)}`,
+    );
+    return undefined;
+  }
+  const get = ownFields(raw, path, ['value', 'unit'], problems);
+  if (get('unit') !== unit) {
+    problems.add(`${path}.unit must be "${unit}" for a ${space}-space move; got ${describe(get('unit'))}`);
+    return undefined;
+  }
+  const rule = space === 'joint' ? RULES.lspbVDegPerS : RULES.lspbVCmPerS;
+  const v = checkNumber(get('value'), `${path}.value`, rule, problems);
+  return v === undefined ? undefined : space === 'joint' ? deg(v) : v;
 }

@@ -81,7 +81,7 @@ const moveArb: fc.Arbitrary<MovePlan> = fc.record({
   profile: fc.constantFrom('cubic', 'quintic', 'lspb'),
   space: fc.constantFrom('joint', 'cartesian'),
   duration: fc.oneof(fc.constant('auto' as const), finite(0.001, 3600)),
-  lspbCruise: fc.option(finite(1, 2), { nil: null }),
+  lspbV: fc.option(finite(0.001, 17), { nil: null }),
   qd0: optVec(3600),
   qdf: optVec(3600),
   qdd0: optVec(36000),
@@ -208,6 +208,16 @@ describe('settings JSON', () => {
       'an overflow to Infinity',
       withMove({ durationS: 'x' }).replace('"x"', '1e999'),
       /durationS .* got Infinity/,
+    ],
+    [
+      'a cruise speed without its unit',
+      withMove({ lspbV: 30 }),
+      /lspbV must be null \(the default speed\) or \{ "value": number, "unit": "deg\/s" \}/,
+    ],
+    [
+      'a cruise speed in the wrong unit',
+      withMove({ lspbV: { value: 3, unit: 'cm/s' } }),
+      /lspbV\.unit must be "deg\/s" for a joint-space move; got "cm\/s"/,
     ],
     [
       'an unknown profile',
@@ -406,9 +416,14 @@ describe('share link', () => {
       /joint 2 limits must have min less than max/,
     ],
     [
-      'an out-of-range cruise factor',
-      '#v=1&to=1,1,0&cruise=3',
-      /"cruise" must be a cruise factor .* at least 1 and at most 2; got 3/,
+      'a zero cruise speed',
+      '#v=1&to=1,1,0&V=0',
+      /"V" must be an LSPB cruise speed more than 0 and at most 3600 deg\/s; got 0/,
+    ],
+    [
+      'a Cartesian cruise speed too fast',
+      '#v=1&to=1,1,0&space=cartesian&V=2000',
+      /"V" must be .* at most 1000 cm\/s; got 2000/,
     ],
     ['too many vias', '#v=1&to=1,1,0&via=' + Array(33).fill('1,1,0').join(';'), /at most 32 are allowed/],
     ['an overlong link', '#v=1&name=' + 'a'.repeat(MAX_FRAGMENT_CHARS), /at most 4000 are accepted/],

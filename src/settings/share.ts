@@ -12,7 +12,8 @@
  *   `limits` (min,max for each joint, 6 deg), `speed` (3 deg/s), `accel` (3 deg/s^2), `home` (3 deg);
  * - the move, all optional but `to` if any is given: `from` (3 joint deg), `to` (x cm, y cm, phi deg),
  *   `elbow` (nearest|up|down), `profile` (cubic|quintic|lspb), `space` (joint|cartesian),
- *   `T` (seconds or `auto`), `cruise` (LSPB factor in [1, 2]), `qd0`, `qdf` (3 deg/s),
+ *   `T` (seconds or `auto`), `V` (LSPB cruise speed: deg/s of the farthest joint in joint space,
+ *   cm/s along the line in Cartesian space), `qd0`, `qdf` (3 deg/s),
  *   `qdd0`, `qddf` (3 deg/s^2), `via` (x,y,phi;x,y,phi;... up to 32).
  *
  * Decoding is strict: unknown or repeated parameters, numbers that are not plain decimals, values
@@ -46,7 +47,7 @@ const MOVE_KEYS = [
   'profile',
   'space',
   'T',
-  'cruise',
+  'V',
   'qd0',
   'qdf',
   'qdd0',
@@ -84,7 +85,7 @@ export function encodeShareFragment(s: Settings): string {
     if (m.start) p.push(['from', listDeg(m.start)]);
     p.push(['to', poseText(m.target)], ['elbow', m.elbow], ['profile', m.profile], ['space', m.space]);
     p.push(['T', m.duration === 'auto' ? 'auto' : fmt(m.duration)]);
-    if (m.lspbCruise !== null) p.push(['cruise', fmt(m.lspbCruise)]);
+    if (m.lspbV !== null) p.push(['V', fmt(m.space === 'joint' ? toDeg(m.lspbV) : m.lspbV)]);
     if (m.qd0) p.push(['qd0', listDeg(m.qd0)]);
     if (m.qdf) p.push(['qdf', listDeg(m.qdf)]);
     if (m.qdd0) p.push(['qdd0', listDeg(m.qdd0)]);
@@ -207,9 +208,11 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
     const space = checkChoice(params.get('space') ?? 'joint', 'space', SPACES, problems);
     const T = params.get('T') ?? 'auto';
     const duration = T === 'auto' ? 'auto' : reader.number('T', T, RULES.durationS, '"auto" or ');
-    const cruise = params.has('cruise')
-      ? reader.number('cruise', params.get('cruise')!, RULES.lspbCruise)
-      : null;
+    const vText = params.get('V');
+    const vRule = space === 'cartesian' ? RULES.lspbVCmPerS : RULES.lspbVDegPerS;
+    const vValue = vText === undefined ? null : reader.number('V', vText, vRule);
+    const lspbV =
+      vValue === null || vValue === undefined ? vValue : space === 'cartesian' ? vValue : deg(vValue);
     const qd0 = reader.optional('qd0', 3, RULES.boundaryVelDegPerS);
     const qdf = reader.optional('qdf', 3, RULES.boundaryVelDegPerS);
     const qdd0 = reader.optional('qdd0', 3, RULES.boundaryAccDegPerS2);
@@ -226,7 +229,7 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
           if (p) vias.push(p);
         });
     }
-    if (problems.ok && to && elbow && profile && space && duration !== undefined && cruise !== undefined)
+    if (problems.ok && to && elbow && profile && space && duration !== undefined && lspbV !== undefined)
       move = {
         start: from as JointVector | null,
         target: to,
@@ -234,7 +237,7 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
         profile,
         space,
         duration,
-        lspbCruise: cruise,
+        lspbV,
         qd0: qd0 as JointVector | null,
         qdf: qdf as JointVector | null,
         qdd0: qdd0 as JointVector | null,
