@@ -1,0 +1,32 @@
+import { describe, expect, it } from 'vitest';
+import { RealTimePacer, simulatedSpeed } from './pacer';
+
+describe('RealTimePacer', () => {
+  it('owes 16,000 cycles per wall-clock millisecond', () => {
+    const p = new RealTimePacer();
+    expect(p.due(1000)).toBe(0);
+    expect(p.due(1010)).toBe(160_000);
+    expect(p.due(1010)).toBe(0);
+    expect(p.due(1012.5)).toBe(40_000);
+  });
+
+  it('drops time it cannot catch up on instead of racing, and counts it', () => {
+    const p = new RealTimePacer(16e6, 100);
+    p.due(0);
+    expect(p.due(1000)).toBe(1_600_000); // capped at 100 ms of lag (also the slice cap)
+    expect(p.droppedMs).toBeCloseTo(900, 6);
+  });
+
+  it('splits a large debt over slices and forgets paused time on resume', () => {
+    const p = new RealTimePacer(16e6, 100, 400_000);
+    p.due(0);
+    expect(p.due(50)).toBe(400_000);
+    expect(p.due(50)).toBe(400_000);
+    p.resume(5000);
+    expect(p.due(5001)).toBe(16_000);
+  });
+
+  it('reports simulated MHz and the ratio to real time', () => {
+    expect(simulatedSpeed(32e6, 500)).toEqual({ mhz: 64, realTime: 4 });
+  });
+});

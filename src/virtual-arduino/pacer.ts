@@ -1,0 +1,57 @@
+/**
+ * Real-time pacing: how many CPU cycles to run now so that simulated time keeps up with the wall
+ * clock, for a Web Worker that runs the board in slices (say every 10 ms).
+ *
+ * Each call to `due(nowMs)` returns the cycles owed since the last call at `freqHz`. If the
+ * simulation falls behind by more than `maxLagMs` (a slow machine, a background tab), the debt
+ * is dropped rather than run in a burst, and counted in `droppedMs`, so the board never races to
+ * catch up (servo pulses and serial timing stay as a real board's, only late).
+ */
+export class RealTimePacer {
+  private last: number | null = null;
+  private owed = 0;
+  /** Wall-clock time dropped because the simulation could not keep up. */
+  droppedMs = 0;
+
+  constructor(
+    readonly freqHz = 16_000_000,
+    readonly maxLagMs = 100,
+    /** Never more than this many cycles in one slice, so the worker stays responsive. */
+    readonly maxSliceCycles = 16_000_000 / 10,
+  ) {}
+
+  /** Cycles to run now. Call it, run that many, repeat. */
+  due(nowMs: number): number {
+    if (this.last === null) {
+      this.last = nowMs;
+      return 0;
+    }
+    const dt = Math.max(0, nowMs - this.last);
+    this.last = nowMs;
+    this.owed += (dt * this.freqHz) / 1000;
+    const maxOwed = (this.maxLagMs * this.freqHz) / 1000;
+    if (this.owed > maxOwed) {
+      this.droppedMs += ((this.owed - maxOwed) * 1000) / this.freqHz;
+      this.owed = maxOwed;
+    }
+    const run = Math.floor(Math.min(this.owed, this.maxSliceCycles));
+    this.owed -= run;
+    return run;
+  }
+
+  /** Call when the simulation was paused (tab hidden, user pause): forget the time in between. */
+  resume(nowMs: number): void {
+    this.last = nowMs;
+    this.owed = 0;
+  }
+}
+
+/** Speed of a run: simulated MHz and the ratio to real time. */
+export function simulatedSpeed(
+  cycles: number,
+  wallMs: number,
+  freqHz = 16_000_000,
+): { mhz: number; realTime: number } {
+  const mhz = cycles / (wallMs * 1000);
+  return { mhz, realTime: (mhz * 1e6) / freqHz };
+}
