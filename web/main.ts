@@ -1,2 +1,261 @@
-const app = document.getElementById('app');
-if (app) app.querySelector('p')!.textContent = 'Arm3R: the page is being built.';
+/**
+ * Arm3R's page: the composition root. It builds the App (web/state/app.ts: one typed store plus
+ * the actions, the only code that talks to the Connection), the views (3D, top view, plots) and
+ * the panels, and runs one requestAnimationFrame loop that applies the link's status and redraws
+ * what changed. No maths here: kinematics and planning are in src/.
+ *
+ * Hooks for other panels (examples, "How it was computed", settings, CSV export):
+ *
+ *   // web/panels/examples.ts (likewise explain.ts, settings.ts): imported automatically below
+ *   import { registerPanel } from '../state/panels';
+ *   registerPanel((app) => app.mountPanel({ id: 'examples', title: 'Paper examples', body, order: 40 }));
+ *
+ *   app.state                              // AppState: arm, q (followed, rad), commanded, target
+ *                                          //   (cm, rad), targetCheck, settings (MoveSettings),
+ *                                          //   vias, plan (PlannedMove: traj t/q/qd/qdd, pen path,
+ *                                          //   phases, duration), playback, trace, link
+ *   app.store.subscribe((s, prev) => ...)  // called after every change, with the previous state
+ *   app.mountPanel({ id, title, body, order, open })  // a <details> panel in the controls column;
+ *                                          //   order: pose 10, joints 20, trajectory 30, vias 35
+ *   app.setArm(arm)                        // a preset or custom arm (validated by the caller)
+ *   app.setTarget(pose) / app.setElbow(e) / app.setSettings(patch) / app.setVias(poses)
+ *   app.plan() / app.planVias() / app.setPlan(move) / app.go() / app.play() / app.pause()
+ *   app.moveJoints(q) / app.home() / app.stop() / app.reportError(e)
+ *
+ * registerPanel(fn) queues fn(app) until the App exists (after the pose, joint, trajectory and via
+ * panels are mounted, before the simulated arm connects, so a settings panel can app.setArm() a
+ * saved arm first). The three modules are picked up by import.meta.glob: no edit here needed.
+ * `window.arm3r.registerPanel(fn)` is the same list, for code loaded later.
+ *
+ * Test hook (read-only, documented for e2e and bench): `window.__arm3r` = { ready, state(),
+ * frames(), resetFrames(), toScreen(x, y) }. state() returns a plain snapshot in degrees and cm;
+ * frames() the script time (ms) of each recent animation frame's work; toScreen(x, y) the top
+ * view's canvas pixel for a point in cm.
+ */
+import { sampleWorkspace } from '../src/kinematics';
+import { App } from './state/app';
+import { runPanelRegistrations } from './state/panels';
+import { posePanel } from './panels/pose';
+import { jointsPanel } from './panels/joints';
+import { trajectoryPanel } from './panels/trajectory';
+import { viasPanel } from './panels/vias';
+import { linkBar } from './panels/link';
+import { View3D } from './views/view3d';
+import { View2D, type ShadeGrid } from './views/view2d';
+import { Plots } from './views/plots';
+import { sampleIndex } from '../src/app/plan';
+import { snapshot } from './state/snapshot';
+
+// The learning panels register themselves when their files exist (see above).
+import.meta.glob(
+  ['./panels/examples.ts', './panels/explain.ts', './panels/settings.ts', './panels/export.ts'],
+  {
+    eager: true,
+  },
+);
+
+const $ = (id: string) => document.getElementById(id)!;
+
+const controls = $('controls');
+export const app = new App({ panelHost: controls });
+
+// ---------------------------------------------------------------- errors shown in the page
+const errorsEl = $('errors');
+window.addEventListener('error', (e) => app.reportError(e.error ?? e.message));
+window.addEventListener('unhandledrejection', (e) => app.reportError(e.reason));
+function renderErrors(): void {
+  const errs = app.state.errors;
+  if (!errs.length) {
+    errorsEl.replaceChildren();
+    return;
+  }
+  const dismiss = document.createElement('button');
+  dismiss.type = 'button';
+  dismiss.textContent = 'Dismiss';
+  dismiss.addEventListener('click', () => app.dismissErrors());
+  const last = document.createElement('p');
+  last.textContent = errs[errs.length - 1]!;
+  last.append(dismiss);
+  errorsEl.replaceChildren(last);
+}
+
+// ---------------------------------------------------------------- views
+let pendingPick: { x: number; y: number } | null = null;
+const view3d = new View3D($('view3d'));
+const view2d = new View2D($('view2d'), {
+  onPick: (x, y) => {
+    pendingPick = { x, y };
+  },
+  onNudge: (dx, dy) => {
+    const t = app.state.target;
+    app.setTarget({ ...t, x: +(t.x + dx).toFixed(2), y: +(t.y + dy).toFixed(2) });
+  },
+  onCommit: () => {
+    app.go().catch((e: unknown) => app.reportError(e));
+  },
+});
+const plots = new Plots($('plots'));
+
+let shadeKey = '';
+function updateShade(): void {
+  const s = app.state;
+  const key = `${s.arm.name}|${s.arm.links.join()}|${s.arm.limits.flat().join()}|${s.target.phi.toFixed(3)}`;
+  if (key === shadeKey) return;
+  shadeKey = key;
+  try {
+    const g = sampleWorkspace(s.arm, s.target.phi, { resolutionCm: 0.5 });
+    const grid: ShadeGrid = {
+      x0: g.xs[0]!,
+      y0: g.ys[0]!,
+      cell: g.resolutionCm,
+      nx: g.nx,
+      ny: g.ny,
+      inside: g.reachable,
+    };
+    view2d.setShade(grid);
+  } catch (e) {
+    view2d.setShade(null);
+    app.reportError(e);
+  }
+}
+
+function updateArmViews(): void {
+  const s = app.state;
+  // The ghost: while idle with a plan scrubbed, the plan at the scrub time; otherwise the commanded.
+  const scrubbed =
+    s.plan && s.playback.state === 'idle' && s.playback.t > 0 && s.playback.t < s.plan.duration;
+  const ghost = scrubbed ? app.planPose() : s.commanded;
+  view3d.setJoints(s.q, ghost);
+  view2d.setJoints(s.q, ghost);
+}
+
+function updateTarget(): void {
+  const s = app.state;
+  view3d.setTarget(s.target, s.targetCheck.ok);
+  view2d.setTarget(s.target, s.targetCheck.ok);
+}
+
+function updatePaths(): void {
+  const s = app.state;
+  const planned = s.plan?.pen ?? [];
+  view3d.setPaths(planned, s.trace);
+  view2d.setPaths(planned, s.trace);
+}
+
+function updatePlots(): void {
+  const p = app.state.plan;
+  plots.setTrajectory(
+    p ? { t: p.traj.t, q: p.traj.q, qd: p.traj.qd, qdd: p.traj.qdd, phases: p.phases } : null,
+  );
+}
+
+view3d.setArm(app.state.arm);
+view2d.setArm(app.state.arm);
+updateShade();
+updateArmViews();
+updateTarget();
+updatePaths();
+
+let followedDirty = false;
+app.store.subscribe((s, prev) => {
+  if (s.arm !== prev.arm) {
+    view3d.setArm(s.arm);
+    view2d.setArm(s.arm);
+  }
+  if (s.arm !== prev.arm || s.target.phi !== prev.target.phi) updateShade();
+  if (
+    s.q !== prev.q ||
+    s.commanded !== prev.commanded ||
+    s.arm !== prev.arm ||
+    s.playback !== prev.playback ||
+    s.plan !== prev.plan
+  )
+    updateArmViews();
+  if (s.target !== prev.target || s.targetCheck !== prev.targetCheck) updateTarget();
+  if (s.plan !== prev.plan || s.trace !== prev.trace) updatePaths();
+  if (s.plan !== prev.plan) updatePlots();
+  if (s.playback !== prev.playback || s.plan !== prev.plan) {
+    const pb = s.playback;
+    plots.setCursor(s.plan && (pb.state !== 'idle' || pb.t > 0) ? pb.t : null);
+    if (pb.state === 'playing' && prev.playback.state === 'idle') plots.clearFollowed();
+  }
+  if (s.plan && s.playback.state !== 'idle' && s.q !== prev.q) {
+    plots.recordFollowed(sampleIndex(s.plan.traj, s.playback.t), s.q);
+    followedDirty = true;
+  }
+  if (s.errors !== prev.errors) renderErrors();
+});
+
+// ---------------------------------------------------------------- panels
+linkBar(app, $('link'));
+$('loading').remove();
+app.mountPanel({ id: 'pose', title: 'Target pose', body: posePanel(app), order: 10 });
+app.mountPanel({ id: 'joints', title: 'Joints', body: jointsPanel(app), order: 20 });
+app.mountPanel({ id: 'trajectory', title: 'Trajectory', body: trajectoryPanel(app), order: 30 });
+app.mountPanel({ id: 'vias', title: 'Via points', body: viasPanel(app), order: 35, open: false });
+runPanelRegistrations(app);
+
+// ---------------------------------------------------------------- frame loop
+const FRAME_LOG = 600;
+const frameMs: number[] = [];
+let frameCount = 0;
+function frame(): void {
+  const t0 = performance.now();
+  try {
+    if (pendingPick) {
+      const p = pendingPick;
+      pendingPick = null;
+      app.setTarget({ ...app.state.target, x: p.x, y: p.y });
+    }
+    app.tick(t0);
+    if (followedDirty && frameCount % 3 === 0) {
+      followedDirty = false;
+      plots.flushFollowed();
+    }
+    view2d.render();
+    view3d.render();
+  } catch (e) {
+    app.reportError(e);
+  }
+  const dt = performance.now() - t0;
+  frameMs.push(dt);
+  if (frameMs.length > FRAME_LOG) frameMs.shift();
+  frameCount++;
+  requestAnimationFrame(frame);
+}
+
+// ---------------------------------------------------------------- start
+declare global {
+  interface Window {
+    __arm3r?: {
+      readonly ready: boolean;
+      state(): ReturnType<typeof snapshot>;
+      frames(): number[];
+      resetFrames(): void;
+      toScreen(x: number, y: number): { px: number; py: number };
+    };
+  }
+}
+let ready = false;
+window.__arm3r = Object.freeze({
+  get ready() {
+    return ready;
+  },
+  state: () => snapshot(app.state),
+  frames: () => frameMs.slice(),
+  resetFrames: () => {
+    frameMs.length = 0;
+  },
+  toScreen: (x: number, y: number) => view2d.toScreen(x, y),
+});
+
+app
+  .connect('simulated')
+  .then(() => {
+    app.preview();
+    ready = true;
+    document.body.dataset.ready = 'true';
+    performance.mark('arm3r:ready');
+  })
+  .catch((e: unknown) => app.reportError(e));
+requestAnimationFrame(frame);

@@ -1,0 +1,299 @@
+/**
+ * Trajectory panel: from the current pose to the target. Profile (cubic, quintic, LSPB), space
+ * (joint, Cartesian straight line), a duration or "as fast as the servos allow", the LSPB cruise
+ * speed with its valid range, the quintic's boundary velocities and accelerations; Plan, Play /
+ * Pause, a scrub slider and the playback speed.
+ */
+import type { JointVector } from '../../src/arm';
+import { parseField } from '../../src/app/fields';
+import type { MoveSettings, Space } from '../../src/app/plan';
+import type { Profile } from '../../src/trajectory';
+import type { App } from '../state/app';
+import { D2R, field, fixed, h, numberInput, R2D, segmented } from './dom';
+
+export function trajectoryPanel(app: App): HTMLElement {
+  const root = h('div', { role: 'group', 'aria-label': 'Trajectory' });
+  const s0 = app.state.settings;
+
+  const profile = segmented<Profile>(
+    'Profile',
+    'traj-profile',
+    [
+      { value: 'cubic', label: 'Cubic' },
+      { value: 'quintic', label: 'Quintic' },
+      { value: 'lspb', label: 'LSPB' },
+    ],
+    s0.profile,
+    (v) => apply({ profile: v }),
+  );
+  const space = segmented<Space>(
+    'Space',
+    'traj-space',
+    [
+      { value: 'joint', label: 'Joint' },
+      { value: 'cartesian', label: 'Cartesian line' },
+    ],
+    s0.space,
+    (v) => apply({ space: v }),
+  );
+
+  // Timing
+  const durInput = numberInput({
+    id: 'traj-duration',
+    step: '0.1',
+    min: '0.05',
+    'aria-label': 'Duration (s)',
+  });
+  durInput.value = s0.duration === 'auto' ? '2' : String(s0.duration);
+  const timing = segmented<'fixed' | 'auto'>(
+    'Timing',
+    'traj-timing',
+    [
+      { value: 'fixed', label: 'Duration' },
+      { value: 'auto', label: 'As fast as the servos allow' },
+    ],
+    s0.duration === 'auto' ? 'auto' : 'fixed',
+    () => readTiming(),
+  );
+  const durRow = h('div', { class: 'row' }, field('Duration (s)', durInput));
+
+  // LSPB cruise speed
+  const vInput = numberInput({
+    id: 'traj-v',
+    step: '1',
+    placeholder: 'default',
+    'aria-describedby': 'traj-v-range',
+  });
+  const vLabel = h('label', { for: vInput.id }, 'Cruise speed V');
+  const vRange = h('span', { class: 'msg msg-note', id: 'traj-v-range' });
+  const vRow = h('div', { class: 'field', id: 'traj-v-row' }, vLabel, vInput, vRange);
+
+  // Boundary conditions (joint space: cubic velocities; quintic velocities and accelerations).
+  const bNames = ['qd0', 'qdf', 'qdd0', 'qddf'] as const;
+  const bLabels = { qd0: 'v start', qdf: 'v end', qdd0: 'a start', qddf: 'a end' };
+  const bInputs: Record<(typeof bNames)[number], HTMLInputElement[]> = {
+    qd0: [],
+    qdf: [],
+    qdd0: [],
+    qddf: [],
+  };
+  const bRows: Record<string, HTMLTableRowElement> = {};
+  const bTable = h(
+    'table',
+    { class: 'boundary' },
+    h('caption', { class: 'field-label' }, 'Boundary conditions (deg/s, deg/s²)'),
+    h('tr', {}, h('th', {}), ...[1, 2, 3].map((j) => h('th', { scope: 'col' }, `θ${j}`))),
+  );
+  for (const n of bNames) {
+    const cells = [0, 1, 2].map((j) => {
+      const i = numberInput({ id: `traj-${n}-${j + 1}`, step: '1', 'aria-label': `${bLabels[n]} θ${j + 1}` });
+      i.value = '0';
+      i.addEventListener('change', () => readBoundary());
+      bInputs[n].push(i);
+      return h('td', {}, i);
+    });
+    const tr = h('tr', {}, h('th', { scope: 'row' }, bLabels[n]), ...cells);
+    bRows[n] = tr;
+    bTable.append(tr);
+  }
+  const bNote = h('p', { class: 'msg msg-note', id: 'traj-boundary-note' });
+  const bBox = h('div', { id: 'traj-boundary' }, bTable, bNote);
+
+  // Actions and playback
+  const planBtn = h('button', { type: 'button', id: 'traj-plan' }, 'Plan');
+  const playBtn = h('button', { type: 'button', class: 'primary', id: 'traj-play' }, 'Play');
+  const scrub = h('input', {
+    type: 'range',
+    id: 'traj-scrub',
+    class: 'scrub',
+    min: '0',
+    max: '1',
+    step: '0.01',
+    value: '0',
+  });
+  const timeOut = h('output', { id: 'traj-time', for: scrub.id }, '0.00 s');
+  const speed = h(
+    'select',
+    { id: 'traj-speed' },
+    ...[0.25, 0.5, 1, 2].map((v) => h('option', { value: String(v), selected: v === 1 }, `${v}×`)),
+  );
+  const info = h('p', { class: 'readout', id: 'traj-info' });
+  const msg = h('p', { class: 'msg msg-bad', id: 'traj-msg', role: 'status', 'aria-live': 'polite' });
+
+  root.append(
+    profile.element,
+    space.element,
+    timing.element,
+    durRow,
+    vRow,
+    bBox,
+    h('div', { class: 'row' }, planBtn, playBtn, field('Speed', speed)),
+    h('div', { class: 'field' }, h('label', { for: scrub.id }, 'Time'), scrub, timeOut),
+    info,
+    msg,
+  );
+
+  const localErrors = new Map<string, string>();
+  const showLocal = () => {
+    msg.textContent = [...localErrors.values()].join(' ');
+  };
+
+  function apply(patch: Partial<MoveSettings>) {
+    app.setSettings(patch);
+  }
+
+  function readTiming() {
+    const auto = timing.inputs.find((i) => i.checked)?.value === 'auto';
+    durInput.disabled = auto;
+    if (auto) {
+      localErrors.delete('duration');
+      apply({ duration: 'auto' });
+      return;
+    }
+    const r = parseField(durInput.value, {
+      label: 'duration',
+      unit: 's',
+      what: 'a time',
+      min: 0.05,
+      max: 120,
+    });
+    durInput.setAttribute('aria-invalid', String(!r.ok));
+    if (!r.ok) localErrors.set('duration', r.message + '.');
+    else {
+      localErrors.delete('duration');
+      apply({ duration: r.value });
+    }
+    showLocal();
+  }
+  durInput.addEventListener('input', readTiming);
+
+  function readV() {
+    const cart = app.state.settings.space === 'cartesian';
+    if (vInput.value.trim() === '') {
+      localErrors.delete('V');
+      vInput.setAttribute('aria-invalid', 'false');
+      apply({ lspbV: null });
+      showLocal();
+      return;
+    }
+    const r = parseField(vInput.value, {
+      label: 'V',
+      unit: cart ? 'cm/s' : 'deg/s',
+      what: 'a speed',
+      min: 0,
+      minExclusive: true,
+    });
+    vInput.setAttribute('aria-invalid', String(!r.ok));
+    if (!r.ok) localErrors.set('V', r.message + '.');
+    else {
+      localErrors.delete('V');
+      apply({ lspbV: cart ? r.value : r.value * D2R });
+    }
+    showLocal();
+  }
+  vInput.addEventListener('input', readV);
+
+  function readBoundary() {
+    const out: Partial<Record<(typeof bNames)[number], JointVector>> = {};
+    let bad = false;
+    for (const n of bNames) {
+      const unit = n.startsWith('qdd') ? 'deg/s²' : 'deg/s';
+      const vals = bInputs[n].map((i, j) => {
+        const r = parseField(i.value, { label: `${bLabels[n]} θ${j + 1}`, unit, what: 'a number' });
+        i.setAttribute('aria-invalid', String(!r.ok));
+        if (!r.ok) {
+          bad = true;
+          localErrors.set('boundary', r.message + '.');
+          return 0;
+        }
+        return r.value * D2R;
+      });
+      out[n] = vals as unknown as JointVector;
+    }
+    if (!bad) {
+      localErrors.delete('boundary');
+      apply(out);
+    }
+    showLocal();
+  }
+
+  planBtn.addEventListener('click', () => {
+    const r = app.plan();
+    if (r.ok) msg.textContent = '';
+  });
+  playBtn.addEventListener('click', () => {
+    const st = app.state.playback.state;
+    if (st === 'playing') app.pause();
+    else app.play().catch((e: unknown) => app.reportError(e));
+  });
+  scrub.addEventListener('input', () => app.scrub(Number(scrub.value)));
+  speed.addEventListener('change', () => app.setSpeed(Number(speed.value)));
+
+  function renderSettings() {
+    const s = app.state.settings;
+    profile.set(s.profile);
+    space.set(s.space);
+    const lspb = s.profile === 'lspb';
+    vRow.hidden = !lspb;
+    vLabel.textContent = `Cruise speed V (${s.space === 'cartesian' ? 'cm/s along the line' : 'deg/s, farthest joint'})`;
+    const joint = s.space === 'joint';
+    bBox.hidden = s.profile === 'lspb';
+    for (const n of bNames) {
+      const on = joint && (s.profile === 'quintic' || !n.startsWith('qdd'));
+      for (const i of bInputs[n]) i.disabled = !on;
+      bRows[n]!.classList.toggle('is-off', !on);
+    }
+    bNote.textContent = joint
+      ? s.profile === 'cubic'
+        ? 'A cubic sets velocities only; its accelerations follow.'
+        : ''
+      : 'A Cartesian line starts and ends at rest.';
+  }
+
+  function renderPlan() {
+    const s = app.state;
+    const p = s.plan;
+    if (p) {
+      const names = { cubic: 'Cubic', quintic: 'Quintic', lspb: 'LSPB' } as const;
+      const where = p.space === 'via' ? 'via points' : p.space === 'joint' ? 'joint space' : 'Cartesian line';
+      info.textContent = `${names[p.profile]} · ${where} · ${fixed(p.duration, 2)} s · ${p.traj.t.length} samples`;
+      scrub.max = String(p.duration);
+      scrub.disabled = false;
+      playBtn.disabled = false;
+    } else {
+      info.textContent = 'No move planned.';
+      scrub.max = '1';
+      scrub.disabled = true;
+    }
+    if (p?.speedRange) {
+      const r = p.speedRange;
+      const k = r.unit === 'rad/s' ? R2D : 1;
+      const unit = r.unit === 'rad/s' ? 'deg/s' : 'cm/s';
+      vRange.textContent = `allowed ${fixed(r.min * k, 1)} to ${fixed(r.max * k, 1)} ${unit} for this move; default 1.5 D/T = ${fixed(1.5 * r.min * k, 1)}`;
+      vInput.placeholder = fixed(r.used * k, 1);
+    } else if (!p) {
+      vRange.textContent = vRange.textContent || 'plan a move to see the allowed range';
+    }
+    msg.textContent = s.planMessage ? `Cannot plan: ${s.planMessage}.` : [...localErrors.values()].join(' ');
+  }
+
+  function renderPlayback() {
+    const pb = app.state.playback;
+    playBtn.textContent = pb.state === 'playing' ? 'Pause' : pb.state === 'paused' ? 'Resume' : 'Play';
+    playBtn.setAttribute('aria-label', playBtn.textContent);
+    scrub.value = String(pb.t);
+    const dur = app.state.plan?.duration ?? 0;
+    timeOut.textContent = `${fixed(pb.t, 2)} / ${fixed(dur, 2)} s`;
+    speed.disabled = pb.state !== 'idle';
+  }
+
+  renderSettings();
+  renderPlan();
+  renderPlayback();
+  app.store.subscribe((s, prev) => {
+    if (s.settings !== prev.settings) renderSettings();
+    if (s.plan !== prev.plan || s.planMessage !== prev.planMessage) renderPlan();
+    if (s.playback !== prev.playback || s.plan !== prev.plan) renderPlayback();
+  });
+  return root;
+}

@@ -1,0 +1,33 @@
+/** A plain, read-only snapshot of the app state in degrees and cm, for the test hook. */
+import type { AppState } from './app';
+
+const R2D = 180 / Math.PI;
+const deg = (q: readonly number[] | null) => (q ? q.map((v) => v * R2D) : null);
+
+export function snapshot(s: AppState) {
+  return {
+    arm: s.arm.name,
+    link: s.link.state,
+    qDeg: deg(s.q)!,
+    commandedDeg: deg(s.commanded),
+    target: { x: s.target.x, y: s.target.y, phiDeg: s.target.phi * R2D },
+    targetOk: s.targetCheck.ok,
+    targetQDeg: s.targetCheck.ok ? deg(s.targetCheck.q) : null,
+    targetMessage: s.targetCheck.ok ? null : s.targetCheck.message,
+    plan: s.plan
+      ? {
+          space: s.plan.space,
+          profile: s.plan.profile,
+          duration: s.plan.duration,
+          samples: s.plan.traj.t.length,
+          toDeg: deg(s.plan.to),
+          phases: s.plan.phases.map((p) => ({ name: p.name, t0: p.t0, t1: p.t1 })),
+          pen: s.plan.pen.map((p) => ({ x: p.x, y: p.y })),
+        }
+      : null,
+    planMessage: s.planMessage,
+    playback: { ...s.playback },
+    trace: s.trace.map((p) => ({ x: p.x, y: p.y })),
+    errors: [...s.errors],
+  };
+}

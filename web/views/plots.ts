@@ -1,0 +1,216 @@
+/**
+ * Plots of a planned move (uPlot): position, velocity and acceleration of each joint against time,
+ * like the paper's Figures 6-9, in degrees. LSPB blend phases (accel/decel) are shaded; the position
+ * plot also shows the followed joint angles (dashed) recorded while the move plays; a cursor line
+ * marks the playback time.
+ */
+import uPlot from 'uplot';
+
+export interface PlotPhase {
+  readonly name: string;
+  readonly t0: number;
+  readonly t1: number;
+}
+
+export interface PlotInput {
+  /** Sample times, s. */
+  readonly t: readonly number[];
+  /** Rows are samples, columns joints, in radians, rad/s, rad/s^2. */
+  readonly q: readonly (readonly number[])[];
+  readonly qd: readonly (readonly number[])[];
+  readonly qdd: readonly (readonly number[])[];
+  readonly phases?: readonly PlotPhase[];
+}
+
+const JOINT_COLORS = ['#2563eb', '#0891b2', '#7c3aed'];
+const R2D = 180 / Math.PI;
+
+interface Chart {
+  host: HTMLElement;
+  plot: uPlot;
+  cursor: HTMLDivElement;
+}
+
+const KINDS = [
+  { key: 'q', title: 'Position', unit: 'deg' },
+  { key: 'qd', title: 'Velocity', unit: 'deg/s' },
+  { key: 'qdd', title: 'Acceleration', unit: 'deg/s²' },
+] as const;
+
+export class Plots {
+  private readonly charts: Chart[] = [];
+  private input: PlotInput | null = null;
+  private data: uPlot.AlignedData[] = [];
+  private followed: (number | null)[][] | null = null;
+  private phases: readonly PlotPhase[] = [];
+  private cursorT: number | null = null;
+  private readonly empty: HTMLElement;
+  private readonly resizeObserver: ResizeObserver;
+
+  constructor(private readonly host: HTMLElement) {
+    host.classList.add('plots');
+    this.empty = document.createElement('p');
+    this.empty.className = 'plots-empty';
+    this.empty.textContent = 'Plan a move to see each joint’s position, velocity and acceleration.';
+    host.appendChild(this.empty);
+    for (const kind of KINDS) {
+      const box = document.createElement('figure');
+      box.className = 'plot';
+      box.setAttribute('aria-label', `${kind.title} of each joint against time, ${kind.unit}`);
+      host.appendChild(box);
+      const series: uPlot.Series[] = [
+        { label: 't (s)' },
+        ...[0, 1, 2].map((j) => ({
+          label: `θ${j + 1}`,
+          stroke: JOINT_COLORS[j],
+          width: 2,
+          spanGaps: false,
+        })),
+      ];
+      if (kind.key === 'q')
+        series.push(
+          ...[0, 1, 2].map((j) => ({
+            label: `θ${j + 1} followed`,
+            stroke: JOINT_COLORS[j],
+            width: 1.5,
+            dash: [5, 4],
+            spanGaps: false,
+          })),
+        );
+      const plot = new uPlot(
+        {
+          title: `${kind.title} (${kind.unit})`,
+          width: 300,
+          height: 160,
+          pxAlign: false,
+          series,
+          scales: { x: { time: false } },
+          axes: [
+            { stroke: '#334155', grid: { stroke: '#e2e8f0' }, ticks: { stroke: '#cbd5e1' } },
+            { stroke: '#334155', grid: { stroke: '#e2e8f0' }, ticks: { stroke: '#cbd5e1' }, size: 48 },
+          ],
+          legend: { show: false },
+          cursor: { drag: { x: false, y: false }, points: { show: false } },
+          hooks: { drawClear: [(u) => this.drawPhases(u)] },
+        },
+        this.blank(kind.key === 'q'),
+        box,
+      );
+      const cursor = document.createElement('div');
+      cursor.className = 'plot-cursor';
+      plot.over.appendChild(cursor);
+      this.charts.push({ host: box, plot, cursor });
+    }
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(host);
+    this.resize();
+    this.update();
+  }
+
+  /** Show a planned move (null: clear). */
+  setTrajectory(input: PlotInput | null): void {
+    this.input = input;
+    this.phases =
+      input?.phases?.filter((p) => p.name === 'accel' || p.name === 'decel' || p.name === 'blend') ?? [];
+    this.followed = null;
+    if (input) {
+      const n = input.t.length;
+      const t = Float64Array.from(input.t);
+      const cols = (rows: readonly (readonly number[])[]) =>
+        [0, 1, 2].map((j) => {
+          const a = new Float64Array(n);
+          for (let i = 0; i < n; i++) a[i] = rows[i]![j]! * R2D;
+          return a;
+        });
+      this.followed = [0, 1, 2].map(() => new Array<number | null>(n).fill(null));
+      this.data = [
+        [t, ...cols(input.q), ...this.followed],
+        [t, ...cols(input.qd)],
+        [t, ...cols(input.qdd)],
+      ] as uPlot.AlignedData[];
+    } else {
+      this.data = [];
+    }
+    this.update();
+  }
+
+  /** Record the followed joint angles (radians) at sample index i of the plan; redraw with flush(). */
+  recordFollowed(i: number, q: readonly number[]): void {
+    if (!this.followed || i < 0 || i >= this.followed[0]!.length) return;
+    for (let j = 0; j < 3; j++) this.followed[j]![i] = q[j]! * R2D;
+  }
+
+  /** Forget the followed trace (a new run starts). */
+  clearFollowed(): void {
+    if (this.followed) for (const f of this.followed) f.fill(null);
+  }
+
+  /** Redraw the position plot with the followed trace recorded so far. */
+  flushFollowed(): void {
+    if (!this.input || !this.data[0]) return;
+    const u = this.charts[0]!.plot;
+    u.setData(this.data[0], false);
+    this.placeCursor();
+  }
+
+  /** The playback time to mark (null: hide). */
+  setCursor(t: number | null): void {
+    this.cursorT = t;
+    this.placeCursor();
+  }
+
+  private update(): void {
+    const has = this.input !== null;
+    this.empty.hidden = has;
+    this.charts.forEach((c, k) => {
+      c.host.classList.toggle('is-empty', !has);
+      c.plot.setData(has ? this.data[k]! : this.blank(k === 0), true);
+    });
+    this.placeCursor();
+  }
+
+  private blank(withFollowed: boolean): uPlot.AlignedData {
+    return [[], [], [], [], ...(withFollowed ? [[], [], []] : [])] as unknown as uPlot.AlignedData;
+  }
+
+  private placeCursor(): void {
+    for (const c of this.charts) {
+      if (this.cursorT === null || !this.input) {
+        c.cursor.hidden = true;
+        continue;
+      }
+      c.cursor.hidden = false;
+      c.cursor.style.left = `${c.plot.valToPos(this.cursorT, 'x')}px`;
+    }
+  }
+
+  private drawPhases(u: uPlot): void {
+    if (!this.phases.length) return;
+    const ctx = u.ctx;
+    const { top, height } = u.bbox;
+    ctx.save();
+    ctx.fillStyle = 'rgba(245, 158, 11, 0.13)';
+    for (const p of this.phases) {
+      const x0 = u.valToPos(p.t0, 'x', true);
+      const x1 = u.valToPos(p.t1, 'x', true);
+      ctx.fillRect(Math.min(x0, x1), top, Math.abs(x1 - x0), height);
+    }
+    ctx.restore();
+  }
+
+  private resize(): void {
+    for (const c of this.charts) {
+      const w = Math.max(120, c.host.clientWidth);
+      const h = Math.max(80, c.host.clientHeight);
+      const title = c.plot.root.querySelector('.u-title') as HTMLElement | null;
+      const extra = title?.offsetHeight ?? 20;
+      c.plot.setSize({ width: w, height: Math.max(60, h - extra) });
+    }
+    this.placeCursor();
+  }
+
+  dispose(): void {
+    this.resizeObserver.disconnect();
+    for (const c of this.charts) c.plot.destroy();
+  }
+}

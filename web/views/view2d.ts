@@ -1,0 +1,434 @@
+/**
+ * The 2D top view (orthographic, canvas 2D): a centimetre grid with labels, the region the pen can
+ * reach at the current phi shaded, the joint limits as arcs at each joint, the target marker, the
+ * planned pen path (dashed) and the traced path of the last move, the followed arm solid and the
+ * commanded arm as a ghost.
+ *
+ * Clicking or dragging picks a target (onPick, in cm); with the keyboard, the arrow keys move the
+ * target by 0.5 cm (2 cm with Shift) and Enter asks to go there (onCommit). Joint positions come
+ * from the kinematics' frames; this file only draws.
+ */
+import type { ArmModel, JointVector, Pose } from '../../src/arm';
+import { forwardFrames } from '../../src/kinematics';
+import type { PathPoint } from './view3d';
+
+/** A reachability grid: cell (i, j) centred at (x0 + i cell, y0 + j cell), row-major by y. */
+export interface ShadeGrid {
+  readonly x0: number;
+  readonly y0: number;
+  readonly cell: number;
+  readonly nx: number;
+  readonly ny: number;
+  readonly inside: Uint8Array;
+}
+
+export type PickPhase = 'start' | 'move' | 'end';
+
+export interface View2DOptions {
+  onPick: (x: number, y: number, phase: PickPhase) => void;
+  onNudge: (dx: number, dy: number) => void;
+  onCommit: () => void;
+}
+
+const COLORS = {
+  bg: '#ffffff',
+  minor: '#eef2f7',
+  major: '#cbd5e1',
+  axis: '#64748b',
+  label: '#475569',
+  shade: 'rgba(34, 197, 94, 0.16)',
+  shadeEdge: '#22c55e',
+  limit: 'rgba(100, 116, 139, 0.16)',
+  limitEdge: '#94a3b8',
+  limitNear: '#dc2626',
+  links: ['#2563eb', '#0891b2', '#7c3aed'],
+  joint: '#0f172a',
+  planned: '#2563eb',
+  traced: '#ea580c',
+  targetOk: '#16a34a',
+  targetBad: '#dc2626',
+};
+
+export class View2D {
+  readonly canvas: HTMLCanvasElement;
+  private readonly ctx: CanvasRenderingContext2D;
+  private arm: ArmModel | null = null;
+  private followed: JointVector | null = null;
+  private commanded: JointVector | null = null;
+  private target: Pose | null = null;
+  private targetOk = true;
+  private planned: readonly PathPoint[] = [];
+  private traced: readonly PathPoint[] = [];
+  private shade: ShadeGrid | null = null;
+  private shadeImage: HTMLCanvasElement | null = null;
+  private dirty = true;
+  private scale = 10; // px per cm
+  private cx = 0;
+  private cy = 0;
+  private dpr = 1;
+  private dragging = false;
+  private readonly resizeObserver: ResizeObserver;
+
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly options: View2DOptions,
+  ) {
+    this.canvas = document.createElement('canvas');
+    this.canvas.tabIndex = 0;
+    this.canvas.setAttribute('role', 'application');
+    this.canvas.setAttribute(
+      'aria-label',
+      'Top view: click or drag to set the target; arrow keys move it, Enter goes there',
+    );
+    host.appendChild(this.canvas);
+    this.ctx = this.canvas.getContext('2d')!;
+
+    this.canvas.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0) return;
+      this.dragging = true;
+      this.canvas.setPointerCapture(e.pointerId);
+      this.canvas.focus();
+      this.pick(e, 'start');
+      e.preventDefault();
+    });
+    this.canvas.addEventListener('pointermove', (e) => {
+      if (this.dragging) this.pick(e, 'move');
+    });
+    const end = (e: PointerEvent) => {
+      if (!this.dragging) return;
+      this.dragging = false;
+      this.pick(e, 'end');
+    };
+    this.canvas.addEventListener('pointerup', end);
+    this.canvas.addEventListener('pointercancel', end);
+    this.canvas.addEventListener('keydown', (e) => {
+      const step = e.shiftKey ? 2 : 0.5;
+      const moves: Record<string, [number, number]> = {
+        ArrowLeft: [-step, 0],
+        ArrowRight: [step, 0],
+        ArrowUp: [0, step],
+        ArrowDown: [0, -step],
+      };
+      const m = moves[e.key];
+      if (m) {
+        this.options.onNudge(m[0], m[1]);
+        e.preventDefault();
+      } else if (e.key === 'Enter') {
+        this.options.onCommit();
+        e.preventDefault();
+      }
+    });
+
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(host);
+    this.resize();
+  }
+
+  setArm(arm: ArmModel): void {
+    if (arm === this.arm) return;
+    this.arm = arm;
+    this.fit();
+    this.invalidate();
+  }
+
+  setJoints(followed: JointVector, commanded: JointVector | null): void {
+    this.followed = followed;
+    this.commanded = commanded;
+    this.invalidate();
+  }
+
+  setTarget(pose: Pose | null, reachable: boolean): void {
+    this.target = pose;
+    this.targetOk = reachable;
+    this.invalidate();
+  }
+
+  setPaths(planned: readonly PathPoint[], traced: readonly PathPoint[]): void {
+    this.planned = planned;
+    this.traced = traced;
+    this.invalidate();
+  }
+
+  /** The reachable region at the current phi (null: none drawn). */
+  setShade(grid: ShadeGrid | null): void {
+    if (grid === this.shade) return;
+    this.shade = grid;
+    this.shadeImage = grid ? shadeToImage(grid) : null;
+    this.invalidate();
+  }
+
+  /** Screen (CSS px, relative to the canvas) of a point in cm: for tests and the perf bench. */
+  toScreen(x: number, y: number): { px: number; py: number } {
+    return { px: this.cx + x * this.scale, py: this.cy - y * this.scale };
+  }
+
+  invalidate(): void {
+    this.dirty = true;
+  }
+
+  render(): boolean {
+    if (!this.dirty) return false;
+    this.dirty = false;
+    this.draw();
+    return true;
+  }
+
+  dispose(): void {
+    this.resizeObserver.disconnect();
+  }
+
+  private pick(e: PointerEvent, phase: PickPhase): void {
+    const r = this.canvas.getBoundingClientRect();
+    const x = (e.clientX - r.left - this.cx) / this.scale;
+    const y = -(e.clientY - r.top - this.cy) / this.scale;
+    this.options.onPick(Math.round(x * 10) / 10, Math.round(y * 10) / 10, phase);
+  }
+
+  private resize(): void {
+    this.dpr = Math.min(2, window.devicePixelRatio || 1);
+    const w = Math.max(1, this.host.clientWidth);
+    const h = Math.max(1, this.host.clientHeight);
+    this.canvas.width = Math.round(w * this.dpr);
+    this.canvas.height = Math.round(h * this.dpr);
+    this.fit();
+    this.invalidate();
+    this.render();
+  }
+
+  /** Fit the arm's reach (a half-disc and a little below the base) into the canvas. */
+  private fit(): void {
+    const w = this.canvas.width / this.dpr;
+    const h = this.canvas.height / this.dpr;
+    const reach = this.arm ? this.arm.links[0] + this.arm.links[1] + this.arm.links[2] : 22;
+    const xmin = -reach - 1.5,
+      xmax = reach + 1.5,
+      ymin = -reach * 0.55,
+      ymax = reach + 1.5;
+    const pad = 28;
+    this.scale = Math.max(1, Math.min((w - pad * 2) / (xmax - xmin), (h - pad * 2) / (ymax - ymin)));
+    this.cx = w / 2 - ((xmin + xmax) / 2) * this.scale;
+    this.cy = h / 2 + ((ymin + ymax) / 2) * this.scale;
+  }
+
+  private draw(): void {
+    const ctx = this.ctx;
+    const w = this.canvas.width / this.dpr;
+    const h = this.canvas.height / this.dpr;
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    ctx.fillStyle = COLORS.bg;
+    ctx.fillRect(0, 0, w, h);
+    this.drawShade();
+    this.drawGrid(w, h);
+    if (this.arm && this.followed) this.drawLimits(this.arm, this.followed);
+    this.drawPath(this.planned, COLORS.planned, [6, 4], 2);
+    this.drawPath(this.traced, COLORS.traced, [], 2.5);
+    if (this.arm && this.commanded && this.followed && differs(this.commanded, this.followed))
+      this.drawArm(this.arm, this.commanded, true);
+    if (this.arm && this.followed) this.drawArm(this.arm, this.followed, false);
+    if (this.target) this.drawTarget(this.target);
+  }
+
+  private drawShade(): void {
+    const g = this.shade;
+    if (!g || !this.shadeImage) return;
+    const ctx = this.ctx;
+    const { px, py } = this.toScreen(g.x0 - g.cell / 2, g.y0 + (g.ny - 0.5) * g.cell);
+    ctx.save();
+    ctx.imageSmoothingEnabled = true;
+    ctx.drawImage(this.shadeImage, px, py, g.nx * g.cell * this.scale, g.ny * g.cell * this.scale);
+    ctx.restore();
+  }
+
+  private drawGrid(w: number, h: number): void {
+    const ctx = this.ctx;
+    const s = this.scale;
+    const x0 = Math.floor(-this.cx / s),
+      x1 = Math.ceil((w - this.cx) / s);
+    const y0 = Math.floor((this.cy - h) / s),
+      y1 = Math.ceil(this.cy / s);
+    ctx.lineWidth = 1;
+    for (const major of [false, true]) {
+      ctx.strokeStyle = major ? COLORS.major : COLORS.minor;
+      ctx.beginPath();
+      for (let x = x0; x <= x1; x++) {
+        if ((x % 5 === 0) !== major) continue;
+        const p = Math.round(this.cx + x * s) + 0.5;
+        ctx.moveTo(p, 0);
+        ctx.lineTo(p, h);
+      }
+      for (let y = y0; y <= y1; y++) {
+        if ((y % 5 === 0) !== major) continue;
+        const p = Math.round(this.cy - y * s) + 0.5;
+        ctx.moveTo(0, p);
+        ctx.lineTo(w, p);
+      }
+      ctx.stroke();
+    }
+    // Axes through the base.
+    ctx.strokeStyle = COLORS.axis;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.moveTo(0, Math.round(this.cy) + 0.5);
+    ctx.lineTo(w, Math.round(this.cy) + 0.5);
+    ctx.moveTo(Math.round(this.cx) + 0.5, 0);
+    ctx.lineTo(Math.round(this.cx) + 0.5, h);
+    ctx.stroke();
+    // Labels every 5 cm along the bottom and the left edge.
+    ctx.fillStyle = COLORS.label;
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'bottom';
+    for (let x = Math.ceil(x0 / 5) * 5; x <= x1; x += 5) {
+      const p = this.cx + x * s;
+      if (p > 24 && p < w - 10) ctx.fillText(String(x), p, h - 4);
+    }
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    for (let y = Math.ceil(y0 / 5) * 5; y <= y1; y += 5) {
+      const p = this.cy - y * s;
+      if (p > 10 && p < h - 22) ctx.fillText(String(y), 4, p);
+    }
+    ctx.textAlign = 'right';
+    ctx.textBaseline = 'bottom';
+    ctx.fillText('x, y in cm', w - 6, h - 18);
+  }
+
+  /** Each joint's allowed range as a wedge at the joint (red edge when within 5 deg of a limit). */
+  private drawLimits(arm: ArmModel, q: JointVector): void {
+    const frames = forwardFrames(arm, q);
+    const ctx = this.ctx;
+    const radii = [4.2, 2.8, 1.8];
+    for (let j = 0; j < 3; j++) {
+      const f = frames[j]!; // the frame the joint turns from (base, link 1, link 2)
+      const origin = frames[j + 1]!; // the joint's own axis position
+      const from = Math.atan2(f[1]!, f[0]!);
+      const [min, max] = arm.limits[j]!;
+      const { px, py } = this.toScreen(origin[12]!, origin[13]!);
+      const r = radii[j]! * this.scale;
+      // Canvas angles grow clockwise (y down): negate.
+      ctx.beginPath();
+      ctx.moveTo(px, py);
+      ctx.arc(px, py, r, -(from + min), -(from + max), true);
+      ctx.closePath();
+      ctx.fillStyle = COLORS.limit;
+      ctx.fill();
+      const near = Math.min(q[j]! - min, max - q[j]!) < (5 * Math.PI) / 180;
+      ctx.strokeStyle = near ? COLORS.limitNear : COLORS.limitEdge;
+      ctx.lineWidth = near ? 2 : 1;
+      ctx.stroke();
+    }
+  }
+
+  private drawPath(pts: readonly PathPoint[], color: string, dash: number[], width: number): void {
+    if (pts.length < 2) return;
+    const ctx = this.ctx;
+    ctx.save();
+    ctx.strokeStyle = color;
+    ctx.lineWidth = width;
+    ctx.setLineDash(dash);
+    ctx.lineJoin = 'round';
+    ctx.beginPath();
+    for (let i = 0; i < pts.length; i++) {
+      const { px, py } = this.toScreen(pts[i]!.x, pts[i]!.y);
+      if (i === 0) ctx.moveTo(px, py);
+      else ctx.lineTo(px, py);
+    }
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  private drawArm(arm: ArmModel, q: JointVector, ghost: boolean): void {
+    const frames = forwardFrames(arm, q);
+    const ctx = this.ctx;
+    const pts = frames.slice(1).map((m) => this.toScreen(m[12]!, m[13]!));
+    ctx.save();
+    ctx.globalAlpha = ghost ? 0.35 : 1;
+    ctx.lineCap = 'round';
+    for (let i = 0; i < 3; i++) {
+      ctx.strokeStyle = COLORS.links[i]!;
+      ctx.lineWidth = [12, 10, 7][i]!;
+      ctx.beginPath();
+      ctx.moveTo(pts[i]!.px, pts[i]!.py);
+      ctx.lineTo(pts[i + 1]!.px, pts[i + 1]!.py);
+      ctx.stroke();
+    }
+    for (let i = 0; i < 3; i++) {
+      ctx.fillStyle = COLORS.joint;
+      ctx.beginPath();
+      ctx.arc(pts[i]!.px, pts[i]!.py, i === 0 ? 7 : 5, 0, Math.PI * 2);
+      ctx.fill();
+      ctx.fillStyle = '#fff';
+      ctx.beginPath();
+      ctx.arc(pts[i]!.px, pts[i]!.py, 2, 0, Math.PI * 2);
+      ctx.fill();
+    }
+    // Pen tip.
+    ctx.fillStyle = '#f59e0b';
+    ctx.strokeStyle = COLORS.joint;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.arc(pts[3]!.px, pts[3]!.py, 4.5, 0, Math.PI * 2);
+    ctx.fill();
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  private drawTarget(t: Pose): void {
+    const ctx = this.ctx;
+    const { px, py } = this.toScreen(t.x, t.y);
+    const color = this.targetOk ? COLORS.targetOk : COLORS.targetBad;
+    ctx.save();
+    ctx.strokeStyle = color;
+    ctx.fillStyle = color;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.arc(px, py, 9, 0, Math.PI * 2);
+    ctx.moveTo(px - 14, py);
+    ctx.lineTo(px + 14, py);
+    ctx.moveTo(px, py - 14);
+    ctx.lineTo(px, py + 14);
+    ctx.stroke();
+    // phi: an arrow in the pen's direction.
+    const len = 26;
+    const ex = px + Math.cos(t.phi) * len,
+      ey = py - Math.sin(t.phi) * len;
+    ctx.lineWidth = 2.5;
+    ctx.beginPath();
+    ctx.moveTo(px, py);
+    ctx.lineTo(ex, ey);
+    ctx.stroke();
+    const a = -t.phi;
+    ctx.beginPath();
+    ctx.moveTo(ex, ey);
+    ctx.lineTo(ex - 8 * Math.cos(a - 0.45), ey - 8 * Math.sin(a - 0.45));
+    ctx.lineTo(ex - 8 * Math.cos(a + 0.45), ey - 8 * Math.sin(a + 0.45));
+    ctx.closePath();
+    ctx.fill();
+    ctx.restore();
+  }
+}
+
+function differs(a: JointVector, b: JointVector): boolean {
+  return a.some((v, i) => Math.abs(v - b[i]!) > 0.002);
+}
+
+/** One pixel per cell, y flipped (row 0 of the image is the top row of cells). */
+function shadeToImage(g: ShadeGrid): HTMLCanvasElement {
+  const c = document.createElement('canvas');
+  c.width = g.nx;
+  c.height = g.ny;
+  const ctx = c.getContext('2d')!;
+  const img = ctx.createImageData(g.nx, g.ny);
+  for (let j = 0; j < g.ny; j++) {
+    for (let i = 0; i < g.nx; i++) {
+      if (!g.inside[j * g.nx + i]) continue;
+      const k = ((g.ny - 1 - j) * g.nx + i) * 4;
+      img.data[k] = 34;
+      img.data[k + 1] = 197;
+      img.data[k + 2] = 94;
+      img.data[k + 3] = 60;
+    }
+  }
+  ctx.putImageData(img, 0, 0);
+  return c;
+}
