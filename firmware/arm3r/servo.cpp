@@ -1,0 +1,89 @@
+#ifdef __AVR__
+#include "servo.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <util/atomic.h>
+
+#define SERVO_TOP 39999u  // 40000 counts of 0.5 us = 20 ms
+
+static volatile uint8_t frames;
+static volatile bool enabled, apply_pending;
+
+static void apply_outputs() {
+  if (enabled) {
+    TCCR1A |= _BV(COM1A1) | _BV(COM1B1);  // non-inverting: high from BOTTOM to the compare match
+    TCCR3A |= _BV(COM3A1) | _BV(COM3B1);
+  } else {
+    TCCR1A &= (uint8_t)~(_BV(COM1A1) | _BV(COM1B1));
+    TCCR3A &= (uint8_t)~(_BV(COM3A1) | _BV(COM3B1));
+  }
+}
+
+// At TOP, once per 20 ms frame. Outputs are connected here, between pulses, so the first pulse
+// after enabling is whole (no short pulse that makes a servo twitch).
+ISR(TIMER1_OVF_vect) {
+  frames++;
+  if (apply_pending) {
+    apply_outputs();
+    apply_pending = false;
+  }
+}
+
+void servo_init() {
+  // Pins low and outputs, so a disconnected compare output leaves the signal line low.
+  PORTB &= (uint8_t)~(_BV(PB5) | _BV(PB6));
+  DDRB |= _BV(PB5) | _BV(PB6);
+  PORTE &= (uint8_t)~(_BV(PE3) | _BV(PE4));
+  DDRE |= _BV(PE3) | _BV(PE4);
+
+  // Stop both timers' prescaler while setting up, so they start in step.
+  GTCCR = _BV(TSM) | _BV(PSRSYNC);
+  TCCR1A = _BV(WGM11);  // mode 14: WGM13..0 = 1110, compare outputs off for now
+  TCCR1B = _BV(WGM13) | _BV(WGM12) | _BV(CS11);
+  ICR1 = SERVO_TOP;
+  OCR1A = 3000;  // 1500 us until told otherwise
+  OCR1B = 3000;
+  TCNT1 = 0;
+  TCCR3A = _BV(WGM31);
+  TCCR3B = _BV(WGM33) | _BV(WGM32) | _BV(CS31);
+  ICR3 = SERVO_TOP;
+  OCR3A = 3000;
+  OCR3B = 3000;
+  TCNT3 = 0;
+  TIFR1 = _BV(TOV1);
+  TIMSK1 = _BV(TOIE1);
+  GTCCR = 0;  // release the prescaler: both timers count from 0 together
+}
+
+void servo_set_ticks(uint8_t channel, uint16_t ticks) {
+  // OCRn is double-buffered in mode 14 (updated at BOTTOM): no glitch mid-pulse. The 16-bit
+  // write uses the shared TEMP register, so keep interrupts out of it.
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    switch (channel) {
+      case 0: OCR1A = ticks; break;
+      case 1: OCR1B = ticks; break;
+      case 2: OCR3A = ticks; break;
+      default: OCR3B = ticks; break;
+    }
+  }
+}
+
+void servo_enable(bool on) {
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    enabled = on;
+    apply_pending = true;
+  }
+}
+
+bool servo_enabled() { return enabled; }
+
+uint8_t servo_take_frames() {
+  uint8_t f;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    f = frames;
+    frames = 0;
+  }
+  return f;
+}
+#endif

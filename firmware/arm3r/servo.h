@@ -1,0 +1,21 @@
+// Servo output: hardware PWM on Timer1 and Timer3, mode 14 (fast PWM, TOP = ICR = 39999),
+// prescaler 8: 0.5 us per count, one 20 ms frame, no interrupt jitter. AVR only.
+//   joint 1: D11 (OC1A, PB5)   joint 2: D12 (OC1B, PB6)
+//   joint 3: D5  (OC3A, PE3)   pen:     D2  (OC3B, PE4)
+// Timer1's overflow interrupt counts frames: the motion clock.
+#ifndef ARM3R_SERVO_H
+#define ARM3R_SERVO_H
+
+#include <stdint.h>
+
+#define SERVO_PEN 3
+
+void servo_init();  // timers running, outputs off (pins low)
+// Pulse of channel 0..3 in timer ticks (0.5 us); takes effect at the next frame.
+void servo_set_ticks(uint8_t channel, uint16_t ticks);
+void servo_enable(bool on);  // connect / disconnect the compare outputs to the pins
+bool servo_enabled();
+// Frames elapsed since the last call.
+uint8_t servo_take_frames();
+
+#endif

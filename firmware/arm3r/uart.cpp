@@ -1,0 +1,129 @@
+#ifdef __AVR__
+#include "uart.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <util/atomic.h>
+
+#include "config.h"
+#include "lineio.h"
+
+static volatile uint8_t rx_buf[ARM3R_RX_SIZE];
+static volatile uint8_t rx_head, rx_tail, rx_count;
+static volatile bool rx_lost;  // bytes dropped in the current line: mark it at its end
+static volatile uint8_t tx_buf[ARM3R_TX_SIZE];
+static volatile uint8_t tx_head, tx_tail;
+static volatile uint8_t rt_flags;  // bit per real-time command
+static volatile bool activity;
+static RxFilter filter;
+
+enum { RTF_STOP = 1, RTF_HOLD = 2, RTF_RESUME = 4, RTF_STATUS = 8 };
+
+void uart_init() {
+  filter.init();
+  rx_head = rx_tail = rx_count = 0;
+  tx_head = tx_tail = 0;
+  // 115200 baud at 16 MHz with U2X: UBRR = 16 (2.1% error), as the Arduino core does.
+  UCSR0A = _BV(U2X0);
+  UBRR0H = 0;
+  UBRR0L = (uint8_t)(F_CPU / 8 / ARM3R_BAUD - 1);
+  UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);  // 8N1
+  UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
+}
+
+static inline void rx_put(uint8_t b) {
+  rx_buf[rx_head] = b;
+  rx_head = (uint8_t)((rx_head + 1) % ARM3R_RX_SIZE);
+  rx_count++;
+}
+
+ISR(USART0_RX_vect) {
+  uint8_t status = UCSR0A;
+  uint8_t b = UDR0;
+  activity = true;
+  if (status & _BV(DOR0)) rx_lost = true;  // the hardware lost a byte before this one
+  if (status & _BV(FE0)) b = RX_MARK_FRAMING;
+  uint8_t rt = filter.feed(b);
+  if (rt != RT_NONE) {
+    rt_flags |= rt == RT_STOP ? RTF_STOP : rt == RT_HOLD ? RTF_HOLD : rt == RT_RESUME ? RTF_RESUME : RTF_STATUS;
+    return;
+  }
+  uint8_t free_bytes = (uint8_t)(ARM3R_RX_SIZE - rx_count);
+  bool eol = b == '\n' || b == '\r';
+  // The last two slots are kept for an overflow mark and a line end, so a line that lost bytes
+  // is always marked as such.
+  if (!eol) {
+    if (free_bytes > 2 && !rx_lost) rx_put(b);
+    else rx_lost = true;
+    return;
+  }
+  if (rx_lost) {
+    if (free_bytes >= 2) {
+      rx_put(RX_MARK_OVERFLOW);
+      rx_put(b);
+      rx_lost = false;
+    }
+    return;  // no room even for the mark: the next line end will carry it
+  }
+  if (free_bytes >= 1) rx_put(b);
+  else rx_lost = true;
+}
+
+ISR(USART0_UDRE_vect) {
+  if (tx_head == tx_tail) {
+    UCSR0B &= (uint8_t)~_BV(UDRIE0);
+    return;
+  }
+  UDR0 = tx_buf[tx_tail];
+  tx_tail = (uint8_t)((tx_tail + 1) % ARM3R_TX_SIZE);
+}
+
+int16_t uart_read() {
+  int16_t b = -1;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    if (rx_count) {
+      b = rx_buf[rx_tail];
+      rx_tail = (uint8_t)((rx_tail + 1) % ARM3R_RX_SIZE);
+      rx_count--;
+    }
+  }
+  return b;
+}
+
+uint8_t uart_rx_free() { return (uint8_t)(ARM3R_RX_SIZE - rx_count); }
+
+void uart_write(uint8_t b) {
+  uint8_t next = (uint8_t)((tx_head + 1) % ARM3R_TX_SIZE);
+  while (next == tx_tail) {
+    // Full: if interrupts are off (never in this firmware), send by polling.
+    if (!(SREG & _BV(SREG_I)) && (UCSR0A & _BV(UDRE0))) {
+      UDR0 = tx_buf[tx_tail];
+      tx_tail = (uint8_t)((tx_tail + 1) % ARM3R_TX_SIZE);
+    }
+  }
+  tx_buf[tx_head] = b;
+  tx_head = next;
+  UCSR0B |= _BV(UDRIE0);
+}
+
+uint8_t uart_take_realtime() {
+  uint8_t f, rt = RT_NONE;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    f = rt_flags;
+    if (f & RTF_STOP) rt = RT_STOP, rt_flags &= (uint8_t)~RTF_STOP;
+    else if (f & RTF_HOLD) rt = RT_HOLD, rt_flags &= (uint8_t)~RTF_HOLD;
+    else if (f & RTF_RESUME) rt = RT_RESUME, rt_flags &= (uint8_t)~RTF_RESUME;
+    else if (f & RTF_STATUS) rt = RT_STATUS, rt_flags &= (uint8_t)~RTF_STATUS;
+  }
+  return rt;
+}
+
+bool uart_take_activity() {
+  bool a;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    a = activity;
+    activity = false;
+  }
+  return a;
+}
+#endif

@@ -1,0 +1,20 @@
+// Serial: our own USART0 driver (instead of the core's HardwareSerial, whose receive buffer is 64
+// bytes and which cannot pick out real-time bytes in its interrupt). AVR only.
+#ifndef ARM3R_UART_H
+#define ARM3R_UART_H
+
+#include <stdint.h>
+
+void uart_init();
+// Next received byte, or -1 when the ring is empty.
+int16_t uart_read();
+uint8_t uart_rx_free();
+// Queue a byte for sending; waits while the transmit ring is full.
+void uart_write(uint8_t b);
+// Real-time byte picked out by the interrupt since the last call (RT_NONE if none); several
+// different ones are returned one per call, stop first.
+uint8_t uart_take_realtime();
+// Whether any byte (line or real-time) arrived since the last call.
+bool uart_take_activity();
+
+#endif

@@ -1,0 +1,40 @@
+// A test double for the board: what the protocol layer sees of the hardware.
+#ifndef ARM3R_FAKE_HAL_H
+#define ARM3R_FAKE_HAL_H
+
+#include "protocol.h"
+
+struct FakeHal : Hal {
+  uint8_t rx = ARM3R_RX_SIZE;
+  int32_t meas[ARM3R_JOINTS] = {9000, -9000, 9000};
+  bool enabled = true;
+  bool save_ok = true;
+  int settings_saves = 0, pose_saves = 0;
+  Settings saved{};
+  int16_t saved_pose[ARM3R_JOINTS] = {0, 0, 0};
+  uint8_t last = 0;
+
+  uint8_t rx_free() override { return rx; }
+  void measured(int32_t out[ARM3R_JOINTS]) override {
+    for (int j = 0; j < ARM3R_JOINTS; j++) out[j] = meas[j];
+  }
+  void servos_enable(bool on) override { enabled = on; }
+  bool servos_enabled() override { return enabled; }
+  bool save_settings(const Settings &s) override {
+    settings_saves++;
+    saved = s;
+    return save_ok;
+  }
+  bool save_pose(const int16_t pose[ARM3R_JOINTS]) override {
+    pose_saves++;
+    for (int j = 0; j < ARM3R_JOINTS; j++) saved_pose[j] = pose[j];
+    return save_ok;
+  }
+  void loop_stats(uint16_t *avg_us, uint16_t *max_us) override {
+    *avg_us = 0;
+    *max_us = 0;
+  }
+  void last_error(uint8_t code) override { last = code; }
+};
+
+#endif
