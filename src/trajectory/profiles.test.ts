@@ -2,22 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { InputError } from '../errors';
 import { cubic, lspb, lspbProfile, quintic, time, timeVector, trapezoidal, type Trajectory1 } from './index';
-
-/** Central finite differences of y over t (non-uniform spacing), interior samples only. */
-export function centralDiff(t: readonly number[], y: readonly number[]): number[] {
-  const d: number[] = [];
-  for (let k = 1; k < t.length - 1; k++) {
-    const h0 = t[k]! - t[k - 1]!;
-    const h1 = t[k + 1]! - t[k]!;
-    // Second-order accurate for unequal steps.
-    d.push(
-      (-h1 / (h0 * (h0 + h1))) * y[k - 1]! +
-        ((h1 - h0) / (h0 * h1)) * y[k]! +
-        (h0 / (h1 * (h0 + h1))) * y[k + 1]!,
-    );
-  }
-  return d;
-}
+import { centralDiff } from './testing';
 
 const T50 = timeVector(50, 101);
 

@@ -1,0 +1,297 @@
+/**
+ * Following a Cartesian path with the closed-form IK, sample by sample: the shared engine of
+ * {@link ctraj} and {@link viaPathCartesian}.
+ */
+import type { ArmModel, JointVector, Pose } from '../arm/model';
+import { ensureArm } from '../arm/validate';
+import { toDeg } from '../arm/units';
+import {
+  chooseSolution,
+  describeViolation,
+  ikCore,
+  inverse,
+  IK_SCRATCH_LENGTH,
+  SINGULAR_TOL,
+  type Elbow,
+  type IkSolution,
+} from '../kinematics';
+import type { TrajectoryN } from './types';
+
+export interface FollowOptions {
+  /**
+   * The joint configuration the arm is in before the move (radians): the first sample takes the
+   * solution within limits nearest to it. Default: the arm's home.
+   */
+  readonly current?: JointVector;
+  /** Elbow to start on ('up' / 'down'); default: whichever is nearest to `current`. */
+  readonly elbow?: Elbow;
+}
+
+/** Why a Cartesian path cannot be followed. */
+export type FollowFailure = 'unreachable' | 'limit' | 'jump';
+
+/** What {@link ctraj} and {@link viaPathCartesian} return. */
+export type CartesianResult =
+  | {
+      readonly ok: true;
+      /** The pen pose {x, y (cm), phi (rad)} at every sample. */
+      readonly poses: Pose[];
+      /** Joint values (radians) at every sample, rows = samples; the same array as traj.q. */
+      readonly q: number[][];
+      /** q, qd, qdd in joint space over the sample times (see the generator for how qd, qdd are made). */
+      readonly traj: TrajectoryN;
+      /** Samples where the arm is singular (|sin theta2| < 1e-9) and qd, qdd are finite differences. */
+      readonly singularSamples: number[];
+    }
+  | {
+      readonly ok: false;
+      /** The first sample that cannot be followed (index into `poses` and the time vector). */
+      readonly sample: number;
+      /** Its time in seconds. */
+      readonly t: number;
+      readonly kind: FollowFailure;
+      /** Plain words: which sample, where, and why ("leaves the workspace: beyond reach ..."). */
+      readonly reason: string;
+      /** Every pose of the planned path (all samples, also those after the failure). */
+      readonly poses: Pose[];
+      /** Joint values of the samples before the failure (rows 0 .. sample - 1). */
+      readonly q: number[][];
+    };
+
+const scratch = new Float64Array(IK_SCRATCH_LENGTH);
+/** |sin theta2| below which the Jacobian is not inverted (qd, qdd fall back to finite differences). */
+const SINGULAR_SIN = 1e-9;
+/** A joint step is checked for a jump only when it exceeds this (radians, 1 deg). */
+const JUMP_MIN_STEP = Math.PI / 180;
+
+const fmt1 = (x: number) => (+x.toFixed(2)).toString();
+const fmtDeg = (rad: number) => `${+toDeg(rad).toFixed(1)} deg`;
+const where = (p: Pose) => `(${fmt1(p.x)}, ${fmt1(p.y)}) cm, phi ${fmtDeg(p.phi)}`;
+
+/**
+ * Follows the Cartesian samples X[k] = (x, y, phi) with velocities Xd and accelerations Xdd (per
+ * second) at times t, choosing at each sample the IK solution within limits nearest to the previous
+ * sample's joints. qd and qdd are analytic, through the Jacobian of the wrist (see {@link jointRates}).
+ * Stops at the first sample that is unreachable, outside the limits, or where the joints would jump.
+ * @internal
+ */
+export function followCartesian(
+  arm: ArmModel,
+  t: readonly number[],
+  X: readonly (readonly number[])[],
+  Xd: readonly (readonly number[])[],
+  Xdd: readonly (readonly number[])[],
+  source: string,
+  options: FollowOptions,
+  /** How a sample's position is named in messages: by its time, or by the path parameter s. */
+  param: 't' | 's' = 't',
+): CartesianResult {
+  ensureArm(arm);
+  const n = t.length;
+  const poses: Pose[] = new Array(n);
+  for (let k = 0; k < n; k++) poses[k] = { x: X[k]![0]!, y: X[k]![1]!, phi: X[k]![2]! };
+
+  const q: number[][] = [];
+  const qd: number[][] = [];
+  const qdd: number[][] = [];
+  const singular: number[] = [];
+  const fail = (k: number, kind: FollowFailure, why: string): CartesianResult => ({
+    ok: false,
+    sample: k,
+    t: t[k]!,
+    kind,
+    reason:
+      `${param === 't' ? `sample ${k} of ${n} (t = ${+t[k]!.toFixed(4)} s,` : `the line (at s = ${+t[k]!.toFixed(4)} of the way,`}` +
+      ` pen at ${where(poses[k]!)}) ${why}`,
+    poses,
+    q,
+  });
+
+  // First sample: the kinematics module's own choice (nearest to current, or the preferred elbow).
+  const first = inverse(arm, poses[0]!);
+  const start = chooseSolution(first, {
+    current: options.current ?? arm.home,
+    ...(options.elbow ? { prefer: options.elbow } : {}),
+  });
+  if (!start) {
+    return fail(
+      0,
+      first.reachable ? 'limit' : 'unreachable',
+      `is the start and ${first.reason ?? 'has no solution'}`,
+    );
+  }
+  let prev: number[] = [start.q[0], start.q[1], start.q[2]];
+  let prevElbow: Elbow = start.elbow;
+
+  for (let k = 0; k < n; k++) {
+    let cur: number[];
+    let elbow: Elbow;
+    if (k === 0) {
+      cur = prev;
+      elbow = prevElbow;
+    } else {
+      const p = poses[k]!;
+      const code = ikCore(arm, p.x, p.y, p.phi, SINGULAR_TOL, scratch);
+      if (code < 0) {
+        return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, p).reason}`);
+      }
+      const upOk = scratch[6] === 0 && scratch[7] === 0 && scratch[8] === 0;
+      const downOk = scratch[9] === 0 && scratch[10] === 0 && scratch[11] === 0;
+      const dUp = upOk ? dist2(scratch, 0, prev) : Infinity;
+      const dDown = downOk && code === 2 ? dist2(scratch, 3, prev) : Infinity;
+      if (!upOk && !(downOk && code === 2) && !(code === 1 && downOk)) {
+        return fail(k, 'limit', `breaks a joint limit: ${limitText(arm, p, prevElbow)}`);
+      }
+      const useUp = code === 2 ? dUp <= dDown : false;
+      const o = useUp ? 0 : 3;
+      cur = [scratch[o]!, scratch[o + 1]!, scratch[o + 2]!];
+      elbow = code === 1 ? prevElbow : useUp ? 'up' : 'down';
+    }
+    const rates = jointRates(arm, cur, X[k]!, Xd[k]!, Xdd[k]!);
+    if (rates === null) singular.push(k);
+    const rd = rates ? rates[0] : [NaN, NaN, NaN];
+    const rdd = rates ? rates[1] : [NaN, NaN, NaN];
+    if (k > 0) {
+      // A jump: a joint step the joint velocities do not account for (trapezoid rule over the step).
+      const dt = t[k]! - t[k - 1]!;
+      const vPrev = qd[k - 1]!;
+      for (let j = 0; j < 3; j++) {
+        const step = cur[j]! - prev[j]!;
+        if (Math.abs(step) <= JUMP_MIN_STEP) continue;
+        const predicted = ((vPrev[j]! + rd[j]!) / 2) * dt;
+        const unexplained = Math.abs(step - predicted);
+        if (!(unexplained <= 0.5 * Math.abs(step))) {
+          if (!Number.isFinite(predicted) && Math.abs(step) < 0.2) continue; // at a singular sample
+          const branch =
+            elbow !== prevElbow
+              ? ` and the elbow would switch from ${prevElbow} to ${elbow} (${limitText(arm, poses[k]!, prevElbow)})`
+              : '';
+          return fail(
+            k,
+            'jump',
+            `would make the joints jump: theta${j + 1} from ${fmtDeg(prev[j]!)} to ${fmtDeg(cur[j]!)} ` +
+              `in ${+(dt * 1000).toFixed(1)} ms${branch}; the line passes a singularity or the edge of the limits`,
+          );
+        }
+      }
+    }
+    q.push(cur);
+    qd.push(rd);
+    qdd.push(rdd);
+    prev = cur;
+    prevElbow = elbow;
+  }
+
+  // Singular samples: finite differences of the neighbouring samples (central inside, one-sided at
+  // the ends; a sample at rest, Xd = 0, keeps qd = 0).
+  for (const k of singular) {
+    const atRest = Xd[k]!.every((v) => v === 0);
+    qd[k] = atRest ? [0, 0, 0] : diff(t, q, k);
+    qdd[k] = diff(t, qd, k, singular);
+  }
+  return {
+    ok: true,
+    poses,
+    q,
+    traj: { t: [...t], q, qd, qdd, source },
+    singularSamples: singular,
+  };
+}
+
+function dist2(s: Float64Array, o: number, prev: readonly number[]): number {
+  const a = s[o]! - prev[0]!,
+    b = s[o + 1]! - prev[1]!,
+    c = s[o + 2]! - prev[2]!;
+  return a * a + b * b + c * c;
+}
+
+function limitText(arm: ArmModel, p: Pose, elbow: Elbow): string {
+  const res = inverse(arm, p);
+  const sol: IkSolution | undefined = res.solutions.find((s) => s.elbow === elbow) ?? res.solutions[0];
+  if (sol && sol.violations.length > 0) {
+    return `elbow ${sol.elbow}: ${sol.violations.map(describeViolation).join(', ')}`;
+  }
+  return res.reason ?? 'no solution within limits';
+}
+
+/** Finite-difference derivative of rows y at sample k, skipping rows listed in `bad`. */
+function diff(
+  t: readonly number[],
+  y: readonly number[][],
+  k: number,
+  bad: readonly number[] = [],
+): number[] {
+  const ok = (i: number) => i >= 0 && i < t.length && !bad.includes(i) && i !== k;
+  let a = k - 1;
+  let b = k + 1;
+  while (a >= 0 && !ok(a)) a--;
+  while (b < t.length && !ok(b)) b++;
+  const lo = a >= 0 ? a : k;
+  const hi = b < t.length ? b : k;
+  if (lo === hi) return [0, 0, 0];
+  const h = t[hi]! - t[lo]!;
+  return [0, 1, 2].map((j) => (y[hi]![j]! - y[lo]![j]!) / h);
+}
+
+/**
+ * Joint velocities and accelerations from the pen's, through the wrist point w = p - a3 (cos phi,
+ * sin phi) and the 2-link Jacobian M of (theta1, theta2) -> w, det M = a1 a2 sin theta2:
+ *
+ *     wd  = (xd + a3 sin(phi) phid,  yd - a3 cos(phi) phid)
+ *     wdd = (xdd + a3 (cos(phi) phid^2 + sin(phi) phidd),  ydd + a3 (sin(phi) phid^2 - cos(phi) phidd))
+ *     (qd1, qd2)   = M^-1 wd
+ *     (qdd1, qdd2) = M^-1 (wdd + (a1 c1 qd1^2 + a2 c12 qd12^2,  a1 s1 qd1^2 + a2 s12 qd12^2))
+ *     qd3 = phid - qd1 - qd2,  qdd3 = phidd - qdd1 - qdd2
+ *
+ * (the second line of qdd is wdd - Md qd, Md the time derivative of M). Returns null at a singular
+ * configuration (|sin theta2| < 1e-9), where M cannot be inverted.
+ * @internal
+ */
+export function jointRates(
+  arm: ArmModel,
+  q: readonly number[],
+  X: readonly number[],
+  Xd: readonly number[],
+  Xdd: readonly number[],
+): [number[], number[]] | null {
+  const [a1, a2, a3] = arm.links;
+  const s2 = Math.sin(q[1]!);
+  if (Math.abs(s2) < SINGULAR_SIN) {
+    if (Xd[0] === 0 && Xd[1] === 0 && Xd[2] === 0 && Xdd[0] === 0 && Xdd[1] === 0 && Xdd[2] === 0) {
+      return [
+        [0, 0, 0],
+        [0, 0, 0],
+      ];
+    }
+    return null;
+  }
+  const t1 = q[0]!;
+  const t12 = t1 + q[1]!;
+  const c1 = Math.cos(t1),
+    s1 = Math.sin(t1),
+    c12 = Math.cos(t12),
+    s12 = Math.sin(t12);
+  const cp = Math.cos(X[2]!),
+    sp = Math.sin(X[2]!);
+  const pd = Xd[2]!,
+    pdd = Xdd[2]!;
+  const wdx = Xd[0]! + a3 * sp * pd;
+  const wdy = Xd[1]! - a3 * cp * pd;
+  const A = -(a1 * s1 + a2 * s12),
+    B = -a2 * s12,
+    C = a1 * c1 + a2 * c12,
+    D = a2 * c12;
+  const det = a1 * a2 * s2;
+  const qd1 = (D * wdx - B * wdy) / det;
+  const qd2 = (-C * wdx + A * wdy) / det;
+  const w1 = qd1,
+    w12 = qd1 + qd2;
+  const rx = Xdd[0]! + a3 * (cp * pd * pd + sp * pdd) + a1 * c1 * w1 * w1 + a2 * c12 * w12 * w12;
+  const ry = Xdd[1]! + a3 * (sp * pd * pd - cp * pdd) + a1 * s1 * w1 * w1 + a2 * s12 * w12 * w12;
+  const qdd1 = (D * rx - B * ry) / det;
+  const qdd2 = (-C * rx + A * ry) / det;
+  return [
+    [qd1, qd2, pd - qd1 - qd2],
+    [qdd1, qdd2, pdd - qdd1 - qdd2],
+  ];
+}
