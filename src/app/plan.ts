@@ -8,12 +8,15 @@
  */
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { InputError } from '../errors';
-import { forwardInto, solve } from '../kinematics';
+import { forward, forwardInto, solve } from '../kinematics';
 import {
-  fixedRateDuration,
+  ctraj,
   jtraj,
   lspbSpeedRange,
+  scaledCtraj,
+  scaledJtraj,
   time,
+  type CartesianResult,
   type Phase,
   type Profile,
   type TrajectoryN,
@@ -102,34 +105,6 @@ function messageOf(e: unknown): { message: string; field?: string } {
   return { message: String(e) };
 }
 
-/** Peak |velocity| and |acceleration| of each profile for a unit move in unit time. */
-const PEAKS: Record<Profile, { v: number; a: number }> = {
-  cubic: { v: 1.5, a: 6 },
-  quintic: { v: 1.875, a: 10 / Math.sqrt(3) },
-  lspb: { v: 1.5, a: 4.5 },
-};
-
-/**
- * The shortest duration in which every joint moves its distance with the profile's shape (rest to
- * rest) within its speed and acceleration limit, all joints synchronised to the slowest:
- * T = max_j max(cv D_j / vmax_j, sqrt(ca D_j / amax_j)), rounded up to whole periods.
- */
-export function fastestDuration(
-  arm: ArmModel,
-  from: JointVector,
-  to: JointVector,
-  profile: Profile,
-  periodS: number,
-): number {
-  const p = PEAKS[profile];
-  let T = 0;
-  for (let j = 0; j < 3; j++) {
-    const d = Math.abs(to[j]! - from[j]!);
-    T = Math.max(T, (p.v * d) / arm.maxSpeed[j]!, Math.sqrt((p.a * d) / arm.maxAccel[j]!));
-  }
-  return fixedRateDuration(T, periodS);
-}
-
 function penPath(arm: ArmModel, q: readonly (readonly number[])[]): PathPoint[] {
   const out = new Float64Array(3);
   return q.map((row) => {
@@ -144,7 +119,11 @@ function farthestJoint(from: JointVector, to: JointVector): number {
   return best;
 }
 
-/** Plan a joint-space move from `from` to the joint angles `to`. */
+/**
+ * Plan a joint-space move from `from` to the joint angles `to`. With duration 'auto' the time
+ * scaling picks the shortest duration within every joint's speed and acceleration limit (rest to
+ * rest: the LSPB speed and the boundary conditions are then chosen by the scaling, not the panel).
+ */
 export function planJointMove(
   arm: ArmModel,
   from: JointVector,
@@ -152,38 +131,52 @@ export function planJointMove(
   s: MoveSettings,
 ): PlanResult {
   try {
-    const T = s.duration === 'auto' ? fastestDuration(arm, from, to, s.profile, s.periodS) : s.duration;
-    const t = time(T, s.periodS);
+    let traj: TrajectoryN;
+    let T: number;
+    const k = farthestJoint(from, to);
+    const D = to[k]! - from[k]!;
     let speedRange: SpeedRange | null = null;
-    let V: number[] | undefined;
-    if (s.profile === 'lspb') {
-      const k = farthestJoint(from, to);
-      const D = to[k]! - from[k]!;
-      const range = lspbSpeedRange(D, T);
-      const used = s.lspbV ?? (1.5 * Math.abs(D)) / T;
-      speedRange = { ...range, unit: 'rad/s', used };
-      if (Math.abs(D) > 0) {
-        if (used < range.min * (1 - 1e-9) || used > range.max * (1 + 1e-9))
-          return fail(
-            `cruise speed V = ${fmtDeg(used)} deg/s is out of range for this move: allowed ` +
-              `${fmtDeg(range.min)} to ${fmtDeg(range.max)} deg/s (joint ${k + 1} moves ${fmtDeg(Math.abs(D))} deg in ${+T.toFixed(2)} s)`,
-            'V',
-          );
-        V = [0, 1, 2].map((j) => (used * Math.abs(to[j]! - from[j]!)) / Math.abs(D));
+    if (s.duration === 'auto') {
+      traj = scaledJtraj(from, to, {
+        maxSpeed: arm.maxSpeed,
+        maxAccel: arm.maxAccel,
+        profile: s.profile,
+        dt: s.periodS,
+      });
+      T = traj.t[traj.t.length - 1]!;
+      if (s.profile === 'lspb') {
+        const used = traj.qd.reduce((m, row) => Math.max(m, Math.abs(row[k]!)), 0);
+        speedRange = { ...lspbSpeedRange(D, T), unit: 'rad/s', used };
       }
+    } else {
+      T = s.duration;
+      const t = time(T, s.periodS);
+      let V: number[] | undefined;
+      if (s.profile === 'lspb') {
+        const range = lspbSpeedRange(D, T);
+        const used = s.lspbV ?? (1.5 * Math.abs(D)) / T;
+        speedRange = { ...range, unit: 'rad/s', used };
+        if (Math.abs(D) > 0) {
+          if (used < range.min * (1 - 1e-9) || used > range.max * (1 + 1e-9))
+            return fail(
+              `cruise speed V = ${fmtDeg(used)} deg/s is out of range for this move: allowed ` +
+                `${fmtDeg(range.min)} to ${fmtDeg(range.max)} deg/s (joint ${k + 1} moves ` +
+                `${fmtDeg(Math.abs(D))} deg in ${+T.toFixed(2)} s)`,
+              'V',
+            );
+          V = [0, 1, 2].map((j) => (used * Math.abs(to[j]! - from[j]!)) / Math.abs(D));
+        }
+      }
+      traj = jtraj(from, to, t, {
+        profile: s.profile,
+        ...(s.profile !== 'lspb' ? { qd0: s.qd0, qdf: s.qdf } : {}),
+        ...(s.profile === 'quintic' ? { qdd0: s.qdd0, qddf: s.qddf } : {}),
+        ...(V ? { V } : {}),
+      });
     }
-    const traj = jtraj(from, to, t, {
-      profile: s.profile,
-      ...(s.profile !== 'lspb' ? { qd0: s.qd0, qdf: s.qdf } : {}),
-      ...(s.profile === 'quintic' ? { qdd0: s.qdd0, qddf: s.qddf } : {}),
-      ...(V ? { V } : {}),
-    });
     const pen = penPath(arm, traj.q);
     const outOfLimits = firstLimitBreak(arm, traj.q);
     if (outOfLimits) return fail(outOfLimits, 'boundary');
-    const last = pen[pen.length - 1]!;
-    const f = new Float64Array(3);
-    forwardInto(arm, to, f);
     return {
       ok: true,
       move: {
@@ -191,9 +184,63 @@ export function planJointMove(
         profile: s.profile,
         from,
         to,
-        target: { x: last.x, y: last.y, phi: f[2]! },
+        target: forward(arm, to),
         traj,
         pen,
+        duration: T,
+        phases: traj.phases ?? [],
+        speedRange,
+        periodS: s.periodS,
+      },
+    };
+  } catch (e) {
+    const m = messageOf(e);
+    return fail(m.message, m.field);
+  }
+}
+
+/**
+ * Plan a Cartesian straight line of the pen from where it is to `target` (IK at every sample, the
+ * branch nearest the previous sample). The path parameter follows the profile; with LSPB its
+ * cruise speed is the toolbox's default 1.5 L / T (the range is shown for reference).
+ */
+export function planCartesianMove(
+  arm: ArmModel,
+  from: JointVector,
+  target: Pose,
+  elbow: ElbowChoice,
+  s: MoveSettings,
+): PlanResult {
+  try {
+    const p0 = forward(arm, from);
+    const follow = { current: from, ...(elbow !== 'nearest' ? { elbow } : {}) };
+    let r: CartesianResult;
+    let T: number;
+    if (s.duration === 'auto') {
+      const sr = scaledCtraj(arm, p0, target, { ...follow, profile: s.profile, dt: s.periodS });
+      r = sr;
+      T = sr.tf ?? 0;
+    } else {
+      T = s.duration;
+      r = ctraj(arm, p0, target, time(T, s.periodS), { ...follow, profile: s.profile });
+    }
+    if (!r.ok) return fail(`the straight line cannot be followed: ${r.reason}`, 'target');
+    const traj = r.traj;
+    T = traj.t[traj.t.length - 1]!;
+    const L = Math.hypot(target.x - p0.x, target.y - p0.y);
+    const speedRange: SpeedRange | null =
+      s.profile === 'lspb' ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: (1.5 * L) / T } : null;
+    const to = traj.q[traj.q.length - 1]! as unknown as JointVector;
+    return {
+      ok: true,
+      move: {
+        space: 'cartesian',
+        profile: s.profile,
+        from,
+        to,
+        target,
+        traj,
+        pen: r.poses.map((p) => ({ x: p.x, y: p.y })),
         duration: T,
         phases: traj.phases ?? [],
         speedRange,
@@ -214,10 +261,15 @@ export function planMove(
   elbow: ElbowChoice,
   s: MoveSettings,
 ): PlanResult {
-  const ik = solve(arm, target, { current: from, prefer: elbow });
-  if (!ik.ok) return fail(ik.message, 'target');
-  if (s.space === 'joint') return planJointMove(arm, from, ik.q, s);
-  return fail('Cartesian moves are not available yet');
+  try {
+    const ik = solve(arm, target, { current: from, prefer: elbow });
+    if (!ik.ok) return fail(ik.message, 'target');
+    if (s.space === 'joint') return planJointMove(arm, from, ik.q, s);
+    return planCartesianMove(arm, from, target, elbow, s);
+  } catch (e) {
+    const m = messageOf(e);
+    return fail(m.message, m.field);
+  }
 }
 
 /** A message for the first sample whose joints leave the limits (quintic boundary overshoot), or null. */

@@ -66,7 +66,8 @@ export function trajectoryPanel(app: App): HTMLElement {
   });
   const vLabel = h('label', { for: vInput.id }, 'Cruise speed V');
   const vRange = h('span', { class: 'msg msg-note', id: 'traj-v-range' });
-  const vRow = h('div', { class: 'field', id: 'traj-v-row' }, vLabel, vInput, vRange);
+  const vNote = h('span', { class: 'msg msg-note', id: 'traj-v-note' });
+  const vRow = h('div', { class: 'field', id: 'traj-v-row' }, vLabel, vInput, vRange, vNote);
 
   // Boundary conditions (joint space: cubic velocities; quintic velocities and accelerations).
   const bNames = ['qd0', 'qdf', 'qdd0', 'qddf'] as const;
@@ -235,19 +236,29 @@ export function trajectoryPanel(app: App): HTMLElement {
     space.set(s.space);
     const lspb = s.profile === 'lspb';
     vRow.hidden = !lspb;
-    vLabel.textContent = `Cruise speed V (${s.space === 'cartesian' ? 'cm/s along the line' : 'deg/s, farthest joint'})`;
-    const joint = s.space === 'joint';
+    const cart = s.space === 'cartesian';
+    const auto = s.duration === 'auto';
+    vLabel.textContent = `Cruise speed V (${cart ? 'cm/s along the line' : 'deg/s, farthest joint'})`;
+    vInput.disabled = cart || auto;
+    vNote.textContent = cart
+      ? 'A Cartesian line uses the default V = 1.5 L / T.'
+      : auto
+        ? 'As fast as the servos allow: the time scaling picks V.'
+        : 'Empty: the default 1.5 D / T.';
+    const joint = !cart;
     bBox.hidden = s.profile === 'lspb';
     for (const n of bNames) {
-      const on = joint && (s.profile === 'quintic' || !n.startsWith('qdd'));
+      const on = joint && !auto && (s.profile === 'quintic' || !n.startsWith('qdd'));
       for (const i of bInputs[n]) i.disabled = !on;
       bRows[n]!.classList.toggle('is-off', !on);
     }
-    bNote.textContent = joint
-      ? s.profile === 'cubic'
-        ? 'A cubic sets velocities only; its accelerations follow.'
-        : ''
-      : 'A Cartesian line starts and ends at rest.';
+    bNote.textContent = !joint
+      ? 'A Cartesian line starts and ends at rest.'
+      : auto
+        ? 'As fast as the servos allow plans rest to rest.'
+        : s.profile === 'cubic'
+          ? 'A cubic sets velocities only; its accelerations follow.'
+          : '';
   }
 
   function renderPlan() {
@@ -269,7 +280,7 @@ export function trajectoryPanel(app: App): HTMLElement {
       const r = p.speedRange;
       const k = r.unit === 'rad/s' ? R2D : 1;
       const unit = r.unit === 'rad/s' ? 'deg/s' : 'cm/s';
-      vRange.textContent = `allowed ${fixed(r.min * k, 1)} to ${fixed(r.max * k, 1)} ${unit} for this move; default 1.5 D/T = ${fixed(1.5 * r.min * k, 1)}`;
+      vRange.textContent = `allowed ${fixed(r.min * k, 1)} to ${fixed(r.max * k, 1)} ${unit} for this move (used: ${fixed(r.used * k, 1)})`;
       vInput.placeholder = fixed(r.used * k, 1);
     } else if (!p) {
       vRange.textContent = vRange.textContent || 'plan a move to see the allowed range';

@@ -26,7 +26,12 @@ export function viasPanel(app: App): HTMLElement {
   const run = h('button', { type: 'button', class: 'primary', id: 'vias-run' }, 'Run');
   const clear = h('button', { type: 'button', id: 'vias-clear' }, 'Clear');
   const msg = h('p', { class: 'msg msg-bad', id: 'vias-msg', role: 'status', 'aria-live': 'polite' });
-  const root = h('div', {}, list, empty, h('div', { class: 'row' }, add, plan, run, clear), msg);
+  const note = h(
+    'p',
+    { class: 'msg msg-note' },
+    'Uses the trajectory panel’s space and timing. Joint space: straight joint segments with smooth blends; Cartesian: straight pen segments. Blends pass near, not through, the inner points.',
+  );
+  const root = h('div', {}, list, empty, h('div', { class: 'row' }, add, plan, run, clear), msg, note);
 
   const set = (vias: readonly Pose[]) => app.setVias(vias);
 

@@ -1,0 +1,169 @@
+import { describe, expect, it } from 'vitest';
+import { PAPER, deg, type JointVector } from '../arm';
+import { forward, solve } from '../kinematics';
+import {
+  DEFAULT_SETTINGS,
+  maxDeviationFromLine,
+  planMove,
+  sampleAt,
+  sampleIndex,
+  toMotionPlan,
+  type MoveSettings,
+} from './plan';
+import { planViaMove } from './via';
+
+const home: JointVector = [0, 0, 0];
+const goal = { x: 12, y: 10, phi: deg(90) };
+const settings = (p: Partial<MoveSettings> = {}): MoveSettings => ({ ...DEFAULT_SETTINGS, ...p });
+
+describe('planMove', () => {
+  it('joint space: ends exactly on the IK solution of the goal, starts at the current pose', () => {
+    for (const profile of ['cubic', 'quintic', 'lspb'] as const) {
+      const r = planMove(PAPER, home, goal, 'nearest', settings({ profile }));
+      expect(r.ok).toBe(true);
+      if (!r.ok) continue;
+      const ik = solve(PAPER, goal, { current: home });
+      expect(ik.ok).toBe(true);
+      if (!ik.ok) continue;
+      const m = r.move;
+      expect(m.traj.q[0]).toEqual([0, 0, 0]);
+      m.traj.q.at(-1)!.forEach((v, j) => expect(v).toBeCloseTo(ik.q[j]!, 9));
+      expect(m.pen.at(-1)!.x).toBeCloseTo(12, 9);
+      expect(m.pen.at(-1)!.y).toBeCloseTo(10, 9);
+      expect(m.duration).toBe(2);
+      expect(m.traj.t).toHaveLength(101);
+      if (profile === 'lspb') {
+        expect(m.phases.map((p) => p.name)).toContain('accel');
+        expect(m.speedRange?.unit).toBe('rad/s');
+      }
+    }
+  });
+
+  it('refuses an unreachable pose with the reason and plans nothing', () => {
+    const r = planMove(PAPER, home, { x: 30, y: 0, phi: 0 }, 'nearest', settings());
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.message).toMatch(/beyond reach/);
+  });
+
+  it('refuses an LSPB cruise speed outside its range, giving the range in deg/s', () => {
+    const r = planMove(PAPER, home, goal, 'nearest', settings({ profile: 'lspb', lspbV: deg(500) }));
+    expect(r.ok).toBe(false);
+    if (!r.ok)
+      expect(r.message).toMatch(
+        /V = 500 deg\/s is out of range for this move: allowed [\d.]+ to [\d.]+ deg\/s/,
+      );
+    const ok = planMove(PAPER, home, goal, 'nearest', settings({ profile: 'lspb', lspbV: deg(60) }));
+    expect(ok.ok).toBe(true);
+  });
+
+  it('"as fast as the servos allow" stays within every joint speed and acceleration limit', () => {
+    for (const profile of ['cubic', 'quintic', 'lspb'] as const) {
+      const r = planMove(PAPER, home, goal, 'nearest', settings({ profile, duration: 'auto' }));
+      expect(r.ok).toBe(true);
+      if (!r.ok) continue;
+      for (const row of r.move.traj.qd)
+        row.forEach((v, j) => expect(Math.abs(v)).toBeLessThanOrEqual(PAPER.maxSpeed[j]! * (1 + 1e-9)));
+      for (const row of r.move.traj.qdd)
+        row.forEach((v, j) => expect(Math.abs(v)).toBeLessThanOrEqual(PAPER.maxAccel[j]! * (1 + 1e-6)));
+      expect(r.move.duration).toBeLessThan(2);
+    }
+  });
+
+  it('Cartesian: the pen path is a straight line to the goal', () => {
+    const start = solve(PAPER, { x: 16, y: 10, phi: deg(45) }, {});
+    expect(start.ok).toBe(true);
+    if (!start.ok) return;
+    for (const profile of ['cubic', 'quintic', 'lspb'] as const) {
+      const r = planMove(
+        PAPER,
+        start.q,
+        { x: 10, y: 10, phi: deg(45) },
+        'nearest',
+        settings({ profile, space: 'cartesian' }),
+      );
+      expect(r.ok).toBe(true);
+      if (!r.ok) continue;
+      expect(maxDeviationFromLine(r.move.pen)).toBeLessThan(1e-9);
+      const end = forward(PAPER, r.move.to);
+      expect(end.x).toBeCloseTo(10, 9);
+      expect(r.move.space).toBe('cartesian');
+    }
+  });
+
+  it('Cartesian: a line that leaves the workspace is refused with the sample and reason', () => {
+    const r = planMove(
+      PAPER,
+      home,
+      { x: -8, y: 12, phi: deg(120) },
+      'nearest',
+      settings({ space: 'cartesian' }),
+    );
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.message).toMatch(/straight line cannot be followed: sample \d+ of \d+/);
+  });
+});
+
+describe('playback helpers', () => {
+  const r = planMove(PAPER, home, goal, 'nearest', settings());
+  if (!r.ok) throw new Error(r.message);
+  const m = r.move;
+
+  it('sampleAt interpolates and clamps', () => {
+    expect(sampleAt(m.traj, -1)).toEqual(m.traj.q[0]);
+    expect(sampleAt(m.traj, 99)).toEqual(m.traj.q.at(-1));
+    const mid = sampleAt(m.traj, 0.01);
+    mid.forEach((v, j) => expect(v).toBeCloseTo((m.traj.q[0]![j]! + m.traj.q[1]![j]!) / 2, 12));
+    expect(sampleIndex(m.traj, 1)).toBe(50);
+  });
+
+  it('toMotionPlan resamples for the playback speed and ends on the goal', () => {
+    const p1 = toMotionPlan(m);
+    expect(p1.periodS).toBe(0.02);
+    expect(p1.setpoints).toHaveLength(101);
+    const p2 = toMotionPlan(m, { speed: 2 });
+    expect(p2.setpoints).toHaveLength(51);
+    expect(p2.setpoints.at(-1)!.q).toEqual(m.traj.q.at(-1));
+    const half = toMotionPlan(m, { fromT: 1 });
+    expect(half.setpoints).toHaveLength(51);
+    expect(half.setpoints[0]!.q).toEqual(m.traj.q[50]);
+    expect(() => toMotionPlan(m, { speed: 0 })).toThrow(/speed/);
+  });
+
+  it('maxDeviationFromLine measures the worst distance from the chord', () => {
+    expect(
+      maxDeviationFromLine([
+        { x: 0, y: 0 },
+        { x: 1, y: 1 },
+        { x: 2, y: 0 },
+      ]),
+    ).toBeCloseTo(1, 12);
+  });
+});
+
+describe('planViaMove', () => {
+  const vias = [
+    { x: 16, y: 10, phi: deg(45) },
+    { x: 12, y: 10, phi: deg(90) },
+  ];
+  it('joint space: passes through to the last via point', () => {
+    for (const duration of [3, 'auto'] as const) {
+      const r = planViaMove(PAPER, home, vias, 'nearest', settings({ duration }));
+      expect(r.ok).toBe(true);
+      if (!r.ok) continue;
+      expect(r.move.pen.at(-1)!.x).toBeCloseTo(12, 6);
+      expect(r.move.pen.at(-1)!.y).toBeCloseTo(10, 6);
+      if (duration === 3) expect(r.move.duration).toBeGreaterThanOrEqual(3 - 1e-9);
+    }
+  });
+  it('Cartesian: straight segments, ends on the last point', () => {
+    const r = planViaMove(PAPER, home, vias, 'nearest', settings({ space: 'cartesian' }));
+    expect(r.ok).toBe(true);
+    if (r.ok) expect(r.move.pen.at(-1)!.x).toBeCloseTo(12, 6);
+  });
+  it('names the via point that cannot be reached, and refuses an empty list', () => {
+    const r = planViaMove(PAPER, home, [vias[0]!, { x: 40, y: 0, phi: 0 }], 'nearest', settings());
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.message).toMatch(/^via point 2 \(40, 0 cm, 0 deg\): beyond reach/);
+    expect(planViaMove(PAPER, home, [], 'nearest', settings()).ok).toBe(false);
+  });
+});

@@ -1,0 +1,343 @@
+/**
+ * Settings panel: the arm (a preset or custom link lengths and limits), saved in this browser;
+ * export and import as a JSON file; a share link carrying the arm and the planned move in the URL
+ * fragment. Everything read from storage, a file or a URL goes through src/settings, which refuses
+ * bad or hostile values with messages; messages are shown with textContent, never as HTML.
+ *
+ * At start-up (before the simulated arm connects) it applies, in order of precedence: a share link
+ * in the URL, the saved settings, the defaults. A link's start pose is driven to once the
+ * simulated arm is connected (never a real arm: that only connects on a click, later).
+ */
+import { PRESET_IDS, type ArmModel, type JointVector, type PresetId } from '../../src/arm';
+import { planJointMove } from '../../src/app/plan';
+import {
+  MAX_SETTINGS_CHARS,
+  PRESET_ID_LIST,
+  decodeShareFragment,
+  encodeShareFragment,
+  loadSettings,
+  presetIdOf,
+  readArmDocument,
+  saveSettings,
+  settingsFromJson,
+  settingsToJson,
+  type KeyValueStore,
+  type MovePlan,
+  type Settings,
+} from '../../src/settings';
+import type { App } from '../state/app';
+import { registerPanel } from '../state/panels';
+import { R2D, field, fixed, h, numberInput } from './dom';
+
+const ZERO: JointVector = [0, 0, 0];
+const isZero = (v: JointVector) => v.every((x) => x === 0);
+
+/** The page's storage, or null where the browser refuses it (private mode, file://). */
+function browserStorage(): KeyValueStore | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}
+
+/** What the page holds now, as settings: the arm and the move it would plan. */
+export function currentSettings(app: App): Settings {
+  const s = app.state;
+  const m = s.settings;
+  const move: MovePlan = {
+    start: s.plan?.from ?? s.q,
+    target: s.target,
+    elbow: s.elbow,
+    profile: m.profile,
+    space: m.space,
+    duration: m.duration,
+    lspbV: m.lspbV,
+    qd0: isZero(m.qd0) ? null : m.qd0,
+    qdf: isZero(m.qdf) ? null : m.qdf,
+    qdd0: isZero(m.qdd0) ? null : m.qdd0,
+    qddf: isZero(m.qddf) ? null : m.qddf,
+    vias: s.vias,
+  };
+  return { preset: presetIdOf(s.arm), arm: s.arm, move };
+}
+
+/**
+ * Applies settings to the app: arm, then the move's options and target (which re-plans the
+ * preview). With `driveToStart`, a move's start pose is driven to first when the arm is elsewhere.
+ */
+export async function applySettings(app: App, st: Settings, driveToStart: boolean): Promise<void> {
+  if (app.state.arm !== st.arm) app.setArm(st.arm);
+  const m = st.move;
+  if (!m) return;
+  if (app.state.elbow !== m.elbow) app.setElbow(m.elbow);
+  app.setSettings({
+    profile: m.profile,
+    space: m.space,
+    duration: m.duration,
+    lspbV: m.lspbV,
+    qd0: m.qd0 ?? ZERO,
+    qdf: m.qdf ?? ZERO,
+    qdd0: m.qdd0 ?? ZERO,
+    qddf: m.qddf ?? ZERO,
+  });
+  app.setVias(m.vias);
+  if (driveToStart && m.start && app.connection) {
+    const far = m.start.some((v, j) => Math.abs(v - app.state.q[j]!) > 1e-4);
+    if (far) {
+      const r = planJointMove(app.state.arm, app.state.q, m.start, {
+        ...app.state.settings,
+        profile: 'quintic',
+        duration: 'auto',
+      });
+      if (r.ok) {
+        app.setPlan(r.move);
+        await app.play();
+      }
+    }
+  }
+  app.setTarget(m.target);
+}
+
+function download(name: string, text: string, type: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = h('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+const LIMIT_LABELS = ['θ1', 'θ2', 'θ3'];
+
+export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElement {
+  const root = h('div', { class: 'settings' });
+
+  // ------------------------------------------------------------ arm
+  const select = h('select', { id: 'settings-arm' });
+  for (const id of PRESET_ID_LIST) select.append(h('option', { value: id }, PRESET_IDS[id].name));
+  select.append(h('option', { value: 'custom' }, 'Custom…'));
+
+  const name = h('input', { type: 'text', id: 'custom-name', maxlength: 40, autocomplete: 'off' });
+  const links = [1, 2, 3].map((i) => numberInput({ id: `custom-a${i}`, min: 0, max: 200 }));
+  const limits = [0, 1, 2].map((j) => [
+    numberInput({ id: `custom-min${j + 1}`, min: -360, max: 360 }),
+    numberInput({ id: `custom-max${j + 1}`, min: -360, max: 360 }),
+  ]);
+  const applyArm = h('button', { type: 'button', id: 'custom-apply' }, 'Use this arm');
+  const custom = h(
+    'fieldset',
+    { class: 'custom-arm', id: 'custom-arm' },
+    h('legend', {}, 'Custom arm (cm, degrees)'),
+    h('div', { class: 'row' }, field('Name', name)),
+    h('div', { class: 'row' }, ...links.map((l, i) => field(`a${i + 1} (cm)`, l))),
+    ...limits.map(([lo, hi], j) =>
+      h(
+        'div',
+        { class: 'row' },
+        field(`${LIMIT_LABELS[j]} min (°)`, lo!),
+        field(`${LIMIT_LABELS[j]} max (°)`, hi!),
+      ),
+    ),
+    h('div', { class: 'row' }, applyArm),
+  );
+
+  const errors = h('ul', { class: 'msg msg-bad settings-errors', id: 'settings-errors', role: 'alert' });
+  const status = h('p', { class: 'msg msg-ok', id: 'settings-status', role: 'status' });
+
+  // ------------------------------------------------------------ file and link
+  const exportBtn = h('button', { type: 'button', id: 'settings-export' }, 'Export JSON');
+  const importInput = h('input', {
+    type: 'file',
+    id: 'settings-import',
+    accept: 'application/json,.json',
+    class: 'visually-hidden',
+  });
+  const importLabel = h(
+    'label',
+    { for: importInput.id, class: 'button-like', tabindex: 0, role: 'button' },
+    'Import JSON…',
+  );
+  const shareBtn = h('button', { type: 'button', id: 'settings-share' }, 'Copy share link');
+  const shareBox = h('input', {
+    type: 'text',
+    id: 'settings-share-url',
+    readonly: true,
+    'aria-label': 'Share link',
+    placeholder: 'the share link appears here',
+  });
+
+  root.append(
+    h('div', { class: 'row' }, field('Arm', select)),
+    custom,
+    h('div', { class: 'row' }, exportBtn, importLabel, importInput),
+    h('div', { class: 'row' }, shareBtn),
+    shareBox,
+    errors,
+    status,
+    h(
+      'p',
+      { class: 'msg msg-note' },
+      'Settings are saved in this browser. The share link carries the arm and the planned move.',
+    ),
+  );
+
+  function showErrors(title: string, list: readonly string[]): void {
+    status.textContent = '';
+    errors.replaceChildren(h('li', {}, title), ...list.map((e) => h('li', {}, e)));
+  }
+  function showStatus(text: string): void {
+    errors.replaceChildren();
+    status.textContent = text;
+  }
+
+  function fillCustom(arm: ArmModel): void {
+    name.value = arm.name;
+    links.forEach((l, i) => (l.value = String(arm.links[i])));
+    limits.forEach(([lo, hi], j) => {
+      lo!.value = fixed(arm.limits[j]![0] * R2D, 2).replace(/\.?0+$/, '');
+      hi!.value = fixed(arm.limits[j]![1] * R2D, 2).replace(/\.?0+$/, '');
+    });
+  }
+
+  function syncArm(): void {
+    const arm = app.state.arm;
+    const id = presetIdOf(arm);
+    select.value = id ?? 'custom';
+    custom.hidden = id !== null;
+    if (id === null || document.activeElement?.closest('#custom-arm') == null) fillCustom(arm);
+  }
+
+  select.addEventListener('change', () => {
+    if (select.value === 'custom') {
+      custom.hidden = false;
+      fillCustom(app.state.arm);
+      name.value = 'Custom arm';
+      name.focus();
+      return;
+    }
+    app.setArm(PRESET_IDS[select.value as PresetId]);
+    showStatus(`Arm: ${app.state.arm.name}.`);
+  });
+
+  applyArm.addEventListener('click', () => {
+    const num = (i: HTMLInputElement) => (i.value.trim() === '' ? NaN : Number(i.value.replace(',', '.')));
+    const lim = limits.map(([lo, hi]) => [num(lo!), num(hi!)]);
+    const arm = app.state.arm;
+    const doc = {
+      name: name.value,
+      linksCm: links.map(num),
+      limitsDeg: lim,
+      maxSpeedDegPerS: arm.maxSpeed.map((v) => v * R2D),
+      maxAccelDegPerS2: arm.maxAccel.map((v) => v * R2D),
+      // Home: all zeros where the range allows, else the nearer limit.
+      homeDeg: lim.map(([lo, hi]) => Math.min(Math.max(0, lo!), hi!)),
+    };
+    const r = readArmDocument(doc, 'custom arm');
+    if (!r.ok) {
+      showErrors('The arm was not changed:', r.errors);
+      return;
+    }
+    app.setArm(r.arm);
+    showStatus(`Arm: ${r.arm.name}.`);
+  });
+
+  exportBtn.addEventListener('click', () => {
+    download('arm3r-settings.json', settingsToJson(currentSettings(app)), 'application/json');
+    showStatus('Exported arm3r-settings.json.');
+  });
+
+  importInput.addEventListener('change', async () => {
+    const file = importInput.files?.[0];
+    importInput.value = '';
+    if (!file) return;
+    if (file.size > MAX_SETTINGS_CHARS) {
+      showErrors('The file was not loaded:', [
+        `it is ${file.size} bytes; a settings file is at most ${MAX_SETTINGS_CHARS} bytes`,
+      ]);
+      return;
+    }
+    const r = settingsFromJson(await file.text());
+    if (!r.ok) {
+      showErrors('The file was not loaded; nothing was changed:', r.errors);
+      return;
+    }
+    await applySettings(app, r.settings, false);
+    showStatus('Settings loaded from the file.');
+  });
+
+  shareBtn.addEventListener('click', async () => {
+    const fragment = encodeShareFragment(currentSettings(app));
+    const url = location.href.split('#')[0] + fragment;
+    history.replaceState(null, '', fragment);
+    shareBox.value = url;
+    try {
+      await navigator.clipboard.writeText(url);
+      showStatus('Share link copied to the clipboard.');
+    } catch {
+      shareBox.select();
+      showStatus('Copy the share link from the box above (the browser did not allow copying).');
+    }
+  });
+
+  // ------------------------------------------------------------ start-up and saving
+  function loadFromLink(fragment: string): boolean {
+    const r = decodeShareFragment(fragment);
+    if (r.kind === 'none') return false;
+    if (r.kind === 'error') {
+      showErrors('The share link was refused; nothing was loaded from it:', r.errors);
+      app.reportError(`The share link was refused: ${r.errors[0]}`);
+      return false;
+    }
+    const s = r.settings;
+    void applySettings(app, s, false).then(() => {
+      // The start pose is reached once the simulated arm is connected.
+      if (!s.move?.start) return;
+      const unsubscribe = app.store.subscribe((st) => {
+        if (st.link.state === 'disconnected') return;
+        unsubscribe();
+        if (st.connectionId === 'simulated')
+          void applySettings(app, s, true).catch((e: unknown) => app.reportError(e));
+      });
+    });
+    showStatus('Loaded the arm and the move from the share link.');
+    return true;
+  }
+
+  if (!loadFromLink(location.hash)) {
+    const saved = loadSettings(storage);
+    if (saved.problem) showErrors('Saved settings were not used:', [saved.problem]);
+    if (saved.source === 'saved') void applySettings(app, saved.settings, false);
+  }
+  window.addEventListener('hashchange', () => {
+    if (location.hash !== encodeShareFragment(currentSettings(app))) loadFromLink(location.hash);
+  });
+
+  let saveTimer: ReturnType<typeof setTimeout> | null = null;
+  app.store.subscribe((s, prev) => {
+    if (s.arm !== prev.arm) syncArm();
+    if (
+      s.arm !== prev.arm ||
+      s.target !== prev.target ||
+      s.elbow !== prev.elbow ||
+      s.settings !== prev.settings ||
+      s.vias !== prev.vias
+    ) {
+      if (saveTimer) clearTimeout(saveTimer);
+      saveTimer = setTimeout(() => {
+        saveTimer = null;
+        const why = saveSettings(storage, currentSettings(app));
+        if (why) showErrors('Settings were not saved:', [why]);
+      }, 300);
+    }
+  });
+  syncArm();
+  return root;
+}
+
+registerPanel((app) => {
+  const body = settingsPanel(app, browserStorage());
+  const details = app.mountPanel({ id: 'settings', title: 'Settings', body, order: 50, open: false });
+  // A refused share link or unusable saved settings: open the panel so the message is seen.
+  if (body.querySelector('#settings-errors')?.childElementCount) details.open = true;
+});
