@@ -1,0 +1,378 @@
+/**
+ * SerialLinkConnection: the Connection the page drives when the arm is the Arm3R firmware at the
+ * other end of a byte link (Web Serial to a real board, or the Virtual Arduino). The transport is
+ * given as a function that opens it, so the same code path serves every link.
+ *
+ * Radians in the interface, 0.01 degree on the wire (units.ts). Status comes from the firmware's
+ * status reports (polled at 5 Hz by the session): `C:` is the commanded pose, `F:` the measured
+ * (potentiometer feedback) pose the page traces against the command.
+ */
+import type { JointVector } from '../arm/model';
+import type {
+  Connection,
+  FirmwareInfo,
+  LinkState,
+  LinkStatus,
+  MotionPlan,
+  PenState,
+  RunOptions,
+  RunResult,
+} from '../connection/types';
+import type { ByteTransport } from './transport';
+import { LinkError, ProtocolSession, type SessionOptions, type SessionStats } from './session';
+import { streamPlan } from './streamer';
+import { checkWireJoints, jointsFromWire, jointsToWire, type WireLimit } from './units';
+import type { Banner, StatusReport } from './wire';
+
+export interface SerialLinkOptions {
+  readonly kind: 'webserial' | 'virtual-arduino';
+  readonly label: string;
+  /** Opens the byte link; rejects with an Error whose message tells the user what to do. */
+  readonly openTransport: () => Promise<ByteTransport>;
+  readonly session?: SessionOptions;
+  /** Speed of moveTo (`M`), 0.01 deg/s (default 6000 = 60 deg/s; capped by the board's vmax). */
+  readonly moveSpeed?: number;
+  /** Time source for the streamer (ms). */
+  readonly now?: () => number;
+}
+
+const STATE: Record<StatusReport['state'], LinkState> = {
+  Idle: 'idle',
+  Run: 'moving',
+  Hold: 'hold',
+  Stop: 'stopped',
+  Alarm: 'fault',
+};
+
+/** The default limits (docs/protocol.md 5.4), used until `$L` answers. */
+const DEFAULT_LIMITS: readonly WireLimit[] = [
+  { min: 0, max: 18000, vmax: 20000 },
+  { min: -12000, max: 0, vmax: 20000 },
+  { min: 0, max: 15000, vmax: 20000 },
+];
+
+export class SerialLinkConnection implements Connection {
+  readonly kind: 'webserial' | 'virtual-arduino';
+  readonly label: string;
+  private readonly options: SerialLinkOptions;
+  private session_: ProtocolSession | null = null;
+  private phase: 'disconnected' | 'connecting' | 'ready' = 'disconnected';
+  private report: StatusReport | null = null;
+  private firmware: FirmwareInfo | null = null;
+  private message: string | null = null;
+  private localState: LinkState | null = null;
+  private limits_: WireLimit[] = DEFAULT_LIMITS.map((l) => ({ ...l }));
+  private runStop: AbortController | null = null;
+  private readonly listeners = new Set<(s: LinkStatus) => void>();
+  private readonly statusListeners = new Set<(s: StatusReport) => void>();
+  private readonly trafficListeners = new Set<(dir: 'in' | 'out', text: string) => void>();
+  private snapshot: LinkStatus | null = null;
+  private opening: Promise<void> | null = null;
+
+  constructor(options: SerialLinkOptions) {
+    this.options = options;
+    this.kind = options.kind;
+    this.label = options.label;
+  }
+
+  /** The protocol session while open (for the console and the status panel). */
+  get session(): ProtocolSession | null {
+    return this.session_;
+  }
+
+  get limits(): readonly WireLimit[] {
+    return this.limits_;
+  }
+
+  get banner(): Banner | null {
+    return this.session_?.banner ?? null;
+  }
+
+  get stats(): SessionStats | null {
+    return this.session_ ? { ...this.session_.stats } : null;
+  }
+
+  get lastReport(): StatusReport | null {
+    return this.report;
+  }
+
+  /** Every line on the wire (both ways), for the console. */
+  onTraffic(listener: (dir: 'in' | 'out', text: string) => void): () => void {
+    this.trafficListeners.add(listener);
+    return () => this.trafficListeners.delete(listener);
+  }
+
+  open(): Promise<void> {
+    if (this.phase === 'ready') return Promise.resolve();
+    if (this.opening) return this.opening;
+    this.opening = this.doOpen().finally(() => {
+      this.opening = null;
+    });
+    return this.opening;
+  }
+
+  private async doOpen(): Promise<void> {
+    this.phase = 'connecting';
+    this.message = null;
+    this.report = null;
+    this.emit();
+    let transport: ByteTransport;
+    try {
+      transport = await this.options.openTransport();
+    } catch (e) {
+      this.fail(e);
+      throw e;
+    }
+    const session = new ProtocolSession(
+      transport,
+      {
+        status: (s) => this.onReport(s),
+        alarm: (code, text) => {
+          this.message = `Alarm ${code} (${text}): the board stopped the move and holds still. Clear the fault to move again.`;
+          this.runStop?.abort(`the board raised alarm ${code} (${text}) and holds still`);
+          this.emit();
+        },
+        message: (text) => {
+          if (text.startsWith('stopped')) this.localState = 'stopped';
+        },
+        reset: () => {
+          this.message =
+            'The board reset by itself (its start-up banner arrived in the middle of the session): any move in progress was aborted and the arm holds its start pose. Check the servo power supply (a brown-out resets the board).';
+          this.runStop?.abort(
+            'the board reset in the middle of the move (its banner arrived again); the stream was aborted',
+          );
+          this.localState = null;
+          this.emit();
+          void this.fetchLimits();
+        },
+        closed: (reason) => {
+          this.runStop?.abort(`the link closed: ${reason}`);
+          this.session_ = null;
+          this.phase = 'disconnected';
+          this.report = null;
+          this.message = `Disconnected: ${reason}.`;
+          this.emit();
+        },
+        traffic: (dir, text) => {
+          for (const l of [...this.trafficListeners]) l(dir, text);
+        },
+      },
+      this.options.session,
+    );
+    this.session_ = session;
+    try {
+      const banner = await session.start();
+      this.firmware = {
+        name: banner.name,
+        version: banner.version,
+        protocol: banner.protocol,
+        capabilities: banner.capList,
+      };
+      await this.fetchLimits();
+    } catch (e) {
+      await session.close().catch(() => undefined);
+      this.session_ = null;
+      this.fail(e);
+      throw e;
+    }
+    this.phase = 'ready';
+    session.poll();
+    this.emit();
+  }
+
+  private fail(e: unknown): void {
+    this.phase = 'disconnected';
+    this.message = e instanceof Error ? e.message : String(e);
+    this.emit();
+  }
+
+  private async fetchLimits(): Promise<void> {
+    const s = this.session_;
+    if (!s) return;
+    const r = await s.send('$L').catch(() => null);
+    if (!r?.ok) return;
+    for (const d of r.data) {
+      const m = /^\[LIM:(\d) (-?\d+) (-?\d+) (\d+)\]$/.exec(d);
+      if (m) this.limits_[Number(m[1]) - 1] = { min: Number(m[2]), max: Number(m[3]), vmax: Number(m[4]) };
+    }
+  }
+
+  async close(): Promise<void> {
+    const s = this.session_;
+    this.runStop?.abort('the link was closed');
+    this.session_ = null;
+    if (s) await s.close().catch(() => undefined);
+    if (this.phase !== 'disconnected' || this.report) {
+      this.phase = 'disconnected';
+      this.report = null;
+      this.emit();
+    }
+  }
+
+  private requireSession(): ProtocolSession {
+    if (!this.session_ || this.phase !== 'ready')
+      throw new Error(`${this.label} is not connected: connect first.`);
+    return this.session_;
+  }
+
+  private async command(body: string): Promise<void> {
+    const r = await this.requireSession().send(body);
+    if (!r.ok && r.reply.kind === 'error') {
+      const msg = `The board refused “${body}”: ${r.reply.text} (error ${r.reply.code}).`;
+      this.message = msg;
+      this.emit();
+      throw new Error(msg);
+    }
+  }
+
+  async moveTo(q: JointVector): Promise<void> {
+    this.requireSession();
+    const a = jointsToWire(q);
+    const bad = checkWireJoints(a, this.limits_, 'target');
+    if (bad) {
+      this.message = bad;
+      this.emit();
+      throw new Error(bad);
+    }
+    const vmax = Math.min(...this.limits_.map((l) => l.vmax));
+    const speed = Math.max(1000, Math.min(vmax, Math.round(this.options.moveSpeed ?? 6000)));
+    await this.command(`M ${a[0]} ${a[1]} ${a[2]} ${speed}`);
+  }
+
+  async setPen(pen: PenState): Promise<void> {
+    await this.command(pen === 'down' ? 'D' : 'U');
+  }
+
+  async run(plan: MotionPlan, options: RunOptions = {}): Promise<RunResult> {
+    const session = this.session_;
+    if (!session || this.phase !== 'ready')
+      return {
+        completed: false,
+        reason: `${this.label} is not connected`,
+        stats: { linesSent: 0, rejected: 0, resent: 0 },
+      };
+    this.runStop?.abort('replaced by a new move');
+    const stop = new AbortController();
+    this.runStop = stop;
+    this.localState = 'moving';
+    this.message = null;
+    this.emit();
+    const ctx = {
+      session,
+      limits: this.limits_,
+      queueSize: Number(session.banner?.caps['queue']) || 32,
+      onStatus: (l: (s: StatusReport) => void) => {
+        this.statusListeners.add(l);
+        return () => this.statusListeners.delete(l);
+      },
+      stop: stop.signal,
+      ...(this.options.now ? { now: this.options.now } : {}),
+    };
+    try {
+      const result = await streamPlan(ctx, plan, options);
+      if (!result.completed && result.reason && !this.message) {
+        this.message = `The move did not finish: ${result.reason}.`;
+      }
+      return result;
+    } finally {
+      if (this.runStop === stop) this.runStop = null;
+      if (this.localState === 'moving') this.localState = null;
+      this.emit();
+    }
+  }
+
+  stop(): void {
+    const s = this.session_;
+    if (!s) return;
+    s.realtime('^');
+    this.runStop?.abort('stopped (e-stop)');
+    this.localState = 'stopped';
+    this.message = 'E-stop: the arm holds still until the fault is cleared.';
+    this.emit();
+  }
+
+  hold(): void {
+    this.session_?.realtime('!');
+  }
+
+  resume(): void {
+    this.session_?.realtime('~');
+  }
+
+  async clearFault(): Promise<void> {
+    await this.command('$X');
+    this.localState = null;
+    this.message = null;
+    this.emit();
+  }
+
+  /** A raw line from the console: sent numbered like any other; its reply lines come back. */
+  readonly raw = async (line: string): Promise<readonly string[]> => {
+    const text = line.trim();
+    if (!text) throw new Error('Type a command first (for example $I, or M 9000 -9000 9000).');
+    if (/^n\d/i.test(text) || text.includes('*'))
+      throw new Error(
+        'Type the command without a line number or checksum: the link adds “N<n>” and “*<crc>” itself.',
+      );
+    if (text.length > 64)
+      throw new Error(
+        `That line is ${text.length} characters; the board takes at most 64 before the link’s N/CRC framing.`,
+      );
+    if (/[^\x20-\x7e]/.test(text)) throw new Error('Only printable ASCII characters can be sent.');
+    const r = await this.requireSession().send(text);
+    const reply =
+      r.reply.kind === 'ok'
+        ? `ok${r.reply.q !== null ? ` Q${r.reply.q}` : ''}${r.reply.r !== null ? ` R${r.reply.r}` : ''}`
+        : `error:${r.reply.code} ${r.reply.text}`;
+    if (text.toUpperCase() === '$X' && r.ok) {
+      this.localState = null;
+      this.emit();
+    }
+    return [...r.data, reply];
+  };
+
+  status(): LinkStatus {
+    if (!this.snapshot) {
+      const rep = this.report;
+      let state: LinkState = this.phase === 'ready' ? (rep ? STATE[rep.state] : 'idle') : this.phase;
+      if (this.phase === 'ready' && this.localState && (state === 'idle' || state === 'moving'))
+        state = this.localState;
+      this.snapshot = {
+        state,
+        commanded: rep && this.phase === 'ready' ? jointsFromWire(rep.c) : null,
+        measured: rep && this.phase === 'ready' ? jointsFromWire(rep.f) : null,
+        pen: rep?.pen === 1 ? 'down' : 'up',
+        queueFree: rep && this.phase === 'ready' ? rep.q : null,
+        firmware: this.phase === 'disconnected' ? null : this.firmware,
+        message: this.message,
+      };
+    }
+    return this.snapshot;
+  }
+
+  subscribe(listener: (status: LinkStatus) => void): () => void {
+    this.listeners.add(listener);
+    return () => {
+      this.listeners.delete(listener);
+    };
+  }
+
+  private onReport(s: StatusReport): void {
+    this.report = s;
+    // The firmware's word wins once it has caught up with what the host did.
+    if (this.localState === 'stopped' && s.state === 'Stop') this.localState = null;
+    if (this.localState === 'moving' && s.state !== 'Idle') this.localState = null;
+    if (s.state === 'Alarm' && !this.message)
+      this.message = `Alarm ${s.alarm}: the board holds still. Clear the fault to move again.`;
+    for (const l of [...this.statusListeners]) l(s);
+    this.emit();
+  }
+
+  private emit(): void {
+    this.snapshot = null;
+    const s = this.status();
+    for (const l of [...this.listeners]) l(s);
+  }
+}
+
+export { LinkError };

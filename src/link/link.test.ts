@@ -1,0 +1,378 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import type { MotionPlan } from '../connection/types';
+import { fakeLink, type FakeLink, type FakeLinkOptions } from './fake-link';
+import { createFakeFirmware } from './fake-firmware';
+import { SerialLinkConnection } from './connection';
+import { ProtocolSession } from './session';
+import { TransportEvents, asciiBytes } from './transport';
+import { LineSplitter } from './lines';
+import { crc16, frameLine, hex4, parseReply } from './wire';
+import { centidegToRad, radToCentideg } from './units';
+
+const clock = {
+  now: () => Date.now(),
+  setTimeout: (f: () => void, ms: number) => setTimeout(f, ms),
+  clearTimeout: (h: unknown) => clearTimeout(h as never),
+};
+const D = Math.PI / 180;
+
+beforeEach(() => {
+  vi.useFakeTimers({ now: 1_000_000 });
+});
+afterEach(() => {
+  vi.useRealTimers();
+});
+
+function connection(link: FakeLink): SerialLinkConnection {
+  return new SerialLinkConnection({
+    kind: 'webserial',
+    label: 'Test board',
+    openTransport: async () => link.transport,
+    session: { clock },
+    now: () => Date.now(),
+  });
+}
+
+async function opened(options: FakeLinkOptions = {}) {
+  const link = fakeLink(options);
+  const c = connection(link);
+  const p = c.open();
+  await vi.advanceTimersByTimeAsync((options.bannerDelayMs ?? 300) + 100);
+  await p;
+  return { link, c };
+}
+
+/** A plan from home, sweeping every joint, at period ms. */
+function sweep(n: number, periodS = 0.02): MotionPlan {
+  const setpoints = Array.from({ length: n }, (_, i) => {
+    const u = Math.sin((Math.PI * i) / (n - 1)) ** 2;
+    return {
+      q: [(90 + 30 * u) * D, (-90 + 20 * u) * D, (90 - 25 * u) * D] as const,
+      pen: (i > n / 2 ? 'down' : 'up') as 'up' | 'down',
+    };
+  });
+  return { periodS, setpoints };
+}
+
+const wireOf = (plan: MotionPlan) =>
+  plan.setpoints.map((s) => [...s.q.map(radToCentideg), s.pen === 'down' ? 1 : 0]);
+
+describe('wire codec (local adapter)', () => {
+  it('CRC-16/CCITT-FALSE check value and framing', () => {
+    expect(hex4(crc16('123456789'))).toBe('29B1');
+    const f = frameLine(12, 'S 9000 -4500 3000 1');
+    expect(f).toMatch(/^N12 S 9000 -4500 3000 1\*[0-9A-F]{4}$/);
+    expect(f.endsWith(hex4(crc16('N12 S 9000 -4500 3000 1')))).toBe(true);
+  });
+  it('parses replies and drops lines with a bad CRC', () => {
+    const line = (b: string) => `${b}*${hex4(crc16(b))}`;
+    expect(parseReply(line('ok N12 Q27 R98'))).toEqual({ kind: 'ok', n: 12, q: 27, r: 98 });
+    expect(parseReply(line('error:24 N57 joint 2 angle -13000 outside -12000..0'))).toMatchObject({
+      kind: 'error',
+      code: 24,
+      n: 57,
+      resend: false,
+    });
+    expect(parseReply(line('error:1 N4 bad checksum'))).toMatchObject({ code: 1, resend: true });
+    expect(
+      parseReply(line('<Run|C:9000,-4500,3000|F:8990,-4512,2995|P:1|Q:20|R:96|N:58|E:1|A:0>')),
+    ).toMatchObject({
+      kind: 'status',
+      state: 'Run',
+      c: [9000, -4500, 3000],
+      f: [8990, -4512, 2995],
+      pen: 1,
+      q: 20,
+      r: 96,
+      next: 58,
+    });
+    expect(parseReply('ok N12 Q27 R98*0000').kind).toBe('corrupt');
+    expect(parseReply('ok N12 Q27 R98').kind).toBe('corrupt');
+  });
+  it('splits lines across chunks, drops empty lines and cuts runaway input', () => {
+    const got: string[] = [];
+    const s = new LineSplitter((l) => got.push(l), 10);
+    s.push(asciiBytes('ok N1'));
+    s.push(asciiBytes(' Q3\r\n\nnext\n'));
+    s.push(asciiBytes('x'.repeat(25)));
+    expect(got).toEqual(['ok N1 Q3', 'next', 'x'.repeat(11), 'x'.repeat(11)]);
+  });
+  it('converts radians to 0.01 degree and back', () => {
+    expect(radToCentideg(Math.PI / 2)).toBe(9000);
+    expect(radToCentideg(-45.5 * D)).toBe(-4550);
+    expect(centidegToRad(9000)).toBeCloseTo(Math.PI / 2, 12);
+  });
+});
+
+describe('opening the session', () => {
+  it('waits for a delayed banner, then starts numbering with N0 $I and fetches the limits', async () => {
+    const link = fakeLink({ bannerDelayMs: 1500 });
+    const c = connection(link);
+    let done = false;
+    const p = c.open().then(() => (done = true));
+    await vi.advanceTimersByTimeAsync(1400);
+    expect(done).toBe(false);
+    expect(c.status().state).toBe('connecting');
+    expect(link.written()).toBe(''); // nothing before the banner
+    await vi.advanceTimersByTimeAsync(300);
+    await p;
+    expect(c.status().state).toBe('idle');
+    expect(c.status().firmware).toMatchObject({ name: 'Arm3R', version: '0.1.0', protocol: 1 });
+    expect(link.writtenLines().slice(0, 2)).toEqual([frameLine(0, '$I'), frameLine(1, '$L')]);
+    expect(c.limits[1]).toEqual({ min: -12000, max: 0, vmax: 20000 });
+  });
+
+  it('fails with a clear message when no banner comes, after asking once with $I', async () => {
+    const events = new TransportEvents();
+    const written: string[] = [];
+    const c = new SerialLinkConnection({
+      kind: 'webserial',
+      label: 'Test board',
+      session: { clock },
+      openTransport: async () => ({
+        write: async (b) => void written.push(String.fromCharCode(...b)),
+        onData: (l) => events.onData(l),
+        onClose: (l) => events.onClose(l),
+        close: async () => events.emitClose(null),
+      }),
+    });
+    const p = c.open();
+    const err = p.catch((e: Error) => e);
+    events.emitData(asciiBytes('hello from a sketch\n'));
+    await vi.advanceTimersByTimeAsync(4100);
+    const e = await err;
+    expect(e).toBeInstanceOf(Error);
+    expect((e as Error).message).toMatch(/did not announce itself within 4\.0 s/);
+    expect((e as Error).message).toMatch(/hello from a sketch/);
+    expect(written.join('')).toBe('\n$I\n');
+    expect(c.status().state).toBe('disconnected');
+    expect(c.status().message).toMatch(/Arm3R firmware/);
+  });
+
+  it('refuses a different protocol version', async () => {
+    const events = new TransportEvents();
+    const s = new ProtocolSession(
+      {
+        write: async () => undefined,
+        onData: (l) => events.onData(l),
+        onClose: (l) => events.onClose(l),
+        close: async () => undefined,
+      },
+      {},
+      { clock },
+    );
+    const p = s.start().catch((e: Error) => e.message);
+    const b = 'Arm3R 0.9.0 proto:2 caps:rx=128';
+    events.emitData(asciiBytes(`${b}*${hex4(crc16(b))}\n`));
+    await vi.advanceTimersByTimeAsync(10);
+    expect(await p).toMatch(/speaking protocol 2; this page speaks protocol 1/);
+  });
+
+  it('takes a banner preceded by reset noise on its line', async () => {
+    const { link, c } = await opened({
+      bannerDelayMs: 200,
+      toHost: (l, i) => (i === 0 ? Uint8Array.from([0xf0, 0x00, ...l]) : l),
+    });
+    expect(c.status().state).toBe('idle');
+    link.stop();
+  });
+});
+
+describe('moving and streaming', () => {
+  it('moveTo sends M in 0.01 degree with the speed; out-of-limit targets send nothing', async () => {
+    const { link, c } = await opened();
+    const p = c.moveTo([90 * D, -45 * D, 30 * D]);
+    await vi.advanceTimersByTimeAsync(20);
+    await p;
+    expect(link.writtenLines()).toContain(frameLine(2, 'M 9000 -4500 3000 6000'));
+    const before = link.writtenLines().length;
+    await expect(c.moveTo([90 * D, 10 * D, 30 * D])).rejects.toThrow(
+      /joint 2 = 10\.00 deg is outside the board's limits -120\.00\.\.0\.00 deg/,
+    );
+    await expect(c.moveTo([Number.NaN, 0, 0])).rejects.toThrow(/joint 1 must be a finite angle/);
+    expect(link.writtenLines().length).toBe(before);
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(c.status().commanded![1]).toBeCloseTo(-45 * D, 6);
+    link.stop();
+  });
+
+  it('streams a trajectory with replies split, within 128 unanswered bytes, every setpoint in order', async () => {
+    const { link, c } = await opened({ chunk: 3 });
+    const plan = sweep(400, 0.01);
+    let maxUnanswered = 0;
+    const probe = setInterval(() => (maxUnanswered = Math.max(maxUnanswered, c.session!.unansweredBytes)), 1);
+    const progress: number[] = [];
+    const run = c.run(plan, { onProgress: (p) => progress.push(p.done) });
+    await vi.advanceTimersByTimeAsync(6500);
+    const r = await run;
+    clearInterval(probe);
+    expect(r).toMatchObject({ completed: true, reason: null, stats: { rejected: 0, resent: 0 } });
+    expect(r.stats.linesSent).toBe(401); // $P + 400 S
+    expect(link.fw.stats.dropped).toBe(0);
+    expect(link.fw.stats.setpoints).toEqual(wireOf(plan));
+    expect(maxUnanswered).toBeGreaterThan(64);
+    expect(maxUnanswered).toBeLessThanOrEqual(128);
+    expect(link.writtenLines()).toContain(frameLine(2, '$P 10'));
+    expect(progress[progress.length - 1]).toBe(400);
+    expect(progress.some((d) => d > 0 && d < 400)).toBe(true);
+    expect(link.fw.state().state).toBe('Idle'); // polling kept the 1 s watchdog fed for 4 s
+    link.stop();
+  });
+
+  it('a host that does not count bytes overruns the 128-byte buffer: the fake drops bytes and says error:5', async () => {
+    const sent: Uint8Array[] = [];
+    const fw = createFakeFirmware(0, (b) => sent.push(b), { bannerDelayMs: 0 });
+    fw.advance(1);
+    // Fill the queue so the next motion line waits in the receive buffer, then blast 600 bytes.
+    let text = '';
+    for (let i = 0; i < 40; i++) text += `S 9000 -9000 9000 0 1000\n`;
+    fw.receive(asciiBytes(text));
+    fw.advance(200);
+    expect(fw.stats.dropped).toBeGreaterThan(0);
+    const replies = sent.map((b) => String.fromCharCode(...b)).join('');
+    expect(replies).toMatch(/error:5 receive buffer overflow/);
+  });
+
+  it('resends a line damaged on the wire, and the lines pipelined after it', async () => {
+    let damaged = false;
+    const { link, c } = await opened({
+      toBoard: (b) => {
+        const t = String.fromCharCode(...b);
+        if (!damaged && t.startsWith('N20 ')) {
+          damaged = true;
+          const x = Uint8Array.from(b);
+          x[8] = 0x40; // '@' in the middle of an angle
+          return x;
+        }
+        return b;
+      },
+    });
+    const plan = sweep(60);
+    const run = c.run(plan);
+    await vi.advanceTimersByTimeAsync(3000);
+    const r = await run;
+    expect(damaged).toBe(true);
+    expect(r.completed).toBe(true);
+    expect(r.stats.rejected).toBeGreaterThanOrEqual(1);
+    expect(r.stats.resent).toBeGreaterThanOrEqual(1);
+    expect(link.fw.stats.setpoints).toEqual(wireOf(plan)); // none lost, none twice, in order
+    expect(link.fw.stats.received.some((l) => l.startsWith('N20 ') && l.includes('@'))).toBe(true);
+    link.stop();
+  });
+
+  it('survives a reply lost to noise (bad CRC): the next ok or a status settles it', async () => {
+    let hit = 0;
+    const { link, c } = await opened({
+      toHost: (l) => {
+        const t = String.fromCharCode(...l);
+        // Damage the ok of line 10 and the last line's ok.
+        if (/^ok N(10|62) /.test(t)) {
+          hit++;
+          const x = Uint8Array.from(l);
+          x[1] = 0x4b;
+          return x;
+        }
+        return l;
+      },
+    });
+    const plan = sweep(60);
+    const run = c.run(plan);
+    await vi.advanceTimersByTimeAsync(5000);
+    const r = await run;
+    expect(hit).toBe(2);
+    expect(r.completed).toBe(true);
+    expect(c.session!.stats.corrupt).toBeGreaterThanOrEqual(2);
+    expect(link.fw.stats.setpoints).toEqual(wireOf(plan));
+    link.stop();
+  });
+
+  it('e-stop sends \\n^ at once, ends the stream and latches until $X', async () => {
+    const { link, c } = await opened();
+    const run = c.run(sweep(200));
+    await vi.advanceTimersByTimeAsync(500);
+    c.stop();
+    expect(c.status().state).toBe('stopped');
+    await vi.advanceTimersByTimeAsync(1);
+    expect(link.written()).toContain('\n^');
+    await vi.advanceTimersByTimeAsync(300);
+    const r = await run;
+    expect(r).toMatchObject({ completed: false, reason: 'stopped (e-stop)' });
+    expect(link.fw.state().state).toBe('Stop');
+    expect(link.fw.stats.setpoints.length).toBeLessThan(200);
+    await vi.advanceTimersByTimeAsync(300);
+    expect(c.status().state).toBe('stopped');
+    const refused = c.moveTo([90 * D, -90 * D, 90 * D]).catch((e: Error) => e.message);
+    await vi.advanceTimersByTimeAsync(30);
+    expect(await refused).toMatch(/stopped, send \$X to clear \(error 25\)/);
+    const clear = c.clearFault();
+    await vi.advanceTimersByTimeAsync(300);
+    await clear;
+    expect(c.status().state).toBe('idle');
+    link.stop();
+  });
+
+  it('unplugging mid-stream ends the run and says so', async () => {
+    const { link, c } = await opened();
+    const run = c.run(sweep(200));
+    await vi.advanceTimersByTimeAsync(400);
+    link.unplug('the USB cable was unplugged');
+    const r = await run;
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(/unplugged/);
+    expect(c.status().state).toBe('disconnected');
+    expect(c.status().message).toMatch(/Disconnected: the USB cable was unplugged/);
+    await expect(c.moveTo([90 * D, -90 * D, 90 * D])).rejects.toThrow(/not connected/);
+  });
+
+  it('a board reset mid-stream (banner again) aborts the stream, tells the user and resynchronises at N0', async () => {
+    const { link, c } = await opened();
+    const run = c.run(sweep(200));
+    await vi.advanceTimersByTimeAsync(500);
+    link.reset();
+    await vi.advanceTimersByTimeAsync(600);
+    const r = await run;
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(/board reset/);
+    expect(c.status().message).toMatch(/The board reset by itself/);
+    const after = link.writtenLines();
+    expect(after).toContain(frameLine(0, '$I'));
+    const move = c.moveTo([100 * D, -90 * D, 90 * D]);
+    await vi.advanceTimersByTimeAsync(50);
+    await move;
+    expect(link.writtenLines()).toContain(frameLine(2, 'M 10000 -9000 9000 6000'));
+    link.stop();
+  });
+
+  it('a plan with a setpoint outside the limits or a bad period sends nothing', async () => {
+    const { link, c } = await opened();
+    const before = link.writtenLines().length;
+    const bad = sweep(10);
+    const r1 = await c.run({
+      ...bad,
+      setpoints: [...bad.setpoints, { q: [90 * D, 5 * D, 90 * D], pen: 'up' }],
+    });
+    expect(r1.reason).toMatch(/setpoint 10: joint 2 = 5\.00 deg is outside/);
+    const r2 = await c.run({ ...bad, periodS: 0.0125 });
+    expect(r2.reason).toMatch(/whole number of milliseconds from 5 to 1000, got 12\.5 ms/);
+    expect(link.writtenLines().length).toBe(before);
+    link.stop();
+  });
+
+  it('the console sends raw lines numbered and returns the reply lines; framing typed by hand is refused', async () => {
+    const { link, c } = await opened();
+    const p = c.raw('$L');
+    await vi.advanceTimersByTimeAsync(30);
+    expect(await p).toEqual([
+      '[LIM:1 0 18000 20000]',
+      '[LIM:2 -12000 0 20000]',
+      '[LIM:3 0 15000 20000]',
+      'ok Q32 R128',
+    ]);
+    const q = c.raw('M 30000 0 0');
+    await vi.advanceTimersByTimeAsync(30);
+    expect(await q).toEqual(['error:24 joint 1 angle 30000 outside 0..18000']);
+    await expect(c.raw('N5 $I*1234')).rejects.toThrow(/without a line number or checksum/);
+    await expect(c.raw('   ')).rejects.toThrow(/Type a command first/);
+    link.stop();
+  });
+});

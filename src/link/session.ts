@@ -1,0 +1,496 @@
+/**
+ * The protocol session: one conversation with the Arm3R firmware over a ByteTransport
+ * (docs/protocol.md). It owns the transport's only reader (a LineSplitter) and its only writer
+ * (a queue: one write at a time, in order), and implements the host's side of the rules:
+ *
+ * - **Banner**: `start()` waits for `Arm3R <version> proto:<p> caps:...` (opening resets the
+ *   board). If none comes within `bannerTimeoutMs` (a board that did not reset), it asks with
+ *   `$I` once, then fails with a message saying what was (or was not) heard. A different
+ *   protocol number is refused. Then it starts numbering with `N0 $I`.
+ * - **Lines**: every line it sends is `N<n> <body>*<crc16>`; exactly one reply each. `ok N<n>`
+ *   acknowledges n and every line before it; a command error (20+) rejects that line only.
+ * - **Flow control**: the bytes of sent-but-unanswered lines (line end included) stay within the
+ *   firmware's receive buffer (`rx=` in the banner, 128). Real-time bytes are not counted.
+ * - **Resend**: a transmission error (1..9) says which line the firmware expects; that line and
+ *   every line sent after it are resent, in order, once all of them have been answered. If a
+ *   reply is lost (its CRC failed) and the conversation stalls, a status report showing an empty
+ *   receive buffer settles it: lines below its `N:` were accepted, the rest are resent.
+ * - **Status**: `?` at `pollMs` (a few Hz) with one query outstanding; this also feeds the
+ *   firmware's 1 s watchdog during a stream.
+ * - **Reset**: a banner in mid-session (or `error:3` expecting N0 after higher numbers) means the
+ *   board reset: every queued and unanswered line fails with a LinkError('reset') and numbering
+ *   restarts with `N0 $I`.
+ */
+import type { ByteTransport } from './transport';
+import { asciiBytes } from './transport';
+import { LineSplitter } from './lines';
+import { frameLine, parseBanner, parseReply, type Banner, type Reply, type StatusReport } from './wire';
+
+export interface SessionClock {
+  now(): number;
+  setTimeout(fn: () => void, ms: number): unknown;
+  clearTimeout(handle: unknown): void;
+}
+
+export const defaultClock: SessionClock = {
+  now: () => (typeof performance !== 'undefined' ? performance.now() : Date.now()),
+  setTimeout: (fn, ms) => setTimeout(fn, ms),
+  clearTimeout: (h) => clearTimeout(h as ReturnType<typeof setTimeout>),
+};
+
+export interface SessionOptions {
+  readonly clock?: SessionClock;
+  /** Wait for the boot banner this long before asking with `$I` (default 3000 ms). */
+  readonly bannerTimeoutMs?: number;
+  /** Then wait this long for the `$I` answer (default 1000 ms). */
+  readonly probeTimeoutMs?: number;
+  /** Status poll period (default 200 ms = 5 Hz); 0 = no polling. */
+  readonly pollMs?: number;
+  /** No reply for this long with lines unanswered = stalled (default 1500 ms). */
+  readonly stallMs?: number;
+}
+
+export type LinkErrorKind = 'closed' | 'reset' | 'timeout' | 'cancelled' | 'protocol';
+
+/** A line that could not be answered: the link closed, the board reset, ... */
+export class LinkError extends Error {
+  constructor(
+    readonly kind: LinkErrorKind,
+    message: string,
+  ) {
+    super(message);
+    this.name = 'LinkError';
+  }
+}
+
+/** The answer to one line: `ok` or a command error, with the data lines printed before it. */
+export interface LineReply {
+  readonly ok: boolean;
+  /** The numbered line as sent (without line end). */
+  readonly line: string;
+  readonly reply: Extract<Reply, { kind: 'ok' } | { kind: 'error' }>;
+  /** `[...]` lines received before the reply (data and messages), without CRC. */
+  readonly data: readonly string[];
+}
+
+export interface SessionEvents {
+  status?(s: StatusReport): void;
+  message?(text: string): void;
+  alarm?(code: number, text: string): void;
+  /** The board reset mid-session (the banner was seen again). */
+  reset?(banner: Banner | null): void;
+  closed?(reason: string): void;
+  /** Every line on the wire, both ways (for a console): 'out' as sent, 'in' as received. */
+  traffic?(dir: 'in' | 'out', text: string): void;
+}
+
+export interface SessionStats {
+  /** Lines written (first sends and resends). */
+  linesSent: number;
+  /** Error replies received (transmission and command). */
+  rejected: number;
+  /** Lines written again after a transmission error or a stall. */
+  resent: number;
+  /** Received lines dropped because their CRC was wrong. */
+  corrupt: number;
+}
+
+interface Entry {
+  n: number;
+  body: string;
+  framed: string;
+  bytes: number;
+  data: string[];
+  sent: boolean;
+  resolve(r: LineReply): void;
+  reject(e: Error): void;
+}
+
+type Phase = 'new' | 'banner' | 'ready' | 'closed';
+
+export class ProtocolSession {
+  readonly stats: SessionStats = { linesSent: 0, rejected: 0, resent: 0, corrupt: 0 };
+  private readonly clock: SessionClock;
+  private readonly opts: Required<Omit<SessionOptions, 'clock'>>;
+  private readonly splitter: LineSplitter;
+  private phase: Phase = 'new';
+  private banner_: Banner | null = null;
+  private rxSize = 128;
+  private nextN = 0;
+  private waiting: Entry[] = [];
+  private inflight: Entry[] = [];
+  private inflightBytes = 0;
+  private retry: Entry[] = [];
+  private resending = false;
+  private writeChain: Promise<void> = Promise.resolve();
+  private lastReplyAt = 0;
+  private statusOutstandingSince: number | null = null;
+  private pollTimer: unknown = null;
+  private lastStatus_: StatusReport | null = null;
+  private earlyBanner: Banner | null = null;
+  private bannerWaiter: ((b: Banner | null) => void) | null = null;
+  private heard: string[] = [];
+  private readonly unsubscribe: (() => void)[] = [];
+  private closeReason: string | null = null;
+
+  constructor(
+    private readonly transport: ByteTransport,
+    private readonly events: SessionEvents = {},
+    options: SessionOptions = {},
+  ) {
+    this.clock = options.clock ?? defaultClock;
+    this.opts = {
+      bannerTimeoutMs: options.bannerTimeoutMs ?? 3000,
+      probeTimeoutMs: options.probeTimeoutMs ?? 1000,
+      pollMs: options.pollMs ?? 200,
+      stallMs: options.stallMs ?? 1500,
+    };
+    this.splitter = new LineSplitter((l) => this.onLine(l));
+    this.unsubscribe.push(transport.onData((b) => this.splitter.push(b)));
+    this.unsubscribe.push(transport.onClose((r) => this.onTransportClosed(r ?? 'the link was closed')));
+  }
+
+  get banner(): Banner | null {
+    return this.banner_;
+  }
+
+  get lastStatus(): StatusReport | null {
+    return this.lastStatus_;
+  }
+
+  get isOpen(): boolean {
+    return this.phase !== 'closed';
+  }
+
+  /** Bytes of sent lines not yet answered (for tests and the status panel). */
+  get unansweredBytes(): number {
+    return this.inflightBytes;
+  }
+
+  get queuedLines(): number {
+    return this.waiting.length + this.inflight.length + this.retry.length;
+  }
+
+  /** Waits for the banner, checks the protocol, starts numbering (`N0 $I`) and polling. */
+  async start(): Promise<Banner> {
+    if (this.phase !== 'new') throw new Error('the session was already started');
+    this.phase = 'banner';
+    let banner = await this.waitBanner(this.opts.bannerTimeoutMs);
+    if (!banner && this.phase === 'banner') {
+      // A board that did not reset on open (or a banner lost to noise): ask.
+      this.writeRaw('\n$I\n');
+      banner = await this.waitBanner(this.opts.probeTimeoutMs);
+    }
+    if (this.phase === 'closed') throw new LinkError('closed', this.closeReason ?? 'the link closed');
+    if (!banner) {
+      const total = ((this.opts.bannerTimeoutMs + this.opts.probeTimeoutMs) / 1000).toFixed(1);
+      const heard = this.heard.filter((l) => l.trim()).slice(0, 2);
+      const what = heard.length
+        ? `it sent “${heard.join(' / ').slice(0, 80)}”, which is not the Arm3R firmware (or the baud rate is not 115200)`
+        : 'nothing was received';
+      this.failAll(new LinkError('timeout', 'no banner'));
+      throw new LinkError(
+        'timeout',
+        `The board did not announce itself within ${total} s: ${what}. ` +
+          'Check that the Arm3R firmware (firmware/ in this project) is flashed and that no other program (the Arduino IDE’s Serial Monitor) holds the port, then connect again.',
+      );
+    }
+    if (banner.protocol !== 1) {
+      throw new LinkError(
+        'protocol',
+        `The board runs ${banner.name} ${banner.version} speaking protocol ${banner.protocol}; this page speaks protocol 1. ` +
+          'Flash the firmware from this project’s firmware/ folder.',
+      );
+    }
+    this.adopt(banner);
+    this.phase = 'ready';
+    await this.send('$I');
+    this.startPolling();
+    return banner;
+  }
+
+  /**
+   * Sends one command line (numbered and checksummed here) and resolves with its reply, `ok`
+   * or a command error; transmission errors are resent internally. Rejects with a LinkError when
+   * the link closes, the board resets or the line is cancelled.
+   */
+  send(body: string): Promise<LineReply> {
+    if (this.phase === 'closed')
+      return Promise.reject(new LinkError('closed', this.closeReason ?? 'the link is closed'));
+    if (/[\r\n]/.test(body)) return Promise.reject(new Error('a command line cannot contain a line end'));
+    return new Promise<LineReply>((resolve, reject) => {
+      const n = this.nextN++;
+      const framed = frameLine(n, body);
+      this.waiting.push({
+        n,
+        body,
+        framed,
+        bytes: framed.length + 1,
+        data: [],
+        sent: false,
+        resolve,
+        reject,
+      });
+      this.pump();
+    });
+  }
+
+  /** Drops lines not yet written (they reject with LinkError('cancelled')); returns how many. */
+  cancelUnsent(reason = 'cancelled'): number {
+    // Lines already numbered but never written would leave a gap: renumber what remains (nothing).
+    const dropped = this.waiting.splice(0);
+    if (dropped.length) this.nextN = dropped[0]!.n;
+    for (const e of dropped) e.reject(new LinkError('cancelled', reason));
+    return dropped.length;
+  }
+
+  /** A real-time byte: `?` status, `!` hold, `~` resume, `^` stop (sent as `\n^`). */
+  realtime(cmd: '?' | '!' | '~' | '^'): void {
+    if (this.phase === 'closed' || this.phase === 'new') return;
+    this.writeRaw(cmd === '^' ? '\n^' : cmd);
+  }
+
+  /** Asks for a status report now (unless one is outstanding). */
+  poll(): void {
+    if (this.phase !== 'ready') return;
+    const now = this.clock.now();
+    if (this.statusOutstandingSince !== null && now - this.statusOutstandingSince < 1000) return;
+    this.statusOutstandingSince = now;
+    this.writeRaw('?');
+  }
+
+  async close(): Promise<void> {
+    if (this.phase === 'closed') return;
+    this.shutdown('the link was closed');
+    await this.writeChain.catch(() => undefined);
+    await this.transport.close();
+  }
+
+  // ------------------------------------------------------------------ internals
+
+  private adopt(banner: Banner): void {
+    this.banner_ = banner;
+    const rx = Number(banner.caps['rx']);
+    if (Number.isInteger(rx) && rx >= 32) this.rxSize = rx;
+  }
+
+  private waitBanner(ms: number): Promise<Banner | null> {
+    const early = this.earlyBanner;
+    this.earlyBanner = null;
+    if (early) return Promise.resolve(early);
+    return new Promise((resolve) => {
+      const t = this.clock.setTimeout(() => {
+        this.bannerWaiter = null;
+        resolve(null);
+      }, ms);
+      this.bannerWaiter = (b) => {
+        this.clock.clearTimeout(t);
+        this.bannerWaiter = null;
+        resolve(b);
+      };
+      if (this.phase === 'closed') {
+        this.clock.clearTimeout(t);
+        resolve(null);
+      }
+    });
+  }
+
+  private writeRaw(text: string): void {
+    const bytes = asciiBytes(text);
+    this.writeChain = this.writeChain
+      .then(() => (this.phase === 'closed' ? undefined : this.transport.write(bytes)))
+      .catch((e: unknown) => {
+        this.onTransportClosed(`writing to the board failed (${e instanceof Error ? e.message : String(e)})`);
+      });
+  }
+
+  private pump(): void {
+    if (this.phase !== 'ready' || this.resending) return;
+    while (this.waiting.length) {
+      const e = this.waiting[0]!;
+      if (this.inflight.length && this.inflightBytes + e.bytes > this.rxSize) break;
+      this.waiting.shift();
+      if (e.sent) this.stats.resent++;
+      e.sent = true;
+      this.stats.linesSent++;
+      if (this.inflight.length === 0) this.lastReplyAt = this.clock.now();
+      this.inflight.push(e);
+      this.inflightBytes += e.bytes;
+      this.events.traffic?.('out', e.framed);
+      this.writeRaw(e.framed + '\n');
+    }
+  }
+
+  private take(e: Entry): void {
+    const i = this.inflight.indexOf(e);
+    if (i >= 0) {
+      this.inflight.splice(i, 1);
+      this.inflightBytes -= e.bytes;
+    }
+  }
+
+  /** Accept every unanswered line numbered below n (their replies were lost: rule 3). */
+  private acceptBelow(n: number): void {
+    while (this.inflight.length && this.inflight[0]!.n < n) {
+      const e = this.inflight[0]!;
+      this.take(e);
+      e.resolve({ ok: true, line: e.framed, reply: { kind: 'ok', n: e.n, q: null, r: null }, data: e.data });
+    }
+  }
+
+  private onLine(line: string): void {
+    let r = parseReply(line);
+    this.events.traffic?.('in', line);
+    // Bytes garbled by the reset (bootloader noise) may precede the banner on its line.
+    const at = line.indexOf('Arm3R ');
+    if (r.kind === 'corrupt' && at > 0) r = parseReply(line.slice(at));
+    if (r.kind === 'corrupt') {
+      this.stats.corrupt++;
+      if (this.phase === 'banner' || this.phase === 'new') this.heard.push(line);
+      return;
+    }
+    if (this.phase === 'banner' || this.phase === 'new') {
+      const b = r.kind === 'banner' ? r : r.kind === 'data' && r.tag === 'INFO' ? parseBanner(r.text) : null;
+      if (b) {
+        if (this.bannerWaiter) this.bannerWaiter(b);
+        else this.earlyBanner = b;
+      } else this.heard.push(line);
+      return;
+    }
+    if (this.phase !== 'ready') return;
+    switch (r.kind) {
+      case 'banner':
+        this.boardReset(r);
+        return;
+      case 'status':
+        this.statusOutstandingSince = null;
+        this.lastStatus_ = r;
+        this.checkStall(r);
+        this.events.status?.(r);
+        return;
+      case 'alarm':
+        this.events.alarm?.(r.code, r.text);
+        return;
+      case 'message':
+        this.inflight[0]?.data.push(`[MSG:${r.text}]`);
+        this.events.message?.(r.text);
+        return;
+      case 'data':
+        this.inflight[0]?.data.push(`[${r.tag}:${r.text}]`);
+        return;
+      case 'ok':
+        this.onOk(r);
+        return;
+      case 'error':
+        this.onError(r);
+        return;
+      default:
+        return;
+    }
+  }
+
+  private onOk(r: Extract<Reply, { kind: 'ok' }>): void {
+    if (r.n === null) return; // not ours: every line this session sends is numbered
+    this.lastReplyAt = this.clock.now();
+    const e = this.inflight.find((x) => x.n === r.n);
+    if (!e) return;
+    this.acceptBelow(r.n);
+    this.take(e);
+    e.resolve({ ok: true, line: e.framed, reply: r, data: e.data });
+    this.afterReply();
+  }
+
+  private onError(r: Extract<Reply, { kind: 'error' }>): void {
+    if (r.n === null) return;
+    this.lastReplyAt = this.clock.now();
+    this.stats.rejected++;
+    if (r.resend) {
+      if (r.n === 0 && this.nextN > 1 && this.inflight.every((e) => e.n > 0) && !this.resending) {
+        this.boardReset(null);
+        return;
+      }
+      this.acceptBelow(r.n);
+      const e = this.inflight[0];
+      if (!e) return;
+      // This reply answers the oldest unanswered line; it and all after it go again.
+      this.take(e);
+      this.retry.push(e);
+      this.resending = true;
+      this.afterReply();
+      return;
+    }
+    const e = this.inflight.find((x) => x.n === r.n);
+    if (!e) return;
+    this.acceptBelow(r.n);
+    this.take(e);
+    e.resolve({ ok: false, line: e.framed, reply: r, data: e.data });
+    this.afterReply();
+  }
+
+  private afterReply(): void {
+    if (this.resending && this.inflight.length === 0) {
+      this.retry.sort((a, b) => a.n - b.n);
+      this.waiting.unshift(...this.retry.splice(0));
+      this.resending = false;
+    }
+    this.pump();
+  }
+
+  /** A lost reply stalls the count; a status with an empty receive buffer settles it. */
+  private checkStall(s: StatusReport): void {
+    if (!this.inflight.length || this.clock.now() - this.lastReplyAt < this.opts.stallMs) return;
+    if (s.r < this.rxSize) return; // the firmware still holds bytes (a line waiting for the queue)
+    this.acceptBelow(s.next);
+    this.retry.push(...this.inflight.splice(0));
+    this.inflightBytes = 0;
+    this.resending = true;
+    this.lastReplyAt = this.clock.now();
+    this.afterReply();
+  }
+
+  private boardReset(banner: Banner | null): void {
+    if (banner) this.adopt(banner);
+    this.failAll(new LinkError('reset', 'the board reset'));
+    this.nextN = 0;
+    this.statusOutstandingSince = null;
+    this.events.reset?.(banner);
+    // Resynchronise: numbering starts again at N0.
+    this.send('$I').catch(() => undefined);
+  }
+
+  private failAll(err: Error): void {
+    const all = [...this.inflight, ...this.retry, ...this.waiting];
+    this.inflight = [];
+    this.retry = [];
+    this.waiting = [];
+    this.inflightBytes = 0;
+    this.resending = false;
+    for (const e of all) e.reject(err);
+  }
+
+  private startPolling(): void {
+    if (!this.opts.pollMs) return;
+    const loop = () => {
+      if (this.phase !== 'ready') return;
+      this.poll();
+      this.pollTimer = this.clock.setTimeout(loop, this.opts.pollMs);
+    };
+    loop();
+  }
+
+  private shutdown(reason: string): void {
+    if (this.phase === 'closed') return;
+    this.phase = 'closed';
+    this.closeReason = reason;
+    if (this.pollTimer !== null) this.clock.clearTimeout(this.pollTimer);
+    this.bannerWaiter?.(null);
+    for (const u of this.unsubscribe.splice(0)) u();
+    this.failAll(new LinkError('closed', reason));
+  }
+
+  private onTransportClosed(reason: string): void {
+    if (this.phase === 'closed') return;
+    this.shutdown(reason);
+    this.events.closed?.(reason);
+  }
+}

@@ -1,0 +1,190 @@
+/**
+ * The streamer: sends a MotionPlan to the firmware as timed setpoints (docs/protocol.md 5.1-5.2).
+ *
+ *   $P <period ms>                       once: the duration of every following S line
+ *   S <a1> <a2> <a3> <pen>               one per setpoint, angles in 0.01 degree
+ *
+ * The firmware's 32-slot queue does the timing: it executes one setpoint per period, and a line
+ * that finds the queue full waits unanswered, so the host simply keeps lines flowing within the
+ * session's byte count (<= 128 unanswered bytes) and at most `window` lines ahead of the replies.
+ * Every reply is handled: `ok` counts a setpoint acknowledged (its `Q` tells how many are still
+ * queued, hence how many were executed), a transmission error is resent by the session, a command
+ * error (a limit, a latched stop) ends the stream with the firmware's own words. E-stop, the abort
+ * signal, unplugging and a board reset end it too; the result says why, with the line statistics.
+ *
+ * Everything is validated before the first byte is sent: a plan with a bad period or a setpoint
+ * outside the board's limits sends nothing.
+ */
+import type { MotionPlan, RunOptions, RunResult } from '../connection/types';
+import type { LineReply, ProtocolSession } from './session';
+import { LinkError } from './session';
+import type { StatusReport } from './wire';
+import { checkWireJoints, jointsToWire, type WireLimit } from './units';
+
+export interface StreamContext {
+  readonly session: ProtocolSession;
+  readonly limits: readonly WireLimit[];
+  /** The firmware's queue size (`queue=` in the banner). */
+  readonly queueSize: number;
+  /** Subscribe to status reports; returns the unsubscribe function. */
+  readonly onStatus: (listener: (s: StatusReport) => void) => () => void;
+  /** Aborted by the connection: e-stop, close, board reset (reason as the abort reason string). */
+  readonly stop: AbortSignal;
+  /** Lines in the session beyond the last reply (default 8). */
+  readonly window?: number;
+  /** After the last ok, wait at most the plan's remaining time plus this for the queue to drain. */
+  readonly drainSlackMs?: number;
+  readonly now?: () => number;
+}
+
+export const PERIOD_MS_RANGE = [5, 1000] as const;
+
+/** The `$P` and `S` lines for a plan, or the reason it cannot be sent. */
+export function planLines(
+  plan: MotionPlan,
+  limits: readonly WireLimit[],
+): { lines: string[]; periodMs: number } | string {
+  const ms = plan.periodS * 1000;
+  const periodMs = Math.round(ms);
+  if (
+    !Number.isFinite(ms) ||
+    Math.abs(ms - periodMs) > 1e-6 ||
+    periodMs < PERIOD_MS_RANGE[0] ||
+    periodMs > PERIOD_MS_RANGE[1]
+  )
+    return `the plan's period must be a whole number of milliseconds from ${PERIOD_MS_RANGE[0]} to ${PERIOD_MS_RANGE[1]}, got ${ms} ms`;
+  if (plan.setpoints.length === 0) return 'the plan has no setpoints';
+  const lines: string[] = [];
+  for (const [i, sp] of plan.setpoints.entries()) {
+    const a = jointsToWire(sp.q);
+    const bad = checkWireJoints(a, limits, `setpoint ${i}`);
+    if (bad) return bad;
+    if (sp.pen !== 'up' && sp.pen !== 'down')
+      return `setpoint ${i}: pen must be "up" or "down", got ${String(sp.pen)}`;
+    lines.push(`S ${a[0]} ${a[1]} ${a[2]} ${sp.pen === 'down' ? 1 : 0}`);
+  }
+  return { lines, periodMs };
+}
+
+export async function streamPlan(
+  ctx: StreamContext,
+  plan: MotionPlan,
+  options: RunOptions = {},
+): Promise<RunResult> {
+  const { session } = ctx;
+  const base = { ...session.stats };
+  const stats = () => ({
+    linesSent: session.stats.linesSent - base.linesSent,
+    rejected: session.stats.rejected - base.rejected,
+    resent: session.stats.resent - base.resent,
+  });
+  const prepared = planLines(plan, ctx.limits);
+  if (typeof prepared === 'string') return { completed: false, reason: prepared, stats: stats() };
+  const { lines, periodMs } = prepared;
+  const total = lines.length;
+  const window = ctx.window ?? 8;
+  const now = ctx.now ?? (() => Date.now());
+
+  let acked = 0;
+  let queueFree = ctx.queueSize;
+  let ended: string | null = null;
+  let wake: (() => void) | null = null;
+  const poke = () => {
+    const w = wake;
+    wake = null;
+    w?.();
+  };
+  const end = (reason: string) => {
+    if (ended === null) ended = reason;
+    poke();
+  };
+  const abortReason = (s: AbortSignal) => (typeof s.reason === 'string' ? s.reason : 'cancelled');
+  const onStop = () => end(abortReason(ctx.stop));
+  const onUser = () => end('cancelled');
+  ctx.stop.addEventListener('abort', onStop);
+  options.signal?.addEventListener('abort', onUser);
+  if (ctx.stop.aborted) onStop();
+  if (options.signal?.aborted) onUser();
+  let lastStatus: StatusReport | null = null;
+  const unsubscribe = ctx.onStatus((s) => {
+    lastStatus = s;
+    if (s.state === 'Stop') end('stopped (e-stop)');
+    else if (s.state === 'Alarm') end(`the board raised alarm ${s.alarm} and holds still`);
+    poke();
+  });
+  const progress = () =>
+    options.onProgress?.({ sent: acked, done: Math.max(0, acked - (ctx.queueSize - queueFree)), total });
+  const failed = (e: unknown) => {
+    if (e instanceof LinkError) {
+      if (e.kind === 'reset')
+        end('the board reset in the middle of the move (its banner arrived again); the stream was aborted');
+      else if (e.kind === 'closed') end(`the link closed: ${e.message}`);
+      else if (e.kind !== 'cancelled') end(e.message);
+    } else end(e instanceof Error ? e.message : String(e));
+  };
+  const waitChange = () => new Promise<void>((r) => (wake = r));
+
+  try {
+    const p = await session.send(`$P ${periodMs}`).catch((e: unknown) => {
+      failed(e);
+      return null;
+    });
+    if (p && !p.ok) end(`the board refused the stream period: ${errText(p)}`);
+    let sent = 0;
+    const onReply = (i: number) => (r: LineReply) => {
+      if (r.ok) {
+        acked++;
+        if (r.reply.kind === 'ok' && r.reply.q !== null) queueFree = r.reply.q;
+        progress();
+      } else end(`setpoint ${i} was refused: ${errText(r)}`);
+      poke();
+    };
+    while (ended === null && acked < total) {
+      while (ended === null && sent < total && sent - acked < window) {
+        const i = sent++;
+        session.send(lines[i]!).then(onReply(i), (e: unknown) => {
+          failed(e);
+        });
+      }
+      if (ended === null && acked < total) await waitChange();
+    }
+    // Every setpoint is queued; wait until the firmware has executed them.
+    if (ended === null) {
+      const deadline = now() + (ctx.queueSize - queueFree + 1) * periodMs + (ctx.drainSlackMs ?? 2000);
+      const timer = setInterval(poke, 100);
+      try {
+        for (;;) {
+          const s: StatusReport | null = lastStatus;
+          if (ended !== null) break;
+          if (s && s.state === 'Idle' && s.q >= ctx.queueSize) break;
+          if (now() > deadline) {
+            end('the board did not report the move finished in time');
+            break;
+          }
+          await waitChange();
+          const st = lastStatus as StatusReport | null;
+          if (st) {
+            queueFree = st.q;
+            progress();
+          }
+        }
+      } finally {
+        clearInterval(timer);
+      }
+    }
+  } finally {
+    ctx.stop.removeEventListener('abort', onStop);
+    options.signal?.removeEventListener('abort', onUser);
+    unsubscribe();
+    if (ended !== null) session.cancelUnsent(ended);
+  }
+  if (ended === null) {
+    options.onProgress?.({ sent: total, done: total, total });
+    return { completed: true, reason: null, stats: stats() };
+  }
+  return { completed: false, reason: ended, stats: stats() };
+}
+
+function errText(r: LineReply): string {
+  return r.reply.kind === 'error' ? `error:${r.reply.code} ${r.reply.text}` : 'ok';
+}
