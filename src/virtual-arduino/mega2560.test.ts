@@ -176,10 +176,11 @@ describe('USART0 at 115200 baud', () => {
     vm.runMs(5);
     expect(lines[1]!.text).toBe('ABCDEFGHIJ');
     // The 11th echoed byte leaves when the 11th host byte has arrived (11 x 1388.9 cycles) and
-    // reaches the host one firmware character time (1360 cycles) later, plus a few us of code.
+    // reaches the host one firmware character time (1360 cycles) later, plus the RX and UDRE
+    // handlers and the main loop between them (under 25 us).
     const last = got[got.length - 1]! - t0;
     expect(last).toBeGreaterThan(11 * 1388.9 + 1360);
-    expect(last).toBeLessThan(11 * 1388.9 + 1360 + 200);
+    expect(last).toBeLessThan(11 * 1388.9 + 1360 + 400);
     expect(vm.serial.stats).toMatchObject({ queued: 11, delivered: 11, overruns: 0, droppedReceiverOff: 0 });
   });
 

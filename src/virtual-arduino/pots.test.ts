@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { buildFixture } from './fixtures/build';
-import { POT_270, attachPot, potAngleDeg, potVolts } from './pots';
+import { POT_270, attachPot, potAngleDeg, potFromCounts, potVolts } from './pots';
 import { VirtualMega } from './virtual-mega';
 
 describe('potentiometers', () => {
@@ -41,5 +41,14 @@ describe('potentiometers', () => {
     expect(Math.max(...counts.map(Math.abs))).toBeLessThanOrEqual(3);
     expect(new Set(counts.map(Math.round)).size).toBeGreaterThan(3);
     expect(() => attachPot(a, 1, () => 0)).toThrow(/A0\.\.A0/);
+  });
+});
+
+describe('potFromCounts', () => {
+  it("gives the protocol's default feedback: 102 counts at -90 deg, 921 at +90", () => {
+    const cal = potFromCounts(-90, 102, 90, 921);
+    expect((potVolts(-90, cal) / 5) * 1024).toBeCloseTo(102, 9);
+    expect((potVolts(90, cal) / 5) * 1024).toBeCloseTo(921, 9);
+    expect((potVolts(0, cal) / 5) * 1024).toBeCloseTo(511.5, 9);
   });
 });

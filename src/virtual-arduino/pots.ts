@@ -77,3 +77,21 @@ export function attachPot(
     board.analog[channel] = 0;
   };
 }
+
+/**
+ * The calibration of a pot given two points, each an angle and the ADC count it reads (10-bit,
+ * 1024 counts = Vcc): the form docs/protocol.md's `$F <j> <lo> <hi>` uses (counts at -90 and
+ * +90 degrees of servo angle).
+ */
+export function potFromCounts(
+  angleLoDeg: number,
+  countsLo: number,
+  angleHiDeg: number,
+  countsHi: number,
+): PotCalibration {
+  const degPerCount = (angleHiDeg - angleLoDeg) / (countsHi - countsLo);
+  return {
+    angleAt0VDeg: angleLoDeg - countsLo * degPerCount,
+    angleAtVccDeg: angleLoDeg + (1024 - countsLo) * degPerCount,
+  };
+}

@@ -29,6 +29,7 @@ export type LineListener = (line: string, cycle: number) => void;
 
 const UCSRA_RXC = 0x80;
 const UCSRA_U2X = 0x02;
+const UCSRB_RXEN = 0x10;
 
 export class UartBridge {
   /** Host-to-board bytes not yet on the wire. */
@@ -141,6 +142,22 @@ export class UartBridge {
       }
       return v;
     };
+    // avr8js clears a pending receive interrupt (and RXC) on any UCSR0B write that leaves RXEN0
+    // set, so a byte arriving while the firmware toggles UDRIE0 to transmit was lost. On the chip
+    // those writes do not touch RXC: put it back.
+    const rxc = (usart as unknown as { RXC: Parameters<CPU['queueInterrupt']>[0] }).RXC;
+    const ucsrb = cpu.writeHooks[megaUsart0.UCSRB]!;
+    cpu.writeHooks[megaUsart0.UCSRB] = (value, oldValue, addr, mask) => {
+      const pending = cpu.data[megaUsart0.UCSRA]! & UCSRA_RXC;
+      const r = ucsrb(value, oldValue, addr, mask);
+      if (pending && value & UCSRB_RXEN) cpu.setInterruptFlag(rxc);
+      return r;
+    };
+    // UDRE is a level, not an event: on the chip its interrupt keeps firing while UDRE0 and
+    // UDRIE0 are both set, and the flag stays set until UDR0 is written. avr8js clears the flag
+    // when the interrupt is serviced, so a UDRE handler that finds its buffer empty and turns
+    // UDRIE0 off (a common driver, ours among them) never transmits again. Make it level-triggered.
+    (usart as unknown as { UDRE: { constant?: boolean } }).UDRE.constant = true;
     this.pump();
   }
 

@@ -1,0 +1,69 @@
+/**
+ * A hobby servo (MG995-like) driven by measured pulses: the pulse width sets a target angle, the
+ * horn moves toward it at a limited speed, and a pulse-less output leaves it where it is (limp,
+ * no torque: it stays put in this model). Angles are servo angles u in degrees from the centre,
+ * as docs/protocol.md's calibration uses them: u = (width - centerUs) / usPerDeg.
+ */
+export interface ServoSpec {
+  readonly centerUs: number;
+  readonly usPerDeg: number;
+  /** Travel either side of the centre, degrees. */
+  readonly rangeDeg: number;
+  /** No-load speed, degrees per second (MG995: 60 deg in 0.2 s at 4.8 V = 300 deg/s). */
+  readonly maxSpeedDegS: number;
+  /** Pulses outside this window are ignored (a servo's receiver rejects them). */
+  readonly minUs: number;
+  readonly maxUs: number;
+}
+
+export const MG995: ServoSpec = {
+  centerUs: 1500,
+  usPerDeg: 10,
+  rangeDeg: 90,
+  maxSpeedDegS: 300,
+  minUs: 500,
+  maxUs: 2500,
+};
+
+export class Servo {
+  private angle: number;
+  private target: number;
+  private t: number;
+
+  constructor(
+    readonly spec: ServoSpec = MG995,
+    startDeg = 0,
+    startS = 0,
+  ) {
+    this.angle = startDeg;
+    this.target = startDeg;
+    this.t = startS;
+  }
+
+  /** A pulse of `widthUs` arrived at time `atS`. */
+  pulse(widthUs: number, atS: number): void {
+    this.advance(atS);
+    if (!(widthUs >= this.spec.minUs && widthUs <= this.spec.maxUs)) return;
+    const u = (widthUs - this.spec.centerUs) / this.spec.usPerDeg;
+    this.target = Math.max(-this.spec.rangeDeg, Math.min(this.spec.rangeDeg, u));
+  }
+
+  /** The horn's angle (degrees from centre) at time `atS` (not before the last call). */
+  angleAt(atS: number): number {
+    this.advance(atS);
+    return this.angle;
+  }
+
+  get targetDeg(): number {
+    return this.target;
+  }
+
+  private advance(atS: number): void {
+    const dt = atS - this.t;
+    if (dt <= 0) return;
+    this.t = atS;
+    const step = this.spec.maxSpeedDegS * dt;
+    const d = this.target - this.angle;
+    this.angle = Math.abs(d) <= step ? this.target : this.angle + Math.sign(d) * step;
+  }
+}
