@@ -176,12 +176,12 @@ export class ProtocolSession {
     if (this.phase !== 'new') throw new Error('the session was already started');
     this.phase = 'banner';
     let banner = await this.waitBanner(this.opts.bannerTimeoutMs);
-    if (!banner && this.phase === 'banner') {
+    if (!banner && !this.closedNow()) {
       // A board that did not reset on open (or a banner lost to noise): ask.
       this.writeRaw('\n$I\n');
       banner = await this.waitBanner(this.opts.probeTimeoutMs);
     }
-    if (this.phase === 'closed') throw new LinkError('closed', this.closeReason ?? 'the link closed');
+    if (this.closedNow()) throw new LinkError('closed', this.closeReason ?? 'the link closed');
     if (!banner) {
       const total = ((this.opts.bannerTimeoutMs + this.opts.probeTimeoutMs) / 1000).toFixed(1);
       const heard = this.heard.filter((l) => l.trim()).slice(0, 2);
@@ -267,6 +267,11 @@ export class ProtocolSession {
   }
 
   // ------------------------------------------------------------------ internals
+
+  /** Read through a call so TypeScript does not narrow the phase across awaits. */
+  private closedNow(): boolean {
+    return this.phase === 'closed';
+  }
 
   private adopt(banner: Banner): void {
     this.banner_ = banner;

@@ -154,7 +154,7 @@ export async function streamPlan(
       const timer = setInterval(poke, 100);
       try {
         for (;;) {
-          const s: StatusReport | null = lastStatus;
+          const s = lastStatus as StatusReport | null;
           if (ended !== null) break;
           if (s && s.state === 'Idle' && s.q >= ctx.queueSize) break;
           if (now() > deadline) {
