@@ -3,8 +3,8 @@
 #
 #   make            build build/arm3r.hex and print its flash and RAM use
 #   make test       the above, then the host tests (what `npm run test:firmware` runs)
-#   make ide-check  compile the sketch with arduino-builder, as the Arduino IDE would (needs the
-#                   Debian `arduino` package)
+#   make ide-check  compile the sketch with arduino-builder, as the Arduino IDE 1.8 would (Debian's
+#                   `arduino-builder` package; it does not need Java or the IDE)
 #   make fuzz       build the libFuzzer target and run it briefly (clang)
 #   make upload PORT=/dev/ttyACM0   flash a real board with avrdude
 #   make clean
@@ -104,17 +104,20 @@ $(BUILD)/host/tests: $(addprefix $(BUILD)/host/,$(PURE_SRC:.cpp=.o) $(TEST_SRC:.
 host-test: $(BUILD)/host/tests
 	$(BUILD)/host/tests --gtest_brief=1
 
-test: all host-test
+# The IDE check runs when arduino-builder is installed (scripts/setup.sh installs it).
+test: all host-test $(if $(shell command -v arduino-builder),ide-check)
 
-# Compile the sketch folder exactly as the Arduino IDE 1.8 would (arduino-builder, Debian's
-# `arduino` package).
+# Compile the sketch folder exactly as the Arduino IDE 1.8 would (arduino-builder, with the
+# IDE's sketch preprocessing, library detection and LTO flags of platform.txt).
 ide-check:
-	@command -v arduino-builder >/dev/null || { echo "arduino-builder not installed (apt-get install arduino)"; exit 1; }
-	@mkdir -p $(BUILD)/ide
-	arduino-builder -compile -hardware $(ARDUINO_DIR)/hardware -tools $(ARDUINO_DIR)/hardware/tools \
-	  -tools /usr/bin -libraries $(BUILD)/ide-libs -fqbn arduino:avr:mega:cpu=atmega2560 \
+	@command -v arduino-builder >/dev/null || { echo "arduino-builder not installed (apt-get install arduino-builder)"; exit 1; }
+	@mkdir -p $(BUILD)/ide $(BUILD)/ide-libs
+	@echo "  IDE  arm3r/arm3r.ino (arduino-builder, as the Arduino IDE compiles it)"
+	@arduino-builder -compile -hardware $(ARDUINO_DIR)/hardware\
+	  -hardware /usr/share/arduino-builder -tools /usr/bin -libraries $(BUILD)/ide-libs -fqbn arduino:avr:mega:cpu=atmega2560 \
 	  -prefs compiler.cpp.extra_flags=-DDECIMAL_DIG=__DECIMAL_DIG__ -build-path $(abspath $(BUILD)/ide) \
-	  -warnings default arm3r/arm3r.ino
+	  -warnings default arm3r/arm3r.ino >$(BUILD)/ide.log 2>&1; \
+	  status=$$?; grep -v -e 'twi.c' -e 'fallthrough' -e '^ *^$$' $(BUILD)/ide.log; exit $$status
 
 FUZZ_SECONDS ?= 20
 fuzz: $(BUILD)/fuzz/protocol_fuzz

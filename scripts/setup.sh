@@ -8,6 +8,18 @@ cd "$(dirname "$0")/.."
 # Debian package -> a file it installs, used to check for it without asking apt.
 declare -A SYSTEM_PACKAGES=(
   [chromium]=/usr/bin/chromium
+  # Firmware (make -C firmware test): the AVR toolchain, the Arduino core, the IDE's build tool
+  # (arduino-builder alone installs in about 25 s and needs no Java), the host tests, the fuzzer.
+  [make]=/usr/bin/make
+  [g++]=/usr/bin/g++
+  [gcc-avr]=/usr/bin/avr-gcc
+  [binutils-avr]=/usr/bin/avr-size
+  [avr-libc]=/usr/lib/avr/include/avr/io.h
+  [arduino-core-avr]=/usr/share/arduino/hardware/arduino/avr/cores/arduino/Arduino.h
+  [arduino-builder]=/usr/bin/arduino-builder
+  [libgtest-dev]=/usr/include/gtest/gtest.h
+  [clang]=/usr/bin/clang++
+  [libclang-rt-14-dev]=/usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a
 )
 
 missing=()

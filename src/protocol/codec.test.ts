@@ -1,0 +1,164 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  centidegToRad,
+  crc16,
+  encodeLine,
+  frameLine,
+  hex4,
+  move,
+  parseLine,
+  parseReply,
+  radToCentideg,
+  setpoint,
+  withCrc,
+  type Centideg3,
+  type WireCommand,
+} from './index';
+
+const angle = fc.integer({ min: -18000, max: 18000 });
+const angles: fc.Arbitrary<Centideg3> = fc.tuple(angle, angle, angle);
+const lineNumber = fc.integer({ min: 0, max: 999_999_999 });
+const command: fc.Arbitrary<WireCommand> = fc.oneof(
+  fc
+    .tuple(angles, fc.boolean(), fc.option(fc.integer({ min: 1, max: 60000 }), { nil: undefined }))
+    .map(([a, p, ms]) => setpoint(a, p, ms)),
+  fc
+    .tuple(angles, fc.option(fc.integer({ min: 1000, max: 60000 }), { nil: undefined }))
+    .map(([a, s]) => move(a, s)),
+);
+
+/** Bitwise reference CRC over bytes, written independently of crc.ts (MSB first, poly 0x1021). */
+function referenceCrc(bytes: readonly number[]): number {
+  let reg = 0xffff;
+  for (const byte of bytes) {
+    for (let bit = 7; bit >= 0; bit--) {
+      const top = ((reg >> 15) ^ (byte >> bit)) & 1;
+      reg = ((reg << 1) & 0xffff) ^ (top ? 0x1021 : 0);
+    }
+  }
+  return reg;
+}
+
+describe('crc16', () => {
+  it('matches a bit-by-bit reference on any ASCII text', () => {
+    fc.assert(
+      fc.property(
+        fc.string({ unit: fc.integer({ min: 0, max: 127 }).map((c) => String.fromCharCode(c)) }),
+        (s) => {
+          expect(crc16(s)).toBe(referenceCrc([...s].map((c) => c.charCodeAt(0))));
+        },
+      ),
+    );
+  });
+});
+
+describe('command lines', () => {
+  it('encode then parse gives the same command, number and bytes', () => {
+    fc.assert(
+      fc.property(command, lineNumber, (c, n) => {
+        const line = encodeLine(c, n);
+        const p = parseLine(line);
+        expect(p.ok).toBe(true);
+        if (!p.ok) return;
+        expect(p.n).toBe(n);
+        expect(p.checked).toBe(true);
+        expect(p.command).toEqual(c);
+        expect(encodeLine(p.command, p.n)).toBe(line);
+      }),
+    );
+  });
+
+  it('every single-character change of a numbered line is rejected', () => {
+    const printable = fc.integer({ min: 0x20, max: 0x7e }).map((c) => String.fromCharCode(c));
+    fc.assert(
+      fc.property(command, lineNumber, fc.nat(), printable, (c, n, at, ch) => {
+        const line = encodeLine(c, n);
+        const i = at % line.length;
+        fc.pre(line[i] !== ch);
+        const damaged = line.slice(0, i) + ch + line.slice(i + 1);
+        expect(parseLine(damaged).ok).toBe(false);
+      }),
+    );
+  });
+
+  it('a numbered line split in two by a stray line end is rejected in both halves', () => {
+    fc.assert(
+      fc.property(command, lineNumber, fc.nat(), (c, n, at) => {
+        const line = encodeLine(c, n);
+        const i = 1 + (at % (line.length - 1));
+        expect(parseLine(line.slice(0, i)).ok).toBe(false);
+        expect(parseLine(line.slice(i)).ok).toBe(false);
+      }),
+    );
+  });
+
+  it('parseLine never throws, whatever arrives', () => {
+    fc.assert(
+      fc.property(fc.string({ maxLength: 120 }), (s) => {
+        const p = parseLine(s);
+        if (p.ok) expect(p.command.args.length).toBeLessThanOrEqual(8);
+        else expect(p.code).toBeGreaterThan(0);
+      }),
+    );
+  });
+
+  it('rejects values that are not wire integers, saying what is allowed', () => {
+    expect(() => setpoint([9000.5, 0, 0], false)).toThrow(/angle 1 \(0.01 deg\) must be an integer/);
+    expect(() => setpoint([0, 0, 0], true, 0)).toThrow(/ms must be an integer in 1..60000, got 0/);
+    expect(() => move([0, Number.NaN, 0])).toThrow(/angle 2/);
+    expect(() => frameLine(-1, 'U')).toThrow(/line number must be an integer in 0..999999999/);
+  });
+});
+
+describe('replies', () => {
+  it('parseReply never throws and needs a valid CRC', () => {
+    fc.assert(
+      fc.property(fc.string({ maxLength: 120 }), (s) => {
+        const r = parseReply(s);
+        const framed = parseReply(withCrc(s.replaceAll('\n', '')));
+        expect(r.kind === 'corrupt' || s.includes('*')).toBe(true);
+        expect(framed.kind).not.toBe('corrupt');
+      }),
+    );
+  });
+
+  it('reads an ok whatever its numbers', () => {
+    fc.assert(
+      fc.property(fc.option(lineNumber, { nil: null }), fc.nat(32), fc.nat(128), (n, q, r) => {
+        const text = `ok${n === null ? '' : ` N${n}`} Q${q} R${r}`;
+        expect(parseReply(withCrc(text))).toEqual({ kind: 'ok', n, q, r });
+      }),
+    );
+  });
+
+  it('any single-character change of a reply makes it corrupt', () => {
+    const printable = fc.integer({ min: 0x20, max: 0x7e }).map((c) => String.fromCharCode(c));
+    fc.assert(
+      fc.property(angles, fc.nat(), printable, (c, at, ch) => {
+        const line = withCrc(`<Run|C:${c.join(',')}|F:${c.join(',')}|P:0|Q:3|R:100|N:7|E:1|A:0>`);
+        const i = at % line.length;
+        fc.pre(line[i] !== ch);
+        expect(parseReply(line.slice(0, i) + ch + line.slice(i + 1)).kind).toBe('corrupt');
+      }),
+    );
+  });
+
+  it('ignores a trailing CR', () => {
+    expect(parseReply(`${withCrc('ok Q32 R128')}\r`)).toEqual({ kind: 'ok', n: null, q: 32, r: 128 });
+    expect(hex4(0x1a)).toBe('001A');
+  });
+});
+
+describe('units', () => {
+  it('radians to 0.01 degree and back is within half a unit', () => {
+    fc.assert(
+      fc.property(fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), (rad) => {
+        const cd = radToCentideg(rad);
+        expect(Number.isInteger(cd)).toBe(true);
+        expect(Math.abs(centidegToRad(cd) - rad)).toBeLessThanOrEqual((0.5 * Math.PI) / 18000 + 1e-12);
+      }),
+    );
+    expect(Object.is(radToCentideg(-1e-9), 0)).toBe(true);
+  });
+});

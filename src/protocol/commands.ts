@@ -1,0 +1,192 @@
+/**
+ * Commands the host sends (docs/protocol.md section 5): building them, framing them with a line
+ * number and CRC (section 2), and parsing a received line exactly as the firmware does
+ * (firmware/arm3r/frame.cpp and command.cpp), for test doubles and consoles.
+ *
+ * Units on the wire: angles in 0.01 degree (integers), speeds in 0.01 degree/s, times in ms,
+ * pulses in microseconds.
+ */
+import { ERROR, LINE_MAX, LINE_NUMBER_MAX } from './constants';
+import { crc16, hex4 } from './crc';
+
+export type CommandWord =
+  'S' | 'M' | 'U' | 'D' | '$' | '$P' | '$E' | '$X' | '$I' | '$C' | '$T' | '$F' | '$L' | '$S' | '$R';
+
+/** A command as it is on the wire: its word and integer fields. */
+export interface WireCommand {
+  readonly word: CommandWord;
+  readonly args: readonly number[];
+}
+
+/** Allowed field counts per word (the firmware's table). */
+const FIELD_COUNTS: Readonly<Record<CommandWord, readonly number[]>> = {
+  S: [4, 5],
+  M: [3, 4],
+  U: [0],
+  D: [0],
+  $: [0],
+  $P: [0, 1],
+  $E: [1],
+  $X: [0],
+  $I: [0],
+  $C: [0, 4, 5],
+  $T: [8],
+  $F: [3],
+  $L: [0, 4],
+  $S: [0],
+  $R: [0],
+};
+
+const WORDS = Object.keys(FIELD_COUNTS) as CommandWord[];
+
+/** Largest magnitude of a field: nine digits, so it fits the firmware's int32. */
+export const FIELD_MAX = 999_999_999;
+
+/** Angles of the three joints in 0.01 degree. */
+export type Centideg3 = readonly [number, number, number];
+
+function checkInt(name: string, v: number, lo = -FIELD_MAX, hi = FIELD_MAX): number {
+  if (!Number.isInteger(v) || v < lo || v > hi)
+    throw new RangeError(`${name} must be an integer in ${lo}..${hi}, got ${String(v)}`);
+  return v;
+}
+
+const angles3 = (a: Centideg3): number[] => a.map((v, i) => checkInt(`angle ${i + 1} (0.01 deg)`, v));
+
+/** `S a1 a2 a3 pen [ms]`: a timed setpoint; without ms it lasts the stream period (`$P`). */
+export function setpoint(angles: Centideg3, pen: 0 | 1 | boolean, ms?: number): WireCommand {
+  const args = [...angles3(angles), pen === true || pen === 1 ? 1 : 0];
+  if (ms !== undefined) args.push(checkInt('ms', ms, 1, 60000));
+  return { word: 'S', args };
+}
+
+/** `M a1 a2 a3 [speed]`: move now, slew-limited, speed in 0.01 deg/s. */
+export function move(angles: Centideg3, speed?: number): WireCommand {
+  const args = angles3(angles);
+  if (speed !== undefined) args.push(checkInt('speed (0.01 deg/s)', speed, 1000, 60000));
+  return { word: 'M', args };
+}
+
+export const penUp = (): WireCommand => ({ word: 'U', args: [] });
+export const penDown = (): WireCommand => ({ word: 'D', args: [] });
+export const help = (): WireCommand => ({ word: '$', args: [] });
+/** `$P ms` sets the stream period; `$P` alone asks for it. */
+export const period = (ms?: number): WireCommand => ({
+  word: '$P',
+  args: ms === undefined ? [] : [checkInt('period (ms)', ms, 5, 1000)],
+});
+export const enable = (on: boolean): WireCommand => ({ word: '$E', args: [on ? 1 : 0] });
+export const clearFault = (): WireCommand => ({ word: '$X', args: [] });
+export const info = (): WireCommand => ({ word: '$I', args: [] });
+export const getCalibration = (): WireCommand => ({ word: '$C', args: [] });
+export const getLimits = (): WireCommand => ({ word: '$L', args: [] });
+export const save = (): WireCommand => ({ word: '$S', args: [] });
+export const restoreDefaults = (): WireCommand => ({ word: '$R', args: [] });
+
+/** Output calibration of a joint (1..3); see docs/protocol.md 5.4 for the formula. */
+export interface JointCalibration {
+  /** Joint angle at the servo's centre, 0.01 deg. */
+  readonly offset: number;
+  readonly dir: 1 | -1;
+  /** 0.01 us per degree. */
+  readonly uspd: number;
+  /** Pulse at the centre, us. */
+  readonly center: number;
+}
+
+export const setJointCalibration = (joint: 1 | 2 | 3, c: JointCalibration): WireCommand => ({
+  word: '$C',
+  args: [joint, checkInt('offset', c.offset), c.dir, checkInt('uspd', c.uspd), checkInt('center', c.center)],
+});
+export const setPenCalibration = (upUs: number, downUs: number, settleMs: number): WireCommand => ({
+  word: '$C',
+  args: [4, checkInt('up (us)', upUs), checkInt('down (us)', downUs), checkInt('settle (ms)', settleMs)],
+});
+/** Correction table (us) at servo angles -90, -60, ..., 90 degrees: seven values. */
+export function setCorrection(joint: 1 | 2 | 3, table: readonly number[]): WireCommand {
+  if (table.length !== 7) throw new RangeError(`the correction table needs 7 values, got ${table.length}`);
+  return { word: '$T', args: [joint, ...table.map((v, i) => checkInt(`correction ${i + 1} (us)`, v))] };
+}
+export const setFeedback = (joint: 1 | 2 | 3, lo: number, hi: number): WireCommand => ({
+  word: '$F',
+  args: [joint, checkInt('lo (ADC counts)', lo, 0, 1023), checkInt('hi (ADC counts)', hi, 0, 1023)],
+});
+export const setLimits = (joint: 1 | 2 | 3, min: number, max: number, vmax: number): WireCommand => ({
+  word: '$L',
+  args: [joint, checkInt('min', min), checkInt('max', max), checkInt('vmax', vmax)],
+});
+
+/** The command's text: `S 9000 -4500 3000 1`. */
+export function commandBody(c: WireCommand): string {
+  return [c.word, ...c.args.map((a) => String(a))].join(' ');
+}
+
+/** `N<n> <body>*<crc>`, without the line end. */
+export function frameLine(n: number, body: string): string {
+  checkInt('line number', n, 0, LINE_NUMBER_MAX);
+  const head = `N${n} ${body}`;
+  return `${head}*${hex4(crc16(head))}`;
+}
+
+/** The line to send for a command: numbered and checked when n is given, plain otherwise. */
+export function encodeLine(c: WireCommand, n?: number | null): string {
+  const body = commandBody(c);
+  return n === undefined || n === null ? body : frameLine(n, body);
+}
+
+export type ParsedLine =
+  | { readonly ok: true; readonly n: number | null; readonly checked: boolean; readonly command: WireCommand }
+  | { readonly ok: false; readonly code: number };
+
+const HEX4 = /^[0-9A-F]{4}$/;
+
+/**
+ * Parses a received line (no line end) as the firmware does: characters and length (its line
+ * assembler), checksum, line number and command syntax (the word and the number of fields).
+ * Value ranges and sequencing are not checked here.
+ */
+export function parseLine(line: string): ParsedLine {
+  const fail = (code: number): ParsedLine => ({ ok: false, code });
+  // What the firmware's line assembler rejects before parsing.
+  for (let i = 0; i < line.length; i++) {
+    const b = line.charCodeAt(i);
+    if (b < 0x20 || b > 0x7e) return fail(ERROR.badChar);
+  }
+  if (line.length > LINE_MAX) return fail(ERROR.tooLong);
+  const numbered = line.length >= 2 && (line[0] === 'N' || line[0] === 'n') && /[0-9]/.test(line[1]!);
+  let text = line;
+  let checked = false;
+  const star = line.indexOf('*');
+  if (star >= 0) {
+    const crc = line.slice(star + 1);
+    if (crc.length !== 4 || !HEX4.test(crc)) return fail(ERROR.noChecksum);
+    if (hex4(crc16(line.slice(0, star))) !== crc) return fail(ERROR.checksum);
+    checked = true;
+    text = line.slice(0, star);
+  } else if (numbered) {
+    return fail(ERROR.noChecksum);
+  }
+  let body = text;
+  let n: number | null = null;
+  if (numbered) {
+    const m = /^[Nn]([0-9]+)( +)/.exec(text);
+    if (!m || m[1]!.length > 9) return fail(ERROR.number);
+    n = Number(m[1]);
+    body = text.slice(m[0].length);
+  }
+  const tokens = body.split(' ').filter((t) => t.length > 0);
+  const word = (tokens[0] ?? '').toUpperCase();
+  if (word.length === 0 || word.length > 2 || !WORDS.includes(word as CommandWord))
+    return fail(ERROR.unknown);
+  const fields = tokens.slice(1);
+  const args: number[] = [];
+  for (const f of fields) {
+    if (args.length >= 8) return fail(ERROR.fields);
+    const m = /^([-+]?)([0-9]{1,9})$/.exec(f);
+    if (!m) return fail(ERROR.number);
+    const v = Number(m[2]);
+    args.push(m[1] === '-' ? (v === 0 ? 0 : -v) : v);
+  }
+  if (!FIELD_COUNTS[word as CommandWord].includes(args.length)) return fail(ERROR.fields);
+  return { ok: true, n, checked, command: { word: word as CommandWord, args } };
+}

@@ -1,0 +1,55 @@
+/**
+ * Protocol constants (docs/protocol.md), the same numbers as firmware/arm3r/config.h and error.h.
+ */
+
+/** The protocol version this codec speaks; the banner's `proto:` must equal it. */
+export const PROTOCOL_VERSION = 1;
+export const FIRMWARE_NAME = 'Arm3R';
+
+/** Bytes of the firmware's receive buffer: unanswered line bytes the host may have outstanding. */
+export const RX_BUFFER_BYTES = 128;
+/** Longest line the firmware accepts, without its line end. */
+export const LINE_MAX = 80;
+/** Setpoint queue slots. */
+export const QUEUE_SLOTS = 32;
+/** Servo frame (interpolation step), ms. */
+export const FRAME_MS = 20;
+/** Host silence during a stream that latches ALARM:1, ms. */
+export const WATCHDOG_MS = 1000;
+/** Largest line number. */
+export const LINE_NUMBER_MAX = 999_999_999;
+
+/** Single-byte real-time commands (section 4): send them between whole lines. */
+export const REALTIME = {
+  status: '?',
+  hold: '!',
+  resume: '~',
+  stop: '^',
+} as const;
+export type RealtimeByte = (typeof REALTIME)[keyof typeof REALTIME];
+
+/** Error codes (section 3.3). 1..9 are transmission errors (resend), 20+ command errors (final). */
+export const ERROR = {
+  checksum: 1,
+  noChecksum: 2,
+  sequence: 3,
+  tooLong: 4,
+  overflow: 5,
+  badChar: 6,
+  unknown: 20,
+  number: 21,
+  fields: 22,
+  range: 23,
+  limit: 24,
+  stopped: 25,
+  alarm: 26,
+  busy: 27,
+  servosOff: 28,
+  eeprom: 29,
+} as const;
+
+/** Transmission errors (1..9) mean "resend from N"; command errors (20 and up) are final. */
+export const isResendCode = (code: number): boolean => code >= 1 && code <= 9;
+
+/** Alarm codes (section 3.5). */
+export const ALARM = { hostSilent: 1 } as const;

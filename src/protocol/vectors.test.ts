@@ -1,0 +1,110 @@
+/**
+ * The shared vectors (firmware/test/vectors.txt), TypeScript side: the same file the firmware's
+ * C++ tests read, so both codecs agree byte for byte.
+ */
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { crc16, encodeLine, hex4, parseLine, parseReply, type ParsedLine, type Reply } from './index';
+
+interface Vector {
+  readonly kind: string;
+  readonly fields: readonly string[];
+  readonly line: number;
+}
+
+const path = fileURLToPath(new URL('../../firmware/test/vectors.txt', import.meta.url));
+const vectors: Vector[] = readFileSync(path, 'ascii')
+  .split('\n')
+  .map((text, i) => ({ text, line: i + 1 }))
+  .filter(({ text }) => text.length > 0 && !text.startsWith('#'))
+  .map(({ text, line }) => {
+    const [kind, ...fields] = text.split('\t');
+    return { kind: kind!, fields, line };
+  });
+
+const of = (kind: string): Vector[] => vectors.filter((v) => v.kind === kind);
+
+/** The canonical parse of the vectors file: "n=12 S 9000 -4500 3000 1" or "error=21". */
+function canonicalParse(p: ParsedLine): string {
+  if (!p.ok) return `error=${p.code}`;
+  return [`n=${p.n ?? '-'}`, p.command.word, ...p.command.args.map(String)].join(' ');
+}
+
+/** The canonical reply of the vectors file (see its header). */
+function canonicalReply(r: Reply): string {
+  switch (r.kind) {
+    case 'banner':
+      return `banner name=${r.name} version=${r.version} proto=${r.protocol} caps=${r.capList.join(',')}`;
+    case 'ok':
+      return `ok n=${r.n ?? '-'} q=${r.q} r=${r.r}`;
+    case 'error':
+      return `error code=${r.code} n=${r.n ?? '-'} class=${r.resend ? 'resend' : 'command'} text=${r.text}`;
+    case 'status':
+      return (
+        `status state=${r.state} c=${r.c.join(',')} f=${r.f.join(',')} p=${r.pen} q=${r.q} r=${r.r} ` +
+        `n=${r.next} e=${r.enabled ? 1 : 0} a=${r.alarm}`
+      );
+    case 'alarm':
+      return `alarm code=${r.code} text=${r.text}`;
+    case 'message':
+      return `msg text=${r.text}`;
+    case 'data':
+      return `data tag=${r.tag} text=${r.text}`;
+    case 'corrupt':
+    case 'unknown':
+      return 'invalid';
+  }
+}
+
+describe('shared protocol vectors', () => {
+  it('has every kind of record', () => {
+    expect(of('crc').length).toBeGreaterThanOrEqual(3);
+    expect(of('encode').length + of('parse').length).toBeGreaterThanOrEqual(40);
+    expect(of('<').length).toBeGreaterThanOrEqual(80);
+  });
+
+  it.each(of('crc').map((v) => [v.line, v.fields[0]!, v.fields[1]!] as const))(
+    'line %i: crc16(%j) = %s',
+    (_line, text, want) => {
+      expect(hex4(crc16(text))).toBe(want);
+    },
+  );
+
+  it.each([...of('parse'), ...of('encode')].map((v) => [v.line, v.fields[0]!, v.fields[1]!] as const))(
+    'line %i: parses %j as %s',
+    (_line, raw, want) => {
+      expect(canonicalParse(parseLine(raw))).toBe(want);
+    },
+  );
+
+  it.each(of('encode').map((v) => [v.line, v.fields[0]!] as const))(
+    'line %i: encodes %j byte for byte',
+    (_line, raw) => {
+      const p = parseLine(raw);
+      if (!p.ok) throw new Error(`vector does not parse: error ${p.code}`);
+      expect(encodeLine(p.command, p.n)).toBe(raw);
+    },
+  );
+
+  it.each([...of('reply'), ...of('<')].map((v) => [v.line, v.fields[0]!, v.fields[1]!] as const))(
+    'line %i: reads %j',
+    (_line, raw, want) => {
+      expect(canonicalReply(parseReply(raw))).toBe(want);
+    },
+  );
+
+  it('session lines the host sends parse the same as the firmware took them', () => {
+    // Every '>' line of a session either parses or is one of the damaged lines the session
+    // expects an error for; a parse result must encode back to the same bytes when canonical.
+    let parsed = 0;
+    for (const v of of('>')) {
+      const p = parseLine(v.fields[0]!);
+      if (p.ok && p.n !== null) {
+        expect(encodeLine(p.command, p.n), `line ${v.line}`).toBe(v.fields[0]);
+        parsed++;
+      }
+    }
+    expect(parsed).toBeGreaterThan(20);
+  });
+});
