@@ -12,7 +12,8 @@ export {
   defaultMove,
   presetIdOf,
   readSettingsDocument,
-  toDocument,
+  readArmDocument,
+  toDocument as settingsToDocument,
 } from './schema';
 export type {
   Elbow,

@@ -314,6 +314,19 @@ export function buildCustomArm(f: CustomArmFields, path: string, problems: Probl
   return v.arm;
 }
 
+/**
+ * Checks an arm given in the document form (`{ "preset": id }` or a custom arm in cm and degrees),
+ * e.g. from the page's custom-arm fields. Never throws.
+ */
+export function readArmDocument(
+  raw: unknown,
+  path = 'arm',
+): { ok: true; preset: PresetId | null; arm: ArmModel } | { ok: false; errors: string[] } {
+  const problems = new Problems();
+  const r = readArm(raw, path, problems);
+  return r && problems.ok ? { ok: true, ...r } : { ok: false, errors: problems.list };
+}
+
 function readArm(
   raw: unknown,
   path: string,

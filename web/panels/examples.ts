@@ -1,0 +1,246 @@
+/**
+ * Paper examples panel: one click reproduces each of the paper's figures.
+ *
+ * - Figs 6-9 (profiles): drawn here, position / velocity / acceleration against time in the
+ *   paper's abstract units (not degrees), with the numbers a student reads off each curve.
+ * - Figs 10, 11, 13 (poses): the arm is driven to the figure's joint angles.
+ * - Figs 14-15 (moves): the arm goes home, then plays the planned move to the goal; the page's
+ *   plots show it.
+ * The data is src/examples; text is set with textContent only.
+ */
+import uPlot from 'uplot';
+import { toDeg, type JointVector } from '../../src/arm';
+import { planJointMove } from '../../src/app/plan';
+import {
+  EXAMPLES,
+  exampleSettings,
+  profileCurves,
+  type Example,
+  type MoveExample,
+  type PoseExample,
+  type ProfileExample,
+} from '../../src/examples';
+import { forward, solve } from '../../src/kinematics';
+import type { App } from '../state/app';
+import { registerPanel } from '../state/panels';
+import { fixed, h } from './dom';
+import { applySettings } from './settings';
+
+const CURVE_COLORS = ['#2563eb', '#dc2626', '#059669'];
+
+const jointsText = (q: readonly number[]) => q.map((v, j) => `θ${j + 1} = ${fixed(toDeg(v), 1)}°`).join(', ');
+const penText = (x: number, y: number, phi: number) =>
+  `x = ${fixed(x, 2)} cm, y = ${fixed(y, 2)} cm, φ = ${fixed(toDeg(phi), 1)}°`;
+
+/** A small number for the abstract-unit read-outs: 4 significant digits. */
+const sig = (v: number) => (Math.abs(v) < 1e-12 ? '0' : String(+v.toPrecision(4)));
+
+function profileView(ex: ProfileExample, width: number): HTMLElement {
+  const curves = profileCurves(ex);
+  const box = h('div', { class: 'example-profile', id: 'example-profile' });
+  const kinds = [
+    { key: 'q', title: 'Position' },
+    { key: 'qd', title: 'Velocity (per s)' },
+    { key: 'qdd', title: 'Acceleration (per s²)' },
+  ] as const;
+  for (const k of kinds) {
+    const fig = h('figure', {
+      class: 'example-plot',
+      'data-kind': k.key,
+      'aria-label': `${k.title} against time for ${ex.figure}`,
+    });
+    box.append(fig);
+    const data: uPlot.AlignedData = [curves[0]!.traj.t, ...curves.map((c) => c.traj[k.key])];
+    new uPlot(
+      {
+        width,
+        height: 120,
+        title: k.title,
+        legend: { show: true, live: false },
+        cursor: { show: false },
+        scales: { x: { time: false } },
+        axes: [
+          { label: 't (s)', labelSize: 14, size: 30, font: '11px system-ui', labelFont: '11px system-ui' },
+          { size: 52, font: '11px system-ui' },
+        ],
+        series: [
+          { label: 't (s)' },
+          ...curves.map((c, i) => ({ label: c.label, stroke: CURVE_COLORS[i], width: 2 })),
+        ],
+      },
+      data,
+      fig,
+    );
+  }
+  const table = h(
+    'table',
+    { class: 'example-facts', id: 'example-facts' },
+    h(
+      'thead',
+      {},
+      h(
+        'tr',
+        {},
+        h('th', { scope: 'col' }, 'curve'),
+        ...curves.map((c) => h('th', { scope: 'col' }, c.label)),
+      ),
+    ),
+  );
+  const rows: [string, (i: number) => string][] = [
+    ['start velocity', (i) => sig(curves[i]!.facts.startVelocity)],
+    [
+      'peak velocity',
+      (i) => `${sig(curves[i]!.facts.peakVelocity)} at t = ${sig(curves[i]!.facts.peakVelocityAt)} s`,
+    ],
+    ['peak acceleration', (i) => sig(curves[i]!.facts.peakAcceleration)],
+    ['highest position', (i) => sig(curves[i]!.facts.maxPosition)],
+    ['end position', (i) => sig(curves[i]!.facts.endPosition)],
+  ];
+  if (ex.profile === 'lspb') {
+    rows.push(['cruise velocity V', (i) => sig(curves[i]!.facts.cruiseVelocity ?? NaN)]);
+    rows.push(['blend time tb', (i) => `${sig(curves[i]!.facts.blendTime ?? NaN)} s`]);
+  }
+  const body = h('tbody');
+  for (const [label, cell] of rows)
+    body.append(h('tr', {}, h('th', { scope: 'row' }, label), ...curves.map((_, i) => h('td', {}, cell(i)))));
+  table.append(body);
+  box.append(
+    table,
+    h('p', { class: 'msg msg-note' }, 'Abstract units, as the paper: positions from q0 = 0 to qf = 1.'),
+  );
+  return box;
+}
+
+/** Drive the arm to joint angles q with a planned joint move and wait until it is there. */
+async function driveTo(app: App, q: JointVector): Promise<void> {
+  const s = app.state;
+  if (q.every((v, j) => Math.abs(v - s.q[j]!) < 1e-4)) return;
+  const r = planJointMove(s.arm, s.q, q, { ...s.settings, profile: 'quintic', duration: 'auto' });
+  if (!r.ok) throw new Error(r.message);
+  app.setPlan(r.move);
+  await app.play();
+}
+
+function examplesPanel(app: App): HTMLElement {
+  const root = h('div', { class: 'examples' });
+  root.append(
+    h('p', { class: 'msg msg-note' }, 'One click reproduces a figure of the paper, to compare with it.'),
+  );
+  const list = h('div', { class: 'example-list', role: 'group', 'aria-label': 'Paper figures' });
+  const view = h('section', { class: 'example-view', id: 'example-view', 'aria-live': 'polite' });
+  root.append(list, view);
+  const buttons: HTMLButtonElement[] = [];
+  let busy = false;
+  /** The read-out of where the arm is now, kept live after a pose or move example. */
+  let live: HTMLElement | null = null;
+  const showNow = () => {
+    if (!live || !live.isConnected) return;
+    const q = app.state.q;
+    const p = forward(app.state.arm, q);
+    live.textContent = `Now: ${jointsText(q)}; pen ${penText(p.x, p.y, p.phi)}`;
+  };
+  app.store.subscribe((s, prev) => {
+    if (s.q !== prev.q) showNow();
+  });
+
+  for (const ex of EXAMPLES) {
+    const b = h(
+      'button',
+      { type: 'button', class: 'example-button', 'data-example': ex.id, id: `example-${ex.id}` },
+      h('span', { class: 'example-fig' }, ex.figure.replace('Figure', 'Fig.')),
+      h('span', {}, ex.title),
+    );
+    b.addEventListener('click', () => {
+      void load(ex);
+    });
+    buttons.push(b);
+    list.append(b);
+  }
+
+  function header(ex: Example): HTMLElement[] {
+    return [
+      h('h3', {}, `${ex.figure}: ${ex.title}`),
+      h('p', { class: 'example-caption' }, `Paper: “${ex.caption}”`),
+      h('p', { class: 'msg msg-note' }, ex.note),
+    ];
+  }
+
+  async function load(ex: Example): Promise<void> {
+    if (busy) return;
+    for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.example === ex.id));
+    view.dataset.example = ex.id;
+    view.dataset.state = 'loading';
+    live = null;
+    if (ex.kind === 'profile') {
+      view.replaceChildren(...header(ex));
+      view.append(profileView(ex, Math.max(240, Math.min(320, view.clientWidth || 300))));
+      view.dataset.state = 'done';
+      return;
+    }
+    busy = true;
+    for (const b of buttons) b.disabled = true;
+    const status = h('p', { class: 'readout', id: 'example-status', role: 'status' }, 'Moving…');
+    const expected = h('p', { class: 'readout', id: 'example-expected' });
+    const got = h('p', { class: 'readout', id: 'example-readout' });
+    view.replaceChildren(
+      ...header(ex),
+      h('p', { class: 'msg' }, `Arm: ${ex.arm.name}`),
+      expected,
+      status,
+      got,
+    );
+    try {
+      if (ex.kind === 'pose') await loadPose(ex, expected);
+      else await loadMove(ex, expected, status);
+      status.textContent = 'Done: the arm is there.';
+      live = got;
+      showNow();
+      view.dataset.state = 'done';
+    } catch (e) {
+      status.textContent = `Could not load: ${e instanceof Error ? e.message : String(e)}`;
+      status.className = 'msg msg-bad';
+      view.dataset.state = 'error';
+    } finally {
+      busy = false;
+      for (const b of buttons) b.disabled = false;
+    }
+  }
+
+  async function loadPose(ex: PoseExample, expected: HTMLElement): Promise<void> {
+    const p = forward(ex.arm, ex.q);
+    expected.textContent = `Figure: ${jointsText(ex.q)}; pen ${penText(p.x, p.y, p.phi)}`;
+    if (app.state.arm !== ex.arm) app.setArm(ex.arm);
+    await driveTo(app, ex.q);
+    app.setTarget(p, { preview: false });
+  }
+
+  async function loadMove(ex: MoveExample, expected: HTMLElement, status: HTMLElement): Promise<void> {
+    const ik = solve(ex.arm, ex.move.target, {
+      current: ex.move.start ?? ex.arm.home,
+      prefer: ex.move.elbow,
+    });
+    const t = ex.move.target;
+    expected.textContent = `Goal: pen ${penText(t.x, t.y, t.phi)}${ik.ok ? `; IK (elbow ${ik.solution.elbow}): ${jointsText(ik.q)}` : ''}`;
+    if (app.state.arm !== ex.arm) app.setArm(ex.arm);
+    if (ex.move.start) {
+      status.textContent = 'Going home first…';
+      await driveTo(app, ex.move.start);
+    }
+    await applySettings(app, exampleSettings(ex), false);
+    status.textContent = `Moving to the goal (${ex.move.duration === 'auto' ? 'fastest' : `${ex.move.duration} s`} ${ex.move.profile})…`;
+    const r = await app.go();
+    if (!r.ok) throw new Error(r.message);
+  }
+
+  return root;
+}
+
+registerPanel((app) =>
+  app.mountPanel({
+    id: 'examples',
+    title: 'Paper examples',
+    body: examplesPanel(app),
+    order: 40,
+    open: false,
+  }),
+);
