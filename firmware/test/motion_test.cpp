@@ -1,0 +1,222 @@
+// Motion and protocol behaviour: the queue, interpolation on time, clamps, hold/stop, watchdog,
+// flow control and sequencing.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "crc16.h"
+#include "motion.h"
+#include "session.h"
+
+static Settings defaults() {
+  Settings s;
+  settings_defaults(&s);
+  return s;
+}
+
+static Setpoint sp(int16_t a, int16_t b, int16_t c, uint16_t ms, uint8_t flags = SP_STREAM) {
+  Setpoint p;
+  p.a[0] = a;
+  p.a[1] = b;
+  p.a[2] = c;
+  p.ms = ms;
+  p.flags = flags;
+  return p;
+}
+
+TEST(Motion, InterpolatesLinearlyOnTime) {
+  Settings s = defaults();
+  Motion m;
+  int32_t start[3] = {9000, -9000, 9000};
+  m.init(start);
+  ASSERT_TRUE(m.push(sp(10000, -9500, 9000, 200)));  // 10 frames
+  for (int f = 1; f <= 10; f++) {
+    m.frame(ARM3R_FRAME_MS, s);
+    EXPECT_NEAR(m.commanded()[0], 9000 + 1000 * f / 10, 1) << "frame " << f;
+    EXPECT_NEAR(m.commanded()[1], -9000 - 500 * f / 10, 1) << "frame " << f;
+  }
+  EXPECT_EQ(m.commanded()[0], 10000);
+  EXPECT_TRUE(m.idle());
+  EXPECT_FALSE(m.streaming());
+}
+
+TEST(Motion, SetpointsShorterThanAFrameAreSampledInOrder) {
+  Settings s = defaults();
+  Motion m;
+  int32_t start[3] = {9000, -9000, 9000};
+  m.init(start);
+  for (int i = 1; i <= 10; i++) ASSERT_TRUE(m.push(sp((int16_t)(9000 + 10 * i), -9000, 9000, 10)));
+  // Each 20 ms frame passes two 10 ms setpoints.
+  for (int f = 1; f <= 5; f++) {
+    m.frame(ARM3R_FRAME_MS, s);
+    EXPECT_EQ(m.commanded()[0], 9000 + 20 * f);
+  }
+  EXPECT_EQ(m.free_slots(), ARM3R_QUEUE);
+}
+
+TEST(Motion, SlewRateIsClampedWhateverIsQueued) {
+  Settings s = defaults();  // vmax 20000 (0.01 deg/s): 400 per 20 ms frame
+  Motion m;
+  int32_t start[3] = {0, -9000, 9000};
+  m.init(start);
+  m.push(sp(18000, -9000, 9000, 1));  // 180 degrees in 1 ms
+  int32_t prev = 0;
+  for (int f = 0; f < 50; f++) {
+    m.frame(ARM3R_FRAME_MS, s);
+    EXPECT_LE(m.commanded()[0] - prev, 400);
+    prev = m.commanded()[0];
+  }
+  EXPECT_EQ(m.commanded()[0], 18000);  // 45 frames, then holds
+}
+
+TEST(Motion, LimitsClampTheTargetAndAStartOutsideRampsIn) {
+  Settings s = defaults();
+  s.joint[0].max = 10000;  // limits narrowed after a target was queued
+  Motion m;
+  int32_t start[3] = {9000, 500, 9000};  // joint 2 measured 5 degrees beyond its max of 0
+  m.init(start);
+  m.push(sp(12000, -9000, 9000, 100));
+  for (int f = 0; f < 40; f++) {
+    m.frame(ARM3R_FRAME_MS, s);
+    EXPECT_LE(m.commanded()[0], 10000);
+    if (f == 0) {
+      EXPECT_EQ(m.commanded()[1], 100);  // one slew step (400) toward the limit, no jump
+    }
+  }
+  EXPECT_EQ(m.commanded()[0], 10000);
+  EXPECT_EQ(m.commanded()[1], -9000);
+}
+
+TEST(Motion, HoldFreezesTheClockAndStopDropsTheQueue) {
+  Settings s = defaults();
+  Motion m;
+  int32_t start[3] = {9000, -9000, 9000};
+  m.init(start);
+  m.push(sp(10000, -9000, 9000, 200));
+  m.push(sp(11000, -9000, 9000, 200));
+  m.frame(ARM3R_FRAME_MS, s);
+  int32_t held = m.commanded()[0];
+  m.hold();
+  for (int f = 0; f < 10; f++) m.frame(ARM3R_FRAME_MS, s);
+  EXPECT_EQ(m.commanded()[0], held);
+  EXPECT_EQ(m.state(), MS_HOLD);
+  m.resume();
+  m.frame(ARM3R_FRAME_MS, s);
+  EXPECT_EQ(m.commanded()[0], held + 100);
+  m.stop();
+  EXPECT_EQ(m.free_slots(), ARM3R_QUEUE);
+  EXPECT_FALSE(m.streaming());
+  int32_t at = m.commanded()[0];
+  for (int f = 0; f < 10; f++) m.frame(ARM3R_FRAME_MS, s);
+  EXPECT_EQ(m.commanded()[0], at);
+  EXPECT_EQ(m.state(), MS_STOP);
+  m.clear();
+  for (int f = 0; f < 10; f++) m.frame(ARM3R_FRAME_MS, s);
+  EXPECT_EQ(m.commanded()[0], at);  // cleared: holds where it stopped, does not resume the stream
+  EXPECT_EQ(m.state(), MS_IDLE);
+}
+
+TEST(Motion, PenIsSetAsItsSegmentBegins) {
+  Settings s = defaults();
+  Motion m;
+  int32_t start[3] = {9000, -9000, 9000};
+  m.init(start);
+  m.push(sp(9000, -9000, 9000, 250, SP_PEN));
+  EXPECT_FALSE(m.pen());
+  m.frame(ARM3R_FRAME_MS, s);
+  EXPECT_TRUE(m.pen());
+}
+
+TEST(Motion, QueueRefusesWhenFull) {
+  Motion m;
+  int32_t start[3] = {9000, -9000, 9000};
+  m.init(start);
+  for (int i = 0; i < ARM3R_QUEUE; i++) ASSERT_TRUE(m.push(sp(9000, -9000, 9000, 20)));
+  EXPECT_FALSE(m.push(sp(9000, -9000, 9000, 20)));
+  EXPECT_EQ(m.free_slots(), 0);
+}
+
+static std::string framed(uint32_t n, const std::string &body) {
+  std::string head = "N" + std::to_string(n) + " " + body;
+  char hex[6];
+  snprintf(hex, sizeof hex, "*%04X", crc16(head.data(), head.size()));
+  return head + hex;
+}
+
+TEST(Protocol, FullQueueDelaysTheOkInsteadOfOverrunning) {
+  Rig rig;
+  rig.send(framed(0, "$P 100"));
+  for (uint32_t i = 1; i <= ARM3R_QUEUE; i++) rig.send(framed(i, "S 9000 -9000 9000 0"));
+  auto out = rig.take_output();
+  ASSERT_EQ(out.size(), (size_t)ARM3R_QUEUE + 1);
+  EXPECT_EQ(out.back().substr(0, out.back().find('*')), "ok N32 Q0 R128");
+  rig.send(framed(ARM3R_QUEUE + 1, "S 9000 -9000 9000 0"));
+  EXPECT_TRUE(rig.take_output().empty());  // waiting: no reply yet, nothing dropped
+  EXPECT_TRUE(rig.pending);
+  rig.frames(5);  // 100 ms: one setpoint done, a slot frees
+  out = rig.take_output();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].substr(0, out[0].find('*')), "ok N33 Q0 R128");
+  rig.realtime('^');  // a stop while a line waits: the line is answered, not executed
+  rig.send(framed(34, "S 9000 -9000 9000 0"));
+  out = rig.take_output();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].substr(0, out[1].find('*')), "error:25 N34 stopped, send $X to clear");
+}
+
+TEST(Protocol, N0RestartsTheSequenceAndDuplicatesAreNotExecuted) {
+  Rig rig;
+  rig.send(framed(0, "$P 100"));
+  rig.send(framed(1, "S 10000 -9000 9000 0"));
+  rig.send(framed(1, "S 10000 -9000 9000 0"));  // resent after a lost ok
+  EXPECT_EQ(rig.motion.free_slots(), ARM3R_QUEUE - 1);
+  rig.send(framed(0, "$P 100"));  // a new session
+  rig.send(framed(1, "S 10000 -9000 9000 0"));
+  EXPECT_EQ(rig.motion.free_slots(), ARM3R_QUEUE - 2);
+  EXPECT_EQ(rig.protocol.next_line(), 2u);
+}
+
+TEST(Protocol, WatchdogIsArmedByStreamsOnly) {
+  Rig rig;
+  rig.send("M 12000 -9000 9000 1000");  // 3 s move typed by a person
+  rig.take_output();
+  rig.frames(200);  // 4 s without a byte
+  EXPECT_EQ(rig.motion.alarm_code(), ALARM_NONE);
+  EXPECT_EQ(rig.motion.commanded()[0], 12000);
+  rig.send("S 12000 -9000 9000 0 3000");
+  rig.frames(49);
+  EXPECT_EQ(rig.motion.alarm_code(), ALARM_NONE);
+  rig.realtime('?');  // a status poll keeps it alive
+  rig.frames(49);
+  EXPECT_EQ(rig.motion.alarm_code(), ALARM_NONE);
+  rig.frames(1);
+  EXPECT_EQ(rig.motion.alarm_code(), ALARM_HOST_SILENT);
+  EXPECT_EQ(rig.motion.free_slots(), ARM3R_QUEUE);
+}
+
+TEST(Protocol, SaveWritesSettingsAndPose) {
+  Rig rig;
+  rig.send("$L 1 100 17000 30000");
+  rig.send("$S");
+  EXPECT_EQ(rig.hal.settings_saves, 1);
+  EXPECT_EQ(rig.hal.saved.joint[0].min, 100);
+  EXPECT_EQ(rig.hal.saved_pose[0], 9000);
+  rig.hal.save_ok = false;
+  rig.take_output();
+  rig.send("$S");
+  auto out = rig.take_output();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].substr(0, out[0].find('*')), "error:29 EEPROM write failed");
+}
+
+TEST(Protocol, MoveDurationFollowsTheSlowestJointDistance) {
+  Rig rig;
+  rig.send("M 9000 -6000 12000 2000");  // 30 deg at 20 deg/s: 1.5 s = 75 frames
+  rig.frames(37);
+  EXPECT_NEAR(rig.motion.commanded()[1], -9000 + 3000 * 740 / 1500, 2);
+  EXPECT_NEAR(rig.motion.commanded()[2], 9000 + 3000 * 740 / 1500, 2);
+  rig.frames(38);
+  EXPECT_EQ(rig.motion.commanded()[1], -6000);
+  EXPECT_TRUE(rig.motion.idle());
+}
