@@ -79,9 +79,22 @@ const step = (
 export function explainInverse(arm: ArmModel, pose: Pose, options: ExplainOptions = {}): IkExplanation {
   const result = inverse(arm, pose);
   const [a1, a2, a3] = arm.links;
+  // The paper's eqs 13-15, evaluated here; the library decides reachability and the solutions.
   const phi = wrapAngle(pose.phi);
-  const { wx, wy, r, rMin, rMax, cosTheta2Raw, cosTheta2 } = result.steps;
+  const wx = pose.x - a3 * Math.cos(phi);
+  const wy = pose.y - a3 * Math.sin(phi);
   const r2 = wx * wx + wy * wy;
+  const r = Math.sqrt(r2);
+  const rMin = Math.abs(a1 - a2);
+  const rMax = a1 + a2;
+  const cosTheta2Raw = (r2 - a1 * a1 - a2 * a2) / (2 * a1 * a2);
+  const singular = result.solutions.length === 1;
+  const cosTheta2 = singular
+    ? result.solutions[0]!.q[1] === 0 || Math.cos(result.solutions[0]!.q[1]) > 0
+      ? 1
+      : -1
+    : Math.min(1, Math.max(-1, cosTheta2Raw));
+  const sinTheta2 = singular ? 0 : Math.sqrt(Math.max(0, (1 - cosTheta2) * (1 + cosTheta2)));
   const phiNote =
     phi === pose.phi ? '' : `φ = ${degText(pose.phi)} is taken as ${degText(phi)} (the same direction)`;
 
@@ -126,14 +139,14 @@ export function explainInverse(arm: ArmModel, pose: Pose, options: ExplainOption
       !result.reachable
         ? `|c2| > 1: no real θ2, the pose cannot be reached`
         : cosTheta2 !== cosTheta2Raw
-          ? `rounding put c2 a hair past ±1; taken as ${num(cosTheta2)}`
+          ? `${singular ? 'at full stretch or fold' : 'rounding put c2 a hair past ±1'}: taken as ${num(cosTheta2)}`
           : '',
     ),
   ];
 
   const solution = chooseSolution(result, { current: options.current, prefer: options.prefer ?? 'nearest' });
   const branches = result.solutions.map((s) =>
-    explainBranch(arm, s, s === solution, { phi, wx, wy, r2, c2: cosTheta2, s2abs: result.steps.sinTheta2 }),
+    explainBranch(arm, s, s === solution, { phi, wx, wy, r2, c2: cosTheta2, s2abs: sinTheta2 }),
   );
   return {
     pose,
