@@ -146,7 +146,15 @@ export function explainInverse(arm: ArmModel, pose: Pose, options: ExplainOption
 
   const solution = chooseSolution(result, { current: options.current, prefer: options.prefer ?? 'nearest' });
   const branches = result.solutions.map((s) =>
-    explainBranch(arm, s, s === solution, { phi, wx, wy, r2, c2: cosTheta2, s2abs: sinTheta2 }),
+    explainBranch(arm, s, s === solution, {
+      phi,
+      wx,
+      wy,
+      r2,
+      c2: cosTheta2,
+      s2abs: sinTheta2,
+      merged: singular,
+    }),
   );
   return {
     pose,
@@ -165,12 +173,14 @@ interface Shared {
   r2: number;
   c2: number;
   s2abs: number;
+  /** One solution: the pose is on a reach circle, the elbows coincide. */
+  merged: boolean;
 }
 
 function explainBranch(arm: ArmModel, sol: IkSolution, chosen: boolean, c: Shared): BranchExplanation {
   const [a1, a2] = arm.links;
   const sign = sol.elbow === 'up' ? -1 : 1;
-  const s2 = sol.singular ? 0 : sign * c.s2abs;
+  const s2 = c.merged ? 0 : sign * c.s2abs;
   const th2 = Math.atan2(s2, c.c2);
   const k = a1 + a2 * c.c2;
   // eqs 20-21; at r = 0 (only when a1 = a2) theta1 is arbitrary and atan2(0, 0) = 0 is used.
@@ -178,7 +188,7 @@ function explainBranch(arm: ArmModel, sol: IkSolution, chosen: boolean, c: Share
   const c1 = c.r2 > 0 ? (k * c.wx + a2 * s2 * c.wy) / c.r2 : 1;
   const th1 = Math.atan2(s1, c1);
   const th3 = c.phi - th1 - th2;
-  const sqrtSign = sol.singular ? '' : sign < 0 ? '−' : '+';
+  const sqrtSign = c.merged ? '' : sign < 0 ? '−' : '+';
   const steps: Step[] = [
     step(
       '16',
@@ -187,7 +197,11 @@ function explainBranch(arm: ArmModel, sol: IkSolution, chosen: boolean, c: Share
       `${sqrtSign}√(1 − ${term(c.c2, 6)}²)`,
       num(s2, 6),
       s2,
-      sol.singular ? 'singular: the arm is fully stretched or folded, both elbows coincide' : '',
+      c.merged
+        ? 'singular: the arm is fully stretched or folded, both elbows coincide'
+        : sol.singular
+          ? 'next to a singularity: the two elbows almost coincide'
+          : '',
     ),
     step('17', 'θ2', 'θ2 = atan2(s2, c2)', `atan2(${num(s2, 6)}, ${num(c.c2, 6)})`, degText(th2), th2),
     step(
@@ -268,7 +282,7 @@ function whyChosen(result: IkResult, chosen: IkSolution | null, options: Explain
   if (!result.reachable) return `No solution: ${result.reason}.`;
   if (!chosen) return `No solution within the joint limits: ${result.reason}.`;
   const sols = result.solutions;
-  if (chosen.singular)
+  if (sols.length === 1)
     return 'The pose is singular (the arm fully stretched or folded): the two elbows coincide, so there is one solution.';
   const other = sols.find((s) => s !== chosen)!;
   const prefer = options.prefer ?? 'nearest';
