@@ -121,11 +121,15 @@ ide-check:
 
 FUZZ_SECONDS ?= 20
 fuzz: $(BUILD)/fuzz/protocol_fuzz
-	$(BUILD)/fuzz/protocol_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=512 -print_final_stats=1 test/fuzz-corpus
+	@mkdir -p $(BUILD)/fuzz/corpus
+	$(BUILD)/fuzz/protocol_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=512 -print_final_stats=1 \
+	  $(BUILD)/fuzz/corpus test/fuzz-seeds
 
-$(BUILD)/fuzz/protocol_fuzz: $(PURE_SRC) test/protocol_fuzz.cpp test/fake_hal.h
+$(BUILD)/fuzz/protocol_fuzz: $(PURE_SRC) test/protocol_fuzz.cpp test/session.cpp test/session.h test/fake_hal.h
 	@mkdir -p $(dir $@)
-	clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -Iarm3r -Itest -o $@ $(PURE_SRC) test/protocol_fuzz.cpp
+	@echo "  FUZZ $@"
+	@clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+	  -Iarm3r -Itest -o $@ $(PURE_SRC) test/protocol_fuzz.cpp test/session.cpp
 
 upload: $(BUILD)/arm3r.hex
 	avrdude -p m2560 -c wiring -P $(PORT) -b 115200 -D -U flash:w:$<:i

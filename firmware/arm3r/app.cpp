@@ -26,6 +26,7 @@ static LineAssembler line;
 static bool line_pending;
 static uint8_t last_error;
 static uint16_t loop_avg_us, loop_max_us;  // average (1/16 per loop) and maximum loop time
+static bool reset_max;
 static char screen[DISPLAY_COLS * DISPLAY_ROWS];
 static uint32_t screen_ms;
 static uint16_t lcd_us;
@@ -54,6 +55,7 @@ class BoardHal : public Hal {
   void loop_stats(uint16_t *avg_us, uint16_t *max_us) override {
     *avg_us = loop_avg_us;
     *max_us = loop_max_us;
+    reset_max = true;  // the next $I reports the longest loop after this one
   }
   void last_error(uint8_t code) override { ::last_error = code; }
 };
@@ -130,7 +132,12 @@ void app_loop() {
   }
 
   uint16_t dt = (uint16_t)((uint16_t)micros() - t0);
-  if (dt > loop_max_us) loop_max_us = dt;
+  if (reset_max) {
+    reset_max = false;
+    loop_max_us = 0;
+  } else if (dt > loop_max_us) {
+    loop_max_us = dt;
+  }
   loop_avg_us = (uint16_t)(loop_avg_us + ((int16_t)(dt - loop_avg_us) >> 4));
 }
 #endif

@@ -100,11 +100,30 @@ void Writer::num(int32_t v) {
   } else {
     u = (uint32_t)v;
   }
-  do {
-    buf[n++] = (char)('0' + u % 10);
-    u /= 10;
-  } while (u);
-  while (n) ch(buf[--n]);
+  if (u > 0xFFFFu) {  // rare (line numbers past 65535): divide
+    do {
+      buf[n++] = (char)('0' + u % 10);
+      u /= 10;
+    } while (u);
+    while (n) ch(buf[--n]);
+    return;
+  }
+  // 16-bit, by subtracting powers of ten: no division, which the AVR does in software.
+  static const uint16_t POW10[4] = {10000, 1000, 100, 10};
+  uint16_t s = (uint16_t)u;
+  bool started = false;
+  for (uint8_t k = 0; k < 4; k++) {
+    char d = '0';
+    while (s >= POW10[k]) {
+      s = (uint16_t)(s - POW10[k]);
+      d++;
+    }
+    if (d != '0' || started) {
+      ch(d);
+      started = true;
+    }
+  }
+  ch((char)('0' + s));
 }
 
 void Writer::end() {

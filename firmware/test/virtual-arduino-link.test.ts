@@ -1,0 +1,111 @@
+/**
+ * The real firmware in the loop (issue 4, section 5): the ATmega2560 build of firmware/ runs in
+ * avr8js with our Mega 2560 configuration (src/virtual-arduino), the test speaks the protocol of
+ * docs/protocol.md over USART0 at 115200 baud, and measures the pulse widths on the servo pins
+ * to the CPU cycle. Expected pulses come from the protocol document's calibration formula,
+ * computed here independently of the firmware. This file: the watchdog,
+ * status polling and e-stop, and the sustained setpoint rate.
+ */
+import { parseStatus } from '../../src/virtual-arduino/firmware-host';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { buildFirmware } from '../../src/virtual-arduino/firmware-image';
+import {
+  DEFAULT_CAL,
+  boot as bootWith,
+  expectedUs,
+  settle,
+  widths,
+  type Cal,
+} from '../../src/virtual-arduino/firmware-session';
+
+let hex = '';
+const boot = (options?: Parameters<typeof bootWith>[1]) => bootWith(hex, options);
+beforeAll(() => {
+  hex = buildFirmware();
+}, 120_000);
+
+// Simulated seconds cost wall-clock ones (about a quarter, more on a busy machine).
+describe('Arm3R firmware in avr8js: the link', { timeout: 120_000 }, () => {
+  it('holds position and latches ALARM:1 when the host goes silent mid-stream, and clears with $X', () => {
+    const b = boot();
+    settle(b, [1500, 1500, 1500, 1200], 500);
+    b.host.ok('S 9000 -9000 9000 0 20');
+    const last = b.host.command('S 12000 -9000 9000 0 3000').reply;
+    // Nothing more is sent: the host has gone silent (its last byte came just before this reply).
+    const alarm = b.host.waitFor((r) => r.text.startsWith('ALARM:'), 1500);
+    expect(alarm.text).toMatch(/^ALARM:1 host silent/);
+    const silentMs = (alarm.cycle - last.cycle) / 16_000;
+    expect(silentMs).toBeGreaterThanOrEqual(995);
+    expect(silentMs).toBeLessThanOrEqual(1050);
+    // Held where it was: between the start (1500) and the target (1800), and no longer moving.
+    b.rig.vm.runMs(45);
+    const held = widths(b)[0]!;
+    expect(held).toBeGreaterThan(1550);
+    expect(held).toBeLessThan(1750);
+    b.rig.vm.runMs(200);
+    // (Edges are timed to the instruction that ends on them: +-0.25 us of jitter.)
+    expect(Math.abs(widths(b)[0]! - held)).toBeLessThanOrEqual(0.5);
+    expect(b.host.command('S 9000 -9000 9000 0').reply.text).toMatch(/^error:26 /);
+    expect(b.host.status()).toMatchObject({ state: 'Alarm', alarm: 1 });
+    const cleared = b.host.command('$X');
+    expect(cleared.reply.text).toMatch(/^ok/);
+    expect(cleared.data.map((r) => r.text)).toContain('[MSG:cleared]');
+    expect(b.host.status()).toMatchObject({ state: 'Idle', alarm: 0 });
+    expect(Math.abs(widths(b)[0]! - held)).toBeLessThanOrEqual(0.5);
+  });
+
+  it('keeps streaming while the host polls status, and stops within one frame on ^', () => {
+    const b = boot();
+    settle(b, [1500, 1500, 1500, 1200], 500);
+    b.host.ok('S 9000 -9000 9000 0 20');
+    b.host.ok('S 13000 -9000 9000 0 1600');
+    // Polls at 4 Hz keep the watchdog fed through a 1.6-second segment.
+    for (let i = 0; i < 5; i++) {
+      b.rig.vm.runMs(250);
+      expect(b.host.status().state).toBe('Run');
+    }
+    expect(b.host.replies.some((r) => r.text.startsWith('ALARM:'))).toBe(false);
+    // E-stop mid-move: every pulse after the next frame is the same.
+    b.rig.pulses.clear();
+    b.host.raw('^');
+    const stopCycle = b.rig.vm.cycles + 1389; // when the byte has arrived
+    b.host.waitFor((r) => r.text.startsWith('[MSG:stopped'), 100);
+    b.rig.vm.runMs(200);
+    const after = b.rig.pulses.history(11).filter((p) => p.riseCycle > stopCycle + 20 * 16_000);
+    expect(after.length).toBeGreaterThanOrEqual(8);
+    const aw = after.map((p) => p.widthUs);
+    expect(Math.max(...aw) - Math.min(...aw)).toBeLessThanOrEqual(0.5);
+    expect(after[0]!.widthUs).toBeLessThan(expectedUs(13000, DEFAULT_CAL[0]!) - 10);
+    expect(b.host.command('S 9000 -9000 9000 0').reply.text).toMatch(/^error:25 /);
+    expect(parseStatus(b.host.replies.filter((r) => r.text.startsWith('<')).at(-1)!.text)).not.toBeNull();
+  });
+
+  it('sustains >= 100 setpoints/s at 115200 baud with no line lost, rejected or overrun', () => {
+    const b = boot();
+    settle(b, [1500, 1500, 1500, 1200], 500);
+    b.host.ok('$P 10');
+    // 160 setpoints 10 ms apart (1.6 s of motion), a slow sine on joint 1.
+    const lines = Array.from({ length: 160 }, (_, i) => {
+      const a1 = Math.round(9000 + 1500 * Math.sin((2 * Math.PI * i) / 160));
+      return `S ${a1} -9000 9000 0`;
+    });
+    let minQ = Infinity;
+    const off = b.host.onReply((r) => {
+      const m = /^ok N\d+ Q(\d+)/.exec(r.text);
+      if (m) minQ = Math.min(minQ, Number(m[1]));
+    });
+    const res = b.host.stream(lines, 5000, 100, () => {
+      // A status poll every 250 ms, as the page does.
+      if (b.rig.vm.cycles % 4_000_000 < 1600) b.host.raw('?');
+    });
+    off();
+    expect(res.errors).toEqual([]);
+    expect(res.ok).toBe(160);
+    expect(b.rig.vm.serial.stats.overruns).toBe(0);
+    expect(b.host.badCrc).toBe(0);
+    expect(minQ).toBeLessThan(8); // the queue filled: the link ran ahead of the motion
+    // The firmware consumed them at the stream's rate: 160 setpoints in 1.6 s, so the host is never
+    // the bottleneck at 100/s; the replies kept pace.
+    expect(res.linesPerS).toBeGreaterThanOrEqual(95);
+  });
+});
