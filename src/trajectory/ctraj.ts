@@ -73,22 +73,32 @@ export function followLine(
   sd: readonly number[],
   sdd: readonly number[],
   options: FollowOptions,
-  param: 't' | 's' = 't',
 ): CartesianResult {
-  const d = [pose1.x - pose0.x, pose1.y - pose0.y, angleDiff(pose0.phi, pose1.phi)];
+  const dx = pose1.x - pose0.x,
+    dy = pose1.y - pose0.y,
+    dp = angleDiff(pose0.phi, pose1.phi);
   const n = t.length;
-  const X: number[][] = new Array(n);
-  const Xd: number[][] = new Array(n);
-  const Xdd: number[][] = new Array(n);
-  for (let k = 0; k < n; k++) {
+  const X = new Float64Array(3 * n);
+  const Xd = new Float64Array(3 * n);
+  const Xdd = new Float64Array(3 * n);
+  for (let k = 0, i = 0; k < n; k++, i += 3) {
     const sk = s[k]!,
       sdk = sd[k]!,
       sddk = sdd[k]!;
-    X[k] = [pose0.x + sk * d[0]!, pose0.y + sk * d[1]!, pose0.phi + sk * d[2]!];
-    Xd[k] = [sdk * d[0]!, sdk * d[1]!, sdk * d[2]!];
-    Xdd[k] = [sddk * d[0]!, sddk * d[1]!, sddk * d[2]!];
+    X[i] = pose0.x + sk * dx;
+    X[i + 1] = pose0.y + sk * dy;
+    X[i + 2] = pose0.phi + sk * dp;
+    Xd[i] = sdk * dx;
+    Xd[i + 1] = sdk * dy;
+    Xd[i + 2] = sdk * dp;
+    Xdd[i] = sddk * dx;
+    Xdd[i + 1] = sddk * dy;
+    Xdd[i + 2] = sddk * dp;
   }
   // The end pose exactly when s ends at 1 (p0 + (p1 - p0) can differ from p1 by an ulp).
-  if (s[n - 1] === 1) X[n - 1] = [pose1.x, pose1.y, pose0.phi + d[2]!];
-  return followCartesian(arm, t, X, Xd, Xdd, 'ctraj', options, param);
+  if (s[n - 1] === 1) {
+    X[3 * n - 3] = pose1.x;
+    X[3 * n - 2] = pose1.y;
+  }
+  return followCartesian(arm, t, X, Xd, Xdd, 'ctraj', options);
 }

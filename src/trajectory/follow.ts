@@ -11,7 +11,6 @@ import {
   ikCore,
   inverse,
   IK_SCRATCH_LENGTH,
-  SINGULAR_TOL,
   type Elbow,
   type IkSolution,
 } from '../kinematics';
@@ -58,7 +57,6 @@ export type CartesianResult =
       readonly q: number[][];
     };
 
-const scratch = new Float64Array(IK_SCRATCH_LENGTH);
 /** |sin theta2| below which the Jacobian is not inverted (qd, qdd fall back to finite differences). */
 const SINGULAR_SIN = 1e-9;
 /** A joint step is checked for a jump only when it exceeds this (radians, 1 deg). */
@@ -69,27 +67,26 @@ const fmtDeg = (rad: number) => `${+toDeg(rad).toFixed(1)} deg`;
 const where = (p: Pose) => `(${fmt1(p.x)}, ${fmt1(p.y)}) cm, phi ${fmtDeg(p.phi)}`;
 
 /**
- * Follows the Cartesian samples X[k] = (x, y, phi) with velocities Xd and accelerations Xdd (per
- * second) at times t, choosing at each sample the IK solution within limits nearest to the previous
- * sample's joints. qd and qdd are analytic, through the Jacobian of the wrist (see {@link jointRates}).
- * Stops at the first sample that is unreachable, outside the limits, or where the joints would jump.
+ * Follows the Cartesian samples (x, y, phi) = X[3k .. 3k+2] with velocities Xd and accelerations
+ * Xdd (per second, same flat layout) at times t, choosing at each sample the IK solution within
+ * limits nearest to the previous sample's joints. qd and qdd are analytic, through the Jacobian of
+ * the wrist (see {@link jointRates}). Stops at the first sample that is unreachable, outside the
+ * limits, or where the joints would jump.
  * @internal
  */
 export function followCartesian(
   arm: ArmModel,
   t: readonly number[],
-  X: readonly (readonly number[])[],
-  Xd: readonly (readonly number[])[],
-  Xdd: readonly (readonly number[])[],
+  X: ArrayLike<number>,
+  Xd: ArrayLike<number>,
+  Xdd: ArrayLike<number>,
   source: string,
   options: FollowOptions,
-  /** How a sample's position is named in messages: by its time, or by the path parameter s. */
-  param: 't' | 's' = 't',
 ): CartesianResult {
   ensureArm(arm);
   const n = t.length;
   const poses: Pose[] = new Array(n);
-  for (let k = 0; k < n; k++) poses[k] = { x: X[k]![0]!, y: X[k]![1]!, phi: X[k]![2]! };
+  for (let k = 0; k < n; k++) poses[k] = { x: X[3 * k]!, y: X[3 * k + 1]!, phi: X[3 * k + 2]! };
 
   const q: number[][] = [];
   const qd: number[][] = [];
@@ -100,9 +97,7 @@ export function followCartesian(
     sample: k,
     t: t[k]!,
     kind,
-    reason:
-      `${param === 't' ? `sample ${k} of ${n} (t = ${+t[k]!.toFixed(4)} s,` : `the line (at s = ${+t[k]!.toFixed(4)} of the way,`}` +
-      ` pen at ${where(poses[k]!)}) ${why}`,
+    reason: `sample ${k} of ${n} (t = ${+t[k]!.toFixed(4)} s, pen at ${where(poses[k]!)}) ${why}`,
     poses,
     q,
   });
@@ -120,72 +115,82 @@ export function followCartesian(
       `is the start and ${first.reason ?? 'has no solution'}`,
     );
   }
-  let prev: number[] = [start.q[0], start.q[1], start.q[2]];
+  let p0 = start.q[0],
+    p1 = start.q[1],
+    p2 = start.q[2];
   let prevElbow: Elbow = start.elbow;
+  const s = scratch;
 
   for (let k = 0; k < n; k++) {
-    let cur: number[];
-    let elbow: Elbow;
-    if (k === 0) {
-      cur = prev;
-      elbow = prevElbow;
-    } else {
-      const p = poses[k]!;
-      const code = ikCore(arm, p.x, p.y, p.phi, SINGULAR_TOL, scratch);
-      if (code < 0) {
-        return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, p).reason}`);
+    let c0 = p0,
+      c1 = p1,
+      c2 = p2;
+    let elbow = prevElbow;
+    if (k > 0) {
+      // ikCore: both branches fitted into the joint ranges, no allocation (see kinematics/inverse.ts).
+      const code = ikCore(arm, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, s);
+      if (code < 0) return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, poses[k]!).reason}`);
+      const upOk = s[6] === 0 && s[7] === 0 && s[8] === 0;
+      const downOk = s[9] === 0 && s[10] === 0 && s[11] === 0;
+      if (!upOk && !downOk) {
+        return fail(k, 'limit', `breaks a joint limit: ${limitText(arm, poses[k]!, prevElbow)}`);
       }
-      const upOk = scratch[6] === 0 && scratch[7] === 0 && scratch[8] === 0;
-      const downOk = scratch[9] === 0 && scratch[10] === 0 && scratch[11] === 0;
-      const dUp = upOk ? dist2(scratch, 0, prev) : Infinity;
-      const dDown = downOk && code === 2 ? dist2(scratch, 3, prev) : Infinity;
-      if (!upOk && !(downOk && code === 2) && !(code === 1 && downOk)) {
-        return fail(k, 'limit', `breaks a joint limit: ${limitText(arm, p, prevElbow)}`);
+      // The solution within limits nearest the previous sample (plain differences: the values are
+      // fitted into the joint ranges, which the servos cannot wrap past).
+      let o = downOk ? 3 : 0;
+      if (code === 2 && upOk && downOk) {
+        const du = sq(s[0]! - p0) + sq(s[1]! - p1) + sq(s[2]! - p2);
+        const dd = sq(s[3]! - p0) + sq(s[4]! - p1) + sq(s[5]! - p2);
+        o = du <= dd ? 0 : 3;
       }
-      const useUp = code === 2 ? dUp <= dDown : false;
-      const o = useUp ? 0 : 3;
-      cur = [scratch[o]!, scratch[o + 1]!, scratch[o + 2]!];
-      elbow = code === 1 ? prevElbow : useUp ? 'up' : 'down';
+      c0 = s[o]!;
+      c1 = s[o + 1]!;
+      c2 = s[o + 2]!;
+      elbow = code === 1 ? prevElbow : o === 0 ? 'up' : 'down';
     }
-    const rates = jointRates(arm, cur, X[k]!, Xd[k]!, Xdd[k]!);
-    if (rates === null) singular.push(k);
-    const rd = rates ? rates[0] : [NaN, NaN, NaN];
-    const rdd = rates ? rates[1] : [NaN, NaN, NaN];
+    const cur = [c0, c1, c2];
+    const rd = [0, 0, 0];
+    const rdd = [0, 0, 0];
+    if (!jointRates(arm, cur, X, Xd, Xdd, 3 * k, rd, rdd)) {
+      singular.push(k);
+      rd[0] = rd[1] = rd[2] = NaN;
+    }
     if (k > 0) {
       // A jump: a joint step the joint velocities do not account for (trapezoid rule over the step).
       const dt = t[k]! - t[k - 1]!;
       const vPrev = qd[k - 1]!;
       for (let j = 0; j < 3; j++) {
-        const step = cur[j]! - prev[j]!;
+        const step = cur[j]! - (j === 0 ? p0 : j === 1 ? p1 : p2);
         if (Math.abs(step) <= JUMP_MIN_STEP) continue;
         const predicted = ((vPrev[j]! + rd[j]!) / 2) * dt;
-        const unexplained = Math.abs(step - predicted);
-        if (!(unexplained <= 0.5 * Math.abs(step))) {
-          if (!Number.isFinite(predicted) && Math.abs(step) < 0.2) continue; // at a singular sample
-          const branch =
-            elbow !== prevElbow
-              ? ` and the elbow would switch from ${prevElbow} to ${elbow} (${limitText(arm, poses[k]!, prevElbow)})`
-              : '';
-          return fail(
-            k,
-            'jump',
-            `would make the joints jump: theta${j + 1} from ${fmtDeg(prev[j]!)} to ${fmtDeg(cur[j]!)} ` +
-              `in ${+(dt * 1000).toFixed(1)} ms${branch}; the line passes a singularity or the edge of the limits`,
-          );
-        }
+        if (Math.abs(step - predicted) <= 0.5 * Math.abs(step)) continue;
+        if (!Number.isFinite(predicted) && Math.abs(step) < 0.2) continue; // next to a singular sample
+        const prevQ = j === 0 ? p0 : j === 1 ? p1 : p2;
+        const branch =
+          elbow !== prevElbow
+            ? ` and the elbow would switch from ${prevElbow} to ${elbow} (${limitText(arm, poses[k]!, prevElbow)})`
+            : '';
+        return fail(
+          k,
+          'jump',
+          `would make the joints jump: theta${j + 1} from ${fmtDeg(prevQ)} to ${fmtDeg(cur[j]!)} ` +
+            `in ${+(dt * 1000).toFixed(1)} ms${branch}; the line passes a singularity or the edge of the limits`,
+        );
       }
     }
     q.push(cur);
     qd.push(rd);
     qdd.push(rdd);
-    prev = cur;
+    p0 = c0;
+    p1 = c1;
+    p2 = c2;
     prevElbow = elbow;
   }
 
   // Singular samples: finite differences of the neighbouring samples (central inside, one-sided at
   // the ends; a sample at rest, Xd = 0, keeps qd = 0).
   for (const k of singular) {
-    const atRest = Xd[k]!.every((v) => v === 0);
+    const atRest = Xd[3 * k] === 0 && Xd[3 * k + 1] === 0 && Xd[3 * k + 2] === 0;
     qd[k] = atRest ? [0, 0, 0] : diff(t, q, k);
     qdd[k] = diff(t, qd, k, singular);
   }
@@ -198,12 +203,8 @@ export function followCartesian(
   };
 }
 
-function dist2(s: Float64Array, o: number, prev: readonly number[]): number {
-  const a = s[o]! - prev[0]!,
-    b = s[o + 1]! - prev[1]!,
-    c = s[o + 2]! - prev[2]!;
-  return a * a + b * b + c * c;
-}
+const sq = (x: number) => x * x;
+const scratch = new Float64Array(IK_SCRATCH_LENGTH);
 
 function limitText(arm: ArmModel, p: Pose, elbow: Elbow): string {
   const res = inverse(arm, p);
@@ -243,27 +244,37 @@ function diff(
  *     (qdd1, qdd2) = M^-1 (wdd + (a1 c1 qd1^2 + a2 c12 qd12^2,  a1 s1 qd1^2 + a2 s12 qd12^2))
  *     qd3 = phid - qd1 - qd2,  qdd3 = phidd - qdd1 - qdd2
  *
- * (the second line of qdd is wdd - Md qd, Md the time derivative of M). Returns null at a singular
- * configuration (|sin theta2| < 1e-9), where M cannot be inverted.
+ * (the second line of qdd is wdd - Md qd, Md the time derivative of M). Reads the pen's rates at
+ * offset i of the flat arrays, writes qd and qdd; returns false at a singular configuration
+ * (|sin theta2| < 1e-9) where M cannot be inverted (unless the pen is at rest: then all zero).
  * @internal
  */
 export function jointRates(
   arm: ArmModel,
   q: readonly number[],
-  X: readonly number[],
-  Xd: readonly number[],
-  Xdd: readonly number[],
-): [number[], number[]] | null {
-  const [a1, a2, a3] = arm.links;
+  X: ArrayLike<number>,
+  Xd: ArrayLike<number>,
+  Xdd: ArrayLike<number>,
+  i: number,
+  qd: number[],
+  qdd: number[],
+): boolean {
+  const a1 = arm.links[0],
+    a2 = arm.links[1],
+    a3 = arm.links[2];
   const s2 = Math.sin(q[1]!);
+  const xd = Xd[i]!,
+    yd = Xd[i + 1]!,
+    pd = Xd[i + 2]!,
+    xdd = Xdd[i]!,
+    ydd = Xdd[i + 1]!,
+    pdd = Xdd[i + 2]!;
   if (Math.abs(s2) < SINGULAR_SIN) {
-    if (Xd[0] === 0 && Xd[1] === 0 && Xd[2] === 0 && Xdd[0] === 0 && Xdd[1] === 0 && Xdd[2] === 0) {
-      return [
-        [0, 0, 0],
-        [0, 0, 0],
-      ];
+    if (xd === 0 && yd === 0 && pd === 0 && xdd === 0 && ydd === 0 && pdd === 0) {
+      qd[0] = qd[1] = qd[2] = qdd[0] = qdd[1] = qdd[2] = 0;
+      return true;
     }
-    return null;
+    return false;
   }
   const t1 = q[0]!;
   const t12 = t1 + q[1]!;
@@ -271,12 +282,10 @@ export function jointRates(
     s1 = Math.sin(t1),
     c12 = Math.cos(t12),
     s12 = Math.sin(t12);
-  const cp = Math.cos(X[2]!),
-    sp = Math.sin(X[2]!);
-  const pd = Xd[2]!,
-    pdd = Xdd[2]!;
-  const wdx = Xd[0]! + a3 * sp * pd;
-  const wdy = Xd[1]! - a3 * cp * pd;
+  const cp = Math.cos(X[i + 2]!),
+    sp = Math.sin(X[i + 2]!);
+  const wdx = xd + a3 * sp * pd;
+  const wdy = yd - a3 * cp * pd;
   const A = -(a1 * s1 + a2 * s12),
     B = -a2 * s12,
     C = a1 * c1 + a2 * c12,
@@ -284,14 +293,16 @@ export function jointRates(
   const det = a1 * a2 * s2;
   const qd1 = (D * wdx - B * wdy) / det;
   const qd2 = (-C * wdx + A * wdy) / det;
-  const w1 = qd1,
-    w12 = qd1 + qd2;
-  const rx = Xdd[0]! + a3 * (cp * pd * pd + sp * pdd) + a1 * c1 * w1 * w1 + a2 * c12 * w12 * w12;
-  const ry = Xdd[1]! + a3 * (sp * pd * pd - cp * pdd) + a1 * s1 * w1 * w1 + a2 * s12 * w12 * w12;
+  const w12 = qd1 + qd2;
+  const rx = xdd + a3 * (cp * pd * pd + sp * pdd) + a1 * c1 * qd1 * qd1 + a2 * c12 * w12 * w12;
+  const ry = ydd + a3 * (sp * pd * pd - cp * pdd) + a1 * s1 * qd1 * qd1 + a2 * s12 * w12 * w12;
   const qdd1 = (D * rx - B * ry) / det;
   const qdd2 = (-C * rx + A * ry) / det;
-  return [
-    [qd1, qd2, pd - qd1 - qd2],
-    [qdd1, qdd2, pdd - qdd1 - qdd2],
-  ];
+  qd[0] = qd1;
+  qd[1] = qd2;
+  qd[2] = pd - qd1 - qd2;
+  qdd[0] = qdd1;
+  qdd[1] = qdd2;
+  qdd[2] = pdd - qdd1 - qdd2;
+  return true;
 }

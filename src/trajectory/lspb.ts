@@ -11,6 +11,14 @@ export interface LspbOptions {
   readonly V?: number;
 }
 
+/**
+ * A move of at most 1e-12 times max(1, |q0|, |qf|) (1e-12 rad for joint angles) counts as
+ * motionless: lspb holds q0 and ends at qf, and time scaling ignores the joint. @internal
+ */
+export function negligibleMove(q0: number, qf: number): boolean {
+  return Math.abs(qf - q0) <= 1e-12 * Math.max(1, Math.abs(q0), Math.abs(qf));
+}
+
 /** The parameters of one trapezoidal (LSPB) profile. */
 export interface LspbProfile {
   readonly q0: number;
@@ -47,8 +55,7 @@ export function lspbProfile(q0: number, qf: number, tf: number, V?: number): Lsp
   finite(q0, 'q0');
   finite(qf, 'qf');
   const D = qf - q0;
-  // A move below 1e-12 of the values' size (or a subnormal one) is motionless; its last sample is qf.
-  if (Math.abs(D) <= 1e-12 * Math.max(Math.abs(q0), Math.abs(qf)) || Math.abs(D) < 1e-290) {
+  if (negligibleMove(q0, qf)) {
     return { q0, qf, tf, V: 0, tb: 0, a: 0 };
   }
   const sign = Math.sign(D);
@@ -139,7 +146,7 @@ export function lspbPhases(p: LspbProfile, joint?: number): Phase[] {
  * `trapezoidal(q0, qf, t, V)` to 1e-12 (fixture test), including its default V = 1.5 (qf - q0) / tf
  * and its use of |V| sign(qf - q0), but also works where the toolbox fails: V at the lower bound
  * (zero blend). q0 = qf is motionless and accepts any V (as the toolbox: |V| sign(0) = 0); so is a
- * move smaller than 1e-12 of |q0|, |qf| (its only change is the last sample, which is qf).
+ * move of at most 1e-12 max(1, |q0|, |qf|) (its only change is the last sample, which is qf).
  *
  * The result carries `phases` (accel / cruise / decel), `blendTime` (tb) and the signed `V` used.
  *

@@ -204,15 +204,12 @@ describe('properties', () => {
         const p = lspbProfile(q0, qf, tf, V);
         expect(p.tb).toBeGreaterThanOrEqual(0);
         expect(p.tb).toBeLessThanOrEqual(tf / 2);
-        for (const x of [...tr.q, ...tr.qd, ...tr.qdd]) expect(Number.isFinite(x)).toBe(true);
+        expect([...tr.q, ...tr.qd, ...tr.qdd].every(Number.isFinite)).toBe(true);
         // The cruise speed never exceeds |V| and the position never overshoots.
         const lo = Math.min(q0, qf) - 1e-12 * (1 + D);
         const hi = Math.max(q0, qf) + 1e-12 * (1 + D);
-        for (let k = 0; k < tr.q.length; k++) {
-          expect(tr.q[k]!).toBeGreaterThanOrEqual(lo);
-          expect(tr.q[k]!).toBeLessThanOrEqual(hi);
-          expect(Math.abs(tr.qd[k]!)).toBeLessThanOrEqual(V * (1 + 1e-12));
-        }
+        expect(tr.q.every((x) => x >= lo && x <= hi)).toBe(true);
+        expect(Math.max(...tr.qd.map(Math.abs))).toBeLessThanOrEqual(V * (1 + 1e-12));
       }),
     );
   });

@@ -8,6 +8,7 @@ import { ensureArm } from '../arm/validate';
 import { ctraj, type CtrajOptions } from './ctraj';
 import type { CartesianResult } from './follow';
 import { jtraj } from './jtraj';
+import { negligibleMove } from './lspb';
 import { fixedRateDuration, time, timeVector } from './time';
 import type { Profile, TrajectoryN } from './types';
 import { positive, profile as checkProfile, vector } from './validate';
@@ -58,7 +59,8 @@ function checkLimits(q0: readonly number[], qf: readonly number[], o: JointLimit
  *
  *     sd  <= vs = min_j maxSpeed_j / |D_j|,    sdd <= as = min_j maxAccel_j / |D_j|
  *
- * (joints with D_j = 0 drop out, so a joint that does not move never divides by zero). Then
+ * (joints with D_j = 0, or negligible, drop out, so a joint that does not move never divides by
+ * zero). Then
  * - cubic / quintic: tf = max(kv / vs, sqrt(ka / as)) with the peaks kv, ka of {@link PROFILE_PEAKS};
  * - lspb: the time-optimal trapezoid for s, tf = 1 / vs + vs / as when it reaches vs
  *   (vs^2 <= as), else the triangle tf = 2 / sqrt(as).
@@ -76,7 +78,7 @@ export function timing(
     ja = -1;
   for (let j = 0; j < a.length; j++) {
     const D = Math.abs(b[j]! - a[j]!);
-    if (D === 0) continue;
+    if (negligibleMove(a[j]!, b[j]!)) continue;
     if (v[j]! / D < vs) {
       vs = v[j]! / D;
       jv = j;
@@ -97,6 +99,19 @@ export function timing(
   return tv >= ta
     ? { tf: tv, limitedBy: { joint: jv, limit: 'speed' } }
     : { tf: ta, limitedBy: { joint: ja, limit: 'accel' } };
+}
+
+/** The cruise speed of s in the time-optimal lspb: vs, or sqrt(as) for the triangle. */
+function lspbOptimalSpeed(a: readonly number[], b: readonly number[], o: JointLimits): number {
+  let vs = Infinity,
+    as = Infinity;
+  for (let j = 0; j < a.length; j++) {
+    if (negligibleMove(a[j]!, b[j]!)) continue;
+    const D = Math.abs(b[j]! - a[j]!);
+    vs = Math.min(vs, o.maxSpeed[j]! / D);
+    as = Math.min(as, o.maxAccel[j]! / D);
+  }
+  return vs * vs <= as ? vs : Math.sqrt(as);
 }
 
 /**
@@ -121,9 +136,9 @@ export interface ScaledOptions extends MinDurationOptions {
 /**
  * A joint-space move at the servos' limits, sampled at a fixed rate: tf = {@link minDuration}
  * rounded up to a whole number of periods (at least one, so a motionless move is two identical
- * samples), t = 0, dt, ..., tf exactly, then {@link jtraj}. Rounding tf up only lowers speeds and
- * accelerations (for lspb the cruise speed is lowered at the same acceleration,
- * V = (as tf - sqrt(as^2 tf^2 - 4 as)) / 2 for s), so every sample stays within the limits.
+ * samples), t = 0, dt, ..., tf exactly, then {@link jtraj}. Rounding tf up stretches the optimal
+ * profile in time, scaling speeds by tmin / tf and accelerations by (tmin / tf)^2, so every sample
+ * stays within the limits (for lspb the joints share one blend time, tb / tf as at the optimum).
  */
 export function scaledJtraj(
   q0: readonly number[],
@@ -136,14 +151,11 @@ export function scaledJtraj(
   const tf = fixedRateDuration(tmin, dt);
   const t = time(tf, dt);
   if (prof !== 'lspb' || tmin === 0) return jtraj(q0, qf, t, { profile: prof === 'lspb' ? 'quintic' : prof });
-  const { a, b, acc } = checkLimits(q0, qf, options);
-  let as = Infinity;
-  for (let j = 0; j < a.length; j++) {
-    const D = Math.abs(b[j]! - a[j]!);
-    if (D > 0) as = Math.min(as, acc[j]! / D);
-  }
-  const disc = Math.max(0, as * as * tf * tf - 4 * as);
-  const Vs = (as * tf - Math.sqrt(disc)) / 2;
+  // The optimal profile stretched in time by tf / tmin: the cruise speed of s scales by tmin / tf
+  // (and its acceleration by (tmin / tf)^2), the blend keeps its share of the duration.
+  const { a, b } = checkLimits(q0, qf, options);
+  const Vopt = lspbOptimalSpeed(a, b, options);
+  const Vs = (Vopt * tmin) / tf;
   return jtraj(a, b, t, { profile: 'lspb', V: a.map((x, j) => (b[j]! - x) * Vs) });
 }
 
@@ -166,9 +178,9 @@ export interface ScaledCtrajOptions extends CtrajOptions {
  *
  *     tf = max_j max(peak|qd_j| / maxSpeed_j, sqrt(peak|qdd_j| / maxAccel_j))      (seconds)
  *
- * rounded up to whole periods dt. The line is generated at that rate and checked; if a sample still
- * exceeds a limit (a peak the 1001 probes missed), tf is stretched by the excess and the line
- * generated again (at most 8 times). Singular samples (listed in `singularSamples`, e.g. a start at
+ * rounded up to whole periods dt. The line is generated at that rate and checked: tf is stretched
+ * by the excess while a sample exceeds a limit, and shrunk while the samples leave room, keeping
+ * the shortest tf that passed (at most 12 generations). Singular samples (listed in `singularSamples`, e.g. a start at
  * full stretch, where the joint velocity steps and the acceleration is an impulse) are left out of
  * the acceleration check: no duration fixes those.
  *
@@ -190,15 +202,35 @@ export function scaledCtraj(
   const probe = ctraj(arm, pose0, pose1, timeVector(1, 1001), options);
   if (!probe.ok) return probe;
   let tf = excessOf(probe, vmax, amax);
+  // Generate at the rate, then correct: stretch while a sample exceeds a limit, shrink while the
+  // sampled peaks leave room (the probes can overestimate a peak the 20 ms samples never reach,
+  // e.g. the unbounded acceleration right after a start at a singular pose).
   tf = fixedRateDuration(tf, dt);
-  for (let iter = 0; ; iter++) {
+  let best: (CartesianResult & { ok: true }) | null = null;
+  let bestTf = Infinity;
+  for (let iter = 0; iter < 12; iter++) {
     const r = ctraj(arm, pose0, pose1, time(tf, dt), options);
     if (!r.ok) return r;
     const excess = excessOf(r, vmax, amax);
-    if (excess <= 1 + 1e-9 || iter >= 8) return { ...r, tf };
-    // excess > 1: speeds scale as 1 / tf, accelerations as 1 / tf^2 (excess holds sqrt of those).
-    tf = fixedRateDuration(tf * excess * 1.0001, dt);
+    // excess holds |qd| / max and sqrt(|qdd| / max): both scale as 1 / tf.
+    if (excess <= 1 + 1e-9) {
+      if (tf < bestTf) {
+        best = r;
+        bestTf = tf;
+      }
+      const next = fixedRateDuration(tf * excess, dt);
+      if (next >= tf) break;
+      tf = next;
+    } else {
+      const next = fixedRateDuration(tf * excess * 1.0001, dt);
+      tf = best && next >= bestTf ? bestTf : Math.max(next, tf + dt);
+      if (best && tf === bestTf) break;
+    }
   }
+  if (best) return { ...best, tf: bestTf };
+  // Not converged (pathological): the last, slowest attempt.
+  const r = ctraj(arm, pose0, pose1, time(tf, dt), options);
+  return r.ok ? { ...r, tf } : r;
 }
 
 /** max over samples and joints of |qd| / maxSpeed and sqrt(|qdd| / maxAccel) (singular samples: qd only). */

@@ -250,6 +250,14 @@ export function viaPathCartesian(
     rows.push([p.x, p.y, phi]);
   });
   const path = viaPath(rows, options);
-  const r = followCartesian(arm, path.t, path.q, path.qd, path.qdd, 'viaPathCartesian', options);
+  const r = followCartesian(
+    arm,
+    path.t,
+    path.q.flat(),
+    path.qd.flat(),
+    path.qdd.flat(),
+    'viaPathCartesian',
+    options,
+  );
   return r.ok ? { ...r, path } : r;
 }
