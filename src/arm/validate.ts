@@ -135,9 +135,15 @@ const validated = new WeakSet<object>();
  * Models must be treated as immutable: mutating one after first use is not detected.
  */
 export function ensureArm(arm: ArmModel): ArmModel {
-  if (validated.has(arm)) return arm;
+  if (arm === lastArm) return arm;
+  if (validated.has(arm)) {
+    lastArm = arm;
+    return arm;
+  }
   const v = validateArm(arm);
   if (!v.ok) throw new InputError(v.errors, 'arm');
   validated.add(arm);
+  lastArm = arm;
   return arm;
 }
+let lastArm: ArmModel | null = null;

@@ -5,7 +5,11 @@ import type { ArmModel, JointVector, Pose } from '../arm/model';
 import { ensureArm } from '../arm/validate';
 import { wrapAngle } from '../arm/units';
 import { checkJoints } from './check';
+import { identity } from './mat4';
 import type { Mat4 } from './mat4';
+import { sincos } from './trig';
+
+const sc = new Float64Array(6);
 
 /**
  * The pen pose for joint angles q (eq 8, equivalently eqs 10-12):
@@ -23,9 +27,12 @@ export function forward(arm: ArmModel, q: JointVector): Pose {
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
+  sincos(t1, sc, 0);
+  sincos(t12, sc, 2);
+  sincos(t123, sc, 4);
   return {
-    x: l[0] * Math.cos(t1) + l[1] * Math.cos(t12) + l[2] * Math.cos(t123),
-    y: l[0] * Math.sin(t1) + l[1] * Math.sin(t12) + l[2] * Math.sin(t123),
+    x: l[0] * sc[1]! + l[1] * sc[3]! + l[2] * sc[5]!,
+    y: l[0] * sc[0]! + l[1] * sc[2]! + l[2] * sc[4]!,
     phi: wrapAngle(t123),
   };
 }
@@ -41,8 +48,11 @@ export function forwardInto<T extends Float64Array | number[]>(arm: ArmModel, q:
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
-  out[0] = l[0] * Math.cos(t1) + l[1] * Math.cos(t12) + l[2] * Math.cos(t123);
-  out[1] = l[0] * Math.sin(t1) + l[1] * Math.sin(t12) + l[2] * Math.sin(t123);
+  sincos(t1, sc, 0);
+  sincos(t12, sc, 2);
+  sincos(t123, sc, 4);
+  out[0] = l[0] * sc[1]! + l[1] * sc[3]! + l[2] * sc[5]!;
+  out[1] = l[0] * sc[0]! + l[1] * sc[2]! + l[2] * sc[4]!;
   out[2] = wrapAngle(t123);
   return out;
 }
@@ -91,7 +101,7 @@ export function forwardFrames(arm: ArmModel, q: JointVector): Mat4[] {
   const wx = ex + a2 * c12,
     wy = ey + a2 * s12;
   return [
-    planar(new Float64Array(16), 1, 0, 0, 0),
+    identity(),
     planar(new Float64Array(16), c1, s1, 0, 0),
     planar(new Float64Array(16), c12, s12, ex, ey),
     planar(new Float64Array(16), c123, s123, wx, wy),

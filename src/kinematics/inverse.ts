@@ -2,32 +2,46 @@
  * Closed-form inverse kinematics of the 3R planar arm (paper section 3.iii, eqs 13-23), with both
  * elbow branches, joint-limit checks, singularity flags and reasons for failure.
  */
-import type { ArmModel, JointVector, Pose } from '../arm/model';
+import type { ArmModel, JointRange, JointVector, Pose } from '../arm/model';
 import { ensureArm } from '../arm/validate';
 import { TWO_PI, toDeg, wrapAngle } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { checkJoints, checkPose } from './check';
+import { atan2, sincos } from './trig';
 
 /**
- * cos(theta2) (eq 15) may exceed +-1 by this much and still be taken as full stretch / full fold:
- * rounding in w_x^2 + w_y^2 is a few 1e-16 relative. An excess of 1e-10 is a wrist distance about
- * a1 a2 / (a1 + a2) * 1e-10 = 5e-10 cm past the boundary (paper arm), below the 1e-9 cm accuracy.
+ * Relative reach tolerance. A wrist within REACH_TOL_REL * (a1 + a2) of the outer circle
+ * r = a1 + a2 (or of the inner circle r = |a1 - a2|), inside or out, is taken as exactly on it:
+ * fully stretched (theta2 = 0) or folded (theta2 = pi), one solution. It is about 30 times the
+ * rounding of sqrt(w_x^2 + w_y^2), so cos(theta2) of eq 15 never leaves [-1, 1] and the full
+ * stretch gives theta2 = 0 exactly, while the pen lands within 1e-14 (a1 + a2), i.e. 2e-13 cm on
+ * the paper arm, of the pose asked for.
  */
-export const COS_CLAMP_TOL = 1e-10;
+export const REACH_TOL_REL = 1e-14;
 
 /**
- * Default singularity threshold on |sin theta2|: at or below it the pose is singular (arm fully
- * stretched, theta2 = 0, or folded, theta2 = +-pi), the two branches coincide and one solution is
- * returned with theta2 exactly 0 or pi. Snapping |sin theta2| <= 1e-6 moves the pen by at most
- * a1 a2 s2^2 / (2 (a1 + a2)) ~ 3e-12 cm on the paper arm.
+ * Default singularity threshold on |sin theta2|: a solution with |sin theta2| at or below it is
+ * flagged `singular` (stretched or folded: the Jacobian loses rank, the two branches meet and
+ * joints move fast for small pen motions). The branches are merged into one only on the reach
+ * circles themselves ({@link tol}).
  */
 export const SINGULAR_TOL = 1e-6;
 
 /**
- * A joint value may lie this far (radians) outside its range and still count as inside; it is then
- * clamped onto the limit. Absorbs rounding so that [0, 180] deg accepts a computed 180 deg + 1 ulp.
+ * A joint value may lie this far (radians) outside its range and still count as within it. Near
+ * full stretch or fold the joint angles are ill-conditioned (the rounding of r moves theta2 by up
+ * to sqrt of it, about 1e-7 rad), so a configuration on a limit next to a singularity can come back
+ * a little past the limit. 1e-6 rad is 6e-5 deg, far below the wire's 0.01 deg steps. Such values
+ * are left as computed, so that forward() of the solution is still the pose to 1e-13 cm; only an
+ * excess below {@link LIMIT_CLAMP_RAD} is clamped onto the limit.
  */
-export const LIMIT_TOL_RAD = 1e-9;
+export const LIMIT_TOL_RAD = 1e-6;
+
+/**
+ * Joint values at most this far past a limit (pure rounding: 1e-12 rad moves a 30 cm arm's pen by
+ * 3e-11 cm) are clamped onto it, so a pose that needs theta1 = 180 deg gets exactly pi.
+ */
+export const LIMIT_CLAMP_RAD = 1e-12;
 
 export type Elbow = 'up' | 'down';
 
@@ -50,7 +64,10 @@ export interface IkSolution {
   readonly withinLimits: boolean;
   /** Empty when withinLimits. */
   readonly violations: readonly LimitViolation[];
-  /** |sin theta2| <= singularTol: stretched or folded; the only solution of its pose. */
+  /**
+   * |sin theta2| <= singularTol (default {@link SINGULAR_TOL}): at or next to full stretch or fold.
+   * Always true for the single solution of a pose on the reach circles.
+   */
   readonly singular: boolean;
 }
 
@@ -88,7 +105,7 @@ export interface IkResult {
 }
 
 export interface IkOptions {
-  /** Threshold on |sin theta2| for a singular pose (default {@link SINGULAR_TOL}). */
+  /** Threshold on |sin theta2| for flagging a solution singular (default {@link SINGULAR_TOL}). */
   readonly singularTol?: number;
 }
 
@@ -123,8 +140,8 @@ export const IK_HOLE = -2;
 export const IK_SCRATCH_LENGTH = 18;
 
 /**
- * Shifts joint value v by whole turns into [lo, hi] if possible (within {@link LIMIT_TOL_RAD},
- * clamped), else leaves it at its principal value in (-pi, pi]. Writes the value to out[iv] and the
+ * Shifts joint value v by whole turns into [lo, hi] if possible (within {@link LIMIT_TOL_RAD};
+ * clamped when within {@link LIMIT_CLAMP_RAD}), else leaves it at its principal value in (-pi, pi]. Writes the value to out[iv] and the
  * excess (0 inside, > 0 above max, < 0 below min) to out[ie].
  */
 function fitJoint(v: number, lo: number, hi: number, out: Float64Array, iv: number, ie: number): void {
@@ -137,7 +154,8 @@ function fitJoint(v: number, lo: number, hi: number, out: Float64Array, iv: numb
   let w = v + TWO_PI * Math.ceil((lo - LIMIT_TOL_RAD - v) / TWO_PI);
   if (w < lo - LIMIT_TOL_RAD) w += TWO_PI; // rounding guard
   if (w <= hi + LIMIT_TOL_RAD) {
-    out[iv] = w < lo ? lo : w > hi ? hi : w;
+    out[iv] =
+      w < lo ? (lo - w <= LIMIT_CLAMP_RAD ? lo : w) : w > hi ? (w - hi <= LIMIT_CLAMP_RAD ? hi : w) : w;
     out[ie] = 0;
     return;
   }
@@ -154,69 +172,76 @@ function fitJoint(v: number, lo: number, hi: number, out: Float64Array, iv: numb
  * or {@link IK_BEYOND} / {@link IK_HOLE}. The maths (theta in radians):
  * ```
  * wx = x - a3 cos phi,  wy = y - a3 sin phi                       (13, 14)
- * c2 = (wx^2 + wy^2 - a1^2 - a2^2) / (2 a1 a2)                    (15)  clamped when |c2| - 1 <= 1e-10
+ * c2 = (wx^2 + wy^2 - a1^2 - a2^2) / (2 a1 a2)                    (15)  = +-1 on the reach circles
  * s2 = +-sqrt((1 - c2)(1 + c2))                                   (16)
+ *      with 1 - c2 = (rMax - r)(rMax + r) / (2 a1 a2), 1 + c2 = (r - rMin)(r + rMin) / (2 a1 a2),
+ *      rMax = a1 + a2, rMin = |a1 - a2|, r = |w| (exact rewrites of 15, accurate near +-1)
  * theta2 = atan2(s2, c2)                                          (17)
  * theta1 = atan2((a1 + a2 c2) wy - a2 s2 wx, (a1 + a2 c2) wx + a2 s2 wy)   (20-22; the common
  *          positive factor 1 / (wx^2 + wy^2) of s1 and c1 cancels in atan2)
  * theta3 = phi - theta1 - theta2                                  (23)
  * ```
  */
-export function ikCore(
-  arm: ArmModel,
-  x: number,
-  y: number,
-  phiRad: number,
-  singularTol: number,
-  out: Float64Array,
-): number {
+export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out: Float64Array): number {
   const l = arm.links;
   const a1 = l[0],
     a2 = l[1],
     a3 = l[2];
   const phi = wrapAngle(phiRad);
-  const wx = x - a3 * Math.cos(phi);
-  const wy = y - a3 * Math.sin(phi);
+  sincos(phi, out, 12);
+  const wx = x - a3 * out[13]!;
+  const wy = y - a3 * out[12]!;
   const r2 = wx * wx + wy * wy;
+  const r = Math.sqrt(r2);
+  const rMax = a1 + a2;
+  const rMin = a1 > a2 ? a1 - a2 : a2 - a1;
+  const tol = REACH_TOL_REL * rMax;
   const c2raw = (r2 - a1 * a1 - a2 * a2) / (2 * a1 * a2);
-  out[12] = wx;
-  out[13] = wy;
   out[14] = r2;
   out[15] = c2raw;
-  let c2 = c2raw;
-  if (c2 > 1) {
-    if (c2 > 1 + COS_CLAMP_TOL) {
-      out[16] = c2raw;
-      out[17] = 0;
-      return IK_BEYOND;
-    }
-    c2 = 1;
-  } else if (c2 < -1) {
-    if (c2 < -1 - COS_CLAMP_TOL) {
-      out[16] = c2raw;
-      out[17] = 0;
-      return IK_HOLE;
-    }
-    c2 = -1;
+  if (r > rMax + tol) {
+    out[16] = c2raw;
+    out[17] = 0;
+    return IK_BEYOND;
   }
-  let s2 = Math.sqrt((1 - c2) * (1 + c2));
-  let n = 2;
-  if (s2 <= singularTol) {
+  if (r < rMin - tol) {
+    out[16] = c2raw;
+    out[17] = 0;
+    return IK_HOLE;
+  }
+  let c2: number, s2: number, n: number;
+  if (r >= rMax - tol) {
+    c2 = 1; // fully stretched
     s2 = 0;
-    c2 = c2 >= 0 ? 1 : -1;
     n = 1;
+  } else if (r <= rMin + tol) {
+    c2 = -1; // fully folded
+    s2 = 0;
+    n = 1;
+  } else {
+    // 1 - c2 and 1 + c2 from the distances to the two reach circles: unlike eq 15 these keep their
+    // precision next to full stretch and fold (eq 15 loses it there to cancellation).
+    const d = 1 / (2 * a1 * a2);
+    const omc = (rMax - r) * (rMax + r) * d;
+    const opc = (r - rMin) * (r + rMin) * d;
+    s2 = Math.sqrt(omc * opc);
+    c2 = omc < opc ? 1 - omc : opc - 1;
+    if (c2 > 1) c2 = 1;
+    else if (c2 < -1) c2 = -1;
+    n = 2;
   }
   out[16] = c2;
   out[17] = s2;
-  const k1 = a1 + a2 * c2;
+  // a1 + a2 c2, written from whichever of 1 -+ c2 is small for the same reason.
+  const k1 = c2 >= 0 ? rMax - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2);
   const k2 = a2 * s2;
   const lim = arm.limits;
   const l0 = lim[0],
     l1 = lim[1],
     l2 = lim[2];
   // Elbow down: s2 >= 0, theta2 in [0, pi].
-  const t2d = Math.atan2(s2, c2);
-  const t1d = Math.atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
+  const t2d = atan2(s2, c2);
+  const t1d = atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
   fitJoint(t1d, l0[0], l0[1], out, 3, 9);
   fitJoint(t2d, l1[0], l1[1], out, 4, 10);
   fitJoint(phi - t1d - t2d, l2[0], l2[1], out, 5, 11);
@@ -230,7 +255,7 @@ export function ikCore(
     return 1;
   }
   // Elbow up: s2 < 0, theta2 in (-pi, 0).
-  const t1u = Math.atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
+  const t1u = atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
   fitJoint(t1u, l0[0], l0[1], out, 0, 6);
   fitJoint(-t2d, l1[0], l1[1], out, 1, 7);
   fitJoint(phi - t1u + t2d, l2[0], l2[1], out, 2, 8);
@@ -242,7 +267,7 @@ export function ikCore(
 
 /** n with one decimal, more if needed to tell it from `other`. */
 function fmtApart(n: number, other: number): string {
-  for (let d = 1; d < 6; d++) {
+  for (let d = 1; d < 10; d++) {
     const a = n.toFixed(d);
     if (a !== other.toFixed(d)) return a;
   }
@@ -346,7 +371,7 @@ export function inverse(arm: ArmModel, pose: Pose, options?: IkOptions): IkResul
   checkPose(pose);
   const tol = checkTol(options);
   const s = scratch;
-  const code = ikCore(arm, pose.x, pose.y, pose.phi, tol, s);
+  const code = ikCore(arm, pose.x, pose.y, pose.phi, s);
   const a1 = arm.links[0],
     a2 = arm.links[1];
   const steps: IkSteps = {
@@ -372,7 +397,8 @@ export function inverse(arm: ArmModel, pose: Pose, options?: IkOptions): IkResul
   if (code === 1) {
     solutions = [solutionOf(s, 3, 9, 'down', true, arm)];
   } else {
-    solutions = [solutionOf(s, 0, 6, 'up', false, arm), solutionOf(s, 3, 9, 'down', false, arm)];
+    const singular = s[17]! <= tol;
+    solutions = [solutionOf(s, 0, 6, 'up', singular, arm), solutionOf(s, 3, 9, 'down', singular, arm)];
   }
   let any = false;
   for (const sol of solutions) any ||= sol.withinLimits;
@@ -386,25 +412,31 @@ export function inverse(arm: ArmModel, pose: Pose, options?: IkOptions): IkResul
 }
 
 /**
- * Squared joint travel from `current` to `q` (q within limits). A current value inside its joint's
- * range is taken as it is (the servo really travels q - current: it cannot wrap past its stops);
- * one outside is first shifted by whole turns into the range, or failing that next to q (wrap-aware:
- * -pi and pi are the same place).
+ * Squared joint travel from `current` to (q0, q1, q2) (within limits). For a range narrower than a
+ * full turn, a current value inside it is taken as it is (the servo really travels q - current: it cannot wrap past its
+ * stops); one outside is first shifted by whole turns into the range, or failing that compared
+ * wrap-aware (-pi and pi are the same place).
  */
-function travel2(q: JointVector, current: JointVector, limits: ArmModel['limits'] | undefined): number {
-  let sum = 0;
-  for (let j = 0; j < 3; j++) {
-    const c = current[j]!;
-    let d: number;
-    const r = limits?.[j];
-    if (r && c >= r[0] && c <= r[1]) d = q[j]! - c;
-    else if (r) {
-      fitJoint(c, r[0], r[1], travelScratch, 0, 1);
-      d = travelScratch[1] === 0 ? q[j]! - travelScratch[0]! : wrapAngle(q[j]! - c);
-    } else d = wrapAngle(q[j]! - c);
-    sum += d * d;
-  }
-  return sum;
+function travel2(
+  q0: number,
+  q1: number,
+  q2: number,
+  current: JointVector,
+  limits: ArmModel['limits'] | undefined,
+): number {
+  const d0 = jointTravel(q0, current[0], limits?.[0]);
+  const d1 = jointTravel(q1, current[1], limits?.[1]);
+  const d2 = jointTravel(q2, current[2], limits?.[2]);
+  return d0 * d0 + d1 * d1 + d2 * d2;
+}
+
+function jointTravel(q: number, c: number, r: JointRange | undefined): number {
+  // No range known, or one a full turn wide or more (a value has several representations in it):
+  // the shortest way round.
+  if (r === undefined || r[1] - r[0] >= TWO_PI) return wrapAngle(q - c);
+  if (c >= r[0] && c <= r[1]) return q - c;
+  fitJoint(c, r[0], r[1], travelScratch, 0, 1);
+  return travelScratch[1] === 0 ? q - travelScratch[0]! : wrapAngle(q - c);
 }
 const travelScratch = new Float64Array(2);
 
@@ -429,7 +461,7 @@ export function chooseSolution(result: IkResult, options: ChooseOptions = {}): I
   for (const s of sols) {
     if (!s.withinLimits) continue;
     if (current === undefined) return s;
-    const d = travel2(s.q, current, result.limits);
+    const d = travel2(s.q[0], s.q[1], s.q[2], current, result.limits);
     if (d < bestD) {
       bestD = d;
       best = s;
@@ -455,4 +487,51 @@ export function solve(arm: ArmModel, pose: Pose, options: SolveOptions = {}): So
       : `no elbow-${options.prefer} solution for this pose`;
   }
   return { ok: false, message, result };
+}
+
+/**
+ * Allocation-free {@link solve} for hot loops (Cartesian paths, samplers): closed-form IK with both
+ * branches, the limit check and the choice of {@link chooseSolution} (same options, same rules),
+ * writing the chosen joint angles (rad) into out[0..2]. Returns the chosen elbow, or null when no
+ * solution is within limits (then out is untouched; call {@link inverse} or {@link solve} for the
+ * reason). A singular pose's single solution is reported as 'down' (theta2 = 0 or pi).
+ * @throws InputError on a non-finite pose, bad options or an invalid arm.
+ */
+export function solveInto(
+  arm: ArmModel,
+  pose: Pose,
+  out: Float64Array | number[],
+  options?: SolveOptions,
+): Elbow | null {
+  ensureArm(arm);
+  checkPose(pose);
+  if (options !== undefined) checkTol(options);
+  const current = options?.current;
+  if (current !== undefined) checkJoints(current, 'current');
+  const s = scratch;
+  const n = ikCore(arm, pose.x, pose.y, pose.phi, s);
+  if (n < 0) return null;
+  const upOk = n === 2 && s[6] === 0 && s[7] === 0 && s[8] === 0;
+  const downOk = s[9] === 0 && s[10] === 0 && s[11] === 0;
+  let pick: Elbow | null = null;
+  if (upOk || downOk) {
+    const prefer = options?.prefer;
+    if (prefer === 'up' && upOk) pick = 'up';
+    else if (prefer === 'down' || (prefer === 'up' && n === 1)) {
+      if (downOk) pick = 'down';
+    }
+    if (pick === null && !(options?.strictElbow && (prefer === 'up' || prefer === 'down'))) {
+      if (upOk && downOk && current !== undefined) {
+        const du = travel2(s[0]!, s[1]!, s[2]!, current, arm.limits);
+        const dd = travel2(s[3]!, s[4]!, s[5]!, current, arm.limits);
+        pick = dd < du ? 'down' : 'up';
+      } else pick = upOk ? 'up' : 'down';
+    }
+  }
+  if (pick === null) return null;
+  const o = pick === 'up' ? 0 : 3;
+  out[0] = s[o]!;
+  out[1] = s[o + 1]!;
+  out[2] = s[o + 2]!;
+  return pick;
 }

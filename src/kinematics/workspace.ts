@@ -5,7 +5,7 @@
 import type { ArmModel } from '../arm/model';
 import { ensureArm } from '../arm/validate';
 import { InputError, describeValue } from '../errors';
-import { IK_SCRATCH_LENGTH, SINGULAR_TOL, ikCore } from './inverse';
+import { IK_SCRATCH_LENGTH, ikCore } from './inverse';
 
 export interface WorkspaceOptions {
   /** Grid spacing in cm (default 0.5; allowed 0.05 .. 10). */
@@ -62,7 +62,7 @@ export function sampleWorkspace(arm: ArmModel, phi: number, options: WorkspaceOp
     const y = ys[j]!;
     const row = j * n;
     for (let i = 0; i < n; i++) {
-      const code = ikCore(arm, xs[i]!, y, phi, SINGULAR_TOL, s);
+      const code = ikCore(arm, xs[i]!, y, phi, s);
       if (code < 0) continue;
       geometric[row + i] = 1;
       const up = s[6] === 0 && s[7] === 0 && s[8] === 0;
