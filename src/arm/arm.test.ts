@@ -1,8 +1,10 @@
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import {
   PAPER,
   PAPER_PEN_HOLDER,
   PRESETS,
+  angleDiff,
   armById,
   assertArm,
   deg,
@@ -86,5 +88,98 @@ describe('units', () => {
     expect(wrapAngle(3 * Math.PI)).toBeCloseTo(Math.PI, 14);
     expect(wrapAngle(deg(190))).toBeCloseTo(deg(-170), 14);
     expect(wrapAngle(1)).toBe(1);
+  });
+});
+
+describe('validateArm: properties', () => {
+  const badNumber = fc.constantFrom(
+    NaN,
+    Infinity,
+    -Infinity,
+    -1,
+    0,
+    '3' as unknown as number,
+    null as unknown as number,
+  );
+  it('any non-positive or non-finite length, speed or acceleration is reported by field and value', () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom('links', 'maxSpeed', 'maxAccel'),
+        fc.integer({ min: 0, max: 2 }),
+        badNumber,
+        (field, i, v) => {
+          const arr = [...PAPER[field]] as unknown[];
+          arr[i] = v;
+          const r = validateArm({ ...PAPER, [field]: arr });
+          return (
+            !r.ok &&
+            r.errors.length === 1 &&
+            r.errors[0]!.startsWith(`${field}[${i}] must be a positive finite`)
+          );
+        },
+      ),
+    );
+  });
+  it('any limits pair with min >= max or a non-finite end is reported', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 0, max: 2 }),
+        fc.double({ min: -10, max: 10, noNaN: true }),
+        fc.double({ min: 0, max: 10, noNaN: true }),
+        (i, hi, gap) => {
+          const limits = [...PAPER.limits] as [number, number][];
+          limits[i] = [hi + gap, hi];
+          const r = validateArm({ ...PAPER, limits, home: [NaN, 0, 0] });
+          return !r.ok && r.errors.some((e) => e.startsWith(`limits[${i}] min must be less than max`));
+        },
+      ),
+    );
+    const r = validateArm({ ...PAPER, limits: [[0, NaN], PAPER.limits[1], PAPER.limits[2]] });
+    expect(r.ok ? [] : r.errors).toEqual(['limits[0][1] (max) must be a finite angle in radians, got NaN']);
+  });
+  it('wrong array lengths and types are reported', () => {
+    const r = validateArm({
+      ...PAPER,
+      home: [0, 0, 0, 0],
+      maxAccel: 5,
+      limits: [
+        [0, 1, 2],
+        [0, 1],
+        [0, 1],
+      ],
+    });
+    expect(r.ok ? [] : r.errors).toEqual([
+      'maxAccel must be an array of 3 acceleration in rad/s^2, got 5',
+      'home must have exactly 3 entries (one per joint), got 4',
+      'limits[0] must be a [min, max] pair in radians, got [0,1,2]',
+    ]);
+  });
+  it('returns a frozen copy that the kinematics accept', () => {
+    const v = validateArm(JSON.parse(JSON.stringify(PAPER)));
+    expect(v.ok).toBe(true);
+    if (v.ok) {
+      expect(Object.isFrozen(v.arm) && Object.isFrozen(v.arm.links)).toBe(true);
+      expect(v.arm).toEqual(PAPER);
+    }
+  });
+});
+
+describe('wrapAngle and angleDiff: properties', () => {
+  it('wraps into (-pi, pi] by whole turns and is idempotent', () => {
+    fc.assert(
+      fc.property(fc.double({ min: -1e4, max: 1e4, noNaN: true }), (a) => {
+        const w = wrapAngle(a);
+        const turns = (a - w) / (2 * Math.PI);
+        return (
+          w > -Math.PI && w <= Math.PI && Math.abs(turns - Math.round(turns)) < 1e-9 && wrapAngle(w) === w
+        );
+      }),
+      { numRuns: 2000 },
+    );
+  });
+  it('angleDiff is the short way round', () => {
+    expect(angleDiff(deg(170), deg(-170))).toBeCloseTo(deg(20), 14);
+    expect(angleDiff(deg(-170), deg(170))).toBeCloseTo(deg(-20), 14);
+    expect(wrapAngle(NaN)).toBeNaN();
   });
 });

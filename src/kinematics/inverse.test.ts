@@ -78,12 +78,31 @@ describe('inverse: the paper cases (field notes section 1)', () => {
   });
 });
 
+describe('inverse: steps (the intermediate values of eqs 13-17)', () => {
+  it('reports the wrist point, its distance, the reach bounds and cos / sin theta2', () => {
+    const p = pose(12, 10, 90);
+    const { steps, solutions } = inverse(PAPER, p);
+    expect(steps.wx).toBeCloseTo(12 - 1 * Math.cos(p.phi), 14);
+    expect(steps.wy).toBeCloseTo(10 - 1 * Math.sin(p.phi), 14);
+    expect(steps.r).toBeCloseTo(Math.hypot(steps.wx, steps.wy), 14);
+    expect([steps.rMin, steps.rMax]).toEqual([10.5 - 9.8, 10.5 + 9.8]);
+    const c2 = (steps.r ** 2 - 10.5 ** 2 - 9.8 ** 2) / (2 * 10.5 * 9.8);
+    expect(steps.cosTheta2Raw).toBeCloseTo(c2, 14);
+    expect(steps.cosTheta2).toBeCloseTo(c2, 14);
+    expect(steps.cosTheta2).toBeCloseTo(Math.cos(solutions[0]!.q[1]), 14);
+    expect(steps.sinTheta2).toBeCloseTo(Math.abs(Math.sin(solutions[0]!.q[1])), 14);
+  });
+});
+
 describe('inverse: unreachable poses say why', () => {
   it('beyond reach', () => {
     const r = inverse(PAPER, pose(25, 0, 0));
     expect(r.reachable).toBe(false);
     expect(r.solutions).toEqual([]);
-    expect(r.reason).toMatch(/^beyond reach: r = 24\.0 cm > 20\.3 cm/);
+    expect(r.reason).toBe(
+      'beyond reach: r = 24.0 cm > 20.3 cm (the wrist, at (24.0, 0.0) cm, is farther from the base than a1 + a2)',
+    );
+    expect(r.steps.cosTheta2Raw).toBeGreaterThan(1);
   });
   it('inside the inner hole', () => {
     const r = inverse(PAPER, pose(1.3, 0, 0));

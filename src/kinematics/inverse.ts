@@ -23,7 +23,7 @@ export const REACH_TOL_REL = 1e-14;
  * Default singularity threshold on |sin theta2|: a solution with |sin theta2| at or below it is
  * flagged `singular` (stretched or folded: the Jacobian loses rank, the two branches meet and
  * joints move fast for small pen motions). The branches are merged into one only on the reach
- * circles themselves ({@link tol}).
+ * circles themselves ({@link REACH_TOL_REL}).
  */
 export const SINGULAR_TOL = 1e-6;
 
@@ -32,7 +32,7 @@ export const SINGULAR_TOL = 1e-6;
  * full stretch or fold the joint angles are ill-conditioned (the rounding of r moves theta2 by up
  * to sqrt of it, about 1e-7 rad), so a configuration on a limit next to a singularity can come back
  * a little past the limit. 1e-6 rad is 6e-5 deg, far below the wire's 0.01 deg steps. Such values
- * are left as computed, so that forward() of the solution is still the pose to 1e-13 cm; only an
+ * are left as computed, so that forward() of the solution is still the pose to rounding; only an
  * excess below {@link LIMIT_CLAMP_RAD} is clamped onto the limit.
  */
 export const LIMIT_TOL_RAD = 1e-6;
@@ -61,6 +61,7 @@ export interface IkSolution {
   readonly q: JointVector;
   /** 'down': theta2 in [0, pi] (s2 = +sqrt in eq 16); 'up': theta2 in (-pi, 0) (s2 = -sqrt). */
   readonly elbow: Elbow;
+  /** Every joint within its range (to {@link LIMIT_TOL_RAD}). */
   readonly withinLimits: boolean;
   /** Empty when withinLimits. */
   readonly violations: readonly LimitViolation[];
@@ -83,7 +84,7 @@ export interface IkSteps {
   readonly rMax: number;
   /** cos(theta2) of eq 15 before clamping (may be outside [-1, 1] when unreachable). */
   readonly cosTheta2Raw: number;
-  /** cos(theta2) after clamping rounding excess (NaN-free; = raw when unreachable). */
+  /** cos(theta2) used: +-1 on the reach circles, else eq 15 in its stable form (= raw when unreachable). */
   readonly cosTheta2: number;
   /** |sin theta2| of eq 16 (0 when singular or unreachable). */
   readonly sinTheta2: number;
@@ -191,6 +192,8 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
   sincos(phi, out, 12);
   const wx = x - a3 * out[13]!;
   const wy = y - a3 * out[12]!;
+  out[12] = wx;
+  out[13] = wy;
   const r2 = wx * wx + wy * wy;
   const r = Math.sqrt(r2);
   const rMax = a1 + a2;
