@@ -163,7 +163,18 @@ describe('ctraj', () => {
     }
   });
 
+  it('carries the lspb phases of s(t) for plots', () => {
+    const r = ctraj(PAPER, GOALS[1]!, GOALS[2]!, t);
+    expectOk(r);
+    expect(r.traj.phases!.map((p) => p.name)).toEqual(['accel', 'cruise', 'decel']);
+    expect(r.traj.phases![0]!.t1).toBeCloseTo(2 / 3, 12);
+  });
+
   it('validates its inputs', () => {
+    expect(() => ctraj(PAPER, HOME, GOALS[0]!, t, { elbow: 'left' as never })).toThrow(
+      /elbow must be 'up' or 'down', got "left"/,
+    );
+    expect(() => ctraj(PAPER, HOME, GOALS[0]!, t, { current: [0, NaN, 0] })).toThrow(/current\[1\]/);
     expect(() => ctraj(PAPER, { x: NaN, y: 0, phi: 0 }, HOME, t)).toThrow(
       /pose0.x must be a finite position in cm, got NaN/,
     );

@@ -44,6 +44,7 @@ export function pathParameter(t: readonly number[], profile: Profile): Trajector
  * velocities (`jump`: more than 1 deg and more than half of it unexplained by the trapezoid rule on
  * qd, i.e. the arm would have to snap to the other elbow or sweep through a singularity).
  *
+ * With the lspb profile, `traj.phases` holds the accel / cruise / decel intervals of s(t).
  * For speed limits use {@link scaledCtraj}, which picks tf.
  *
  * @throws InputError for an invalid arm, pose or time vector, or an unknown profile.
@@ -60,7 +61,9 @@ export function ctraj(
   timeVector(t);
   const prof = checkProfile(options.profile, 'profile', 'lspb');
   const s = pathParameter(t, prof);
-  return followLine(arm, pose0, pose1, t, s.q, s.qd, s.qdd, options);
+  const r = followLine(arm, pose0, pose1, t, s.q, s.qd, s.qdd, options);
+  // The accel / cruise / decel of s(t), for plots (lspb only).
+  return r.ok && s.phases ? { ...r, traj: { ...r.traj, phases: s.phases } } : r;
 }
 
 /** The line p0 + s (p1 - p0) at the given s, sd, sdd, followed by IK. @internal */

@@ -14,6 +14,7 @@ import {
   type Elbow,
   type IkSolution,
 } from '../kinematics';
+import { InputError, describeValue } from '../errors';
 import type { TrajectoryN } from './types';
 
 export interface FollowOptions {
@@ -84,6 +85,9 @@ export function followCartesian(
   options: FollowOptions,
 ): CartesianResult {
   ensureArm(arm);
+  if (options.elbow !== undefined && options.elbow !== 'up' && options.elbow !== 'down') {
+    throw new InputError(`elbow must be 'up' or 'down', got ${describeValue(options.elbow)}`, 'elbow');
+  }
   const n = t.length;
   const poses: Pose[] = new Array(n);
   for (let k = 0; k < n; k++) poses[k] = { x: X[3 * k]!, y: X[3 * k + 1]!, phi: X[3 * k + 2]! };

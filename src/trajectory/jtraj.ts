@@ -1,6 +1,6 @@
 import { InputError } from '../errors';
 import { evalLspb, lspbPhases, lspbProfile, type LspbProfile } from './lspb';
-import { evalQuintic, evalQuinticD, evalQuinticDD, quinticCoefficients } from './quintic';
+import { quinticCoefficients } from './quintic';
 import type { Phase, Profile, TrajectoryN } from './types';
 import { profile as checkProfile, timeVector, vector } from './validate';
 
@@ -112,16 +112,22 @@ export function jtraj(
         : quinticCoefficients(a[j]!, b[j]!, tf, qd0[j]!, qdf[j]!, qdd0[j]!, qddf[j]!);
     });
     const tf2 = tf * tf;
+    const c = coeffs.flat();
     for (let k = 0; k < n; k++) {
       const s = t[k]! / tf;
       const rq = new Array<number>(nj);
       const rqd = new Array<number>(nj);
       const rqdd = new Array<number>(nj);
-      for (let j = 0; j < nj; j++) {
-        const c = coeffs[j]!;
-        rq[j] = evalQuintic(c, s);
-        rqd[j] = evalQuinticD(c, s) / tf;
-        rqdd[j] = evalQuinticDD(c, s) / tf2;
+      for (let j = 0, o = 0; j < nj; j++, o += 6) {
+        const c0 = c[o]!,
+          c1 = c[o + 1]!,
+          c2 = c[o + 2]!,
+          c3 = c[o + 3]!,
+          c4 = c[o + 4]!,
+          c5 = c[o + 5]!;
+        rq[j] = c0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
+        rqd[j] = (c1 + s * (2 * c2 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / tf;
+        rqdd[j] = (2 * c2 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))) / tf2;
       }
       q[k] = rq;
       qd[k] = rqd;
