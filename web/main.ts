@@ -48,7 +48,13 @@ import { snapshot } from './state/snapshot';
 
 // The learning panels register themselves when their files exist (see above).
 import.meta.glob(
-  ['./panels/examples.ts', './panels/explain.ts', './panels/settings.ts', './panels/export.ts'],
+  [
+    './panels/examples.ts',
+    './panels/explain.ts',
+    './panels/settings.ts',
+    './panels/export.ts',
+    './panels/serial.ts',
+  ],
   {
     eager: true,
   },

@@ -12,6 +12,7 @@ import { forward, forwardInto, solve } from '../kinematics';
 import {
   ctraj,
   jtraj,
+  lspb,
   lspbSpeedRange,
   scaledCtraj,
   scaledJtraj,
@@ -231,6 +232,12 @@ export function planCartesianMove(
     const speedRange: SpeedRange | null =
       s.profile === 'lspb' ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: (1.5 * L) / T } : null;
     const to = traj.q[traj.q.length - 1]! as unknown as JointVector;
+    // The line's blends are those of its path parameter s(t) (trapezoidal with the default V).
+    const phases = traj.phases?.length
+      ? traj.phases
+      : s.profile === 'lspb'
+        ? (lspb(0, 1, traj.t).phases ?? [])
+        : [];
     return {
       ok: true,
       move: {
@@ -242,7 +249,7 @@ export function planCartesianMove(
         traj,
         pen: r.poses.map((p) => ({ x: p.x, y: p.y })),
         duration: T,
-        phases: traj.phases ?? [],
+        phases,
         speedRange,
         periodS: s.periodS,
       },

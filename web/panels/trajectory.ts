@@ -135,8 +135,10 @@ export function trajectoryPanel(app: App): HTMLElement {
   );
 
   const localErrors = new Map<string, string>();
+  /** The panel's field errors first, then why planning failed. */
   const showLocal = () => {
-    msg.textContent = [...localErrors.values()].join(' ');
+    const pm = app.state.planMessage;
+    msg.textContent = [...localErrors.values(), ...(pm ? [`Cannot plan: ${pm}.`] : [])].join(' ');
   };
 
   function apply(patch: Partial<MoveSettings>) {
@@ -219,8 +221,8 @@ export function trajectoryPanel(app: App): HTMLElement {
   }
 
   planBtn.addEventListener('click', () => {
-    const r = app.plan();
-    if (r.ok) msg.textContent = '';
+    app.plan();
+    showLocal();
   });
   playBtn.addEventListener('click', () => {
     const st = app.state.playback.state;
@@ -285,7 +287,7 @@ export function trajectoryPanel(app: App): HTMLElement {
     } else if (!p) {
       vRange.textContent = vRange.textContent || 'plan a move to see the allowed range';
     }
-    msg.textContent = s.planMessage ? `Cannot plan: ${s.planMessage}.` : [...localErrors.values()].join(' ');
+    showLocal();
   }
 
   function renderPlayback() {

@@ -377,6 +377,7 @@ export class App {
     } catch (e) {
       this.reportError(e);
     }
+    this.flush();
   }
 
   home(): Promise<void> {
@@ -422,7 +423,9 @@ export class App {
     this.playStartWall = performance.now();
     this.playStartT = fromT;
     this.store.set((st) => ({ playback: { ...st.playback, t: fromT, state: 'playing' } }));
-    const result = await c.run(mp);
+    const running = c.run(mp);
+    this.flush();
+    const result = await running;
     if (id !== this.runId) return;
     this.flush();
     this.store.set((st) => ({

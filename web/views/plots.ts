@@ -164,6 +164,15 @@ export class Plots {
     this.empty.hidden = has;
     this.charts.forEach((c, k) => {
       c.host.classList.toggle('is-empty', !has);
+      // For tests and assistive tech: what is drawn.
+      c.host.dataset.series = has
+        ? c.plot.series
+            .slice(1)
+            .map((s) => s.label)
+            .join(',')
+        : '';
+      c.host.dataset.samples = has ? String(this.input!.t.length) : '0';
+      c.host.dataset.blends = String(this.phases.length);
       c.plot.setData(has ? this.data[k]! : this.blank(k === 0), true);
     });
     this.placeCursor();
