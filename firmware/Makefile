@@ -38,9 +38,10 @@ PURE_SRC = arm3r/crc16.cpp arm3r/frame.cpp arm3r/command.cpp arm3r/settings.cpp 
   arm3r/motion.cpp arm3r/report.cpp arm3r/lineio.cpp arm3r/protocol.cpp arm3r/display.cpp
 TEST_SRC = $(wildcard test/*_test.cpp) test/session.cpp
 HOST_CXX ?= g++
+MAKEFLAGS += -j2
 HOST_CXXFLAGS = -std=c++17 -O1 -g -Wall -Wextra -Werror -Iarm3r -Itest -DARM3R_VECTORS=\"$(CURDIR)/test/vectors.txt\"
 
-.PHONY: all size test host-test ide-check fuzz upload clean
+.PHONY: all size test host-test ide-check fuzz fuzz-smoke upload clean
 
 all: $(BUILD)/arm3r.hex size
 
@@ -104,8 +105,17 @@ $(BUILD)/host/tests: $(addprefix $(BUILD)/host/,$(PURE_SRC:.cpp=.o) $(TEST_SRC:.
 host-test: $(BUILD)/host/tests
 	$(BUILD)/host/tests --gtest_brief=1
 
-# The IDE check runs when arduino-builder is installed (scripts/setup.sh installs it).
-test: all host-test $(if $(shell command -v arduino-builder),ide-check)
+# The IDE check runs when arduino-builder is installed, the fuzz smoke run (5 s) when clang is;
+# scripts/setup.sh installs both.
+test: all host-test $(if $(shell command -v arduino-builder),ide-check) $(if $(shell command -v clang++),fuzz-smoke)
+
+fuzz-smoke: $(BUILD)/fuzz/protocol_fuzz
+	@mkdir -p $(BUILD)/fuzz/corpus
+	@echo "  FUZZ 5 s over the receive path"
+	@$(BUILD)/fuzz/protocol_fuzz -max_total_time=5 -max_len=512 -print_final_stats=1 \
+	  $(BUILD)/fuzz/corpus test/fuzz-seeds >$(BUILD)/fuzz.log 2>&1; status=$$?; \
+	  grep -E 'stat::(number_of_executed_units|average_exec_per_sec)|ERROR|SUMMARY|crash-' $(BUILD)/fuzz.log; \
+	  exit $$status
 
 # Compile the sketch folder exactly as the Arduino IDE 1.8 would (arduino-builder, with the
 # IDE's sketch preprocessing, library detection and LTO flags of platform.txt).

@@ -2,8 +2,10 @@
 // protocol layer whose output must match byte for byte. The TypeScript tests read the same file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
+#include "calibration.h"
 #include "crc16.h"
 #include "session.h"
 
@@ -88,4 +90,53 @@ TEST(Vectors, Sessions) {
     ran++;
   }
   EXPECT_GE(ran, 5);
+}
+
+static JointCal cal_from(const std::string &spec) {
+  // "offset dir uspd center c1,...,c7" or "offset dir lo hi"
+  Settings s;
+  settings_defaults(&s);
+  JointCal c = s.joint[0];
+  std::istringstream in(spec);
+  int offset, dir;
+  in >> offset >> dir;
+  c.offset = (int16_t)offset;
+  c.dir = (int8_t)dir;
+  std::string rest;
+  std::getline(in, rest);
+  std::istringstream r(rest);
+  int a, b;
+  r >> a >> b;
+  std::string table;
+  if (r >> table) {
+    c.uspd = (uint16_t)a;
+    c.center = (uint16_t)b;
+    std::replace(table.begin(), table.end(), ',', ' ');
+    std::istringstream t(table);
+    for (int k = 0; k < CAL_TABLE; k++) {
+      int v;
+      t >> v;
+      c.corr[k] = (int16_t)v;
+    }
+  } else {
+    c.fb_lo = (uint16_t)a;
+    c.fb_hi = (uint16_t)b;
+  }
+  return c;
+}
+
+TEST(Vectors, CalibrationMaths) {
+  int n = 0;
+  for (auto &v : read_vectors()) {
+    if (v.kind == "pulse") {
+      JointCal c = cal_from(v.fields.at(0));
+      EXPECT_EQ(cal_ticks(&c, std::stoi(v.fields.at(1))), std::stoi(v.fields.at(2))) << at(v);
+      n++;
+    } else if (v.kind == "feedback") {
+      JointCal c = cal_from(v.fields.at(0));
+      EXPECT_EQ(cal_feedback_angle(&c, std::stoi(v.fields.at(1))), std::stoi(v.fields.at(2))) << at(v);
+      n++;
+    }
+  }
+  EXPECT_GE(n, 100);
 }

@@ -3,11 +3,11 @@
  * avr8js with our Mega 2560 configuration (src/virtual-arduino), the test speaks the protocol of
  * docs/protocol.md over USART0 at 115200 baud, and measures the pulse widths on the servo pins
  * to the CPU cycle. Expected pulses come from the protocol document's calibration formula,
- * computed here independently of the firmware. This file: the watchdog,
- * status polling and e-stop, and the sustained setpoint rate.
+ * computed from the document, independently of the firmware (firmware-session.ts). This
+ * file: the watchdog, status polling and e-stop, and the sustained setpoint rate.
  */
-import { parseStatus } from '../../src/virtual-arduino/firmware-host';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { parseStatus } from '../../src/virtual-arduino/firmware-host';
 import { buildFirmware } from '../../src/virtual-arduino/firmware-image';
 import {
   DEFAULT_CAL,
@@ -15,7 +15,6 @@ import {
   expectedUs,
   settle,
   widths,
-  type Cal,
 } from '../../src/virtual-arduino/firmware-session';
 
 let hex = '';

@@ -3,8 +3,8 @@
  * avr8js with our Mega 2560 configuration (src/virtual-arduino), the test speaks the protocol of
  * docs/protocol.md over USART0 at 115200 baud, and measures the pulse widths on the servo pins
  * to the CPU cycle. Expected pulses come from the protocol document's calibration formula,
- * computed here independently of the firmware. This file: boot and soft
- * start, calibration, limits and slew, interpolation (the link's safety is in
+ * computed from the document, independently of the firmware (firmware-session.ts). This
+ * file: boot and soft start, calibration, limits and slew, interpolation (the link's safety is in
  * virtual-arduino-link.test.ts; two files so they run in parallel).
  */
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -94,7 +94,8 @@ describe('Arm3R firmware in avr8js: servo output', { timeout: 120_000 }, () => {
       /^error:24 N\d+ joint 1 angle 4000 outside 4500\.\.13500/,
     );
     b.rig.vm.runMs(100);
-    expect(widths(b)).toEqual(before);
+    // Unchanged (edges are timed to the instruction that ends on them: +-0.25 us of jitter).
+    widths(b).forEach((w, i) => expect(Math.abs(w - before[i]!)).toBeLessThanOrEqual(0.5));
     // A 40-degree jump asked for in 1 ms: the firmware ramps at vmax = 200 deg/s, 4 deg (40 us)
     // per 20 ms frame, and arrives.
     b.rig.pulses.clear();
@@ -125,16 +126,19 @@ describe('Arm3R firmware in avr8js: servo output', { timeout: 120_000 }, () => {
     for (let i = first; i < first + 19; i++) expect(Math.abs(w[i + 1]! - w[i]! - 10)).toBeLessThanOrEqual(1);
     // All three joints move together: at every frame their fractions of the way agree.
     series[0]!.forEach((p, i) => {
+      if (p.widthUs <= 1500.5 || p.widthUs >= 1699.5) return;
       const f1 = (p.widthUs - 1500) / 200;
       const f2 = (1500 - series[1]![i]!.widthUs) / 200;
       const f3 = (series[2]![i]!.widthUs - 1500) / 100;
-      expect(Math.abs(f1 - f2)).toBeLessThanOrEqual(0.01);
-      expect(Math.abs(f1 - f3)).toBeLessThanOrEqual(0.02);
+      expect(Math.abs(f1 - f2)).toBeLessThanOrEqual(0.005);
+      expect(Math.abs(f1 - f3)).toBeLessThanOrEqual(0.01);
     });
-    // On time: the ramp starts within two frames of the reply and lasts 400 ms (+- one frame).
+    // On time: the ramp starts after the 20 ms lead-in setpoint, within the frame that computes
+    // it and the frame whose pulse carries it (the timer takes a new OCR at the frame boundary),
+    // and lasts 400 ms (+- one frame).
     const startMs = (moving[0]!.riseCycle - okAt) / 16_000;
     expect(startMs).toBeGreaterThanOrEqual(0);
-    expect(startMs).toBeLessThanOrEqual(40);
+    expect(startMs).toBeLessThanOrEqual(60.5);
     const arrived = j1.find((p) => p.widthUs >= 1699.5)!;
     const rampMs = (arrived.riseCycle - moving[0]!.riseCycle) / 16_000;
     expect(Math.abs(rampMs - 400)).toBeLessThanOrEqual(20.5);

@@ -1,7 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
+  DEFAULT_CALIBRATION,
   centidegToRad,
+  pulseUs,
   crc16,
   encodeLine,
   frameLine,
@@ -160,5 +162,28 @@ describe('units', () => {
       }),
     );
     expect(Object.is(radToCentideg(-1e-9), 0)).toBe(true);
+  });
+});
+
+describe('calibration', () => {
+  it('default pulses are 600 + 10 us per servo degree, to the half-microsecond tick', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 0, max: 2 }), fc.integer({ min: -18000, max: 18000 }), (j, theta) => {
+        const c = DEFAULT_CALIBRATION[j]!;
+        const servoDeg = 90 + (c.dir * (theta - c.offset)) / 100;
+        const exact = Math.min(2500, Math.max(500, 600 + 10 * servoDeg));
+        expect(Math.abs(pulseUs(c, theta) - exact)).toBeLessThanOrEqual(0.25);
+      }),
+    );
+  });
+
+  it('pulses are monotonic in the joint angle, in the servo direction', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: -18000, max: 17999 }), (theta) => {
+        const [j1, j2] = DEFAULT_CALIBRATION;
+        expect(pulseUs(j1!, theta + 1)).toBeGreaterThanOrEqual(pulseUs(j1!, theta));
+        expect(pulseUs(j2!, theta + 1)).toBeLessThanOrEqual(pulseUs(j2!, theta));
+      }),
+    );
   });
 });

@@ -7,3 +7,4 @@ export * from './crc';
 export * from './commands';
 export * from './replies';
 export * from './units';
+export * from './calibration';

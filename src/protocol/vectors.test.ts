@@ -5,7 +5,18 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { crc16, encodeLine, hex4, parseLine, parseReply, type ParsedLine, type Reply } from './index';
+import {
+  crc16,
+  encodeLine,
+  feedbackAngle,
+  hex4,
+  parseLine,
+  parseReply,
+  pulseTicks,
+  type ParsedLine,
+  type Reply,
+  type ServoCalibration,
+} from './index';
 
 interface Vector {
   readonly kind: string;
@@ -106,5 +117,38 @@ describe('shared protocol vectors', () => {
       }
     }
     expect(parsed).toBeGreaterThan(20);
+  });
+
+  it.each(of('pulse').map((v) => [v.line, v.fields[0]!, Number(v.fields[1]), Number(v.fields[2])] as const))(
+    'line %i: calibration %s drives theta %i as %i ticks',
+    (_line, spec, theta, ticks) => {
+      const [offset, dir, uspd, center, table] = spec.split(' ');
+      const cal: ServoCalibration = {
+        offset: Number(offset),
+        dir: Number(dir) as 1 | -1,
+        uspd: Number(uspd),
+        center: Number(center),
+        corr: table!.split(',').map(Number),
+        fbLo: 102,
+        fbHi: 921,
+      };
+      expect(pulseTicks(cal, theta)).toBe(ticks);
+    },
+  );
+
+  it.each(
+    of('feedback').map((v) => [v.line, v.fields[0]!, Number(v.fields[1]), Number(v.fields[2])] as const),
+  )('line %i: feedback %s reads ADC x16 %i as theta %i', (_line, spec, adcX16, theta) => {
+    const [offset, dir, lo, hi] = spec.split(' ').map(Number);
+    const cal: ServoCalibration = {
+      offset: offset!,
+      dir: dir as 1 | -1,
+      uspd: 1000,
+      center: 1500,
+      corr: [0, 0, 0, 0, 0, 0, 0],
+      fbLo: lo!,
+      fbHi: hi!,
+    };
+    expect(feedbackAngle(cal, adcX16)).toBe(theta);
   });
 });
