@@ -5,6 +5,7 @@ Usage (the vitest suite reads the committed JSON and never needs Python):
 
     python3 -m venv /tmp/rtb && /tmp/rtb/bin/pip install roboticstoolbox-python
     /tmp/rtb/bin/python scripts/rtb/make_fixture.py
+    npx prettier --write src/trajectory/fixtures/rtb.json   # the repository's JSON formatting
 
 Every case stores its inputs (including the exact sample times) and the toolbox's outputs, so the
 TypeScript test feeds the same numbers in and compares. Cases the toolbox rejects or cannot compute
@@ -87,6 +88,11 @@ def main():
     ms = {"via": arr(via), "dt": 0.05, "tacc": 0.4, "qdmax": [1.0, 0.8], "t": arr(tg.t),
           "q": arr(tg.q), "qd": arr(tg.qd), "qdd": arr(tg.qdd), "arrive": arr(tg.arrive)}
 
+    # with tacc = 0 the toolbox's mstraj is straight segments timed by qdmax: directly comparable
+    tg0 = mstraj(via, dt=0.05, tacc=0, qdmax=[1.0, 0.8])
+    ms0 = {"via": arr(via), "dt": 0.05, "tacc": 0, "qdmax": [1.0, 0.8], "t": arr(tg0.t),
+           "q": arr(tg0.q), "qd": arr(tg0.qd), "qdd": arr(tg0.qdd), "arrive": arr(tg0.arrive)}
+
     data = {
         "generator": "scripts/rtb/make_fixture.py",
         "toolbox": f"roboticstoolbox-python {rtb.__version__}, numpy {np.__version__}, Python {platform.python_version()}",
@@ -95,6 +101,7 @@ def main():
         "jtraj": jtrajs,
         "ctrajS": ctraj_s,
         "mstraj": ms,
+        "mstrajNoBlend": ms0,
     }
     OUT.parent.mkdir(parents=True, exist_ok=True)
     OUT.write_text(json.dumps(data, indent=1, allow_nan=False) + "\n")

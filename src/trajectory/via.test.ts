@@ -37,6 +37,18 @@ describe('viaPath', () => {
       r.forEach((v, j) => expect(Math.abs(v)).toBeLessThanOrEqual(qdmax[j]! * (1 + 1e-12)));
   });
 
+  it('with tacc = 0 it is the toolbox mstraj (fixture, 1e-12), whose time stamps lag its samples by dt', () => {
+    const ref = fixture.mstrajNoBlend;
+    const p = viaPath(ref.via, { dt: ref.dt, tacc: 0, qdmax: ref.qdmax });
+    // The toolbox leaves out the start sample yet stamps its first sample t = 0: its row k is
+    // the state at (k + 1) dt, our row k + 1.
+    expect(p.t).toHaveLength(ref.q.length + 1);
+    expect(maxAbsDiff(p.q.slice(1).flat(), ref.q.flat())).toBeLessThan(1e-12);
+    expect(maxAbsDiff(p.qd.slice(1, -1).flat(), ref.qd.slice(0, -1).flat())).toBeLessThan(1e-12);
+    // Its arrive lists the via points after the start; ours includes the start (t = 0).
+    expect(maxAbsDiff(p.arrive.slice(1), ref.arrive)).toBeLessThan(1e-12);
+  });
+
   it('cuts the corners by the documented miss distance; tacc = 0 passes through every via exactly', () => {
     const p = viaPath(VIAS, { dt: 0.01, tacc: 0.4, qdmax: [1, 0.8] });
     for (let k = 1; k < VIAS.length - 1; k++) {

@@ -71,12 +71,16 @@ const ceilTo = (x: number, dt: number) => Math.ceil(x / dt - 1e-9) * dt;
  *
  * Via points are NOT reached exactly when tacc > 0 (as in the toolbox): the path cuts each corner
  * and passes within `miss[k]` of via k; the start and the goal are reached exactly, at rest. With
- * tacc = 0 every via point is reached exactly but the velocity steps there (qd is the outgoing
- * segment's velocity at a via sample, 0 at both ends; the acceleration, an impulse, is reported 0).
+ * tacc = 0 every via point is reached exactly but the velocity steps there (qd is the incoming
+ * segment's velocity at a via sample, 0 at both ends; the acceleration, an impulse, is reported 0);
+ * then the samples are the toolbox's `mstraj(vias, dt, 0, qdmax)` to 1e-12 (fixture test; the
+ * toolbox drops the start sample and so stamps every sample one dt early).
  *
- * Unlike the toolbox (whose first and last blends overshoot qdmax by up to ~37 %, fixture test),
- * every |qd_j| <= qdmax_j: a blend's velocity lies between those of the segments it joins. With
- * `qddmax` the blend time is made long enough that |qdd_j| <= qddmax_j too.
+ * With tacc > 0 it differs from the toolbox on purpose: the toolbox starts and ends with half
+ * blends that must cover a full blend's distance, so its velocity overshoots qdmax there (by 20 %
+ * in the fixture case, up to 37 %); here every |qd_j| <= qdmax_j, since a blend's velocity lies
+ * between those of the segments it joins, and the interior blends are the same quintic as the
+ * toolbox's. With `qddmax` the blend time is made long enough that |qdd_j| <= qddmax_j too.
  *
  * @throws InputError for fewer than 2 via points, ragged or non-finite rows, both or neither of
  *   qdmax / tsegment, or non-positive limits and times.
