@@ -220,4 +220,48 @@ export class FirmwareHost {
       );
     return hit!;
   }
+
+  /**
+   * Streams `commands` as fast as flow control allows (protocol section 6: at most 128 unanswered
+   * bytes; a motion line that finds the queue full is answered when a slot frees), running the
+   * board in steps of `stepUs`. Returns when every line is answered or after `maxMs`.
+   */
+  stream(commands: readonly string[], maxMs: number, stepUs = 100, onStep?: () => void): StreamResult {
+    const vm = this.vm;
+    const start = vm.cycles;
+    let sent = 0;
+    let bytes = 0;
+    let ok = 0;
+    const errors: string[] = [];
+    let lastReply = start;
+    const end = start + (maxMs * vm.freqHz) / 1000;
+    const step = Math.round((stepUs * vm.freqHz) / 1e6);
+    while ((sent < commands.length || this.linesInFlight > 0) && vm.cycles < end) {
+      while (sent < commands.length && this.fits(commands[sent]!)) {
+        bytes += frameLine(commands[sent]!, this.nextNumber).length + 1;
+        this.send(commands[sent]!, (r) => {
+          lastReply = r.cycle;
+          if (r.text.startsWith('ok')) ok++;
+          else errors.push(r.text);
+        });
+        sent++;
+      }
+      vm.runCycles(step);
+      onStep?.();
+    }
+    const seconds = (lastReply - start) / vm.freqHz;
+    return { sent, ok, errors, bytes, seconds, linesPerS: ok / seconds, bytesPerS: bytes / seconds };
+  }
+}
+
+export interface StreamResult {
+  readonly sent: number;
+  readonly ok: number;
+  readonly errors: readonly string[];
+  /** Bytes written, line ends included. */
+  readonly bytes: number;
+  /** From the first line written to the last reply. */
+  readonly seconds: number;
+  readonly linesPerS: number;
+  readonly bytesPerS: number;
 }
