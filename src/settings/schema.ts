@@ -203,9 +203,17 @@ export interface SettingsDocument {
   move: MoveDocument | null;
 }
 
-const vecDeg = (v: readonly number[]) => v.map(toDeg);
+/**
+ * Radians to degrees for writing: 12 significant digits, so 60 deg read back through radians is
+ * written 60, not 59.99999999999999 (1e-12 relative is far below any servo's resolution).
+ */
+export function degOut(rad: number): number {
+  const d = Number(toDeg(rad).toPrecision(12));
+  return d === 0 ? 0 : d;
+}
+const vecDeg = (v: readonly number[]) => v.map(degOut);
 const vecRad = (v: readonly number[]) => v.map(deg) as unknown as JointVector;
-const poseDoc = (p: Pose): PoseDocument => ({ xCm: p.x, yCm: p.y, phiDeg: toDeg(p.phi) });
+const poseDoc = (p: Pose): PoseDocument => ({ xCm: p.x, yCm: p.y, phiDeg: degOut(p.phi) });
 
 /** Settings to the JSON document form (cm, degrees, seconds). */
 export function toDocument(s: Settings): SettingsDocument {
@@ -235,7 +243,7 @@ export function toDocument(s: Settings): SettingsDocument {
             m.lspbV === null
               ? null
               : m.space === 'joint'
-                ? { value: toDeg(m.lspbV), unit: 'deg/s' }
+                ? { value: degOut(m.lspbV), unit: 'deg/s' }
                 : { value: m.lspbV, unit: 'cm/s' },
           qd0DegPerS: m.qd0 ? vecDeg(m.qd0) : null,
           qdfDegPerS: m.qdf ? vecDeg(m.qdf) : null,

@@ -100,10 +100,10 @@ const settingsArb: fc.Arbitrary<Settings> = fc
     move,
   }));
 
-/** Equal up to the rounding of a degrees <-> radians trip (a few ulps). */
+/** Equal up to writing degrees with 12 significant digits (and the degrees <-> radians trip). */
 function close(a: unknown, b: unknown, path = ''): void {
   if (typeof a === 'number' && typeof b === 'number') {
-    const tol = 1e-12 * Math.max(1, Math.abs(a));
+    const tol = 1e-10 * Math.max(1, Math.abs(a));
     if (!(Math.abs(a - b) <= tol)) expect.fail(`${path}: ${a} != ${b}`);
     return;
   }
@@ -334,6 +334,15 @@ describe('share link', () => {
     expect(encodeShareFragment(sample)).toBe(
       '#v=1&arm=paper&from=0,0,0&to=12,10,90&elbow=nearest&profile=quintic&space=joint&T=3',
     );
+  });
+
+  it('writes angles as typed, not as their radians read back (60, not 59.99999999999999)', () => {
+    const s: Settings = {
+      ...sample,
+      move: { ...sample.move!, target: { x: 10, y: 12, phi: deg(60) }, start: null },
+    };
+    expect(encodeShareFragment(s)).toContain('&to=10,12,60&');
+    expect(JSON.parse(settingsToJson(s)).move.target.phiDeg).toBe(60);
   });
 
   it('reads a hand-written link with defaults for what it leaves out', () => {

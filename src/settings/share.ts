@@ -20,7 +20,7 @@
  * out of range and an overlong fragment are refused with messages that name the parameter and what
  * is allowed; no part of the fragment is ever echoed unless it is short and harmless.
  */
-import { PRESET_IDS, deg, toDeg } from '../arm';
+import { PRESET_IDS, deg } from '../arm';
 import type { JointVector, Pose, PresetId } from '../arm';
 import { Problems, charName, checkChoice, checkName, checkNumber, describe, type NumberRule } from './check';
 import {
@@ -32,6 +32,7 @@ import {
   SETTINGS_VERSION,
   SPACES,
   buildCustomArm,
+  degOut,
   type MovePlan,
   type Settings,
 } from './schema';
@@ -61,8 +62,8 @@ function fmt(x: number): string {
   return Object.is(x, -0) ? '0' : String(x);
 }
 const list = (v: readonly number[]) => v.map(fmt).join(',');
-const listDeg = (v: readonly number[]) => list(v.map(toDeg));
-const poseText = (p: Pose) => list([p.x, p.y, toDeg(p.phi)]);
+const listDeg = (v: readonly number[]) => list(v.map(degOut));
+const poseText = (p: Pose) => list([p.x, p.y, degOut(p.phi)]);
 
 /** Settings to a URL fragment, starting with '#'. */
 export function encodeShareFragment(s: Settings): string {
@@ -85,7 +86,7 @@ export function encodeShareFragment(s: Settings): string {
     if (m.start) p.push(['from', listDeg(m.start)]);
     p.push(['to', poseText(m.target)], ['elbow', m.elbow], ['profile', m.profile], ['space', m.space]);
     p.push(['T', m.duration === 'auto' ? 'auto' : fmt(m.duration)]);
-    if (m.lspbV !== null) p.push(['V', fmt(m.space === 'joint' ? toDeg(m.lspbV) : m.lspbV)]);
+    if (m.lspbV !== null) p.push(['V', fmt(m.space === 'joint' ? degOut(m.lspbV) : m.lspbV)]);
     if (m.qd0) p.push(['qd0', listDeg(m.qd0)]);
     if (m.qdf) p.push(['qdf', listDeg(m.qdf)]);
     if (m.qdd0) p.push(['qdd0', listDeg(m.qdd0)]);
