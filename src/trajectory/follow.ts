@@ -249,7 +249,8 @@ function diff(
  *     qd3 = phid - qd1 - qd2,  qdd3 = phidd - qdd1 - qdd2
  *
  * (the second line of qdd is wdd - Md qd, Md the time derivative of M). Reads the pen's rates at
- * offset i of the flat arrays, writes qd and qdd; returns false at a singular configuration
+ * offset i of the flat arrays (q must solve the IK of the pose X[i..i+2], as the wrist point is
+ * used for theta1 + theta2), writes qd and qdd; returns false at a singular configuration
  * (|sin theta2| < 1e-9) where M cannot be inverted (unless the pen is at rest: then all zero).
  * @internal
  */
@@ -266,13 +267,22 @@ export function jointRates(
   const a1 = arm.links[0],
     a2 = arm.links[1],
     a3 = arm.links[2];
-  const s2 = Math.sin(q[1]!);
   const xd = Xd[i]!,
     yd = Xd[i + 1]!,
     pd = Xd[i + 2]!,
     xdd = Xdd[i]!,
     ydd = Xdd[i + 1]!,
     pdd = Xdd[i + 2]!;
+  // Four trig calls: theta12's from the wrist point, w = a1 (c1, s1) + a2 (c12, s12), and
+  // sin theta2 = s12 c1 - c12 s1.
+  const t1 = q[0]!;
+  const c1 = Math.cos(t1),
+    s1 = Math.sin(t1);
+  const cp = Math.cos(X[i + 2]!),
+    sp = Math.sin(X[i + 2]!);
+  const c12 = (X[i]! - a3 * cp - a1 * c1) / a2,
+    s12 = (X[i + 1]! - a3 * sp - a1 * s1) / a2;
+  const s2 = s12 * c1 - c12 * s1;
   if (Math.abs(s2) < SINGULAR_SIN) {
     if (xd === 0 && yd === 0 && pd === 0 && xdd === 0 && ydd === 0 && pdd === 0) {
       qd[0] = qd[1] = qd[2] = qdd[0] = qdd[1] = qdd[2] = 0;
@@ -280,14 +290,6 @@ export function jointRates(
     }
     return false;
   }
-  const t1 = q[0]!;
-  const t12 = t1 + q[1]!;
-  const c1 = Math.cos(t1),
-    s1 = Math.sin(t1),
-    c12 = Math.cos(t12),
-    s12 = Math.sin(t12);
-  const cp = Math.cos(X[i + 2]!),
-    sp = Math.sin(X[i + 2]!);
   const wdx = xd + a3 * sp * pd;
   const wdy = yd - a3 * cp * pd;
   const A = -(a1 * s1 + a2 * s12),
