@@ -1,0 +1,48 @@
+import { describe, expect, it } from 'vitest';
+import { boundsOf } from './geometry';
+import { layoutText } from './layout';
+
+const area = { x: 2, y: 15, angle: 0, width: 20, height: 5 };
+
+describe('layoutText', () => {
+  it('centres the text block in the area at the letter height asked for', () => {
+    const L = layoutText('0123456789', area, { charHeight: 2 });
+    const b = boundsOf(L.strokes)!;
+    expect(b.maxY - b.minY).toBeCloseTo(2, 6);
+    expect((b.minX + b.maxX) / 2).toBeCloseTo(2, 2);
+    expect((b.minY + b.maxY) / 2).toBeCloseTo(15, 6);
+    expect(L.overflows).toBe(false);
+    expect(L.strokes.every((s) => s.char && '0123456789'.includes(s.char.text))).toBe(true);
+  });
+
+  it('rotates with the area angle about its centre', () => {
+    const a = layoutText('17', area, { charHeight: 1 }).strokes;
+    const r = layoutText('17', { ...area, angle: Math.PI / 2 }, { charHeight: 1 }).strokes;
+    a.forEach((s, i) =>
+      s.points.forEach(([x, y], k) => {
+        const [rx, ry] = r[i]!.points[k]!;
+        expect(rx).toBeCloseTo(2 - (y - 15), 9);
+        expect(ry).toBeCloseTo(15 + (x - 2), 9);
+      }),
+    );
+  });
+
+  it('spaces letters and lines as asked and flags a block bigger than the area', () => {
+    const w0 = layoutText('88', area, { charHeight: 1 }).blockWidth;
+    const w1 = layoutText('88', area, { charHeight: 1, letterSpacing: 0.5 }).blockWidth;
+    expect(w1 - w0).toBeCloseTo(0.5, 9);
+    const two = layoutText('1\n2', area, { charHeight: 1, lineSpacing: 2 });
+    expect(two.blockHeight).toBeCloseTo(3, 9);
+    expect(layoutText('0123456789', { ...area, width: 5 }, { charHeight: 2 }).overflows).toBe(true);
+  });
+
+  it('refuses bad input with the field and what is allowed', () => {
+    expect(() => layoutText('1', area, { charHeight: NaN })).toThrow(
+      /charHeight must be a letter height in cm from 0.1 to 20, got NaN/,
+    );
+    expect(() => layoutText('1', { ...area, width: -1 }, { charHeight: 1 })).toThrow(/area.width/);
+    expect(() => layoutText('1', { ...area, x: Infinity }, { charHeight: 1 })).toThrow(
+      /area.x must be a finite position in cm/,
+    );
+  });
+});

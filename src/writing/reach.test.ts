@@ -1,0 +1,56 @@
+import { describe, expect, it } from 'vitest';
+import { PAPER, PAPER_PEN_HOLDER, deg } from '../arm';
+import { IK_SCRATCH_LENGTH } from '../kinematics';
+import { densify } from './geometry';
+import { layoutText } from './layout';
+import { bestPhi, checkReach, minMargin } from './reach';
+import { DEFAULT_AREA, DEFAULT_MARGIN_RAD, DEFAULT_STYLE } from './index';
+
+describe('reach', () => {
+  it('"0123456789" fits the default writing area of the paper arm, every joint 30 deg inside its limits', () => {
+    const L = layoutText('0123456789', DEFAULT_AREA, DEFAULT_STYLE);
+    expect(L.overflows).toBe(false);
+    const r = checkReach(PAPER, L.strokes);
+    expect(r.ok).toBe(true);
+    expect(r.problems).toEqual([]);
+    expect(r.marginRad).toBeGreaterThanOrEqual(DEFAULT_MARGIN_RAD);
+  });
+
+  it('bestPhi is at least as good as every phi on a 1 deg grid (within the search step)', () => {
+    const pts = densify(layoutText('0123456789', DEFAULT_AREA, DEFAULT_STYLE).strokes, 0.5);
+    const best = bestPhi(PAPER, pts);
+    const s = new Float64Array(IK_SCRATCH_LENGTH);
+    const xs = pts.map((p) => p.x),
+      ys = pts.map((p) => p.y);
+    let gridBest = -Infinity;
+    for (let d = -180; d < 180; d++) gridBest = Math.max(gridBest, minMargin(PAPER, xs, ys, deg(d), s));
+    expect(best.marginRad).toBeGreaterThanOrEqual(gridBest - deg(0.1));
+  });
+
+  it('marks every stroke that leaves the reach before anything moves, naming characters and the reason', () => {
+    const L = layoutText('0123456789', { ...DEFAULT_AREA, y: 19.5 }, DEFAULT_STYLE);
+    const r = checkReach(PAPER, L.strokes);
+    expect(r.ok).toBe(false);
+    expect(r.problems.length).toBeGreaterThan(0);
+    expect(r.badStrokes.length).toBeGreaterThan(0);
+    expect(r.badStrokes.length).toBeLessThan(L.strokes.length);
+    for (const p of r.problems) expect(r.badStrokes).toContain(p.stroke);
+    expect(r.message).toMatch(/fall outside the arm's reach or joint limits with the pen at phi = /);
+    expect(r.message).toMatch(/characters '\d' \(position \d+\)/);
+    expect(r.message).toMatch(/beyond reach|outside the joint limits/);
+  });
+
+  it('with a fixed phi reports the joint that leaves its limits', () => {
+    const L = layoutText('1', DEFAULT_AREA, DEFAULT_STYLE);
+    const r = checkReach(PAPER, L.strokes, { phi: deg(-90) });
+    expect(r.ok).toBe(false);
+    expect(r.message).toMatch(/theta\d = .* deg is .* (above its max|below its min)/);
+    expect(checkReach(PAPER_PEN_HOLDER, L.strokes).phi).toBeTypeOf('number');
+  });
+
+  it('refuses malformed strokes', () => {
+    expect(() => checkReach(PAPER, [{ points: [[1, NaN]] }])).toThrow(/stroke 0 point 0 must be \[x, y\]/);
+    expect(() => checkReach(PAPER, [{ points: [] }])).toThrow(/stroke 0 must have at least one point/);
+    expect(() => checkReach(PAPER, [{ points: [[0, 15]] }], { phi: NaN })).toThrow(/phi must be/);
+  });
+});

@@ -1,0 +1,225 @@
+/**
+ * Where the pen can write: joint-limit margins, the pen orientation phi that keeps the joints
+ * farthest from their limits (a search over phi), and the check that marks every stroke point
+ * outside reach or limits before anything moves.
+ */
+import type { ArmModel } from '../arm/model';
+import { ensureArm } from '../arm/validate';
+import { toDeg } from '../arm/units';
+import { InputError, describeValue } from '../errors';
+import { IK_SCRATCH_LENGTH, ikCore, inverse } from '../kinematics';
+import { densify, type Stroke } from './geometry';
+
+/** Margin given to a point that is out of reach, minus its distance past the reach (so search still ranks it). */
+const UNREACHABLE = -100;
+
+/**
+ * The joint margin of the pen at (x, y) cm with orientation phi: over the IK solutions, the best
+ * of min_j (distance of theta_j to its nearer limit), radians. >= 0 when a solution is within
+ * limits; < 0 when only solutions outside the limits exist (minus the largest excess, rad); below
+ * -100 when out of reach. No allocation (scratch of IK_SCRATCH_LENGTH).
+ */
+export function jointMargin(arm: ArmModel, x: number, y: number, phi: number, scratch: Float64Array): number {
+  const code = ikCore(arm, x, y, phi, scratch);
+  if (code < 0) {
+    const r = Math.sqrt(scratch[14]!);
+    const a1 = arm.links[0],
+      a2 = arm.links[1];
+    return UNREACHABLE - (code === -1 ? r - (a1 + a2) : Math.abs(a1 - a2) - r);
+  }
+  let best = -Infinity;
+  for (let b = 0; b < (code === 2 ? 2 : 1); b++) {
+    const oq = b === 0 ? 3 : 0; // down first (the singular slot), then up
+    const oe = oq + 6;
+    let m = Infinity;
+    let excess = 0;
+    for (let j = 0; j < 3; j++) {
+      const e = scratch[oe + j]!;
+      if (e !== 0) excess = Math.max(excess, Math.abs(e));
+      const lim = arm.limits[j]!;
+      const q = scratch[oq + j]!;
+      const a = q - lim[0],
+        b = lim[1] - q;
+      if (a < m) m = a;
+      if (b < m) m = b;
+    }
+    const v = excess > 0 ? -excess : m;
+    if (v > best) best = v;
+  }
+  return best;
+}
+
+export interface PhiChoice {
+  /** The pen orientation, rad. */
+  readonly phi: number;
+  /** The smallest joint margin over the points at that phi, rad (< 0: some point is outside). */
+  readonly marginRad: number;
+}
+
+/** The smallest margin over the points at phi. */
+export function minMargin(
+  arm: ArmModel,
+  xs: ArrayLike<number>,
+  ys: ArrayLike<number>,
+  phi: number,
+  scratch: Float64Array,
+): number {
+  let m = Infinity;
+  for (let i = 0; i < xs.length; i++) {
+    const v = jointMargin(arm, xs[i]!, ys[i]!, phi, scratch);
+    if (v < m) m = v;
+  }
+  return m;
+}
+
+/**
+ * The phi that keeps the joints farthest from their limits over all the points: maximises the
+ * smallest joint margin (see {@link jointMargin}) by a search over phi, every 10 deg round the
+ * circle, then every 1 deg and 0.1 deg around the best. Ties keep the phi nearest 0.
+ */
+export function bestPhi(arm: ArmModel, points: readonly { x: number; y: number }[]): PhiChoice {
+  ensureArm(arm);
+  if (points.length === 0)
+    throw new InputError('there are no points to choose a pen orientation for', 'points');
+  const xs = Float64Array.from(points, (p) => p.x);
+  const ys = Float64Array.from(points, (p) => p.y);
+  const s = new Float64Array(IK_SCRATCH_LENGTH);
+  let bestP = 0,
+    bestM = -Infinity;
+  const consider = (pDeg: number) => {
+    const m = minMargin(arm, xs, ys, (pDeg * Math.PI) / 180, s);
+    if (m > bestM + 1e-12 || (Math.abs(m - bestM) <= 1e-12 && Math.abs(pDeg) < Math.abs(bestP))) {
+      bestM = m;
+      bestP = pDeg;
+    }
+  };
+  for (let d = -180; d < 180; d += 10) consider(d);
+  for (const [span, step] of [
+    [10, 1],
+    [1, 0.1],
+  ] as const) {
+    const c = bestP;
+    for (let d = c - span; d <= c + span + 1e-9; d += step) consider(Math.round(d * 1e4) / 1e4);
+  }
+  return { phi: (bestP * Math.PI) / 180, marginRad: bestM };
+}
+
+export interface ReachProblem {
+  readonly stroke: number;
+  /** The segment (from this vertex) or vertex where the point lies. */
+  readonly vertex: number;
+  readonly x: number;
+  readonly y: number;
+  /** Plain words: beyond reach, inside the hole, which joint is outside its limits by how much. */
+  readonly reason: string;
+}
+
+export interface ReachReport {
+  readonly ok: boolean;
+  /** The pen orientation checked (the fixed one, or the best found), rad. */
+  readonly phi: number;
+  /** The smallest joint margin over all checked points, rad (< 0 when not ok). */
+  readonly marginRad: number;
+  /** Every checked point outside reach or limits (stroke, where, why). */
+  readonly problems: ReachProblem[];
+  /** Indices of the strokes with at least one problem. */
+  readonly badStrokes: number[];
+  /** Null when ok, else one message naming the strokes and the first problem. */
+  readonly message: string | null;
+}
+
+export interface ReachOptions {
+  /** Pen orientation: a fixed angle (rad) or 'auto' (default): the best by {@link bestPhi}. */
+  readonly phi?: number | 'auto';
+  /** Points are checked at most this far apart along each segment, cm (default 0.05). */
+  readonly stepCm?: number;
+}
+
+const f2 = (v: number) => (+v.toFixed(2)).toString();
+
+/**
+ * Checks every stroke before anything moves: each vertex and points along each segment at most
+ * `stepCm` apart must be reachable with the pen at phi and every joint within its limits.
+ * @throws InputError on a bad phi or step, or strokes that are not finite points.
+ */
+export function checkReach(
+  arm: ArmModel,
+  strokes: readonly Stroke[],
+  options: ReachOptions = {},
+): ReachReport {
+  ensureArm(arm);
+  const step = options.stepCm ?? 0.05;
+  if (!(typeof step === 'number' && step >= 0.001 && step <= 10))
+    throw new InputError(
+      `stepCm must be a spacing in cm from 0.001 to 10, got ${describeValue(step)}`,
+      'stepCm',
+    );
+  checkStrokes(strokes);
+  const pts = densify(strokes, step);
+  if (pts.length === 0)
+    return { ok: true, phi: 0, marginRad: Infinity, problems: [], badStrokes: [], message: null };
+  let phi: number;
+  if (options.phi === undefined || options.phi === 'auto') phi = bestPhi(arm, pts).phi;
+  else if (typeof options.phi === 'number' && Number.isFinite(options.phi)) phi = options.phi;
+  else
+    throw new InputError(
+      `phi must be a finite angle in radians or 'auto', got ${describeValue(options.phi)}`,
+      'phi',
+    );
+  const s = new Float64Array(IK_SCRATCH_LENGTH);
+  const problems: ReachProblem[] = [];
+  let margin = Infinity;
+  for (const p of pts) {
+    const m = jointMargin(arm, p.x, p.y, phi, s);
+    if (m < margin) margin = m;
+    if (m < 0) {
+      const r = inverse(arm, { x: p.x, y: p.y, phi });
+      problems.push({
+        stroke: p.stroke,
+        vertex: p.vertex,
+        x: p.x,
+        y: p.y,
+        reason: r.reason ?? 'no solution within limits',
+      });
+    }
+  }
+  const badStrokes = [...new Set(problems.map((p) => p.stroke))];
+  let message: string | null = null;
+  if (problems.length) {
+    const chars = [...new Set(badStrokes.map((i) => strokes[i]!.char).filter((c) => c !== undefined))];
+    const first = problems[0]!;
+    message =
+      `${problems.length} of ${pts.length} checked points fall outside the arm's reach or joint limits with the pen at ` +
+      `phi = ${f2(toDeg(phi))} deg: ${badStrokes.length} stroke${badStrokes.length === 1 ? '' : 's'} ` +
+      `(${badStrokes.slice(0, 8).join(', ')}${badStrokes.length > 8 ? ', ...' : ''})` +
+      (chars.length
+        ? `, characters ${chars
+            .slice(0, 8)
+            .map((c) => `'${c!.text}' (position ${c!.index + 1})`)
+            .join(', ')}`
+        : '') +
+      `; the first at (${f2(first.x)}, ${f2(first.y)}) cm is ${first.reason}. Move or shrink the writing area.`;
+  }
+  return { ok: problems.length === 0, phi, marginRad: margin, problems, badStrokes, message };
+}
+
+/** @throws InputError unless every stroke is a non-empty list of finite [x, y] points (cm). */
+export function checkStrokes(strokes: readonly Stroke[]): void {
+  if (!Array.isArray(strokes))
+    throw new InputError(
+      `strokes must be a list of {points: [[x, y], ...]}, got ${describeValue(strokes)}`,
+      'strokes',
+    );
+  strokes.forEach((s, i) => {
+    const pts = s?.points;
+    if (!Array.isArray(pts) || pts.length === 0)
+      throw new InputError(`stroke ${i} must have at least one point [x, y] in cm`, `strokes[${i}]`);
+    pts.forEach((p, k) => {
+      if (!Array.isArray(p) || p.length !== 2 || !Number.isFinite(p[0]) || !Number.isFinite(p[1]))
+        throw new InputError(
+          `stroke ${i} point ${k} must be [x, y], finite cm, got ${describeValue(p)}`,
+          `strokes[${i}].points[${k}]`,
+        );
+    });
+  });
+}

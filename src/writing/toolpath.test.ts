@@ -1,0 +1,199 @@
+import { describe, expect, it } from 'vitest';
+import { PAPER, deg } from '../arm';
+import { forward } from '../kinematics';
+import { SimulatedArm, manualClock } from '../connection/simulated';
+import type { JointVector } from '../arm/model';
+import { distToPolyline, type Stroke } from './geometry';
+import { layoutText } from './layout';
+import { planWriting, type ToolPathOptions, type WritingPlan } from './toolpath';
+import { DEFAULT_AREA, DEFAULT_STYLE } from './index';
+
+const digits = layoutText('0123456789', DEFAULT_AREA, DEFAULT_STYLE).strokes;
+
+function plan(strokes: Stroke[], o: ToolPathOptions = {}): WritingPlan {
+  const p = planWriting(PAPER, strokes, o);
+  if (!p.ok) throw new Error(p.message);
+  return p;
+}
+
+const pen = (q: readonly number[]) => forward(PAPER, q as JointVector);
+const mid = (a: readonly number[], b: readonly number[]): JointVector => [
+  (a[0]! + b[0]!) / 2,
+  (a[1]! + b[1]!) / 2,
+  (a[2]! + b[2]!) / 2,
+];
+
+const blend = plan(digits);
+const stop = plan(digits, { corners: 'stop' });
+
+describe('planWriting: the tool path of "0123456789" at the default area', () => {
+  it('is sampled at a fixed period and its time is (setpoints - 1) * period', () => {
+    for (const p of [blend, stop]) {
+      expect(p.plan.periodS).toBe(0.02);
+      expect(p.durationS).toBeCloseTo((p.plan.setpoints.length - 1) * 0.02, 9);
+      expect(p.strokes).toHaveLength(digits.length);
+    }
+    expect(blend.durationS).toBeLessThan(stop.durationS);
+  });
+
+  for (const [name, p] of [
+    ['blended corners', blend],
+    ['stopped corners', stop],
+  ] as const) {
+    it(`keeps the modelled pen within 0.2 mm of the ideal stroke at every sample and interpolation midpoint (${name})`, () => {
+      let worst = 0;
+      let checked = 0;
+      for (const seg of p.segments.filter((s) => s.kind === 'draw')) {
+        const ideal = p.strokes[seg.stroke!]!.points;
+        // From the last drop setpoint (the stroke's start) to the end of the draw.
+        for (let i = seg.first - 1; i < seg.last; i++) {
+          const a = p.plan.setpoints[i]!.q,
+            b = p.plan.setpoints[i + 1]!.q;
+          for (const q of [a, mid(a, b), b]) {
+            const f = pen(q);
+            worst = Math.max(worst, distToPolyline(f.x, f.y, ideal));
+            checked++;
+          }
+        }
+      }
+      expect(checked).toBeGreaterThan(500);
+      expect(worst).toBeLessThanOrEqual(0.02);
+      expect(p.maxDeviationCm).toBeLessThanOrEqual(0.02);
+      expect(Math.abs(worst - p.maxDeviationCm)).toBeLessThan(1e-6);
+    });
+
+    it(`puts the pen down only at a stroke's start and lifts it before every travel move (${name})`, () => {
+      const sp = p.plan.setpoints;
+      expect(sp[0]!.pen).toBe('up');
+      expect(sp.at(-1)!.pen).toBe('up');
+      let stroke = 0;
+      for (let i = 1; i < sp.length; i++) {
+        if (sp[i - 1]!.pen === 'up' && sp[i]!.pen === 'down') {
+          // Drop: the arm is still and at the start of the next stroke.
+          const f = pen(sp[i]!.q);
+          const start = p.strokes[stroke]!.points[0]!;
+          expect(Math.hypot(f.x - start[0], f.y - start[1])).toBeLessThan(1e-9);
+          expect(sp[i]!.q).toEqual(sp[i - 1]!.q);
+        }
+        if (sp[i - 1]!.pen === 'down' && sp[i]!.pen === 'up') {
+          const f = pen(sp[i]!.q);
+          const end = p.strokes[stroke]!.points.at(-1)!;
+          expect(Math.hypot(f.x - end[0], f.y - end[1])).toBeLessThan(1e-6);
+          expect(sp[i]!.q).toEqual(sp[i - 1]!.q);
+          stroke++;
+        }
+      }
+      expect(stroke).toBe(p.strokes.length);
+      const kinds = p.segments.map((s) => s.kind);
+      for (const seg of p.segments) {
+        const pens = sp.slice(seg.first, seg.last + 1).map((s) => s.pen);
+        const want = seg.kind === 'drop' || seg.kind === 'draw' ? 'down' : 'up';
+        expect(
+          pens.every((x) => x === want),
+          seg.kind,
+        ).toBe(true);
+      }
+      // Every travel follows a lift (or the start), and every lift and drop lasts the settle time.
+      kinds.forEach((k, i) => {
+        if (k === 'travel') expect(kinds[i - 1]).toBe('lift');
+        if (k === 'drop') expect(kinds[i - 1]).toBe('dwell');
+      });
+      for (const seg of p.segments.filter((s) => s.kind === 'lift' || s.kind === 'drop')) {
+        expect((seg.last - seg.first + 1) * p.plan.periodS).toBeGreaterThanOrEqual(0.25 - 1e-9);
+        const q0 = sp[seg.first]!.q;
+        for (let i = seg.first; i <= seg.last; i++) expect(sp[i]!.q).toEqual(q0);
+      }
+    });
+
+    it(`stays within the joint limits, speeds and accelerations between setpoints (${name})`, () => {
+      const sp = p.plan.setpoints;
+      const dt = p.plan.periodS;
+      for (let i = 0; i < sp.length; i++) {
+        for (let j = 0; j < 3; j++) {
+          const q = sp[i]!.q[j]!;
+          expect(q).toBeGreaterThanOrEqual(PAPER.limits[j]![0] - 1e-9);
+          expect(q).toBeLessThanOrEqual(PAPER.limits[j]![1] + 1e-9);
+          if (i > 0) {
+            const v = (q - sp[i - 1]!.q[j]!) / dt;
+            expect(Math.abs(v)).toBeLessThanOrEqual(PAPER.maxSpeed[j]! * (1 + 1e-6));
+          }
+          if (i > 1) {
+            const a = (q - 2 * sp[i - 1]!.q[j]! + sp[i - 2]!.q[j]!) / (dt * dt);
+            expect(Math.abs(a)).toBeLessThanOrEqual(PAPER.maxAccel[j]! * (1 + 1e-3));
+          }
+        }
+      }
+    });
+  }
+
+  it('travels in joint space faster than it draws, and returns to where it started', () => {
+    const travel = blend.segments.filter((s) => s.kind === 'travel');
+    expect(travel).toHaveLength(blend.strokes.length + 1);
+    expect(blend.travelS).toBeLessThan(blend.drawS);
+    expect(blend.plan.setpoints.at(-1)!.q).toEqual([...PAPER.home]);
+    // The joints move in step along a joint-space line during travel: q - q0 is parallel to qf - q0.
+    const seg = travel[3]!;
+    const sp = blend.plan.setpoints;
+    const q0 = sp[seg.first - 1]!.q,
+      qf = sp[seg.last]!.q;
+    const D = [0, 1, 2].map((j) => qf[j]! - q0[j]!);
+    const n = Math.hypot(...D);
+    for (let i = seg.first; i <= seg.last; i++) {
+      const d = [0, 1, 2].map((j) => sp[i]!.q[j]! - q0[j]!);
+      const s = (d[0]! * D[0]! + d[1]! * D[1]! + d[2]! * D[2]!) / (n * n);
+      for (let j = 0; j < 3; j++) expect(d[j]!).toBeCloseTo(s * D[j]!, 9);
+    }
+  });
+
+  it('takes the settle time and the period as parameters', () => {
+    const p = plan(digits.slice(0, 2), { settleS: 0.5, periodS: 0.01, dwellS: 0 });
+    expect(p.plan.periodS).toBe(0.01);
+    expect(p.segments.some((s) => s.kind === 'dwell')).toBe(false);
+    for (const seg of p.segments.filter((s) => s.kind === 'lift' || s.kind === 'drop'))
+      expect(seg.last - seg.first + 1).toBe(50);
+  });
+
+  it('writes a dot as drop, settle, lift', () => {
+    const p = plan([{ points: [[0, 17]] }]);
+    expect(p.segments.map((s) => s.kind)).toEqual(['lift', 'travel', 'dwell', 'drop', 'lift', 'travel']);
+    expect(p.inkCm).toBe(0);
+  });
+
+  it('plans nothing for strokes out of reach, and says which', () => {
+    const far = layoutText('0123456789', { ...DEFAULT_AREA, y: 19.5 }, DEFAULT_STYLE).strokes;
+    const r = planWriting(PAPER, far);
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.message).toMatch(/fall outside the arm's reach or joint limits/);
+    expect(r.reach?.badStrokes.length).toBeGreaterThan(0);
+    expect(planWriting(PAPER, []).ok).toBe(false);
+    expect(() => planWriting(PAPER, digits, { settleS: -1 })).toThrow(
+      /settleS must be a pen settle time in s from 0 to 5, got -1/,
+    );
+    expect(() => planWriting(PAPER, digits, { start: [deg(200), 0, 0] })).toThrow(
+      /start: theta1 = 200 deg is outside its limits/,
+    );
+  });
+
+  it('is drawn by the simulated arm (servo lag included) with the ink trail within 0.5 mm of the strokes', async () => {
+    const clock = manualClock();
+    const sim = new SimulatedArm({ arm: PAPER, clock });
+    await sim.open();
+    let worst = 0;
+    let inked = 0;
+    sim.subscribe((st) => {
+      if (st.pen !== 'down' || !st.measured) return;
+      const f = forward(PAPER, st.measured);
+      let d = Infinity;
+      for (const s of blend.strokes) d = Math.min(d, distToPolyline(f.x, f.y, s.points));
+      worst = Math.max(worst, d);
+      inked++;
+    });
+    const done = sim.run(blend.plan);
+    for (let t = 0; t < (blend.durationS + 2) * 1000; t += 10) clock.advance(10);
+    const r = await done;
+    expect(r.completed).toBe(true);
+    expect(inked).toBeGreaterThan(1000);
+    expect(worst).toBeLessThanOrEqual(0.05);
+  });
+});
