@@ -29,8 +29,9 @@
  *
  * Test hook (read-only, documented for e2e and bench): `window.__arm3r` = { ready, state(),
  * frames(), resetFrames(), toScreen(x, y) }. state() returns a plain snapshot in degrees and cm;
- * frames() the script time (ms) of each recent animation frame's work; toScreen(x, y) the top
- * view's canvas pixel for a point in cm.
+ * frames() the script time (ms, performance.now()) of each recent animation frame's work -- link
+ * status, drag re-solve and re-plan, plots (drawn synchronously) and both views -- with whether it
+ * handled a drag or played; toScreen(x, y) the top view's canvas pixel for a point in cm.
  */
 import { sampleWorkspace } from '../src/kinematics';
 import { App } from './state/app';
@@ -202,11 +203,13 @@ app.mountPanel({ id: 'vias', title: 'Via points', body: viasPanel(app), order: 3
 runPanelRegistrations(app);
 
 // ---------------------------------------------------------------- frame loop
-const FRAME_LOG = 600;
-const frameMs: number[] = [];
+const FRAME_LOG = 2000;
+/** Script time (ms) of each recent frame's work, and what the frame did. */
+const frameLog: { ms: number; drag: boolean; playing: boolean; at: number }[] = [];
 let frameCount = 0;
 function frame(): void {
   const t0 = performance.now();
+  const drag = pendingPick !== null;
   try {
     if (pendingPick) {
       const p = pendingPick;
@@ -224,8 +227,8 @@ function frame(): void {
     app.reportError(e);
   }
   const dt = performance.now() - t0;
-  frameMs.push(dt);
-  if (frameMs.length > FRAME_LOG) frameMs.shift();
+  frameLog.push({ ms: dt, drag, playing: app.state.playback.state === 'playing', at: t0 });
+  if (frameLog.length > FRAME_LOG) frameLog.shift();
   frameCount++;
   requestAnimationFrame(frame);
 }
@@ -236,7 +239,7 @@ declare global {
     __arm3r?: {
       readonly ready: boolean;
       state(): ReturnType<typeof snapshot>;
-      frames(): number[];
+      frames(): { ms: number; drag: boolean; playing: boolean; at: number }[];
       resetFrames(): void;
       toScreen(x: number, y: number): { px: number; py: number };
     };
@@ -248,9 +251,9 @@ window.__arm3r = Object.freeze({
     return ready;
   },
   state: () => snapshot(app.state),
-  frames: () => frameMs.slice(),
+  frames: () => frameLog.slice(),
   resetFrames: () => {
-    frameMs.length = 0;
+    frameLog.length = 0;
   },
   toScreen: (x: number, y: number) => view2d.toScreen(x, y),
 });

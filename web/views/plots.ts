@@ -149,7 +149,7 @@ export class Plots {
   flushFollowed(): void {
     if (!this.input || !this.data[0]) return;
     const u = this.charts[0]!.plot;
-    u.setData(this.data[0], false);
+    u.batch(() => u.setData(this.data[0]!, false));
     this.placeCursor();
   }
 
@@ -164,6 +164,8 @@ export class Plots {
     this.empty.hidden = has;
     this.charts.forEach((c, k) => {
       c.host.classList.toggle('is-empty', !has);
+      // batch: redraw now, not in a later microtask, so a frame's cost is measured in that frame.
+      c.plot.batch(() => c.plot.setData(has ? this.data[k]! : this.blank(k === 0), true));
       // For tests and assistive tech: what is drawn.
       c.host.dataset.series = has
         ? c.plot.series
@@ -173,7 +175,6 @@ export class Plots {
         : '';
       c.host.dataset.samples = has ? String(this.input!.t.length) : '0';
       c.host.dataset.blends = String(this.phases.length);
-      c.plot.setData(has ? this.data[k]! : this.blank(k === 0), true);
     });
     this.placeCursor();
   }
