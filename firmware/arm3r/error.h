@@ -13,6 +13,7 @@ enum ErrorCode : uint8_t {
   ERR_TOO_LONG = 4,
   ERR_OVERFLOW = 5,
   ERR_BAD_CHAR = 6,
+  ERR_NUMBER_REQUIRED = 7,  // an unnumbered line after N0 (a fragment of a damaged line)
   // Command errors, 20 and up: the line arrived intact and is consumed.
   ERR_UNKNOWN = 20,
   ERR_NUMBER = 21,

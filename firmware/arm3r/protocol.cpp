@@ -8,6 +8,7 @@ enum { EXEC_OK = 0, EXEC_ERROR = 1, EXEC_WAIT = 2 };
 void Protocol::init() {
   expected_ = 0;
   numbering_ = false;
+  synced_ = false;
   last_rx_ms_ = 0;
 }
 
@@ -34,6 +35,12 @@ LineResult Protocol::line(const char *buf, uint8_t len, uint8_t rx_err) {
     }
     return LINE_DONE;
   }
+  if (!f.numbered && synced_) {
+    // After N0 the host numbers every line: an unnumbered one is a fragment of a line split by
+    // noise (a damaged CRC can end in "D", a valid command on its own). Never execute it.
+    reply_error(make_error(ERR_NUMBER_REQUIRED), true, expected_);
+    return LINE_DONE;
+  }
   if (f.numbered) {
     numbering_ = true;
     if (f.n != 0 && f.n > expected_) {
@@ -50,7 +57,10 @@ LineResult Protocol::line(const char *buf, uint8_t len, uint8_t rx_err) {
   uint8_t r = EXEC_ERROR;
   if (e.code == ERR_NONE) r = exec(c, &e);
   if (r == EXEC_WAIT) return LINE_WAIT;
-  if (f.numbered) expected_ = f.n + 1;
+  if (f.numbered) {
+    expected_ = f.n + 1;
+    if (f.n == 0) synced_ = true;
+  }
   if (r == EXEC_OK)
     report_ok(w_, f.numbered, f.n, m_.free_slots(), hal_.rx_free());
   else

@@ -57,7 +57,8 @@ class Protocol {
   Hal &hal_;
   Writer &w_;
   uint32_t expected_;
-  bool numbering_;
+  bool numbering_;  // a numbered line has been seen since boot
+  bool synced_;     // N0 accepted since boot: every line must be numbered
   uint32_t last_rx_ms_;
 };
 

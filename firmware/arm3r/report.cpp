@@ -22,6 +22,7 @@ static const char E3[] PROGMEM = "line number ";
 static const char E4[] PROGMEM = "line too long";
 static const char E5[] PROGMEM = "receive buffer overflow";
 static const char E6[] PROGMEM = "bad character";
+static const char E7[] PROGMEM = "line number required after N0";
 static const char E20[] PROGMEM = "unknown command";
 static const char E21[] PROGMEM = "bad number";
 static const char E22[] PROGMEM = "wrong number of fields";
@@ -42,6 +43,7 @@ static const char *error_text(uint8_t code) {
     case 4: return E4;
     case 5: return E5;
     case 6: return E6;
+    case 7: return E7;
     case 20: return E20;
     case 21: return E21;
     case 22: return E22;

@@ -84,15 +84,20 @@ describe('command lines', () => {
     );
   });
 
-  it('a numbered line split in two by a stray line end is rejected in both halves', () => {
+  it('a numbered line split in two by a stray line end never yields a numbered line', () => {
+    // The second half can be a valid plain command (a CRC ending in "D" leaves "D", pen down):
+    // after N0 the firmware rejects every unnumbered line (error 7), so neither half executes.
     fc.assert(
       fc.property(command, lineNumber, fc.nat(), (c, n, at) => {
         const line = encodeLine(c, n);
         const i = 1 + (at % (line.length - 1));
         expect(parseLine(line.slice(0, i)).ok).toBe(false);
-        expect(parseLine(line.slice(i)).ok).toBe(false);
+        const tail = parseLine(line.slice(i));
+        expect(tail.ok && tail.n !== null).toBe(false);
       }),
     );
+    const p = parseLine('D');
+    expect(p.ok && p.n === null).toBe(true);
   });
 
   it('parseLine never throws, whatever arrives', () => {
@@ -118,7 +123,7 @@ describe('replies', () => {
     fc.assert(
       fc.property(fc.string({ maxLength: 120 }), (s) => {
         const r = parseReply(s);
-        const framed = parseReply(withCrc(s.replaceAll('\n', '')));
+        const framed = parseReply(withCrc(s.replace(/[\r\n]/g, '')));
         expect(r.kind === 'corrupt' || s.includes('*')).toBe(true);
         expect(framed.kind).not.toBe('corrupt');
       }),

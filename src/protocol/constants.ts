@@ -36,6 +36,7 @@ export const ERROR = {
   tooLong: 4,
   overflow: 5,
   badChar: 6,
+  numberRequired: 7,
   unknown: 20,
   number: 21,
   fields: 22,
