@@ -1,6 +1,8 @@
 /**
  * Kinematics benchmarks (issue 2, section 6): FK <= 50 ns, IK with both branches + limit check +
- * choice <= 150 ns per pose, the workspace sampler fast enough to recompute when phi changes.
+ * choice <= 150 ns per pose (solveInto: exactly that, writing q), the workspace sampler fast enough
+ * to recompute when phi changes. inverse / solve also build the full plain-data report (every
+ * solution with its violations, the steps for the explain panel): measured, no target.
  */
 import type { BenchCase } from './case';
 import { PAPER } from '../src/arm/index';
@@ -82,8 +84,8 @@ export const cases: BenchCase[] = [
     },
   },
   {
-    name: 'kinematics: inverse (IK both branches + limit check, full result)',
-    targetNs: 150,
+    name: 'kinematics: inverse (IK both branches + limit check, full report)',
+    targetNs: null,
     batch: 1000,
     setup: () => {
       const { poses } = inputs();
@@ -92,8 +94,8 @@ export const cases: BenchCase[] = [
     },
   },
   {
-    name: 'kinematics: solve (IK both branches + limit check + choice nearest current)',
-    targetNs: 150,
+    name: 'kinematics: solve (inverse + choice nearest current, full report)',
+    targetNs: null,
     batch: 1000,
     setup: () => {
       const { qs, poses } = inputs();
@@ -105,7 +107,7 @@ export const cases: BenchCase[] = [
     },
   },
   {
-    name: 'kinematics: solveInto (same, allocation-free, writes q)',
+    name: 'kinematics: solveInto (IK both branches + limit check + choice nearest current)',
     targetNs: 150,
     batch: 1000,
     setup: () => {

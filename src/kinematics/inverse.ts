@@ -141,31 +141,51 @@ export const IK_HOLE = -2;
 export const IK_SCRATCH_LENGTH = 18;
 
 /**
- * Shifts joint value v by whole turns into [lo, hi] if possible (within {@link LIMIT_TOL_RAD};
- * clamped when within {@link LIMIT_CLAMP_RAD}), else leaves it at its principal value in (-pi, pi]. Writes the value to out[iv] and the
- * excess (0 inside, > 0 above max, < 0 below min) to out[ie].
+ * Fits the raw joint values out[0..5] (two branches) into the limits: each is shifted by whole
+ * turns into [lo, hi] if possible (within {@link LIMIT_TOL_RAD}; clamped when within
+ * {@link LIMIT_CLAMP_RAD}), else left at its principal value in (-pi, pi]. Writes the excess
+ * (0 inside, > 0 above max, < 0 below min) to out[6..11]. `count` is 3 (one branch) or 6.
+ * Kept apart from ikCore, with no number arguments, so that V8 inlines the trigonometry into
+ * ikCore and passes nothing boxed here.
  */
-function fitJoint(v: number, lo: number, hi: number, out: Float64Array, iv: number, ie: number): void {
-  if (v >= lo && v <= hi) {
-    out[iv] = v;
-    out[ie] = 0;
-    return;
+function fitAll(out: Float64Array, limits: ArmModel['limits'], count: number): void {
+  for (let k = count === 3 ? 3 : 0; k < 6; k++) {
+    const r = limits[k % 3]!;
+    const v = out[k]!;
+    if (v >= r[0] && v <= r[1]) out[k + 6] = 0;
+    else fitSlow(out, k, r);
   }
-  // Smallest representative w >= lo - tol.
-  let w = v + TWO_PI * Math.ceil((lo - LIMIT_TOL_RAD - v) / TWO_PI);
-  if (w < lo - LIMIT_TOL_RAD) w += TWO_PI; // rounding guard
+}
+
+function fitSlow(out: Float64Array, k: number, r: JointRange): void {
+  const v = out[k]!;
+  const lo = r[0],
+    hi = r[1];
+  // Smallest representative w = v + 2 pi k >= lo - tol. IK's values are within a few turns of
+  // the range, so a step or two does it; a far range takes one multiply first.
+  const loT = lo - LIMIT_TOL_RAD;
+  const gap = loT - v;
+  let w = v;
+  if (gap > 0) {
+    if (gap > 4 * TWO_PI) w = v + TWO_PI * Math.floor(gap * INV_TWO_PI);
+    while (w < loT) w += TWO_PI;
+  } else {
+    if (gap < -4 * TWO_PI) w = v - TWO_PI * Math.floor(-gap * INV_TWO_PI);
+    while (w - TWO_PI >= loT) w -= TWO_PI;
+  }
   if (w <= hi + LIMIT_TOL_RAD) {
-    out[iv] =
+    out[k] =
       w < lo ? (lo - w <= LIMIT_CLAMP_RAD ? lo : w) : w > hi ? (w - hi <= LIMIT_CLAMP_RAD ? hi : w) : w;
-    out[ie] = 0;
+    out[k + 6] = 0;
     return;
   }
   // Not reachable by any whole-turn shift: report the principal value (-pi, pi] (theta2 keeps its
   // atan2 sign, matching the elbow label) and its plain distance to the nearer limit.
   w = wrapAngle(v);
-  out[iv] = w;
-  out[ie] = w > hi ? w - hi : w < lo ? w - lo : w >= (lo + hi) / 2 ? LIMIT_TOL_RAD : -LIMIT_TOL_RAD;
+  out[k] = w;
+  out[k + 6] = w > hi ? w - hi : w < lo ? w - lo : w >= (lo + hi) / 2 ? LIMIT_TOL_RAD : -LIMIT_TOL_RAD;
 }
+const INV_TWO_PI = 1 / TWO_PI;
 
 /**
  * Closed-form IK for one pose, no allocation, no input checks. Returns the number of geometric
@@ -238,17 +258,14 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
   // a1 + a2 c2, written from whichever of 1 -+ c2 is small for the same reason.
   const k1 = c2 >= 0 ? rMax - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2);
   const k2 = a2 * s2;
-  const lim = arm.limits;
-  const l0 = lim[0],
-    l1 = lim[1],
-    l2 = lim[2];
   // Elbow down: s2 >= 0, theta2 in [0, pi].
   const t2d = atan2(s2, c2);
   const t1d = atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
-  fitJoint(t1d, l0[0], l0[1], out, 3, 9);
-  fitJoint(t2d, l1[0], l1[1], out, 4, 10);
-  fitJoint(phi - t1d - t2d, l2[0], l2[1], out, 5, 11);
+  out[3] = t1d;
+  out[4] = t2d;
+  out[5] = phi - t1d - t2d;
   if (n === 1) {
+    fitAll(out, arm.limits, 3);
     out[0] = out[3]!;
     out[1] = out[4]!;
     out[2] = out[5]!;
@@ -259,9 +276,10 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
   }
   // Elbow up: s2 < 0, theta2 in (-pi, 0).
   const t1u = atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
-  fitJoint(t1u, l0[0], l0[1], out, 0, 6);
-  fitJoint(-t2d, l1[0], l1[1], out, 1, 7);
-  fitJoint(phi - t1u + t2d, l2[0], l2[1], out, 2, 8);
+  out[0] = t1u;
+  out[1] = -t2d;
+  out[2] = phi - t1u + t2d;
+  fitAll(out, arm.limits, 6);
   return 2;
 }
 
@@ -438,10 +456,11 @@ function jointTravel(q: number, c: number, r: JointRange | undefined): number {
   // the shortest way round.
   if (r === undefined || r[1] - r[0] >= TWO_PI) return wrapAngle(q - c);
   if (c >= r[0] && c <= r[1]) return q - c;
-  fitJoint(c, r[0], r[1], travelScratch, 0, 1);
-  return travelScratch[1] === 0 ? q - travelScratch[0]! : wrapAngle(q - c);
+  travelScratch[0] = c;
+  fitSlow(travelScratch, 0, r);
+  return travelScratch[6] === 0 ? q - travelScratch[0]! : wrapAngle(q - c);
 }
-const travelScratch = new Float64Array(2);
+const travelScratch = new Float64Array(12);
 
 /**
  * Picks the solution to drive to. Only solutions within limits qualify; null when there is none.
