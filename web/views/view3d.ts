@@ -202,7 +202,7 @@ export class View3D {
   /** Place the camera so the arm's reach fits the view whatever its aspect (until the user orbits). */
   private frame(): void {
     const reach = this.arm ? this.arm.links[0] + this.arm.links[1] + this.arm.links[2] : 22;
-    const radius = reach * 1.05;
+    const radius = reach * 0.92;
     const vfov = (this.camera.fov * Math.PI) / 180;
     const hfov = 2 * Math.atan(Math.tan(vfov / 2) * this.camera.aspect);
     const dist = radius / Math.sin(Math.min(vfov, hfov) / 2);

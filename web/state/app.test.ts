@@ -1,0 +1,86 @@
+import { describe, expect, it } from 'vitest';
+import { PAPER, PAPER_PEN_HOLDER, deg } from '../../src/arm';
+import { App } from './app';
+
+const R2D = 180 / Math.PI;
+
+async function connectedApp() {
+  const app = new App();
+  await app.connect('simulated');
+  app.setSettings({ duration: 0.2 });
+  return app;
+}
+
+describe('App (page state and actions, simulated arm)', () => {
+  it('starts on the paper arm at home, targeting the paper goal, with its IK solved', async () => {
+    const app = await connectedApp();
+    const s = app.state;
+    expect(s.arm).toBe(PAPER);
+    expect(s.link.state).toBe('idle');
+    expect(s.q).toEqual([0, 0, 0]);
+    expect(s.targetCheck.ok).toBe(true);
+    if (s.targetCheck.ok)
+      expect(s.targetCheck.q.map((v) => +(v * R2D).toFixed(1))).toEqual([77.5, -84.8, 97.3]);
+    await app.disconnect();
+  });
+
+  it('go: plans, plays on the connection and arrives; the trace records the pen path', async () => {
+    const app = await connectedApp();
+    const r = await app.go();
+    expect(r.ok).toBe(true);
+    // The run resolves when the arm has settled.
+    const s = app.state;
+    expect(s.playback).toMatchObject({ state: 'idle', t: 0.2 });
+    if (!s.targetCheck.ok) throw new Error('unreachable');
+    s.q.forEach((v, j) => expect(v).toBeCloseTo((s.targetCheck as { q: number[] }).q[j]!, 3));
+    expect(s.trace.length).toBeGreaterThan(5);
+    await app.disconnect();
+  });
+
+  it('an unreachable target: the reason is kept, go plans nothing and nothing moves', async () => {
+    const app = await connectedApp();
+    const check = app.setTarget({ x: 30, y: 0, phi: 0 });
+    expect(check.ok).toBe(false);
+    if (!check.ok) expect(check.message).toMatch(/beyond reach/);
+    const r = await app.go();
+    expect(r.ok).toBe(false);
+    expect(app.state.plan).toBeNull();
+    expect(app.state.planMessage).toMatch(/beyond reach/);
+    expect(app.connection!.status().commanded).toEqual([0, 0, 0]);
+    await app.disconnect();
+  });
+
+  it('setTarget previews a plan from the current pose; scrub moves the playback time only', async () => {
+    const app = await connectedApp();
+    app.setTarget({ x: 16, y: 10, phi: deg(45) });
+    expect(app.state.plan).not.toBeNull();
+    app.scrub(0.1);
+    expect(app.state.playback.t).toBeCloseTo(0.1, 12);
+    expect(app.planPose()).not.toEqual([0, 0, 0]);
+    expect(app.connection!.status().commanded).toEqual([0, 0, 0]);
+    await app.disconnect();
+  });
+
+  it('a changed arm model drops the plan and re-checks the target', async () => {
+    const app = await connectedApp();
+    app.setArm(PAPER_PEN_HOLDER);
+    expect(app.state.plan).toBeNull();
+    expect(app.state.arm).toBe(PAPER_PEN_HOLDER);
+    expect(app.state.targetCheck.ok).toBe(true);
+    if (app.state.targetCheck.ok) expect(+(app.state.targetCheck.q[1] * R2D).toFixed(1)).toBe(-107.6);
+    await app.disconnect();
+  });
+
+  it('e-stop latches: moves are refused (shown as an error) until cleared', async () => {
+    const app = await connectedApp();
+    app.stop();
+    await app.moveJoints([deg(10), 0, 0]);
+    app.tick();
+    expect(app.state.errors.some((e) => /the e-stop is latched: clear it before moving/.test(e))).toBe(true);
+    expect(app.state.link.state).toBe('stopped');
+    await app.clearFault();
+    await app.moveJoints([deg(10), 0, 0]);
+    expect(app.connection!.status().commanded![0]).toBeCloseTo(deg(10), 12);
+    await app.disconnect();
+  });
+});
