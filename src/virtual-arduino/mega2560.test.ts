@@ -273,3 +273,36 @@ describe('TWI with an I2C LCD, and the EEPROM', () => {
     expect(vm.eeprom[0]).toBe(1);
   });
 });
+
+describe('reset causes and the receiver', () => {
+  it('loses bytes sent before RXEN0, and restarts the whole chip on a watchdog reset (WDRF)', () => {
+    const vm = new VirtualMega(buildFixture('wdt'));
+    const lines: string[] = [];
+    vm.serial.onLine((l) => lines.push(l));
+    vm.serial.write('ab'); // arrive at 87 and 174 us, while the fixture still waits 1 ms
+    vm.runMs(3);
+    expect(vm.serial.stats.droppedReceiverOff).toBe(2);
+    expect(lines).toEqual(['boot 1']); // MCUSR = PORF at power-on
+    const seen: string[] = [];
+    vm.onReset((cause) => seen.push(cause));
+    vm.serial.write('w');
+    vm.runMs(25); // 15 ms watchdog (avr8js: 128 kHz oscillator, 2048 cycles) + the 1 ms wait
+    expect(seen).toEqual(['watchdog']);
+    expect(vm.resetCause).toBe('watchdog');
+    expect(lines).toEqual(['boot 1', 'wdt', 'boot 8']);
+    vm.reset();
+    vm.runMs(3);
+    expect(lines.at(-1)).toBe('boot 2'); // EXTRF: the reset pin (a host opening the port)
+  });
+
+  it('starts from a given EEPROM image', () => {
+    const eeprom = new Uint8Array([41]);
+    const vm = new VirtualMega(buildFixture('twi_lcd'), { eeprom, lcdAddress: null });
+    const lines: string[] = [];
+    vm.serial.onLine((l) => lines.push(l));
+    vm.runMs(5);
+    expect(lines[0]).toBe('ready 41');
+    expect(vm.eeprom[0]).toBe(42);
+    expect(vm.lcd).toBeNull();
+  });
+});
