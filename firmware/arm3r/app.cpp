@@ -27,6 +27,7 @@ static bool line_pending;
 static uint8_t last_error;
 static uint16_t loop_avg_us, loop_max_us;  // average (1/16 per loop) and maximum loop time
 static bool reset_max;
+static uint32_t busy_us, stats_from_us;  // time in loops that did work, since the last $I
 static char screen[DISPLAY_COLS * DISPLAY_ROWS];
 static uint32_t screen_ms;
 static uint16_t lcd_us;
@@ -52,9 +53,13 @@ class BoardHal : public Hal {
   bool servos_enabled() override { return servo_enabled(); }
   bool save_settings(const Settings &s) override { return storage_save_settings(s); }
   bool save_pose(const int16_t pose[ARM3R_JOINTS]) override { return storage_save_pose(pose); }
-  void loop_stats(uint16_t *avg_us, uint16_t *max_us) override {
+  void loop_stats(uint16_t *avg_us, uint16_t *max_us, uint16_t *load_permille) override {
     *avg_us = loop_avg_us;
     *max_us = loop_max_us;
+    uint32_t now = micros(), span = now - stats_from_us;
+    *load_permille = span ? (uint16_t)((uint64_t)busy_us * 1000 / span) : 0;
+    busy_us = 0;
+    stats_from_us = now;
     reset_max = true;  // the next $I reports the longest loop after this one
   }
   void last_error(uint8_t code) override { ::last_error = code; }
@@ -93,11 +98,16 @@ void app_loop() {
   uint16_t t0 = (uint16_t)micros();
 
   // Real-time bytes first: a stop takes effect before anything else moves.
+  bool worked = false;
   uint8_t rt;
-  while ((rt = uart_take_realtime()) != RT_NONE) protocol.realtime(rt);
+  while ((rt = uart_take_realtime()) != RT_NONE) {
+    protocol.realtime(rt);
+    worked = true;
+  }
 
   uint8_t frames = servo_take_frames();
   if (frames) {
+    worked = true;
     motion.frame((uint16_t)(frames * ARM3R_FRAME_MS), settings);
     write_outputs();
   }
@@ -107,7 +117,7 @@ void app_loop() {
 
   if (!line_pending) {
     int16_t b;
-    while ((b = uart_read()) >= 0) {
+    while ((b = uart_read()) >= 0) {  // taking a byte is cheap: not counted as work
       if (line.feed((uint8_t)b)) {
         line_pending = true;
         break;
@@ -117,6 +127,7 @@ void app_loop() {
   if (line_pending && protocol.line(line.buf, line.len, line.err) == LINE_DONE) {
     line.init();
     line_pending = false;
+    worked = true;
   }
 
   feedback_poll(now);
@@ -125,13 +136,15 @@ void app_loop() {
     screen_ms = now;
     display_format(screen, motion.state(), motion.commanded(), motion.pen(), motion.free_slots(), last_error,
                    servo_enabled());
+    worked = true;
   }
   if ((uint16_t)((uint16_t)micros() - lcd_us) >= ARM3R_LCD_STEP_US) {
     lcd_us = (uint16_t)micros();
-    lcd_step(screen);
+    worked |= lcd_step(screen);
   }
 
   uint16_t dt = (uint16_t)((uint16_t)micros() - t0);
+  if (worked) busy_us += dt;
   if (reset_max) {
     reset_max = false;
     loop_max_us = 0;

@@ -60,8 +60,8 @@ bool lcd_init() {
   return true;
 }
 
-void lcd_step(const char want[DISPLAY_COLS * DISPLAY_ROWS]) {
-  if (!present) return;
+bool lcd_step(const char want[DISPLAY_COLS * DISPLAY_ROWS]) {
+  if (!present) return false;
   for (uint8_t k = 0; k < DISPLAY_COLS * DISPLAY_ROWS; k++) {
     uint8_t i = (uint8_t)((scan + k) % (DISPLAY_COLS * DISPLAY_ROWS));
     if (shown[i] == want[i]) continue;
@@ -69,7 +69,7 @@ void lcd_step(const char want[DISPLAY_COLS * DISPLAY_ROWS]) {
     if (cursor != i) {
       uint8_t addr = (uint8_t)((i < DISPLAY_COLS ? 0x00 : 0x40) + i % DISPLAY_COLS);
       cursor = send((uint8_t)(0x80 | addr), 0) ? i : 0xFF;
-      return;
+      return true;
     }
     if (send((uint8_t)want[i], LCD_RS)) {
       shown[i] = want[i];
@@ -78,7 +78,8 @@ void lcd_step(const char want[DISPLAY_COLS * DISPLAY_ROWS]) {
     } else {
       cursor = 0xFF;
     }
-    return;
+    return true;
   }
+  return false;
 }
 #endif

@@ -11,6 +11,6 @@
 
 bool lcd_init();  // blocks about 60 ms; false when no backpack answers (the LCD is then skipped)
 // Bring the screen one step closer to want (32 characters).
-void lcd_step(const char want[DISPLAY_COLS * DISPLAY_ROWS]);
+bool lcd_step(const char want[DISPLAY_COLS * DISPLAY_ROWS]);  // true when it sent something
 
 #endif

@@ -92,10 +92,10 @@ uint8_t Protocol::exec(const Command &c, Error *e) {
       report_help(w_);
       return EXEC_OK;
     case OP_INFO: {
-      uint16_t avg, mx;
-      hal_.loop_stats(&avg, &mx);
+      uint16_t avg, mx, load;
+      hal_.loop_stats(&avg, &mx, &load);
       report_info(w_);
-      report_loop(w_, avg, mx);
+      report_loop(w_, avg, mx, load);
       return EXEC_OK;
     }
     case OP_CLEAR:

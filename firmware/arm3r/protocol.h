@@ -20,7 +20,9 @@ class Hal {
   // Store to EEPROM; false when it did not read back equal.
   virtual bool save_settings(const Settings &s) = 0;
   virtual bool save_pose(const int16_t pose[ARM3R_JOINTS]) = 0;
-  virtual void loop_stats(uint16_t *avg_us, uint16_t *max_us) = 0;
+  // Main-loop time: average and longest loop (us), and the share of time spent working (0.1 %),
+  // since the last call.
+  virtual void loop_stats(uint16_t *avg_us, uint16_t *max_us, uint16_t *load_permille) = 0;
   virtual void last_error(uint8_t code) = 0;  // for the LCD
 };
 

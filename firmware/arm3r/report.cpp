@@ -149,11 +149,13 @@ void report_info(Writer &w) {
   w.end();
 }
 
-void report_loop(Writer &w, uint16_t avg_us, uint16_t max_us) {
+void report_loop(Writer &w, uint16_t avg_us, uint16_t max_us, uint16_t load_permille) {
   w.str_P(PSTR("[LOOP:"));
   w.num(avg_us);
   w.ch(' ');
   w.num(max_us);
+  w.ch(' ');
+  w.num(load_permille);
   w.ch(']');
   w.end();
 }

@@ -48,7 +48,7 @@ struct StatusData {
 
 void report_banner(Writer &w);
 void report_info(Writer &w);  // [INFO:<banner>]
-void report_loop(Writer &w, uint16_t avg_us, uint16_t max_us);
+void report_loop(Writer &w, uint16_t avg_us, uint16_t max_us, uint16_t load_permille);
 void report_help(Writer &w);
 void report_ok(Writer &w, bool numbered, uint32_t n, uint8_t queue_free, uint8_t rx_free);
 // numbered: whether to write N<n>.

@@ -30,9 +30,10 @@ struct FakeHal : Hal {
     for (int j = 0; j < ARM3R_JOINTS; j++) saved_pose[j] = pose[j];
     return save_ok;
   }
-  void loop_stats(uint16_t *avg_us, uint16_t *max_us) override {
+  void loop_stats(uint16_t *avg_us, uint16_t *max_us, uint16_t *load_permille) override {
     *avg_us = 0;
     *max_us = 0;
+    *load_permille = 0;
   }
   void last_error(uint8_t code) override { last = code; }
 };
