@@ -16,7 +16,7 @@ describe('reach', () => {
     expect(r.marginRad).toBeGreaterThanOrEqual(DEFAULT_MARGIN_RAD);
   });
 
-  it('bestPhi is at least as good as every phi on a 1 deg grid (within the search step)', () => {
+  it('bestPhi is at least as good as every phi on a 1 deg grid (within 0.25 deg of search step)', () => {
     const pts = densify(layoutText('0123456789', DEFAULT_AREA, DEFAULT_STYLE).strokes, 0.5);
     const best = bestPhi(PAPER, pts);
     const s = new Float64Array(IK_SCRATCH_LENGTH);
@@ -24,7 +24,7 @@ describe('reach', () => {
       ys = pts.map((p) => p.y);
     let gridBest = -Infinity;
     for (let d = -180; d < 180; d++) gridBest = Math.max(gridBest, minMargin(PAPER, xs, ys, deg(d), s));
-    expect(best.marginRad).toBeGreaterThanOrEqual(gridBest - deg(0.1));
+    expect(best.marginRad).toBeGreaterThanOrEqual(gridBest - deg(0.25));
   });
 
   it('marks every stroke that leaves the reach before anything moves, naming characters and the reason', () => {

@@ -74,8 +74,9 @@ export function minMargin(
 
 /**
  * The phi that keeps the joints farthest from their limits over all the points: maximises the
- * smallest joint margin (see {@link jointMargin}) by a search over phi, every 10 deg round the
- * circle, then every 1 deg and 0.1 deg around the best. Ties keep the phi nearest 0.
+ * smallest joint margin (see {@link jointMargin}) by a search over phi: every 10 deg round the
+ * circle and then every 1 deg within 10 deg of the best on at most 48 of the points (evenly
+ * spread), then every 0.25 deg within 1 deg of the best on all of them. Ties keep the phi nearest 0.
  */
 export function bestPhi(arm: ArmModel, points: readonly { x: number; y: number }[]): PhiChoice {
   ensureArm(arm);
@@ -83,25 +84,27 @@ export function bestPhi(arm: ArmModel, points: readonly { x: number; y: number }
     throw new InputError('there are no points to choose a pen orientation for', 'points');
   const xs = Float64Array.from(points, (p) => p.x);
   const ys = Float64Array.from(points, (p) => p.y);
+  const stride = Math.max(1, Math.ceil(points.length / 48));
+  const sx = xs.filter((_, i) => i % stride === 0),
+    sy = ys.filter((_, i) => i % stride === 0);
   const s = new Float64Array(IK_SCRATCH_LENGTH);
-  let bestP = 0,
-    bestM = -Infinity;
-  const consider = (pDeg: number) => {
-    const m = minMargin(arm, xs, ys, (pDeg * Math.PI) / 180, s);
-    if (m > bestM + 1e-12 || (Math.abs(m - bestM) <= 1e-12 && Math.abs(pDeg) < Math.abs(bestP))) {
-      bestM = m;
-      bestP = pDeg;
+  const search = (X: Float64Array, Y: Float64Array, from: number, to: number, step: number, seed: number) => {
+    let bestP = seed,
+      bestM = -Infinity;
+    for (let d = from; d <= to + 1e-9; d += step) {
+      const pDeg = Math.round(d * 1e4) / 1e4;
+      const m = minMargin(arm, X, Y, (pDeg * Math.PI) / 180, s);
+      if (m > bestM + 1e-12 || (Math.abs(m - bestM) <= 1e-12 && Math.abs(pDeg) < Math.abs(bestP))) {
+        bestM = m;
+        bestP = pDeg;
+      }
     }
+    return { p: bestP, m: bestM };
   };
-  for (let d = -180; d < 180; d += 10) consider(d);
-  for (const [span, step] of [
-    [10, 1],
-    [1, 0.1],
-  ] as const) {
-    const c = bestP;
-    for (let d = c - span; d <= c + span + 1e-9; d += step) consider(Math.round(d * 1e4) / 1e4);
-  }
-  return { phi: (bestP * Math.PI) / 180, marginRad: bestM };
+  let r = search(sx, sy, -180, 170, 10, 0);
+  r = search(sx, sy, r.p - 10, r.p + 10, 1, r.p);
+  r = search(xs, ys, r.p - 1, r.p + 1, 0.25, r.p);
+  return { phi: (r.p * Math.PI) / 180, marginRad: r.m };
 }
 
 export interface ReachProblem {
@@ -131,7 +134,7 @@ export interface ReachReport {
 export interface ReachOptions {
   /** Pen orientation: a fixed angle (rad) or 'auto' (default): the best by {@link bestPhi}. */
   readonly phi?: number | 'auto';
-  /** Points are checked at most this far apart along each segment, cm (default 0.05). */
+  /** Points are checked at most this far apart along each segment, cm (default 0.1). */
   readonly stepCm?: number;
 }
 
@@ -148,7 +151,7 @@ export function checkReach(
   options: ReachOptions = {},
 ): ReachReport {
   ensureArm(arm);
-  const step = options.stepCm ?? 0.05;
+  const step = options.stepCm ?? 0.1;
   if (!(typeof step === 'number' && step >= 0.001 && step <= 10))
     throw new InputError(
       `stepCm must be a spacing in cm from 0.001 to 10, got ${describeValue(step)}`,
@@ -159,7 +162,7 @@ export function checkReach(
   if (pts.length === 0)
     return { ok: true, phi: 0, marginRad: Infinity, problems: [], badStrokes: [], message: null };
   let phi: number;
-  if (options.phi === undefined || options.phi === 'auto') phi = bestPhi(arm, pts).phi;
+  if (options.phi === undefined || options.phi === 'auto') phi = bestPhi(arm, densify(strokes, 0.5)).phi;
   else if (typeof options.phi === 'number' && Number.isFinite(options.phi)) phi = options.phi;
   else
     throw new InputError(

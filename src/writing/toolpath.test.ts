@@ -108,21 +108,26 @@ describe('planWriting: the tool path of "0123456789" at the default area', () =>
     it(`stays within the joint limits, speeds and accelerations between setpoints (${name})`, () => {
       const sp = p.plan.setpoints;
       const dt = p.plan.periodS;
+      let outside = 0,
+        speed = 0,
+        accel = 0;
       for (let i = 0; i < sp.length; i++) {
         for (let j = 0; j < 3; j++) {
           const q = sp[i]!.q[j]!;
-          expect(q).toBeGreaterThanOrEqual(PAPER.limits[j]![0] - 1e-9);
-          expect(q).toBeLessThanOrEqual(PAPER.limits[j]![1] + 1e-9);
-          if (i > 0) {
-            const v = (q - sp[i - 1]!.q[j]!) / dt;
-            expect(Math.abs(v)).toBeLessThanOrEqual(PAPER.maxSpeed[j]! * (1 + 1e-6));
-          }
-          if (i > 1) {
-            const a = (q - 2 * sp[i - 1]!.q[j]! + sp[i - 2]!.q[j]!) / (dt * dt);
-            expect(Math.abs(a)).toBeLessThanOrEqual(PAPER.maxAccel[j]! * (1 + 1e-3));
-          }
+          const [lo, hi] = PAPER.limits[j]!;
+          outside = Math.max(outside, lo - q, q - hi);
+          if (i > 0) speed = Math.max(speed, Math.abs(q - sp[i - 1]!.q[j]!) / dt / PAPER.maxSpeed[j]!);
+          if (i > 1)
+            accel = Math.max(
+              accel,
+              Math.abs(q - 2 * sp[i - 1]!.q[j]! + sp[i - 2]!.q[j]!) / (dt * dt) / PAPER.maxAccel[j]!,
+            );
         }
       }
+      expect(outside).toBeLessThanOrEqual(1e-9);
+      expect(speed).toBeLessThanOrEqual(1 + 1e-6);
+      expect(accel).toBeLessThanOrEqual(1 + 1e-3);
+      expect(speed).toBeGreaterThan(0.3); // the travel moves do use the servos' speed
     });
   }
 

@@ -28,8 +28,8 @@ import { InputError, describeValue } from '../errors';
 import { IK_SCRATCH_LENGTH, ikCore, inverse } from '../kinematics';
 import { scaledJtraj } from '../trajectory/scale';
 import type { MotionPlan, PenState, Setpoint } from '../connection/types';
-import { dedupe, distToPolyline, densify, polylineLength, type Point, type Stroke } from './geometry';
-import { bestPhi, checkReach, checkStrokes, type ReachReport } from './reach';
+import { dedupe, distToPolyline, polylineLength, type Point, type Stroke } from './geometry';
+import { checkReach, checkStrokes, type ReachReport } from './reach';
 
 export interface ToolPathOptions {
   /** Pen orientation: fixed (rad) or 'auto' (default): the phi keeping the joints farthest from their limits. */
@@ -307,7 +307,7 @@ function whyNot(arm: ArmModel, x: number, y: number, phi: number): string {
  *
  *     V <= vmax_j / max|q'_j|,   max|q''_j| V^2 <= amax_j / 2,   max|q'_j| A <= amax_j / 2
  *
- * (q', q'' by finite differences of the IK every 0.02 cm). V and A are also capped by the pen's
+ * (q', q'' by finite differences of the IK every 0.05 cm). V and A are also capped by the pen's
  * speed and acceleration, and on a blend arc of radius R by sqrt(8 R e) / dt, which keeps the chord
  * between two samples within e = tolerance / 8 of the arc.
  */
@@ -320,7 +320,7 @@ function sectionLimits(
   o: Opts,
   s: Float64Array,
 ): { V: number; A: number } | string {
-  const n = Math.max(8, Math.ceil(L / 0.02));
+  const n = Math.max(8, Math.ceil(L / 0.05));
   const h = L / n;
   const qs: number[][] = [];
   const prev = [...q0];
@@ -375,9 +375,9 @@ export function planWriting(
   const o = options(arm, opts);
   const clean: Stroke[] = strokes.map((st) => ({ ...st, points: dedupe(st.points) }));
   if (clean.length === 0) return { ok: false, message: 'there is nothing to write: no strokes' };
-  // Reach: the phi search on vertices and points every 0.5 cm, the check every 0.05 cm.
-  const phi = o.phi === 'auto' ? bestPhi(arm, densify(clean, 0.5)).phi : o.phi;
-  const reach = checkReach(arm, clean, { phi });
+  // Reach (nothing is planned when a point is out): phi searched on points every 0.5 cm, checked every 0.1 cm.
+  const reach = checkReach(arm, clean, { phi: o.phi });
+  const phi = reach.phi;
   if (!reach.ok) return { ok: false, message: reach.message!, reach };
 
   const s = new Float64Array(IK_SCRATCH_LENGTH);
