@@ -32,7 +32,8 @@ describe('App (page state and actions, simulated arm)', () => {
     const s = app.state;
     expect(s.playback).toMatchObject({ state: 'idle', t: 0.2 });
     if (!s.targetCheck.ok) throw new Error('unreachable');
-    s.q.forEach((v, j) => expect(v).toBeCloseTo((s.targetCheck as { q: number[] }).q[j]!, 3));
+    const q = s.targetCheck.q;
+    s.q.forEach((v, j) => expect(v).toBeCloseTo(q[j]!, 3));
     expect(s.trace.length).toBeGreaterThan(5);
     await app.disconnect();
   });

@@ -51,7 +51,9 @@ const COLORS = {
 
 export class View2D {
   readonly canvas: HTMLCanvasElement;
-  private readonly ctx: CanvasRenderingContext2D;
+  private ctx: CanvasRenderingContext2D;
+  private bg: HTMLCanvasElement | null = null;
+  private bgDirty = true;
   private arm: ArmModel | null = null;
   private followed: JointVector | null = null;
   private commanded: JointVector | null = null;
@@ -128,6 +130,7 @@ export class View2D {
     if (arm === this.arm) return;
     this.arm = arm;
     this.fit();
+    this.bgDirty = true;
     this.invalidate();
   }
 
@@ -154,6 +157,7 @@ export class View2D {
     if (grid === this.shade) return;
     this.shade = grid;
     this.shadeImage = grid ? shadeToImage(grid) : null;
+    this.bgDirty = true;
     this.invalidate();
   }
 
@@ -191,6 +195,7 @@ export class View2D {
     this.canvas.width = Math.round(w * this.dpr);
     this.canvas.height = Math.round(h * this.dpr);
     this.fit();
+    this.bgDirty = true;
     this.invalidate();
     this.render();
   }
@@ -210,15 +215,32 @@ export class View2D {
     this.cy = h / 2 + ((ymin + ymax) / 2) * this.scale;
   }
 
-  private draw(): void {
-    const ctx = this.ctx;
+  /** The static layer (background, shaded workspace, grid, labels), redrawn only when it changes. */
+  private drawBackground(): void {
+    const bg = (this.bg ??= document.createElement('canvas'));
+    if (bg.width !== this.canvas.width || bg.height !== this.canvas.height) {
+      bg.width = this.canvas.width;
+      bg.height = this.canvas.height;
+    }
+    const real = this.ctx;
+    this.ctx = bg.getContext('2d')!;
     const w = this.canvas.width / this.dpr;
     const h = this.canvas.height / this.dpr;
-    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
-    ctx.fillStyle = COLORS.bg;
-    ctx.fillRect(0, 0, w, h);
+    this.ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    this.ctx.fillStyle = COLORS.bg;
+    this.ctx.fillRect(0, 0, w, h);
     this.drawShade();
     this.drawGrid(w, h);
+    this.ctx = real;
+    this.bgDirty = false;
+  }
+
+  private draw(): void {
+    if (this.bgDirty || !this.bg) this.drawBackground();
+    const ctx = this.ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(this.bg!, 0, 0);
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     if (this.arm && this.followed) this.drawLimits(this.arm, this.followed);
     this.drawPath(this.planned, COLORS.planned, [6, 4], 2);
     this.drawPath(this.traced, COLORS.traced, [], 2.5);
