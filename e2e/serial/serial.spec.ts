@@ -7,7 +7,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import { openApp, state } from '../fixtures/app';
 import { installMockSerial, mockDo, mockLog, writtenLines, type MockSerialOptions } from './mock-serial';
-import { crc16, hex4 } from '../../src/link/wire';
+import { crc16, hex4 } from '../../src/protocol';
 
 const FRAMED = /^N(\d+) (.*)\*([0-9A-F]{4})$/;
 

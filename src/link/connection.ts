@@ -22,7 +22,16 @@ import type { ByteTransport } from './transport';
 import { LinkError, ProtocolSession, type SessionOptions, type SessionStats } from './session';
 import { streamPlan } from './streamer';
 import { checkWireJoints, jointsFromWire, jointsToWire, type WireLimit } from './units';
-import type { Banner, StatusReport } from './wire';
+import {
+  clearFault,
+  commandBody,
+  getLimits,
+  move,
+  penDown,
+  penUp,
+  type Banner,
+  type StatusReport,
+} from '../protocol';
 
 export interface SerialLinkOptions {
   readonly kind: 'webserial' | 'virtual-arduino';
@@ -189,7 +198,7 @@ export class SerialLinkConnection implements Connection {
   private async fetchLimits(): Promise<void> {
     const s = this.session_;
     if (!s) return;
-    const r = await s.send('$L').catch(() => null);
+    const r = await s.send(commandBody(getLimits())).catch(() => null);
     if (!r?.ok) return;
     for (const d of r.data) {
       const m = /^\[LIM:(\d) (-?\d+) (-?\d+) (\d+)\]$/.exec(d);
@@ -236,11 +245,11 @@ export class SerialLinkConnection implements Connection {
     }
     const vmax = Math.min(...this.limits_.map((l) => l.vmax));
     const speed = Math.max(1000, Math.min(vmax, Math.round(this.options.moveSpeed ?? 6000)));
-    await this.command(`M ${a[0]} ${a[1]} ${a[2]} ${speed}`);
+    await this.command(commandBody(move(a, speed)));
   }
 
   async setPen(pen: PenState): Promise<void> {
-    await this.command(pen === 'down' ? 'D' : 'U');
+    await this.command(commandBody(pen === 'down' ? penDown() : penUp()));
   }
 
   async run(plan: MotionPlan, options: RunOptions = {}): Promise<RunResult> {
@@ -300,7 +309,7 @@ export class SerialLinkConnection implements Connection {
   }
 
   async clearFault(): Promise<void> {
-    await this.command('$X');
+    await this.command(commandBody(clearFault()));
     this.localState = null;
     this.message = null;
     this.emit();
@@ -321,9 +330,7 @@ export class SerialLinkConnection implements Connection {
     if (/[^\x20-\x7e]/.test(text)) throw new Error('Only printable ASCII characters can be sent.');
     const r = await this.requireSession().send(text);
     const reply =
-      r.reply.kind === 'ok'
-        ? `ok${r.reply.q !== null ? ` Q${r.reply.q}` : ''}${r.reply.r !== null ? ` R${r.reply.r}` : ''}`
-        : `error:${r.reply.code} ${r.reply.text}`;
+      r.reply.kind === 'ok' ? `ok Q${r.reply.q} R${r.reply.r}` : `error:${r.reply.code} ${r.reply.text}`;
     if (text.toUpperCase() === '$X' && r.ok) {
       this.localState = null;
       this.emit();

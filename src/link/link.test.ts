@@ -6,7 +6,7 @@ import { SerialLinkConnection } from './connection';
 import { ProtocolSession } from './session';
 import { TransportEvents, asciiBytes } from './transport';
 import { LineSplitter } from './lines';
-import { crc16, frameLine, hex4, parseReply } from './wire';
+import { crc16, frameLine, hex4, parseReply } from '../protocol';
 import { centidegToRad, radToCentideg } from './units';
 
 const clock = {

@@ -24,7 +24,7 @@
 import type { ByteTransport } from './transport';
 import { asciiBytes } from './transport';
 import { LineSplitter } from './lines';
-import { frameLine, parseBanner, parseReply, type Banner, type Reply, type StatusReport } from './wire';
+import { frameLine, parseBanner, parseReply, type Banner, type Reply, type StatusReport } from '../protocol';
 
 export interface SessionClock {
   now(): number;
@@ -71,6 +71,11 @@ export interface LineReply {
   readonly reply: Extract<Reply, { kind: 'ok' } | { kind: 'error' }>;
   /** `[...]` lines received before the reply (data and messages), without CRC. */
   readonly data: readonly string[];
+  /**
+   * True when the reply itself was lost and the line is known accepted from a later reply (rule 3)
+   * or a status report; q and r are then the last status report's, not the reply's.
+   */
+  readonly inferred?: boolean;
 }
 
 export interface SessionEvents {
@@ -339,7 +344,15 @@ export class ProtocolSession {
     while (this.inflight.length && this.inflight[0]!.n < n) {
       const e = this.inflight[0]!;
       this.take(e);
-      e.resolve({ ok: true, line: e.framed, reply: { kind: 'ok', n: e.n, q: null, r: null }, data: e.data });
+      const q = this.lastStatus_?.q ?? 0;
+      const r = this.lastStatus_?.r ?? 0;
+      e.resolve({
+        ok: true,
+        line: e.framed,
+        reply: { kind: 'ok', n: e.n, q, r },
+        data: e.data,
+        inferred: true,
+      });
     }
   }
 

@@ -18,7 +18,7 @@
 import type { MotionPlan, RunOptions, RunResult } from '../connection/types';
 import type { LineReply, ProtocolSession } from './session';
 import { LinkError } from './session';
-import type { StatusReport } from './wire';
+import { commandBody, period, setpoint, type StatusReport } from '../protocol';
 import { checkWireJoints, jointsToWire, type WireLimit } from './units';
 
 export interface StreamContext {
@@ -61,7 +61,7 @@ export function planLines(
     if (bad) return bad;
     if (sp.pen !== 'up' && sp.pen !== 'down')
       return `setpoint ${i}: pen must be "up" or "down", got ${String(sp.pen)}`;
-    lines.push(`S ${a[0]} ${a[1]} ${a[2]} ${sp.pen === 'down' ? 1 : 0}`);
+    lines.push(commandBody(setpoint(a, sp.pen === 'down')));
   }
   return { lines, periodMs };
 }
@@ -125,7 +125,7 @@ export async function streamPlan(
   const waitChange = () => new Promise<void>((r) => (wake = r));
 
   try {
-    const p = await session.send(`$P ${periodMs}`).catch((e: unknown) => {
+    const p = await session.send(commandBody(period(periodMs))).catch((e: unknown) => {
       failed(e);
       return null;
     });
@@ -134,7 +134,7 @@ export async function streamPlan(
     const onReply = (i: number) => (r: LineReply) => {
       if (r.ok) {
         acked++;
-        if (r.reply.kind === 'ok' && r.reply.q !== null) queueFree = r.reply.q;
+        if (r.reply.kind === 'ok' && !r.inferred) queueFree = r.reply.q;
         progress();
       } else end(`setpoint ${i} was refused: ${errText(r)}`);
       poke();
@@ -151,25 +151,23 @@ export async function streamPlan(
     // Every setpoint is queued; wait until the firmware has executed them.
     if (ended === null) {
       const deadline = now() + (ctx.queueSize - queueFree + 1) * periodMs + (ctx.drainSlackMs ?? 2000);
-      const timer = setInterval(poke, 100);
-      try {
-        for (;;) {
-          const s = lastStatus as StatusReport | null;
-          if (ended !== null) break;
-          if (s && s.state === 'Idle' && s.q >= ctx.queueSize) break;
-          if (now() > deadline) {
-            end('the board did not report the move finished in time');
-            break;
-          }
-          await waitChange();
-          const st = lastStatus as StatusReport | null;
-          if (st) {
-            queueFree = st.q;
-            progress();
-          }
+      // Status reports (5 Hz) wake this loop; so do stop, close and reset. Only a report taken
+      // after the last ok counts (an earlier one may show a queue that ran dry mid-stream).
+      lastStatus = null;
+      for (;;) {
+        const s = lastStatus as StatusReport | null;
+        if (ended !== null) break;
+        if (s && s.state === 'Idle' && s.q >= ctx.queueSize) break;
+        if (now() > deadline) {
+          end('the board did not report the move finished in time');
+          break;
         }
-      } finally {
-        clearInterval(timer);
+        await waitChange();
+        const st = lastStatus as StatusReport | null;
+        if (st) {
+          queueFree = st.q;
+          progress();
+        }
       }
     }
   } finally {

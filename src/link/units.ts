@@ -1,26 +1,15 @@
 /**
  * Units on the wire: joint angles in 0.01 degree as integers (docs/protocol.md section 1).
- * Inside the library angles are radians.
+ * Inside the library angles are radians. The conversions are the protocol codec's (src/protocol);
+ * this file adds the limit check with a message in degrees.
  */
-import type { JointVector } from '../arm/model';
 
-/** radians -> 0.01 degree, rounded to the nearest integer. */
-export const radToCentideg = (rad: number): number => Math.round((rad * 18000) / Math.PI);
-
-/** 0.01 degree -> radians. */
-export const centidegToRad = (cd: number): number => (cd * Math.PI) / 18000;
-
-export const jointsToWire = (q: JointVector): [number, number, number] => [
-  radToCentideg(q[0]),
-  radToCentideg(q[1]),
-  radToCentideg(q[2]),
-];
-
-export const jointsFromWire = (c: readonly number[]): JointVector => [
-  centidegToRad(c[0]!),
-  centidegToRad(c[1]!),
-  centidegToRad(c[2]!),
-];
+export {
+  radToCentideg,
+  centidegToRad,
+  jointsToCentideg as jointsToWire,
+  jointsFromCentideg as jointsFromWire,
+} from '../protocol';
 
 /** Joint limits as the firmware reports them (`[LIM:j min max vmax]`), 0.01 degree and 0.01 deg/s. */
 export interface WireLimit {

@@ -1,0 +1,171 @@
+/**
+ * The link against the real Arm3R firmware: the ATmega2560 build of firmware/ running in avr8js
+ * (src/virtual-arduino's ArmRig), its USART0 as the ByteTransport. Time is the simulation's: the
+ * session's clock and the streamer's `now` read the simulated clock, and the test steps the CPU
+ * 1 ms at a time, delivering the bytes and firing due timers in between. This checks that the
+ * fake firmware the other tests use did not teach the link anything the real one does not do.
+ */
+import { beforeAll, describe, expect, it } from 'vitest';
+import { buildFirmware } from '../virtual-arduino/firmware-image';
+import { ArmRig } from '../virtual-arduino/rig';
+import { expectedUs, DEFAULT_CAL } from '../virtual-arduino/firmware-session';
+import type { MotionPlan } from '../connection/types';
+import { SerialLinkConnection } from './connection';
+import { TransportEvents, type ByteTransport } from './transport';
+import type { SessionClock } from './session';
+
+const D = Math.PI / 180;
+let hex = '';
+beforeAll(() => {
+  hex = buildFirmware();
+}, 180_000);
+
+function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
+  const rig = new ArmRig(hex, { startDeg: [0, 0, 0, 0] });
+  const vm = rig.vm;
+  const now = () => vm.timeS * 1000;
+  const timers = new Map<number, { at: number; fn: () => void }>();
+  let id = 0;
+  const clock: SessionClock = {
+    now,
+    setTimeout: (fn, ms) => {
+      timers.set(++id, { at: now() + ms, fn });
+      return id;
+    },
+    clearTimeout: (h) => void timers.delete(h as number),
+  };
+  const events = new TransportEvents();
+  let inbox: number[] = [];
+  vm.serial.onByte((b) => inbox.push(b));
+  let written = '';
+  const transport: ByteTransport = {
+    async write(bytes) {
+      for (const b of bytes) written += String.fromCharCode(b);
+      vm.serial.write(options.corrupt ? options.corrupt(bytes) : bytes);
+    },
+    onData: (l) => events.onData(l),
+    onClose: (l) => events.onClose(l),
+    async close() {
+      events.emitClose(null);
+    },
+  };
+  /** Runs the simulation for ms, with the host's work in between every millisecond. */
+  const run = async (ms: number, until?: () => boolean) => {
+    const end = now() + ms;
+    while (now() < end && !(until && until())) {
+      vm.runMs(1);
+      if (inbox.length) {
+        const b = Uint8Array.from(inbox);
+        inbox = [];
+        events.emitData(b);
+      }
+      for (const [k, t] of [...timers]) {
+        if (t.at <= now()) {
+          timers.delete(k);
+          t.fn();
+        }
+      }
+      await new Promise((r) => setImmediate(r));
+    }
+  };
+  const c = new SerialLinkConnection({
+    kind: 'virtual-arduino',
+    label: 'Arm3R firmware in avr8js',
+    openTransport: async () => transport,
+    session: { clock },
+    now,
+  });
+  return { rig, c, run, written: () => written };
+}
+
+async function opened(s: ReturnType<typeof simulated>) {
+  let done = false;
+  const p = s.c.open().then(() => (done = true));
+  await s.run(3000, () => done);
+  await p;
+}
+
+describe('the link against the real firmware (avr8js)', { timeout: 120_000 }, () => {
+  it('opens (banner, protocol 1, $L limits), moves, and reports commanded and feedback angles', async () => {
+    const s = simulated();
+    await opened(s);
+    expect(s.c.status().firmware).toMatchObject({ name: 'Arm3R', protocol: 1 });
+    expect(s.c.limits).toEqual([
+      { min: 0, max: 18000, vmax: 20000 },
+      { min: -12000, max: 0, vmax: 20000 },
+      { min: 0, max: 15000, vmax: 20000 },
+    ]);
+    let moved = false;
+    const m = s.c.moveTo([100 * D, -80 * D, 60 * D]).then(() => (moved = true));
+    await s.run(200, () => moved);
+    await m;
+    await s.run(1500);
+    const st = s.c.status();
+    expect(st.state).toBe('idle');
+    st.commanded!.forEach((v, j) => expect(v / D).toBeCloseTo([100, -80, 60][j]!, 1));
+    st.measured!.forEach((v, j) => expect(Math.abs(v / D - [100, -80, 60][j]!)).toBeLessThan(2));
+    expect(s.rig.widthsUs()[0]).toBeCloseTo(expectedUs(10000, DEFAULT_CAL[0]!), 0);
+  });
+
+  it('streams 100 setpoints at 20 ms: completed, nothing rejected, the servos end on the last setpoint', async () => {
+    const s = simulated();
+    await opened(s);
+    const n = 100;
+    const plan: MotionPlan = {
+      periodS: 0.02,
+      setpoints: Array.from({ length: n }, (_, i) => {
+        const u = i / (n - 1);
+        return { q: [(90 + 30 * u) * D, (-90 + 40 * u) * D, (90 - 20 * u) * D] as const, pen: 'up' as const };
+      }),
+    };
+    let result: Awaited<ReturnType<typeof s.c.run>> | null = null;
+    const p = s.c.run(plan).then((r) => (result = r));
+    await s.run(6000, () => result !== null);
+    expect(result, 'the stream finished within 6 s of simulated time').not.toBeNull();
+    await p;
+    expect(result).toMatchObject({
+      completed: true,
+      reason: null,
+      stats: { linesSent: n + 1, rejected: 0, resent: 0 },
+    });
+    expect(s.c.status().commanded!.map((v) => Math.round(v / D))).toEqual([120, -50, 70]);
+    expect(s.rig.widthsUs()[1]).toBeCloseTo(expectedUs(-5000, DEFAULT_CAL[1]!), 0);
+  });
+
+  it('a damaged line is rejected by the firmware and resent; every setpoint still arrives', async () => {
+    let hits = 0;
+    const damaged = new Set<string>();
+    const s = simulated({
+      corrupt: (b) => {
+        const t = String.fromCharCode(...b);
+        const m = /^N(15|30) S /.exec(t);
+        if (m && !damaged.has(m[1]!)) {
+          damaged.add(m[1]!);
+          hits++;
+          const x = Uint8Array.from(b);
+          x[6] = x[6] === 0x39 ? 0x38 : 0x39; // a digit changed: only the CRC can tell
+          return x;
+        }
+        return b;
+      },
+    });
+    await opened(s);
+    const plan: MotionPlan = {
+      periodS: 0.02,
+      setpoints: Array.from({ length: 40 }, (_, i) => ({
+        q: [(90 + i / 4) * D, -90 * D, 90 * D] as const,
+        pen: 'up' as const,
+      })),
+    };
+    let result: Awaited<ReturnType<typeof s.c.run>> | null = null;
+    const p = s.c.run(plan).then((r) => (result = r));
+    await s.run(4000, () => result !== null);
+    expect(result, 'the stream finished within 4 s of simulated time').not.toBeNull();
+    await p;
+    expect(hits).toBe(2);
+    expect(result).toMatchObject({ completed: true });
+    expect(result!.stats.rejected).toBeGreaterThanOrEqual(2);
+    expect(result!.stats.resent).toBeGreaterThanOrEqual(2);
+    expect(s.c.status().commanded![0] / D).toBeCloseTo(90 + 39 / 4, 1);
+  });
+});
