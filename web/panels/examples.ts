@@ -9,7 +9,7 @@
  * The data is src/examples; text is set with textContent only.
  */
 import uPlot from 'uplot';
-import { toDeg, type JointVector } from '../../src/arm';
+import { toDeg, type ArmModel, type JointVector } from '../../src/arm';
 import { planJointMove } from '../../src/app/plan';
 import {
   EXAMPLES,
@@ -121,6 +121,17 @@ async function driveTo(app: App, q: JointVector): Promise<void> {
   await app.play();
 }
 
+/**
+ * Switch to the example's arm. When the joints are outside the new arm's limits (Fig 11's
+ * theta2 = 60 deg, then a reversed-servo arm), first drive home with the arm they are valid for.
+ */
+async function switchArm(app: App, arm: ArmModel): Promise<void> {
+  if (app.state.arm === arm) return;
+  const outside = app.state.q.some((v, j) => v < arm.limits[j]![0] - 1e-9 || v > arm.limits[j]![1] + 1e-9);
+  if (outside) await driveTo(app, arm.home);
+  app.setArm(arm);
+}
+
 function examplesPanel(app: App): HTMLElement {
   const root = h('div', { class: 'examples' });
   root.append(
@@ -209,7 +220,7 @@ function examplesPanel(app: App): HTMLElement {
   async function loadPose(ex: PoseExample, expected: HTMLElement): Promise<void> {
     const p = forward(ex.arm, ex.q);
     expected.textContent = `Figure: ${jointsText(ex.q)}; pen ${penText(p.x, p.y, p.phi)}`;
-    if (app.state.arm !== ex.arm) app.setArm(ex.arm);
+    await switchArm(app, ex.arm);
     await driveTo(app, ex.q);
     app.setTarget(p, { preview: false });
   }
@@ -221,7 +232,7 @@ function examplesPanel(app: App): HTMLElement {
     });
     const t = ex.move.target;
     expected.textContent = `Goal: pen ${penText(t.x, t.y, t.phi)}${ik.ok ? `; IK (elbow ${ik.solution.elbow}): ${jointsText(ik.q)}` : ''}`;
-    if (app.state.arm !== ex.arm) app.setArm(ex.arm);
+    await switchArm(app, ex.arm);
     if (ex.move.start) {
       status.textContent = 'Going home first…';
       await driveTo(app, ex.move.start);
