@@ -446,6 +446,16 @@ describe('share link', () => {
     }
   });
 
+  it('reports every problem of a link at once, unknown parameters and bad values alike', () => {
+    const r = decodeShareFragment('#v=1&__proto__=1&arm=robot&to=NaN,1e308,90');
+    expect(r.kind === 'error' && r.errors).toEqual([
+      expect.stringMatching(/unknown parameter "__proto__"/),
+      expect.stringMatching(/^arm must be one of paper, paper-pen-holder, custom; got "robot"$/),
+      expect.stringMatching(/^"to x" must be a plain decimal number/),
+      expect.stringMatching(/^"to y" must be a position at least -1000 and at most 1000 cm; got 1e\+308$/),
+    ]);
+  });
+
   it('refuses any garbage without throwing and without markup in the message', () => {
     fc.assert(
       fc.property(

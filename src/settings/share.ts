@@ -149,7 +149,7 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
     }
     params.set(key, val);
   }
-  if (!problems.ok) return { kind: 'error', errors: problems.list };
+  // Unknown or repeated parameters are reported together with whatever else is wrong.
 
   const v = params.get('v');
   if (v !== String(SETTINGS_VERSION)) {
