@@ -13,11 +13,13 @@ static volatile uint8_t rx_head, rx_tail, rx_count;
 static volatile bool rx_lost;  // bytes dropped in the current line: mark it at its end
 static volatile uint8_t tx_buf[ARM3R_TX_SIZE];
 static volatile uint8_t tx_head, tx_tail;
-static volatile uint8_t rt_flags;  // bit per real-time command
+// Real-time commands: a stop is a flag (never lost, handled first); the others keep their order
+// (a hold then a resume must not become a resume then a hold) in a small FIFO.
+static volatile bool rt_stop;
+static volatile uint8_t rt_fifo[8];
+static volatile uint8_t rt_head, rt_count;
 static volatile bool activity;
 static RxFilter filter;
-
-enum { RTF_STOP = 1, RTF_HOLD = 2, RTF_RESUME = 4, RTF_STATUS = 8 };
 
 void uart_init() {
   filter.init();
@@ -45,7 +47,12 @@ ISR(USART0_RX_vect) {
   if (status & _BV(FE0)) b = RX_MARK_FRAMING;
   uint8_t rt = filter.feed(b);
   if (rt != RT_NONE) {
-    rt_flags |= rt == RT_STOP ? RTF_STOP : rt == RT_HOLD ? RTF_HOLD : rt == RT_RESUME ? RTF_RESUME : RTF_STATUS;
+    if (rt == RT_STOP) {
+      rt_stop = true;
+    } else if (rt_count < sizeof rt_fifo) {  // a flood of '?' beyond 8 unread is dropped
+      rt_fifo[(uint8_t)(rt_head + rt_count) % sizeof rt_fifo] = rt;
+      rt_count++;
+    }
     return;
   }
   uint8_t free_bytes = (uint8_t)(ARM3R_RX_SIZE - rx_count);
@@ -107,13 +114,16 @@ void uart_write(uint8_t b) {
 }
 
 uint8_t uart_take_realtime() {
-  uint8_t f, rt = RT_NONE;
+  uint8_t rt = RT_NONE;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    f = rt_flags;
-    if (f & RTF_STOP) rt = RT_STOP, rt_flags &= (uint8_t)~RTF_STOP;
-    else if (f & RTF_HOLD) rt = RT_HOLD, rt_flags &= (uint8_t)~RTF_HOLD;
-    else if (f & RTF_RESUME) rt = RT_RESUME, rt_flags &= (uint8_t)~RTF_RESUME;
-    else if (f & RTF_STATUS) rt = RT_STATUS, rt_flags &= (uint8_t)~RTF_STATUS;
+    if (rt_stop) {
+      rt_stop = false;
+      rt = RT_STOP;
+    } else if (rt_count) {
+      rt = rt_fifo[rt_head];
+      rt_head = (uint8_t)((rt_head + 1) % sizeof rt_fifo);
+      rt_count--;
+    }
   }
   return rt;
 }

@@ -11,8 +11,8 @@ int16_t uart_read();
 uint8_t uart_rx_free();
 // Queue a byte for sending; waits while the transmit ring is full.
 void uart_write(uint8_t b);
-// Real-time byte picked out by the interrupt since the last call (RT_NONE if none); several
-// different ones are returned one per call, stop first.
+// Next real-time byte picked out by the interrupt (RT_NONE if none): a stop first, then the
+// others in the order they arrived.
 uint8_t uart_take_realtime();
 // Whether any byte (line or real-time) arrived since the last call.
 bool uart_take_activity();
