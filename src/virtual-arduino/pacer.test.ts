@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { RealTimePacer, simulatedSpeed } from './pacer';
+import { RealTimePacer, runRealTime, simulatedSpeed } from './pacer';
 
 describe('RealTimePacer', () => {
   it('owes 16,000 cycles per wall-clock millisecond', () => {
@@ -28,5 +28,30 @@ describe('RealTimePacer', () => {
 
   it('reports simulated MHz and the ratio to real time', () => {
     expect(simulatedSpeed(32e6, 500)).toEqual({ mhz: 64, realTime: 4 });
+  });
+});
+
+describe('runRealTime', () => {
+  it('runs the cycles the wall clock owes, slice by slice, until stopped', () => {
+    let t = 0;
+    const queue: (() => void)[] = [];
+    const runs: number[] = [];
+    const stop = runRealTime(
+      { runCycles: (c) => runs.push(c) },
+      {
+        now: () => t,
+        schedule: (fn) => {
+          queue.push(fn);
+          return () => queue.splice(queue.indexOf(fn), 1);
+        },
+      },
+    );
+    for (let i = 0; i < 3; i++) {
+      t += 10;
+      queue.shift()!();
+    }
+    expect(runs).toEqual([160_000, 160_000, 160_000]);
+    stop();
+    expect(queue).toEqual([]);
   });
 });

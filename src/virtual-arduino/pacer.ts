@@ -55,3 +55,52 @@ export function simulatedSpeed(
   const mhz = cycles / (wallMs * 1000);
   return { mhz, realTime: (mhz * 1e6) / freqHz };
 }
+
+/** What the runner drives: anything that can run a number of CPU cycles (VirtualMega can). */
+export interface CycleRunner {
+  runCycles(cycles: number): void;
+}
+
+export interface RealTimeLoopOptions {
+  /** Wall clock in milliseconds (default performance.now). */
+  readonly now?: () => number;
+  /** Schedules the next slice (default setTimeout); returns a cancel function. */
+  readonly schedule?: (fn: () => void, ms: number) => () => void;
+  /** Time between slices, ms (default 10). */
+  readonly sliceMs?: number;
+  readonly pacer?: RealTimePacer;
+  /** Called after each slice with the cycles run and the wall time it took (ms). */
+  readonly onSlice?: (cycles: number, tookMs: number) => void;
+}
+
+/**
+ * Runs a board in real time, a slice every `sliceMs`: what a Web Worker does with a
+ * VirtualMega. Returns a function that stops it.
+ */
+export function runRealTime(board: CycleRunner, options: RealTimeLoopOptions = {}): () => void {
+  const now = options.now ?? (() => performance.now());
+  const schedule =
+    options.schedule ??
+    ((fn: () => void, ms: number) => {
+      const id = setTimeout(fn, ms);
+      return () => clearTimeout(id);
+    });
+  const sliceMs = options.sliceMs ?? 10;
+  const pacer = options.pacer ?? new RealTimePacer();
+  let stopped = false;
+  let cancel: () => void = () => {};
+  const slice = () => {
+    if (stopped) return;
+    const t0 = now();
+    const cycles = pacer.due(t0);
+    if (cycles > 0) board.runCycles(cycles);
+    options.onSlice?.(cycles, now() - t0);
+    if (!stopped) cancel = schedule(slice, sliceMs);
+  };
+  pacer.resume(now());
+  cancel = schedule(slice, sliceMs);
+  return () => {
+    stopped = true;
+    cancel();
+  };
+}

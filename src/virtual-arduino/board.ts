@@ -1,0 +1,105 @@
+/**
+ * The Virtual Arduino as a board on a desk: the Arm3R firmware on an ArmRig (servo models on the
+ * output pins, potentiometers on the ADC), with a USB cable that a host plugs in and out. What a
+ * Web Worker runs in the page (web/connection/virtual-arduino.worker.ts) and what the Node fault
+ * tests drive on a simulated clock; no DOM, no timers of its own.
+ *
+ * - `open()` is the host opening the port: the DTR pulse resets the board (the first open after
+ *   power-on finds it just booted and does not reset it again), then bytes flow both ways.
+ * - `close()` is the host closing the port or the cable coming out: bytes stop flowing; the board
+ *   keeps running on its own supply, so a stream cut off mid-way meets the firmware's watchdog.
+ * - `write(bytes)` queues host bytes on the 115200-baud wire (paced by the UART bridge).
+ * - `takeOutput()` hands over the bytes the firmware sent since the last call.
+ * - `telemetry()` is what the page shows: the LCD's text, the servo horns' joint angles, the pulse
+ *   widths, resets and the UART's counters.
+ */
+import { ArmRig, type RigOptions } from './rig';
+import type { ResetCause } from './virtual-mega';
+import type { UartStats } from './uart';
+
+export interface BoardTelemetry {
+  /** Simulated seconds since power-on. */
+  readonly timeS: number;
+  /** The LCD's two rows as they read on the glass (blank when the display is off). */
+  readonly lcd: readonly string[];
+  readonly backlight: boolean;
+  /** Servo horn angles (degrees from each servo's centre): joints 1..3, then the pen. */
+  readonly servoDeg: readonly number[];
+  /** The current pulse width on each output (us), null where no pulse is current (limp). */
+  readonly pulseUs: readonly (number | null)[];
+  readonly resets: Readonly<Record<ResetCause, number>>;
+  readonly uart: UartStats;
+  /** Whether a host has the port open. */
+  readonly open: boolean;
+}
+
+export class VirtualBoard {
+  readonly rig: ArmRig;
+  private connected = false;
+  private opened = false;
+  private out: number[] = [];
+
+  constructor(hex: string, options: RigOptions = {}) {
+    this.rig = new ArmRig(hex, options);
+    this.rig.vm.serial.onByte((b) => {
+      if (this.connected) this.out.push(b);
+    });
+  }
+
+  get isOpen(): boolean {
+    return this.connected;
+  }
+
+  /** The host opens the port: DTR resets the board (except on the first open after power-on). */
+  open(): void {
+    this.rig.vm.serial.flushHost();
+    this.out = [];
+    if (this.opened) this.rig.vm.reset('external');
+    this.opened = true;
+    this.connected = true;
+  }
+
+  /** The port closes (or the cable comes out): what the host had not yet sent is lost. */
+  close(): void {
+    this.connected = false;
+    this.rig.vm.serial.flushHost();
+    this.out = [];
+  }
+
+  /** The reset button (or a brown-out): the board restarts; the host's port stays open. */
+  pressReset(): void {
+    this.rig.vm.reset('external');
+  }
+
+  write(bytes: Uint8Array): void {
+    if (this.connected) this.rig.vm.serial.write(bytes);
+  }
+
+  run(cycles: number): void {
+    this.rig.vm.runCycles(cycles);
+  }
+
+  /** The bytes the firmware sent to the host since the last call (empty while closed). */
+  takeOutput(): Uint8Array {
+    if (this.out.length === 0) return EMPTY;
+    const b = Uint8Array.from(this.out);
+    this.out = [];
+    return b;
+  }
+
+  telemetry(): BoardTelemetry {
+    const vm = this.rig.vm;
+    return {
+      timeS: vm.timeS,
+      lcd: vm.lcd ? vm.lcd.text() : [],
+      backlight: vm.lcd?.backlight ?? false,
+      servoDeg: this.rig.anglesDeg(),
+      pulseUs: this.rig.widthsUs(),
+      resets: { ...vm.resets },
+      uart: vm.serial.stats,
+      open: this.connected,
+    };
+  }
+}
+
+const EMPTY = new Uint8Array(0);

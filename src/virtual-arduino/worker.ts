@@ -1,0 +1,147 @@
+/**
+ * The Virtual Arduino's Web Worker: a VirtualBoard (board.ts) run in real time (pacer.ts) in
+ * 10 ms slices, talking to the page by messages. The worker file itself
+ * (web/connection/virtual-arduino.worker.ts) only calls `serveBoard(self)`; this module takes any
+ * message port-like scope, so Node tests drive it with a fake one.
+ *
+ * Page -> worker (`ToBoard`): boot (the firmware's Intel HEX, optional EEPROM contents), open and
+ * close (the host's port), write (host bytes), reset (the board's reset button).
+ * Worker -> page (`FromBoard`): booted (with the time construction took), data (firmware bytes,
+ * after each slice), telemetry (10 Hz: LCD, servos, pulses, speed), eeprom (after the firmware
+ * wrote it, so the page can keep calibration across visits), fatal (the simulation failed).
+ */
+import { VirtualBoard, type BoardTelemetry } from './board';
+import { RealTimePacer, runRealTime } from './pacer';
+
+export type ToBoard =
+  | { readonly type: 'boot'; readonly hex: string; readonly eeprom?: Uint8Array }
+  | { readonly type: 'open' }
+  | { readonly type: 'close' }
+  | { readonly type: 'write'; readonly bytes: Uint8Array }
+  | { readonly type: 'reset' };
+
+export interface SpeedFigures {
+  /** Simulated MHz while running (cycles per busy wall-clock microsecond): the headroom. */
+  readonly mhz: number;
+  /** Simulated time over wall time in the last window (1.0 = keeping up with real time). */
+  readonly realTime: number;
+  /** Share of wall time the worker spent simulating in the last window. */
+  readonly load: number;
+  /** Wall-clock time dropped since boot because the simulation fell behind (ms). */
+  readonly droppedMs: number;
+}
+
+export type FromBoard =
+  | { readonly type: 'booted'; readonly ms: number }
+  | { readonly type: 'data'; readonly bytes: Uint8Array }
+  | { readonly type: 'telemetry'; readonly t: BoardTelemetry; readonly speed: SpeedFigures }
+  | { readonly type: 'eeprom'; readonly bytes: Uint8Array }
+  | { readonly type: 'fatal'; readonly message: string };
+
+/** What serveBoard needs of a worker's global scope. */
+export interface BoardScope {
+  postMessage(message: FromBoard, transfer?: Transferable[]): void;
+  addEventListener(type: 'message', listener: (ev: { data: ToBoard }) => void): void;
+}
+
+export interface ServeOptions {
+  readonly now?: () => number;
+  readonly sliceMs?: number;
+  readonly telemetryMs?: number;
+}
+
+export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void {
+  const now = options.now ?? (() => performance.now());
+  const telemetryMs = options.telemetryMs ?? 100;
+  let board: VirtualBoard | null = null;
+  let stop: (() => void) | null = null;
+  const pacer = new RealTimePacer();
+  let win = { at: now(), cycles: 0, busy: 0 };
+  let speed: SpeedFigures = { mhz: 0, realTime: 0, load: 0, droppedMs: 0 };
+  let lastTelemetry = 0;
+  let eepromSent: Uint8Array | null = null;
+
+  const post = (m: FromBoard, transfer?: Transferable[]) => scope.postMessage(m, transfer);
+  const fail = (e: unknown) => {
+    stop?.();
+    stop = null;
+    post({ type: 'fatal', message: e instanceof Error ? e.message : String(e) });
+  };
+
+  const afterSlice = (cycles: number, tookMs: number) => {
+    if (!board) return;
+    const out = board.takeOutput();
+    if (out.length) post({ type: 'data', bytes: out }, [out.buffer]);
+    win.cycles += cycles;
+    win.busy += tookMs;
+    const t = now();
+    if (t - win.at >= 1000) {
+      const wall = t - win.at;
+      speed = {
+        mhz: win.busy > 0 ? win.cycles / (win.busy * 1000) : 0,
+        realTime: win.cycles / 16_000 / wall,
+        load: win.busy / wall,
+        droppedMs: pacer.droppedMs,
+      };
+      win = { at: t, cycles: 0, busy: 0 };
+    }
+    if (t - lastTelemetry >= telemetryMs) {
+      lastTelemetry = t;
+      post({ type: 'telemetry', t: board.telemetry(), speed });
+      const ee = board.rig.vm.eeprom;
+      if (eepromSent && !sameBytes(ee, eepromSent)) {
+        eepromSent = ee.slice();
+        post({ type: 'eeprom', bytes: ee.slice() });
+      }
+    }
+  };
+
+  scope.addEventListener('message', (ev) => {
+    const m = ev.data;
+    try {
+      switch (m.type) {
+        case 'boot': {
+          stop?.();
+          const t0 = now();
+          board = new VirtualBoard(m.hex, m.eeprom ? { eeprom: m.eeprom } : {});
+          eepromSent = board.rig.vm.eeprom.slice();
+          post({ type: 'booted', ms: now() - t0 });
+          const b = board;
+          stop = runRealTime(
+            {
+              runCycles: (c) => {
+                try {
+                  b.run(c);
+                } catch (e) {
+                  fail(e);
+                }
+              },
+            },
+            { now, pacer, sliceMs: options.sliceMs ?? 10, onSlice: afterSlice },
+          );
+          return;
+        }
+        case 'open':
+          board?.open();
+          return;
+        case 'close':
+          board?.close();
+          return;
+        case 'write':
+          board?.write(m.bytes);
+          return;
+        case 'reset':
+          board?.pressReset();
+          return;
+      }
+    } catch (e) {
+      fail(e);
+    }
+  });
+}
+
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
