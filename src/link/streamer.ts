@@ -105,9 +105,9 @@ export async function streamPlan(
   options.signal?.addEventListener('abort', onUser);
   if (ctx.stop.aborted) onStop();
   if (options.signal?.aborted) onUser();
-  let lastStatus: StatusReport | null = null;
+  const seen: { status: StatusReport | null } = { status: null };
   const unsubscribe = ctx.onStatus((s) => {
-    lastStatus = s;
+    seen.status = s;
     if (s.state === 'Stop') end('stopped (e-stop)');
     else if (s.state === 'Alarm') end(`the board raised alarm ${s.alarm} and holds still`);
     poke();
@@ -153,9 +153,9 @@ export async function streamPlan(
       const deadline = now() + (ctx.queueSize - queueFree + 1) * periodMs + (ctx.drainSlackMs ?? 2000);
       // Status reports (5 Hz) wake this loop; so do stop, close and reset. Only a report taken
       // after the last ok counts (an earlier one may show a queue that ran dry mid-stream).
-      lastStatus = null;
+      seen.status = null;
       for (;;) {
-        const s = lastStatus as StatusReport | null;
+        const s = seen.status;
         if (ended !== null) break;
         if (s && s.state === 'Idle' && s.q >= ctx.queueSize) break;
         if (now() > deadline) {
@@ -163,7 +163,7 @@ export async function streamPlan(
           break;
         }
         await waitChange();
-        const st = lastStatus as StatusReport | null;
+        const st = seen.status;
         if (st) {
           queueFree = st.q;
           progress();
