@@ -106,6 +106,7 @@ export async function streamPlan(
   if (ctx.stop.aborted) onStop();
   if (options.signal?.aborted) onUser();
   const seen: { status: StatusReport | null } = { status: null };
+  const latest = (): StatusReport | null => seen.status;
   const unsubscribe = ctx.onStatus((s) => {
     seen.status = s;
     if (s.state === 'Stop') end('stopped (e-stop)');
@@ -155,7 +156,7 @@ export async function streamPlan(
       // after the last ok counts (an earlier one may show a queue that ran dry mid-stream).
       seen.status = null;
       for (;;) {
-        const s = seen.status;
+        const s = latest();
         if (ended !== null) break;
         if (s && s.state === 'Idle' && s.q >= ctx.queueSize) break;
         if (now() > deadline) {
@@ -163,7 +164,7 @@ export async function streamPlan(
           break;
         }
         await waitChange();
-        const st = seen.status;
+        const st = latest();
         if (st) {
           queueFree = st.q;
           progress();
