@@ -2,6 +2,7 @@
 #include "app.h"
 
 #include <Arduino.h>
+#include <avr/sleep.h>
 
 #include "calibration.h"
 #include "config.h"
@@ -64,6 +65,8 @@ class BoardHal : public Hal {
   }
   void last_error(uint8_t code) override { ::last_error = code; }
 };
+
+static void finish_loop(uint16_t dt, bool worked);
 
 static BoardHal hal;
 static Protocol protocol(motion, settings, hal, writer);
@@ -144,6 +147,13 @@ void app_loop() {
   }
 
   uint16_t dt = (uint16_t)((uint16_t)micros() - t0);
+  finish_loop(dt, worked);
+}
+
+// Loop statistics, then, when this loop found nothing to do, sleep (idle mode) until the next
+// interrupt: a received byte, a servo frame, or Timer0's millisecond tick, so nothing waits more
+// than about 1 ms. On a simulator that skips SLEEP to the next event, idle time costs nothing.
+static void finish_loop(uint16_t dt, bool worked) {
   if (worked) busy_us += dt;
   if (reset_max) {
     reset_max = false;
@@ -152,5 +162,13 @@ void app_loop() {
     loop_max_us = dt;
   }
   loop_avg_us = (uint16_t)(loop_avg_us + ((int16_t)(dt - loop_avg_us) >> 4));
+  if (!worked && !line_pending) {
+    set_sleep_mode(SLEEP_MODE_IDLE);
+    cli();
+    sleep_enable();
+    sei();  // SLEEP right after SEI runs before any interrupt: none can slip in between
+    sleep_cpu();
+    sleep_disable();
+  }
 }
 #endif

@@ -107,4 +107,31 @@ describe('Arm3R firmware in avr8js: the link', { timeout: 120_000 }, () => {
     // the bottleneck at 100/s; the replies kept pace.
     expect(res.linesPerS).toBeGreaterThanOrEqual(95);
   });
+
+  it('after a board reset mid-stream: the banner again, the queue gone, and N0 expected', () => {
+    const b = boot();
+    settle(b, [1500, 1500, 1500, 1200], 500);
+    b.host.ok('S 9000 -9000 9000 0 20');
+    b.host.ok('S 12000 -9000 9000 0 1000');
+    b.rig.vm.runMs(300);
+    const from = b.host.replies.length;
+    b.rig.vm.reset(); // the host reopened the port: DTR
+    const banner = b.host.waitFor(
+      (r) => r.text.startsWith('Arm3R ') && b.host.replies.indexOf(r) >= from,
+      1000,
+    );
+    expect(banner.crcOk).toBe(true);
+    // The host carries on numbering as if nothing happened: the firmware expects N0.
+    expect(b.host.command('S 9000 -9000 9000 0').reply.text).toMatch(
+      /^error:3 N0 line number \d+, expected 0/,
+    );
+    b.host.resynchronise();
+    b.host.ok('$I');
+    const s = b.host.status();
+    expect(s).toMatchObject({ state: 'Idle', queueFree: 32, alarm: 0 });
+    // Soft start from the measured (pot) angle of the servo where the stream left it.
+    const j1 = widths(b)[0]!;
+    expect(j1).toBeGreaterThan(1530);
+    expect(j1).toBeLessThan(1800);
+  });
 });
