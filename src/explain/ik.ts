@@ -28,6 +28,8 @@ export interface Step {
   readonly value: number;
   /** A remark (a clamp, a shift by a whole turn, a limit check), or "". */
   readonly note: string;
+  /** 'value': formula = substituted = result; 'check': a condition, substituted, its verdict. */
+  readonly kind: 'value' | 'check';
 }
 
 export interface BranchExplanation {
@@ -70,7 +72,8 @@ const step = (
   result: string,
   value: number,
   note = '',
-): Step => ({ eq, label, formula, substituted, result, value, note });
+  kind: Step['kind'] = 'value',
+): Step => ({ eq, label, formula, substituted, result, value, note, kind });
 
 /**
  * Works through eqs 13-23 for `pose` on `arm`. Throws the library's InputError for a non-finite
@@ -252,6 +255,7 @@ function explainBranch(arm: ArmModel, sol: IkSolution, chosen: boolean, c: Share
         v ? 'outside' : 'within',
         q,
         note,
+        'check',
       ),
     );
   });

@@ -31,7 +31,9 @@ function stepItem(s: Step): HTMLLIElement {
       { class: 'step-body' },
       h('div', { class: 'step-label' }, s.label),
       h('div', { class: 'step-formula' }, s.formula),
-      h('div', { class: 'step-numbers' }, `= ${s.substituted} = `, h('strong', {}, s.result)),
+      s.kind === 'check'
+        ? h('div', { class: 'step-numbers' }, `${s.substituted}: `, h('strong', {}, s.result))
+        : h('div', { class: 'step-numbers' }, `= ${s.substituted} = `, h('strong', {}, s.result)),
       s.note ? h('div', { class: 'step-note' }, s.note) : null,
     ),
   );
