@@ -167,6 +167,18 @@ export class FirmwareHost {
     return n;
   }
 
+  /**
+   * Forgets lines in flight and restarts numbering at 0 (after the board reset: their replies
+   * will never come). Returns how many lines were in flight.
+   */
+  resynchronise(): number {
+    const n = this.inFlight.length;
+    this.inFlight.length = 0;
+    this.outstandingBytes = 0;
+    this.next = 0;
+    return n;
+  }
+
   /** Sends a raw string (a person typing, a real-time byte), outside the line accounting. */
   raw(text: string): void {
     this.vm.serial.write(text);
