@@ -78,12 +78,27 @@ void servo_enable(bool on) {
 
 bool servo_enabled() { return enabled; }
 
+// Frames are computed late in the period, in the last SERVO_WINDOW counts before TOP, so that
+// the compare registers are written just before the BOTTOM that loads them: a command reaches
+// the pins at the next pulse, not one frame later.
+#define SERVO_WINDOW 6000u  // 3 ms
+static uint8_t computed;     // frames handed out (wraps with frames)
+
 uint8_t servo_take_frames() {
-  uint8_t f;
+  uint8_t total;
+  uint16_t t;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    f = frames;
-    frames = 0;
+    total = frames;
+    t = TCNT1;
+    if (TIFR1 & _BV(TOV1)) {  // TOP passed, its interrupt not yet run
+      total++;
+      t = 0;
+    }
   }
-  return f;
+  uint8_t target = (uint8_t)(total + (t >= SERVO_TOP + 1 - SERVO_WINDOW ? 1 : 0));
+  uint8_t due = (uint8_t)(target - computed);
+  if (due > 0x80) due = 0;  // never negative
+  computed = (uint8_t)(computed + due);
+  return due;
 }
 #endif

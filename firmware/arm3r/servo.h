@@ -15,7 +15,8 @@ void servo_init();  // timers running, outputs off (pins low)
 void servo_set_ticks(uint8_t channel, uint16_t ticks);
 void servo_enable(bool on);  // connect / disconnect the compare outputs to the pins
 bool servo_enabled();
-// Frames elapsed since the last call.
+// Servo frames to compute now: one per 20 ms, due in the last 3 ms before the period ends (the
+// compare registers written then drive the next pulse), more if the loop was late.
 uint8_t servo_take_frames();
 
 #endif
