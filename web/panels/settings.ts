@@ -152,12 +152,11 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     id: 'settings-import',
     accept: 'application/json,.json',
     class: 'visually-hidden',
+    tabindex: -1,
+    'aria-label': 'Settings file to import',
   });
-  const importLabel = h(
-    'label',
-    { for: importInput.id, class: 'button-like', tabindex: 0, role: 'button' },
-    'Import JSON…',
-  );
+  const importBtn = h('button', { type: 'button', id: 'settings-import-button' }, 'Import JSON…');
+  importBtn.addEventListener('click', () => importInput.click());
   const shareBtn = h('button', { type: 'button', id: 'settings-share' }, 'Copy share link');
   const shareBox = h('input', {
     type: 'text',
@@ -170,7 +169,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   root.append(
     h('div', { class: 'row' }, field('Arm', select)),
     custom,
-    h('div', { class: 'row' }, exportBtn, importLabel, importInput),
+    h('div', { class: 'row' }, exportBtn, importBtn, importInput),
     h('div', { class: 'row' }, shareBtn),
     shareBox,
     errors,
