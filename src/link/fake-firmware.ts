@@ -105,6 +105,8 @@ export function createFakeFirmware(
   let pen = 0;
   let period = 20;
   let c = [9000, -9000, 9000];
+  // Feedback: the servos follow the command with a lag (about 45 ms), as the potentiometers see it.
+  let f = c.slice();
   let queue: { to: number[]; pen: number; ms: number; stream: boolean }[] = [];
   let seg: { from: number[]; to: number[]; ms: number; t: number; stream: boolean } | null = null;
   let frameAt = 0;
@@ -131,6 +133,7 @@ export function createFakeFirmware(
     seg = null;
     frameAt = t;
     lastByteAt = t;
+    f = c.slice();
   };
   boot(nowMs);
 
@@ -138,7 +141,6 @@ export function createFakeFirmware(
   const streamActive = () => (seg !== null && seg.stream) || queue.some((q) => q.stream);
 
   const status = () => {
-    const f = c.map((v) => v);
     send(
       '<' +
         state +
@@ -193,9 +195,9 @@ export function createFakeFirmware(
 
   /** Executes a command; returns null for ok or [code, text] for an error. */
   const execute = (body: string): [number, string] | null => {
-    const f = body.trim().split(/\s+/);
-    const word = (f[0] ?? '').toUpperCase();
-    const args = f.slice(1);
+    const words = body.trim().split(/\s+/);
+    const word = (words[0] ?? '').toUpperCase();
+    const args = words.slice(1);
     const ints: number[] = [];
     for (const a of args) {
       if (!/^-?\d+$/.test(a)) return [21, 'bad number'];
@@ -468,6 +470,7 @@ export function createFakeFirmware(
       }
       if (!seg && queue.length === 0) state = 'Idle';
     }
+    f = f.map((v, j) => (Math.abs(c[j]! - v) <= 1 ? c[j]! : Math.round(v + (c[j]! - v) * 0.35)));
     if (streamActive() && now - lastByteAt > 1000 && state !== 'Stop' && state !== 'Alarm') {
       queue = [];
       seg = null;

@@ -71,9 +71,11 @@ function serialPanel(app: App): HTMLElement {
     const s = app.state.link;
     const on = !!link && s.state !== 'disconnected';
     const p = serialPorts.preferred;
-    portText.textContent = p
-      ? `Port: ${portName(p.getInfo())}${serialPorts.present ? '' : ' (unplugged)'}${on ? '' : ' – Connect opens it without asking'}`
-      : 'No port allowed yet: Connect shows the browser’s list of serial ports.';
+    portText.textContent = !p
+      ? 'No port allowed yet: Connect shows the browser’s list of serial ports.'
+      : !serialPorts.present
+        ? `Port: ${portName(p.getInfo())} (unplugged): plug it back in${wasUnplugged ? ' and the page reconnects by itself' : ''}.`
+        : `Port: ${portName(p.getInfo())}${on ? '' : ' (allowed): Connect opens it without asking.'}`;
     if (!unavailable) {
       connect.textContent = on && link?.kind === 'webserial' ? 'Disconnect' : 'Connect';
       choose.disabled = on && link?.kind === 'webserial';
@@ -145,17 +147,8 @@ function serialPanel(app: App): HTMLElement {
 let wasUnplugged = false;
 
 registerPanel((app) => {
-  void serialPorts.start();
-  app.mountPanel({ id: 'serial', title: 'Serial link', body: serialPanel(app), order: 60 });
-  app.mountPanel({ id: 'console', title: 'Serial console', body: consolePanel(app), order: 61, open: false });
-  app.mountPanel({
-    id: 'calibration',
-    title: 'Calibration',
-    body: calibrationPanel(app),
-    order: 62,
-    open: false,
-  });
-  // Remember an unplug while connected, and reconnect when the same board comes back.
+  // Remember an unplug while connected, and reconnect when the same board comes back. (Subscribed
+  // before the panel so the panel's text already knows when it redraws.)
   app.store.subscribe((s, prev) => {
     if (
       prev.link.state !== 'disconnected' &&
@@ -170,5 +163,15 @@ registerPanel((app) => {
       return;
     wasUnplugged = false;
     app.connect(WEBSERIAL_ID).catch((e: unknown) => app.reportError(e));
+  });
+  void serialPorts.start();
+  app.mountPanel({ id: 'serial', title: 'Serial link', body: serialPanel(app), order: 60 });
+  app.mountPanel({ id: 'console', title: 'Serial console', body: consolePanel(app), order: 61, open: false });
+  app.mountPanel({
+    id: 'calibration',
+    title: 'Calibration',
+    body: calibrationPanel(app),
+    order: 62,
+    open: false,
   });
 });
