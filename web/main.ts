@@ -41,6 +41,7 @@ import { jointsPanel } from './panels/joints';
 import { trajectoryPanel } from './panels/trajectory';
 import { viasPanel } from './panels/vias';
 import { linkBar } from './panels/link';
+import { writingPanel } from './panels/writing';
 import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
@@ -55,6 +56,7 @@ import.meta.glob(
     './panels/settings.ts',
     './panels/export.ts',
     './panels/serial.ts',
+    './panels/virtual-arduino.ts',
   ],
   {
     eager: true,
@@ -201,6 +203,7 @@ app.mountPanel({ id: 'joints', title: 'Joints', body: jointsPanel(app), order: 2
 app.mountPanel({ id: 'trajectory', title: 'Trajectory', body: trajectoryPanel(app), order: 30 });
 app.mountPanel({ id: 'vias', title: 'Via points', body: viasPanel(app), order: 35, open: false });
 runPanelRegistrations(app);
+writingPanel(app, view2d);
 
 // ---------------------------------------------------------------- frame loop
 const FRAME_LOG = 2000;

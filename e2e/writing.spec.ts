@@ -1,0 +1,92 @@
+/**
+ * Writing: type a number, see it previewed with its writing time, write it with the simulated arm,
+ * and check the ink trail (where the pen was down, from the arm's measured joints) lies within
+ * 0.5 mm of the strokes; a text out of reach or with a missing character says why and writes nothing.
+ */
+import { expect, test } from '@playwright/test';
+import { keepScreenshot, openApp } from './fixtures/app';
+
+declare global {
+  interface Window {
+    __arm3rWriting?: {
+      ink(): number[][][];
+      strokes(): number[][][];
+      plan(): { durationS: number; setpoints: number } | null;
+    };
+  }
+}
+
+function distToPolyline(px: number, py: number, pts: number[][]): number {
+  if (pts.length === 1) return Math.hypot(px - pts[0]![0]!, py - pts[0]![1]!);
+  let best = Infinity;
+  for (let i = 1; i < pts.length; i++) {
+    const [ax, ay] = pts[i - 1] as [number, number];
+    const [bx, by] = pts[i] as [number, number];
+    const dx = bx - ax,
+      dy = by - ay;
+    const l2 = dx * dx + dy * dy;
+    const u = l2 > 0 ? Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / l2)) : 0;
+    best = Math.min(best, Math.hypot(ax + u * dx - px, ay + u * dy - py));
+  }
+  return best;
+}
+
+test('writes a number with the simulated arm: the ink trail is within 0.5 mm of the strokes', async ({
+  page,
+}, testInfo) => {
+  test.setTimeout(90_000);
+  const { problems } = await openApp(page);
+  await page.locator('#writing-text').fill('42');
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time [\d.]+ s/);
+  await expect(page.locator('#writing-msg')).toHaveText('');
+  const plan = await page.evaluate(() => window.__arm3rWriting!.plan());
+  expect(plan).not.toBeNull();
+  await page.locator('#writing-write').click();
+  await expect(page.locator('#writing-abort')).toBeEnabled();
+  await expect(page.locator('#writing-left')).toHaveText(/s left/);
+  // Pause holds the arm (feed hold), Resume goes on.
+  await page.locator('#writing-pause').click();
+  await expect(page.locator('#link-state')).toHaveText('hold');
+  await expect(page.locator('#writing-pause')).toHaveText('Resume');
+  await page.waitForTimeout(300);
+  await page.locator('#writing-pause').click();
+  await expect(page.locator('#link-state')).toHaveText('moving');
+  await expect(page.locator('#writing-left')).toHaveText(/Written in [\d.]+ s \(planned [\d.]+ s\)\./, {
+    timeout: (plan!.durationS + 20) * 1000,
+  });
+  const { ink, strokes } = await page.evaluate(() => ({
+    ink: window.__arm3rWriting!.ink(),
+    strokes: window.__arm3rWriting!.strokes(),
+  }));
+  const points = ink.flat();
+  expect(points.length).toBeGreaterThan(50);
+  // Every stroke was inked: each has ink points near it.
+  expect(ink.length).toBe(strokes.length);
+  let worst = 0;
+  for (const [x, y] of points) {
+    let d = Infinity;
+    for (const s of strokes) d = Math.min(d, distToPolyline(x!, y!, s));
+    worst = Math.max(worst, d);
+  }
+  expect(worst).toBeLessThanOrEqual(0.05);
+  await keepScreenshot(page, 'body', 'writing-42.png', testInfo);
+  expect(problems()).toEqual([]);
+});
+
+test('text out of reach or not in the font is refused with the reason, and Write stays off', async ({
+  page,
+}) => {
+  await openApp(page);
+  await page.locator('#writing-text').fill('12ä');
+  await expect(page.locator('#writing-msg')).toHaveText(
+    /no glyph for 'ä' \(U\+00E4\); the font has 0-9, A-Z/,
+  );
+  await expect(page.locator('#writing-write')).toBeDisabled();
+  await page.locator('#writing-text').fill('0123456789');
+  await page.locator('#writing-y').fill('19.5');
+  await expect(page.locator('#writing-msg')).toHaveText(/fall outside the arm's reach or joint limits/);
+  await expect(page.locator('#writing-write')).toBeDisabled();
+  await page.locator('#writing-y').fill('17');
+  await expect(page.locator('#writing-msg')).toHaveText('');
+  await expect(page.locator('#writing-write')).toBeEnabled();
+});
