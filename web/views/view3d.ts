@@ -71,10 +71,14 @@ export class View3D {
   private readonly resizeObserver: ResizeObserver;
 
   constructor(private readonly host: HTMLElement) {
-    this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true, alpha: false });
-    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
-    this.renderer.setClearColor(new Color(0xf8fafc));
+    // On a software rasteriser (no GPU: SwiftShader, llvmpipe) multisampling and high-DPI pixels
+    // cost whole frames of CPU; draw plainer there so playback keeps the display's rate.
+    const software = isSoftwareGL();
+    this.renderer = new WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true, alpha: false });
+    this.renderer.setPixelRatio(software ? 1 : Math.min(2, window.devicePixelRatio || 1));
     this.canvas = this.renderer.domElement;
+    this.canvas.dataset.renderer = software ? 'software' : 'gpu';
+    this.renderer.setClearColor(new Color(0xf8fafc));
     this.canvas.setAttribute('aria-label', '3D view of the arm: drag to orbit, scroll to zoom');
     this.canvas.setAttribute('role', 'img');
     this.canvas.tabIndex = 0;
@@ -291,6 +295,20 @@ export class View3D {
       if (o instanceof Mesh) o.geometry.dispose();
     });
     for (const m of a.materials) m.dispose();
+  }
+}
+
+/** Whether WebGL is rasterised in software (no GPU). */
+function isSoftwareGL(): boolean {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return false;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|software|softpipe/i.test(name);
+  } catch {
+    return false;
   }
 }
 
