@@ -9,11 +9,13 @@
  * - command-to-pulse latency: from the host writing the first byte of a setpoint line to the
  *   rising edge of the first servo pulse that carries the new angle, at random phases of the
  *   20 ms servo frame;
- * - main-loop time: the firmware's own `[LOOP:avg max]` (microseconds) from `$I`.
+ * - main-loop time: the firmware's own `[LOOP:avg max load]` from `$I`, and measured on the CPU
+ *   (cycles between entries of app_loop, share of cycles in interrupt handlers; src/virtual-arduino/profile.ts).
  */
 import { cpus, loadavg } from 'node:os';
 import { buildFixture } from '../src/virtual-arduino/fixtures/build';
-import { buildFirmware } from '../src/virtual-arduino/firmware-image';
+import { buildFirmware, firmwareHexPath } from '../src/virtual-arduino/firmware-image';
+import { elfFunctions, profileCpu, type CpuProfile } from '../src/virtual-arduino/profile';
 import { boot, settle, type Board } from '../src/virtual-arduino/firmware-session';
 import { VirtualMega } from '../src/virtual-arduino/virtual-mega';
 
@@ -125,11 +127,11 @@ const sine = (n: number, ms: string) =>
   );
   const info = b.host.command('$I').data.map((r) => r.text);
   const loop = info.find((t) => t.startsWith('[LOOP:'));
-  const m = loop && /\[LOOP:(\d+) (\d+)\]/.exec(loop);
+  const m = loop && /\[LOOP:(\d+) (\d+)(?: (\d+))?\]/.exec(loop);
   if (m)
     row(
       'main loop while streaming (firmware $I)',
-      `avg ${m[1]} us (${Number(m[1]) * 16} cycles), max ${m[2]} us`,
+      `avg ${m[1]} us (${Number(m[1]) * 16} cycles), max ${m[2]} us${m[3] ? `, load ${Number(m[3]) / 10}%` : ''}`,
       '—',
       null,
     );
@@ -184,14 +186,39 @@ const sine = (n: number, ms: string) =>
   );
   b.rig.vm.runMs(1000);
   const loop = b.host.command('$I').data.find((r) => r.text.startsWith('[LOOP:'))?.text;
-  const m = loop && /\[LOOP:(\d+) (\d+)\]/.exec(loop);
+  const m = loop && /\[LOOP:(\d+) (\d+)(?: (\d+))?\]/.exec(loop);
   if (m)
     row(
       'main loop idle (firmware $I)',
-      `avg ${m[1]} us (${Number(m[1]) * 16} cycles), max ${m[2]} us`,
+      `avg ${m[1]} us (${Number(m[1]) * 16} cycles), max ${m[2]} us${m[3] ? `, load ${Number(m[3]) / 10}%` : ''}`,
       '—',
       null,
     );
+}
+
+// 4. Main-loop period and interrupt share, measured on the CPU (the ELF's symbols).
+{
+  const syms = elfFunctions(firmwareHexPath().replace(/\.hex$/, '.elf'));
+  const FRAME = 320_000; // cycles in a 20 ms servo frame
+  const show = (what: string, p: CpuProfile) => {
+    row(
+      `main loop period, ${what} (cycles between app_loop entries)`,
+      `mean ${p.loop.mean.toFixed(0)} (${(p.loop.mean / 16).toFixed(0)} us), p99 ${p.loop.p99}, max ${p.loop.max} (${((100 * p.loop.max) / FRAME).toFixed(1)}% of a frame)`,
+      '—',
+      null,
+    );
+    row(`  interrupt handlers, ${what}`, `${(100 * p.isrShare).toFixed(2)}% of the CPU`, '—', null);
+  };
+  const b = boot(hex);
+  settle(b, [1500, 1500, 1500, 1200], 500);
+  show('idle', profileCpu(b.rig.vm, syms, 'app_loop', 16_000_000));
+  b.host.ok('$P 10');
+  const lines = sine(150, '');
+  let sent = 0;
+  const feed = () => {
+    while (sent < lines.length && b.host.fits(lines[sent]!)) b.host.send(lines[sent++]!);
+  };
+  show('streaming 100/s', profileCpu(b.rig.vm, syms, 'app_loop', 16_000_000, feed));
 }
 
 console.log(
