@@ -5,6 +5,7 @@
  */
 import { expect, test } from '@playwright/test';
 import { keepScreenshot, openApp } from './fixtures/app';
+import { installMockSerial, mockLog, writtenLines } from './serial/mock-serial';
 
 declare global {
   interface Window {
@@ -89,4 +90,41 @@ test('text out of reach or not in the font is refused with the reason, and Write
   await page.locator('#writing-y').fill('17');
   await expect(page.locator('#writing-msg')).toHaveText('');
   await expect(page.locator('#writing-write')).toBeEnabled();
+});
+
+test('through the mocked serial port: the pen goes down only at a stroke start and up before every travel', async ({
+  page,
+}) => {
+  test.setTimeout(90_000);
+  await installMockSerial(page);
+  await openApp(page);
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 15_000 });
+  await page.locator('#writing-text').fill('4');
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
+  const strokes = await page.evaluate(() => window.__arm3rWriting!.strokes());
+  await page.locator('#writing-write').click();
+  await expect(page.locator('#writing-left')).toHaveText(/Written in/, { timeout: 60_000 });
+  const S = /^N\d+ S (-?\d+) (-?\d+) (-?\d+) ([01])(?: \d+)?\*[0-9A-F]{4}$/;
+  const setpoints = writtenLines(await mockLog(page))
+    .map((l) => S.exec(l))
+    .filter((m) => m !== null)
+    .map((m) => ({ a: [m[1], m[2], m[3]].join(' '), pen: m[4] }));
+  expect(setpoints.length).toBeGreaterThan(50);
+  expect(setpoints[0]!.pen).toBe('0');
+  expect(setpoints.at(-1)!.pen).toBe('0');
+  let downs = 0,
+    ups = 0;
+  for (let i = 1; i < setpoints.length; i++) {
+    const a = setpoints[i - 1]!,
+      b = setpoints[i]!;
+    if (a.pen !== b.pen) {
+      // The pen changes only while the arm stands still (at the stroke's start or end).
+      expect(b.a).toBe(a.a);
+      if (b.pen === '1') downs++;
+      else ups++;
+    }
+  }
+  expect(downs).toBe(strokes.length);
+  expect(ups).toBe(strokes.length);
 });
