@@ -154,6 +154,8 @@ function explainPanel(app: App): { body: HTMLElement; redraw: () => void } {
     lastDraw = performance.now();
     drawIk();
     drawFk();
+    // Its cost, for the page's frame budget (read with performance.getEntriesByName).
+    performance.measure('arm3r:explain-redraw', { start: lastDraw });
   }
   /** Redraw now if it has been a while, else once at the end of the interval. */
   function soon(): void {
@@ -163,8 +165,8 @@ function explainPanel(app: App): { body: HTMLElement; redraw: () => void } {
     else timer = setTimeout(redraw, wait);
   }
   app.store.subscribe((s, prev) => {
-    if (s.arm !== prev.arm || s.target !== prev.target || s.elbow !== prev.elbow) redraw();
-    else if (s.q !== prev.q) soon();
+    // Dragging the target or a move changes these every frame: redraw a few times a second.
+    if (s.arm !== prev.arm || s.target !== prev.target || s.elbow !== prev.elbow || s.q !== prev.q) soon();
   });
   return { body, redraw };
 }
