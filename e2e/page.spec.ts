@@ -81,7 +81,7 @@ test('a joint slider moves the pen read-out and the arm follows', async ({ page 
 
 test('clicking and dragging in the top view sets the target and solves IK live', async ({ page }) => {
   await openApp(page);
-  const canvas = page.locator('#view2d canvas');
+  const canvas = page.locator('#view2d-canvas');
   const box = (await canvas.boundingBox())!;
   const at = (x: number, y: number) => page.evaluate(([x, y]) => window.__arm3r!.toScreen(x!, y!), [x, y]);
   const a = await at(8, 12);
@@ -127,7 +127,7 @@ for (const [w, h] of [
       expect(r.width).toBeGreaterThan(300);
       expect(r.height).toBeGreaterThan(sel === '#plots' ? 150 : 250);
     }
-    for (const sel of ['#view3d canvas', '#view2d canvas']) {
+    for (const sel of ['#view3d-canvas', '#view2d-canvas']) {
       const st = await canvasStats(page, sel);
       expect(st.width).toBeGreaterThan(300);
       expect(st.drawnShare, `${sel} has drawn content`).toBeGreaterThan(0.05);

@@ -58,7 +58,7 @@ test('figures: JS size, time to interactive, drag re-plan per frame, playback ra
 
   // Drag the target across the top view; every frame with a pick re-solves, re-plans, redraws.
   await page.getByRole('radio', { name: 'LSPB', exact: true }).check();
-  const canvas = page.locator('#view2d canvas');
+  const canvas = page.locator('#view2d-canvas');
   const box = (await canvas.boundingBox())!;
   const at = (x: number, y: number) => page.evaluate(([x, y]) => window.__arm3r!.toScreen(x!, y!), [x, y]);
   const a = await at(16, 4);

@@ -76,6 +76,7 @@ export class View2D {
     private readonly options: View2DOptions,
   ) {
     this.canvas = document.createElement('canvas');
+    this.canvas.id = 'view2d-canvas';
     this.canvas.tabIndex = 0;
     this.canvas.setAttribute('role', 'application');
     this.canvas.setAttribute(

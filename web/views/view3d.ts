@@ -78,6 +78,7 @@ export class View3D {
     this.renderer.setPixelRatio(software ? 1 : Math.min(2, window.devicePixelRatio || 1));
     this.canvas = this.renderer.domElement;
     this.canvas.dataset.renderer = software ? 'software' : 'gpu';
+    this.canvas.id = 'view3d-canvas';
     this.renderer.setClearColor(new Color(0xf8fafc));
     this.canvas.setAttribute('aria-label', '3D view of the arm: drag to orbit, scroll to zoom');
     this.canvas.setAttribute('role', 'img');
