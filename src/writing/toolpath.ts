@@ -26,7 +26,7 @@ import { ensureArm } from '../arm/validate';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { IK_SCRATCH_LENGTH, ikCore, inverse } from '../kinematics';
-import { scaledJtraj } from '../trajectory/scale';
+import { scaledJtraj } from '../trajectory';
 import type { MotionPlan, PenState, Setpoint } from '../connection/types';
 import { dedupe, distToPolyline, polylineLength, type Point, type Stroke } from './geometry';
 import { checkReach, checkStrokes, type ReachReport } from './reach';
