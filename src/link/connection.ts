@@ -243,12 +243,15 @@ export class SerialLinkConnection implements Connection {
       this.emit();
       throw new Error(bad);
     }
+    // A new move replaces a stream: stop feeding it (what is queued on the board still runs).
+    this.runStop?.abort('replaced by a new move');
     const vmax = Math.min(...this.limits_.map((l) => l.vmax));
     const speed = Math.max(1000, Math.min(vmax, Math.round(this.options.moveSpeed ?? 6000)));
     await this.command(commandBody(move(a, speed)));
   }
 
   async setPen(pen: PenState): Promise<void> {
+    this.runStop?.abort('replaced by a pen move');
     await this.command(commandBody(pen === 'down' ? penDown() : penUp()));
   }
 

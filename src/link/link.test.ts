@@ -376,3 +376,57 @@ describe('moving and streaming', () => {
     link.stop();
   });
 });
+
+describe('more failure modes', () => {
+  beforeEach(() => {
+    vi.useFakeTimers({ now: 2_000_000 });
+  });
+
+  it('a board reset whose banner is lost is recognised by error:3 expecting N0, and the session resynchronises', async () => {
+    let dropBanner = false;
+    const { link, c } = await opened({
+      toHost: (l) => (dropBanner && String.fromCharCode(...l).startsWith('Arm3R ') ? new Uint8Array(0) : l),
+    });
+    const run = c.run(sweep(200));
+    await vi.advanceTimersByTimeAsync(400);
+    dropBanner = true;
+    link.reset();
+    await vi.advanceTimersByTimeAsync(1500);
+    const r = await run;
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(/board reset/);
+    expect(link.fw.state().expected).toBeGreaterThan(0); // N0 $I (and $L) went through again
+    link.stop();
+  });
+
+  it('a feed hold at the end of a stream does not time the run out; resume finishes it', async () => {
+    const { link, c } = await opened();
+    const run = c.run(sweep(40));
+    await vi.advanceTimersByTimeAsync(300);
+    c.hold();
+    await vi.advanceTimersByTimeAsync(5000);
+    expect(link.fw.state().state).toBe('Hold');
+    let done = false;
+    void run.then(() => (done = true));
+    await vi.advanceTimersByTimeAsync(10);
+    expect(done).toBe(false);
+    c.resume();
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(await run).toMatchObject({ completed: true });
+    link.stop();
+  });
+
+  it('moveTo during a stream stops feeding it', async () => {
+    const { link, c } = await opened();
+    const run = c.run(sweep(300));
+    await vi.advanceTimersByTimeAsync(300);
+    const m = c.moveTo([90 * D, -90 * D, 90 * D]);
+    const r = await run;
+    expect(r).toMatchObject({ completed: false, reason: 'replaced by a new move' });
+    await vi.advanceTimersByTimeAsync(2000);
+    await m;
+    expect(link.fw.stats.setpoints.length).toBeLessThan(100);
+    expect(link.fw.stats.setpoints.at(-1)).toEqual([9000, -9000, 9000, 0]);
+    link.stop();
+  });
+});

@@ -107,6 +107,8 @@ interface Entry {
   bytes: number;
   data: string[];
   sent: boolean;
+  /** Who sent it (the streamer), so its unsent lines can be cancelled and others kept. */
+  owner: object | undefined;
   resolve(r: LineReply): void;
   reject(e: Error): void;
 }
@@ -219,7 +221,7 @@ export class ProtocolSession {
    * or a command error; transmission errors are resent internally. Rejects with a LinkError when
    * the link closes, the board resets or the line is cancelled.
    */
-  send(body: string): Promise<LineReply> {
+  send(body: string, owner?: object): Promise<LineReply> {
     if (this.phase === 'closed')
       return Promise.reject(new LinkError('closed', this.closeReason ?? 'the link is closed'));
     if (/[\r\n]/.test(body)) return Promise.reject(new Error('a command line cannot contain a line end'));
@@ -233,6 +235,7 @@ export class ProtocolSession {
         bytes: framed.length + 1,
         data: [],
         sent: false,
+        owner,
         resolve,
         reject,
       });
@@ -240,12 +243,27 @@ export class ProtocolSession {
     });
   }
 
-  /** Drops lines not yet written (they reject with LinkError('cancelled')); returns how many. */
-  cancelUnsent(reason = 'cancelled'): number {
-    // Lines already numbered but never written would leave a gap: renumber what remains (nothing).
-    const dropped = this.waiting.splice(0);
-    if (dropped.length) this.nextN = dropped[0]!.n;
+  /**
+   * Drops lines waiting to be written (of `owner` only, when given); they reject with
+   * LinkError('cancelled'). Returns how many. The lines kept are renumbered so the sequence has
+   * no gap: everything waiting was either never written or rejected unexecuted (a transmission
+   * error), so a new number is safe. Lines already written, or waiting in the resend list while
+   * earlier ones are still unanswered, are not dropped: at most a window of them still runs.
+   */
+  cancelUnsent(reason = 'cancelled', owner?: object): number {
+    if (!this.waiting.length) return 0;
+    const start = this.waiting[0]!.n;
+    const dropped = this.waiting.filter((e) => owner === undefined || e.owner === owner);
+    if (!dropped.length) return 0;
+    this.waiting = this.waiting.filter((e) => !dropped.includes(e));
+    this.waiting.forEach((e, i) => {
+      e.n = start + i;
+      e.framed = frameLine(e.n, e.body);
+      e.bytes = e.framed.length + 1;
+    });
+    this.nextN = start + this.waiting.length;
     for (const e of dropped) e.reject(new LinkError('cancelled', reason));
+    this.pump();
     return dropped.length;
   }
 
@@ -383,6 +401,15 @@ export class ProtocolSession {
       case 'status':
         this.statusOutstandingSince = null;
         this.lastStatus_ = r;
+        // Expecting N0 after N0 was answered: the board reset and its banner was lost.
+        if (
+          r.next === 0 &&
+          this.nextN > 1 &&
+          ![...this.inflight, ...this.retry, ...this.waiting].some((e) => e.n === 0)
+        ) {
+          this.boardReset(null);
+          return;
+        }
         this.checkStall(r);
         this.events.status?.(r);
         return;
@@ -423,7 +450,14 @@ export class ProtocolSession {
     this.lastReplyAt = this.clock.now();
     this.stats.rejected++;
     if (r.resend) {
-      if (r.n === 0 && this.nextN > 1 && this.inflight.every((e) => e.n > 0) && !this.resending) {
+      // Expecting N0 while none of our unanswered lines is N0: the board reset and its banner was
+      // lost (noise). Resending would only be rejected again.
+      if (
+        r.n === 0 &&
+        this.nextN > 1 &&
+        this.inflight.every((e) => e.n > 0) &&
+        this.retry.every((e) => e.n > 0)
+      ) {
         this.boardReset(null);
         return;
       }

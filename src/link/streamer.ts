@@ -85,6 +85,8 @@ export async function streamPlan(
   const window = ctx.window ?? 8;
   const now = ctx.now ?? (() => Date.now());
 
+  /** Tags this stream's lines in the session, so cancelling drops only them. */
+  const owner = {};
   let acked = 0;
   let queueFree = ctx.queueSize;
   let ended: string | null = null;
@@ -126,7 +128,7 @@ export async function streamPlan(
   const waitChange = () => new Promise<void>((r) => (wake = r));
 
   try {
-    const p = await session.send(commandBody(period(periodMs))).catch((e: unknown) => {
+    const p = await session.send(commandBody(period(periodMs)), owner).catch((e: unknown) => {
       failed(e);
       return null;
     });
@@ -143,7 +145,7 @@ export async function streamPlan(
     while (ended === null && acked < total) {
       while (ended === null && sent < total && sent - acked < window) {
         const i = sent++;
-        session.send(lines[i]!).then(onReply(i), (e: unknown) => {
+        session.send(lines[i]!, owner).then(onReply(i), (e: unknown) => {
           failed(e);
         });
       }
@@ -151,7 +153,8 @@ export async function streamPlan(
     }
     // Every setpoint is queued; wait until the firmware has executed them.
     if (ended === null) {
-      const deadline = now() + (ctx.queueSize - queueFree + 1) * periodMs + (ctx.drainSlackMs ?? 2000);
+      const slack = ctx.drainSlackMs ?? 2000;
+      let deadline = now() + (ctx.queueSize - queueFree + 1) * periodMs + slack;
       // Status reports (5 Hz) wake this loop; so do stop, close and reset. Only a report taken
       // after the last ok counts (an earlier one may show a queue that ran dry mid-stream).
       seen.status = null;
@@ -159,6 +162,8 @@ export async function streamPlan(
         const s = latest();
         if (ended !== null) break;
         if (s && s.state === 'Idle' && s.q >= ctx.queueSize) break;
+        // A feed hold stops the stream's clock: the deadline moves with it.
+        if (s && s.state === 'Hold') deadline = now() + (ctx.queueSize - s.q + 1) * periodMs + slack;
         if (now() > deadline) {
           end('the board did not report the move finished in time');
           break;
@@ -175,7 +180,7 @@ export async function streamPlan(
     ctx.stop.removeEventListener('abort', onStop);
     options.signal?.removeEventListener('abort', onUser);
     unsubscribe();
-    if (ended !== null) session.cancelUnsent(ended);
+    if (ended !== null) session.cancelUnsent(ended, owner);
   }
   if (ended === null) {
     options.onProgress?.({ sent: total, done: total, total });
