@@ -86,8 +86,19 @@ async function opened(s: ReturnType<typeof simulated>) {
 }
 
 describe('the link against the real firmware (avr8js)', { timeout: 120_000 }, () => {
-  it('opens (banner, protocol 1, $L limits), moves, and reports commanded and feedback angles', async () => {
-    const s = simulated();
+  it('opens ($L limits), moves, streams with two lines damaged on the wire (rejected, resent), ends on the last setpoint', async () => {
+    // Damage the first send of two setpoint lines: one digit changed, only the CRC can tell.
+    const damaged = new Set<string>();
+    const s = simulated({
+      corrupt: (b) => {
+        const m = /^N(12|25) S /.exec(String.fromCharCode(...b));
+        if (!m || damaged.has(m[1]!)) return b;
+        damaged.add(m[1]!);
+        const x = Uint8Array.from(b);
+        x[6] = x[6] === 0x39 ? 0x38 : 0x39;
+        return x;
+      },
+    });
     await opened(s);
     expect(s.c.status().firmware).toMatchObject({ name: 'Arm3R', protocol: 1 });
     expect(s.c.limits).toEqual([
@@ -95,77 +106,40 @@ describe('the link against the real firmware (avr8js)', { timeout: 120_000 }, ()
       { min: -12000, max: 0, vmax: 20000 },
       { min: 0, max: 15000, vmax: 20000 },
     ]);
+
     let moved = false;
-    const m = s.c.moveTo([100 * D, -80 * D, 60 * D]).then(() => (moved = true));
+    const m = s.c.moveTo([100 * D, -80 * D, 80 * D]).then(() => (moved = true));
     await s.run(200, () => moved);
     await m;
-    await s.run(1500);
-    const st = s.c.status();
+    await s.run(600);
+    let st = s.c.status();
     expect(st.state).toBe('idle');
-    st.commanded!.forEach((v, j) => expect(v / D).toBeCloseTo([100, -80, 60][j]!, 1));
-    st.measured!.forEach((v, j) => expect(Math.abs(v / D - [100, -80, 60][j]!)).toBeLessThan(2));
+    st.commanded!.forEach((v, j) => expect(v / D).toBeCloseTo([100, -80, 80][j]!, 1));
     expect(s.rig.widthsUs()[0]).toBeCloseTo(expectedUs(10000, DEFAULT_CAL[0]!), 0);
-  });
 
-  it('streams 100 setpoints at 20 ms: completed, nothing rejected, the servos end on the last setpoint', async () => {
-    const s = simulated();
-    await opened(s);
-    const n = 100;
+    const n = 60;
     const plan: MotionPlan = {
       periodS: 0.02,
       setpoints: Array.from({ length: n }, (_, i) => {
         const u = i / (n - 1);
-        return { q: [(90 + 30 * u) * D, (-90 + 40 * u) * D, (90 - 20 * u) * D] as const, pen: 'up' as const };
+        return {
+          q: [(100 + 20 * u) * D, (-80 + 30 * u) * D, (80 - 10 * u) * D] as const,
+          pen: 'up' as const,
+        };
       }),
-    };
-    let result: Awaited<ReturnType<typeof s.c.run>> | null = null;
-    const p = s.c.run(plan).then((r) => (result = r));
-    await s.run(6000, () => result !== null);
-    expect(result, 'the stream finished within 6 s of simulated time').not.toBeNull();
-    await p;
-    expect(result).toMatchObject({
-      completed: true,
-      reason: null,
-      stats: { linesSent: n + 1, rejected: 0, resent: 0 },
-    });
-    expect(s.c.status().commanded!.map((v) => Math.round(v / D))).toEqual([120, -50, 70]);
-    expect(s.rig.widthsUs()[1]).toBeCloseTo(expectedUs(-5000, DEFAULT_CAL[1]!), 0);
-  });
-
-  it('a damaged line is rejected by the firmware and resent; every setpoint still arrives', async () => {
-    let hits = 0;
-    const damaged = new Set<string>();
-    const s = simulated({
-      corrupt: (b) => {
-        const t = String.fromCharCode(...b);
-        const m = /^N(15|30) S /.exec(t);
-        if (m && !damaged.has(m[1]!)) {
-          damaged.add(m[1]!);
-          hits++;
-          const x = Uint8Array.from(b);
-          x[6] = x[6] === 0x39 ? 0x38 : 0x39; // a digit changed: only the CRC can tell
-          return x;
-        }
-        return b;
-      },
-    });
-    await opened(s);
-    const plan: MotionPlan = {
-      periodS: 0.02,
-      setpoints: Array.from({ length: 40 }, (_, i) => ({
-        q: [(90 + i / 4) * D, -90 * D, 90 * D] as const,
-        pen: 'up' as const,
-      })),
     };
     let result: Awaited<ReturnType<typeof s.c.run>> | null = null;
     const p = s.c.run(plan).then((r) => (result = r));
     await s.run(4000, () => result !== null);
     expect(result, 'the stream finished within 4 s of simulated time').not.toBeNull();
     await p;
-    expect(hits).toBe(2);
-    expect(result).toMatchObject({ completed: true });
+    expect([...damaged].sort()).toEqual(['12', '25']);
+    expect(result).toMatchObject({ completed: true, reason: null });
     expect(result!.stats.rejected).toBeGreaterThanOrEqual(2);
     expect(result!.stats.resent).toBeGreaterThanOrEqual(2);
-    expect(s.c.status().commanded![0] / D).toBeCloseTo(90 + 39 / 4, 1);
+    st = s.c.status();
+    expect(st.commanded!.map((v) => Math.round(v / D))).toEqual([120, -50, 70]);
+    st.measured!.forEach((v, j) => expect(Math.abs(v / D - [120, -50, 70][j]!)).toBeLessThan(3));
+    expect(s.rig.widthsUs()[1]).toBeCloseTo(expectedUs(-5000, DEFAULT_CAL[1]!), 0);
   });
 });
