@@ -76,7 +76,8 @@ export function minMargin(
  * The phi that keeps the joints farthest from their limits over all the points: maximises the
  * smallest joint margin (see {@link jointMargin}) by a search over phi: every 10 deg round the
  * circle and then every 1 deg within 10 deg of the best on at most 48 of the points (evenly
- * spread), then every 0.25 deg within 1 deg of the best on all of them. Ties keep the phi nearest 0.
+ * spread), then every 0.25 deg within 1 deg of the best on the 48 points with the smallest margins
+ * there; the margin returned is over all the points. Ties keep the phi nearest 0.
  */
 export function bestPhi(arm: ArmModel, points: readonly { x: number; y: number }[]): PhiChoice {
   ensureArm(arm);
@@ -103,7 +104,17 @@ export function bestPhi(arm: ArmModel, points: readonly { x: number; y: number }
   };
   let r = search(sx, sy, -180, 170, 10, 0);
   r = search(sx, sy, r.p - 10, r.p + 10, 1, r.p);
-  r = search(xs, ys, r.p - 1, r.p + 1, 0.25, r.p);
+  // The fine stage on the 48 points with the smallest margins there (they decide the minimum),
+  // then the margin of the chosen phi over every point.
+  const at = (r.p * Math.PI) / 180;
+  const order = Array.from(xs, (_, i) => i)
+    .map((i) => ({ i, m: jointMargin(arm, xs[i]!, ys[i]!, at, s) }))
+    .sort((a, b) => a.m - b.m)
+    .slice(0, 48);
+  const wx = Float64Array.from(order, (o) => xs[o.i]!),
+    wy = Float64Array.from(order, (o) => ys[o.i]!);
+  r = search(wx, wy, r.p - 1, r.p + 1, 0.25, r.p);
+  r = { p: r.p, m: minMargin(arm, xs, ys, (r.p * Math.PI) / 180, s) };
   return { phi: (r.p * Math.PI) / 180, marginRad: r.m };
 }
 
