@@ -18,6 +18,7 @@ import {
   type Example,
   type MoveExample,
   type PoseExample,
+  type ProfileCurve,
   type ProfileExample,
 } from '../../src/examples';
 import { forward, solve } from '../../src/kinematics';
@@ -34,6 +35,23 @@ const penText = (x: number, y: number, phi: number) =>
 
 /** A small number for the abstract-unit read-outs: 4 significant digits. */
 const sig = (v: number) => (Math.abs(v) < 1e-12 ? '0' : String(+v.toPrecision(4)));
+
+const BLEND_FILLS = ['rgba(37, 99, 235, 0.10)', 'rgba(220, 38, 38, 0.10)', 'rgba(5, 150, 105, 0.10)'];
+
+/** Shades each LSPB curve's accel and decel blends in its own colour, as the page's plots do. */
+function shadeBlends(u: uPlot, curves: readonly ProfileCurve[]): void {
+  const ctx = u.ctx;
+  const { top, height } = u.bbox;
+  curves.forEach((c, i) => {
+    for (const ph of c.traj.phases ?? []) {
+      if (ph.name !== 'accel' && ph.name !== 'decel') continue;
+      const x0 = u.valToPos(ph.t0, 'x', true);
+      const x1 = u.valToPos(ph.t1, 'x', true);
+      ctx.fillStyle = BLEND_FILLS[i % BLEND_FILLS.length]!;
+      ctx.fillRect(x0, top, x1 - x0, height);
+    }
+  });
+}
 
 function profileView(ex: ProfileExample, width: number): HTMLElement {
   const curves = profileCurves(ex);
@@ -67,6 +85,7 @@ function profileView(ex: ProfileExample, width: number): HTMLElement {
           { label: 't (s)' },
           ...curves.map((c, i) => ({ label: c.label, stroke: CURVE_COLORS[i], width: 2 })),
         ],
+        hooks: { drawClear: [(u: uPlot) => shadeBlends(u, curves)] },
       },
       data,
       fig,
@@ -106,7 +125,12 @@ function profileView(ex: ProfileExample, width: number): HTMLElement {
   table.append(body);
   box.append(
     table,
-    h('p', { class: 'msg msg-note' }, 'Abstract units, as the paper: positions from q0 = 0 to qf = 1.'),
+    h(
+      'p',
+      { class: 'msg msg-note' },
+      'Abstract units, as the paper: positions from q0 = 0 to qf = 1.' +
+        (ex.profile === 'lspb' ? ' Shaded: each curve’s blends (accelerating, decelerating).' : ''),
+    ),
   );
   return box;
 }
