@@ -61,13 +61,24 @@ test('connect: opened at 115200 with a large buffer, nothing written before the 
   expect(problems().filter((p) => !p.includes('Applying inline style violates'))).toEqual([]);
 });
 
-test('a granted port is reopened at load without the chooser', async ({ page }) => {
+test('a granted port is reopened at load without the chooser; disconnect and connect again', async ({
+  page,
+}) => {
   await installMockSerial(page, { granted: true });
   await openApp(page);
   await expect(page.locator('#serial-port')).toContainText('Arduino 2341:0042');
   await page.locator('#serial-connect').click();
   await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
   expect((await mockLog(page)).requestPortCalls).toBe(0);
+  // Disconnect closes in order (the mock's close() rejects while a stream is still locked), so
+  // the same port opens again at once.
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#link-state')).toHaveText('disconnected');
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#link-state')).toHaveText('idle');
+  const log = await mockLog(page);
+  expect(log.opens).toHaveLength(2);
+  expect(log.requestPortCalls).toBe(0);
 });
 
 test('move: a joint typed in the page goes out as M in 0.01 degree, and the feedback follows', async ({
