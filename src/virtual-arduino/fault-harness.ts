@@ -34,7 +34,7 @@ export interface Harness {
   clearPulses(): void;
 }
 
-export function harness(hex: string, options: { seed?: number } = {}): Harness {
+export function harness(hex: string, options: { seed?: number; stallMs?: number } = {}): Harness {
   const board = new VirtualBoard(hex, { history: true });
   const vm = board.rig.vm;
   const now = () => vm.timeS * 1000;
@@ -79,7 +79,7 @@ export function harness(hex: string, options: { seed?: number } = {}): Harness {
     kind: 'virtual-arduino',
     label: 'Virtual Arduino',
     openTransport,
-    session: { clock },
+    session: { clock, stallMs: options.stallMs ?? 1500 },
     now,
   });
 

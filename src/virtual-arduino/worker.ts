@@ -7,7 +7,7 @@
  * Page -> worker (`ToBoard`): boot (the firmware's Intel HEX, optional EEPROM contents), open and
  * close (the host's port), write (host bytes), reset (the board's reset button).
  * Worker -> page (`FromBoard`): booted (with the time construction took), data (firmware bytes,
- * after each slice), telemetry (10 Hz: LCD, servos, pulses, speed), eeprom (after the firmware
+ * after each slice, with the board's simulated time), telemetry (10 Hz: LCD, servos, pulses, speed), eeprom (after the firmware
  * wrote it, so the page can keep calibration across visits), fatal (the simulation failed).
  */
 import { VirtualBoard, type BoardTelemetry } from './board';
@@ -33,7 +33,7 @@ export interface SpeedFigures {
 
 export type FromBoard =
   | { readonly type: 'booted'; readonly ms: number }
-  | { readonly type: 'data'; readonly bytes: Uint8Array }
+  | { readonly type: 'data'; readonly bytes: Uint8Array; readonly simMs: number }
   | { readonly type: 'telemetry'; readonly t: BoardTelemetry; readonly speed: SpeedFigures }
   | { readonly type: 'eeprom'; readonly bytes: Uint8Array }
   | { readonly type: 'fatal'; readonly message: string };
@@ -71,7 +71,7 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
   const afterSlice = (cycles: number, tookMs: number) => {
     if (!board) return;
     const out = board.takeOutput();
-    if (out.length) post({ type: 'data', bytes: out }, [out.buffer]);
+    if (out.length) post({ type: 'data', bytes: out, simMs: board.rig.vm.timeS * 1000 }, [out.buffer]);
     win.cycles += cycles;
     win.busy += tookMs;
     const t = now();

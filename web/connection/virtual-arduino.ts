@@ -14,6 +14,7 @@
  * kill(), pressReset(), setNoise(rate, direction?), noiseStats(), timings() }.
  */
 import { SerialLinkConnection } from '../../src/link/connection';
+import type { SessionClock } from '../../src/link/session';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import type { BoardTelemetry } from '../../src/virtual-arduino/board';
 import {
@@ -68,7 +69,68 @@ function saveEeprom(bytes: Uint8Array): void {
   }
 }
 
+/**
+ * The board's clock as the page sees it: the simulated time the worker last reported, run on by
+ * the wall clock at the simulation's measured speed (never backwards). The link's timers (banner
+ * wait, status polls, stall detection, the streamer's deadlines) run on it, so on a machine too
+ * busy to simulate in real time the host slows down with the board instead of timing out on it.
+ */
+export class BoardClock implements SessionClock {
+  private simMs = 0;
+  private wallAt = performance.now();
+  private rate = 1;
+  private last = 0;
+  private readonly timers = new Map<number, { at: number; fn: () => void }>();
+  private nextId = 1;
+  private ticker: ReturnType<typeof setInterval> | null = null;
+
+  /** A new board powered up: its time starts at 0 now. */
+  restart(): void {
+    this.simMs = 0;
+    this.last = 0;
+    this.rate = 1;
+    this.wallAt = performance.now();
+  }
+
+  sync(simMs: number, realTime?: number): void {
+    this.simMs = simMs;
+    this.wallAt = performance.now();
+    if (realTime !== undefined && realTime > 0.01) this.rate = Math.min(1, realTime);
+    this.fire();
+  }
+
+  now(): number {
+    const t = this.simMs + (performance.now() - this.wallAt) * this.rate;
+    this.last = Math.max(this.last, t);
+    return this.last;
+  }
+
+  setTimeout(fn: () => void, ms: number): unknown {
+    const id = this.nextId++;
+    this.timers.set(id, { at: this.now() + ms, fn });
+    this.ticker ??= setInterval(() => this.fire(), 10);
+    return id;
+  }
+
+  clearTimeout(handle: unknown): void {
+    this.timers.delete(handle as number);
+  }
+
+  private fire(): void {
+    const now = this.now();
+    for (const [id, t] of [...this.timers]) {
+      if (t.at <= now && this.timers.delete(id)) t.fn();
+    }
+    if (this.timers.size === 0 && this.ticker !== null) {
+      clearInterval(this.ticker);
+      this.ticker = null;
+    }
+  }
+}
+
 export class VirtualArduino {
+  /** The board's simulated clock, for the link's session and streamer. */
+  readonly clock = new BoardClock();
   private worker: Worker | null = null;
   private booting: Promise<Worker> | null = null;
   private events: TransportEvents | null = null;
@@ -157,13 +219,16 @@ export class VirtualArduino {
   private onMessage(m: FromBoard, booted: () => void, failed: (e: Error) => void): void {
     switch (m.type) {
       case 'booted':
+        this.clock.restart();
         this.timings_.bootMs = m.ms;
         booted();
         return;
       case 'data':
+        this.clock.sync(m.simMs);
         this.events?.emitData(m.bytes);
         return;
       case 'telemetry':
+        this.clock.sync(m.t.timeS * 1000, m.speed.realTime);
         this.telemetry_ = { board: m.t, speed: m.speed };
         for (const l of [...this.listeners]) l(this.telemetry_);
         return;
@@ -247,5 +312,7 @@ export function createVirtualArduinoConnection(board: VirtualArduino = virtualAr
     kind: 'virtual-arduino',
     label: VIRTUAL_LABEL,
     openTransport: () => board.openTransport(),
+    session: { clock: board.clock },
+    now: () => board.clock.now(),
   });
 }

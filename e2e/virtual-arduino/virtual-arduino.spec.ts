@@ -1,0 +1,164 @@
+/**
+ * The serial e2e flows (e2e/serial/ runs them against the scripted mock) against the Virtual
+ * Arduino: the real Arm3R firmware in avr8js in a Web Worker, paced to real time, on a simulated
+ * arm. Connect, move, stream a trajectory, e-stop, unplug and reconnect, the LCD on the page, and
+ * the figures: the simulator's speed while the page animates, and its start-up time.
+ */
+import { expect, test } from '@playwright/test';
+import { state } from '../fixtures/app';
+import { connectVirtual, outLines, servoJointsDeg, va, wire } from './va';
+
+const FRAMED = /^N(\d+) (.*)\*([0-9A-F]{4})$/;
+
+test('connect: the menu offers it, the firmware boots in the worker, N0 $I, feedback from the pots, the LCD', async ({
+  page,
+}) => {
+  const { problems, ms } = await connectVirtual(page);
+  await expect(page.locator('#link-select option[value="virtual-arduino"]')).toHaveText(
+    'Virtual Arduino (real firmware, no board)',
+  );
+  const w = await wire(page);
+  expect(w.in).toMatch(/^Arm3R 0\.1\.0 proto:1 caps:/m);
+  const lines = outLines(w.out);
+  expect(lines[0]).toMatch(/^N0 \$I\*/);
+  lines.forEach((l) => expect(l).toMatch(FRAMED));
+  // Feedback: the firmware reads the simulated pots at the start pose (90, -90, 90).
+  await expect(page.locator('#serial-f1')).toHaveText(/^(89|90)\.\d\d$/);
+  await expect(page.locator('#serial-f2')).toHaveText(/^-(89|90)\.\d\d$/);
+  expect((await state(page)).qDeg.map((v) => Math.round(v))).toEqual([90, -90, 90]);
+  // The LCD, as the firmware drew it over I2C.
+  await expect(page.locator('#lcd-row-1')).not.toHaveText(/^\s*$/);
+  const t = await va(page, 'timings');
+  console.log(
+    `Virtual Arduino start-up: menu to idle ${ms} ms (firmware image fetch ${t.fetchMs?.toFixed(0)} ms, board build ${t.bootMs?.toFixed(0)} ms, worker running after ${t.startMs?.toFixed(0)} ms)`,
+  );
+  expect(problems()).toEqual([]);
+});
+
+test('move: a joint typed in the page goes out as M, the simulated servo moves there and the pots report it', async ({
+  page,
+}) => {
+  await connectVirtual(page);
+  await page.locator('#joint-1').fill('120');
+  await page.locator('#joint-1').press('Enter');
+  await expect
+    .poll(async () => outLines((await wire(page)).out).some((l) => /^N\d+ M 12000 -9000 9000 \d+\*/.test(l)))
+    .toBe(true);
+  await expect(page.locator('#serial-f1')).toHaveText(/^1(19\.[5-9]|20\.[0-4])\d$/, { timeout: 5000 });
+  const q = await servoJointsDeg(page);
+  expect(Math.abs(q[0]! - 120)).toBeLessThan(0.3);
+  expect(Math.abs(q[1]! + 90)).toBeLessThan(0.3);
+});
+
+test('stream a trajectory: every setpoint in order, nothing rejected, the servos end at the goal', async ({
+  page,
+}) => {
+  await connectVirtual(page);
+  await page.locator('#pose-x').fill('12');
+  await page.locator('#pose-y').fill('10');
+  await page.locator('#pose-phi').fill('90');
+  await page.locator('#pose-go').click();
+  await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
+  await expect.poll(async () => (await state(page)).playback.state, { timeout: 20_000 }).toBe('idle');
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 5000 });
+  const lines = outLines((await wire(page)).out).map((l) => {
+    const m = FRAMED.exec(l)!;
+    return { n: Number(m[1]), body: m[2]! };
+  });
+  lines.forEach((l, i) => expect(l.n).toBe(i)); // in sequence, nothing resent
+  expect(lines.find((l) => l.body.startsWith('$P'))?.body).toBe('$P 20');
+  const s = lines.filter((l) => l.body.startsWith('S '));
+  expect(s.length).toBeGreaterThan(20);
+  const last = s.at(-1)!.body.split(' ').slice(1, 4).map(Number);
+  const goal = (await state(page)).targetQDeg!;
+  last.forEach((v, j) => expect(Math.abs(v - goal[j]! * 100)).toBeLessThanOrEqual(1));
+  const q = await servoJointsDeg(page);
+  q.forEach((v, j) => expect(Math.abs(v * 100 - last[j]!)).toBeLessThan(30));
+  await expect(page.locator('#serial-stats')).toContainText('rejected 0, resent 0');
+  expect((await state(page)).trace.length).toBeGreaterThan(5);
+});
+
+test('e-stop (Escape) mid-stream: the firmware latches Stop, the servos hold, $X clears', async ({
+  page,
+}) => {
+  await connectVirtual(page);
+  await page.locator('#pose-x').fill('12');
+  await page.locator('#pose-y').fill('10');
+  await page.locator('#pose-go').click();
+  await expect
+    .poll(async () => outLines((await wire(page)).out).filter((l) => / S /.test(l)).length)
+    .toBeGreaterThan(8);
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#link-state')).toHaveText('stopped');
+  expect((await wire(page)).out).toContain('\n^');
+  const held = await servoJointsDeg(page);
+  await page.waitForTimeout(500);
+  const later = await servoJointsDeg(page);
+  later.forEach((v, j) => expect(Math.abs(v - held[j]!)).toBeLessThan(0.5));
+  await expect.poll(async () => (await wire(page)).in).toContain('[MSG:stopped');
+  await page.locator('#link-clear').click();
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 10_000 });
+  expect(outLines((await wire(page)).out).some((l) => /^N\d+ \$X\*/.test(l))).toBe(true);
+});
+
+test('unplug mid-stream: shown within 0.5 s, the move stops, the firmware holds; reconnect starts from a safe state', async ({
+  page,
+}) => {
+  await connectVirtual(page);
+  await page.locator('#pose-x').fill('12');
+  await page.locator('#pose-y').fill('10');
+  await page.locator('#pose-go').click();
+  await expect
+    .poll(async () => outLines((await wire(page)).out).filter((l) => / S /.test(l)).length)
+    .toBeGreaterThan(8);
+  const t0 = Date.now();
+  await va(page, 'unplug');
+  await expect(page.locator('#link-state')).toHaveText('disconnected', { timeout: 500 });
+  const shownMs = Date.now() - t0;
+  await expect(page.locator('#link-msg')).toContainText('unplugged');
+  await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
+  // The board runs on; its watchdog (1 s without a byte) drops the queue and holds.
+  await page.waitForTimeout(1600);
+  const a = await servoJointsDeg(page);
+  await page.waitForTimeout(400);
+  const b = await servoJointsDeg(page);
+  b.forEach((v, j) => expect(Math.abs(v - a[j]!)).toBeLessThan(0.2));
+  await expect(page.locator('#lcd')).toHaveAttribute('aria-label', /./);
+  const before = (await wire(page)).out.length;
+  await page.locator('#va-connect').click();
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 10_000 });
+  const after = outLines((await wire(page)).out.slice(before));
+  expect(after[0]).toMatch(/^N0 \$I\*/);
+  expect(after.some((l) => / S /.test(l))).toBe(false); // the stream is not resumed
+  // Reconnecting reset the board (DTR): it starts where the arm is, not where the stream was going.
+  const c = await servoJointsDeg(page);
+  c.forEach((v, j) => expect(Math.abs(v - b[j]!)).toBeLessThan(1));
+  const t = await va(page, 'telemetry');
+  expect(t!.board.resets.external).toBe(1);
+  console.log(
+    `unplug: shown after ${shownMs} ms; held at ${b.map((v) => v.toFixed(2)).join(', ')} deg; reconnected with a reset`,
+  );
+});
+
+test('speed: the simulator keeps up with real time at 16 MHz while the page animates a move', async ({
+  page,
+}) => {
+  await connectVirtual(page);
+  await page.locator('#pose-x').fill('12');
+  await page.locator('#pose-y').fill('10');
+  await page.locator('#pose-go').click();
+  await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
+  await page.waitForTimeout(2200);
+  const t = (await va(page, 'telemetry'))!;
+  console.log(
+    `Virtual Arduino in headless Chromium while the page animates: ${t.speed.mhz.toFixed(1)} MHz simulated when running, ${t.speed.realTime.toFixed(3)}x real time, worker busy ${(t.speed.load * 100).toFixed(0)}%, dropped ${t.speed.droppedMs.toFixed(0)} ms`,
+  );
+  // Paced, never racing ahead of the wall clock; where the machine has the headroom (a quiet
+  // machine gives about 25-30 MHz), it keeps real time. A machine too busy to give the worker
+  // 16 MHz falls behind and says so (dropped ms), and the link still works on the board's clock.
+  expect(t.speed.realTime).toBeLessThan(1.05);
+  if (t.speed.mhz > 20) expect(t.speed.realTime).toBeGreaterThan(0.95);
+  else expect(t.speed.droppedMs).toBeGreaterThan(0);
+  await expect.poll(async () => (await state(page)).playback.state, { timeout: 40_000 }).toBe('idle');
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 20_000 });
+});
