@@ -54,3 +54,13 @@ describe('reach', () => {
     expect(() => checkReach(PAPER, [{ points: [[0, 15]] }], { phi: NaN })).toThrow(/phi must be/);
   });
 });
+
+describe('reach messages', () => {
+  it('names each character once, however many of its strokes are out', () => {
+    const L = layoutText('HH', { ...DEFAULT_AREA, x: -8, y: 19 }, DEFAULT_STYLE);
+    const r = checkReach(PAPER, L.strokes);
+    expect(r.ok).toBe(false);
+    expect(r.badStrokes.length).toBeGreaterThan(2);
+    expect(r.message!.match(/'H' \(position 1\)/g)).toHaveLength(1);
+  });
+});

@@ -200,7 +200,12 @@ export function checkReach(
   const badStrokes = [...new Set(problems.map((p) => p.stroke))];
   let message: string | null = null;
   if (problems.length) {
-    const chars = [...new Set(badStrokes.map((i) => strokes[i]!.char).filter((c) => c !== undefined))];
+    const byIndex = new Map<number, { index: number; text: string }>();
+    for (const i of badStrokes) {
+      const c = strokes[i]!.char;
+      if (c && !byIndex.has(c.index)) byIndex.set(c.index, c);
+    }
+    const chars = [...byIndex.values()];
     const first = problems[0]!;
     message =
       `${problems.length} of ${pts.length} checked points fall outside the arm's reach or joint limits with the pen at ` +
