@@ -72,7 +72,7 @@ for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
     // The followed trace: straight to within the servos' lag (the chord is y = 10).
     expect(done.trace.length).toBeGreaterThan(20);
     const last = done.trace[done.trace.length - 1]!;
-    expect(Math.abs(last.x - 10)).toBeLessThan(0.01);
+    expect(Math.abs(last.x - 10)).toBeLessThan(0.005);
     expect(Math.max(...done.trace.map((p) => Math.abs(p.y - 10)))).toBeLessThan(0.15);
     expect(problems()).toEqual([]);
   });

@@ -96,7 +96,9 @@ const view2d = new View2D($('view2d'), {
     pendingPick = { x, y };
   },
   onNudge: (dx, dy) => {
-    const t = app.state.target;
+    // A pick not yet applied (the pointer just let go) comes first.
+    const t = pendingPick ? { ...app.state.target, ...pendingPick } : app.state.target;
+    pendingPick = null;
     app.setTarget({ ...t, x: +(t.x + dx).toFixed(2), y: +(t.y + dy).toFixed(2) });
   },
   onCommit: () => {

@@ -24,13 +24,19 @@ export function uid(prefix: string): string {
   return `${prefix}-${++nextId}`;
 }
 
-/** A labelled field: <div class="field"><label for>text</label>input</div>. */
+const LABELABLE = 'input:not([type=hidden]), select, textarea, button, meter, output, progress';
+
+/**
+ * A labelled field: <div class="field"><label for>text</label>element</div>. When the element is
+ * a wrapper (a form, a row), the label names the first control inside it.
+ */
 export function field(label: string, input: HTMLElement, hint?: string): HTMLDivElement {
-  if (!input.id) input.id = uid('f');
+  const target = input.matches(LABELABLE) ? input : (input.querySelector<HTMLElement>(LABELABLE) ?? input);
+  if (!target.id) target.id = uid('f');
   return h(
     'div',
     { class: 'field' },
-    h('label', { for: input.id }, label),
+    h('label', { for: target.id }, label),
     input,
     hint ? h('span', { class: 'msg msg-note' }, hint) : null,
   );

@@ -220,8 +220,9 @@ export class App {
     this.pendingStatus = s;
     if (s.measured) {
       const starting = s.state === 'moving' && prev.state !== 'moving' && prev.state !== 'hold';
+      const ending = s.state === 'idle' && (prev.state === 'moving' || prev.state === 'hold');
       if (starting) this.trace = [];
-      if (s.state === 'moving' || s.state === 'hold' || starting) {
+      if (s.state === 'moving' || s.state === 'hold' || starting || ending) {
         forwardInto(this.state.arm, s.measured, this.fk);
         const last = this.trace[this.trace.length - 1];
         if (!last || Math.abs(last.x - this.fk[0]!) > 1e-4 || Math.abs(last.y - this.fk[1]!) > 1e-4) {
