@@ -179,11 +179,12 @@ type Piece =
  * turning by theta gets an arc of radius R tangent to both lines at distance T = R tan(theta/2)
  * from the vertex; the arc's distance from the vertex is R (1 / cos(theta/2) - 1), set to the
  * tolerance, with T capped at half of either neighbouring segment (blends never overlap).
+ * Each run also gives the vertices it spans (from..to), whose polyline it must stay near.
  */
 export function strokeSections(
   points: readonly Point[],
   o: Pick<Opts, 'corners' | 'blendTol' | 'maxTurn'>,
-): Piece[][] {
+): { pieces: Piece[]; from: number; to: number }[] {
   const n = points.length;
   const dir: [number, number][] = [];
   const len: number[] = [];
@@ -211,8 +212,9 @@ export function strokeSections(
     const R = o.blendTol / (1 / Math.cos(half) - 1);
     T[i] = Math.min(R * Math.tan(half), 0.5 * len[i - 1]!, 0.5 * len[i]!);
   }
-  const sections: Piece[][] = [];
+  const sections: { pieces: Piece[]; from: number; to: number }[] = [];
   let cur: Piece[] = [];
+  let from = 0;
   for (let i = 0; i + 1 < n; i++) {
     const [dx, dy] = dir[i]!;
     const p = points[i]!;
@@ -235,11 +237,12 @@ export function strokeSections(
       cur.push({ kind: 'arc', cx, cy, r: R, a0: Math.atan2(ty - cy, tx - cx), dir: sgn, len: R * theta });
     }
     if (stop[i + 1] || i + 1 === n - 1) {
-      sections.push(cur);
+      if (cur.length) sections.push({ pieces: cur, from, to: i + 1 });
       cur = [];
+      from = i + 1;
     }
   }
-  return sections.filter((s) => s.length > 0);
+  return sections;
 }
 
 /** The point at arc length u along the section (pieces in order; `hint` speeds up monotone queries). */
@@ -307,7 +310,7 @@ function whyNot(arm: ArmModel, x: number, y: number, phi: number): string {
  *
  *     V <= vmax_j / max|q'_j|,   max|q''_j| V^2 <= amax_j / 2,   max|q'_j| A <= amax_j / 2
  *
- * (q', q'' by finite differences of the IK every 0.05 cm). V and A are also capped by the pen's
+ * (q', q'' by finite differences of the IK every 0.1 cm). V and A are also capped by the pen's
  * speed and acceleration, and on a blend arc of radius R by sqrt(8 R e) / dt, which keeps the chord
  * between two samples within e = tolerance / 8 of the arc.
  */
@@ -320,7 +323,7 @@ function sectionLimits(
   o: Opts,
   s: Float64Array,
 ): { V: number; A: number } | string {
-  const n = Math.max(8, Math.ceil(L / 0.05));
+  const n = Math.max(8, Math.ceil(L / 0.1));
   const h = L / n;
   const qs: number[][] = [];
   const prev = [...q0];
@@ -426,7 +429,8 @@ export function planWriting(
     inkCm += polylineLength(pts);
     const first = sp.length;
     for (const sec of pts.length > 1 ? strokeSections(pts, o) : []) {
-      const r = drawSection(arm, sec, phi, q, o, s, pts);
+      // The deviation is measured against the vertices the run spans (never nearer than the whole stroke).
+      const r = drawSection(arm, sec.pieces, phi, q, o, s, pts.slice(sec.from, sec.to + 1));
       if (typeof r === 'string') return { ok: false, message: `stroke ${si}${strokeName(clean[si]!)}: ${r}` };
       for (let k = 1; k < r.q.length; k++) push(r.q[k]!, 'down');
       q = r.q[r.q.length - 1]!;
