@@ -17,7 +17,7 @@
  *     "target": { "xCm": 12, "yCm": 10, "phiDeg": 90 },
  *     "elbow": "nearest", "profile": "quintic", "space": "joint", "durationS": 3,
  *     "lspbV": null, "qd0DegPerS": null, "qdfDegPerS": null,
- *     "qdd0DegPerS2": null, "qddfDegPerS2": null, "vias": []
+ *     "qdd0DegPerS2": null, "qddfDegPerS2": null, "vias": [], "throughVias": false
  *   }
  * }
  * ```
@@ -83,6 +83,8 @@ export interface MovePlan {
   readonly qddf: JointVector | null;
   /** Via points between start and target, in order. */
   readonly vias: readonly Pose[];
+  /** The planned move runs through the via points (the last one is the goal), not to the target. */
+  readonly throughVias: boolean;
 }
 
 export interface Settings {
@@ -116,6 +118,7 @@ export function defaultMove(target: Pose, start: JointVector | null = null): Mov
     qdd0: null,
     qddf: null,
     vias: [],
+    throughVias: false,
   };
 }
 
@@ -194,6 +197,7 @@ export interface MoveDocument {
   qdd0DegPerS2: number[] | null;
   qddfDegPerS2: number[] | null;
   vias: PoseDocument[];
+  throughVias: boolean;
 }
 
 export interface SettingsDocument {
@@ -250,6 +254,7 @@ export function toDocument(s: Settings): SettingsDocument {
           qdd0DegPerS2: m.qdd0 ? vecDeg(m.qdd0) : null,
           qddfDegPerS2: m.qddf ? vecDeg(m.qddf) : null,
           vias: m.vias.map(poseDoc),
+          throughVias: m.throughVias,
         };
   return { format: SETTINGS_FORMAT, version: SETTINGS_VERSION, arm, move };
 }
@@ -444,6 +449,7 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
       'qdd0DegPerS2',
       'qddfDegPerS2',
       'vias',
+      'throughVias',
     ],
     problems,
   );
@@ -472,6 +478,11 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
       if (p) vias.push(p);
     });
   }
+  const through = or(get('throughVias'), false);
+  if (typeof through !== 'boolean')
+    problems.add(`${path}.throughVias must be true or false; got ${describe(through)}`);
+  else if (through && vias.length === 0 && Array.isArray(viasRaw) && viasRaw.length === 0)
+    problems.add(`${path}.throughVias is true but there are no via points; give "vias" or set it false`);
   if (problems.list.length > before) return undefined;
   return {
     start: start!,
@@ -486,6 +497,7 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
     qdd0: qdd0!,
     qddf: qddf!,
     vias,
+    throughVias: through === true,
   };
 }
 

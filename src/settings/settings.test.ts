@@ -74,20 +74,23 @@ const poseArb: fc.Arbitrary<Pose> = fc.record({
 
 const optVec = (maxDeg: number) => fc.option(vec3(finite(deg(-maxDeg), deg(maxDeg))), { nil: null });
 
-const moveArb: fc.Arbitrary<MovePlan> = fc.record({
-  start: optVec(360),
-  target: poseArb,
-  elbow: fc.constantFrom('nearest', 'up', 'down'),
-  profile: fc.constantFrom('cubic', 'quintic', 'lspb'),
-  space: fc.constantFrom('joint', 'cartesian'),
-  duration: fc.oneof(fc.constant('auto' as const), finite(0.001, 3600)),
-  lspbV: fc.option(finite(0.001, 17), { nil: null }),
-  qd0: optVec(3600),
-  qdf: optVec(3600),
-  qdd0: optVec(36000),
-  qddf: optVec(36000),
-  vias: fc.array(poseArb, { maxLength: 32 }),
-});
+const moveArb: fc.Arbitrary<MovePlan> = fc
+  .record({
+    start: optVec(360),
+    target: poseArb,
+    elbow: fc.constantFrom('nearest', 'up', 'down'),
+    profile: fc.constantFrom('cubic', 'quintic', 'lspb'),
+    space: fc.constantFrom('joint', 'cartesian'),
+    duration: fc.oneof(fc.constant('auto' as const), finite(0.001, 3600)),
+    lspbV: fc.option(finite(0.001, 17), { nil: null }),
+    qd0: optVec(3600),
+    qdf: optVec(3600),
+    qdd0: optVec(36000),
+    qddf: optVec(36000),
+    vias: fc.array(poseArb, { maxLength: 32 }),
+    throughVias: fc.boolean(),
+  })
+  .map((m) => ({ ...m, throughVias: m.throughVias && m.vias.length > 0 }));
 
 const settingsArb: fc.Arbitrary<Settings> = fc
   .record({
@@ -410,6 +413,7 @@ describe('share link', () => {
     ['a wrong count', '#v=1&to=12,10', /"to" must be x,y,phi \(cm, cm, deg\); got 2 values/],
     ['a repeated parameter', '#v=1&to=1,1,0&to=2,2,0', /gives "to" more than once/],
     ['a move without a target', '#v=1&profile=lspb', /needs "to"/],
+    ['a via path without via points', '#v=1&to=1,1,0&path=vias', /path=vias needs via points/],
     ['a bad escape', '#v=1&to=%E0%A4%A,0,0', /badly escaped/],
     ['no version', '#arm=paper', /must start with v=1; got no v/],
     ['a newer version', '#v=7&arm=paper', /version 7, newer than this page understands/],

@@ -14,7 +14,8 @@
  *   `elbow` (nearest|up|down), `profile` (cubic|quintic|lspb), `space` (joint|cartesian),
  *   `T` (seconds or `auto`), `V` (LSPB cruise speed: deg/s of the farthest joint in joint space,
  *   cm/s along the line in Cartesian space), `qd0`, `qdf` (3 deg/s),
- *   `qdd0`, `qddf` (3 deg/s^2), `via` (x,y,phi;x,y,phi;... up to 32).
+ *   `qdd0`, `qddf` (3 deg/s^2), `via` (x,y,phi;x,y,phi;... up to 32), `path` (`vias`: the move
+ *   runs through the via points, the last being the goal; default `direct`, to `to`).
  *
  * Decoding is strict: unknown or repeated parameters, numbers that are not plain decimals, values
  * out of range and an overlong fragment are refused with messages that name the parameter and what
@@ -54,6 +55,7 @@ const MOVE_KEYS = [
   'qdd0',
   'qddf',
   'via',
+  'path',
 ] as const;
 const ALL_KEYS: readonly string[] = ['v', 'arm', ...ARM_KEYS, ...MOVE_KEYS];
 
@@ -92,6 +94,7 @@ export function encodeShareFragment(s: Settings): string {
     if (m.qdd0) p.push(['qdd0', listDeg(m.qdd0)]);
     if (m.qddf) p.push(['qddf', listDeg(m.qddf)]);
     if (m.vias.length > 0) p.push(['via', m.vias.map(poseText).join(';')]);
+    if (m.throughVias) p.push(['path', 'vias']);
   }
   // encodeURIComponent keeps the separators of lists (',' ';') out of the escaping it does.
   const enc = (v: string) => encodeURIComponent(v).replace(/%2C/g, ',').replace(/%3B/g, ';');
@@ -230,7 +233,19 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
           if (p) vias.push(p);
         });
     }
-    if (problems.ok && to && elbow && profile && space && duration !== undefined && lspbV !== undefined)
+    const path = checkChoice(params.get('path') ?? 'direct', 'path', ['direct', 'vias'] as const, problems);
+    if (path === 'vias' && vias.length === 0 && problems.ok)
+      problems.add('path=vias needs via points ("via=x,y,phi;...")');
+    if (
+      problems.ok &&
+      path &&
+      to &&
+      elbow &&
+      profile &&
+      space &&
+      duration !== undefined &&
+      lspbV !== undefined
+    )
       move = {
         start: from as JointVector | null,
         target: to,
@@ -244,6 +259,7 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
         qdd0: qdd0 as JointVector | null,
         qddf: qddf as JointVector | null,
         vias,
+        throughVias: path === 'vias',
       };
   }
   if (!problems.ok) return { kind: 'error', errors: problems.list };

@@ -73,6 +73,28 @@ describe('the settings panel’s mapping between the page state and settings', (
     await a.disconnect();
   });
 
+  it('a move through via points comes back as a move through the same via points', async () => {
+    const a = await connectedApp();
+    a.setSettings({ duration: 1 });
+    a.setVias([
+      { x: 14, y: 8, phi: deg(60) },
+      { x: 12, y: 10, phi: deg(90) },
+    ]);
+    const r = a.planVias();
+    expect(r.ok).toBe(true);
+    const s = currentSettings(a);
+    expect(s.move?.throughVias).toBe(true);
+    const link = decodeShareFragment(encodeShareFragment(s));
+    if (link.kind !== 'ok') throw new Error('link refused');
+    const b = await connectedApp();
+    await applySettings(b, link.settings, false);
+    expect(b.state.vias).toHaveLength(2);
+    expect(b.state.plan?.space).toBe('via');
+    expect(b.state.plan!.duration).toBeCloseTo(a.state.plan!.duration, 9);
+    await a.disconnect();
+    await b.disconnect();
+  });
+
   it('without driving, loading leaves the arm where it is', async () => {
     const app = await connectedApp();
     const r = decodeShareFragment('#v=1&arm=paper&from=10,-20,30&to=12,10,90&T=1');

@@ -58,6 +58,7 @@ export function currentSettings(app: App): Settings {
     qdd0: isZero(m.qdd0) ? null : m.qdd0,
     qddf: isZero(m.qddf) ? null : m.qddf,
     vias: s.vias,
+    throughVias: s.plan?.space === 'via' && s.vias.length > 0,
   };
   return { preset: presetIdOf(s.arm), arm: s.arm, move };
 }
@@ -97,6 +98,7 @@ export async function applySettings(app: App, st: Settings, driveToStart: boolea
     }
   }
   app.setTarget(m.target);
+  if (m.throughVias && m.vias.length > 0) app.planVias();
 }
 
 function download(name: string, text: string, type: string): void {
