@@ -270,6 +270,7 @@ app
     ready = true;
     document.body.dataset.ready = 'true';
     performance.mark('arm3r:ready');
+    setTimeout(() => void view3d.prewarm().catch(() => undefined), 50);
   })
   .catch((e: unknown) => app.reportError(e));
 requestAnimationFrame(frame);

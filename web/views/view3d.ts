@@ -179,6 +179,21 @@ export class View3D {
     this.dirty = true;
   }
 
+  /**
+   * Compile every material now (the ghost and the path lines are hidden at start), so the first
+   * move does not stall on shader compilation; in the background where the browser can.
+   */
+  async prewarm(): Promise<void> {
+    const ghost = this.ghost?.root;
+    const hidden = [ghost, this.planned, this.traced].filter((o) => o && !o.visible);
+    for (const o of hidden) o!.visible = true;
+    try {
+      await this.renderer.compileAsync(this.scene, this.camera);
+    } finally {
+      for (const o of hidden) o!.visible = false;
+    }
+  }
+
   /** Draw if anything changed since the last frame; returns whether it drew. */
   render(): boolean {
     if (!this.dirty) return false;
