@@ -38,6 +38,8 @@ test('writes a number with the simulated arm: the ink trail is within 0.5 mm of 
   test.setTimeout(90_000);
   const { problems } = await openApp(page);
   await page.locator('#writing-text').fill('42');
+  // Replanned (after a short debounce): '4' and '2' are one stroke each.
+  await expect.poll(() => page.evaluate(() => window.__arm3rWriting!.strokes().length)).toBe(2);
   await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time [\d.]+ s/);
   await expect(page.locator('#writing-msg')).toHaveText('');
   const plan = await page.evaluate(() => window.__arm3rWriting!.plan());
@@ -101,6 +103,7 @@ test('through the mocked serial port: the pen goes down only at a stroke start a
   await page.locator('#serial-connect').click();
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 15_000 });
   await page.locator('#writing-text').fill('4');
+  await expect.poll(() => page.evaluate(() => window.__arm3rWriting!.strokes().length)).toBe(1);
   await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
   const strokes = await page.evaluate(() => window.__arm3rWriting!.strokes());
   await page.locator('#writing-write').click();
