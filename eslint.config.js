@@ -23,6 +23,24 @@ export default tseslint.config(
     },
   },
   {
+    // Vite injects CSS imported from a module as an inline <style> in dev, which the page's CSP
+    // (style-src 'self') blocks: stylesheets are @imported from web/style.css instead.
+    files: ['web/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              group: ['*.css'],
+              message: "@import it from web/style.css: the CSP blocks Vite's inline <style> in dev.",
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
     // src/ is pure logic: it must not touch the DOM.
     files: ['src/**/*.ts'],
     ignores: ['src/**/*.test.ts'],

@@ -2,7 +2,6 @@
  * The Virtual Arduino's 16x2 LCD, as the firmware draws it through its I2C backpack: two rows of
  * sixteen character cells, lit while the backlight is on. Pure view: give it the rows.
  */
-import './lcd.css';
 import { h } from './dom';
 
 export interface LcdView {

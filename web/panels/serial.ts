@@ -9,7 +9,6 @@
  * chooser); when the board that was unplugged while connected comes back (a `connect` event with
  * the same USB ids) it reconnects, from a safe state: a new session, nothing resumed.
  */
-import './serial.css';
 import { registerConnection } from '../state/connections';
 import { registerPanel } from '../state/panels';
 import type { App } from '../state/app';
