@@ -1,0 +1,221 @@
+/**
+ * Fault injection against the real Arm3R firmware (issue 5, section 3): the page's own link code
+ * (SerialLinkConnection, ProtocolSession, streamer) talks to the ATmega2560 build of firmware/
+ * running in avr8js on the simulated rig (fault-harness.ts), on the simulation's clock. What the
+ * arm did is read from the servo pulses the firmware produced. Each test prints its figures:
+ * lines sent, rejected, resent, lost.
+ */
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { MotionPlan } from '../connection/types';
+import { buildFirmware } from './firmware-image';
+import { harness, type Harness } from './fault-harness';
+import { DEFAULT_CAL, expectedUs } from './firmware-session';
+import { frameLine } from '../protocol';
+
+const D = Math.PI / 180;
+let hex = '';
+beforeAll(() => {
+  hex = buildFirmware();
+}, 180_000);
+
+/**
+ * Joint angle (0.01 deg) from a measured pulse width, by the default calibration (docs/protocol.md
+ * 5.4), after snapping the width to the timer's 0.5 us grid (an edge is late by up to an
+ * instruction).
+ */
+const angleOf = (j: number, widthUs: number) => {
+  const c = DEFAULT_CAL[j]!;
+  const us = Math.round(widthUs * 2) / 2;
+  return Math.round(c.offset + (c.dir * (us - c.center) * 10000) / c.uspd);
+};
+
+async function opened(seed = 1): Promise<Harness> {
+  const h = harness(hex, { seed });
+  await h.settle(h.link.open(), 4000);
+  return h;
+}
+
+/** A straight line in joint space, (90, -90, 90) -> (130, -50, 60) deg, cosine-eased. */
+function linePlan(n: number): MotionPlan {
+  return {
+    periodS: 0.02,
+    setpoints: Array.from({ length: n }, (_, i) => {
+      const s = (1 - Math.cos((Math.PI * i) / (n - 1))) / 2;
+      return { q: [(90 + 40 * s) * D, (-90 + 40 * s) * D, (90 - 30 * s) * D] as const, pen: 'up' as const };
+    }),
+  };
+}
+
+const figures = (
+  name: string,
+  r: { linesSent: number; rejected: number; resent: number },
+  lost: number,
+  extra = '',
+) =>
+  console.log(
+    `[fault] ${name}: lines sent ${r.linesSent}, rejected ${r.rejected}, resent ${r.resent}, lost ${lost}${extra ? `; ${extra}` : ''}`,
+  );
+
+describe('fault injection against the real firmware (avr8js)', { timeout: 120_000 }, () => {
+  it('unplug mid-trajectory: the link says so at once and stops; the firmware holds after its watchdog; reconnect starts safe', async () => {
+    const h = await opened();
+    // 100 ms setpoints: the 32-slot queue holds 3.2 s of motion, more than the 1 s watchdog.
+    const run = h.link.run({ ...linePlan(60), periodS: 0.1 });
+    await h.run(1000);
+    const unplugAt = h.now();
+    h.unplug();
+    const r = await h.settle(run, 100);
+    const shownMs = h.now() - unplugAt;
+    expect(r.completed).toBe(false);
+    expect(r.reason).toContain('unplugged');
+    expect(h.link.status().state).toBe('disconnected');
+    expect(h.link.status().message).toContain('unplugged');
+    // The board runs on: it goes on through its queue until the watchdog (1 s with no byte from
+    // the host) drops the rest and holds. From then on every pulse is the same.
+    h.clearPulses();
+    await h.run(2200);
+    const p0 = h.pulses(0);
+    const lastW = p0.at(-1)!.widthUs;
+    const lastMove = [...p0].reverse().find((p) => Math.abs(p.widthUs - lastW) > 0.5);
+    const holdAfterMs = lastMove ? (lastMove.riseCycle / 16e6) * 1000 - unplugAt : 0;
+    expect(holdAfterMs).toBeGreaterThan(800);
+    expect(holdAfterMs).toBeLessThan(1000 + 2 * 20 + 5);
+    const lcd = h.board.rig.vm.lcd!.text().join(' | ');
+    h.clearPulses();
+    await h.run(600);
+    const held = [0, 1, 2].map((j) => h.pulses(j).map((p) => p.widthUs));
+    held.forEach((w) => {
+      expect(w.length).toBeGreaterThan(25);
+      expect(Math.max(...w) - Math.min(...w)).toBeLessThanOrEqual(0.5);
+    });
+    const heldAt = held.map((w, j) => angleOf(j, w.at(-1)!));
+    // Reconnect: the port opens (DTR resets the board), a new session, nothing resumed.
+    const before = h.written().length;
+    await h.settle(h.link.open(), 4000);
+    const after = h.written().slice(before);
+    expect(after).toMatch(/^N0 \$I\*/m);
+    expect(after).not.toMatch(/ S /);
+    expect(h.board.rig.vm.resets.external).toBe(1);
+    const st = h.link.status();
+    expect(st.state).toBe('idle');
+    st.commanded!.forEach((v, j) => expect(Math.abs(v / D - heldAt[j]! / 100)).toBeLessThan(1.5));
+    figures(
+      'unplug mid-trajectory',
+      r.stats,
+      0,
+      `link closed ${shownMs.toFixed(0)} ms after the unplug; the arm moved on for ${holdAfterMs.toFixed(0)} ms, then the watchdog held it at ${heldAt.join(', ')} (0.01 deg), LCD "${lcd}"; reconnect restarted there`,
+    );
+  });
+
+  it('the board resets mid-stream: the banner is seen, the stream is aborted, the user is told', async () => {
+    const h = await opened();
+    const run = h.link.run(linePlan(150));
+    await h.run(800);
+    h.board.pressReset();
+    const r = await h.settle(run, 3000);
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(/reset/);
+    expect(h.link.status().message).toContain('The board reset by itself');
+    await h.run(1500);
+    expect(h.link.status().state).toBe('idle'); // resynchronised at N0
+    const w = h.written();
+    const resync = w.search(/\nN0 [^\n]*\n(?![\s\S]*\nN0 )/);
+    expect(resync).toBeGreaterThan(0);
+    expect(w.slice(resync)).not.toMatch(/N\d+ S /);
+    figures('board reset mid-stream', r.stats, 0, 'stream aborted, nothing resent after the reset');
+  });
+
+  it('e-stop during motion: the servos hold within one servo frame', async () => {
+    const h = await opened();
+    const run = h.link.run(linePlan(150));
+    await h.run(1000);
+    h.clearPulses();
+    const stopAt = h.board.rig.vm.cycles;
+    h.link.stop();
+    const r = await h.settle(run, 500);
+    await h.run(400);
+    expect(r.completed).toBe(false);
+    // Pulses that began more than one 20 ms frame after the '^' reached the wire are all equal.
+    const frame = 0.02 * 16e6;
+    for (let j = 0; j < 3; j++) {
+      const after = h.pulses(j).filter((p) => p.riseCycle > stopAt + frame + 2 * 1389);
+      expect(after.length).toBeGreaterThan(10);
+      const ws = after.map((p) => p.widthUs);
+      expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(0.5);
+    }
+    const p0 = h.pulses(0);
+    const last = p0.at(-1)!.widthUs;
+    const firstHeld = p0.find(
+      (p, i) => p.riseCycle > stopAt && p0.slice(i).every((q) => Math.abs(q.widthUs - last) <= 0.5),
+    );
+    const holdMs = ((firstHeld!.riseCycle - stopAt) / 16e6) * 1000;
+    expect(holdMs).toBeLessThanOrEqual(20 + 0.5);
+    expect(h.link.status().state).toBe('stopped');
+    figures(
+      'e-stop during motion',
+      r.stats,
+      0,
+      `first held pulse ${holdMs.toFixed(1)} ms after the stop was written`,
+    );
+  });
+
+  it('garbage in the console and on the wire: an error reply for each, nothing moves outside the limits', async () => {
+    const h = await opened();
+    const raw = h.link.raw!;
+    const replies: string[] = [];
+    for (const cmd of [
+      'FOO 1 2',
+      'M 30000 0 0',
+      'M 9000 -13000 9000',
+      'S 9000 -9000 99999 0',
+      'M abc 1 2',
+      '$P 2',
+    ]) {
+      const r = await h.settle(raw(cmd), 1000);
+      replies.push(r.at(-1)!);
+    }
+    replies.forEach((r) => expect(r).toMatch(/^error:2\d /));
+    // Bytes the console refuses to send (binary, overlong), written straight onto the wire as a
+    // terminal program would: the firmware answers each line with an error and executes nothing.
+    const t = h.transport()!;
+    const heard: string[] = [];
+    const off = t.onData((b) => heard.push(String.fromCharCode(...b)));
+    const garbage = [
+      '\x01\x02\xff\xfe M 9000 -9000 9000\n',
+      'M ' + '9'.repeat(120) + '\n',
+      frameLine(9999, 'M 18000 0 15000') + '\n',
+      'S 9000 -9000 9000 0 0 0 0\n',
+    ];
+    for (const g of garbage) await t.write(Uint8Array.from(g, (c) => c.charCodeAt(0)));
+    await h.run(600);
+    off();
+    const errors = heard
+      .join('')
+      .split('\n')
+      .filter((l) => l.startsWith('error:'));
+    expect(errors.length).toBeGreaterThanOrEqual(garbage.length);
+    await h.run(1000);
+    // Nothing moved: the pulses are still the start pose's.
+    const lim = [
+      [0, 18000],
+      [-12000, 0],
+      [0, 15000],
+    ];
+    for (let j = 0; j < 3; j++) {
+      const ws = h
+        .pulses(j)
+        .slice(-40)
+        .map((p) => angleOf(j, p.widthUs));
+      ws.forEach((a) => expect(a >= lim[j]![0]! && a <= lim[j]![1]!).toBe(true));
+      ws.forEach((a) => expect(Math.abs(a - [9000, -9000, 9000][j]!)).toBeLessThanOrEqual(30));
+    }
+    expect(expectedUs(9000, DEFAULT_CAL[0]!)).toBe(1500);
+    const st = h.link.stats!;
+    figures(
+      'garbage',
+      st,
+      0,
+      `${replies.length} console lines and ${garbage.length} raw lines, ${replies.length + errors.length} error replies`,
+    );
+  });
+});
