@@ -41,13 +41,16 @@ test('move: a joint typed in the page goes out as M, the simulated servo moves t
   await connectVirtual(page);
   await page.locator('#joint-1').fill('120');
   await page.locator('#joint-1').press('Enter');
-  await expect
-    .poll(async () => outLines((await wire(page)).out).some((l) => /^N\d+ M 12000 -9000 9000 \d+\*/.test(l)))
-    .toBe(true);
+  // Joints 2 and 3 go out where the pots say they are (about -90 and 90): the real feedback.
+  const move = /^N\d+ M 12000 (-?\d+) (-?\d+) \d+\*/;
+  await expect.poll(async () => outLines((await wire(page)).out).some((l) => move.test(l))).toBe(true);
+  const m = move.exec(outLines((await wire(page)).out).find((l) => move.test(l))!)!;
+  expect(Math.abs(Number(m[1]) + 9000)).toBeLessThan(50);
+  expect(Math.abs(Number(m[2]) - 9000)).toBeLessThan(50);
   await expect(page.locator('#serial-f1')).toHaveText(/^1(19\.[5-9]|20\.[0-4])\d$/, { timeout: 5000 });
   const q = await servoJointsDeg(page);
   expect(Math.abs(q[0]! - 120)).toBeLessThan(0.3);
-  expect(Math.abs(q[1]! + 90)).toBeLessThan(0.3);
+  expect(Math.abs(q[1]! - Number(m[1]) / 100)).toBeLessThan(0.3);
 });
 
 test('stream a trajectory: every setpoint in order, nothing rejected, the servos end at the goal', async ({
@@ -161,4 +164,23 @@ test('speed: the simulator keeps up with real time at 16 MHz while the page anim
   else expect(t.speed.droppedMs).toBeGreaterThan(0);
   await expect.poll(async () => (await state(page)).playback.state, { timeout: 40_000 }).toBe('idle');
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 20_000 });
+});
+
+test('the board resets mid-stream (its reset button): the banner is seen, the stream aborted, the user told', async ({
+  page,
+}) => {
+  await connectVirtual(page);
+  await page.locator('#pose-x').fill('12');
+  await page.locator('#pose-y').fill('10');
+  await page.locator('#pose-go').click();
+  await expect
+    .poll(async () => outLines((await wire(page)).out).filter((l) => / S /.test(l)).length)
+    .toBeGreaterThan(8);
+  const before = (await wire(page)).in.length;
+  await page.locator('#va-reset').click();
+  await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 5000 });
+  await expect(page.locator('#errors')).toContainText('reset', { timeout: 5000 });
+  expect((await wire(page)).in.slice(before)).toMatch(/^Arm3R 0\.1\.0 proto:1/m);
+  await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 5000 });
 });
