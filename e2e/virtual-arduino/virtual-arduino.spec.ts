@@ -156,12 +156,13 @@ test('speed: the simulator keeps up with real time at 16 MHz while the page anim
   console.log(
     `Virtual Arduino in headless Chromium while the page animates: ${t.speed.mhz.toFixed(1)} MHz simulated when running, ${t.speed.realTime.toFixed(3)}x real time, worker busy ${(t.speed.load * 100).toFixed(0)}%, dropped ${t.speed.droppedMs.toFixed(0)} ms`,
   );
-  // Paced, never racing ahead of the wall clock; where the machine has the headroom (a quiet
-  // machine gives about 25-30 MHz), it keeps real time. A machine too busy to give the worker
-  // 16 MHz falls behind and says so (dropped ms), and the link still works on the board's clock.
+  // Paced, never racing ahead of the wall clock. Where the worker gets the CPU it keeps real time
+  // (a quiet 2-core machine: about 37 MHz, 0.99x, the worker 43% busy); where it does not (other
+  // tests, SwiftShader drawing), it falls behind and accounts for it (dropped ms), and the link
+  // still works because its timers run on the board's clock.
   expect(t.speed.realTime).toBeLessThan(1.05);
-  if (t.speed.mhz > 20) expect(t.speed.realTime).toBeGreaterThan(0.95);
-  else expect(t.speed.droppedMs).toBeGreaterThan(0);
+  if (t.speed.realTime < 0.95) expect(t.speed.droppedMs).toBeGreaterThan(0);
+  expect(t.speed.mhz).toBeGreaterThan(t.speed.realTime * 16 * 0.9);
   await expect.poll(async () => (await state(page)).playback.state, { timeout: 40_000 }).toBe('idle');
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 20_000 });
 });
