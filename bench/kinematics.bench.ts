@@ -121,6 +121,61 @@ export const cases: BenchCase[] = [
       };
     },
   },
+  // References, no target: the same maths with no checks, no limits and no choice, reading the link
+  // lengths from local constants. Timed in the same run, they show how much of a row above is the
+  // six / five Math calls themselves (and the machine's load) and how much is our code.
+  {
+    name: 'kinematics: reference bare FK (Math.sin/cos, no checks)',
+    targetNs: null,
+    batch: 1000,
+    setup: () => {
+      const { qs } = inputs();
+      const [a1, a2, a3] = [...PAPER.links];
+      const out = new Float64Array(3);
+      let i = 0;
+      return () => {
+        const q = qs[i++ & MASK]!;
+        const t1 = q[0],
+          t12 = t1 + q[1],
+          t123 = t12 + q[2];
+        out[0] = a1 * Math.cos(t1) + a2 * Math.cos(t12) + a3 * Math.cos(t123);
+        out[1] = a1 * Math.sin(t1) + a2 * Math.sin(t12) + a3 * Math.sin(t123);
+        out[2] = t123;
+        return out;
+      };
+    },
+  },
+  {
+    name: 'kinematics: reference bare IK (eqs 13-23, two branches, no limits)',
+    targetNs: null,
+    batch: 1000,
+    setup: () => {
+      const { poses } = inputs();
+      const [a1, a2, a3] = [...PAPER.links];
+      const out = new Float64Array(6);
+      let i = 0;
+      return () => {
+        const p = poses[i++ & MASK]!;
+        const wx = p.x - a3 * Math.cos(p.phi),
+          wy = p.y - a3 * Math.sin(p.phi);
+        const c2 = (wx * wx + wy * wy - a1 * a1 - a2 * a2) / (2 * a1 * a2);
+        if (c2 > 1 || c2 < -1) return -1;
+        const s2 = Math.sqrt(1 - c2 * c2);
+        const k1 = a1 + a2 * c2,
+          k2 = a2 * s2;
+        const t2 = Math.atan2(s2, c2);
+        const t1d = Math.atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
+        const t1u = Math.atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
+        out[0] = t1u;
+        out[1] = -t2;
+        out[2] = p.phi - t1u + t2;
+        out[3] = t1d;
+        out[4] = t2;
+        out[5] = p.phi - t1d - t2;
+        return 2;
+      };
+    },
+  },
   {
     name: 'kinematics: jacobian',
     targetNs: null,

@@ -5,11 +5,9 @@ import type { ArmModel, JointVector, Pose } from '../arm/model';
 import { ensureArm } from '../arm/validate';
 import { wrapAngle } from '../arm/units';
 import { checkJoints } from './check';
+import { armParams } from './params';
 import { identity } from './mat4';
 import type { Mat4 } from './mat4';
-import { sincos } from './trig';
-
-const sc = new Float64Array(6);
 
 /**
  * The pen pose for joint angles q (eq 8, equivalently eqs 10-12):
@@ -21,18 +19,14 @@ const sc = new Float64Array(6);
  * with c12 = cos(theta1 + theta2) etc. x, y in cm, phi in radians.
  */
 export function forward(arm: ArmModel, q: JointVector): Pose {
-  ensureArm(arm);
+  const p = armParams(arm);
   checkJoints(q);
-  const l = arm.links;
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
-  sincos(t1, sc, 0);
-  sincos(t12, sc, 2);
-  sincos(t123, sc, 4);
   return {
-    x: l[0] * sc[1]! + l[1] * sc[3]! + l[2] * sc[5]!,
-    y: l[0] * sc[0]! + l[1] * sc[2]! + l[2] * sc[4]!,
+    x: p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123),
+    y: p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123),
     phi: wrapAngle(t123),
   };
 }
@@ -42,17 +36,13 @@ export function forward(arm: ArmModel, q: JointVector): Pose {
  * returns it. For hot loops (plots, samplers); same maths as eq 8.
  */
 export function forwardInto<T extends Float64Array | number[]>(arm: ArmModel, q: JointVector, out: T): T {
-  ensureArm(arm);
+  const p = armParams(arm);
   checkJoints(q);
-  const l = arm.links;
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
-  sincos(t1, sc, 0);
-  sincos(t12, sc, 2);
-  sincos(t123, sc, 4);
-  out[0] = l[0] * sc[1]! + l[1] * sc[3]! + l[2] * sc[5]!;
-  out[1] = l[0] * sc[0]! + l[1] * sc[2]! + l[2] * sc[4]!;
+  out[0] = p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123);
+  out[1] = p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123);
   out[2] = wrapAngle(t123);
   return out;
 }

@@ -2,12 +2,13 @@
  * Closed-form inverse kinematics of the 3R planar arm (paper section 3.iii, eqs 13-23), with both
  * elbow branches, joint-limit checks, singularity flags and reasons for failure.
  */
-import type { ArmModel, JointRange, JointVector, Pose } from '../arm/model';
+import type { ArmModel, JointVector, Pose } from '../arm/model';
 import { ensureArm } from '../arm/validate';
 import { TWO_PI, toDeg, wrapAngle } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { checkJoints, checkPose } from './check';
-import { atan2, sincos } from './trig';
+import { armParams } from './params';
+import type { ArmParams } from './params';
 
 /**
  * Relative reach tolerance. A wrist within REACH_TOL_REL * (a1 + a2) of the outer circle
@@ -141,26 +142,34 @@ export const IK_HOLE = -2;
 export const IK_SCRATCH_LENGTH = 18;
 
 /**
- * Fits the raw joint values out[0..5] (two branches) into the limits: each is shifted by whole
- * turns into [lo, hi] if possible (within {@link LIMIT_TOL_RAD}; clamped when within
- * {@link LIMIT_CLAMP_RAD}), else left at its principal value in (-pi, pi]. Writes the excess
- * (0 inside, > 0 above max, < 0 below min) to out[6..11]. `count` is 3 (one branch) or 6.
- * Kept apart from ikCore, with no number arguments, so that V8 inlines the trigonometry into
- * ikCore and passes nothing boxed here.
+ * Fits the raw joint values out[from..5] (one branch from 3, both from 0) into the limits
+ * p[3..8] ({@link ArmParams}): each is shifted by whole turns into [lo, hi] if possible (within
+ * {@link LIMIT_TOL_RAD}; clamped when within {@link LIMIT_CLAMP_RAD}), else left at its principal
+ * value in (-pi, pi]. Writes the excess (0 inside, > 0 above max, < 0 below min) to out[k + 6].
+ * A value already inside its range costs two compares; the rest goes to {@link fitSlow}.
  */
-function fitAll(out: Float64Array, limits: ArmModel['limits'], count: number): void {
-  for (let k = count === 3 ? 3 : 0; k < 6; k++) {
-    const r = limits[k % 3]!;
-    const v = out[k]!;
-    if (v >= r[0] && v <= r[1]) out[k + 6] = 0;
-    else fitSlow(out, k, r);
+function fitBranches(out: Float64Array, p: ArmParams, from: 0 | 3): void {
+  if (from === 0) {
+    fitJoint(out, 0, p, 3);
+    fitJoint(out, 1, p, 5);
+    fitJoint(out, 2, p, 7);
   }
+  fitJoint(out, 3, p, 3);
+  fitJoint(out, 4, p, 5);
+  fitJoint(out, 5, p, 7);
 }
 
-function fitSlow(out: Float64Array, k: number, r: JointRange): void {
+function fitJoint(out: Float64Array, k: number, p: ArmParams, i: number): void {
   const v = out[k]!;
-  const lo = r[0],
-    hi = r[1];
+  if (v >= p[i]! && v <= p[i + 1]!) out[k + 6] = 0;
+  else fitSlow(out, k, p, i);
+}
+
+/** Fits out[k] into [p[i], p[i + 1]] as {@link fitBranches} says; writes the excess to out[k + 6]. */
+function fitSlow(out: Float64Array, k: number, p: Float64Array, i: number): void {
+  const v = out[k]!;
+  const lo = p[i]!,
+    hi = p[i + 1]!;
   // Smallest representative w = v + 2 pi k >= lo - tol. IK's values are within a few turns of
   // the range, so a step or two does it; a far range takes one multiply first.
   const loT = lo - LIMIT_TOL_RAD;
@@ -188,7 +197,8 @@ function fitSlow(out: Float64Array, k: number, r: JointRange): void {
 const INV_TWO_PI = 1 / TWO_PI;
 
 /**
- * Closed-form IK for one pose, no allocation, no input checks. Returns the number of geometric
+ * Closed-form IK for one pose, no allocation, no pose checks (the arm is validated once per arm
+ * object, by {@link armParams}). Returns the number of geometric
  * solutions (2; or 1 when singular, both slots then holding the same solution, theta2 = 0 or pi)
  * or {@link IK_BEYOND} / {@link IK_HOLE}. The maths (theta in radians):
  * ```
@@ -204,14 +214,13 @@ const INV_TWO_PI = 1 / TWO_PI;
  * ```
  */
 export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out: Float64Array): number {
-  const l = arm.links;
-  const a1 = l[0],
-    a2 = l[1],
-    a3 = l[2];
+  const p = armParams(arm);
+  const a1 = p[0]!,
+    a2 = p[1]!,
+    a3 = p[2]!;
   const phi = wrapAngle(phiRad);
-  sincos(phi, out, 12);
-  const wx = x - a3 * out[13]!;
-  const wy = y - a3 * out[12]!;
+  const wx = x - a3 * Math.cos(phi);
+  const wy = y - a3 * Math.sin(phi);
   out[12] = wx;
   out[13] = wy;
   const r2 = wx * wx + wy * wy;
@@ -259,13 +268,13 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
   const k1 = c2 >= 0 ? rMax - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2);
   const k2 = a2 * s2;
   // Elbow down: s2 >= 0, theta2 in [0, pi].
-  const t2d = atan2(s2, c2);
-  const t1d = atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
+  const t2d = Math.atan2(s2, c2);
+  const t1d = Math.atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
   out[3] = t1d;
   out[4] = t2d;
   out[5] = phi - t1d - t2d;
   if (n === 1) {
-    fitAll(out, arm.limits, 3);
+    fitBranches(out, p, 3);
     out[0] = out[3]!;
     out[1] = out[4]!;
     out[2] = out[5]!;
@@ -275,11 +284,11 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
     return 1;
   }
   // Elbow up: s2 < 0, theta2 in (-pi, 0).
-  const t1u = atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
+  const t1u = Math.atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
   out[0] = t1u;
   out[1] = -t2d;
   out[2] = phi - t1u + t2d;
-  fitAll(out, arm.limits, 6);
+  fitBranches(out, p, 0);
   return 2;
 }
 
@@ -438,29 +447,38 @@ export function inverse(arm: ArmModel, pose: Pose, options?: IkOptions): IkResul
  * stops); one outside is first shifted by whole turns into the range, or failing that compared
  * wrap-aware (-pi and pi are the same place).
  */
-function travel2(
-  q0: number,
-  q1: number,
-  q2: number,
-  current: JointVector,
-  limits: ArmModel['limits'] | undefined,
-): number {
-  const d0 = jointTravel(q0, current[0], limits?.[0]);
-  const d1 = jointTravel(q1, current[1], limits?.[1]);
-  const d2 = jointTravel(q2, current[2], limits?.[2]);
+function travel2(q0: number, q1: number, q2: number, current: JointVector, p: ArmParams | null): number {
+  const d0 = jointTravel(q0, current[0], p, 3);
+  const d1 = jointTravel(q1, current[1], p, 5);
+  const d2 = jointTravel(q2, current[2], p, 7);
   return d0 * d0 + d1 * d1 + d2 * d2;
 }
 
-function jointTravel(q: number, c: number, r: JointRange | undefined): number {
+/** Travel of one joint from c to q; its range is [p[i], p[i + 1]] (unknown when p is null). */
+function jointTravel(q: number, c: number, p: ArmParams | null, i: number): number {
   // No range known, or one a full turn wide or more (a value has several representations in it):
   // the shortest way round.
-  if (r === undefined || r[1] - r[0] >= TWO_PI) return wrapAngle(q - c);
-  if (c >= r[0] && c <= r[1]) return q - c;
+  if (p === null) return wrapAngle(q - c);
+  const lo = p[i]!,
+    hi = p[i + 1]!;
+  if (hi - lo >= TWO_PI) return wrapAngle(q - c);
+  if (c >= lo && c <= hi) return q - c;
   travelScratch[0] = c;
-  fitSlow(travelScratch, 0, r);
+  fitSlow(travelScratch, 0, p, i);
   return travelScratch[6] === 0 ? q - travelScratch[0]! : wrapAngle(q - c);
 }
 const travelScratch = new Float64Array(12);
+
+/** The limits of an {@link IkResult} in {@link ArmParams} layout (links unused), or null. */
+function limitParams(limits: ArmModel['limits'] | undefined): ArmParams | null {
+  if (limits === undefined) return null;
+  const p = new Float64Array(9);
+  for (let j = 0; j < 3; j++) {
+    p[3 + 2 * j] = limits[j]![0];
+    p[4 + 2 * j] = limits[j]![1];
+  }
+  return p;
+}
 
 /**
  * Picks the solution to drive to. Only solutions within limits qualify; null when there is none.
@@ -480,10 +498,12 @@ export function chooseSolution(result: IkResult, options: ChooseOptions = {}): I
   if (current !== undefined) checkJoints(current, 'current');
   let best: IkSolution | null = null;
   let bestD = Infinity;
+  let limits: ArmParams | null | undefined;
   for (const s of sols) {
     if (!s.withinLimits) continue;
     if (current === undefined) return s;
-    const d = travel2(s.q[0], s.q[1], s.q[2], current, result.limits);
+    if (limits === undefined) limits = limitParams(result.limits);
+    const d = travel2(s.q[0], s.q[1], s.q[2], current, limits);
     if (d < bestD) {
       bestD = d;
       best = s;
@@ -525,7 +545,7 @@ export function solveInto(
   out: Float64Array | number[],
   options?: SolveOptions,
 ): Elbow | null {
-  ensureArm(arm);
+  const p = armParams(arm);
   checkPose(pose);
   if (options !== undefined) checkTol(options);
   const current = options?.current;
@@ -544,8 +564,8 @@ export function solveInto(
     }
     if (pick === null && !(options?.strictElbow && (prefer === 'up' || prefer === 'down'))) {
       if (upOk && downOk && current !== undefined) {
-        const du = travel2(s[0]!, s[1]!, s[2]!, current, arm.limits);
-        const dd = travel2(s[3]!, s[4]!, s[5]!, current, arm.limits);
+        const du = travel2(s[0]!, s[1]!, s[2]!, current, p);
+        const dd = travel2(s[3]!, s[4]!, s[5]!, current, p);
         pick = dd < du ? 'down' : 'up';
       } else pick = upOk ? 'up' : 'down';
     }
