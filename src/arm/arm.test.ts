@@ -8,11 +8,13 @@ import {
   armById,
   assertArm,
   deg,
+  ensureArm,
   toDeg,
   validateArm,
   wrapAngle,
 } from './index';
 import { InputError } from '../errors';
+import type { ArmModel } from './model';
 
 describe('presets', () => {
   it('PAPER is Table 1 with joint 2 reversed', () => {
@@ -181,5 +183,14 @@ describe('wrapAngle and angleDiff: properties', () => {
     expect(angleDiff(deg(170), deg(-170))).toBeCloseTo(deg(20), 14);
     expect(angleDiff(deg(-170), deg(170))).toBeCloseTo(deg(-20), 14);
     expect(wrapAngle(NaN)).toBeNaN();
+  });
+});
+
+describe('ensureArm', () => {
+  it('refuses null and undefined before any arm was used, and after', () => {
+    expect(() => ensureArm(null as unknown as ArmModel)).toThrow(InputError);
+    expect(ensureArm(PAPER)).toBe(PAPER);
+    expect(() => ensureArm(undefined as unknown as ArmModel)).toThrow(InputError);
+    expect(() => ensureArm({ ...PAPER, links: [1, -1, 1] })).toThrow(/links\[1\]/);
   });
 });

@@ -146,4 +146,5 @@ export function ensureArm(arm: ArmModel): ArmModel {
   lastArm = arm;
   return arm;
 }
-let lastArm: ArmModel | null = null;
+// A sentinel, not null: ensureArm(null) must fail validation, not match the fast path.
+let lastArm: unknown = {};
