@@ -131,6 +131,8 @@ export class ProtocolSession {
   private resending = false;
   private writeChain: Promise<void> = Promise.resolve();
   private lastReplyAt = 0;
+  /** The one LF of the current stall has been sent (see poll). */
+  private stallLfSent = false;
   private statusOutstandingSince: number | null = null;
   private pollTimer: unknown = null;
   private lastStatus_: StatusReport | null = null;
@@ -279,7 +281,12 @@ export class ProtocolSession {
     const now = this.clock.now();
     if (this.statusOutstandingSince !== null && now - this.statusOutstandingSince < 1000) return;
     this.statusOutstandingSince = now;
-    this.writeRaw('?');
+    // Stalled with lines unanswered: a line end lost to noise may have left a partial line in the
+    // firmware, which would swallow every '?' (real-time bytes count only at a line start). One
+    // LF per stall ends it (an empty line is ignored; a partial one gets its error reply).
+    const stalled = this.inflight.length > 0 && now - this.lastReplyAt >= this.opts.stallMs;
+    this.writeRaw(stalled && !this.stallLfSent ? '\n?' : '?');
+    if (stalled) this.stallLfSent = true;
   }
 
   async close(): Promise<void> {
@@ -437,6 +444,7 @@ export class ProtocolSession {
   private onOk(r: Extract<Reply, { kind: 'ok' }>): void {
     if (r.n === null) return; // not ours: every line this session sends is numbered
     this.lastReplyAt = this.clock.now();
+    this.stallLfSent = false;
     const e = this.inflight.find((x) => x.n === r.n);
     if (!e) return;
     this.acceptBelow(r.n);
@@ -448,6 +456,7 @@ export class ProtocolSession {
   private onError(r: Extract<Reply, { kind: 'error' }>): void {
     if (r.n === null) return;
     this.lastReplyAt = this.clock.now();
+    this.stallLfSent = false;
     this.stats.rejected++;
     if (r.resend) {
       // Expecting N0 while none of our unanswered lines is N0: the board reset and its banner was
@@ -497,6 +506,7 @@ export class ProtocolSession {
     this.inflightBytes = 0;
     this.resending = true;
     this.lastReplyAt = this.clock.now();
+    this.stallLfSent = false;
     this.afterReply();
   }
 

@@ -27,14 +27,22 @@ export interface Harness {
   settle<T>(p: Promise<T>, maxMs: number): Promise<T>;
   /** Pulls the cable out: the host sees the link close with this reason; the board runs on. */
   unplug(reason?: string): void;
-  /** Every host -> board byte written, as text (before the noise). */
+  /** Every host -> board byte written, as text (after `toBoard`, before the noise). */
   written(): string;
   /** Servo pulses on joint j (0..2) since the last clearPulses(). */
   pulses(j: number): readonly Pulse[];
   clearPulses(): void;
 }
 
-export function harness(hex: string, options: { seed?: number; stallMs?: number } = {}): Harness {
+export interface HarnessOptions {
+  /** Seed of the noise generator (each open adds one). */
+  readonly seed?: number;
+  readonly stallMs?: number;
+  /** Rewrites each host write before the noise (a targeted fault: one damaged byte). */
+  readonly toBoard?: (bytes: Uint8Array) => Uint8Array;
+}
+
+export function harness(hex: string, options: HarnessOptions = {}): Harness {
   const board = new VirtualBoard(hex, { history: true });
   const vm = board.rig.vm;
   const now = () => vm.timeS * 1000;
@@ -61,8 +69,9 @@ export function harness(hex: string, options: { seed?: number; stallMs?: number 
     const raw: ByteTransport = {
       async write(bytes) {
         if (ev.isClosed) throw new Error('the port is closed');
-        for (const b of bytes) written += String.fromCharCode(b);
-        board.write(bytes);
+        const out = options.toBoard ? options.toBoard(bytes) : bytes;
+        for (const b of out) written += String.fromCharCode(b);
+        board.write(out);
       },
       onData: (l) => ev.onData(l),
       onClose: (l) => ev.onClose(l),

@@ -29,8 +29,8 @@ const angleOf = (j: number, widthUs: number) => {
   return Math.round(c.offset + (c.dir * (us - c.center) * 10000) / c.uspd);
 };
 
-async function opened(seed = 1): Promise<Harness> {
-  const h = harness(hex, { seed });
+async function opened(seed = 1, options: Parameters<typeof harness>[1] = {}): Promise<Harness> {
+  const h = harness(hex, { seed, ...options });
   await h.settle(h.link.open(), 4000);
   return h;
 }
@@ -105,6 +105,26 @@ describe('fault injection against the real firmware (avr8js)', { timeout: 120_00
       0,
       `link closed ${shownMs.toFixed(0)} ms after the unplug; the arm moved on for ${holdAfterMs.toFixed(0)} ms, then the watchdog held it at ${heldAt.join(', ')} (0.01 deg), LCD "${lcd}"; reconnect restarted there`,
     );
+  });
+
+  it('a line end lost to noise mid-stream: the link ends the partial line (LF before its poll), resends, and the move completes', async () => {
+    let hit = false;
+    const h = await opened(1, {
+      toBoard: (b) => {
+        const t = String.fromCharCode(...b);
+        if (hit || !/^N32 S /.test(t)) return b; // the last setpoint: nothing follows it but polls
+        hit = true;
+        const x = Uint8Array.from(b);
+        x[x.length - 1] = 0x58; // the LF becomes 'X': the firmware's line goes on into the next
+        return x;
+      },
+    });
+    const r = await h.settle(h.link.run(linePlan(30)), 8000);
+    expect(hit).toBe(true);
+    expect(r.completed, r.reason ?? '').toBe(true);
+    expect(r.stats.resent).toBeGreaterThan(0);
+    expect(h.link.status().commanded![0] / D).toBeCloseTo(130, 1);
+    figures('one lost line end', r.stats, 0, 'the stall was broken by one LF before a status poll');
   });
 
   it('the board resets mid-stream: the banner is seen, the stream is aborted, the user is told', async () => {
