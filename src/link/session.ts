@@ -280,12 +280,15 @@ export class ProtocolSession {
     if (this.phase !== 'ready') return;
     const now = this.clock.now();
     if (this.statusOutstandingSince !== null && now - this.statusOutstandingSince < 1000) return;
-    this.statusOutstandingSince = now;
-    // Stalled with lines unanswered: a line end lost to noise may have left a partial line in the
-    // firmware, which would swallow every '?' (real-time bytes count only at a line start). One
-    // LF per stall ends it (an empty line is ignored; a partial one gets its error reply).
+    // Real-time bytes count only at a line start, so a partial line in the firmware swallows every
+    // '?': one left by a line end lost to noise (stalled with lines unanswered), or one begun by a
+    // '?' that noise turned into a printable character (the last poll went unanswered). An LF
+    // first ends it (an empty line is ignored; a partial one gets its error reply): once per
+    // stall, and after each unanswered poll.
+    const lostPoll = this.statusOutstandingSince !== null;
     const stalled = this.inflight.length > 0 && now - this.lastReplyAt >= this.opts.stallMs;
-    this.writeRaw(stalled && !this.stallLfSent ? '\n?' : '?');
+    this.statusOutstandingSince = now;
+    this.writeRaw((stalled && !this.stallLfSent) || lostPoll ? '\n?' : '?');
     if (stalled) this.stallLfSent = true;
   }
 
