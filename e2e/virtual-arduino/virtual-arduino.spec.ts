@@ -160,7 +160,7 @@ test('speed: the simulator keeps up with real time at 16 MHz while the page anim
   // (a quiet 2-core machine: about 37 MHz, 0.99x, the worker 43% busy); where it does not (other
   // tests, SwiftShader drawing), it falls behind and accounts for it (dropped ms), and the link
   // still works because its timers run on the board's clock.
-  expect(t.speed.realTime).toBeLessThan(1.05);
+  expect(t.speed.realTime).toBeLessThan(1.15); // a window may include catching up on up to 100 ms owed
   if (t.speed.realTime < 0.95) expect(t.speed.droppedMs).toBeGreaterThan(0);
   expect(t.speed.mhz).toBeGreaterThan(t.speed.realTime * 16 * 0.9);
   await expect.poll(async () => (await state(page)).playback.state, { timeout: 40_000 }).toBe('idle');
