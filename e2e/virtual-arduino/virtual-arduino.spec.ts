@@ -143,7 +143,7 @@ test('unplug mid-stream: shown within 0.5 s, the move stops, the firmware holds;
   );
 });
 
-test('speed: the simulator keeps up with real time at 16 MHz while the page animates a move', async ({
+test('speed: the simulator is paced to real time while the page animates a move, and accounts for any time it falls behind', async ({
   page,
 }) => {
   await connectVirtual(page);
