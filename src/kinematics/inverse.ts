@@ -146,7 +146,6 @@ export const IK_SCRATCH_LENGTH = 18;
  * p[3..8] ({@link ArmParams}): each is shifted by whole turns into [lo, hi] if possible (within
  * {@link LIMIT_TOL_RAD}; clamped when within {@link LIMIT_CLAMP_RAD}), else left at its principal
  * value in (-pi, pi]. Writes the excess (0 inside, > 0 above max, < 0 below min) to out[k + 6].
- * A value already inside its range costs two compares; the rest goes to {@link fitSlow}.
  */
 function fitBranches(out: Float64Array, p: ArmParams, from: 0 | 3): void {
   if (from === 0) {
@@ -159,17 +158,34 @@ function fitBranches(out: Float64Array, p: ArmParams, from: 0 | 3): void {
   fitJoint(out, 5, p, 7);
 }
 
+/** Fits out[k] into [p[i], p[i + 1]] as {@link fitBranches} says; writes the excess to out[k + 6]. */
 function fitJoint(out: Float64Array, k: number, p: ArmParams, i: number): void {
   const v = out[k]!;
-  if (v >= p[i]! && v <= p[i + 1]!) out[k + 6] = 0;
-  else fitSlow(out, k, p, i);
-}
-
-/** Fits out[k] into [p[i], p[i + 1]] as {@link fitBranches} says; writes the excess to out[k + 6]. */
-function fitSlow(out: Float64Array, k: number, p: Float64Array, i: number): void {
-  const v = out[k]!;
+  const w = shiftInto(v, p, i);
+  if (!Number.isNaN(w)) {
+    out[k] = w;
+    out[k + 6] = 0;
+    return;
+  }
+  // Not reachable by any whole-turn shift: report the principal value (-pi, pi] (theta2 keeps its
+  // atan2 sign, matching the elbow label) and its plain distance to the nearer limit.
   const lo = p[i]!,
     hi = p[i + 1]!;
+  const u = wrapAngle(v);
+  out[k] = u;
+  out[k + 6] = u > hi ? u - hi : u < lo ? u - lo : u >= (lo + hi) / 2 ? LIMIT_TOL_RAD : -LIMIT_TOL_RAD;
+}
+
+/**
+ * v shifted by whole turns into [p[i], p[i + 1]] (within {@link LIMIT_TOL_RAD}; clamped onto the
+ * limit when within {@link LIMIT_CLAMP_RAD}), or NaN when no shift brings it in. A value already
+ * inside costs two compares; the rest goes to {@link shiftSlow}.
+ */
+function shiftInto(v: number, p: ArmParams, i: number): number {
+  return v >= p[i]! && v <= p[i + 1]! ? v : shiftSlow(v, p[i]!, p[i + 1]!);
+}
+
+function shiftSlow(v: number, lo: number, hi: number): number {
   // Smallest representative w = v + 2 pi k >= lo - tol. IK's values are within a few turns of
   // the range, so a step or two does it; a far range takes one multiply first.
   const loT = lo - LIMIT_TOL_RAD;
@@ -182,43 +198,21 @@ function fitSlow(out: Float64Array, k: number, p: Float64Array, i: number): void
     if (gap < -4 * TWO_PI) w = v - TWO_PI * Math.floor(-gap * INV_TWO_PI);
     while (w - TWO_PI >= loT) w -= TWO_PI;
   }
-  if (w <= hi + LIMIT_TOL_RAD) {
-    out[k] =
-      w < lo ? (lo - w <= LIMIT_CLAMP_RAD ? lo : w) : w > hi ? (w - hi <= LIMIT_CLAMP_RAD ? hi : w) : w;
-    out[k + 6] = 0;
-    return;
-  }
-  // Not reachable by any whole-turn shift: report the principal value (-pi, pi] (theta2 keeps its
-  // atan2 sign, matching the elbow label) and its plain distance to the nearer limit.
-  w = wrapAngle(v);
-  out[k] = w;
-  out[k + 6] = w > hi ? w - hi : w < lo ? w - lo : w >= (lo + hi) / 2 ? LIMIT_TOL_RAD : -LIMIT_TOL_RAD;
+  if (w > hi + LIMIT_TOL_RAD) return NaN;
+  return w < lo ? (lo - w <= LIMIT_CLAMP_RAD ? lo : w) : w > hi ? (w - hi <= LIMIT_CLAMP_RAD ? hi : w) : w;
 }
 const INV_TWO_PI = 1 / TWO_PI;
 
 /**
- * Closed-form IK for one pose, no allocation, no pose checks (the arm is validated once per arm
- * object, by {@link armParams}). Returns the number of geometric
- * solutions (2; or 1 when singular, both slots then holding the same solution, theta2 = 0 or pi)
- * or {@link IK_BEYOND} / {@link IK_HOLE}. The maths (theta in radians):
- * ```
- * wx = x - a3 cos phi,  wy = y - a3 sin phi                       (13, 14)
- * c2 = (wx^2 + wy^2 - a1^2 - a2^2) / (2 a1 a2)                    (15)  = +-1 on the reach circles
- * s2 = +-sqrt((1 - c2)(1 + c2))                                   (16)
- *      with 1 - c2 = (rMax - r)(rMax + r) / (2 a1 a2), 1 + c2 = (r - rMin)(r + rMin) / (2 a1 a2),
- *      rMax = a1 + a2, rMin = |a1 - a2|, r = |w| (exact rewrites of 15, accurate near +-1)
- * theta2 = atan2(s2, c2)                                          (17)
- * theta1 = atan2((a1 + a2 c2) wy - a2 s2 wx, (a1 + a2 c2) wx + a2 s2 wy)   (20-22; the common
- *          positive factor 1 / (wx^2 + wy^2) of s1 and c1 cancels in atan2)
- * theta3 = phi - theta1 - theta2                                  (23)
- * ```
+ * Eqs 13-16 for the pen pose (x, y, phi with phi already in (-pi, pi]): writes wx, wy, r^2,
+ * cos theta2 raw, cos theta2 and |sin theta2| to out[12..17] ({@link IK_SCRATCH_LENGTH} layout).
+ * Returns 2, 1 on the reach circles (stretched or folded, sin theta2 = 0), or
+ * {@link IK_BEYOND} / {@link IK_HOLE}.
  */
-export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out: Float64Array): number {
-  const p = armParams(arm);
+function elbowCore(p: ArmParams, x: number, y: number, phi: number, out: Float64Array): number {
   const a1 = p[0]!,
     a2 = p[1]!,
     a3 = p[2]!;
-  const phi = wrapAngle(phiRad);
   const wx = x - a3 * Math.cos(phi);
   const wy = y - a3 * Math.sin(phi);
   out[12] = wx;
@@ -264,12 +258,52 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
   }
   out[16] = c2;
   out[17] = s2;
-  // a1 + a2 c2, written from whichever of 1 -+ c2 is small for the same reason.
-  const k1 = c2 >= 0 ? rMax - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2);
-  const k2 = a2 * s2;
+  return n;
+}
+
+/** a1 + a2 c2, written from whichever of 1 -+ c2 is small (precise next to stretch and fold). */
+function elbowK1(p: ArmParams, c2: number): number {
+  const a1 = p[0]!,
+    a2 = p[1]!;
+  return c2 >= 0 ? a1 + a2 - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2);
+}
+
+/** theta1 of eqs 20-22 for the branch whose a2 sin(theta2) is k2 (k1 = a1 + a2 cos theta2). */
+function theta1Of(k1: number, k2: number, wx: number, wy: number): number {
+  return Math.atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
+}
+
+/**
+ * Closed-form IK for one pose, no allocation, no pose checks (the arm is validated once per arm
+ * object, by {@link armParams}). Returns the number of geometric
+ * solutions (2; or 1 when singular, both slots then holding the same solution, theta2 = 0 or pi)
+ * or {@link IK_BEYOND} / {@link IK_HOLE}. The maths (theta in radians):
+ * ```
+ * wx = x - a3 cos phi,  wy = y - a3 sin phi                       (13, 14)
+ * c2 = (wx^2 + wy^2 - a1^2 - a2^2) / (2 a1 a2)                    (15)  = +-1 on the reach circles
+ * s2 = +-sqrt((1 - c2)(1 + c2))                                   (16)
+ *      with 1 - c2 = (rMax - r)(rMax + r) / (2 a1 a2), 1 + c2 = (r - rMin)(r + rMin) / (2 a1 a2),
+ *      rMax = a1 + a2, rMin = |a1 - a2|, r = |w| (exact rewrites of 15, accurate near +-1)
+ * theta2 = atan2(s2, c2)                                          (17)
+ * theta1 = atan2((a1 + a2 c2) wy - a2 s2 wx, (a1 + a2 c2) wx + a2 s2 wy)   (20-22; the common
+ *          positive factor 1 / (wx^2 + wy^2) of s1 and c1 cancels in atan2)
+ * theta3 = phi - theta1 - theta2                                  (23)
+ * ```
+ */
+export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out: Float64Array): number {
+  const p = armParams(arm);
+  const phi = wrapAngle(phiRad);
+  const n = elbowCore(p, x, y, phi, out);
+  if (n < 0) return n;
+  const wx = out[12]!,
+    wy = out[13]!,
+    c2 = out[16]!,
+    s2 = out[17]!;
+  const k1 = elbowK1(p, c2);
+  const k2 = p[1]! * s2;
   // Elbow down: s2 >= 0, theta2 in [0, pi].
   const t2d = Math.atan2(s2, c2);
-  const t1d = Math.atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
+  const t1d = theta1Of(k1, k2, wx, wy);
   out[3] = t1d;
   out[4] = t2d;
   out[5] = phi - t1d - t2d;
@@ -284,7 +318,7 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
     return 1;
   }
   // Elbow up: s2 < 0, theta2 in (-pi, 0).
-  const t1u = Math.atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
+  const t1u = theta1Of(k1, -k2, wx, wy);
   out[0] = t1u;
   out[1] = -t2d;
   out[2] = phi - t1u + t2d;
@@ -463,11 +497,9 @@ function jointTravel(q: number, c: number, p: ArmParams | null, i: number): numb
     hi = p[i + 1]!;
   if (hi - lo >= TWO_PI) return wrapAngle(q - c);
   if (c >= lo && c <= hi) return q - c;
-  travelScratch[0] = c;
-  fitSlow(travelScratch, 0, p, i);
-  return travelScratch[6] === 0 ? q - travelScratch[0]! : wrapAngle(q - c);
+  const w = shiftSlow(c, lo, hi);
+  return Number.isNaN(w) ? wrapAngle(q - c) : q - w;
 }
-const travelScratch = new Float64Array(12);
 
 /** The limits of an {@link IkResult} in {@link ArmParams} layout (links unused), or null. */
 function limitParams(limits: ArmModel['limits'] | undefined): ArmParams | null {
@@ -551,29 +583,68 @@ export function solveInto(
   const current = options?.current;
   if (current !== undefined) checkJoints(current, 'current');
   const s = scratch;
-  const n = ikCore(arm, pose.x, pose.y, pose.phi, s);
+  const phi = wrapAngle(pose.phi);
+  const n = elbowCore(p, pose.x, pose.y, phi, s);
   if (n < 0) return null;
-  const upOk = n === 2 && s[6] === 0 && s[7] === 0 && s[8] === 0;
-  const downOk = s[9] === 0 && s[10] === 0 && s[11] === 0;
+  const wx = s[12]!,
+    wy = s[13]!,
+    c2 = s[16]!,
+    s2 = s[17]!;
+  const k1 = elbowK1(p, c2);
+  const k2 = p[1]! * s2;
+  const t2d = Math.atan2(s2, c2);
+  const prefer = options?.prefer;
+  // The same values as ikCore's, but each branch is fitted joint by joint, theta2 first (it needs
+  // no more maths), and stops at the first joint that cannot be brought within limits: such a
+  // branch cannot be chosen, so its remaining atan2 and fitting are skipped. NaN: not fitted.
+  let u0 = NaN,
+    u1 = NaN,
+    u2 = NaN;
+  if (n === 2) {
+    u1 = shiftInto(-t2d, p, 5);
+    if (!Number.isNaN(u1)) {
+      const t1u = theta1Of(k1, -k2, wx, wy);
+      u0 = shiftInto(t1u, p, 3);
+      if (!Number.isNaN(u0)) u2 = shiftInto(phi - t1u + t2d, p, 7);
+    }
+  }
+  const upOk = !Number.isNaN(u2);
+  // Elbow down cannot win when elbow up is fit and wins outright (asked for, or first with no
+  // current to compare against and no preference for down).
+  let d0 = NaN,
+    d1 = NaN,
+    d2 = NaN;
+  if (!(upOk && (prefer === 'up' || (current === undefined && prefer !== 'down')))) {
+    d1 = shiftInto(t2d, p, 5);
+    if (!Number.isNaN(d1)) {
+      const t1d = theta1Of(k1, k2, wx, wy);
+      d0 = shiftInto(t1d, p, 3);
+      if (!Number.isNaN(d0)) d2 = shiftInto(phi - t1d - t2d, p, 7);
+    }
+  }
+  const downOk = !Number.isNaN(d2);
   let pick: Elbow | null = null;
   if (upOk || downOk) {
-    const prefer = options?.prefer;
     if (prefer === 'up' && upOk) pick = 'up';
     else if (prefer === 'down' || (prefer === 'up' && n === 1)) {
       if (downOk) pick = 'down';
     }
     if (pick === null && !(options?.strictElbow && (prefer === 'up' || prefer === 'down'))) {
       if (upOk && downOk && current !== undefined) {
-        const du = travel2(s[0]!, s[1]!, s[2]!, current, p);
-        const dd = travel2(s[3]!, s[4]!, s[5]!, current, p);
+        const du = travel2(u0, u1, u2, current, p);
+        const dd = travel2(d0, d1, d2, current, p);
         pick = dd < du ? 'down' : 'up';
       } else pick = upOk ? 'up' : 'down';
     }
   }
-  if (pick === null) return null;
-  const o = pick === 'up' ? 0 : 3;
-  out[0] = s[o]!;
-  out[1] = s[o + 1]!;
-  out[2] = s[o + 2]!;
+  if (pick === 'up') {
+    out[0] = u0;
+    out[1] = u1;
+    out[2] = u2;
+  } else if (pick === 'down') {
+    out[0] = d0;
+    out[1] = d1;
+    out[2] = d2;
+  }
   return pick;
 }
