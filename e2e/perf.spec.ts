@@ -74,6 +74,8 @@ test('figures: JS size, time to interactive, drag re-plan per frame, playback ra
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(r)));
   }
   await page.mouse.up();
+  // Let the drag's last pick land before the fields are typed over (else it can win the race).
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const dragFrames = (await page.evaluate(() => window.__arm3r!.frames()))
     .filter((f) => f.drag)
     .map((f) => f.ms);
@@ -82,7 +84,14 @@ test('figures: JS size, time to interactive, drag re-plan per frame, playback ra
   await page.getByRole('radio', { name: 'Duration', exact: true }).check();
   await page.locator('#traj-duration').fill('3');
   await setPose(page, 16, 10, 45);
+  await expect
+    .poll(async () => {
+      const t = (await state(page)).target;
+      return [t.x, t.y, Math.round(t.phiDeg)];
+    })
+    .toEqual([16, 10, 45]);
   await page.locator('#traj-plan').click();
+  await expect.poll(async () => (await state(page)).plan?.duration).toBeCloseTo(3, 6);
   // The display's rate: animation frames per second while idle.
   const displayFps = await page.evaluate(
     () =>
