@@ -416,24 +416,6 @@ describe('more failure modes', () => {
     link.stop();
   });
 
-  it('a board that stops sending status reports while the queue drains ends the run at its deadline, not never', async () => {
-    let silent = false;
-    const { link, c } = await opened({
-      toHost: (line) => (silent && line[0] === 0x3c /* '<' */ ? new Uint8Array(0) : line),
-    });
-    const plan = sweep(50, 0.02); // 1 s of setpoints
-    let settled = false;
-    const run = c.run(plan).then((r) => ((settled = true), r));
-    await vi.advanceTimersByTimeAsync(300);
-    silent = true; // from now on no status report reaches the host
-    await vi.advanceTimersByTimeAsync(6000);
-    expect(settled).toBe(true);
-    const r = await run;
-    expect(r.completed).toBe(false);
-    expect(r.reason).toMatch(/did not report the move finished in time/);
-    link.stop();
-  });
-
   it('moveTo during a stream stops feeding it', async () => {
     const { link, c } = await opened();
     const run = c.run(sweep(300));

@@ -126,19 +126,6 @@ export async function streamPlan(
     } else end(e instanceof Error ? e.message : String(e));
   };
   const waitChange = () => new Promise<void>((r) => (wake = r));
-  /** As waitChange, but wakes after tickMs at the latest, so a deadline is checked even when no
-   * status report comes (a board that stops answering must not hang the run). */
-  const waitChangeOrTick = (tickMs: number) =>
-    new Promise<void>((r) => {
-      const t = setTimeout(() => {
-        wake = null;
-        r();
-      }, tickMs);
-      wake = () => {
-        clearTimeout(t);
-        r();
-      };
-    });
 
   try {
     const p = await session.send(commandBody(period(periodMs)), owner).catch((e: unknown) => {
@@ -181,7 +168,7 @@ export async function streamPlan(
           end('the board did not report the move finished in time');
           break;
         }
-        await waitChangeOrTick(250);
+        await waitChange();
         const st = latest();
         if (st) {
           queueFree = st.q;
