@@ -6,9 +6,8 @@
  * lines sent, rejected, resent, lost.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { MotionPlan } from '../connection/types';
 import { buildFirmware } from './firmware-image';
-import { harness, type Harness } from './fault-harness';
+import { angleOf, figures, linePlan, opened as openLink } from './fault-helpers';
 import { DEFAULT_CAL, expectedUs } from './firmware-session';
 import { frameLine } from '../protocol';
 
@@ -18,43 +17,7 @@ beforeAll(() => {
   hex = buildFirmware();
 }, 180_000);
 
-/**
- * Joint angle (0.01 deg) from a measured pulse width, by the default calibration (docs/protocol.md
- * 5.4), after snapping the width to the timer's 0.5 us grid (an edge is late by up to an
- * instruction).
- */
-const angleOf = (j: number, widthUs: number) => {
-  const c = DEFAULT_CAL[j]!;
-  const us = Math.round(widthUs * 2) / 2;
-  return Math.round(c.offset + (c.dir * (us - c.center) * 10000) / c.uspd);
-};
-
-async function opened(seed = 1, options: Parameters<typeof harness>[1] = {}): Promise<Harness> {
-  const h = harness(hex, { seed, ...options });
-  await h.settle(h.link.open(), 4000);
-  return h;
-}
-
-/** A straight line in joint space, (90, -90, 90) -> (130, -50, 60) deg, cosine-eased. */
-function linePlan(n: number): MotionPlan {
-  return {
-    periodS: 0.02,
-    setpoints: Array.from({ length: n }, (_, i) => {
-      const s = (1 - Math.cos((Math.PI * i) / (n - 1))) / 2;
-      return { q: [(90 + 40 * s) * D, (-90 + 40 * s) * D, (90 - 30 * s) * D] as const, pen: 'up' as const };
-    }),
-  };
-}
-
-const figures = (
-  name: string,
-  r: { linesSent: number; rejected: number; resent: number },
-  lost: number,
-  extra = '',
-) =>
-  console.log(
-    `[fault] ${name}: lines sent ${r.linesSent}, rejected ${r.rejected}, resent ${r.resent}, lost ${lost}${extra ? `; ${extra}` : ''}`,
-  );
+const opened = (seed = 1, options: Parameters<typeof openLink>[2] = {}) => openLink(hex, seed, options);
 
 describe('fault injection against the real firmware (avr8js)', { timeout: 120_000 }, () => {
   it('unplug mid-trajectory: the link says so at once and stops; the firmware holds after its watchdog; reconnect starts safe', async () => {
