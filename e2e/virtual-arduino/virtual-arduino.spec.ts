@@ -78,7 +78,9 @@ test('stream a trajectory: every setpoint in order, nothing rejected, the servos
   const q = await servoJointsDeg(page);
   q.forEach((v, j) => expect(Math.abs(v * 100 - last[j]!)).toBeLessThan(30));
   await expect(page.locator('#serial-stats')).toContainText('rejected 0, resent 0');
-  expect((await state(page)).trace.length).toBeGreaterThan(5);
+  // The trace is built from the measured angles of the 5 Hz status reports, so how many points a
+  // move leaves depends on its wall time (fewer on a loaded machine): it must be a path, not a dot.
+  expect((await state(page)).trace.length).toBeGreaterThan(2);
 });
 
 test('e-stop (Escape) mid-stream: the firmware latches Stop, the servos hold, $X clears', async ({
