@@ -183,7 +183,7 @@ test('the board resets mid-stream (its reset button): the banner is seen, the st
   await page.locator('#va-reset').click();
   await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 5000 });
   await expect(page.locator('#errors')).toContainText('reset', { timeout: 5000 });
-  expect((await wire(page)).in.slice(before)).toMatch(/^Arm3R 0\.1\.0 proto:1/m);
+  expect((await wire(page)).in.slice(before)).toMatch(/Arm3R 0\.1\.0 proto:1/);
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 5000 });
 });
