@@ -48,6 +48,18 @@ function inputs(): { qs: JointVector[]; poses: Pose[] } {
 }
 
 export const cases: BenchCase[] = [
+  // The floor under every row below: the batch loop, the call of a case's closure and its input
+  // fetch (index, mask, array load), with no work. A row's mean minus this is the work itself.
+  {
+    name: 'kinematics: harness overhead (loop + input fetch, no work)',
+    targetNs: null,
+    batch: 1000,
+    setup: () => {
+      const { qs } = inputs();
+      let i = 0;
+      return () => qs[i++ & MASK]!;
+    },
+  },
   {
     name: 'kinematics: forward (FK, eq 8)',
     targetNs: 50,

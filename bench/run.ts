@@ -12,6 +12,23 @@ import type { BenchCase } from './case';
 const here = dirname(fileURLToPath(import.meta.url));
 const filter = process.argv[2];
 
+/**
+ * The timed function of case number `k`: calls `op` n times in a loop and returns the last result.
+ * Each case gets its own copy of the loop's code (the source differs by the case number, so V8
+ * compiles it separately): with one shared loop every case would call `op()` from the same site,
+ * which goes megamorphic after a few cases and then inlines nothing, so a small op would be timed
+ * through a generic call that no real caller makes. With its own loop, a case's `op()` site sees
+ * only its own closure, as a caller's loop does (ctraj calling solveInto per sample), and V8 inlines
+ * it as it would there.
+ */
+function batchLoop(k: number, op: () => unknown, n: number): () => unknown {
+  const make = new Function(
+    'op',
+    `"use strict"; // bench case ${k}\nreturn function batch${k}() { let r; for (let i = 0; i < ${n}; i++) r = op(); return r; };`,
+  ) as (op: () => unknown) => () => unknown;
+  return make(op);
+}
+
 const files = readdirSync(here)
   .filter((f) => f.endsWith('.bench.ts'))
   .sort();
@@ -23,20 +40,13 @@ for (const f of files) {
 
 const bench = new Bench({ time: 500, warmup: true, warmupTime: 200 });
 let sink: unknown;
-for (const c of cases) {
-  const op = c.setup();
-  const n = c.batch ?? 1;
-  bench.add(
-    c.name,
-    n === 1
-      ? () => {
-          sink = op();
-        }
-      : () => {
-          for (let i = 0; i < n; i++) sink = op();
-        },
-  );
+for (const [k, c] of cases.entries()) {
+  const batch = batchLoop(k, c.setup(), c.batch ?? 1);
+  bench.add(c.name, () => {
+    sink = batch();
+  });
 }
+await bench.run();
 await bench.run();
 
 const fmt = (ns: number) =>
