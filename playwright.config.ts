@@ -31,7 +31,16 @@ export default defineConfig({
         viewport: { width: 1280, height: 720 },
         launchOptions: {
           ...(executablePath ? { executablePath } : {}),
-          args: ['--disable-quic', '--enable-unsafe-swiftshader', '--use-angle=swiftshader'],
+          // A machine without a usable GPU, as Chrome runs on one: WebGL on SwiftShader (the 3D
+          // view), the page composited in software. Headless Chromium's default here composites
+          // through SwiftShader as well, which cost 60-100 ms of SwapBuffers per frame on two cores
+          // and capped every animation at 10-16 fps whatever the page drew.
+          args: [
+            '--disable-quic',
+            '--enable-unsafe-swiftshader',
+            '--use-angle=swiftshader',
+            '--disable-gpu-compositing',
+          ],
         },
       },
     },

@@ -12,8 +12,10 @@
  * with other jobs (or a 2-core box running the whole suite in parallel) is far slower than a
  * classroom laptop, so by default only gross regressions fail (ready <= 5 s, median drag frame
  * <= 16 ms) and the exact budgets, with the playback rate, are checked with ARM3R_PERF_STRICT=1.
- * (On a loaded 2-core box with software WebGL, playback is bound by the GPU process compositing
- * the whole page, SkiaOutputSurfaceImplOnGpu::SwapBuffers, not by the page's script.) Run alone on a quiet machine:
+ * The browser runs as on a machine without a GPU (playwright.config.ts): WebGL on SwiftShader, the
+ * page composited in software. (Compositing through SwiftShader too, headless Chromium's default
+ * here, spent 60-100 ms per frame in SkiaOutputSurfaceImplOnGpu::SwapBuffers and capped playback
+ * at 10-16 fps whatever the page drew.) Run alone on a quiet machine:
  * `ARM3R_PERF_STRICT=1 npx playwright test e2e/perf.spec.ts --workers 1`.
  */
 import { expect, test } from '@playwright/test';
