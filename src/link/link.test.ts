@@ -3,7 +3,7 @@ import type { MotionPlan } from '../connection/types';
 import { fakeLink, type FakeLink, type FakeLinkOptions } from './fake-link';
 import { createFakeFirmware } from './fake-firmware';
 import { SerialLinkConnection } from './connection';
-import { ProtocolSession } from './session';
+import { ProtocolSession, type SessionOptions } from './session';
 import { TransportEvents, asciiBytes } from './transport';
 import { LineSplitter } from './lines';
 import { crc16, frameLine, hex4, parseReply } from '../protocol';
@@ -23,19 +23,19 @@ afterEach(() => {
   vi.useRealTimers();
 });
 
-function connection(link: FakeLink): SerialLinkConnection {
+function connection(link: FakeLink, session: Omit<SessionOptions, 'clock'> = {}): SerialLinkConnection {
   return new SerialLinkConnection({
     kind: 'webserial',
     label: 'Test board',
     openTransport: async () => link.transport,
-    session: { clock },
+    session: { clock, ...session },
     now: () => Date.now(),
   });
 }
 
-async function opened(options: FakeLinkOptions = {}) {
+async function opened(options: FakeLinkOptions = {}, session: Omit<SessionOptions, 'clock'> = {}) {
   const link = fakeLink(options);
-  const c = connection(link);
+  const c = connection(link, session);
   const p = c.open();
   await vi.advanceTimersByTimeAsync((options.bannerDelayMs ?? 300) + 100);
   await p;
@@ -428,5 +428,157 @@ describe('more failure modes', () => {
     expect(link.fw.stats.setpoints.length).toBeLessThan(100);
     expect(link.fw.stats.setpoints.at(-1)).toEqual([9000, -9000, 9000, 0]);
     link.stop();
+  });
+});
+
+describe('a board that stops answering (the port stays open)', () => {
+  beforeEach(() => {
+    vi.useFakeTimers({ now: 3_000_000 });
+  });
+
+  const text = (b: Uint8Array) => String.fromCharCode(...b);
+  /** Where the host's writes stood when the link first showed disconnected. */
+  function markOnDisconnect(link: FakeLink, c: SerialLinkConnection) {
+    const at = { written: -1, time: -1 };
+    c.subscribe((s) => {
+      if (s.state === 'disconnected' && at.written < 0) {
+        at.written = link.written().length;
+        at.time = Date.now();
+      }
+    });
+    return at;
+  }
+
+  it('silent mid-stream: the run ends at the silence limit, the stop is sent and nothing after it, the link shows disconnected and why', async () => {
+    let silent = false;
+    const { link, c } = await opened({ toHost: (l) => (silent ? new Uint8Array(0) : l) });
+    expect(c.session!.silenceMs).toBe(3000);
+    const at = markOnDisconnect(link, c);
+    let settledAt = -1;
+    const run = c.run(sweep(300)).then((r) => ((settledAt = Date.now()), r));
+    await vi.advanceTimersByTimeAsync(500);
+    expect(link.fw.state().state).toBe('Run');
+    silent = true; // the firmware runs on and hears the host, but not one byte comes back
+    const t0 = Date.now();
+    await vi.advanceTimersByTimeAsync(2800);
+    expect(settledAt).toBe(-1);
+    expect(c.status().state).not.toBe('disconnected');
+    await vi.advanceTimersByTimeAsync(500);
+    expect(settledAt).toBeGreaterThan(0);
+    expect(settledAt - t0).toBeGreaterThanOrEqual(3000);
+    expect(settledAt - t0).toBeLessThanOrEqual(3000 + 260);
+    const r = await run;
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(
+      /^the board stopped answering: nothing was received from it for 3\.\d s during the move/,
+    );
+    expect(r.reason).toMatch(/a stop was sent; check the USB cable .* connect again/);
+    const st = c.status();
+    expect(st.state).toBe('disconnected');
+    expect(st.message).toMatch(
+      /^Disconnected: the board stopped answering: nothing was received from it for 3\.\d s/,
+    );
+    expect(c.session).toBeNull();
+    // From the moment it gave up the host wrote the stop and nothing else: no motion line, no poll.
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(at.written).toBeGreaterThan(0);
+    expect(link.written().slice(at.written)).toBe('\n^');
+    link.fw.advance(Date.now()); // a real board runs on after the port closes; the fake needs a push
+    expect(link.fw.state().state).toBe('Stop'); // the half-alive board heard it and holds
+    expect(link.fw.stats.setpoints.length).toBeLessThan(300);
+    await expect(c.moveTo([90 * D, -90 * D, 90 * D])).rejects.toThrow(/not connected/);
+    link.stop();
+  });
+
+  it('silent while the queue drains (every line acknowledged, waiting for Idle): the run ends at the limit, not never', async () => {
+    let silent = false;
+    // 40 setpoints of 100 ms: when the last is acknowledged (ok N42) the queue holds 3.2 s more.
+    const { link, c } = await opened(
+      {
+        toHost: (l) => {
+          if (silent) return new Uint8Array(0);
+          if (/^ok N42 /.test(text(l))) silent = true; // this ok still gets through, then nothing
+          return l;
+        },
+      },
+      { silenceMs: 2000 },
+    );
+    const at = markOnDisconnect(link, c);
+    const sent: number[] = [];
+    let settledAt = -1;
+    let silentAt = -1;
+    const run = c
+      .run(sweep(40, 0.1), { onProgress: (p) => sent.push(p.sent) })
+      .then((r) => ((settledAt = Date.now()), r));
+    for (let i = 0; i < 3000 && silentAt < 0; i++) {
+      await vi.advanceTimersByTimeAsync(1);
+      if (silent) silentAt = Date.now();
+    }
+    expect(silentAt).toBeGreaterThan(0);
+    await vi.advanceTimersByTimeAsync(10);
+    expect(sent.at(-1)).toBe(40); // every setpoint acknowledged: the run is in its drain wait
+    expect(link.fw.state().queued).toBeGreaterThan(20);
+    await vi.advanceTimersByTimeAsync(2400);
+    expect(settledAt).toBeGreaterThan(0);
+    expect(settledAt - silentAt).toBeGreaterThanOrEqual(2000);
+    expect(settledAt - silentAt).toBeLessThanOrEqual(2000 + 260);
+    const r = await run;
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(
+      /^the board stopped answering: nothing was received from it for 2\.\d s during the move/,
+    );
+    expect(c.status().state).toBe('disconnected');
+    expect(c.status().message).toMatch(/the board stopped answering/);
+    expect(link.fw.state().queued).toBeGreaterThan(0);
+    await vi.advanceTimersByTimeAsync(500);
+    expect(link.written().slice(at.written)).toBe('\n^');
+    link.fw.advance(Date.now()); // a real board runs on after the port closes; the fake needs a push
+    expect(link.fw.state().state).toBe('Stop'); // it still had setpoints queued; the stop dropped them
+    link.stop();
+  });
+
+  it('a board that keeps talking but whose status reports are lost or garbled for 6 s keeps its run; the late Idle completes it', async () => {
+    let damage = false;
+    let reports = 0;
+    const { link, c } = await opened({
+      toHost: (l) => {
+        if (!damage || l[0] !== 0x3c /* '<' */) return l;
+        // Every status report lost or garbled, in turn: a lost poll is asked again only after 1 s
+        // (or by the silence watch's probe), so in the drain the board's bytes come seconds apart,
+        // and none of its reports is readable.
+        if (reports++ % 2 === 0) return new Uint8Array(0);
+        const x = Uint8Array.from(l);
+        x[3] = x[3]! ^ 0x04;
+        return x;
+      },
+    });
+    const s = c.session!;
+    const corrupt0 = s.stats.corrupt;
+    let settled = false;
+    let maxGap = 0;
+    const gaps = setInterval(() => (maxGap = Math.max(maxGap, Date.now() - s.lastByteAt)), 1);
+    damage = true;
+    const run = c.run(sweep(40)).then((r) => ((settled = true), r)); // 0.8 s of setpoints
+    // The old drain deadline (queue time + 2 s slack, about 2.7 s) passes, twice; the run must
+    // still be waiting.
+    await vi.advanceTimersByTimeAsync(6000);
+    clearInterval(gaps);
+    expect(settled).toBe(false);
+    expect(link.fw.state().state).toBe('Idle'); // the board is long done; only its reports are lost
+    expect(c.status().state).not.toBe('disconnected');
+    expect(s.stats.corrupt - corrupt0).toBeGreaterThanOrEqual(2);
+    expect(maxGap).toBeGreaterThan(1000); // far above the 200 ms poll period
+    expect(maxGap).toBeLessThan(s.silenceMs);
+    damage = false;
+    await vi.advanceTimersByTimeAsync(1500);
+    expect(settled).toBe(true);
+    expect(await run).toMatchObject({ completed: true, reason: null });
+    expect(c.status().state).toBe('idle');
+    // The watch runs only during a move: a board silent while idle is left alone.
+    expect(s.isOpen).toBe(true);
+    link.stop(); // the fake board stops running: no byte comes any more
+    await vi.advanceTimersByTimeAsync(5000);
+    expect(s.isOpen).toBe(true);
+    expect(c.status().state).toBe('idle');
   });
 });

@@ -17,6 +17,10 @@
  *   receive buffer settles it: lines below its `N:` were accepted, the rest are resent.
  * - **Status**: `?` at `pollMs` (a few Hz) with one query outstanding; this also feeds the
  *   firmware's 1 s watchdog during a stream.
+ * - **Silence**: the time of the last byte received (any byte, even of a line whose CRC fails) is
+ *   kept (`lastByteAt`). A live board answers every poll, so bytes keep coming even on a noisy
+ *   line; the streamer ends a run when none has come for `silenceMs`, and `abandon()` then sends
+ *   the stop byte and drops the link.
  * - **Reset**: a banner in mid-session (or `error:3` expecting N0 after higher numbers) means the
  *   board reset: every queued and unanswered line fails with a LinkError('reset') and numbering
  *   restarts with `N0 $I`.
@@ -48,6 +52,19 @@ export interface SessionOptions {
   readonly pollMs?: number;
   /** No reply for this long with lines unanswered = stalled (default 1500 ms). */
   readonly stallMs?: number;
+  /**
+   * No byte at all from the board for this long while a move runs = the board stopped answering
+   * (firmware hung, USB-serial adapter stuck, TX wire off); the run is abandoned (streamer.ts).
+   * Default 3000 ms, 0 = never. Why 3 s: a live board answers each poll (`pollMs`, 200 ms) within
+   * a few ms, even when noise garbles the reply, but a poll lost on its way (noise made its `?` an
+   * ordinary character) is asked again only after 1000 ms (see poll): one lost poll leaves a gap
+   * of about 1.2 s, two in a row about 2.2 s. Under 1% byte noise the fault tests' runs (seeds
+   * 1..7) showed gaps up to 2.0 s. Past half the limit the watch also asks itself (`probe`, every
+   * check), so a live board gets several more chances; 3 s clears all that with a margin (and a
+   * page whose timers a background tab slows to 1 Hz), while a dead board is still reported
+   * within about 3 s. Keep it well above `pollMs` and that 1000 ms.
+   */
+  readonly silenceMs?: number;
 }
 
 export type LinkErrorKind = 'closed' | 'reset' | 'timeout' | 'cancelled' | 'protocol';
@@ -117,7 +134,8 @@ type Phase = 'new' | 'banner' | 'ready' | 'closed';
 
 export class ProtocolSession {
   readonly stats: SessionStats = { linesSent: 0, rejected: 0, resent: 0, corrupt: 0 };
-  private readonly clock: SessionClock;
+  /** The session's time source (its timers, `lastByteAt`); the streamer's silence watch uses it. */
+  readonly clock: SessionClock;
   private readonly opts: Required<Omit<SessionOptions, 'clock'>>;
   private readonly splitter: LineSplitter;
   private phase: Phase = 'new';
@@ -141,6 +159,7 @@ export class ProtocolSession {
   private heard: string[] = [];
   private readonly unsubscribe: (() => void)[] = [];
   private closeReason: string | null = null;
+  private lastByteAt_: number;
 
   constructor(
     private readonly transport: ByteTransport,
@@ -153,9 +172,18 @@ export class ProtocolSession {
       probeTimeoutMs: options.probeTimeoutMs ?? 1000,
       pollMs: options.pollMs ?? 200,
       stallMs: options.stallMs ?? 1500,
+      silenceMs: options.silenceMs ?? 3000,
     };
+    if (!(this.opts.silenceMs >= 0))
+      throw new RangeError(`silenceMs must be 0 or more, got ${this.opts.silenceMs}`);
+    this.lastByteAt_ = this.clock.now();
     this.splitter = new LineSplitter((l) => this.onLine(l));
-    this.unsubscribe.push(transport.onData((b) => this.splitter.push(b)));
+    this.unsubscribe.push(
+      transport.onData((b) => {
+        if (b.length) this.lastByteAt_ = this.clock.now();
+        this.splitter.push(b);
+      }),
+    );
     this.unsubscribe.push(transport.onClose((r) => this.onTransportClosed(r ?? 'the link was closed')));
   }
 
@@ -165,6 +193,19 @@ export class ProtocolSession {
 
   get lastStatus(): StatusReport | null {
     return this.lastStatus_;
+  }
+
+  /**
+   * When the last byte came from the board, on the session's clock: any byte, even one of a line
+   * dropped for its CRC (the board is alive, the line is noisy). The session's creation before any.
+   */
+  get lastByteAt(): number {
+    return this.lastByteAt_;
+  }
+
+  /** The silence limit (SessionOptions.silenceMs): 0 = no silence watch. */
+  get silenceMs(): number {
+    return this.opts.silenceMs;
   }
 
   get isOpen(): boolean {
@@ -292,11 +333,46 @@ export class ProtocolSession {
     if (stalled) this.stallLfSent = true;
   }
 
+  /**
+   * Asks for a status report now even if one is outstanding, after an LF (which ends a partial
+   * line that would swallow the `?`): for the silence watch, when the board has been quiet too
+   * long. Harmless to a live board (an empty line is ignored).
+   */
+  probe(): void {
+    if (this.phase !== 'ready') return;
+    this.statusOutstandingSince ??= this.clock.now();
+    this.writeRaw('\n?');
+  }
+
   async close(): Promise<void> {
     if (this.phase === 'closed') return;
     this.shutdown('the link was closed');
     await this.writeChain.catch(() => undefined);
     await this.transport.close();
+  }
+
+  /**
+   * Gives up on a board that stopped answering: writes the stop byte (`\n^`, docs/protocol.md 4:
+   * harmless to a live board, it stops a half-alive one that still hears us), and nothing after
+   * it (lines and polls still queued for writing are dropped), then ends the session as when the
+   * link closes by itself: every line fails with LinkError('closed') and `closed(reason)` is
+   * reported. The transport is closed once the stop is written, or after `flushMs` if the write
+   * does not finish (a stuck adapter).
+   */
+  abandon(reason: string, flushMs = 500): void {
+    if (this.phase === 'closed') return;
+    if (this.phase !== 'new') this.writeRaw('\n^', true);
+    this.shutdown(reason);
+    const flushed = this.writeChain.catch(() => undefined);
+    let t: unknown = null;
+    const late = new Promise<void>((r) => (t = this.clock.setTimeout(r, flushMs)));
+    void Promise.race([flushed, late])
+      .then(() => {
+        this.clock.clearTimeout(t);
+        return this.transport.close();
+      })
+      .catch(() => undefined);
+    this.events.closed?.(reason);
   }
 
   // ------------------------------------------------------------------ internals
@@ -333,10 +409,11 @@ export class ProtocolSession {
     });
   }
 
-  private writeRaw(text: string): void {
+  /** Queues a write; once the session is closed only `evenClosed` ones (abandon's stop) go out. */
+  private writeRaw(text: string, evenClosed = false): void {
     const bytes = asciiBytes(text);
     this.writeChain = this.writeChain
-      .then(() => (this.phase === 'closed' ? undefined : this.transport.write(bytes)))
+      .then(() => (this.phase === 'closed' && !evenClosed ? undefined : this.transport.write(bytes)))
       .catch((e: unknown) => {
         this.onTransportClosed(`writing to the board failed (${e instanceof Error ? e.message : String(e)})`);
       });
