@@ -100,6 +100,33 @@ test('LSPB shows the valid cruise-speed range and refuses a speed outside it', a
   await expect(page.locator('#traj-v')).toBeDisabled();
 });
 
+test('a Cartesian line takes its LSPB cruise speed in cm/s along the line, with the range shown', async ({
+  page,
+}) => {
+  await openApp(page);
+  await choose(page, 'LSPB', 'Joint', '2');
+  await page.locator('#traj-v').fill('60');
+  // A speed typed in deg/s is not one in cm/s: switching the space clears it.
+  await page.getByRole('radio', { name: 'Cartesian line', exact: true }).check();
+  await expect(page.locator('#traj-v')).toHaveValue('');
+  await expect(page.locator('#traj-v')).toBeEnabled();
+  await setPose(page, 12, 10, 90);
+  await page.locator('#traj-plan').click();
+  // From home (21.3, 0): L = 13.66 cm in 2 s, V in [6.83, 13.66] cm/s.
+  await expect(page.locator('#traj-v-range')).toHaveText(
+    /allowed 6\.8 to 13\.7 cm\/s for this move \(used: 10\.2\)/,
+  );
+  await page.locator('#traj-v').fill('20');
+  await expect(page.locator('#traj-msg')).toHaveText(
+    /V = 20 cm\/s is out of range for this line: allowed 6\.83 to 13\.66 cm\/s/,
+  );
+  expect((await state(page)).plan).toBeNull();
+  await page.locator('#traj-v').fill('8');
+  await expect(page.locator('#traj-msg')).toHaveText('');
+  await expect(page.locator('#traj-v-range')).toHaveText(/\(used: 8\.0\)/);
+  expect((await state(page)).plan).not.toBeNull();
+});
+
 test('pause, resume, scrub and playback speed', async ({ page }) => {
   await openApp(page);
   await choose(page, 'Quintic', 'Joint', '2');

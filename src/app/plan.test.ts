@@ -56,6 +56,43 @@ describe('planMove', () => {
     expect(ok.ok).toBe(true);
   });
 
+  it('a Cartesian line takes its LSPB cruise speed in cm/s along the line, refused outside L / T to 2 L / T', () => {
+    const from = solve(PAPER, { x: 16, y: 10, phi: deg(45) }, { current: home });
+    expect(from.ok).toBe(true);
+    if (!from.ok) return;
+    const to = { x: 10, y: 10, phi: deg(45) }; // 6 cm in 2 s: V in [3, 6] cm/s
+    const cart = (lspbV: number | null) =>
+      planMove(PAPER, from.q, to, 'nearest', settings({ profile: 'lspb', space: 'cartesian', lspbV }));
+    const r = cart(4);
+    expect(r.ok).toBe(true);
+    if (!r.ok) return;
+    expect(r.move.speedRange).toMatchObject({ unit: 'cm/s', used: 4 });
+    expect(r.move.speedRange!.min).toBeCloseTo(3, 12);
+    expect(r.move.speedRange!.max).toBeCloseTo(6, 12);
+    // The cruise: the pen moves 4 cm/s; the blends last T - L / V = 2 - 6 / 4 s.
+    const i = r.move.traj.t.findIndex((v) => Math.abs(v - 1) < 1e-9);
+    const [p0, p1] = [r.move.pen[i - 1]!, r.move.pen[i + 1]!];
+    expect(Math.hypot(p1.x - p0.x, p1.y - p0.y) / 0.04).toBeCloseTo(4, 9);
+    expect(r.move.phases[0]!.t1).toBeCloseTo(2 - 6 / 4, 12);
+    const d = cart(null); // the default 1.5 L / T
+    expect(d.ok && d.move.speedRange?.used).toBeCloseTo(4.5, 12);
+    const bad = cart(7);
+    expect(bad.ok).toBe(false);
+    if (!bad.ok) {
+      expect(bad.message).toMatch(/V = 7 cm\/s is out of range for this line: allowed 3 to 6 cm\/s/);
+      expect(bad.field).toBe('V');
+    }
+    const still = planMove(
+      PAPER,
+      from.q,
+      { x: 16, y: 10, phi: deg(60) },
+      'nearest',
+      settings({ profile: 'lspb', space: 'cartesian', lspbV: 2 }),
+    );
+    expect(still.ok).toBe(false);
+    if (!still.ok) expect(still.message).toMatch(/only φ turns/);
+  });
+
   it('"as fast as the servos allow" stays within every joint speed and acceleration limit', () => {
     for (const profile of ['cubic', 'quintic', 'lspb'] as const) {
       const r = planMove(PAPER, home, goal, 'nearest', settings({ profile, duration: 'auto' }));

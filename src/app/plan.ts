@@ -202,8 +202,9 @@ export function planJointMove(
 
 /**
  * Plan a Cartesian straight line of the pen from where it is to `target` (IK at every sample, the
- * branch nearest the previous sample). The path parameter follows the profile; with LSPB its
- * cruise speed is the toolbox's default 1.5 L / T (the range is shown for reference).
+ * branch nearest the previous sample). The path parameter follows the profile; with LSPB and a fixed
+ * duration the cruise speed along the line is `lspbV` in cm/s (null: the toolbox's default
+ * 1.5 L / T), checked against its range [L / T, 2 L / T].
  */
 export function planCartesianMove(
   arm: ArmModel,
@@ -223,16 +224,41 @@ export function planCartesianMove(
       T = sr.tf ?? 0;
     } else {
       T = s.duration;
-      r = ctraj(arm, p0, target, time(T, s.periodS), { ...follow, profile: s.profile });
+      // The cruise speed along the line, cm/s: the path parameter's rate V / L.
+      let V: number | undefined;
+      if (s.profile === 'lspb' && s.lspbV !== null) {
+        const L = Math.hypot(target.x - p0.x, target.y - p0.y);
+        const range = lspbSpeedRange(L, T);
+        if (L < 1e-6)
+          return fail(
+            'the pen stays in place (only φ turns), so there is no cruise speed along the line: ' +
+              'leave V empty',
+            'V',
+          );
+        if (s.lspbV < range.min * (1 - 1e-9) || s.lspbV > range.max * (1 + 1e-9))
+          return fail(
+            `cruise speed V = ${+s.lspbV.toFixed(2)} cm/s is out of range for this line: allowed ` +
+              `${+range.min.toFixed(2)} to ${+range.max.toFixed(2)} cm/s (the pen moves ` +
+              `${+L.toFixed(2)} cm in ${+T.toFixed(2)} s)`,
+            'V',
+          );
+        V = Math.min(2 / T, Math.max(1 / T, s.lspbV / L));
+      }
+      r = ctraj(arm, p0, target, time(T, s.periodS), {
+        ...follow,
+        profile: s.profile,
+        ...(V !== undefined ? { V } : {}),
+      });
     }
     if (!r.ok) return fail(`the straight line cannot be followed: ${r.reason}`, 'target');
     const traj = r.traj;
     T = traj.t[traj.t.length - 1]!;
     const L = Math.hypot(target.x - p0.x, target.y - p0.y);
+    const usedV = s.duration !== 'auto' && s.lspbV !== null ? s.lspbV : (1.5 * L) / T;
     const speedRange: SpeedRange | null =
-      s.profile === 'lspb' ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: (1.5 * L) / T } : null;
+      s.profile === 'lspb' ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;
     const to = traj.q[traj.q.length - 1]! as unknown as JointVector;
-    // The line's blends are those of its path parameter s(t) (trapezoidal with the default V).
+    // The line's blends are those of its path parameter s(t).
     const phases = traj.phases?.length
       ? traj.phases
       : s.profile === 'lspb'

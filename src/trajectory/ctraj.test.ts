@@ -170,6 +170,26 @@ describe('ctraj', () => {
     expect(r.traj.phases![0]!.t1).toBeCloseTo(2 / 3, 12);
   });
 
+  it('an LSPB cruise rate V for s sets the pen speed along the line; out of range or with another profile it is refused', () => {
+    const [a, b] = [GOALS[1]!, GOALS[2]!]; // 6 cm apart along x, over t (2 s)
+    const tf = t[t.length - 1]!;
+    const r = ctraj(PAPER, a, b, t, { V: 0.6 }); // allowed [1 / tf, 2 / tf] = [0.5, 1]
+    expectOk(r);
+    // In the cruise the pen moves at V L = 3.6 cm/s; the blends last tf - 1 / V.
+    const mid = r.poses.findIndex((_, i) => Math.abs(t[i]! - tf / 2) < 1e-9);
+    const speed = Math.hypot(
+      r.poses[mid + 1]!.x - r.poses[mid - 1]!.x,
+      r.poses[mid + 1]!.y - r.poses[mid - 1]!.y,
+    );
+    expect(speed / (t[mid + 1]! - t[mid - 1]!)).toBeCloseTo(0.6 * 6, 9);
+    expect(r.traj.phases![0]!.t1).toBeCloseTo(tf - 1 / 0.6, 12);
+    expect(r.poses.at(-1)!.x).toBeCloseTo(b.x, 12);
+    expect(() => ctraj(PAPER, a, b, t, { V: 1.2 })).toThrow(/V must lie in \[0.5, 1\] per second/);
+    expect(() => ctraj(PAPER, a, b, t, { profile: 'quintic', V: 0.6 })).toThrow(
+      /V is the cruise rate of an LSPB profile; the profile is 'quintic'/,
+    );
+  });
+
   it('validates its inputs', () => {
     expect(() => ctraj(PAPER, HOME, GOALS[0]!, t, { elbow: 'left' as never })).toThrow(
       /elbow must be 'up' or 'down', got "left"/,

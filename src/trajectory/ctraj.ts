@@ -7,18 +7,27 @@ import { lspb } from './lspb';
 import { quintic } from './quintic';
 import type { Profile, Trajectory1 } from './types';
 import { profile as checkProfile, timeVector } from './validate';
+import { InputError } from '../errors';
 
 export interface CtrajOptions extends FollowOptions {
   /** Time profile of the path parameter s(t) from 0 to 1 (default 'lspb', as the toolbox). */
   readonly profile?: Profile;
+  /**
+   * LSPB only: the cruise rate of the path parameter s, per second (the pen's cruise speed along
+   * the line is V L for a line of length L). It must lie in [1 / tf, 2 / tf]; default 1.5 / tf, as
+   * the toolbox. A V given with another profile is refused.
+   */
+  readonly V?: number;
 }
 
 /**
  * The path parameter s(t), 0 -> 1 over the sample times, with its rates (per second): the given
  * profile from 0 to 1 (lspb with its default V = 1.5 / tf, as the toolbox's ctraj). @internal
  */
-export function pathParameter(t: readonly number[], profile: Profile): Trajectory1 {
-  return profile === 'cubic' ? cubic(0, 1, t) : profile === 'quintic' ? quintic(0, 1, t) : lspb(0, 1, t);
+export function pathParameter(t: readonly number[], profile: Profile, V?: number): Trajectory1 {
+  if (profile === 'cubic') return cubic(0, 1, t);
+  if (profile === 'quintic') return quintic(0, 1, t);
+  return V === undefined ? lspb(0, 1, t) : lspb(0, 1, t, { V });
 }
 
 /**
@@ -60,7 +69,12 @@ export function ctraj(
   checkPose(pose1, 'pose1');
   timeVector(t);
   const prof = checkProfile(options.profile, 'profile', 'lspb');
-  const s = pathParameter(t, prof);
+  if (options.V !== undefined && prof !== 'lspb')
+    throw new InputError(
+      `V is the cruise rate of an LSPB profile; the profile is '${prof}' (leave V out, or use 'lspb')`,
+      'V',
+    );
+  const s = pathParameter(t, prof, options.V);
   const r = followLine(arm, pose0, pose1, t, s.q, s.qd, s.qdd, options);
   // The accel / cruise / decel of s(t), for plots (lspb only).
   return r.ok && s.phases ? { ...r, traj: { ...r.traj, phases: s.phases } } : r;

@@ -34,7 +34,15 @@ export function trajectoryPanel(app: App): HTMLElement {
       { value: 'cartesian', label: 'Cartesian line' },
     ],
     s0.space,
-    (v) => apply({ space: v }),
+    (v) => {
+      // V is in deg/s in joint space and in cm/s along a line: a value typed for one is not the other.
+      if (v !== app.state.settings.space && app.state.settings.lspbV !== null) {
+        vInput.value = '';
+        vInput.setAttribute('aria-invalid', 'false');
+        localErrors.delete('V');
+        apply({ space: v, lspbV: null });
+      } else apply({ space: v });
+    },
   );
 
   // Timing
@@ -241,11 +249,11 @@ export function trajectoryPanel(app: App): HTMLElement {
     const cart = s.space === 'cartesian';
     const auto = s.duration === 'auto';
     vLabel.textContent = `Cruise speed V (${cart ? 'cm/s along the line' : 'deg/s, farthest joint'})`;
-    vInput.disabled = cart || auto;
-    vNote.textContent = cart
-      ? 'A Cartesian line uses the default V = 1.5 L / T.'
-      : auto
-        ? 'As fast as the servos allow: the time scaling picks V.'
+    vInput.disabled = auto;
+    vNote.textContent = auto
+      ? 'As fast as the servos allow: the time scaling picks V.'
+      : cart
+        ? 'Empty: the default 1.5 L / T (L: the line’s length).'
         : 'Empty: the default 1.5 D / T.';
     const joint = !cart;
     bBox.hidden = s.profile === 'lspb';
