@@ -3,11 +3,15 @@
  */
 import type { ArmModel, JointVector, Pose } from '../arm/model';
 import { ensureArm } from '../arm/validate';
-import { wrapAngle } from '../arm/units';
 import { checkJoints } from './check';
 import { armParams } from './params';
 import { identity } from './mat4';
 import type { Mat4 } from './mat4';
+import { sincos } from '../math/trig';
+import { wrapNear } from '../math/angle';
+
+/** sin, cos of theta1, theta1 + theta2, theta1 + theta2 + theta3 ({@link sincos} layout). */
+const sc = new Float64Array(6);
 
 /**
  * The pen pose for joint angles q (eq 8, equivalently eqs 10-12):
@@ -16,7 +20,8 @@ import type { Mat4 } from './mat4';
  * y   = a1 s1 + a2 s12 + a3 s123
  * phi = theta1 + theta2 + theta3        (wrapped to (-pi, pi])
  * ```
- * with c12 = cos(theta1 + theta2) etc. x, y in cm, phi in radians.
+ * with c12 = cos(theta1 + theta2) etc. x, y in cm, phi in radians. The sines and cosines are
+ * {@link sincos}'s (within 1.6e-16 of the exact values, like Math.sin / Math.cos, and cheaper).
  */
 export function forward(arm: ArmModel, q: JointVector): Pose {
   const p = armParams(arm);
@@ -24,10 +29,13 @@ export function forward(arm: ArmModel, q: JointVector): Pose {
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
+  sincos(t1, sc, 0);
+  sincos(t12, sc, 2);
+  sincos(t123, sc, 4);
   return {
-    x: p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123),
-    y: p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123),
-    phi: wrapAngle(t123),
+    x: p[0]! * sc[1]! + p[1]! * sc[3]! + p[2]! * sc[5]!,
+    y: p[0]! * sc[0]! + p[1]! * sc[2]! + p[2]! * sc[4]!,
+    phi: wrapNear(t123),
   };
 }
 
@@ -41,9 +49,12 @@ export function forwardInto<T extends Float64Array | number[]>(arm: ArmModel, q:
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
-  out[0] = p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123);
-  out[1] = p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123);
-  out[2] = wrapAngle(t123);
+  sincos(t1, sc, 0);
+  sincos(t12, sc, 2);
+  sincos(t123, sc, 4);
+  out[0] = p[0]! * sc[1]! + p[1]! * sc[3]! + p[2]! * sc[5]!;
+  out[1] = p[0]! * sc[0]! + p[1]! * sc[2]! + p[2]! * sc[4]!;
+  out[2] = wrapNear(t123);
   return out;
 }
 
@@ -80,12 +91,15 @@ export function forwardFrames(arm: ArmModel, q: JointVector): Mat4[] {
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
-  const c1 = Math.cos(t1),
-    s1 = Math.sin(t1),
-    c12 = Math.cos(t12),
-    s12 = Math.sin(t12),
-    c123 = Math.cos(t123),
-    s123 = Math.sin(t123);
+  sincos(t1, sc, 0);
+  sincos(t12, sc, 2);
+  sincos(t123, sc, 4);
+  const s1 = sc[0]!,
+    c1 = sc[1]!,
+    s12 = sc[2]!,
+    c12 = sc[3]!,
+    s123 = sc[4]!,
+    c123 = sc[5]!;
   const ex = a1 * c1,
     ey = a1 * s1;
   const wx = ex + a2 * c12,

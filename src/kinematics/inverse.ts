@@ -9,6 +9,8 @@ import { InputError, describeValue } from '../errors';
 import { checkJoints, checkPose } from './check';
 import { armParams } from './params';
 import type { ArmParams } from './params';
+import { atan2, sincos } from '../math/trig';
+import { wrapNear } from '../math/angle';
 
 /**
  * Relative reach tolerance. A wrist within REACH_TOL_REL * (a1 + a2) of the outer circle
@@ -209,12 +211,15 @@ const INV_TWO_PI = 1 / TWO_PI;
  * Returns 2, 1 on the reach circles (stretched or folded, sin theta2 = 0), or
  * {@link IK_BEYOND} / {@link IK_HOLE}.
  */
+const scPhi = new Float64Array(2);
+
 function elbowCore(p: ArmParams, x: number, y: number, phi: number, out: Float64Array): number {
   const a1 = p[0]!,
     a2 = p[1]!,
     a3 = p[2]!;
-  const wx = x - a3 * Math.cos(phi);
-  const wy = y - a3 * Math.sin(phi);
+  sincos(phi, scPhi, 0);
+  const wx = x - a3 * scPhi[1]!;
+  const wy = y - a3 * scPhi[0]!;
   out[12] = wx;
   out[13] = wy;
   const r2 = wx * wx + wy * wy;
@@ -270,7 +275,7 @@ function elbowK1(p: ArmParams, c2: number): number {
 
 /** theta1 of eqs 20-22 for the branch whose a2 sin(theta2) is k2 (k1 = a1 + a2 cos theta2). */
 function theta1Of(k1: number, k2: number, wx: number, wy: number): number {
-  return Math.atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
+  return atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
 }
 
 /**
@@ -289,10 +294,11 @@ function theta1Of(k1: number, k2: number, wx: number, wy: number): number {
  *          positive factor 1 / (wx^2 + wy^2) of s1 and c1 cancels in atan2)
  * theta3 = phi - theta1 - theta2                                  (23)
  * ```
+ * cos, sin and atan2 are src/math/trig's (within an ulp or two of Math's, and cheaper).
  */
 export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out: Float64Array): number {
   const p = armParams(arm);
-  const phi = wrapAngle(phiRad);
+  const phi = wrapNear(phiRad);
   const n = elbowCore(p, x, y, phi, out);
   if (n < 0) return n;
   const wx = out[12]!,
@@ -302,7 +308,7 @@ export function ikCore(arm: ArmModel, x: number, y: number, phiRad: number, out:
   const k1 = elbowK1(p, c2);
   const k2 = p[1]! * s2;
   // Elbow down: s2 >= 0, theta2 in [0, pi].
-  const t2d = Math.atan2(s2, c2);
+  const t2d = atan2(s2, c2);
   const t1d = theta1Of(k1, k2, wx, wy);
   out[3] = t1d;
   out[4] = t2d;
@@ -583,7 +589,7 @@ export function solveInto(
   const current = options?.current;
   if (current !== undefined) checkJoints(current, 'current');
   const s = scratch;
-  const phi = wrapAngle(pose.phi);
+  const phi = wrapNear(pose.phi);
   const n = elbowCore(p, pose.x, pose.y, phi, s);
   if (n < 0) return null;
   const wx = s[12]!,
@@ -592,7 +598,7 @@ export function solveInto(
     s2 = s[17]!;
   const k1 = elbowK1(p, c2);
   const k2 = p[1]! * s2;
-  const t2d = Math.atan2(s2, c2);
+  const t2d = atan2(s2, c2);
   const prefer = options?.prefer;
   // The same values as ikCore's, but each branch is fitted joint by joint, theta2 first (it needs
   // no more maths), and stops at the first joint that cannot be brought within limits: such a

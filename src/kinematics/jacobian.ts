@@ -6,6 +6,9 @@ import { ensureArm } from '../arm/validate';
 import { InputError, describeValue } from '../errors';
 import { checkJoints } from './check';
 import { SINGULAR_TOL } from './inverse';
+import { sincos } from '../math/trig';
+
+const sc = new Float64Array(6);
 
 /**
  * The 3x3 Jacobian J = d(x, y, phi) / d(theta1, theta2, theta3) of eqs 10-12, rows (x, y, phi),
@@ -23,12 +26,15 @@ export function jacobian(arm: ArmModel, q: JointVector): number[][] {
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
-  const x3 = a3 * Math.cos(t123),
-    y3 = a3 * Math.sin(t123);
-  const x2 = a2 * Math.cos(t12) + x3,
-    y2 = a2 * Math.sin(t12) + y3;
-  const x1 = a1 * Math.cos(t1) + x2,
-    y1 = a1 * Math.sin(t1) + y2;
+  sincos(t1, sc, 0);
+  sincos(t12, sc, 2);
+  sincos(t123, sc, 4);
+  const x3 = a3 * sc[5]!,
+    y3 = a3 * sc[4]!;
+  const x2 = a2 * sc[3]! + x3,
+    y2 = a2 * sc[2]! + y3;
+  const x1 = a1 * sc[1]! + x2,
+    y1 = a1 * sc[0]! + y2;
   return [
     [-y1, -y2, -y3],
     [x1, x2, x3],
