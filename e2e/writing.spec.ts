@@ -4,7 +4,7 @@
  * 0.5 mm of the strokes; a text out of reach or with a missing character says why and writes nothing.
  */
 import { expect, test } from '@playwright/test';
-import { keepScreenshot, openApp } from './fixtures/app';
+import { keepScreenshot, openApp, state } from './fixtures/app';
 import { installMockSerial, mockLog, writtenLines } from './serial/mock-serial';
 
 declare global {
@@ -92,6 +92,63 @@ test('text out of reach or not in the font is refused with the reason, and Write
   await page.locator('#writing-y').fill('17');
   await expect(page.locator('#writing-msg')).toHaveText('');
   await expect(page.locator('#writing-write')).toBeEnabled();
+});
+
+test('the pen angle: empty picks it, a fixed one is used; out of range or out of reach is refused', async ({
+  page,
+}) => {
+  await openApp(page);
+  await page.locator('#writing-text').fill('42');
+  await expect.poll(() => page.evaluate(() => window.__arm3rWriting!.strokes().length)).toBe(2);
+  await expect(page.locator('#writing-info')).toHaveText(/pen at φ = -?[\d.]+°/);
+  const auto = /pen at φ = (-?[\d.]+)°/.exec((await page.locator('#writing-info').textContent())!)![1]!;
+  const fixedPhi = Number(auto) === 60 ? '70' : '60';
+  await page.locator('#writing-phi').fill(fixedPhi);
+  await expect(page.locator('#writing-info')).toHaveText(new RegExp(`pen at φ = ${fixedPhi}\\.0°`));
+  await expect(page.locator('#writing-write')).toBeEnabled();
+  await page.locator('#writing-phi').fill('400');
+  await expect(page.locator('#writing-msg')).toHaveText(
+    /pen angle φ = 400 deg is out of range: allowed from -180 to 180 deg/,
+  );
+  await expect(page.locator('#writing-write')).toBeDisabled();
+  // Pointing the pen back at the base: the joints cannot reach the area that way.
+  await page.locator('#writing-phi').fill('-150');
+  await expect(page.locator('#writing-msg')).toHaveText(/fall outside the arm's reach or joint limits/);
+  await expect(page.locator('#writing-write')).toBeDisabled();
+  await page.locator('#writing-phi').fill('');
+  await expect(page.locator('#writing-info')).toHaveText(
+    new RegExp(`pen at φ = ${auto.replace('.', '\\.')}°`),
+  );
+  await expect(page.locator('#writing-write')).toBeEnabled();
+});
+
+test('abort: the arm holds where it is, the pen is lifted, the ink stops, and Write is offered again', async ({
+  page,
+}) => {
+  test.setTimeout(60_000);
+  await openApp(page);
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/); // '0123456789'
+  await page.locator('#writing-write').click();
+  // Wait until it has written something with the pen down.
+  await expect
+    .poll(() => page.evaluate(() => window.__arm3rWriting!.ink().flat().length), { timeout: 20_000 })
+    .toBeGreaterThan(20);
+  await expect.poll(async () => (await state(page)).pen).toBe('down');
+  await page.locator('#writing-abort').click();
+  await expect(page.locator('#writing-left')).toHaveText(
+    /Aborted at \d+ %: the arm holds there with the pen lifted\./,
+  );
+  await expect.poll(async () => (await state(page)).pen).toBe('up');
+  await expect(page.locator('#link-state')).toHaveText('idle');
+  const q0 = (await state(page)).qDeg;
+  const ink0 = await page.evaluate(() => window.__arm3rWriting!.ink().flat().length);
+  await page.waitForTimeout(600);
+  const q1 = (await state(page)).qDeg;
+  q1.forEach((v, j) => expect(Math.abs(v - q0[j]!)).toBeLessThan(0.01));
+  expect(await page.evaluate(() => window.__arm3rWriting!.ink().flat().length)).toBe(ink0);
+  expect(Number(await page.locator('#writing-progress').getAttribute('value'))).toBeLessThan(0.9);
+  await expect(page.locator('#writing-write')).toBeEnabled();
+  await expect(page.locator('#writing-abort')).toBeDisabled();
 });
 
 test('through the mocked serial port: the pen goes down only at a stroke start and up before every travel', async ({

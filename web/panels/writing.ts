@@ -6,7 +6,7 @@
  * over the page's top view (a transparent canvas on top of it, mapped with View2D.toScreen).
  * Export SVG saves the job's strokes. All planning is in src/writing; this file only wires it.
  */
-import { parseFields, type FieldSpec } from '../../src/app/fields';
+import { parseField, parseFields, type FieldSpec } from '../../src/app/fields';
 import type { ArmModel, JointVector } from '../../src/arm';
 import { forwardInto } from '../../src/kinematics';
 import type { LinkStatus } from '../../src/connection/types';
@@ -68,6 +68,8 @@ export function writingPanel(app: App, view: WritingView | null): void {
     y: numberInput({ id: 'writing-y', step: '0.5', value: String(DEFAULT_AREA.y) }),
     angle: numberInput({ id: 'writing-angle', step: '5', value: '0' }),
   };
+  // The pen's orientation while writing: empty = the phi that keeps the joints farthest from their limits.
+  const phiInput = numberInput({ id: 'writing-phi', step: '5', value: '', placeholder: 'auto' });
   const corners = h(
     'select',
     { id: 'writing-corners' },
@@ -115,7 +117,7 @@ export function writingPanel(app: App, view: WritingView | null): void {
       field('Angle (deg)', inputs.angle),
     ),
     h('div', { class: 'row' }, field('Area centre x (cm)', inputs.x), field('y (cm)', inputs.y)),
-    field('Corners', corners),
+    h('div', { class: 'row' }, field('Pen angle φ (deg; empty: auto)', phiInput), field('Corners', corners)),
     preview,
     info,
     msg,
@@ -149,6 +151,26 @@ export function writingPanel(app: App, view: WritingView | null): void {
       angle: r.values.angle * D2R,
       height: r.values.height,
     };
+  }
+
+  /** The pen angle: 'auto' when the field is empty, else radians; or why the text is not an angle. */
+  function penPhi(): { ok: true; phi: number | 'auto' } | { ok: false; message: string } {
+    const bad = (message: string) => {
+      phiInput.setAttribute('aria-invalid', 'true');
+      return { ok: false as const, message };
+    };
+    phiInput.setAttribute('aria-invalid', 'false');
+    if (phiInput.validity.badInput)
+      return bad('pen angle φ must be an angle in deg from -180 to 180, or empty for auto');
+    if (phiInput.value.trim() === '') return { ok: true, phi: 'auto' };
+    const r = parseField(phiInput.value, {
+      label: 'pen angle φ',
+      unit: 'deg',
+      what: 'an angle',
+      min: -180,
+      max: 180,
+    });
+    return r.ok ? { ok: true, phi: r.value * D2R } : bad(r.message);
   }
 
   function startQ(): JointVector {
@@ -195,10 +217,17 @@ export function writingPanel(app: App, view: WritingView | null): void {
     let plan: WritingPlan | null = null;
     let message: string | null = null;
     let reach: ReachReport | null = null;
+    const pen = penPhi();
+    if (!pen.ok) {
+      job = { strokes, area: shownArea, plan: null, reach: null, message: `${pen.message}.` };
+      show(job.message);
+      return;
+    }
     try {
       const r = planWriting(app.state.arm, strokes, {
         corners: corners.value === 'stop' ? 'stop' : 'blend',
         start: startQ(),
+        phi: pen.phi,
       });
       if (r.ok) plan = r;
       else {
@@ -238,6 +267,7 @@ export function writingPanel(app: App, view: WritingView | null): void {
     soon();
   });
   for (const i of Object.values(inputs)) i.addEventListener('input', soon);
+  phiInput.addEventListener('input', soon);
   corners.addEventListener('change', replan);
   useText.addEventListener('click', () => {
     svgStrokes = null;
@@ -316,9 +346,16 @@ export function writingPanel(app: App, view: WritingView | null): void {
           left.textContent = `${pr.done} of ${pr.total} setpoints, ${fixed((pr.total - pr.done) * p.plan.periodS, 1)} s left`;
         },
       });
+      const aborted = !r.completed && running.signal.aborted;
+      if (aborted && conn.status().state !== 'disconnected') {
+        // Abort: the arm holds where it is; lift the pen so it does not bleed into the paper.
+        await conn.setPen('up');
+      }
       left.textContent = r.completed
         ? `Written in ${fixed((performance.now() - t0) / 1000, 1)} s (planned ${fixed(p.durationS, 1)} s).`
-        : `Stopped: ${r.reason ?? 'not completed'}.`;
+        : aborted
+          ? `Aborted at ${fixed(progress.value * 100, 0)} %: the arm holds there with the pen lifted.`
+          : `Stopped: ${r.reason ?? 'not completed'}.`;
       if (r.completed) progress.value = 1;
     } catch (e) {
       app.reportError(e);

@@ -8,6 +8,7 @@ export function snapshot(s: AppState) {
   return {
     arm: s.arm.name,
     link: s.link.state,
+    pen: s.link.pen,
     qDeg: deg(s.q)!,
     commandedDeg: deg(s.commanded),
     target: { x: s.target.x, y: s.target.y, phiDeg: s.target.phi * R2D },
