@@ -3,7 +3,8 @@ import type { MotionPlan } from '../connection/types';
 import { fakeLink, type FakeLink, type FakeLinkOptions } from './fake-link';
 import { createFakeFirmware } from './fake-firmware';
 import { SerialLinkConnection } from './connection';
-import { ProtocolSession, type SessionOptions } from './session';
+import { ProtocolSession, type SessionClock, type SessionOptions } from './session';
+import { streamPlan } from './streamer';
 import { TransportEvents, asciiBytes } from './transport';
 import { LineSplitter } from './lines';
 import { crc16, frameLine, hex4, parseReply } from '../protocol';
@@ -439,11 +440,12 @@ describe('a board that stops answering (the port stays open)', () => {
   const text = (b: Uint8Array) => String.fromCharCode(...b);
   /** Where the host's writes stood when the link first showed disconnected. */
   function markOnDisconnect(link: FakeLink, c: SerialLinkConnection) {
-    const at = { written: -1, time: -1 };
+    const at = { written: -1, time: -1, queued: -1 };
     c.subscribe((s) => {
       if (s.state === 'disconnected' && at.written < 0) {
         at.written = link.written().length;
         at.time = Date.now();
+        at.queued = link.fw.state().queued;
       }
     });
     return at;
@@ -483,7 +485,6 @@ describe('a board that stops answering (the port stays open)', () => {
     await vi.advanceTimersByTimeAsync(2000);
     expect(at.written).toBeGreaterThan(0);
     expect(link.written().slice(at.written)).toBe('\n^');
-    link.fw.advance(Date.now()); // a real board runs on after the port closes; the fake needs a push
     expect(link.fw.state().state).toBe('Stop'); // the half-alive board heard it and holds
     expect(link.fw.stats.setpoints.length).toBeLessThan(300);
     await expect(c.moveTo([90 * D, -90 * D, 90 * D])).rejects.toThrow(/not connected/);
@@ -529,11 +530,10 @@ describe('a board that stops answering (the port stays open)', () => {
     );
     expect(c.status().state).toBe('disconnected');
     expect(c.status().message).toMatch(/the board stopped answering/);
-    expect(link.fw.state().queued).toBeGreaterThan(0);
+    expect(at.queued).toBeGreaterThan(0); // it still had setpoints to run when the host gave up
     await vi.advanceTimersByTimeAsync(500);
     expect(link.written().slice(at.written)).toBe('\n^');
-    link.fw.advance(Date.now()); // a real board runs on after the port closes; the fake needs a push
-    expect(link.fw.state().state).toBe('Stop'); // it still had setpoints queued; the stop dropped them
+    expect(link.fw.state().state).toBe('Stop'); // and the stop dropped them
     link.stop();
   });
 
@@ -581,4 +581,117 @@ describe('a board that stops answering (the port stays open)', () => {
     expect(s.isOpen).toBe(true);
     expect(c.status().state).toBe('idle');
   });
+
+  it('abandon() with a stuck adapter (a write that never finishes): the session ends at once and the port is closed anyway', async () => {
+    const events = new TransportEvents();
+    const written: string[] = [];
+    let stuck = false;
+    let closedAt = -1;
+    const reasons: string[] = [];
+    const s = new ProtocolSession(
+      {
+        write: (b) => {
+          if (stuck) return new Promise<void>(() => undefined);
+          written.push(String.fromCharCode(...b));
+          return Promise.resolve();
+        },
+        onData: (l) => events.onData(l),
+        onClose: (l) => events.onClose(l),
+        close: async () => void (closedAt = Date.now()),
+      },
+      { closed: (r) => reasons.push(r) },
+      { clock, pollMs: 0 },
+    );
+    const line = (b: string) => asciiBytes(`${b}*${hex4(crc16(b))}\n`);
+    const started = s.start();
+    events.emitData(line('Arm3R 0.1.0 proto:1 caps:rx=128,queue=32'));
+    await vi.advanceTimersByTimeAsync(1);
+    events.emitData(line('ok N0 Q32 R128'));
+    await started;
+    stuck = true;
+    s.probe(); // this write never finishes
+    const t0 = Date.now();
+    const pending = s.send('$I');
+    const failed = pending.catch((e: Error) => e.message);
+    s.abandon('the board stopped answering');
+    expect(reasons).toEqual(['the board stopped answering']);
+    expect(s.isOpen).toBe(false);
+    expect(await failed).toBe('the board stopped answering');
+    await vi.advanceTimersByTimeAsync(300);
+    expect(closedAt - t0).toBe(250);
+    expect(written.join('')).not.toContain('N1 '); // nothing queued behind the stuck write went out
+  });
+
+  it('the silence watch does not blame the board for time this page itself was stalled (a check far later than asked)', async () => {
+    // The streamer against a stub session on a hand-driven clock: every line is acknowledged at
+    // once, no status report ever comes, so the run sits in its drain wait.
+    let t = 0;
+    const timers = new Map<number, { at: number; fn: () => void }>();
+    let id = 0;
+    const manual: SessionClock = {
+      now: () => t,
+      setTimeout: (fn, ms) => (timers.set(++id, { at: t + ms, fn }), id),
+      clearTimeout: (h) => void timers.delete(h as number),
+    };
+    /** Moves the clock to `to`, firing due timers: in steps of 1 ms, or in one jump (a stall). */
+    const advance = (to: number, jump = false) => {
+      while (t < to) {
+        t = jump ? to : t + 1;
+        for (const [k, x] of [...timers]) if (x.at <= t && timers.delete(k)) x.fn();
+      }
+    };
+    let lastByteAt = 0;
+    const abandoned: string[] = [];
+    const probes: number[] = [];
+    let n = 0;
+    const session = {
+      clock: manual,
+      silenceMs: 3000,
+      get lastByteAt() {
+        return lastByteAt;
+      },
+      stats: { linesSent: 0, rejected: 0, resent: 0, corrupt: 0 },
+      send: (body: string) =>
+        Promise.resolve({ ok: true, line: body, reply: { kind: 'ok', n: n++, q: 31, r: 128 }, data: [] }),
+      cancelUnsent: () => 0,
+      probe: () => void probes.push(t),
+      abandon: (reason: string) => void abandoned.push(reason),
+    } as unknown as ProtocolSession;
+    const stop = new AbortController();
+    let result: string | null | undefined;
+    void streamPlan(
+      {
+        session,
+        limits: stubLimits,
+        queueSize: 32,
+        onStatus: () => () => undefined,
+        stop: stop.signal,
+        now: () => t,
+      },
+      sweep(5),
+    ).then((r) => (result = r.reason));
+    await vi.advanceTimersByTimeAsync(1); // the acknowledgements (microtasks)
+    advance(1000); // the board answered until here...
+    lastByteAt = 1000;
+    advance(1500);
+    advance(6500, true); // ...then the page froze for 5 s: no timer ran
+    lastByteAt = 6500; // and the board's bytes, waiting all along, are delivered
+    advance(8000);
+    await vi.advanceTimersByTimeAsync(1);
+    expect(abandoned).toEqual([]);
+    expect(result).toBeUndefined(); // still waiting for the Idle report
+    // A real silence from here still ends it, at the limit, after asking (probes) past half of it.
+    advance(8000 + 4000);
+    await vi.advanceTimersByTimeAsync(1);
+    expect(abandoned).toHaveLength(1);
+    expect(result).toMatch(/^the board stopped answering: nothing was received from it for 3\.0 s/);
+    expect(probes.length).toBeGreaterThanOrEqual(5);
+    expect(probes[0]! - 6500).toBeGreaterThanOrEqual(1500);
+  });
 });
+
+const stubLimits = [
+  { min: 0, max: 18000, vmax: 20000 },
+  { min: -12000, max: 0, vmax: 20000 },
+  { min: 0, max: 15000, vmax: 20000 },
+];

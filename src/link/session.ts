@@ -356,22 +356,15 @@ export class ProtocolSession {
    * harmless to a live board, it stops a half-alive one that still hears us), and nothing after
    * it (lines and polls still queued for writing are dropped), then ends the session as when the
    * link closes by itself: every line fails with LinkError('closed') and `closed(reason)` is
-   * reported. The transport is closed once the stop is written, or after `flushMs` if the write
-   * does not finish (a stuck adapter).
+   * reported at once. The transport is closed `closeAfterMs` later, not at once: closing a port
+   * can discard what is still on its way out (an adapter's buffer, a USB latency timer of up to
+   * 16 ms), and a write not done by then (a stuck adapter) is not waited for.
    */
-  abandon(reason: string, flushMs = 500): void {
+  abandon(reason: string, closeAfterMs = 250): void {
     if (this.phase === 'closed') return;
     if (this.phase !== 'new') this.writeRaw('\n^', true);
     this.shutdown(reason);
-    const flushed = this.writeChain.catch(() => undefined);
-    let t: unknown = null;
-    const late = new Promise<void>((r) => (t = this.clock.setTimeout(r, flushMs)));
-    void Promise.race([flushed, late])
-      .then(() => {
-        this.clock.clearTimeout(t);
-        return this.transport.close();
-      })
-      .catch(() => undefined);
+    this.clock.setTimeout(() => void this.transport.close().catch(() => undefined), closeAfterMs);
     this.events.closed?.(reason);
   }
 

@@ -27,6 +27,12 @@ export interface Harness {
   settle<T>(p: Promise<T>, maxMs: number): Promise<T>;
   /** Pulls the cable out: the host sees the link close with this reason; the board runs on. */
   unplug(reason?: string): void;
+  /**
+   * The board's TX wire comes off (or its adapter stops delivering): from now on (until called
+   * with false) not one byte reaches the host, while the port stays open and the board still
+   * hears the host.
+   */
+  mute(on?: boolean): void;
   /** Every host -> board byte written, as text (after `toBoard`, before the noise). */
   written(): string;
   /** Servo pulses on joint j (0..2) since the last clearPulses(). */
@@ -61,6 +67,7 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
   let current: FaultyTransport | null = null;
   let opens = 0;
   let written = '';
+  let muted = false;
 
   const openTransport = async (): Promise<ByteTransport> => {
     const ev = new TransportEvents();
@@ -97,7 +104,7 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
     while (now() < end && !(until && until())) {
       vm.runMs(1);
       const out = board.takeOutput();
-      if (out.length && events && !events.isClosed) events.emitData(out);
+      if (out.length && events && !events.isClosed && !muted) events.emitData(out);
       for (const [k, t] of [...timers]) {
         if (t.at <= now()) {
           timers.delete(k);
@@ -128,6 +135,9 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
     unplug(reason = 'the USB cable was unplugged') {
       board.close();
       events?.emitClose(reason);
+    },
+    mute(on = true) {
+      muted = on;
     },
     written: () => written,
     pulses: (j) => board.rig.pulses.history(board.rig.pins[j]!),

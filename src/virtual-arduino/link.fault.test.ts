@@ -108,6 +108,55 @@ describe('fault injection against the real firmware (avr8js)', { timeout: 120_00
     figures('board reset mid-stream', r.stats, 0, 'stream aborted, nothing resent after the reset');
   });
 
+  it('the board stops answering mid-trajectory (TX wire off, port open): the run ends at the silence limit, the stop reaches the board and the servos hold', async () => {
+    const h = await opened();
+    const silenceMs = h.link.session!.silenceMs;
+    const run = h.link.run(linePlan(150)); // 3 s of 20 ms setpoints
+    await h.run(800);
+    const muteAt = h.now();
+    h.mute();
+    let disconnectedAt = -1;
+    let mark = -1;
+    const off = h.link.subscribe((s) => {
+      if (s.state === 'disconnected' && disconnectedAt < 0) {
+        disconnectedAt = h.now();
+        mark = h.written().length;
+      }
+    });
+    const r = await h.settle(run, silenceMs + 1000);
+    off();
+    const endedMs = h.now() - muteAt;
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(
+      /^the board stopped answering: nothing was received from it for 3\.\d s during the move/,
+    );
+    expect(endedMs).toBeGreaterThanOrEqual(silenceMs);
+    expect(endedMs).toBeLessThanOrEqual(silenceMs + 300);
+    const st = h.link.status();
+    expect(st.state).toBe('disconnected');
+    expect(st.message).toMatch(/^Disconnected: the board stopped answering/);
+    // After giving up the host wrote the stop and nothing else.
+    await h.run(1000);
+    expect(disconnectedAt).toBeGreaterThan(0);
+    expect(h.written().slice(mark)).toBe('\n^');
+    // The board heard it: stopped (its LCD says so) and holding still.
+    const lcd = h.board.rig.vm.lcd!.text().join(' | ');
+    expect(lcd).toMatch(/^Stop/);
+    h.clearPulses();
+    await h.run(500);
+    for (let j = 0; j < 3; j++) {
+      const ws = h.pulses(j).map((p) => p.widthUs);
+      expect(ws.length).toBeGreaterThan(20);
+      expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(0.5);
+    }
+    figures(
+      'board silent mid-trajectory',
+      r.stats,
+      0,
+      `run ended ${endedMs.toFixed(0)} ms after the board's TX went silent (limit ${silenceMs} ms); then only \\n^ was written; LCD "${lcd}"`,
+    );
+  });
+
   it('e-stop during motion: the servos hold within one servo frame', async () => {
     const h = await opened();
     const run = h.link.run(linePlan(150));
