@@ -23,6 +23,25 @@ export interface PlotInput {
 }
 
 const JOINT_COLORS = ['#2563eb', '#0891b2', '#7c3aed'];
+const AXIS_FONT = '12px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
+let measurer: CanvasRenderingContext2D | null = null;
+
+/**
+ * The y axis's width: as wide as its longest tick label ("-3,000" for a steep acceleration) plus
+ * the tick and the gap, so a label's minus sign is never cut off.
+ */
+function axisSize(u: uPlot, values: string[] | null, axisIdx: number): number {
+  const axis = u.axes[axisIdx]!;
+  let longest = '';
+  for (const v of values ?? []) if (v != null && String(v).length > longest.length) longest = String(v);
+  measurer ??= document.createElement('canvas').getContext('2d');
+  let width = longest.length * 7;
+  if (measurer) {
+    measurer.font = AXIS_FONT;
+    width = measurer.measureText(longest).width;
+  }
+  return Math.max(36, Math.ceil(width + (axis.ticks?.size ?? 10) + (axis.gap ?? 5) + 4));
+}
 const R2D = 180 / Math.PI;
 
 interface Chart {
@@ -86,8 +105,14 @@ export class Plots {
           series,
           scales: { x: { time: false } },
           axes: [
-            { stroke: '#334155', grid: { stroke: '#e2e8f0' }, ticks: { stroke: '#cbd5e1' } },
-            { stroke: '#334155', grid: { stroke: '#e2e8f0' }, ticks: { stroke: '#cbd5e1' }, size: 48 },
+            { stroke: '#334155', grid: { stroke: '#e2e8f0' }, ticks: { stroke: '#cbd5e1' }, font: AXIS_FONT },
+            {
+              stroke: '#334155',
+              grid: { stroke: '#e2e8f0' },
+              ticks: { stroke: '#cbd5e1' },
+              font: AXIS_FONT,
+              size: axisSize,
+            },
           ],
           legend: { show: false },
           cursor: { drag: { x: false, y: false }, points: { show: false } },
