@@ -585,7 +585,9 @@ export function solveInto(
 ): Elbow | null {
   const p = armParams(arm);
   checkPose(pose);
-  if (options !== undefined) checkTol(options);
+  // checkTol only throws on a given singularTol; testing for it here keeps the call (and its size
+  // in V8's inlining budget) off the hot path.
+  if (options !== undefined && options.singularTol !== undefined) checkTol(options);
   const current = options?.current;
   if (current !== undefined) checkJoints(current, 'current');
   const s = scratch;
