@@ -163,7 +163,7 @@ function fitBranches(out: Float64Array, p: ArmParams, from: 0 | 3): void {
 /** Fits out[k] into [p[i], p[i + 1]] as {@link fitBranches} says; writes the excess to out[k + 6]. */
 function fitJoint(out: Float64Array, k: number, p: ArmParams, i: number): void {
   const v = out[k]!;
-  const w = shiftInto(v, p, i);
+  const w = shiftInto(v, p[i]!, p[i + 1]!);
   if (!Number.isNaN(w)) {
     out[k] = w;
     out[k + 6] = 0;
@@ -179,12 +179,13 @@ function fitJoint(out: Float64Array, k: number, p: ArmParams, i: number): void {
 }
 
 /**
- * v shifted by whole turns into [p[i], p[i + 1]] (within {@link LIMIT_TOL_RAD}; clamped onto the
- * limit when within {@link LIMIT_CLAMP_RAD}), or NaN when no shift brings it in. A value already
- * inside costs two compares; the rest goes to {@link shiftSlow}.
+ * v shifted by whole turns into [lo, hi] (within {@link LIMIT_TOL_RAD}; clamped onto the limit when
+ * within {@link LIMIT_CLAMP_RAD}), or NaN when no shift brings it in. A value already inside costs
+ * two compares; the rest goes to {@link shiftSlow}. (Kept this small so that V8 inlines it without
+ * charging its inlining budget, which the hot callers need for atan2 and sincos.)
  */
-function shiftInto(v: number, p: ArmParams, i: number): number {
-  return v >= p[i]! && v <= p[i + 1]! ? v : shiftSlow(v, p[i]!, p[i + 1]!);
+function shiftInto(v: number, lo: number, hi: number): number {
+  return v >= lo && v <= hi ? v : shiftSlow(v, lo, hi);
 }
 
 function shiftSlow(v: number, lo: number, hi: number): number {
@@ -591,17 +592,26 @@ export function solveInto(
   const current = options?.current;
   if (current !== undefined) checkJoints(current, 'current');
   const s = scratch;
-  const phi = wrapNear(pose.phi);
+  // wrapNear, with its (common) first test here: a call that is not made costs no inlining budget.
+  const phi = pose.phi > -Math.PI && pose.phi <= Math.PI ? pose.phi : wrapNear(pose.phi);
   const n = elbowCore(p, pose.x, pose.y, phi, s);
   if (n < 0) return null;
   const wx = s[12]!,
     wy = s[13]!,
     c2 = s[16]!,
     s2 = s[17]!;
-  const k1 = elbowK1(p, c2);
+  const a1 = p[0]!,
+    a2 = p[1]!;
+  const k1 = c2 >= 0 ? a1 + a2 - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2); // elbowK1, written out
   const k2 = p[1]! * s2;
   const t2d = atan2(s2, c2);
   const prefer = options?.prefer;
+  const lo0 = p[3]!,
+    hi0 = p[4]!,
+    lo1 = p[5]!,
+    hi1 = p[6]!,
+    lo2 = p[7]!,
+    hi2 = p[8]!;
   // The same values as ikCore's, but each branch is fitted joint by joint, theta2 first (it needs
   // no more maths), and stops at the first joint that cannot be brought within limits: such a
   // branch cannot be chosen, so its remaining atan2 and fitting are skipped. NaN: not fitted.
@@ -609,11 +619,11 @@ export function solveInto(
     u1 = NaN,
     u2 = NaN;
   if (n === 2) {
-    u1 = shiftInto(-t2d, p, 5);
+    u1 = shiftInto(-t2d, lo1, hi1);
     if (!Number.isNaN(u1)) {
-      const t1u = theta1Of(k1, -k2, wx, wy);
-      u0 = shiftInto(t1u, p, 3);
-      if (!Number.isNaN(u0)) u2 = shiftInto(phi - t1u + t2d, p, 7);
+      const t1u = atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy); // theta1Of(k1, -k2, wx, wy)
+      u0 = shiftInto(t1u, lo0, hi0);
+      if (!Number.isNaN(u0)) u2 = shiftInto(phi - t1u + t2d, lo2, hi2);
     }
   }
   const upOk = !Number.isNaN(u2);
@@ -623,11 +633,11 @@ export function solveInto(
     d1 = NaN,
     d2 = NaN;
   if (!(upOk && (prefer === 'up' || (current === undefined && prefer !== 'down')))) {
-    d1 = shiftInto(t2d, p, 5);
+    d1 = shiftInto(t2d, lo1, hi1);
     if (!Number.isNaN(d1)) {
       const t1d = theta1Of(k1, k2, wx, wy);
-      d0 = shiftInto(t1d, p, 3);
-      if (!Number.isNaN(d0)) d2 = shiftInto(phi - t1d - t2d, p, 7);
+      d0 = shiftInto(t1d, lo0, hi0);
+      if (!Number.isNaN(d0)) d2 = shiftInto(phi - t1d - t2d, lo2, hi2);
     }
   }
   const downOk = !Number.isNaN(d2);
