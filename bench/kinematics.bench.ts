@@ -134,8 +134,9 @@ export const cases: BenchCase[] = [
     },
   },
   // References, no target: the same maths with no checks, no limits and no choice, reading the link
-  // lengths from local constants. Timed in the same run, they show how much of a row above is the
-  // six / five Math calls themselves (and the machine's load) and how much is our code.
+  // lengths from local constants, with V8's Math.sin / Math.cos / Math.atan2 (the rows above use
+  // src/math/trig's sincos and atan2 instead). Timed in the same run, they show what the Math calls
+  // alone cost on this machine at this load.
   {
     name: 'kinematics: reference bare FK (Math.sin/cos, no checks)',
     targetNs: null,
