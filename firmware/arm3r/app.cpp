@@ -25,6 +25,7 @@ static Writer writer(sink);
 
 static LineAssembler line;
 static bool line_pending;
+static bool line_before_cancel;  // the pending line was received before a cancel byte
 static uint8_t last_error;
 static uint16_t loop_avg_us, loop_max_us;  // average (1/16 per loop) and maximum loop time
 static bool reset_max;
@@ -104,6 +105,7 @@ void app_loop() {
   bool worked = false;
   uint8_t rt;
   while ((rt = uart_take_realtime()) != RT_NONE) {
+    if (rt == RT_CANCEL && line_pending) line_before_cancel = true;  // waiting for a queue slot
     protocol.realtime(rt);
     worked = true;
   }
@@ -120,16 +122,19 @@ void app_loop() {
 
   if (!line_pending) {
     int16_t b;
-    while ((b = uart_read()) >= 0) {  // taking a byte is cheap: not counted as work
+    bool before_cancel;
+    while ((b = uart_read(&before_cancel)) >= 0) {  // taking a byte is cheap: not counted as work
       if (line.feed((uint8_t)b)) {
         line_pending = true;
+        line_before_cancel = before_cancel;  // its line end came before the cancel
         break;
       }
     }
   }
-  if (line_pending && protocol.line(line.buf, line.len, line.err) == LINE_DONE) {
+  if (line_pending && protocol.line(line.buf, line.len, line.err, line_before_cancel) == LINE_DONE) {
     line.init();
     line_pending = false;
+    line_before_cancel = false;
     worked = true;
   }
 

@@ -25,6 +25,7 @@ enum ErrorCode : uint8_t {
   ERR_BUSY = 27,
   ERR_SERVOS_OFF = 28,
   ERR_EEPROM = 29,
+  ERR_CANCELLED = 30,  // a motion line received before a cancel byte: not queued
 };
 
 inline bool error_is_transmission(uint8_t code) { return code >= 1 && code <= 9; }

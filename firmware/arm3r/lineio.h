@@ -6,7 +6,17 @@
 #include "config.h"
 #include "platform.h"
 
-enum Realtime : uint8_t { RT_NONE = 0, RT_STATUS = '?', RT_HOLD = '!', RT_RESUME = '~', RT_STOP = '^' };
+// RT_CANCEL is ASCII CAN (0x18, Ctrl-X): a control byte, so nobody types it in a line and it is
+// not one of the in-ring marks below; no single bit flip turns it into another real-time byte or
+// any of them into it (docs/protocol.md section 4).
+enum Realtime : uint8_t {
+  RT_NONE = 0,
+  RT_STATUS = '?',
+  RT_HOLD = '!',
+  RT_RESUME = '~',
+  RT_STOP = '^',
+  RT_CANCEL = 0x18,
+};
 
 // Bytes the UART interrupt puts in the ring in place of what it could not receive.
 #define RX_MARK_OVERFLOW 0x01  // bytes were lost before this point in the line
@@ -19,7 +29,7 @@ struct RxFilter {
   void init() { at_line_start = true; }
   // RT_NONE: store the byte in the ring. Otherwise the real-time command (do not store it).
   uint8_t feed(uint8_t b) {
-    if (at_line_start && (b == RT_STATUS || b == RT_HOLD || b == RT_RESUME || b == RT_STOP)) return b;
+    if (at_line_start && (b == RT_STATUS || b == RT_HOLD || b == RT_RESUME || b == RT_STOP || b == RT_CANCEL)) return b;
     at_line_start = (b == '\n' || b == '\r');
     return RT_NONE;
   }

@@ -99,6 +99,13 @@ void Motion::stop() {
   drop();
 }
 
+bool Motion::cancel() {
+  if (stopped_ || alarm_ != ALARM_NONE) return false;
+  hold_ = false;
+  drop();
+  return true;
+}
+
 void Motion::alarm(uint8_t code) {
   alarm_ = code;
   drop();

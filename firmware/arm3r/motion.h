@@ -37,6 +37,9 @@ class Motion {
   void hold() { hold_ = true; }
   void resume() { hold_ = false; }
   void stop();                 // hold where it is, drop the queue, latch
+  // Hold where it is and drop the queue, leave feed hold, latch nothing (Idle after it); false
+  // (and nothing done) while a stop or an alarm is latched.
+  bool cancel();
   void alarm(uint8_t code);    // the same, latching an alarm code
   void clear();                // unlatch stop and alarm; hold where it is
   // Restart at pose (servos enabled again, soft start): drop the queue, command = pose.

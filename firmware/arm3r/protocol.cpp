@@ -17,7 +17,7 @@ void Protocol::reply_error(const Error &e, bool numbered, uint32_t n) {
   hal_.last_error(e.code);
 }
 
-LineResult Protocol::line(const char *buf, uint8_t len, uint8_t rx_err) {
+LineResult Protocol::line(const char *buf, uint8_t len, uint8_t rx_err, bool before_cancel) {
   if (rx_err != ERR_NONE) {
     reply_error(make_error(rx_err), numbering_, expected_);
     return LINE_DONE;
@@ -55,7 +55,7 @@ LineResult Protocol::line(const char *buf, uint8_t len, uint8_t rx_err) {
   Command c;
   Error e = make_error(command_parse(f.body, f.body_len, &c));
   uint8_t r = EXEC_ERROR;
-  if (e.code == ERR_NONE) r = exec(c, &e);
+  if (e.code == ERR_NONE) r = exec(c, &e, before_cancel);
   if (r == EXEC_WAIT) return LINE_WAIT;
   if (f.numbered) {
     expected_ = f.n + 1;
@@ -81,13 +81,13 @@ static Error range(uint8_t field, int32_t v, int32_t lo, int32_t hi) {
   return make_error(ERR_NONE);
 }
 
-uint8_t Protocol::exec(const Command &c, Error *e) {
+uint8_t Protocol::exec(const Command &c, Error *e, bool before_cancel) {
   switch (c.op) {
     case OP_SETPOINT:
     case OP_MOVE:
     case OP_PEN_UP:
     case OP_PEN_DOWN:
-      return exec_motion(c, e);
+      return exec_motion(c, e, before_cancel);
     case OP_HELP:
       report_help(w_);
       return EXEC_OK;
@@ -135,13 +135,17 @@ uint8_t Protocol::exec(const Command &c, Error *e) {
   }
 }
 
-uint8_t Protocol::exec_motion(const Command &c, Error *e) {
+uint8_t Protocol::exec_motion(const Command &c, Error *e, bool before_cancel) {
   if (m_.stopped()) {
     *e = make_error(ERR_STOPPED);
     return EXEC_ERROR;
   }
   if (m_.alarm_code()) {
     *e = make_error(ERR_ALARM, F_NONE, m_.alarm_code());
+    return EXEC_ERROR;
+  }
+  if (before_cancel) {
+    *e = make_error(ERR_CANCELLED);
     return EXEC_ERROR;
   }
   if (!hal_.servos_enabled()) {
@@ -327,6 +331,16 @@ void Protocol::realtime(uint8_t rt) {
         report_msg(w_, MSG_STOPPED);
       }
       break;
+    case RT_CANCEL: {
+      // Drop the queue and hold where the command is now (no jump: the command stops where the
+      // slew limit has brought it); unlike a stop nothing latches. A latched stop or alarm is left
+      // as it is. Either way the status report that follows is the answer.
+      if (m_.cancel()) report_msg(w_, MSG_CANCELLED);
+      StatusData s;
+      status(&s);
+      report_status(w_, s);
+      break;
+    }
     default:
       break;
   }

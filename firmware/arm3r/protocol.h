@@ -35,8 +35,10 @@ class Protocol {
 
   // One received line (len bytes, no line end) with the receive error found while assembling it.
   // LINE_WAIT: a motion command found the queue full; nothing was done, call again later with
-  // the same line.
-  LineResult line(const char *buf, uint8_t len, uint8_t rx_err);
+  // the same line. before_cancel: the line was received before a cancel byte that has since
+  // been acted on (it waited in the receive buffer or for a queue slot): a motion command in it
+  // is refused with error:30 instead of being queued, so a cancel stops everything sent before it.
+  LineResult line(const char *buf, uint8_t len, uint8_t rx_err, bool before_cancel = false);
 
   void realtime(uint8_t rt);
 
@@ -49,8 +51,8 @@ class Protocol {
 
  private:
   void reply_error(const Error &e, bool numbered, uint32_t n);
-  uint8_t exec(const Command &c, Error *e);  // 0 ok, 1 error, 2 wait
-  uint8_t exec_motion(const Command &c, Error *e);
+  uint8_t exec(const Command &c, Error *e, bool before_cancel);  // 0 ok, 1 error, 2 wait
+  uint8_t exec_motion(const Command &c, Error *e, bool before_cancel);
   uint8_t exec_setting(const Command &c, Error *e);
   Error check_angles(const int32_t *a);
 

@@ -13,9 +13,9 @@ static const char BANNER[] PROGMEM = ARM3R_NAME " " ARM3R_VERSION " proto:" STR(
 
 static const char HELP[] PROGMEM =
     "[HELP:S a1 a2 a3 pen [ms]|M a1 a2 a3 [speed]|U|D|$P [ms]|$E 0/1|$X|$I|$C|$T|$F|$L|$S|$R|"
-    "realtime ? ! ~ ^]";
+    "realtime ? ! ~ ^ 0x18]";
 
-// Error texts, indexed by code (1..6, 20..29); the variable part is written by report_error.
+// Error texts, indexed by code (1..7, 20..30); the variable part is written by report_error.
 static const char E1[] PROGMEM = "bad checksum";
 static const char E2[] PROGMEM = "checksum missing";
 static const char E3[] PROGMEM = "line number ";
@@ -33,6 +33,7 @@ static const char E26[] PROGMEM = "alarm ";
 static const char E27[] PROGMEM = "busy, wait until idle";
 static const char E28[] PROGMEM = "servos off, send $E 1";
 static const char E29[] PROGMEM = "EEPROM write failed";
+static const char E30[] PROGMEM = "cancelled, not queued";
 static const char EUNK[] PROGMEM = "error";
 
 static const char *error_text(uint8_t code) {
@@ -54,6 +55,7 @@ static const char *error_text(uint8_t code) {
     case 27: return E27;
     case 28: return E28;
     case 29: return E29;
+    case 30: return E30;
     default: return EUNK;
   }
 }
@@ -73,6 +75,7 @@ static const char MSGS[][32] PROGMEM = {
     "servos off",
     "hold",
     "resume",
+    "cancelled",
 };
 
 static const char STATES[][6] PROGMEM = {"Idle", "Run", "Hold", "Stop", "Alarm"};

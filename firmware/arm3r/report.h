@@ -32,6 +32,7 @@ enum Msg : uint8_t {
   MSG_SERVOS_OFF,
   MSG_HOLD,
   MSG_RESUME,
+  MSG_CANCELLED,
 };
 
 struct StatusData {

@@ -16,6 +16,8 @@ static volatile uint8_t tx_head, tx_tail;
 // Real-time commands: a stop is a flag (never lost, handled first); the others keep their order
 // (a hold then a resume must not become a resume then a hold) in a small FIFO.
 static volatile bool rt_stop;
+static volatile bool rt_cancel;
+static volatile uint8_t rx_before_cancel;  // bytes at the ring's tail received before the last cancel
 static volatile uint8_t rt_fifo[8];
 static volatile uint8_t rt_head, rt_count;
 static volatile bool activity;
@@ -49,6 +51,9 @@ ISR(USART0_RX_vect) {
   if (rt != RT_NONE) {
     if (rt == RT_STOP) {
       rt_stop = true;
+    } else if (rt == RT_CANCEL) {
+      rt_cancel = true;
+      rx_before_cancel = rx_count;  // everything in the ring now came before it
     } else if (rt_count < sizeof rt_fifo) {  // a flood of '?' beyond 8 unread is dropped
       rt_fifo[(uint8_t)(rt_head + rt_count) % sizeof rt_fifo] = rt;
       rt_count++;
@@ -85,13 +90,18 @@ ISR(USART0_UDRE_vect) {
   tx_tail = (uint8_t)((tx_tail + 1) % ARM3R_TX_SIZE);
 }
 
-int16_t uart_read() {
+int16_t uart_read(bool *before_cancel) {
   int16_t b = -1;
+  *before_cancel = false;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     if (rx_count) {
       b = rx_buf[rx_tail];
       rx_tail = (uint8_t)((rx_tail + 1) % ARM3R_RX_SIZE);
       rx_count--;
+      if (rx_before_cancel) {
+        rx_before_cancel--;
+        *before_cancel = true;
+      }
     }
   }
   return b;
@@ -119,6 +129,9 @@ uint8_t uart_take_realtime() {
     if (rt_stop) {
       rt_stop = false;
       rt = RT_STOP;
+    } else if (rt_cancel) {
+      rt_cancel = false;
+      rt = RT_CANCEL;
     } else if (rt_count) {
       rt = rt_fifo[rt_head];
       rt_head = (uint8_t)((rt_head + 1) % sizeof rt_fifo);

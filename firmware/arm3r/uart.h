@@ -6,13 +6,14 @@
 #include <stdint.h>
 
 void uart_init();
-// Next received byte, or -1 when the ring is empty.
-int16_t uart_read();
+// Next received byte, or -1 when the ring is empty. *before_cancel: the byte arrived before the
+// last cancel byte (a line ending in such a byte was sent before the cancel).
+int16_t uart_read(bool *before_cancel);
 uint8_t uart_rx_free();
 // Queue a byte for sending; waits while the transmit ring is full.
 void uart_write(uint8_t b);
-// Next real-time byte picked out by the interrupt (RT_NONE if none): a stop first, then the
-// others in the order they arrived.
+// Next real-time byte picked out by the interrupt (RT_NONE if none): a stop first, then a cancel,
+// then the others in the order they arrived. A stop or a cancel is a flag and is never lost.
 uint8_t uart_take_realtime();
 // Whether any byte (line or real-time) arrived since the last call.
 bool uart_take_activity();

@@ -95,6 +95,29 @@ TEST(RxFilter, RealtimeBytesCountOnlyAtTheStartOfALine) {
   EXPECT_EQ(f.feed('~'), RT_RESUME);
   EXPECT_EQ(f.feed('\r'), RT_NONE);
   EXPECT_EQ(f.feed('^'), RT_STOP);
+  EXPECT_EQ(f.feed(0x18), RT_CANCEL);  // the cancel byte, like the others at a line start
+  EXPECT_EQ(f.feed('N'), RT_NONE);
+  EXPECT_EQ(f.feed(0x18), RT_NONE);  // inside a line: an ordinary (bad) character
+}
+
+TEST(RxFilter, NoSingleBitFlipTurnsOneRealtimeByteIntoAnother) {
+  // The cancel byte was chosen so (docs/protocol.md 4): a flipped bit in any real-time byte, or in
+  // a byte that starts a line (N, LF, CR), never makes a different real-time command, and no
+  // real-time byte is one of the in-ring marks.
+  const uint8_t rt[] = {RT_STATUS, RT_HOLD, RT_RESUME, RT_STOP, RT_CANCEL};
+  for (uint8_t a : rt) {
+    EXPECT_NE(a, RX_MARK_OVERFLOW);
+    EXPECT_NE(a, RX_MARK_FRAMING);
+    for (int bit = 0; bit < 8; bit++) {
+      uint8_t flipped = (uint8_t)(a ^ (1u << bit));
+      if (a == RT_CANCEL || flipped == RT_CANCEL) {
+        for (uint8_t b : rt) EXPECT_NE(flipped, b) << "0x" << std::hex << (int)a << " bit " << bit;
+      }
+    }
+  }
+  for (uint8_t start : {(uint8_t)'N', (uint8_t)'n', (uint8_t)'\n', (uint8_t)'\r', (uint8_t)'$'})
+    for (int bit = 0; bit < 8; bit++) EXPECT_NE((uint8_t)(start ^ (1u << bit)), RT_CANCEL);
+  EXPECT_TRUE(RT_CANCEL < 0x20);  // not printable: nobody types it in a line
 }
 
 static LineAssembler feed_all(const std::string &bytes, int *lines) {

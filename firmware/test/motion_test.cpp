@@ -117,6 +117,55 @@ TEST(Motion, HoldFreezesTheClockAndStopDropsTheQueue) {
   EXPECT_EQ(m.state(), MS_IDLE);
 }
 
+TEST(Motion, CancelDropsTheQueueHoldsWhereItIsAndLatchesNothing) {
+  Settings s = defaults();
+  Motion m;
+  int32_t start[3] = {9000, -9000, 9000};
+  m.init(start);
+  // A fast segment: the command lags the interpolated target (slew clamp, 200 deg/s = 400 per
+  // frame), so "where it is" is the command, not the target.
+  m.push(sp(15000, -9000, 9000, 40));
+  m.push(sp(16000, -9000, 9000, 200));
+  m.frame(ARM3R_FRAME_MS, s);
+  int32_t at = m.commanded()[0];
+  EXPECT_EQ(at, 9400);
+  EXPECT_EQ(m.state(), MS_RUN);
+  EXPECT_TRUE(m.cancel());
+  EXPECT_EQ(m.free_slots(), ARM3R_QUEUE);
+  EXPECT_FALSE(m.streaming());  // the watchdog is disarmed
+  EXPECT_EQ(m.state(), MS_IDLE);  // not Stop: nothing to clear
+  EXPECT_TRUE(m.idle());
+  for (int f = 0; f < 10; f++) m.frame(ARM3R_FRAME_MS, s);
+  EXPECT_EQ(m.commanded()[0], at);  // no jump toward the dropped targets, no drift
+  EXPECT_EQ(m.last_target()[0], at);
+  // The next move starts from there, at the slew limit.
+  m.push(sp(9000, -9000, 9000, 20));
+  m.frame(ARM3R_FRAME_MS, s);
+  EXPECT_EQ(m.commanded()[0], 9000);
+  EXPECT_EQ(m.state(), MS_IDLE);
+}
+
+TEST(Motion, CancelLeavesFeedHoldButNotAStopOrAnAlarm) {
+  Settings s = defaults();
+  Motion m;
+  int32_t start[3] = {9000, -9000, 9000};
+  m.init(start);
+  m.push(sp(10000, -9000, 9000, 200));
+  m.frame(ARM3R_FRAME_MS, s);
+  m.hold();
+  EXPECT_TRUE(m.cancel());
+  EXPECT_FALSE(m.held());
+  EXPECT_EQ(m.state(), MS_IDLE);
+  m.push(sp(10000, -9000, 9000, 200));
+  m.stop();
+  EXPECT_FALSE(m.cancel());
+  EXPECT_EQ(m.state(), MS_STOP);  // still latched: only $X clears it
+  m.clear();
+  m.alarm(ALARM_HOST_SILENT);
+  EXPECT_FALSE(m.cancel());
+  EXPECT_EQ(m.state(), MS_ALARM);
+}
+
 TEST(Motion, PenIsSetAsItsSegmentBegins) {
   Settings s = defaults();
   Motion m;
@@ -163,6 +212,44 @@ TEST(Protocol, FullQueueDelaysTheOkInsteadOfOverrunning) {
   out = rig.take_output();
   ASSERT_EQ(out.size(), 2u);
   EXPECT_EQ(out[1].substr(0, out[1].find('*')), "error:25 N34 stopped, send $X to clear");
+}
+
+TEST(Protocol, CancelAnswersWithAStatusAndRefusesTheLineThatWaitedBeforeIt) {
+  Rig rig;
+  rig.send(framed(0, "$P 100"));
+  for (uint32_t i = 1; i <= ARM3R_QUEUE; i++) rig.send(framed(i, "S 10000 -9000 9000 0"));
+  rig.frames(1);  // the first setpoint begins: its slot frees
+  rig.send(framed(ARM3R_QUEUE + 1, "S 10000 -9000 9000 0"));
+  rig.send(framed(ARM3R_QUEUE + 2, "S 11000 -9000 9000 0"));  // waits for a slot
+  rig.frames(2);
+  EXPECT_TRUE(rig.pending);
+  EXPECT_EQ(rig.take_output().size(), (size_t)ARM3R_QUEUE + 2);  // N0..N33 answered
+  rig.realtime(0x18);
+  auto out = rig.take_output();
+  // The line that waited was sent before the cancel: answered (the sequence moves on), not queued.
+  ASSERT_EQ(out.size(), 3u) << (out.size() ? out[0] : "") << " / " << (out.size() > 1 ? out[1] : "");
+  EXPECT_EQ(out[0].substr(0, out[0].find('*')), "[MSG:cancelled]");
+  EXPECT_EQ(out[1].substr(0, out[1].find('|')), "<Idle");
+  EXPECT_NE(out[1].find("|Q:32|"), std::string::npos);
+  EXPECT_EQ(out[2].substr(0, out[2].find('*')), "error:30 N34 cancelled, not queued");
+  EXPECT_FALSE(rig.pending);
+  int32_t at = rig.motion.commanded()[0];
+  rig.frames(10);
+  EXPECT_EQ(rig.motion.commanded()[0], at);
+  // Not latched: the next line moves without $X.
+  rig.send(framed(35, "M 9000 -9000 9000"));
+  out = rig.take_output();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].substr(0, out[0].find('*')), "ok N35 Q31 R128");
+  rig.frames(1);
+  EXPECT_NE(rig.motion.commanded()[0], at);
+  // A cancel does not clear a stop: only the status answers it.
+  rig.realtime('^');
+  rig.take_output();
+  rig.realtime(0x18);
+  out = rig.take_output();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].substr(0, out[0].find('|')), "<Stop");
 }
 
 TEST(Protocol, N0RestartsTheSequenceAndDuplicatesAreNotExecuted) {

@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "frame.h"
+#include "lineio.h"
 
 #ifndef ARM3R_VECTORS
 #define ARM3R_VECTORS "test/vectors.txt"
@@ -71,7 +72,11 @@ void Rig::boot() {
 
 void Rig::try_pending() {
   if (!pending) return;
-  if (protocol.line(pending_line.data(), (uint8_t)pending_line.size(), pending_err) == LINE_DONE) pending = false;
+  if (protocol.line(pending_line.data(), (uint8_t)pending_line.size(), pending_err, pending_before_cancel) ==
+      LINE_DONE) {
+    pending = false;
+    pending_before_cancel = false;
+  }
 }
 
 void Rig::send(const std::string &line, uint8_t rx_err) {
@@ -85,7 +90,9 @@ void Rig::send(const std::string &line, uint8_t rx_err) {
 
 void Rig::realtime(char b) {
   protocol.tick(now, true);
+  if ((uint8_t)b == RT_CANCEL && pending) pending_before_cancel = true;  // as app.cpp does
   protocol.realtime((uint8_t)b);
+  try_pending();  // the main loop takes the waiting line again in the same pass
 }
 
 void Rig::frames(int n) {

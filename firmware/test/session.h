@@ -29,6 +29,7 @@ struct Rig {
   bool pending = false;
   std::string pending_line;
   uint8_t pending_err = 0;
+  bool pending_before_cancel = false;  // a cancel byte arrived while it waited
 
   Rig();
   void boot();  // banner and the settings message, as app_setup writes them

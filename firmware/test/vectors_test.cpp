@@ -65,7 +65,9 @@ TEST(Vectors, Sessions) {
       } else if (k == "bad") {
         rig.send(v.fields.at(1), (uint8_t)std::stoi(v.fields.at(0)));
       } else if (k == "rt") {
-        rig.realtime(v.fields.at(0).at(0));
+        // A printable byte as itself, a control byte as 0xHH (the cancel byte, 0x18).
+        const std::string &f = v.fields.at(0);
+        rig.realtime(f.size() == 4 && f.compare(0, 2, "0x") == 0 ? (char)std::stoi(f.substr(2), nullptr, 16) : f.at(0));
       } else if (k == "frames") {
         rig.frames(std::stoi(v.fields.at(0)));
       } else if (k == "measured") {

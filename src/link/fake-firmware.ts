@@ -9,7 +9,8 @@
  * - a 32-slot setpoint queue executed in 20 ms frames; a motion line that finds it full waits,
  *   unanswered, in the receive buffer (so a host that does not count bytes overruns it);
  * - line numbers + CRC-16 (error:1..6 resend class, 20+ command class), real-time bytes at a line
- *   start, the 1000 ms watchdog during a stream, stop/alarm latching.
+ *   start, the 1000 ms watchdog during a stream, stop/alarm latching, and the cancel byte (0x18:
+ *   the queue dropped, the lines received before it refused with error:30, Idle, a status report).
  *
  * It is one self-contained function (no imports, no module-level helpers) so that its source
  * text can be shipped into a browser page with Function.prototype.toString. Time is given by
@@ -48,7 +49,7 @@ export interface FakeFirmware {
   reset(nowMs: number): void;
   readonly stats: FakeFirmwareStats;
   /** The state word of the status report, and the commanded angles (0.01 deg). */
-  state(): { state: string; c: number[]; queued: number; expected: number; rxUsed: number };
+  state(): { state: string; c: number[]; queued: number; expected: number; rxUsed: number; cancels: number };
 }
 
 export function createFakeFirmware(
@@ -112,6 +113,10 @@ export function createFakeFirmware(
   let frameAt = 0;
   let lastByteAt = 0;
   let now = nowMs;
+  /** Bytes at the front of rx received before the last cancel byte. */
+  let beforeCancel = 0;
+  /** Cancel bytes received (for tests). */
+  let cancels = 0;
 
   const boot = (t: number) => {
     bootAt = t;
@@ -133,6 +138,7 @@ export function createFakeFirmware(
     seg = null;
     frameAt = t;
     lastByteAt = t;
+    beforeCancel = 0;
     f = c.slice();
   };
   boot(nowMs);
@@ -188,13 +194,24 @@ export function createFakeFirmware(
       hold = false;
       state = 'Stop';
       send('[MSG:stopped, send $X to clear]');
+    } else if (ch === 0x18) {
+      cancels++;
+      beforeCancel = rx.length;
+      if (state !== 'Stop' && state !== 'Alarm') {
+        queue = [];
+        seg = null;
+        hold = false;
+        state = 'Idle';
+        send('[MSG:cancelled]');
+      }
+      status();
     }
   };
 
   const isMotion = (body: string) => /^\s*[SMUDsmud](\s|$)/.test(body);
 
   /** Executes a command; returns null for ok or [code, text] for an error. */
-  const execute = (body: string): [number, string] | null => {
+  const execute = (body: string, cancelled: boolean): [number, string] | null => {
     const words = body.trim().split(/\s+/);
     const word = (words[0] ?? '').toUpperCase();
     const args = words.slice(1);
@@ -207,6 +224,7 @@ export function createFakeFirmware(
     if (motion) {
       if (state === 'Stop') return [25, 'stopped, send $X to clear'];
       if (state === 'Alarm') return [26, 'alarm ' + alarm + ', send $X to clear'];
+      if (cancelled) return [30, 'cancelled, not queued'];
       if (!enabled) return [28, 'servos off, send $E 1'];
     }
     const last = () => (queue.length ? queue[queue.length - 1]!.to : seg ? seg.to : c);
@@ -323,7 +341,7 @@ export function createFakeFirmware(
         send('[MSG:defaults restored (not saved)]');
         return null;
       case '$':
-        send('[HELP:S M U D $P $E $X $I $C $T $F $L $S $R ? ! ~ ^]');
+        send('[HELP:S M U D $P $E $X $I $C $T $F $L $S $R ? ! ~ ^ 0x18]');
         return null;
       default:
         return [20, 'unknown command'];
@@ -331,7 +349,7 @@ export function createFakeFirmware(
   };
 
   /** Handles one complete line from the receive buffer; false = blocked (queue full), keep it. */
-  const handleLine = (line: string, lost: boolean): boolean => {
+  const handleLine = (line: string, lost: boolean, cancelled: boolean): boolean => {
     if (line.length === 0 && !lost) return true;
     const nExp = () => (numbering ? expected : null);
     if (lost) {
@@ -387,7 +405,14 @@ export function createFakeFirmware(
     }
     // Would it execute now? A motion line that finds the queue full waits.
     const willExecute = n === null || n === 0 || n === expected;
-    if (willExecute && isMotion(body) && slotsFree() === 0 && state !== 'Stop' && state !== 'Alarm')
+    if (
+      willExecute &&
+      isMotion(body) &&
+      slotsFree() === 0 &&
+      !cancelled &&
+      state !== 'Stop' &&
+      state !== 'Alarm'
+    )
       return false;
     stats.lines++;
     stats.received.push(line);
@@ -404,7 +429,7 @@ export function createFakeFirmware(
       expected = n + 1;
     }
     stats.executed++;
-    const e = execute(body);
+    const e = execute(body, cancelled);
     if (e) errReply(e[0], n, e[1]);
     else okReply(n);
     return true;
@@ -422,18 +447,20 @@ export function createFakeFirmware(
       let line = '';
       for (let i = 0; i < end; i++) line += String.fromCharCode(rx[i]!);
       const lost = overflow;
+      const cancelled = end < beforeCancel;
       const taken = rx.splice(0, end + 1);
-      if (!handleLine(line, lost)) {
+      if (!handleLine(line, lost, cancelled)) {
         rx.unshift(...taken);
         return;
       }
+      beforeCancel = Math.max(0, beforeCancel - taken.length);
       overflow = false;
     }
   };
 
   const byteIn = (b: number) => {
     lastByteAt = now;
-    if (lineStart && (b === 0x3f || b === 0x21 || b === 0x7e || b === 0x5e)) {
+    if (lineStart && (b === 0x3f || b === 0x21 || b === 0x7e || b === 0x5e || b === 0x18)) {
       realtime(b);
       return;
     }
@@ -520,6 +547,13 @@ export function createFakeFirmware(
       now = t;
       boot(t);
     },
-    state: () => ({ state, c: c.slice(), queued: queue.length + (seg ? 1 : 0), expected, rxUsed: rx.length }),
+    state: () => ({
+      state,
+      c: c.slice(),
+      queued: queue.length + (seg ? 1 : 0),
+      expected,
+      rxUsed: rx.length,
+      cancels,
+    }),
   };
 }

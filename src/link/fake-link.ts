@@ -21,7 +21,7 @@ export interface FakeLink {
   readonly fw: FakeFirmware;
   /** Everything the host wrote, as text. */
   readonly written: () => string;
-  /** The lines the host wrote (real-time bytes dropped), split at line ends. */
+  /** The lines the host wrote (real-time bytes, the cancel 0x18 too, dropped), split at line ends. */
   readonly writtenLines: () => string[];
   unplug(reason?: string): void;
   reset(): void;
@@ -72,9 +72,11 @@ export function fakeLink(options: FakeLinkOptions = {}): FakeLink {
     written: () => out,
     writtenLines: () =>
       out
-        .replace(/(^|\n)[?!~^]+/g, '$1')
+        // eslint-disable-next-line no-control-regex -- the cancel byte, 0x18
+        .replace(/(^|\n)[?!~^\x18]+/g, '$1')
         .split('\n')
-        .map((l) => l.replace(/^[?!~^]+/, ''))
+        // eslint-disable-next-line no-control-regex -- the cancel byte, 0x18
+        .map((l) => l.replace(/^[?!~^\x18]+/, ''))
         .filter(Boolean),
     unplug(reason = 'the USB cable was unplugged') {
       open = false;

@@ -312,6 +312,152 @@ describe('moving and streaming', () => {
     link.stop();
   });
 
+  it('the user abort sends the cancel byte (0x18) after the last line: the board drops its queue, stays Idle (no latch), and the next move needs no $X', async () => {
+    const { link, c } = await opened();
+    const ac = new AbortController();
+    let settledAt = -1;
+    const run = c.run(sweep(300), { signal: ac.signal }).then((r) => ((settledAt = Date.now()), r));
+    await vi.advanceTimersByTimeAsync(500);
+    expect(link.fw.state().queued).toBeGreaterThan(20); // the board holds ~0.5 s of setpoints
+    const t0 = Date.now();
+    ac.abort();
+    await vi.advanceTimersByTimeAsync(1);
+    expect(settledAt).toBe(-1); // not before the board has confirmed
+    await vi.advanceTimersByTimeAsync(200);
+    const r = await run;
+    expect(r).toMatchObject({ completed: false, reason: 'cancelled' });
+    expect(settledAt - t0).toBeLessThan(100);
+    const w = link.written();
+    expect(w.split('\x18')).toHaveLength(2); // one cancel byte
+    expect(w).toContain('\n\x18');
+    expect(w).not.toContain('^'); // never the e-stop
+    // Nothing after the cancel byte but polls: no setpoint was written after it.
+    expect(w.slice(w.indexOf('\x18') + 1).replace(/[?\n]/g, '')).toBe('');
+    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0, cancels: 1 });
+    const at = link.fw.state().c;
+    const n = link.fw.stats.setpoints.length;
+    await vi.advanceTimersByTimeAsync(500);
+    expect(link.fw.state().c).toEqual(at); // it stays where it was cancelled
+    expect(link.fw.stats.setpoints.length).toBe(n); // the lines in its buffer were refused (error:30)
+    expect(n).toBeLessThan(300);
+    expect(c.status().state).toBe('idle');
+    const m = c.moveTo([90 * D, -90 * D, 90 * D]);
+    await vi.advanceTimersByTimeAsync(2000);
+    await m;
+    expect(link.fw.state().c).toEqual([9000, -9000, 9000]);
+    link.stop();
+  });
+
+  it('abort from a feed hold (the page’s Pause, then Abort) cancels it too: Idle, not Hold', async () => {
+    const { link, c } = await opened();
+    const ac = new AbortController();
+    const run = c.run(sweep(300), { signal: ac.signal });
+    await vi.advanceTimersByTimeAsync(400);
+    c.hold();
+    await vi.advanceTimersByTimeAsync(300);
+    expect(link.fw.state().state).toBe('Hold');
+    ac.abort();
+    await vi.advanceTimersByTimeAsync(300);
+    expect(await run).toMatchObject({ completed: false, reason: 'cancelled' });
+    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0, cancels: 1 });
+    link.stop();
+  });
+
+  it('an abort before any setpoint was written, a run that finished, and an e-stop send no cancel byte', async () => {
+    const { link, c } = await opened();
+    const ac = new AbortController();
+    ac.abort();
+    const early = c.run(sweep(50), { signal: ac.signal });
+    await vi.advanceTimersByTimeAsync(100);
+    expect(await early).toMatchObject({ completed: false });
+    const done = c.run(sweep(20));
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(await done).toMatchObject({ completed: true });
+    const ac2 = new AbortController();
+    const run = c.run(sweep(300), { signal: ac2.signal });
+    await vi.advanceTimersByTimeAsync(500);
+    c.stop(); // the page's E-STOP: '^', latched; the run's own signal may abort after it
+    ac2.abort();
+    await vi.advanceTimersByTimeAsync(300);
+    expect(await run).toMatchObject({ completed: false, reason: 'stopped (e-stop)' });
+    expect(link.written()).not.toContain('\x18');
+    expect(link.fw.state().state).toBe('Stop');
+    link.stop();
+  });
+
+  it('a cancel byte lost on the wire is sent again when a later report still shows the board running', async () => {
+    let drop = true;
+    const { link, c } = await opened({
+      toBoard: (b) => {
+        if (drop && b.includes(0x18)) {
+          drop = false;
+          return b.filter((x) => x !== 0x18);
+        }
+        return b;
+      },
+    });
+    const ac = new AbortController();
+    const run = c.run(sweep(300), { signal: ac.signal });
+    await vi.advanceTimersByTimeAsync(500);
+    ac.abort();
+    await vi.advanceTimersByTimeAsync(600);
+    expect(await run).toMatchObject({ completed: false, reason: 'cancelled' });
+    expect(link.written().split('\x18').length - 1).toBeGreaterThanOrEqual(2);
+    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0, cancels: 1 });
+    link.stop();
+  });
+
+  it('a board that never confirms the cancel: the run still ends, within cancelWaitMs, saying so', async () => {
+    const { link, c } = await opened({ toBoard: (b) => b.filter((x) => x !== 0x18) });
+    const ac = new AbortController();
+    let settledAt = -1;
+    // 100 ms setpoints: the board's queue holds 3.2 s, so without the cancel it keeps running.
+    const run = c.run(sweep(300, 0.1), { signal: ac.signal }).then((r) => ((settledAt = Date.now()), r));
+    await vi.advanceTimersByTimeAsync(500);
+    const t0 = Date.now();
+    ac.abort();
+    await vi.advanceTimersByTimeAsync(1200);
+    const r = await run;
+    expect(settledAt - t0).toBeGreaterThanOrEqual(1000);
+    expect(settledAt - t0).toBeLessThan(1100);
+    expect(r.reason).toMatch(/^cancelled, but the board did not report itself idle within 1\.0 s/);
+    link.stop();
+  });
+
+  it('lines of a cancelled run that come back for a resend (damaged on the wire) are never written again; numbering carries on', async () => {
+    const ac = new AbortController();
+    let damagedBody = '';
+    const { link, c } = await opened({
+      toBoard: (b) => {
+        const t = String.fromCharCode(...b);
+        const m = /^N(\d+) (S [^*]*)\*/.exec(t);
+        if (!damagedBody && m && Number(m[1]) >= 12) {
+          damagedBody = m[2]!;
+          ac.abort(); // the user aborts while this line is on its way, damaged
+          const d = b.slice();
+          const k = t.indexOf('S') + 2;
+          d[k] = d[k]! ^ 0x01; // one digit changed: error:1, then error:3 for the ones after
+          return d;
+        }
+        return b;
+      },
+    });
+    const run = c.run(sweep(300), { signal: ac.signal });
+    await vi.advanceTimersByTimeAsync(600);
+    expect(await run).toMatchObject({ completed: false, reason: 'cancelled' });
+    expect(damagedBody).not.toBe('');
+    const lines = link.writtenLines();
+    expect(lines.filter((l) => l.includes(damagedBody))).toHaveLength(1); // not resent
+    expect(link.fw.stats.received.some((l) => /^error/.test(l))).toBe(false);
+    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0 });
+    expect(c.session!.stats.resent).toBe(0);
+    const m = c.moveTo([90 * D, -90 * D, 90 * D]); // numbered where the board expects: ok, not error:3
+    await vi.advanceTimersByTimeAsync(2000);
+    await m;
+    expect(link.fw.state().c).toEqual([9000, -9000, 9000]);
+    link.stop();
+  });
+
   it('unplugging mid-stream ends the run and says so', async () => {
     const { link, c } = await opened();
     const run = c.run(sweep(200));

@@ -28,7 +28,16 @@
 import type { ByteTransport } from './transport';
 import { asciiBytes } from './transport';
 import { LineSplitter } from './lines';
-import { frameLine, parseBanner, parseReply, type Banner, type Reply, type StatusReport } from '../protocol';
+import {
+  frameLine,
+  parseBanner,
+  parseReply,
+  REALTIME,
+  type Banner,
+  type RealtimeByte,
+  type Reply,
+  type StatusReport,
+} from '../protocol';
 
 export interface SessionClock {
   now(): number;
@@ -126,6 +135,11 @@ interface Entry {
   sent: boolean;
   /** Who sent it (the streamer), so its unsent lines can be cancelled and others kept. */
   owner: object | undefined;
+  /**
+   * Cancelled after it was written (cancelUnsent): it ran or is answered as it stands, but is
+   * never written again; if it comes back for a resend it rejects with LinkError('cancelled').
+   */
+  cancelled?: string;
   resolve(r: LineReply): void;
   reject(e: Error): void;
 }
@@ -290,10 +304,14 @@ export class ProtocolSession {
    * Drops lines waiting to be written (of `owner` only, when given); they reject with
    * LinkError('cancelled'). Returns how many. The lines kept are renumbered so the sequence has
    * no gap: everything waiting was either never written or rejected unexecuted (a transmission
-   * error), so a new number is safe. Lines already written, or waiting in the resend list while
-   * earlier ones are still unanswered, are not dropped: at most a window of them still runs.
+   * error), so a new number is safe. Lines already written (unanswered, or in the resend list
+   * while earlier ones are still unanswered) cannot be taken back: they are marked so that they
+   * are never written again (a transmission error then rejects them instead of resending them,
+   * and the lines after them are renumbered), so at most the window already on the wire runs.
    */
   cancelUnsent(reason = 'cancelled', owner?: object): number {
+    for (const e of [...this.inflight, ...this.retry])
+      if (owner === undefined || e.owner === owner) e.cancelled ??= reason;
     if (!this.waiting.length) return 0;
     const start = this.waiting[0]!.n;
     const dropped = this.waiting.filter((e) => owner === undefined || e.owner === owner);
@@ -310,10 +328,14 @@ export class ProtocolSession {
     return dropped.length;
   }
 
-  /** A real-time byte: `?` status, `!` hold, `~` resume, `^` stop (sent as `\n^`). */
-  realtime(cmd: '?' | '!' | '~' | '^'): void {
+  /**
+   * A real-time byte: `?` status, `!` hold, `~` resume, `^` stop, cancel (0x18). The stop and the
+   * cancel go after an LF (`\n^`, `\n\x18`): real-time bytes count only at a line start, and the
+   * LF ends a partial line left by a line end lost to noise (an empty line is ignored).
+   */
+  realtime(cmd: RealtimeByte): void {
     if (this.phase === 'closed' || this.phase === 'new') return;
-    this.writeRaw(cmd === '^' ? '\n^' : cmd);
+    this.writeRaw(cmd === REALTIME.stop || cmd === REALTIME.cancel ? '\n' + cmd : cmd);
   }
 
   /** Asks for a status report now (unless one is outstanding). */
@@ -564,8 +586,26 @@ export class ProtocolSession {
   private afterReply(): void {
     if (this.resending && this.inflight.length === 0) {
       this.retry.sort((a, b) => a.n - b.n);
-      this.waiting.unshift(...this.retry.splice(0));
-      this.resending = false;
+      const dead = this.retry.filter((e) => e.cancelled !== undefined);
+      if (dead.length) {
+        // Cancelled lines are not written again. None of these lines was executed (each was
+        // rejected with a transmission error, or never written), so the rest are renumbered
+        // from the line the firmware expects, the first of the resend list.
+        const start = this.retry[0]!.n;
+        this.waiting = [...this.retry.filter((e) => e.cancelled === undefined), ...this.waiting];
+        this.waiting.forEach((e, i) => {
+          e.n = start + i;
+          e.framed = frameLine(e.n, e.body);
+          e.bytes = e.framed.length + 1;
+        });
+        this.nextN = start + this.waiting.length;
+        this.retry = [];
+        this.resending = false;
+        for (const e of dead) e.reject(new LinkError('cancelled', e.cancelled!));
+      } else {
+        this.waiting.unshift(...this.retry.splice(0));
+        this.resending = false;
+      }
     }
     this.pump();
   }

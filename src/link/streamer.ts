@@ -22,13 +22,22 @@
  * stops a half-alive one) and no line after it, and the link reports itself closed, so the page
  * shows it disconnected with that message.
  *
+ * The user's abort (`options.signal`) of a run that has setpoints on the board drops the lines not
+ * yet sent and then sends the cancel byte (0x18, docs/protocol.md 4): the firmware drops its queue
+ * and the lines still in its receive buffer (answered `error:30`), and holds where the arm is,
+ * without latching. The run resolves once every line it wrote is answered and a status report
+ * after the cancel shows the board Idle with its queue empty (the firmware answers the cancel with
+ * one), or after `cancelWaitMs`, saying the board did not confirm. The cancel is sent again if a
+ * report after it still shows the board running (a cancel byte lost to noise). An e-stop, a close
+ * or a reset (`stop`) never sends it: the e-stop is `^`, and it latches.
+ *
  * Everything is validated before the first byte is sent: a plan with a bad period or a setpoint
  * outside the board's limits sends nothing.
  */
 import type { MotionPlan, RunOptions, RunResult } from '../connection/types';
 import type { LineReply, ProtocolSession } from './session';
 import { LinkError } from './session';
-import { commandBody, period, setpoint, type StatusReport } from '../protocol';
+import { commandBody, period, REALTIME, setpoint, type StatusReport } from '../protocol';
 import { checkWireJoints, jointsToWire, type WireLimit } from './units';
 
 export interface StreamContext {
@@ -46,6 +55,13 @@ export interface StreamContext {
   readonly drainSlackMs?: number;
   /** No byte from the board for this long ends the run (default: the session's `silenceMs`). */
   readonly silenceMs?: number;
+  /**
+   * After the cancel byte, wait at most this long (session clock) for the board to report itself
+   * Idle with an empty queue (default 1000 ms). The firmware acts on the byte within about a
+   * millisecond and answers it with a status report; the lines it still holds are answered within
+   * a few ms each. A second is five status polls, room for a cancel or report lost to noise.
+   */
+  readonly cancelWaitMs?: number;
   readonly now?: () => number;
 }
 
@@ -100,6 +116,9 @@ export async function streamPlan(
   /** Tags this stream's lines in the session, so cancelling drops only them. */
   const owner = {};
   let acked = 0;
+  let sent = 0;
+  /** Setpoint lines handed to the session and not yet answered (or failed). */
+  let unsettled = 0;
   let queueFree = ctx.queueSize;
   let ended: string | null = null;
   let wake: (() => void) | null = null;
@@ -114,7 +133,11 @@ export async function streamPlan(
   };
   const abortReason = (s: AbortSignal) => (typeof s.reason === 'string' ? s.reason : 'cancelled');
   const onStop = () => end(abortReason(ctx.stop));
-  const onUser = () => end('cancelled');
+  let userAborted = false;
+  const onUser = () => {
+    if (ended === null) userAborted = true;
+    end('cancelled');
+  };
   ctx.stop.addEventListener('abort', onStop);
   options.signal?.addEventListener('abort', onUser);
   if (ctx.stop.aborted) onStop();
@@ -138,6 +161,43 @@ export async function streamPlan(
     } else end(e instanceof Error ? e.message : String(e));
   };
   const waitChange = () => new Promise<void>((r) => (wake = r));
+
+  /**
+   * Sends the cancel byte and waits until the board confirms (see the header). Returns null when
+   * it did (or the run was taken over: stop, close, reset, a latched stop or alarm), else what
+   * went wrong.
+   */
+  const cancelOnBoard = async (): Promise<string | null> => {
+    const limit = ctx.cancelWaitMs ?? 1000;
+    const t0 = session.clock.now();
+    let lastCancel = t0;
+    seen.status = null;
+    session.realtime(REALTIME.cancel);
+    const timer = session.clock.setTimeout(poke, limit);
+    try {
+      for (;;) {
+        if (ctx.stop.aborted || !session.isOpen) return null;
+        const s = latest();
+        if (s && (s.state === 'Stop' || s.state === 'Alarm')) return null;
+        if (unsettled === 0 && s && s.state === 'Idle' && s.q >= ctx.queueSize) return null;
+        const t = session.clock.now();
+        if (t - t0 >= limit)
+          return (
+            `the board did not report itself idle within ${(limit / 1000).toFixed(1)} s of the cancel byte; ` +
+            'if the arm still moves, press E-STOP'
+          );
+        if (s && s.state !== 'Idle' && t - lastCancel >= 200) {
+          // A report taken after the cancel and still running: the byte was lost. Again.
+          seen.status = null;
+          lastCancel = t;
+          session.realtime(REALTIME.cancel);
+        }
+        await waitChange();
+      }
+    } finally {
+      session.clock.clearTimeout(timer);
+    }
+  };
 
   // The silence watch (see the header). Time counts from the last byte or the run's start,
   // whichever is later. Past half the limit each check also asks for a status report itself
@@ -177,7 +237,6 @@ export async function streamPlan(
       return null;
     });
     if (p && !p.ok) end(`the board refused the stream period: ${errText(p)}`);
-    let sent = 0;
     const onReply = (i: number) => (r: LineReply) => {
       if (r.ok) {
         acked++;
@@ -189,9 +248,16 @@ export async function streamPlan(
     while (ended === null && acked < total) {
       while (ended === null && sent < total && sent - acked < window) {
         const i = sent++;
-        session.send(lines[i]!, owner).then(onReply(i), (e: unknown) => {
-          failed(e);
-        });
+        unsettled++;
+        session
+          .send(lines[i]!, owner)
+          .then(onReply(i), (e: unknown) => {
+            failed(e);
+          })
+          .finally(() => {
+            unsettled--;
+            poke();
+          });
       }
       if (ended === null && acked < total) await waitChange();
     }
@@ -220,6 +286,14 @@ export async function streamPlan(
           queueFree = st.q;
           progress();
         }
+      }
+    }
+    // The user's abort: what is already on the board is cancelled there too (see the header).
+    if (userAborted && !ctx.stop.aborted && session.isOpen) {
+      const dropped = session.cancelUnsent('cancelled', owner);
+      if (sent - dropped > 0) {
+        const unconfirmed = await cancelOnBoard();
+        if (unconfirmed) ended = `cancelled, but ${unconfirmed}`;
       }
     }
   } finally {

@@ -19,12 +19,16 @@ export const WATCHDOG_MS = 1000;
 /** Largest line number. */
 export const LINE_NUMBER_MAX = 999_999_999;
 
-/** Single-byte real-time commands (section 4): send them between whole lines. */
+/**
+ * Single-byte real-time commands (section 4): send them between whole lines. `cancel` is ASCII CAN
+ * (0x18): drops the queue and brings the arm to rest without latching (unlike `stop`).
+ */
 export const REALTIME = {
   status: '?',
   hold: '!',
   resume: '~',
   stop: '^',
+  cancel: '\x18',
 } as const;
 export type RealtimeByte = (typeof REALTIME)[keyof typeof REALTIME];
 
@@ -47,6 +51,7 @@ export const ERROR = {
   busy: 27,
   servosOff: 28,
   eeprom: 29,
+  cancelled: 30,
 } as const;
 
 /** Transmission errors (1..9) mean "resend from N"; command errors (20 and up) are final. */

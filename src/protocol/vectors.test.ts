@@ -13,6 +13,7 @@ import {
   parseLine,
   parseReply,
   pulseTicks,
+  REALTIME,
   type ParsedLine,
   type Reply,
   type ServoCalibration,
@@ -117,6 +118,18 @@ describe('shared protocol vectors', () => {
       }
     }
     expect(parsed).toBeGreaterThan(20);
+  });
+
+  it('real-time bytes: every rt record is one of REALTIME, and each of REALTIME is exercised', () => {
+    // A printable byte as itself, a control byte as 0xHH (the cancel byte, 0x18).
+    const bytes = of('rt').map((v) => {
+      const f = v.fields[0]!;
+      return /^0x[0-9a-f]{2}$/i.test(f) ? String.fromCharCode(parseInt(f.slice(2), 16)) : f;
+    });
+    const known: string[] = Object.values(REALTIME);
+    for (const b of bytes) expect(known).toContain(b);
+    for (const k of known) expect(bytes).toContain(k);
+    expect(REALTIME.cancel).toBe('\x18');
   });
 
   it.each(of('pulse').map((v) => [v.line, v.fields[0]!, Number(v.fields[1]), Number(v.fields[2])] as const))(

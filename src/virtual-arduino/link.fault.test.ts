@@ -10,6 +10,7 @@ import { buildFirmware } from './firmware-image';
 import { angleOf, figures, linePlan, opened as openLink } from './fault-helpers';
 import { DEFAULT_CAL, expectedUs } from './firmware-session';
 import { frameLine } from '../protocol';
+import type { Harness } from './fault-harness';
 
 const D = Math.PI / 180;
 let hex = '';
@@ -188,6 +189,75 @@ describe('fault injection against the real firmware (avr8js)', { timeout: 120_00
       r.stats,
       0,
       `first held pulse ${holdMs.toFixed(1)} ms after the stop was written`,
+    );
+  });
+
+  it('user abort mid-stream: the cancel byte (0x18) freezes the servo pulses within two frames, the board is Idle (not Stop), the next move needs no $X', async () => {
+    let cancelAt = -1;
+    let cancels = 0;
+    const h: Harness = await opened(1, {
+      toBoard: (b) => {
+        if (b.includes(0x18)) {
+          cancels++;
+          if (cancelAt < 0) cancelAt = h.board.rig.vm.cycles;
+        }
+        return b;
+      },
+    });
+    const ac = new AbortController();
+    const run = h.link.run(linePlan(150), { signal: ac.signal });
+    await h.run(800);
+    h.clearPulses();
+    await h.run(200);
+    const abortAt = h.board.rig.vm.cycles;
+    ac.abort();
+    const r = await h.settle(run, 1500);
+    const settledMs = ((h.board.rig.vm.cycles - abortAt) / 16e6) * 1000;
+    await h.run(800);
+    expect(r).toMatchObject({ completed: false, reason: 'cancelled' });
+    expect(cancelAt).toBeGreaterThanOrEqual(abortAt);
+    expect(cancels).toBe(1);
+    const frame = 0.02 * 16e6;
+    let frozenMs = 0;
+    const held: number[] = [];
+    for (let j = 0; j < 3; j++) {
+      const p = h.pulses(j);
+      // It was moving when the user aborted...
+      const before = p.filter((q) => q.riseCycle < cancelAt).map((q) => q.widthUs);
+      expect(Math.max(...before) - Math.min(...before)).toBeGreaterThan(2);
+      // ...and every pulse that began more than two frames after the cancel byte was written is the
+      // same (the board's queue held 0.64 s more of the line, and its receive buffer more lines).
+      const after = p.filter((q) => q.riseCycle > cancelAt + 2 * frame);
+      expect(after.length).toBeGreaterThan(30);
+      const ws = after.map((q) => q.widthUs);
+      expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(0.5);
+      const last = ws.at(-1)!;
+      const first = p.find(
+        (q, i) => q.riseCycle > cancelAt && p.slice(i).every((x) => Math.abs(x.widthUs - last) <= 0.5),
+      );
+      frozenMs = Math.max(frozenMs, ((first!.riseCycle - cancelAt) / 16e6) * 1000);
+      held.push(angleOf(j, last));
+    }
+    expect(frozenMs).toBeLessThanOrEqual(40 + 0.5);
+    // Held partway along the line (90,-90,90) -> (130,-50,60) deg, short of its end.
+    expect(held[0]).toBeGreaterThan(9500);
+    expect(held[0]).toBeLessThan(12500);
+    expect(h.link.status().state).toBe('idle');
+    expect(h.link.lastReport).toMatchObject({ state: 'Idle', q: 32, alarm: 0 });
+    // Not latched: a move right away, no $X.
+    const m = h.link.moveTo([100 * D, -80 * D, 80 * D]);
+    await h.settle(m, 1000);
+    await h.run(1500);
+    const want = [10000, -8000, 8000];
+    for (let j = 0; j < 3; j++) {
+      const a = angleOf(j, h.pulses(j).at(-1)!.widthUs);
+      expect(Math.abs(a - want[j]!)).toBeLessThanOrEqual(10);
+    }
+    figures(
+      'user abort (cancel byte) mid-stream',
+      r.stats,
+      0,
+      `pulses frozen ${frozenMs.toFixed(1)} ms after the cancel byte was written; run resolved ${settledMs.toFixed(1)} ms after the abort; held at (${held.join(', ')})`,
     );
   });
 
