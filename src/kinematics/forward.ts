@@ -14,6 +14,21 @@ import { wrapNear } from '../math/angle';
 const sc = new Float64Array(6);
 
 /**
+ * Writes sin and cos of theta1, theta1 + theta2 and theta1 + theta2 + theta3 to sc[0..5] and
+ * returns theta1 + theta2 + theta3. One sincos call site in a loop rather than three calls: V8
+ * then inlines sincos once, which leaves its inlining budget for the rest of the caller (with
+ * three copies the third was not inlined).
+ */
+function chainSincos(q: JointVector): number {
+  let t = 0;
+  for (let j = 0; j < 3; j++) {
+    t = j === 0 ? q[0] : t + q[j]!;
+    sincos(t, sc, 2 * j);
+  }
+  return t;
+}
+
+/**
  * The pen pose for joint angles q (eq 8, equivalently eqs 10-12):
  * ```
  * x   = a1 c1 + a2 c12 + a3 c123
@@ -26,12 +41,7 @@ const sc = new Float64Array(6);
 export function forward(arm: ArmModel, q: JointVector): Pose {
   const p = armParams(arm);
   checkJoints(q);
-  const t1 = q[0],
-    t12 = t1 + q[1],
-    t123 = t12 + q[2];
-  sincos(t1, sc, 0);
-  sincos(t12, sc, 2);
-  sincos(t123, sc, 4);
+  const t123 = chainSincos(q);
   return {
     x: p[0]! * sc[1]! + p[1]! * sc[3]! + p[2]! * sc[5]!,
     y: p[0]! * sc[0]! + p[1]! * sc[2]! + p[2]! * sc[4]!,
@@ -46,12 +56,7 @@ export function forward(arm: ArmModel, q: JointVector): Pose {
 export function forwardInto<T extends Float64Array | number[]>(arm: ArmModel, q: JointVector, out: T): T {
   const p = armParams(arm);
   checkJoints(q);
-  const t1 = q[0],
-    t12 = t1 + q[1],
-    t123 = t12 + q[2];
-  sincos(t1, sc, 0);
-  sincos(t12, sc, 2);
-  sincos(t123, sc, 4);
+  const t123 = chainSincos(q);
   out[0] = p[0]! * sc[1]! + p[1]! * sc[3]! + p[2]! * sc[5]!;
   out[1] = p[0]! * sc[0]! + p[1]! * sc[2]! + p[2]! * sc[4]!;
   out[2] = wrapNear(t123);
@@ -88,12 +93,7 @@ export function forwardFrames(arm: ArmModel, q: JointVector): Mat4[] {
   ensureArm(arm);
   checkJoints(q);
   const [a1, a2, a3] = arm.links;
-  const t1 = q[0],
-    t12 = t1 + q[1],
-    t123 = t12 + q[2];
-  sincos(t1, sc, 0);
-  sincos(t12, sc, 2);
-  sincos(t123, sc, 4);
+  chainSincos(q);
   const s1 = sc[0]!,
     c1 = sc[1]!,
     s12 = sc[2]!,
