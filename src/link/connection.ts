@@ -152,7 +152,7 @@ export class SerialLinkConnection implements Connection {
           );
           this.localState = null;
           this.emit();
-          void this.fetchLimits();
+          void this.fetchLimits().catch(() => undefined);
         },
         closed: (reason) => {
           this.runStop?.abort(`the link closed: ${reason}`);
@@ -195,10 +195,15 @@ export class SerialLinkConnection implements Connection {
     this.emit();
   }
 
+  /** Asks for `$L`; keeps the defaults if it fails, unless the session ended (then rejects). */
   private async fetchLimits(): Promise<void> {
     const s = this.session_;
     if (!s) return;
-    const r = await s.send(commandBody(getLimits())).catch(() => null);
+    const r = await s.send(commandBody(getLimits())).catch((e: unknown) => {
+      // The board went silent (or the link closed) while opening: opening fails with why.
+      if (!s.isOpen) throw e;
+      return null;
+    });
     if (!r?.ok) return;
     for (const d of r.data) {
       const m = /^\[LIM:(\d) (-?\d+) (-?\d+) (\d+)\]$/.exec(d);

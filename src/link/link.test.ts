@@ -3,7 +3,7 @@ import type { MotionPlan } from '../connection/types';
 import { fakeLink, type FakeLink, type FakeLinkOptions } from './fake-link';
 import { createFakeFirmware } from './fake-firmware';
 import { SerialLinkConnection } from './connection';
-import { ProtocolSession, type SessionClock, type SessionOptions } from './session';
+import { LinkError, ProtocolSession, type SessionClock, type SessionOptions } from './session';
 import { streamPlan } from './streamer';
 import { TransportEvents, asciiBytes } from './transport';
 import { LineSplitter } from './lines';
@@ -720,12 +720,8 @@ describe('a board that stops answering (the port stays open)', () => {
     expect(settled).toBe(true);
     expect(await run).toMatchObject({ completed: true, reason: null });
     expect(c.status().state).toBe('idle');
-    // The watch runs only during a move: a board silent while idle is left alone.
     expect(s.isOpen).toBe(true);
-    link.stop(); // the fake board stops running: no byte comes any more
-    await vi.advanceTimersByTimeAsync(5000);
-    expect(s.isOpen).toBe(true);
-    expect(c.status().state).toBe('idle');
+    link.stop();
   });
 
   it('abandon() with a stuck adapter (a write that never finishes): the session ends at once and the port is closed anyway', async () => {
@@ -769,8 +765,8 @@ describe('a board that stops answering (the port stays open)', () => {
   });
 
   it('the silence watch does not blame the board for time this page itself was stalled (a check far later than asked)', async () => {
-    // The streamer against a stub session on a hand-driven clock: every line is acknowledged at
-    // once, no status report ever comes, so the run sits in its drain wait.
+    // A run on a real session whose transport acknowledges every line at once, on a hand-driven
+    // clock; no status report ever comes (and no polling), so the run sits in its drain wait.
     let t = 0;
     const timers = new Map<number, { at: number; fn: () => void }>();
     let id = 0;
@@ -786,23 +782,29 @@ describe('a board that stops answering (the port stays open)', () => {
         for (const [k, x] of [...timers]) if (x.at <= t && timers.delete(k)) x.fn();
       }
     };
-    let lastByteAt = 0;
+    const events = new TransportEvents();
+    const line = (b: string) => asciiBytes(`${b}*${hex4(crc16(b))}\n`);
     const abandoned: string[] = [];
-    const probes: number[] = [];
-    let n = 0;
-    const session = {
-      clock: manual,
-      silenceMs: 3000,
-      get lastByteAt() {
-        return lastByteAt;
+    const session = new ProtocolSession(
+      {
+        write: async (b) => {
+          const w = String.fromCharCode(...b);
+          const m = /^N(\d+) /.exec(w);
+          if (m) queueMicrotask(() => events.emitData(line(`ok N${m[1]} Q31 R128`)));
+        },
+        onData: (l) => events.onData(l),
+        onClose: (l) => events.onClose(l),
+        close: async () => undefined,
       },
-      stats: { linesSent: 0, rejected: 0, resent: 0, corrupt: 0 },
-      send: (body: string) =>
-        Promise.resolve({ ok: true, line: body, reply: { kind: 'ok', n: n++, q: 31, r: 128 }, data: [] }),
-      cancelUnsent: () => 0,
-      probe: () => void probes.push(t),
-      abandon: (reason: string) => void abandoned.push(reason),
-    } as unknown as ProtocolSession;
+      { closed: (r) => abandoned.push(r) },
+      { clock: manual, pollMs: 0 },
+    );
+    const started = session.start();
+    events.emitData(line('Arm3R 0.1.0 proto:1 caps:rx=128,queue=32'));
+    await started;
+    const probes: number[] = [];
+    const probe = session.probe.bind(session);
+    session.probe = () => (probes.push(t), probe());
     const stop = new AbortController();
     let result: string | null | undefined;
     void streamPlan(
@@ -817,11 +819,12 @@ describe('a board that stops answering (the port stays open)', () => {
       sweep(5),
     ).then((r) => (result = r.reason));
     await vi.advanceTimersByTimeAsync(1); // the acknowledgements (microtasks)
+    expect(session.queuedLines).toBe(0);
     advance(1000); // the board answered until here...
-    lastByteAt = 1000;
+    events.emitData(asciiBytes('garbled\n'));
     advance(1500);
     advance(6500, true); // ...then the page froze for 5 s: no timer ran
-    lastByteAt = 6500; // and the board's bytes, waiting all along, are delivered
+    events.emitData(asciiBytes('garbled\n')); // and the board's bytes, waiting all along, are delivered
     advance(8000);
     await vi.advanceTimersByTimeAsync(1);
     expect(abandoned).toEqual([]);
@@ -830,9 +833,153 @@ describe('a board that stops answering (the port stays open)', () => {
     advance(8000 + 4000);
     await vi.advanceTimersByTimeAsync(1);
     expect(abandoned).toHaveLength(1);
-    expect(result).toMatch(/^the board stopped answering: nothing was received from it for 3\.0 s/);
+    expect(result).toMatch(
+      /^the board stopped answering: nothing was received from it for 3\.0 s during the move/,
+    );
     expect(probes.length).toBeGreaterThanOrEqual(5);
     expect(probes[0]! - 6500).toBeGreaterThanOrEqual(1500);
+  });
+});
+
+describe('a command waiting for its reply when the board stops answering (no run, the port stays open)', () => {
+  beforeEach(() => {
+    vi.useFakeTimers({ now: 5_000_000 });
+  });
+
+  /** A connection whose board hears the host but from `mute()` on sends not one byte back. */
+  async function muteable() {
+    let silent = false;
+    const { link, c } = await opened({ toHost: (l) => (silent ? new Uint8Array(0) : l) });
+    await vi.advanceTimersByTimeAsync(500);
+    const at = { written: -1 };
+    c.subscribe((s) => {
+      if (s.state === 'disconnected' && at.written < 0) at.written = link.written().length;
+    });
+    return { link, c, at, mute: () => (silent = true) };
+  }
+
+  const home = [90 * D, -90 * D, 90 * D] as const;
+  it.each([
+    ['moveTo', 'M 9000 -9000 9000 6000', (c: SerialLinkConnection) => c.moveTo(home)],
+    ['setPen', 'D', (c: SerialLinkConnection) => c.setPen('down')],
+    ['clearFault', '$X', (c: SerialLinkConnection) => c.clearFault()],
+    ['a console line', '$L', (c: SerialLinkConnection) => c.raw('$L')],
+  ] as const)(
+    '%s is rejected at the silence limit, naming the line and what to do; the stop is written and nothing after it',
+    async (_name, body, command) => {
+      const { link, c, at, mute } = await muteable();
+      mute();
+      const t0 = Date.now();
+      let failedAt = -1;
+      const p = command(c).then(
+        () => 'resolved',
+        (e: Error) => ((failedAt = Date.now()), e),
+      );
+      await vi.advanceTimersByTimeAsync(2500);
+      expect(failedAt).toBe(-1); // a board can be silent a while (a lost poll)
+      expect(c.status().state).not.toBe('disconnected');
+      await vi.advanceTimersByTimeAsync(1000);
+      const e = await p;
+      expect(e).toBeInstanceOf(LinkError);
+      expect((e as LinkError).kind).toBe('timeout');
+      expect((e as LinkError).message).toMatch(
+        /^the board stopped answering: nothing was received from it for 3\.\d s /,
+      );
+      expect((e as LinkError).message.replace(/3\.\d s/, '3.x s')).toBe(
+        `the board stopped answering: nothing was received from it for 3.x s while waiting for the reply to \`${body}\`; ` +
+          'check the USB cable and the board’s power, then connect again (that resets the board)',
+      );
+      expect(failedAt - t0).toBeGreaterThanOrEqual(2700); // the last byte came up to a poll before
+      expect(failedAt - t0).toBeLessThanOrEqual(3000 + 260);
+      const st = c.status();
+      expect(st.state).toBe('disconnected');
+      expect(st.message).toMatch(
+        new RegExp(
+          `^Disconnected: the board stopped answering: nothing was received from it for 3\\.\\d s while waiting for the reply to \`${body.replace(/\$/g, '\\$')}\`\\. A stop was sent`,
+        ),
+      );
+      expect(link.fw.stats.received.some((l) => l.includes(` ${body}*`))).toBe(true); // the board got it
+      await vi.advanceTimersByTimeAsync(3000);
+      expect(at.written).toBeGreaterThan(0);
+      expect(link.written().slice(at.written)).toBe('\n^');
+      expect(link.fw.state().state).toBe('Stop');
+      link.stop();
+    },
+  );
+
+  it('every command pending at the time fails, each naming its own line', async () => {
+    const { link, c, mute } = await muteable();
+    mute();
+    const a = c.moveTo(home).catch((e: Error) => e.message);
+    const b = c.raw('$I').catch((e: Error) => e.message);
+    await vi.advanceTimersByTimeAsync(3500);
+    expect(await a).toMatch(/while waiting for the reply to `M 9000 -9000 9000 6000`; check the USB cable/);
+    expect(await b).toMatch(/while waiting for the reply to `\$I`; check the USB cable/);
+    link.stop();
+  });
+
+  it('a slow but talking board is not failed: a line waiting 8 s behind a full queue (1 s setpoints) gets its ok', async () => {
+    const { link, c } = await opened();
+    const s = c.session!;
+    const period = s.send('$P 1000');
+    await vi.advanceTimersByTimeAsync(50);
+    expect((await period).ok).toBe(true);
+    const t0 = Date.now();
+    const answered: number[] = [];
+    const lines = Array.from({ length: 40 }, (_, i) =>
+      s.send(`S ${9000 + i * 10} -9000 9000 0`).then((r) => {
+        answered[i] = Date.now() - t0;
+        return r;
+      }),
+    );
+    await vi.advanceTimersByTimeAsync(9000);
+    const last = await lines[39]!;
+    expect(last.ok).toBe(true);
+    expect(answered[39]).toBeGreaterThan(2 * s.silenceMs); // unanswered far longer than the limit
+    expect(s.isOpen).toBe(true);
+    expect(c.status().state).not.toBe('disconnected');
+    expect(link.written()).not.toContain('^');
+    c.stop();
+    await c.close();
+    link.stop();
+  });
+
+  it('a board silent while idle (its status polls unanswered) is given up at the limit too, saying so', async () => {
+    const { link, c, at, mute } = await muteable();
+    expect(c.status().state).toBe('idle');
+    mute();
+    const t0 = Date.now();
+    let at2 = -1;
+    c.subscribe((st) => {
+      if (st.state === 'disconnected' && at2 < 0) at2 = Date.now();
+    });
+    await vi.advanceTimersByTimeAsync(2500);
+    expect(c.status().state).toBe('idle');
+    await vi.advanceTimersByTimeAsync(1000);
+    expect(at2 - t0).toBeLessThanOrEqual(3000 + 260);
+    expect(c.status().state).toBe('disconnected');
+    expect(c.status().message).toMatch(
+      /^Disconnected: the board stopped answering: nothing was received from it for 3\.\d s while idle \(a live board answers every status poll\)\. A stop was sent and the link closed; check the USB cable/,
+    );
+    await vi.advanceTimersByTimeAsync(1000);
+    expect(link.written().slice(at.written)).toBe('\n^');
+    link.stop();
+  });
+
+  it('without polling (pollMs 0) an idle board may be silent; a command counts from when it was sent', async () => {
+    let silent = false;
+    const { link, c } = await opened({ toHost: (l) => (silent ? new Uint8Array(0) : l) }, { pollMs: 0 });
+    silent = true;
+    await vi.advanceTimersByTimeAsync(10_000);
+    expect(c.status().state).toBe('idle');
+    const t0 = Date.now();
+    let failedAt = -1;
+    const p = c.setPen('down').catch((e: Error) => ((failedAt = Date.now()), e.message));
+    await vi.advanceTimersByTimeAsync(3500);
+    expect(await p).toMatch(/^the board stopped answering: .* while waiting for the reply to `D`/);
+    expect(failedAt - t0).toBeGreaterThanOrEqual(3000);
+    expect(failedAt - t0).toBeLessThanOrEqual(3000 + 260);
+    link.stop();
   });
 });
 

@@ -19,8 +19,12 @@
  *   firmware's 1 s watchdog during a stream.
  * - **Silence**: the time of the last byte received (any byte, even of a line whose CRC fails) is
  *   kept (`lastByteAt`). A live board answers every poll, so bytes keep coming even on a noisy
- *   line; the streamer ends a run when none has come for `silenceMs`, and `abandon()` then sends
- *   the stop byte and drops the link.
+ *   line, however long a line waits for a queue slot. One silence watch (see `watchRun`) covers
+ *   everything that waits for the board: a run (the streamer), every unanswered command line
+ *   (`M`, `U`/`D`, `$X`, calibration, console lines) and, while polling, the idle link (the polls
+ *   are unanswered). When nothing has come for `silenceMs`, the run ends, every pending line
+ *   rejects with a LinkError('timeout') naming it, and the session is abandoned (`abandon()`:
+ *   the stop byte, nothing after it, the link closed with the reason).
  * - **Reset**: a banner in mid-session (or `error:3` expecting N0 after higher numbers) means the
  *   board reset: every queued and unanswered line fails with a LinkError('reset') and numbering
  *   restarts with `N0 $I`.
@@ -62,9 +66,10 @@ export interface SessionOptions {
   /** No reply for this long with lines unanswered = stalled (default 1500 ms). */
   readonly stallMs?: number;
   /**
-   * No byte at all from the board for this long while a move runs = the board stopped answering
-   * (firmware hung, USB-serial adapter stuck, TX wire off); the run is abandoned (streamer.ts).
-   * Default 3000 ms, 0 = never. Why 3 s: a live board answers each poll (`pollMs`, 200 ms) within
+   * No byte at all from the board for this long while a move runs, a command waits for its reply,
+   * or (when polling) the link is idle = the board stopped answering (firmware hung, USB-serial
+   * adapter stuck, TX wire off): the run ends, the commands fail, the session is abandoned (see
+   * `watchRun`). Default 3000 ms, 0 = never. Why 3 s: a live board answers each poll (`pollMs`, 200 ms) within
    * a few ms, even when noise garbles the reply, but a poll lost on its way (noise made its `?` an
    * ordinary character) is asked again only after 1000 ms (see poll): one lost poll leaves a gap
    * of about 1.2 s, two in a row about 2.2 s. Under 1% byte noise the fault tests' runs (seeds
@@ -174,6 +179,12 @@ export class ProtocolSession {
   private readonly unsubscribe: (() => void)[] = [];
   private closeReason: string | null = null;
   private lastByteAt_: number;
+  /** Runs covered by the silence watch (watchRun): each is told when the board went silent. */
+  private readonly runs = new Set<(reason: string) => void>();
+  private watchTimer: unknown = null;
+  /** The silence count starts here at the earliest (watch start, a page stall, new work). */
+  private quietFrom = 0;
+  private lastCheck = 0;
 
   constructor(
     private readonly transport: ByteTransport,
@@ -268,6 +279,7 @@ export class ProtocolSession {
     }
     this.adopt(banner);
     this.phase = 'ready';
+    this.startWatch();
     await this.send('$I');
     this.startPolling();
     return banner;
@@ -282,6 +294,7 @@ export class ProtocolSession {
     if (this.phase === 'closed')
       return Promise.reject(new LinkError('closed', this.closeReason ?? 'the link is closed'));
     if (/[\r\n]/.test(body)) return Promise.reject(new Error('a command line cannot contain a line end'));
+    this.beginWatched();
     return new Promise<LineReply>((resolve, reject) => {
       const n = this.nextN++;
       const framed = frameLine(n, body);
@@ -364,6 +377,21 @@ export class ProtocolSession {
     if (this.phase !== 'ready') return;
     this.statusOutstandingSince ??= this.clock.now();
     this.writeRaw('\n?');
+  }
+
+  /**
+   * Puts a run (the streamer, between its first line and its end) under the session's silence
+   * watch; returns the function that takes it off. When not one byte has come from the board for
+   * `silenceMs` while the run is on, `onSilent` is called with the reason (it ends the run), then
+   * the session is abandoned with that reason. The watch also covers unanswered command lines and
+   * the idle link on its own; a run needs this because it also waits with nothing unanswered
+   * (the queue draining) and its reason says "during the move".
+   */
+  watchRun(onSilent: (reason: string) => void): () => void {
+    this.beginWatched();
+    const f = (reason: string) => onSilent(reason);
+    this.runs.add(f);
+    return () => void this.runs.delete(f);
   }
 
   async close(): Promise<void> {
@@ -643,6 +671,77 @@ export class ProtocolSession {
     for (const e of all) e.reject(err);
   }
 
+  /** Is anything waiting for the board (so that its silence matters)? */
+  private watched(): boolean {
+    return (
+      this.opts.pollMs > 0 ||
+      this.runs.size > 0 ||
+      this.inflight.length + this.retry.length + this.waiting.length > 0
+    );
+  }
+
+  /** New work after nothing was watched (no polling): its silence counts from now, not before. */
+  private beginWatched(): void {
+    if (!this.watched()) this.quietFrom = Math.max(this.quietFrom, this.clock.now());
+  }
+
+  /**
+   * The silence watch, from `ready` to the end: every `tick` it compares the time since the last
+   * byte (or since `quietFrom`) with `silenceMs`. Past half the limit each check also asks for a
+   * status report itself (`\n?`), in case noise swallowed the polls: a live board then gets
+   * several more chances to answer, a dead one changes nothing. A check that runs far later than
+   * asked means this page itself was stalled (a busy main thread, a throttled background tab):
+   * bytes may be waiting undelivered, so the count restarts there instead of blaming the board.
+   */
+  private startWatch(): void {
+    const limit = this.opts.silenceMs;
+    if (!limit) return;
+    const tick = Math.max(20, Math.min(250, limit / 8));
+    const now0 = this.clock.now();
+    this.quietFrom = Math.max(this.quietFrom, now0);
+    this.lastCheck = now0;
+    const check = () => {
+      this.watchTimer = null;
+      if (this.phase !== 'ready') return;
+      const t = this.clock.now();
+      if (t - this.lastCheck > tick + limit / 2) this.quietFrom = t;
+      this.lastCheck = t;
+      if (!this.watched()) this.quietFrom = t;
+      else {
+        const quiet = t - Math.max(this.lastByteAt_, this.quietFrom);
+        if (quiet >= limit) {
+          this.silent(quiet);
+          return;
+        }
+        if (quiet >= limit / 2) this.probe();
+      }
+      this.watchTimer = this.clock.setTimeout(check, tick);
+    };
+    this.watchTimer = this.clock.setTimeout(check, tick);
+  }
+
+  /** The board went silent (see startWatch): end the runs, fail the lines, abandon the link. */
+  private silent(quiet: number): void {
+    const head = `the board stopped answering: nothing was received from it for ${(quiet / 1000).toFixed(1)} s`;
+    const tail = 'check the USB cable and the board’s power, then connect again (that resets the board)';
+    const pending = [...this.inflight, ...this.retry, ...this.waiting].sort((a, b) => a.n - b.n);
+    const waitingFor = (e: Entry) => `${head} while waiting for the reply to \`${e.body}\``;
+    const reason = this.runs.size
+      ? `${head} during the move. The move was abandoned and a stop was sent; ${tail}`
+      : pending.length
+        ? `${waitingFor(pending[0]!)}. A stop was sent and the link closed; ${tail}`
+        : `${head} while idle (a live board answers every status poll). A stop was sent and the link closed; ${tail}`;
+    for (const r of [...this.runs]) r(reason);
+    this.runs.clear();
+    this.inflight = [];
+    this.retry = [];
+    this.waiting = [];
+    this.inflightBytes = 0;
+    this.resending = false;
+    for (const e of pending) e.reject(new LinkError('timeout', `${waitingFor(e)}; ${tail}`));
+    this.abandon(reason);
+  }
+
   private startPolling(): void {
     if (!this.opts.pollMs) return;
     const loop = () => {
@@ -658,6 +757,8 @@ export class ProtocolSession {
     this.phase = 'closed';
     this.closeReason = reason;
     if (this.pollTimer !== null) this.clock.clearTimeout(this.pollTimer);
+    if (this.watchTimer !== null) this.clock.clearTimeout(this.watchTimer);
+    this.runs.clear();
     this.bannerWaiter?.(null);
     for (const u of this.unsubscribe.splice(0)) u();
     this.failAll(new LinkError('closed', reason));

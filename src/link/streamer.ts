@@ -14,13 +14,13 @@
  *
  * A board that stops answering while the port stays open (firmware hung, USB-serial adapter stuck,
  * TX wire off) would leave the run waiting for replies or for the Idle report forever. So while
- * the run is active (streaming or draining) a silence watch on the session's clock checks the time
- * of the last byte received (any byte: a noisy but live board keeps answering the status polls,
- * even when its lines fail their CRC, and must keep its run). Past half the limit the watch asks
- * for a status report itself; after `silenceMs` of nothing at all the run ends with a message
- * saying so, and the session is abandoned: the stop byte is sent (it cannot hurt a live board and
- * stops a half-alive one) and no line after it, and the link reports itself closed, so the page
- * shows it disconnected with that message.
+ * the run is active (streaming or draining) it is under the session's silence watch
+ * (`session.watchRun`), which checks the time of the last byte received (any byte: a noisy but
+ * live board keeps answering the status polls, even when its lines fail their CRC, and must keep
+ * its run). Past half the limit the watch asks for a status report itself; after `silenceMs` of
+ * nothing at all the run ends with a message saying so, and the session is abandoned: the stop
+ * byte is sent (it cannot hurt a live board and stops a half-alive one) and no line after it, and
+ * the link reports itself closed, so the page shows it disconnected with that message.
  *
  * The user's abort (`options.signal`) of a run that has setpoints on the board drops the lines not
  * yet sent and then sends the cancel byte (0x18, docs/protocol.md 4): the firmware drops its queue
@@ -53,8 +53,6 @@ export interface StreamContext {
   readonly window?: number;
   /** After the last ok, wait at most the plan's remaining time plus this for the queue to drain. */
   readonly drainSlackMs?: number;
-  /** No byte from the board for this long ends the run (default: the session's `silenceMs`). */
-  readonly silenceMs?: number;
   /**
    * After the cancel byte, wait at most this long (session clock) for the board to report itself
    * Idle with an empty queue (default 1000 ms). The firmware acts on the byte within about a
@@ -199,37 +197,8 @@ export async function streamPlan(
     }
   };
 
-  // The silence watch (see the header). Time counts from the last byte or the run's start,
-  // whichever is later. Past half the limit each check also asks for a status report itself
-  // (`\n?`), in case noise swallowed the polls: a live board then gets several more chances to
-  // answer, a dead one changes nothing. A check that runs far later than asked means this page
-  // itself was stalled (a busy main thread, a throttled background tab): bytes may be waiting
-  // undelivered, so the count restarts there instead of blaming the board.
-  const clock = session.clock;
-  const silenceMs = ctx.silenceMs ?? session.silenceMs;
-  const tickMs = Math.max(20, Math.min(250, silenceMs / 8));
-  let quietFrom = clock.now();
-  let lastCheck = quietFrom;
-  let watch: unknown = null;
-  const check = () => {
-    watch = null;
-    if (ended !== null) return;
-    const t = clock.now();
-    if (t - lastCheck > tickMs + silenceMs / 2) quietFrom = t;
-    lastCheck = t;
-    const quiet = t - Math.max(session.lastByteAt, quietFrom);
-    if (quiet >= silenceMs) {
-      const reason =
-        `the board stopped answering: nothing was received from it for ${(quiet / 1000).toFixed(1)} s during the move. ` +
-        'The move was abandoned and a stop was sent; check the USB cable and the board’s power, then connect again (that resets the board)';
-      end(reason);
-      session.abandon(reason);
-      return;
-    }
-    if (quiet >= silenceMs / 2) session.probe();
-    watch = clock.setTimeout(check, tickMs);
-  };
-  if (silenceMs > 0 && ended === null) watch = clock.setTimeout(check, tickMs);
+  // The silence watch (see the header): the session's, with this run's reason.
+  const unwatch = ended === null ? session.watchRun(end) : () => undefined;
 
   try {
     const p = await session.send(commandBody(period(periodMs)), owner).catch((e: unknown) => {
@@ -297,7 +266,7 @@ export async function streamPlan(
       }
     }
   } finally {
-    if (watch !== null) clock.clearTimeout(watch);
+    unwatch();
     ctx.stop.removeEventListener('abort', onStop);
     options.signal?.removeEventListener('abort', onUser);
     unsubscribe();

@@ -158,6 +158,55 @@ describe('fault injection against the real firmware (avr8js)', { timeout: 120_00
     );
   });
 
+  it('the board stops answering while a moveTo waits for its reply (no run): the command fails at the silence limit naming its line, the stop reaches the board', async () => {
+    const h = await opened();
+    await h.run(500);
+    expect(h.link.status().state).toBe('idle');
+    const silenceMs = h.link.session!.silenceMs;
+    const muteAt = h.now();
+    h.mute();
+    let mark = -1;
+    const off = h.link.subscribe((s) => {
+      if (s.state === 'disconnected' && mark < 0) mark = h.written().length;
+    });
+    const move = h.link.moveTo([100 * D, -80 * D, 95 * D]).then(
+      () => null,
+      (e: Error) => e,
+    );
+    const e = await h.settle(move, silenceMs + 1000);
+    off();
+    const failedMs = h.now() - muteAt;
+    expect(e).toBeInstanceOf(Error);
+    expect(e!.message).toMatch(
+      /^the board stopped answering: nothing was received from it for 3\.\d s while waiting for the reply to `M 10000 -8000 9500 6000`; check the USB cable and the board’s power, then connect again/,
+    );
+    expect(failedMs).toBeGreaterThanOrEqual(silenceMs - 250); // the last poll reply came just before
+    expect(failedMs).toBeLessThanOrEqual(silenceMs + 300);
+    const st = h.link.status();
+    expect(st.state).toBe('disconnected');
+    expect(st.message).toMatch(
+      /^Disconnected: the board stopped answering: .* while waiting for the reply to `M /,
+    );
+    await h.run(1000);
+    expect(mark).toBeGreaterThan(0);
+    expect(h.written().slice(mark)).toBe('\n^');
+    const lcd = h.board.rig.vm.lcd!.text().join(' | ');
+    expect(lcd).toMatch(/^Stop/); // the board still hears the host: the stop latched, it holds
+    h.clearPulses();
+    await h.run(500);
+    for (let j = 0; j < 3; j++) {
+      const ws = h.pulses(j).map((p) => p.widthUs);
+      expect(ws.length).toBeGreaterThan(20);
+      expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(0.5);
+    }
+    figures(
+      'board silent while a moveTo waits',
+      { linesSent: 1, rejected: 0, resent: 0 },
+      0,
+      `moveTo rejected ${failedMs.toFixed(0)} ms after the board's TX went silent (limit ${silenceMs} ms); then only \\n^ was written; LCD "${lcd}"`,
+    );
+  });
+
   it('e-stop during motion: the servos hold within one servo frame', async () => {
     const h = await opened();
     const run = h.link.run(linePlan(150));
