@@ -19,21 +19,10 @@ import {
   solve,
   solveInto,
 } from '../src/kinematics/index';
+import { mulberry32 as rng } from '../src/math/random';
 
 const N = 1024; // a power of two: inputs cycle with a mask
 const MASK = N - 1;
-
-/** Deterministic pseudo-random numbers (mulberry32), so every run times the same inputs. */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** Random configurations within PAPER's limits, and their poses: every pose reachable within limits. */
 function inputs(): { qs: JointVector[]; poses: Pose[] } {

@@ -1,18 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { PRESETS, deg } from '../arm/index';
+import { mulberry32 as rng } from './random';
 import { atan2, cos, sin, sincos } from './trig';
-
-/** Deterministic pseudo-random numbers in [0, 1) (mulberry32). */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const out = new Float64Array(2);
 function sc(x: number): [number, number] {

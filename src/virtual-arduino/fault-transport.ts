@@ -9,6 +9,7 @@
  * settings are read on every byte, so a test can switch the noise on and off mid-session.
  */
 import type { ByteTransport } from '../link/transport';
+import { mulberry32 } from '../math/random';
 
 export interface FaultSettings {
   /** Probability that a byte is damaged, 0..1 (0 = a clean wire). */
@@ -23,18 +24,6 @@ export interface FaultStats {
   toHost: number;
   damagedToBoard: number;
   damagedToHost: number;
-}
-
-/** A small, fast, seeded PRNG (mulberry32): uniform in [0, 1). */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
 }
 
 export interface FaultyTransport extends ByteTransport {
