@@ -25,6 +25,10 @@ import { setPose, state, waitIdle } from './fixtures/app';
 
 const strict = process.env.ARM3R_PERF_STRICT === '1';
 
+// Playwright's trace recorder takes a screencast of every frame, which cost the page about a quarter
+// of its frame rate on a 2-core box (41 against 54 fps): the figures are measured with it off.
+test.use({ trace: 'off' });
+
 const pct = (xs: number[], p: number) => {
   const s = [...xs].sort((a, b) => a - b);
   return s[Math.min(s.length - 1, Math.floor((p / 100) * s.length))] ?? NaN;

@@ -15,7 +15,7 @@
 import type { JointVector } from '../../src/arm';
 import type { App } from '../state/app';
 import { serialLink } from '../connection/webserial';
-import { fixed, h, R2D, D2R } from './dom';
+import { fixed, h, R2D, D2R, setDisabled, setText } from './dom';
 
 interface Cal {
   offset: number;
@@ -167,14 +167,17 @@ export function calibrationPanel(app: App): HTMLElement {
     const on = !!link() && app.state.link.state !== 'disconnected';
     const c = commanded();
     rows.forEach((r, j) => {
-      r.now.textContent = c && on ? `${fixed(c[j]! * R2D, 2)}°` : '';
+      setText(r.now, c && on ? `${fixed(c[j]! * R2D, 2)}°` : '');
       const cal = cals[j];
-      r.off.textContent = cal
-        ? `offset ${cal.offset}, direction ${cal.dir}, ${cal.uspd / 100} µs/deg, centre ${cal.center} µs`
-        : '';
-      for (const b of r.buttons) b.disabled = !on;
+      setText(
+        r.off,
+        cal
+          ? `offset ${cal.offset}, direction ${cal.dir}, ${cal.uspd / 100} µs/deg, centre ${cal.center} µs`
+          : '',
+      );
+      for (const b of r.buttons) setDisabled(b, !on);
     });
-    for (const b of [readBtn, save, defaults]) b.disabled = !on;
+    for (const b of [readBtn, save, defaults]) setDisabled(b, !on);
     if (!on && !msg.textContent) {
       msg.textContent = 'Connect to a board (Serial link panel) to jog and calibrate its servos.';
       msg.className = 'msg msg-note';

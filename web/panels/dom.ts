@@ -76,6 +76,19 @@ export function segmented<T extends string>(
   };
 }
 
+/**
+ * Set an element's text, or a control's disabled flag, only when it differs: panels re-render on
+ * every status change (5-60 times a second), and each write, even of the same value, invalidates
+ * style and layout that the browser then recomputes in that frame.
+ */
+export function setText(el: Node, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+export function setDisabled(el: { disabled: boolean }, disabled: boolean): void {
+  if (el.disabled !== disabled) el.disabled = disabled;
+}
+
 /** Format a number with fixed decimals, "-0.0" shown as "0.0". */
 export function fixed(v: number, digits: number): string {
   const s = v.toFixed(digits);

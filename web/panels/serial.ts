@@ -21,7 +21,7 @@ import {
 } from '../connection/webserial';
 import { consolePanel } from './console';
 import { calibrationPanel } from './calibration';
-import { fixed, h, R2D } from './dom';
+import { fixed, h, R2D, setDisabled, setText } from './dom';
 
 export const WEBSERIAL_ID = 'webserial';
 
@@ -70,33 +70,51 @@ function serialPanel(app: App): HTMLElement {
     const s = app.state.link;
     const on = !!link && s.state !== 'disconnected';
     const p = serialPorts.preferred;
-    portText.textContent = !p
-      ? 'No port allowed yet: Connect shows the browser’s list of serial ports.'
-      : !serialPorts.present
-        ? `Port: ${portName(p.getInfo())} (unplugged): plug it back in${wasUnplugged ? ' and the page reconnects by itself' : ''}.`
-        : `Port: ${portName(p.getInfo())}${on ? '' : ' (allowed): Connect opens it without asking.'}`;
+    setText(
+      portText,
+      !p
+        ? 'No port allowed yet: Connect shows the browser’s list of serial ports.'
+        : !serialPorts.present
+          ? `Port: ${portName(p.getInfo())} (unplugged): plug it back in${wasUnplugged ? ' and the page reconnects by itself' : ''}.`
+          : `Port: ${portName(p.getInfo())}${on ? '' : ' (allowed): Connect opens it without asking.'}`,
+    );
     if (!unavailable) {
-      connect.textContent = on && link?.kind === 'webserial' ? 'Disconnect' : 'Connect';
-      choose.disabled = on && link?.kind === 'webserial';
+      setText(connect, on && link?.kind === 'webserial' ? 'Disconnect' : 'Connect');
+      setDisabled(choose, on && link?.kind === 'webserial');
     }
     const fw = on ? s.firmware : null;
     const report = on ? link!.lastReport : null;
-    dl.replaceChildren(
-      ...row('Firmware', fw ? `${fw.name} ${fw.version} (protocol ${fw.protocol})` : '–', 'serial-fw'),
-      ...row('State', on ? s.state : 'not connected', 'serial-state'),
-      ...row(
-        'Queue',
-        s.queueFree !== null && on ? `${32 - s.queueFree} queued, ${s.queueFree} free of 32` : '–',
-        'serial-queue',
-      ),
-      ...row(
-        'Receive buffer',
-        report ? `${report.r} of ${link!.banner?.caps['rx'] ?? 128} bytes free` : '–',
-        'serial-rx',
-      ),
-    );
+    const texts = [
+      fw ? `${fw.name} ${fw.version} (protocol ${fw.protocol})` : '–',
+      on ? s.state : 'not connected',
+      s.queueFree !== null && on ? `${32 - s.queueFree} queued, ${s.queueFree} free of 32` : '–',
+      report ? `${report.r} of ${link!.banner?.caps['rx'] ?? 128} bytes free` : '–',
+    ] as const;
     const c = on ? s.commanded : null;
     const m = on ? s.measured : null;
+    // Rebuilt only when something shown changed (an idle or simulated link changes nothing).
+    const key = [...texts, ...[0, 1, 2].flatMap((j) => [deg(c?.[j]), deg(m?.[j])])].join('|');
+    if (key !== shownKey) {
+      shownKey = key;
+      dl.replaceChildren(
+        ...row('Firmware', texts[0], 'serial-fw'),
+        ...row('State', texts[1], 'serial-state'),
+        ...row('Queue', texts[2], 'serial-queue'),
+        ...row('Receive buffer', texts[3], 'serial-rx'),
+      );
+      renderJoints(c, m);
+    }
+    const st = link?.stats;
+    setText(
+      stats,
+      st
+        ? `Lines sent ${st.linesSent}, rejected ${st.rejected}, resent ${st.resent}; replies dropped (bad CRC) ${st.corrupt}; unanswered ${link!.session?.unansweredBytes ?? 0} bytes`
+        : '',
+    );
+    if (!unavailable) setText(msg, link && s.message ? s.message : '');
+  };
+  let shownKey = '';
+  const renderJoints = (c: readonly number[] | null, m: readonly number[] | null) => {
     joints.replaceChildren(
       h('caption', {}, 'Joint angles (deg)'),
       h('tr', {}, h('th', {}, ''), h('th', {}, 'command'), h('th', {}, 'feedback'), h('th', {}, 'error')),
@@ -111,11 +129,6 @@ function serialPanel(app: App): HTMLElement {
         ),
       ),
     );
-    const st = link?.stats;
-    stats.textContent = st
-      ? `Lines sent ${st.linesSent}, rejected ${st.rejected}, resent ${st.resent}; replies dropped (bad CRC) ${st.corrupt}; unanswered ${link!.session?.unansweredBytes ?? 0} bytes`
-      : '';
-    if (!unavailable) msg.textContent = link && s.message ? s.message : '';
   };
   render();
   serialPorts.onChange(render);

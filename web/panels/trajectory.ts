@@ -9,7 +9,7 @@ import { parseField } from '../../src/app/fields';
 import type { MoveSettings, Space } from '../../src/app/plan';
 import type { Profile } from '../../src/trajectory';
 import type { App } from '../state/app';
-import { D2R, field, fixed, h, numberInput, R2D, segmented } from './dom';
+import { D2R, field, fixed, h, numberInput, R2D, segmented, setDisabled, setText } from './dom';
 
 export function trajectoryPanel(app: App): HTMLElement {
   const root = h('div', { role: 'group', 'aria-label': 'Trajectory' });
@@ -300,12 +300,15 @@ export function trajectoryPanel(app: App): HTMLElement {
 
   function renderPlayback() {
     const pb = app.state.playback;
-    playBtn.textContent = pb.state === 'playing' ? 'Pause' : pb.state === 'paused' ? 'Resume' : 'Play';
-    playBtn.setAttribute('aria-label', playBtn.textContent);
+    const label = pb.state === 'playing' ? 'Pause' : pb.state === 'paused' ? 'Resume' : 'Play';
+    if (playBtn.textContent !== label) {
+      playBtn.textContent = label;
+      playBtn.setAttribute('aria-label', label);
+    }
     scrub.value = String(pb.t);
     const dur = app.state.plan?.duration ?? 0;
-    timeOut.textContent = `${fixed(pb.t, 2)} / ${fixed(dur, 2)} s`;
-    speed.disabled = pb.state !== 'idle';
+    setText(timeOut, `${fixed(pb.t, 2)} / ${fixed(dur, 2)} s`);
+    setDisabled(speed, pb.state !== 'idle');
   }
 
   renderSettings();

@@ -211,11 +211,12 @@ export class Plots {
   private placeCursor(): void {
     for (const c of this.charts) {
       if (this.cursorT === null || !this.input) {
-        c.cursor.hidden = true;
+        if (!c.cursor.hidden) c.cursor.hidden = true;
         continue;
       }
-      c.cursor.hidden = false;
-      c.cursor.style.left = `${c.plot.valToPos(this.cursorT, 'x')}px`;
+      if (c.cursor.hidden) c.cursor.hidden = false;
+      // A transform, not `left`: moving the line every frame then needs no layout or repaint.
+      c.cursor.style.transform = `translateX(${c.plot.valToPos(this.cursorT, 'x')}px)`;
     }
   }
 

@@ -16,6 +16,7 @@ import {
   ConeGeometry,
   CylinderGeometry,
   DirectionalLight,
+  DynamicDrawUsage,
   Float32BufferAttribute,
   GridHelper,
   Group,
@@ -65,6 +66,8 @@ export class View3D {
   private readonly planned: Line;
   private readonly traced: Line;
   private dirty = true;
+  private shownPlanned: readonly PathPoint[] | null = null;
+  private shownTraced: readonly PathPoint[] | null = null;
   /** The user orbited or zoomed: resizing no longer re-frames the camera. */
   private userMoved = false;
   private readonly tmp = new Matrix4();
@@ -169,10 +172,18 @@ export class View3D {
 
   /** The planned pen path (dashed) and the traced path of the last move, on the paper. */
   setPaths(planned: readonly PathPoint[], traced: readonly PathPoint[]): void {
-    setLine(this.planned, planned, 0.05);
-    this.planned.computeLineDistances();
-    setLine(this.traced, traced, 0.06);
-    this.invalidate();
+    // While a move plays only the trace grows: the planned line is rebuilt only when it changed.
+    if (planned !== this.shownPlanned) {
+      this.shownPlanned = planned;
+      setLine(this.planned, planned, 0.05);
+      this.planned.computeLineDistances();
+      this.invalidate();
+    }
+    if (traced !== this.shownTraced) {
+      this.shownTraced = traced;
+      setLine(this.traced, traced, 0.06);
+      this.invalidate();
+    }
   }
 
   invalidate(): void {
@@ -328,15 +339,28 @@ function isSoftwareGL(): boolean {
   }
 }
 
+/**
+ * The points of a line, written into its position buffer in place while they fit (a trace grows by
+ * a point a frame: one buffer, updated, instead of a new GPU buffer every frame); a buffer twice as
+ * large when they do not.
+ */
 function setLine(line: Line, pts: readonly PathPoint[], z: number): void {
-  const arr = new Float32Array(pts.length * 3);
+  const g = line.geometry;
+  let attr = g.getAttribute('position') as Float32BufferAttribute | undefined;
+  if (!attr || attr.count < pts.length) {
+    attr = new Float32BufferAttribute(new Float32Array(Math.max(64, 2 * pts.length) * 3), 3);
+    attr.setUsage(DynamicDrawUsage);
+    g.setAttribute('position', attr);
+  }
+  const arr = attr.array as Float32Array;
   for (let i = 0; i < pts.length; i++) {
     arr[i * 3] = pts[i]!.x;
     arr[i * 3 + 1] = pts[i]!.y;
     arr[i * 3 + 2] = z;
   }
-  const g = line.geometry;
-  g.setAttribute('position', new Float32BufferAttribute(arr, 3));
+  attr.clearUpdateRanges();
+  attr.addUpdateRange(0, pts.length * 3);
+  attr.needsUpdate = true;
   g.setDrawRange(0, pts.length);
   g.computeBoundingSphere();
   line.visible = pts.length > 1;
