@@ -58,24 +58,27 @@ const fmt = (ns: number) =>
 console.log(
   `\n\`npm run bench\` — Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} (${cpus().length} cores)\n`,
 );
-console.log('| benchmark | mean | p99 | target | meets |');
-console.log('|---|---:|---:|---:|:---:|');
+// The verdict is on the median sample: on a shared VM a few samples are stretched by preemption
+// (p99 runs at 2-3x the median), which moves the mean by more than the code does.
+console.log('| benchmark | median | mean | p99 | target (median) | meets |');
+console.log('|---|---:|---:|---:|---:|:---:|');
 let failed = 0;
 for (const [i, task] of bench.tasks.entries()) {
   const c = cases[i]!;
   const r = task.result;
   if (!r || r.state !== 'completed') {
-    console.log(`| ${c.name} | error | | | ✗ |`);
+    console.log(`| ${c.name} | error | | | | ✗ |`);
     failed++;
     continue;
   }
   const n = c.batch ?? 1;
   const meanNs = (r.latency.mean * 1e6) / n;
+  const medianNs = ((r.latency.p50 ?? r.latency.mean) * 1e6) / n;
   const p99Ns = ((r.latency.p99 ?? r.latency.mean) * 1e6) / n;
-  const ok = c.targetNs === null || meanNs <= c.targetNs;
+  const ok = c.targetNs === null || medianNs <= c.targetNs;
   if (!ok) failed++;
   console.log(
-    `| ${c.name} | ${fmt(meanNs)} | ${fmt(p99Ns)} | ${c.targetNs === null ? '—' : '≤ ' + fmt(c.targetNs)} | ${ok ? '✓' : '✗'} |`,
+    `| ${c.name} | ${fmt(medianNs)} | ${fmt(meanNs)} | ${fmt(p99Ns)} | ${c.targetNs === null ? '—' : '≤ ' + fmt(c.targetNs)} | ${ok ? '✓' : '✗'} |`,
   );
 }
 if (failed) console.log(`\n${failed} benchmark(s) missed their target.`);
