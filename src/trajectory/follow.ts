@@ -16,6 +16,8 @@ import {
 } from '../kinematics';
 import { InputError, describeValue } from '../errors';
 import type { TrajectoryN } from './types';
+import { armParams } from '../kinematics/params';
+import { sincos } from '../math/trig';
 
 export interface FollowOptions {
   /**
@@ -238,6 +240,9 @@ function diff(
   return [0, 1, 2].map((j) => (y[hi]![j]! - y[lo]![j]!) / h);
 }
 
+/** Scratch for jointRates' sines and cosines: theta1 at 0, 1 and phi at 2, 3. */
+const trig = new Float64Array(4);
+
 /**
  * Joint velocities and accelerations from the pen's, through the wrist point w = p - a3 (cos phi,
  * sin phi) and the 2-link Jacobian M of (theta1, theta2) -> w, det M = a1 a2 sin theta2:
@@ -264,9 +269,10 @@ export function jointRates(
   qd: number[],
   qdd: number[],
 ): boolean {
-  const a1 = arm.links[0],
-    a2 = arm.links[1],
-    a3 = arm.links[2];
+  const p = armParams(arm); // the links from a typed array: faster than the (frozen) arm.links
+  const a1 = p[0]!,
+    a2 = p[1]!,
+    a3 = p[2]!;
   const xd = Xd[i]!,
     yd = Xd[i + 1]!,
     pd = Xd[i + 2]!,
@@ -275,11 +281,13 @@ export function jointRates(
     pdd = Xdd[i + 2]!;
   // Four trig calls: theta12's from the wrist point, w = a1 (c1, s1) + a2 (c12, s12), and
   // sin theta2 = s12 c1 - c12 s1.
-  const t1 = q[0]!;
-  const c1 = Math.cos(t1),
-    s1 = Math.sin(t1);
-  const cp = Math.cos(X[i + 2]!),
-    sp = Math.sin(X[i + 2]!);
+  const sc = trig;
+  sincos(q[0]!, sc, 0);
+  sincos(X[i + 2]!, sc, 2);
+  const s1 = sc[0]!,
+    c1 = sc[1]!,
+    sp = sc[2]!,
+    cp = sc[3]!;
   const c12 = (X[i]! - a3 * cp - a1 * c1) / a2,
     s12 = (X[i + 1]! - a3 * sp - a1 * s1) / a2;
   const s2 = s12 * c1 - c12 * s1;
