@@ -3,6 +3,7 @@
  * link against the real firmware on the simulated rig, the plan they stream, reading joint angles
  * back from the servo pulses, and printing each test's figures.
  */
+import { expect } from 'vitest';
 import type { MotionPlan } from '../connection/types';
 import { harness, type Harness } from './fault-harness';
 import { DEFAULT_CAL } from './firmware-session';
@@ -39,6 +40,17 @@ export function linePlan(n: number): MotionPlan {
       return { q: [(90 + 40 * s) * D, (-90 + 40 * s) * D, (90 - 30 * s) * D] as const, pen: 'up' as const };
     }),
   };
+}
+
+/** The servos hold still from now on for `ms` of board time: every joint's pulses within 0.5 us. */
+export async function expectServosHold(h: Harness, ms = 500): Promise<void> {
+  h.clearPulses();
+  await h.run(ms);
+  for (let j = 0; j < 3; j++) {
+    const ws = h.pulses(j).map((p) => p.widthUs);
+    expect(ws.length).toBeGreaterThan(ms / 25);
+    expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(0.5);
+  }
 }
 
 export const figures = (

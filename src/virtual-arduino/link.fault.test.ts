@@ -7,7 +7,7 @@
  */
 import { beforeAll, describe, expect, it } from 'vitest';
 import { buildFirmware } from './firmware-image';
-import { angleOf, figures, linePlan, opened as openLink } from './fault-helpers';
+import { angleOf, expectServosHold, figures, linePlan, opened as openLink } from './fault-helpers';
 import { DEFAULT_CAL, expectedUs } from './firmware-session';
 import { frameLine } from '../protocol';
 import type { Harness } from './fault-harness';
@@ -143,13 +143,7 @@ describe('fault injection against the real firmware (avr8js)', { timeout: 120_00
     // The board heard it: stopped (its LCD says so) and holding still.
     const lcd = h.board.rig.vm.lcd!.text().join(' | ');
     expect(lcd).toMatch(/^Stop/);
-    h.clearPulses();
-    await h.run(500);
-    for (let j = 0; j < 3; j++) {
-      const ws = h.pulses(j).map((p) => p.widthUs);
-      expect(ws.length).toBeGreaterThan(20);
-      expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(0.5);
-    }
+    await expectServosHold(h);
     figures(
       'board silent mid-trajectory',
       r.stats,
@@ -192,13 +186,7 @@ describe('fault injection against the real firmware (avr8js)', { timeout: 120_00
     expect(h.written().slice(mark)).toBe('\n^');
     const lcd = h.board.rig.vm.lcd!.text().join(' | ');
     expect(lcd).toMatch(/^Stop/); // the board still hears the host: the stop latched, it holds
-    h.clearPulses();
-    await h.run(500);
-    for (let j = 0; j < 3; j++) {
-      const ws = h.pulses(j).map((p) => p.widthUs);
-      expect(ws.length).toBeGreaterThan(20);
-      expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(0.5);
-    }
+    await expectServosHold(h);
     figures(
       'board silent while a moveTo waits',
       { linesSent: 1, rejected: 0, resent: 0 },
