@@ -53,6 +53,34 @@ function expectCustomSetup(s: Awaited<ReturnType<typeof state>>): void {
   expect(s.plan?.duration).toBeCloseTo(2.5, 9);
 }
 
+test('a custom arm takes its servos’ speed and acceleration: slower servos plan a longer fastest move; a bad one is refused', async ({
+  page,
+}) => {
+  await open(page);
+  await setPose(page, 12, 10, 90);
+  await page.getByRole('radio', { name: 'As fast as the servos allow' }).check();
+  await expect.poll(async () => (await state(page)).plan?.duration ?? 0).toBeGreaterThan(0);
+  const fast = (await state(page)).plan!.duration;
+  await openSettings(page);
+  await page.locator('#settings-arm').selectOption('custom');
+  // The fields start from the current arm: the MG995's 60 deg in 0.17 s.
+  await expect(page.locator('#custom-speed1')).toHaveValue('352.94');
+  await page.locator('#custom-name').fill('Slow servos');
+  for (const j of [1, 2, 3]) await page.locator(`#custom-speed${j}`).fill('30');
+  await page.locator('#custom-accel3').fill('0');
+  await page.locator('#custom-apply').click();
+  await expect(page.locator('#settings-errors')).toContainText('The arm was not changed');
+  await expect(page.locator('#settings-errors')).toContainText('maxAccelDegPerS2[2]');
+  expect((await state(page)).arm).not.toBe('Slow servos');
+  await page.locator('#custom-accel3').fill('200');
+  await page.locator('#custom-apply').click();
+  await expect(page.locator('#settings-status')).toHaveText('Arm: Slow servos.');
+  await page.locator('#traj-plan').click();
+  // theta3 travels 97.3 deg at 30 deg/s: at least 3.2 s.
+  await expect.poll(async () => (await state(page)).plan?.duration ?? 0).toBeGreaterThan(97.3 / 30);
+  expect((await state(page)).plan!.duration).toBeGreaterThan(fast * 2);
+});
+
 test('settings round-trip through an exported JSON file', async ({ page, browser }, info) => {
   test.setTimeout(120_000); // two pages
   const { problems } = await open(page);

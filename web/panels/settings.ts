@@ -126,6 +126,9 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     numberInput({ id: `custom-min${j + 1}`, min: -360, max: 360 }),
     numberInput({ id: `custom-max${j + 1}`, min: -360, max: 360 }),
   ]);
+  // The servos' limits, which time scaling ("as fast as the servos allow") and writing respect.
+  const speeds = [1, 2, 3].map((i) => numberInput({ id: `custom-speed${i}`, min: 0 }));
+  const accels = [1, 2, 3].map((i) => numberInput({ id: `custom-accel${i}`, min: 0 }));
   const applyArm = h('button', { type: 'button', id: 'custom-apply' }, 'Use this arm');
   const custom = h(
     'fieldset',
@@ -141,6 +144,8 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
         field(`${LIMIT_LABELS[j]} max (°)`, hi!),
       ),
     ),
+    h('div', { class: 'row' }, ...speeds.map((v, j) => field(`${LIMIT_LABELS[j]} speed (°/s)`, v))),
+    h('div', { class: 'row' }, ...accels.map((v, j) => field(`${LIMIT_LABELS[j]} accel. (°/s²)`, v))),
     h('div', { class: 'row' }, applyArm),
   );
 
@@ -199,6 +204,9 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
       lo!.value = fixed(arm.limits[j]![0] * R2D, 2).replace(/\.?0+$/, '');
       hi!.value = fixed(arm.limits[j]![1] * R2D, 2).replace(/\.?0+$/, '');
     });
+    const deg = (v: number) => fixed(v * R2D, 2).replace(/\.?0+$/, '');
+    speeds.forEach((i, j) => (i.value = deg(arm.maxSpeed[j]!)));
+    accels.forEach((i, j) => (i.value = deg(arm.maxAccel[j]!)));
   }
 
   function syncArm(): void {
@@ -224,13 +232,12 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   applyArm.addEventListener('click', () => {
     const num = (i: HTMLInputElement) => (i.value.trim() === '' ? NaN : Number(i.value.replace(',', '.')));
     const lim = limits.map(([lo, hi]) => [num(lo!), num(hi!)]);
-    const arm = app.state.arm;
     const doc = {
       name: name.value,
       linksCm: links.map(num),
       limitsDeg: lim,
-      maxSpeedDegPerS: arm.maxSpeed.map((v) => v * R2D),
-      maxAccelDegPerS2: arm.maxAccel.map((v) => v * R2D),
+      maxSpeedDegPerS: speeds.map(num),
+      maxAccelDegPerS2: accels.map(num),
       // Home: all zeros where the range allows, else the nearer limit.
       homeDeg: lim.map(([lo, hi]) => Math.min(Math.max(0, lo!), hi!)),
     };
