@@ -127,8 +127,12 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     numberInput({ id: `custom-max${j + 1}`, min: -360, max: 360 }),
   ]);
   // The servos' limits, which time scaling ("as fast as the servos allow") and writing respect.
-  const speeds = [1, 2, 3].map((i) => numberInput({ id: `custom-speed${i}`, min: 0 }));
-  const accels = [1, 2, 3].map((i) => numberInput({ id: `custom-accel${i}`, min: 0 }));
+  const speeds = [1, 2, 3].map((i) =>
+    numberInput({ id: `custom-speed${i}`, min: 0, 'aria-label': `θ${i} servo speed (°/s)` }),
+  );
+  const accels = [1, 2, 3].map((i) =>
+    numberInput({ id: `custom-accel${i}`, min: 0, 'aria-label': `θ${i} servo acceleration (°/s²)` }),
+  );
   const applyArm = h('button', { type: 'button', id: 'custom-apply' }, 'Use this arm');
   const custom = h(
     'fieldset',
@@ -144,8 +148,10 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
         field(`${LIMIT_LABELS[j]} max (°)`, hi!),
       ),
     ),
-    h('div', { class: 'row' }, ...speeds.map((v, j) => field(`${LIMIT_LABELS[j]} speed (°/s)`, v))),
-    h('div', { class: 'row' }, ...accels.map((v, j) => field(`${LIMIT_LABELS[j]} accel. (°/s²)`, v))),
+    h('p', { class: 'custom-arm-group' }, 'Servo speed (°/s)'),
+    h('div', { class: 'row' }, ...speeds.map((v, j) => field(`${LIMIT_LABELS[j]}`, v))),
+    h('p', { class: 'custom-arm-group' }, 'Servo acceleration (°/s²)'),
+    h('div', { class: 'row' }, ...accels.map((v, j) => field(`${LIMIT_LABELS[j]}`, v))),
     h('div', { class: 'row' }, applyArm),
   );
 
@@ -204,9 +210,9 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
       lo!.value = fixed(arm.limits[j]![0] * R2D, 2).replace(/\.?0+$/, '');
       hi!.value = fixed(arm.limits[j]![1] * R2D, 2).replace(/\.?0+$/, '');
     });
-    const deg = (v: number) => fixed(v * R2D, 2).replace(/\.?0+$/, '');
-    speeds.forEach((i, j) => (i.value = deg(arm.maxSpeed[j]!)));
-    accels.forEach((i, j) => (i.value = deg(arm.maxAccel[j]!)));
+    const deg = (v: number, digits: number) => fixed(v * R2D, digits).replace(/\.?0+$/, '');
+    speeds.forEach((i, j) => (i.value = deg(arm.maxSpeed[j]!, 2)));
+    accels.forEach((i, j) => (i.value = deg(arm.maxAccel[j]!, 1))); // 1718.9: fits its box
   }
 
   function syncArm(): void {
