@@ -12,7 +12,7 @@ import { expectedUs, DEFAULT_CAL } from '../virtual-arduino/firmware-session';
 import type { MotionPlan } from '../connection/types';
 import { SerialLinkConnection } from './connection';
 import { TransportEvents, type ByteTransport } from './transport';
-import type { SessionClock } from './session';
+import { simClock } from '../virtual-arduino/sim-clock';
 
 const D = Math.PI / 180;
 let hex = '';
@@ -24,16 +24,7 @@ function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
   const rig = new ArmRig(hex, { startDeg: [0, 0, 0, 0] });
   const vm = rig.vm;
   const now = () => vm.timeS * 1000;
-  const timers = new Map<number, { at: number; fn: () => void }>();
-  let id = 0;
-  const clock: SessionClock = {
-    now,
-    setTimeout: (fn, ms) => {
-      timers.set(++id, { at: now() + ms, fn });
-      return id;
-    },
-    clearTimeout: (h) => void timers.delete(h as number),
-  };
+  const { clock, fireDue } = simClock(now);
   const events = new TransportEvents();
   let inbox: number[] = [];
   vm.serial.onByte((b) => inbox.push(b));
@@ -59,12 +50,7 @@ function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
         inbox = [];
         events.emitData(b);
       }
-      for (const [k, t] of [...timers]) {
-        if (t.at <= now()) {
-          timers.delete(k);
-          t.fn();
-        }
-      }
+      fireDue();
       await new Promise((r) => setImmediate(r));
     }
   };

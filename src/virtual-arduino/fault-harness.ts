@@ -7,7 +7,7 @@
  * servo pulses are recorded, so a test can check what the arm really did.
  */
 import { SerialLinkConnection } from '../link/connection';
-import type { SessionClock } from '../link/session';
+import { simClock } from './sim-clock';
 import { TransportEvents, type ByteTransport } from '../link/transport';
 import { VirtualBoard } from './board';
 import { faultyTransport, type FaultSettings, type FaultyTransport } from './fault-transport';
@@ -52,16 +52,7 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
   const board = new VirtualBoard(hex, { history: true });
   const vm = board.rig.vm;
   const now = () => vm.timeS * 1000;
-  const timers = new Map<number, { at: number; fn: () => void }>();
-  let id = 0;
-  const clock: SessionClock = {
-    now,
-    setTimeout: (fn, ms) => {
-      timers.set(++id, { at: now() + ms, fn });
-      return id;
-    },
-    clearTimeout: (h) => void timers.delete(h as number),
-  };
+  const { clock, fireDue } = simClock(now);
   const faults: FaultSettings = { rate: 0 };
   let events: TransportEvents | null = null;
   let current: FaultyTransport | null = null;
@@ -105,12 +96,7 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
       vm.runMs(1);
       const out = board.takeOutput();
       if (out.length && events && !events.isClosed && !muted) events.emitData(out);
-      for (const [k, t] of [...timers]) {
-        if (t.at <= now()) {
-          timers.delete(k);
-          t.fn();
-        }
-      }
+      fireDue();
       await new Promise((r) => setImmediate(r));
     }
   };
