@@ -21,6 +21,14 @@ function checkFraming(lines: string[]): { n: number; body: string }[] {
   });
 }
 
+/** Go to the paper's goal (12, 10) and wait until the board has queued a few setpoints. */
+async function startStream(page: Page): Promise<void> {
+  await page.locator('#pose-x').fill('12');
+  await page.locator('#pose-y').fill('10');
+  await page.locator('#pose-go').click();
+  await expect.poll(async () => (await mockLog(page)).setpoints.length).toBeGreaterThan(5);
+}
+
 async function connect(page: Page, options: MockSerialOptions = {}) {
   await installMockSerial(page, options);
   const app = await openApp(page);
@@ -135,10 +143,7 @@ test('e-stop (Escape) mid-stream: \\n^ on the wire at once, the page and the boa
   page,
 }) => {
   await connect(page);
-  await page.locator('#pose-x').fill('12');
-  await page.locator('#pose-y').fill('10');
-  await page.locator('#pose-go').click();
-  await expect.poll(async () => (await mockLog(page)).setpoints.length).toBeGreaterThan(5);
+  await startStream(page);
   await page.keyboard.press('Escape');
   await expect(page.locator('#link-state')).toHaveText('stopped');
   const log = await mockLog(page);
@@ -160,10 +165,7 @@ test('unplug mid-stream: shown within 0.5 s, the move stops; replug reconnects f
   page,
 }) => {
   await connect(page);
-  await page.locator('#pose-x').fill('12');
-  await page.locator('#pose-y').fill('10');
-  await page.locator('#pose-go').click();
-  await expect.poll(async () => (await mockLog(page)).setpoints.length).toBeGreaterThan(5);
+  await startStream(page);
   await mockDo(page, 'unplug');
   await expect(page.locator('#link-state')).toHaveText('disconnected', { timeout: 500 });
   await expect(page.locator('#link-msg')).toContainText('unplugged');
@@ -184,10 +186,7 @@ test('unplug mid-stream: shown within 0.5 s, the move stops; replug reconnects f
 
 test('the board resets mid-stream: the stream is aborted and the user is told', async ({ page }) => {
   await connect(page);
-  await page.locator('#pose-x').fill('12');
-  await page.locator('#pose-y').fill('10');
-  await page.locator('#pose-go').click();
-  await expect.poll(async () => (await mockLog(page)).setpoints.length).toBeGreaterThan(5);
+  await startStream(page);
   await mockDo(page, 'reset');
   await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 5000 });
   await expect(page.locator('#errors')).toContainText('board reset');

@@ -4,11 +4,21 @@
  * arm. Connect, move, stream a trajectory, e-stop, unplug and reconnect, the LCD on the page, and
  * the figures: the simulator's speed while the page animates, and its start-up time.
  */
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { state } from '../fixtures/app';
 import { connectVirtual, outLines, servoJointsDeg, va, wire } from './va';
 
 const FRAMED = /^N(\d+) (.*)\*([0-9A-F]{4})$/;
+
+/** Go to the paper's goal (12, 10) and wait until the stream is under way (9 setpoints out). */
+async function startStream(page: Page): Promise<void> {
+  await page.locator('#pose-x').fill('12');
+  await page.locator('#pose-y').fill('10');
+  await page.locator('#pose-go').click();
+  await expect
+    .poll(async () => outLines((await wire(page)).out).filter((l) => / S /.test(l)).length)
+    .toBeGreaterThan(8);
+}
 
 test('connect: the menu offers it, the firmware boots in the worker, N0 $I, feedback from the pots, the LCD', async ({
   page,
@@ -87,12 +97,7 @@ test('e-stop (Escape) mid-stream: the firmware latches Stop, the servos hold, $X
   page,
 }) => {
   await connectVirtual(page);
-  await page.locator('#pose-x').fill('12');
-  await page.locator('#pose-y').fill('10');
-  await page.locator('#pose-go').click();
-  await expect
-    .poll(async () => outLines((await wire(page)).out).filter((l) => / S /.test(l)).length)
-    .toBeGreaterThan(8);
+  await startStream(page);
   await page.keyboard.press('Escape');
   await expect(page.locator('#link-state')).toHaveText('stopped');
   expect((await wire(page)).out).toContain('\n^');
@@ -110,12 +115,7 @@ test('unplug mid-stream: shown within 0.5 s, the move stops, the firmware holds;
   page,
 }) => {
   await connectVirtual(page);
-  await page.locator('#pose-x').fill('12');
-  await page.locator('#pose-y').fill('10');
-  await page.locator('#pose-go').click();
-  await expect
-    .poll(async () => outLines((await wire(page)).out).filter((l) => / S /.test(l)).length)
-    .toBeGreaterThan(8);
+  await startStream(page);
   const t0 = Date.now();
   await va(page, 'unplug');
   await expect(page.locator('#link-state')).toHaveText('disconnected', { timeout: 500 });
@@ -173,12 +173,7 @@ test('the board resets mid-stream (its reset button): the banner is seen, the st
   page,
 }) => {
   await connectVirtual(page);
-  await page.locator('#pose-x').fill('12');
-  await page.locator('#pose-y').fill('10');
-  await page.locator('#pose-go').click();
-  await expect
-    .poll(async () => outLines((await wire(page)).out).filter((l) => / S /.test(l)).length)
-    .toBeGreaterThan(8);
+  await startStream(page);
   const before = (await wire(page)).in.length;
   await page.locator('#va-reset').click();
   await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 5000 });
