@@ -6,7 +6,9 @@ import { existsSync } from 'node:fs';
 const systemChromium = ['/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p));
 const executablePath = process.env.ARM3R_CHROMIUM ?? systemChromium;
 
-const port = 4173;
+// ARM3R_E2E_PORT lets two checkouts run their e2e suites at once without one reusing the
+// other's preview server.
+const port = Number(process.env.ARM3R_E2E_PORT ?? 4173);
 
 export default defineConfig({
   testDir: 'e2e',
