@@ -2,6 +2,19 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
+// What the shipped tree (src/ and web/ outside their *.test.ts) must not import.
+const shippedPaths = [
+  { name: 'vitest', message: 'Test code lives in *.test.ts or test-support/, not in the shipped tree.' },
+  { name: '@playwright/test', message: 'Test code lives in e2e/, not in the shipped tree.' },
+];
+const shippedPatterns = [
+  { group: ['node:*'], message: 'The shipped tree runs in a browser: Node-only code goes in tools/.' },
+  {
+    group: ['**/test-support/**', '**/tools/**'],
+    message: 'test-support/ and tools/ are for tests, benchmarks and scripts, not the shipped tree.',
+  },
+];
+
 export default tseslint.config(
   {
     ignores: [
@@ -23,14 +36,19 @@ export default tseslint.config(
     },
   },
   {
-    // Vite injects CSS imported from a module as an inline <style> in dev, which the page's CSP
-    // (style-src 'self') blocks: stylesheets are @imported from web/style.css instead.
+    // The shipped tree (src/ and web/, their tests aside) runs in a browser: no test runner, no
+    // Node built-ins, nothing from test-support/ or tools/. Vite injects CSS imported from a
+    // module as an inline <style> in dev, which the page's CSP (style-src 'self') blocks:
+    // stylesheets are @imported from web/style.css instead.
     files: ['web/**/*.ts'],
+    ignores: ['web/**/*.test.ts'],
     rules: {
       'no-restricted-imports': [
         'error',
         {
+          paths: shippedPaths,
           patterns: [
+            ...shippedPatterns,
             {
               group: ['*.css'],
               message: "@import it from web/style.css: the CSP blocks Vite's inline <style> in dev.",
@@ -47,6 +65,7 @@ export default tseslint.config(
     languageOptions: { globals: { ...globals.es2022 } },
     rules: {
       'no-restricted-globals': ['error', 'document', 'window', 'localStorage', 'navigator'],
+      'no-restricted-imports': ['error', { paths: shippedPaths, patterns: shippedPatterns }],
     },
   },
 );

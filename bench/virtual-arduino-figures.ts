@@ -10,13 +10,13 @@
  *   rising edge of the first servo pulse that carries the new angle, at random phases of the
  *   20 ms servo frame;
  * - main-loop time: the firmware's own `[LOOP:avg max load]` from `$I`, and measured on the CPU
- *   (cycles between entries of app_loop, share of cycles in interrupt handlers; src/virtual-arduino/profile.ts).
+ *   (cycles between entries of app_loop, share of cycles in interrupt handlers; tools/cpu-profile.ts).
  */
 import { cpus, loadavg } from 'node:os';
-import { buildFixture } from '../src/virtual-arduino/fixtures/build';
-import { buildFirmware, firmwareHexPath } from '../src/virtual-arduino/firmware-image';
-import { elfFunctions, profileCpu, type CpuProfile } from '../src/virtual-arduino/profile';
-import { boot, settle, type Board } from '../src/virtual-arduino/firmware-session';
+import { buildFixture } from '../test-support/virtual-arduino/avr-fixtures/build';
+import { buildFirmware, firmwareHexPath } from '../tools/firmware-image';
+import { elfFunctions, profileCpu, type CpuProfile } from '../tools/cpu-profile';
+import { boot, settle, type Board } from '../test-support/virtual-arduino/firmware-session';
 import { VirtualMega } from '../src/virtual-arduino/virtual-mega';
 
 const WIRE_BYTES_PER_S = 11_520;

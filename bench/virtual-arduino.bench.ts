@@ -6,9 +6,9 @@
  */
 import { existsSync, readFileSync } from 'node:fs';
 import type { BenchCase } from './case';
-import { buildFixture } from '../src/virtual-arduino/fixtures/build';
+import { buildFixture } from '../test-support/virtual-arduino/avr-fixtures/build';
 import { VirtualMega } from '../src/virtual-arduino/virtual-mega';
-import { firmwareHexPath } from '../src/virtual-arduino/firmware-image';
+import { firmwareHexPath } from '../tools/firmware-image';
 
 const REAL_TIME_NS = 1e6;
 

@@ -1,7 +1,7 @@
 /**
  * A mock of `navigator.serial` for the page, injected before any page script with
  * page.addInitScript. It behaves as Chrome's Web Serial does where the page could get it wrong
- * (field notes, section 4), with the fake Arm3R firmware (src/link/fake-firmware.ts) at the other
+ * (field notes, section 4), with the fake Arm3R firmware (test-support/link/fake-firmware.ts) at the other
  * end of the cable:
  *
  * - `requestPort()` needs a user gesture (SecurityError otherwise); `getPorts()` lists granted ports;
@@ -16,7 +16,7 @@
  * The test controls and inspects it through `window.__serialMock` (see MockControl).
  */
 import type { Page } from '@playwright/test';
-import { createFakeFirmware, type FakeFirmwareOptions } from '../../src/link/fake-firmware';
+import { createFakeFirmware, type FakeFirmwareOptions } from '../../test-support/link/fake-firmware';
 
 export interface MockSerialOptions {
   /** A port is already granted at load (getPorts() returns it). */

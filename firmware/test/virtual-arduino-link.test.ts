@@ -7,15 +7,15 @@
  * file: the watchdog, status polling and e-stop, and the sustained setpoint rate.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { parseStatus } from '../../src/virtual-arduino/firmware-host';
-import { buildFirmware } from '../../src/virtual-arduino/firmware-image';
+import { parseStatus } from '../../test-support/virtual-arduino/firmware-host';
+import { buildFirmware } from '../../tools/firmware-image';
 import {
   DEFAULT_CAL,
   boot as bootWith,
   expectedUs,
   settle,
   widths,
-} from '../../src/virtual-arduino/firmware-session';
+} from '../../test-support/virtual-arduino/firmware-session';
 
 let hex = '';
 const boot = (options?: Parameters<typeof bootWith>[1]) => bootWith(hex, options);

@@ -8,7 +8,7 @@
  * virtual-arduino-link.test.ts; two files so they run in parallel).
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { buildFirmware } from '../../src/virtual-arduino/firmware-image';
+import { buildFirmware } from '../../tools/firmware-image';
 import {
   DEFAULT_CAL,
   boot as bootWith,
@@ -16,7 +16,7 @@ import {
   settle,
   widths,
   type Cal,
-} from '../../src/virtual-arduino/firmware-session';
+} from '../../test-support/virtual-arduino/firmware-session';
 
 let hex = '';
 const boot = (options?: Parameters<typeof bootWith>[1]) => bootWith(hex, options);

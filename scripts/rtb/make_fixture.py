@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Regenerate src/trajectory/fixtures/rtb.json: reference values from Peter Corke's Robotics Toolbox.
+"""Regenerate test-support/trajectory/rtb.json: reference values from Peter Corke's Robotics Toolbox.
 
 Usage (the vitest suite reads the committed JSON and never needs Python):
 
     python3 -m venv /tmp/rtb && /tmp/rtb/bin/pip install roboticstoolbox-python
     /tmp/rtb/bin/python scripts/rtb/make_fixture.py
-    npx prettier --write src/trajectory/fixtures/rtb.json   # the repository's JSON formatting
+    npx prettier --write test-support/trajectory/rtb.json   # the repository's JSON formatting
 
 Every case stores its inputs (including the exact sample times) and the toolbox's outputs, so the
 TypeScript test feeds the same numbers in and compares. Cases the toolbox rejects or cannot compute
@@ -21,7 +21,7 @@ import roboticstoolbox as rtb
 from roboticstoolbox import jtraj, mstraj, quintic, trapezoidal
 from roboticstoolbox.tools.trajectory import trapezoidal_func
 
-OUT = pathlib.Path(__file__).resolve().parents[2] / "src" / "trajectory" / "fixtures" / "rtb.json"
+OUT = pathlib.Path(__file__).resolve().parents[2] / "test-support" / "trajectory" / "rtb.json"
 
 
 def arr(x):

@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import type { MotionPlan } from '../connection/types';
-import { fakeLink, type FakeLink, type FakeLinkOptions } from './fake-link';
-import { createFakeFirmware } from './fake-firmware';
+import { fakeLink, type FakeLink, type FakeLinkOptions } from '../../test-support/link/fake-link';
+import { createFakeFirmware } from '../../test-support/link/fake-firmware';
 import { SerialLinkConnection } from './connection';
 import { LinkError, ProtocolSession, type SessionClock, type SessionOptions } from './session';
 import { streamPlan } from './streamer';

@@ -6,13 +6,13 @@
  * fake firmware the other tests use did not teach the link anything the real one does not do.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { buildFirmware } from '../virtual-arduino/firmware-image';
+import { buildFirmware } from '../../tools/firmware-image';
 import { ArmRig } from '../virtual-arduino/rig';
-import { expectedUs, DEFAULT_CAL } from '../virtual-arduino/firmware-session';
+import { expectedUs, DEFAULT_CAL } from '../../test-support/virtual-arduino/firmware-session';
 import type { MotionPlan } from '../connection/types';
 import { SerialLinkConnection } from './connection';
 import { TransportEvents, type ByteTransport } from './transport';
-import { simClock } from '../virtual-arduino/sim-clock';
+import { simClock } from '../../test-support/virtual-arduino/sim-clock';
 
 const D = Math.PI / 180;
 let hex = '';

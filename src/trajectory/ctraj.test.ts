@@ -2,9 +2,9 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER, PAPER_PEN_HOLDER, deg, type ArmModel, type Pose } from '../arm';
 import { forward } from '../kinematics';
-import fixture from './fixtures/rtb.json';
+import fixture from '../../test-support/trajectory/rtb.json';
 import { ctraj, lspb, timeVector } from './index';
-import { centralDiff, maxAbsDiff } from './testing';
+import { centralDiff, maxAbsDiff } from '../../test-support/trajectory/differences';
 
 const HOME: Pose = { x: 21.3, y: 0, phi: 0 };
 const GOALS: Pose[] = [

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { InputError } from '../errors';
 import { cubic, lspb, lspbProfile, quintic, time, timeVector, trapezoidal, type Trajectory1 } from './index';
-import { centralDiff } from './testing';
+import { centralDiff } from '../../test-support/trajectory/differences';
 
 const T50 = timeVector(50, 101);
 

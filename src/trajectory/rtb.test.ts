@@ -1,11 +1,11 @@
 /**
- * Cross-check against Peter Corke's Robotics Toolbox for Python: fixtures/rtb.json holds its outputs
- * for the same inputs (regenerate with scripts/rtb/make_fixture.py; this test needs no Python).
+ * Cross-check against Peter Corke's Robotics Toolbox for Python: test-support/trajectory/rtb.json
+ * holds its outputs for the same inputs (regenerate with scripts/rtb/make_fixture.py; this test needs no Python).
  * The issue asks for agreement to 1e-9; the measured agreement is far tighter and asserted here.
  */
 import { describe, expect, it } from 'vitest';
 import { InputError } from '../errors';
-import fixture from './fixtures/rtb.json';
+import fixture from '../../test-support/trajectory/rtb.json';
 import { jtraj, lspb, quintic } from './index';
 
 /** Asserted agreement with the toolbox, absolute (values are O(1) rad or rad/s here). */

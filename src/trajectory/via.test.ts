@@ -2,9 +2,9 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER, deg, type Pose } from '../arm';
 import { forward } from '../kinematics';
-import fixture from './fixtures/rtb.json';
+import fixture from '../../test-support/trajectory/rtb.json';
 import { viaPath, viaPathCartesian } from './index';
-import { centralDiff, maxAbsDiff } from './testing';
+import { centralDiff, maxAbsDiff } from '../../test-support/trajectory/differences';
 
 const VIAS = fixture.mstraj.via as number[][];
 

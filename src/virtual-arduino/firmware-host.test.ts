@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { crc16, frameLine, parseReply, parseStatus } from './firmware-host';
+import { crc16, frameLine, parseReply, parseStatus } from '../../test-support/virtual-arduino/firmware-host';
 
 describe('firmware host framing (docs/protocol.md section 2)', () => {
   it('CRC-16/CCITT-FALSE check value and the protocol example', () => {

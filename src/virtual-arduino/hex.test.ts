@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { HexFormatError, parseIntelHex, toProgramWords } from './hex';
-import { buildFixture } from './fixtures/build';
+import { buildFixture } from '../../test-support/virtual-arduino/avr-fixtures/build';
 
 /** A record with its checksum computed. */
 function rec(count: number, addr: number, type: number, data: number[]): string {

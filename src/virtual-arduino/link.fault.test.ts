@@ -6,11 +6,17 @@
  * lines sent, rejected, resent, lost.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { buildFirmware } from './firmware-image';
-import { angleOf, expectServosHold, figures, linePlan, opened as openLink } from './fault-helpers';
-import { DEFAULT_CAL, expectedUs } from './firmware-session';
+import { buildFirmware } from '../../tools/firmware-image';
+import {
+  angleOf,
+  expectServosHold,
+  figures,
+  linePlan,
+  opened as openLink,
+} from '../../test-support/virtual-arduino/fault-helpers';
+import { DEFAULT_CAL, expectedUs } from '../../test-support/virtual-arduino/firmware-session';
 import { frameLine } from '../protocol';
-import type { Harness } from './fault-harness';
+import type { Harness } from '../../test-support/virtual-arduino/fault-harness';
 
 const D = Math.PI / 180;
 let hex = '';

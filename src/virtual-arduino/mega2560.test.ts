@@ -1,12 +1,12 @@
 /**
  * The Mega 2560 configuration, checked two ways: against avr-libc's own header (every vector and
- * register address), and by running small avr-gcc programs (fixtures/) that exercise USART0, the
+ * register address), and by running small avr-gcc programs (test-support/virtual-arduino/avr-fixtures/) that exercise USART0, the
  * four 16-bit timers in servo PWM mode, Timer0's millis() interrupt, the ADC with MUX5, TWI with
  * an I2C LCD, and the EEPROM across a reset.
  */
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { buildFixture } from './fixtures/build';
+import { buildFixture } from '../../test-support/virtual-arduino/avr-fixtures/build';
 import {
   MEGA_PORTS,
   MEGA_VECTORS,

@@ -8,8 +8,13 @@
  */
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { RunResult } from '../connection/types';
-import { buildFirmware } from './firmware-image';
-import { angleOf, figures, linePlan, opened as openLink } from './fault-helpers';
+import { buildFirmware } from '../../tools/firmware-image';
+import {
+  angleOf,
+  figures,
+  linePlan,
+  opened as openLink,
+} from '../../test-support/virtual-arduino/fault-helpers';
 
 let hex = '';
 beforeAll(() => {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { buildFixture } from './fixtures/build';
+import { buildFixture } from '../../test-support/virtual-arduino/avr-fixtures/build';
 import { POT_270, attachPot, potAngleDeg, potFromCounts, potVolts } from './pots';
 import { VirtualMega } from './virtual-mega';
 

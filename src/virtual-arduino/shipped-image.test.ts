@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { expect, it } from 'vitest';
-import { buildFirmware } from './firmware-image';
+import { buildFirmware } from '../../tools/firmware-image';
 
 it('the shipped firmware image equals a fresh build of firmware/', { timeout: 180_000 }, () => {
   const shipped = readFileSync(

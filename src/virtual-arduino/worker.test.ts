@@ -4,7 +4,7 @@
  * reports telemetry (LCD text, speed) and stops on a fatal error with a message.
  */
 import { beforeAll, expect, it } from 'vitest';
-import { buildFirmware } from './firmware-image';
+import { buildFirmware } from '../../tools/firmware-image';
 import { serveBoard, type BoardScope, type FromBoard, type ToBoard } from './worker';
 
 let hex = '';

@@ -6,7 +6,7 @@
  * src/protocol, shared with the firmware by test vectors); it is small on purpose, so a test's
  * expectations read straight from the protocol document.
  */
-import type { VirtualMega } from './virtual-mega';
+import type { VirtualMega } from '../../src/virtual-arduino/virtual-mega';
 
 /** CRC-16/CCITT-FALSE: poly 0x1021, init 0xFFFF, no reflection, no final XOR. "123456789" -> 0x29B1. */
 export function crc16(text: string): number {

@@ -3,7 +3,7 @@
  * a list and fire when the test calls `fireDue()` after advancing the board, so the link's
  * timeouts, polls and silence watch run on the board's clock, not on the wall clock.
  */
-import type { SessionClock } from '../link/session';
+import type { SessionClock } from '../../src/link/session';
 
 export interface SimClock {
   readonly clock: SessionClock;

@@ -4,7 +4,7 @@
  * back from the servo pulses, and printing each test's figures.
  */
 import { expect } from 'vitest';
-import type { MotionPlan } from '../connection/types';
+import type { MotionPlan } from '../../src/connection/types';
 import { harness, type Harness } from './fault-harness';
 import { DEFAULT_CAL } from './firmware-session';
 

@@ -6,12 +6,16 @@
  * link and the board sits a fault-injecting transport (fault-transport.ts), and the board's
  * servo pulses are recorded, so a test can check what the arm really did.
  */
-import { SerialLinkConnection } from '../link/connection';
+import { SerialLinkConnection } from '../../src/link/connection';
 import { simClock } from './sim-clock';
-import { TransportEvents, type ByteTransport } from '../link/transport';
-import { VirtualBoard } from './board';
-import { faultyTransport, type FaultSettings, type FaultyTransport } from './fault-transport';
-import type { Pulse } from './servo-pulses';
+import { TransportEvents, type ByteTransport } from '../../src/link/transport';
+import { VirtualBoard } from '../../src/virtual-arduino/board';
+import {
+  faultyTransport,
+  type FaultSettings,
+  type FaultyTransport,
+} from '../../src/virtual-arduino/fault-transport';
+import type { Pulse } from '../../src/virtual-arduino/servo-pulses';
 
 export interface Harness {
   readonly board: VirtualBoard;

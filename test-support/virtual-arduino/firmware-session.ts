@@ -5,7 +5,7 @@
  * from the firmware, so a test compares the two).
  */
 import { FirmwareHost, type Reply } from './firmware-host';
-import { ArmRig, type RigOptions } from './rig';
+import { ArmRig, type RigOptions } from '../../src/virtual-arduino/rig';
 
 /** Protocol 5.4 defaults (MG995). */
 export const DEFAULT_CAL = [

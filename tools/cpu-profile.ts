@@ -6,7 +6,7 @@
  */
 import { execFileSync } from 'node:child_process';
 import { avrInstruction } from 'avr8js';
-import type { VirtualMega } from './virtual-mega';
+import type { VirtualMega } from '../src/virtual-arduino/virtual-mega';
 
 export interface ElfSymbol {
   readonly name: string;

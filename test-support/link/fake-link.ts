@@ -5,7 +5,7 @@
  * unplug the cable or reset the board.
  */
 import { createFakeFirmware, type FakeFirmware, type FakeFirmwareOptions } from './fake-firmware';
-import { TransportEvents, type ByteTransport } from './transport';
+import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 
 export interface FakeLinkOptions extends FakeFirmwareOptions {
   /** Largest chunk the host receives at once (default 7: replies arrive split). */
