@@ -10,8 +10,16 @@
  * polygons with a vertex every 15 degrees of the arc. A stroke of one point is a dot.
  *
  * Lower-case letters are written as their capitals (the font has no lower case).
+ *
+ * The second font, HERSHEY_SIMPLEX (hershey-simplex.json), is Dr. A. V. Hershey's Simplex Roman
+ * (U.S. National Bureau of Standards, 1967; public domain), the single-stroke face pen plotters
+ * use, with every printable ASCII character 0x20-0x7E, lower case included. Its file keeps integer
+ * Hershey units (unitsPerEm 21: the cap height), the left bound of each glyph at x = 0 and the
+ * advance from the Hershey left and right bounds, so letters sit as Hershey spaced them; where it
+ * came from and how it was converted is in the file itself and in scripts/hershey-font.mjs.
  */
 import fontData from './font.json';
+import hersheyData from './hershey-simplex.json';
 import { InputError } from '../errors';
 import type { Point } from './geometry';
 
@@ -31,19 +39,28 @@ export interface Font {
 interface FontFile {
   name: string;
   capHeight: number;
+  /** File units per em (default 1): coordinates and advances are divided by it. */
+  unitsPerEm?: number;
   glyphs: Record<string, { advance: number; strokes: string[] }>;
 }
 
-/** Parses and checks a font file (the format of font.json). @throws InputError naming the glyph. */
+/**
+ * Parses and checks a font file (the format of font.json; coordinates and advances in em, or in
+ * units of 1/unitsPerEm em). Returns em units. @throws InputError naming the glyph.
+ */
 export function parseFont(file: unknown): Font {
   const f = file as FontFile;
   if (!f || typeof f !== 'object' || typeof f.glyphs !== 'object' || f.glyphs === null)
     throw new InputError('a font must be {name, capHeight, glyphs: {char: {advance, strokes}}}', 'font');
+  const units = f.unitsPerEm ?? 1;
+  if (!(typeof units === 'number' && units >= 1 && units <= 10000))
+    throw new InputError(`font unitsPerEm must be a number from 1 to 10000, got ${units}`, 'font');
   const glyphs = new Map<string, Glyph>();
   for (const [ch, g] of Object.entries(f.glyphs)) {
     const where = `font glyph '${ch}'`;
     if ([...ch].length !== 1) throw new InputError(`${where}: a glyph key must be one character`, 'font');
-    if (!(typeof g.advance === 'number' && g.advance > 0 && g.advance < 10))
+    const advance = typeof g.advance === 'number' ? g.advance / units : NaN;
+    if (!(advance > 0 && advance < 10))
       throw new InputError(`${where}: advance must be a number of em in (0, 10), got ${g.advance}`, 'font');
     if (!Array.isArray(g.strokes))
       throw new InputError(`${where}: strokes must be a list of "x,y x,y" strings`, 'font');
@@ -51,7 +68,7 @@ export function parseFont(file: unknown): Font {
       const pts = String(s)
         .trim()
         .split(/\s+/)
-        .map((pair) => pair.split(',').map(Number));
+        .map((pair) => pair.split(',').map((v) => Number(v) / units));
       for (const p of pts) {
         if (p.length !== 2 || !p.every((v) => Number.isFinite(v) && Math.abs(v) <= 10))
           throw new InputError(
@@ -61,19 +78,29 @@ export function parseFont(file: unknown): Font {
       }
       return Object.freeze(pts.map(([x, y]) => Object.freeze([x!, y!] as const))) as readonly Point[];
     });
-    glyphs.set(ch, Object.freeze({ advance: g.advance, strokes: Object.freeze(strokes) }));
+    glyphs.set(ch, Object.freeze({ advance, strokes: Object.freeze(strokes) }));
   }
   return Object.freeze({ name: String(f.name), capHeight: Number(f.capHeight) || 1, glyphs });
 }
 
-/** The built-in font (font.json). */
+/** The built-in font (font.json): capitals, digits and basic punctuation. */
 export const DEFAULT_FONT: Font = parseFont(fontData);
+
+/** Hershey Simplex Roman (hershey-simplex.json): all printable ASCII, lower case included. */
+export const HERSHEY_SIMPLEX: Font = parseFont(hersheyData);
+
+/** The fonts the Writing panel offers, by id; `arm3r` is the default. */
+export const FONTS = Object.freeze({ arm3r: DEFAULT_FONT, hershey: HERSHEY_SIMPLEX });
+export type FontId = keyof typeof FONTS;
 
 function codePoint(ch: string): string {
   return 'U+' + ch.codePointAt(0)!.toString(16).toUpperCase().padStart(4, '0');
 }
 
-/** "0-9, A-Z, . , - + ..." : what the font has, in ranges, for messages. */
+/**
+ * "0-9, A-Z, . , - + ..." : what the font has, in ranges, for messages; "every printable ASCII
+ * character (space to ~)" for a font that has them all.
+ */
 export function describeCharset(font: Font = DEFAULT_FONT): string {
   const chars = [...font.glyphs.keys()];
   const parts: string[] = [];
@@ -82,10 +109,12 @@ export function describeCharset(font: Font = DEFAULT_FONT): string {
       if (!font.glyphs.has(String.fromCharCode(c))) return false;
     return true;
   };
+  if (has(' ', '~')) return 'every printable ASCII character (space to ~)';
   const ranged = new Set<string>();
   for (const [a, b] of [
     ['0', '9'],
     ['A', 'Z'],
+    ['a', 'z'],
   ] as const) {
     if (has(a, b)) {
       parts.push(`${a}-${b}`);
@@ -95,7 +124,8 @@ export function describeCharset(font: Font = DEFAULT_FONT): string {
   const rest = chars.filter((c) => !ranged.has(c) && c !== ' ');
   if (rest.length) parts.push(rest.join(' '));
   if (font.glyphs.has(' ')) parts.push('space');
-  return parts.join(', ') + (has('A', 'Z') ? ' (lower-case letters are written as capitals)' : '');
+  const capitalsOnly = has('A', 'Z') && !has('a', 'z');
+  return parts.join(', ') + (capitalsOnly ? ' (lower-case letters are written as capitals)' : '');
 }
 
 /** How a character is looked up: itself, else its capital (a-z -> A-Z), else missing. */

@@ -14,8 +14,17 @@ import type { TextStyle, WritingArea } from './layout';
 
 export type { Point, Stroke, Bounds } from './geometry';
 export { boundsOf, distToPolyline, distToSegment, polylineLength, densify, dedupe } from './geometry';
-export type { Font, Glyph } from './font';
-export { DEFAULT_FONT, parseFont, glyphFor, missingChars, missingMessage, describeCharset } from './font';
+export type { Font, FontId, Glyph } from './font';
+export {
+  DEFAULT_FONT,
+  HERSHEY_SIMPLEX,
+  FONTS,
+  parseFont,
+  glyphFor,
+  missingChars,
+  missingMessage,
+  describeCharset,
+} from './font';
 export type { WritingArea, TextStyle, TextLayout } from './layout';
 export { layoutText, checkArea } from './layout';
 export type { PhiChoice, ReachProblem, ReachReport, ReachOptions } from './reach';

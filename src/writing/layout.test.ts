@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { boundsOf } from './geometry';
+import { HERSHEY_SIMPLEX } from './font';
 import { layoutText } from './layout';
 
 const area = { x: 2, y: 15, angle: 0, width: 20, height: 5 };
@@ -13,6 +14,17 @@ describe('layoutText', () => {
     expect((b.minY + b.maxY) / 2).toBeCloseTo(15, 6);
     expect(L.overflows).toBe(false);
     expect(L.strokes.every((s) => s.char && '0123456789'.includes(s.char.text))).toBe(true);
+  });
+
+  it('centres on the ink, not the pen origins, for a font with side bearings (Hershey)', () => {
+    const L = layoutText('Hello, world! 42', area, { charHeight: 1 }, HERSHEY_SIMPLEX);
+    const b = boundsOf(L.strokes)!;
+    expect((b.minX + b.maxX) / 2).toBeCloseTo(2, 9);
+    expect(b.maxX - b.minX).toBeCloseTo(L.blockWidth, 9);
+    // Cap height 1 cm: 'H', 'l', 'd' span the baseline to the cap line, nothing here goes below it
+    // (Simplex's comma ends on the baseline), and that line is centred in the area.
+    expect(b.maxY - b.minY).toBeCloseTo(1, 9);
+    expect((b.minY + b.maxY) / 2).toBeCloseTo(15, 9);
   });
 
   it('rotates with the area angle about its centre', () => {

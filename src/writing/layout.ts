@@ -6,7 +6,7 @@
  * The text block (lines of glyphs at `charHeight` cm cap height) is centred in the area.
  */
 import { InputError, describeValue } from '../errors';
-import { DEFAULT_FONT, glyphFor, missingChars, missingMessage, type Font } from './font';
+import { DEFAULT_FONT, glyphFor, missingChars, missingMessage, type Font, type Glyph } from './font';
 import type { Point, Stroke } from './geometry';
 
 export interface WritingArea {
@@ -86,28 +86,37 @@ function checkStyle(style: TextStyle): Required<TextStyle> {
   };
 }
 
-/** Width of a line of text in em (the last glyph's trailing letter space not counted). */
-function lineWidthEm(line: string, font: Font, letterSpacing: number): number {
-  let w = 0;
-  let last = 0;
-  for (const ch of line) {
-    const g = glyphFor(font, ch)!;
-    w += g.advance + letterSpacing;
-    last = g.advance + letterSpacing - inkWidth(g.strokes, g.advance);
-  }
-  return Math.max(0, w - last);
+/**
+ * Where a line's ink starts and ends, in em from the first glyph's pen origin: from the first
+ * glyph's leftmost ink to the last glyph's rightmost ink (a glyph without ink, a space, counts
+ * from its origin to its advance). Glyphs may have side bearings (the Hershey font's left bound is
+ * left of its ink), so the line is centred on what is drawn, not on the pen origins.
+ */
+function lineExtentEm(line: string, font: Font, letterSpacing: number): { start: number; end: number } {
+  const chars = [...line];
+  if (chars.length === 0) return { start: 0, end: 0 };
+  let u = 0;
+  for (let i = 0; i < chars.length - 1; i++) u += glyphFor(font, chars[i]!)!.advance + letterSpacing;
+  const first = inkRange(glyphFor(font, chars[0]!)!);
+  const last = inkRange(glyphFor(font, chars.at(-1)!)!);
+  return { start: first.min, end: Math.max(first.min, u + last.max) };
 }
 
-function inkWidth(strokes: readonly (readonly Point[])[], advance: number): number {
-  let m = -Infinity;
-  for (const s of strokes) for (const p of s) m = Math.max(m, p[0]);
-  return m === -Infinity ? advance : m;
+function inkRange(g: Glyph): { min: number; max: number } {
+  let min = Infinity,
+    max = -Infinity;
+  for (const s of g.strokes)
+    for (const p of s) {
+      min = Math.min(min, p[0]);
+      max = Math.max(max, p[0]);
+    }
+  return min === Infinity ? { min: 0, max: g.advance } : { min, max };
 }
 
 /**
  * Lays `text` out in the area: lines split at '\n', each line centred, the block centred in the
  * area (cap height to cap height of the top and bottom lines). Spaces advance without ink.
- * Lower-case letters are written as capitals.
+ * Lower-case letters are written as capitals in a font without them (the default font).
  * @throws InputError naming every character the font does not have, or a bad area / style.
  */
 export function layoutText(
@@ -124,7 +133,8 @@ export function layoutText(
   if (missing.length) throw new InputError(missingMessage(missing, font), 'text');
   const h = st.charHeight / font.capHeight;
   const lines = text.replace(/\r\n?/g, '\n').split('\n');
-  const widths = lines.map((l) => lineWidthEm(l, font, st.letterSpacing) * h);
+  const extents = lines.map((l) => lineExtentEm(l, font, st.letterSpacing));
+  const widths = extents.map((e) => (e.end - e.start) * h);
   const blockWidth = Math.max(0, ...widths);
   const blockHeight = st.charHeight + (lines.length - 1) * st.lineSpacing * h;
   const c = Math.cos(area.angle),
@@ -135,7 +145,7 @@ export function layoutText(
   let index = 0;
   lines.forEach((line, li) => {
     const baseV = blockHeight / 2 - st.charHeight - li * st.lineSpacing * h;
-    let u = -widths[li]! / 2;
+    let u = -widths[li]! / 2 - extents[li]!.start * h;
     for (const ch of line) {
       const g = glyphFor(font, ch)!;
       for (const poly of g.strokes) {

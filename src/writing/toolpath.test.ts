@@ -4,6 +4,7 @@ import { forward } from '../kinematics';
 import { SimulatedArm, manualClock } from '../connection/simulated';
 import type { JointVector } from '../arm/model';
 import { distToPolyline, type Stroke } from './geometry';
+import { HERSHEY_SIMPLEX } from './font';
 import { layoutText } from './layout';
 import { planWriting, type ToolPathOptions, type WritingPlan } from './toolpath';
 import { DEFAULT_AREA, DEFAULT_STYLE } from './index';
@@ -23,6 +24,50 @@ const mid = (a: readonly number[], b: readonly number[]): JointVector => [
   (a[2]! + b[2]!) / 2,
 ];
 
+/**
+ * The worst distance of the modelled pen from the ideal stroke over every draw segment, at each
+ * setpoint and each midpoint of the joint interpolation between two, and how many were checked.
+ */
+function penDeviation(p: WritingPlan): { worst: number; checked: number } {
+  let worst = 0;
+  let checked = 0;
+  for (const seg of p.segments.filter((s) => s.kind === 'draw')) {
+    const ideal = p.strokes[seg.stroke!]!.points;
+    // From the last drop setpoint (the stroke's start) to the end of the draw.
+    for (let i = seg.first - 1; i < seg.last; i++) {
+      const a = p.plan.setpoints[i]!.q,
+        b = p.plan.setpoints[i + 1]!.q;
+      for (const q of [a, mid(a, b), b]) {
+        const f = pen(q);
+        worst = Math.max(worst, distToPolyline(f.x, f.y, ideal));
+        checked++;
+      }
+    }
+  }
+  return { worst, checked };
+}
+
+/** Runs a plan on the simulated arm (servo lag included); the worst distance of the ink from the strokes. */
+async function inkDeviation(p: WritingPlan): Promise<{ worst: number; inked: number; completed: boolean }> {
+  const clock = manualClock();
+  const sim = new SimulatedArm({ arm: PAPER, clock });
+  await sim.open();
+  let worst = 0;
+  let inked = 0;
+  sim.subscribe((st) => {
+    if (st.pen !== 'down' || !st.measured) return;
+    const f = forward(PAPER, st.measured);
+    let d = Infinity;
+    for (const s of p.strokes) d = Math.min(d, distToPolyline(f.x, f.y, s.points));
+    worst = Math.max(worst, d);
+    inked++;
+  });
+  const done = sim.run(p.plan);
+  for (let t = 0; t < (p.durationS + 2) * 1000; t += 10) clock.advance(10);
+  const r = await done;
+  return { worst, inked, completed: r.completed };
+}
+
 const blend = plan(digits);
 const stop = plan(digits, { corners: 'stop' });
 
@@ -41,21 +86,7 @@ describe('planWriting: the tool path of "0123456789" at the default area', () =>
     ['stopped corners', stop],
   ] as const) {
     it(`keeps the modelled pen within 0.2 mm of the ideal stroke at every sample and interpolation midpoint (${name})`, () => {
-      let worst = 0;
-      let checked = 0;
-      for (const seg of p.segments.filter((s) => s.kind === 'draw')) {
-        const ideal = p.strokes[seg.stroke!]!.points;
-        // From the last drop setpoint (the stroke's start) to the end of the draw.
-        for (let i = seg.first - 1; i < seg.last; i++) {
-          const a = p.plan.setpoints[i]!.q,
-            b = p.plan.setpoints[i + 1]!.q;
-          for (const q of [a, mid(a, b), b]) {
-            const f = pen(q);
-            worst = Math.max(worst, distToPolyline(f.x, f.y, ideal));
-            checked++;
-          }
-        }
-      }
+      const { worst, checked } = penDeviation(p);
       expect(checked).toBeGreaterThan(500);
       expect(worst).toBeLessThanOrEqual(0.02);
       expect(p.maxDeviationCm).toBeLessThanOrEqual(0.02);
@@ -181,23 +212,33 @@ describe('planWriting: the tool path of "0123456789" at the default area', () =>
   });
 
   it('is drawn by the simulated arm (servo lag included) with the ink trail within 0.5 mm of the strokes', async () => {
-    const clock = manualClock();
-    const sim = new SimulatedArm({ arm: PAPER, clock });
-    await sim.open();
-    let worst = 0;
-    let inked = 0;
-    sim.subscribe((st) => {
-      if (st.pen !== 'down' || !st.measured) return;
-      const f = forward(PAPER, st.measured);
-      let d = Infinity;
-      for (const s of blend.strokes) d = Math.min(d, distToPolyline(f.x, f.y, s.points));
-      worst = Math.max(worst, d);
-      inked++;
-    });
-    const done = sim.run(blend.plan);
-    for (let t = 0; t < (blend.durationS + 2) * 1000; t += 10) clock.advance(10);
-    const r = await done;
-    expect(r.completed).toBe(true);
+    const { worst, inked, completed } = await inkDeviation(blend);
+    expect(completed).toBe(true);
+    expect(inked).toBeGreaterThan(1000);
+    expect(worst).toBeLessThanOrEqual(0.05);
+  });
+});
+
+describe('planWriting: lower case in the Hershey font at 1 cm letters', () => {
+  // Lower case, capitals, punctuation and digits: x-height 6.7 mm, dots of 1 mm, descenders.
+  const text = 'Hello, world! 42\ngjpqy {@#$%&}';
+  const area = { ...DEFAULT_AREA, height: 3 };
+  const strokes = layoutText(text, area, { charHeight: 1 }, HERSHEY_SIMPLEX).strokes;
+  const p = plan(strokes);
+
+  it('plans every stroke, with the modelled pen within 0.2 mm of the strokes at every sample and midpoint', () => {
+    expect(p.strokes).toHaveLength(strokes.length);
+    expect(new Set(strokes.map((s) => s.char!.text))).toEqual(new Set([...text.replace(/[\s]/g, '')]));
+    const { worst, checked } = penDeviation(p);
+    expect(checked).toBeGreaterThan(2000);
+    expect(worst).toBeLessThanOrEqual(0.02);
+    expect(p.maxDeviationCm).toBeLessThanOrEqual(0.02);
+    expect(worst).toBeLessThanOrEqual(p.maxDeviationCm + 1e-9);
+  });
+
+  it('is written by the simulated arm with the ink trail within 0.5 mm of the strokes', async () => {
+    const { worst, inked, completed } = await inkDeviation(p);
+    expect(completed).toBe(true);
     expect(inked).toBeGreaterThan(1000);
     expect(worst).toBeLessThanOrEqual(0.05);
   });
