@@ -76,6 +76,32 @@ test('writes a number with the simulated arm: the ink trail is within 0.5 mm of 
   expect(problems()).toEqual([]);
 });
 
+test('the Hershey font previews lower case: its own strokes, not the capitals', async ({
+  page,
+}, testInfo) => {
+  const { problems } = await openApp(page);
+  const strokes = () => page.evaluate(() => window.__arm3rWriting!.strokes());
+  await page.locator('#writing-height').fill('1');
+  await page.locator('#writing-text').fill('Hello, world! 42');
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
+  const capitals = await strokes(); // our font writes lower case as capitals
+  await page.locator('#writing-font').selectOption('hershey');
+  await expect.poll(async () => JSON.stringify(await strokes())).not.toBe(JSON.stringify(capitals));
+  // H 3, e 1, l 1, l 1, o 1, ',' 1, w 4, o 1, r 2, l 1, d 2, ! 2, 4 2, 2 1.
+  expect(await strokes()).toHaveLength(23);
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time [\d.]+ s/);
+  await expect(page.locator('#writing-msg')).toHaveText('');
+  await expect(page.locator('#writing-write')).toBeEnabled();
+  await expect(page.locator('#writing-text')).toHaveCSS('text-transform', 'none');
+  await keepScreenshot(page, '#writing-preview', 'writing-hershey-preview.png', testInfo);
+  // Beyond ASCII it says what the font has.
+  await page.locator('#writing-text').fill('Größe');
+  await expect(page.locator('#writing-msg')).toHaveText(
+    /no glyph for 'ö' \(U\+00F6\), 'ß' \(U\+00DF\); the font has every printable ASCII character/,
+  );
+  expect(problems()).toEqual([]);
+});
+
 test('text out of reach or not in the font is refused with the reason, and Write stays off', async ({
   page,
 }) => {

@@ -13,12 +13,14 @@ import type { LinkStatus } from '../../src/connection/types';
 import {
   DEFAULT_AREA,
   DEFAULT_STYLE,
+  FONTS,
   boundsOf,
   fitStrokes,
   layoutText,
   parseSvg,
   planWriting,
   toSvg,
+  type FontId,
   type ReachReport,
   type Stroke,
   type WritingArea,
@@ -62,6 +64,14 @@ export function writingPanel(app: App, view: WritingView | null): void {
   });
   css(text, { width: '100%', font: 'inherit', textTransform: 'uppercase' });
   text.value = '0123456789';
+  // Our font (capitals, digits; lower case is written as capitals) or Hershey Simplex (all ASCII).
+  const font = h(
+    'select',
+    { id: 'writing-font' },
+    h('option', { value: 'arm3r' }, 'Arm3R (capitals, digits)'),
+    h('option', { value: 'hershey' }, 'Hershey Simplex (all ASCII)'),
+  );
+  const fontId = (): FontId => (font.value === 'hershey' ? 'hershey' : 'arm3r');
   const inputs = {
     height: numberInput({ id: 'writing-height', step: '0.1', value: String(DEFAULT_STYLE.charHeight) }),
     x: numberInput({ id: 'writing-x', step: '0.5', value: String(DEFAULT_AREA.x) }),
@@ -109,7 +119,8 @@ export function writingPanel(app: App, view: WritingView | null): void {
   const body = h(
     'div',
     {},
-    field('Text (capitals, digits, . , - + : / ? ! ( ) \' " =)', text),
+    field('Text (capitals, digits, . , - + : / ? ! ( ) \' " =; or any ASCII in Hershey)', text),
+    field('Font', font),
     h(
       'div',
       { class: 'row' },
@@ -193,9 +204,8 @@ export function writingPanel(app: App, view: WritingView | null): void {
         strokes = layoutText(
           text.value,
           { ...a, width: DEFAULT_AREA.width, height: a.height * 2 },
-          {
-            charHeight: a.height,
-          },
+          { charHeight: a.height },
+          FONTS[fontId()],
         ).strokes;
     } catch (e) {
       job = null;
@@ -269,6 +279,10 @@ export function writingPanel(app: App, view: WritingView | null): void {
   for (const i of Object.values(inputs)) i.addEventListener('input', soon);
   phiInput.addEventListener('input', soon);
   corners.addEventListener('change', replan);
+  font.addEventListener('change', () => {
+    text.style.textTransform = fontId() === 'arm3r' ? 'uppercase' : 'none';
+    replan();
+  });
   useText.addEventListener('click', () => {
     svgStrokes = null;
     useText.hidden = true;
