@@ -1,5 +1,5 @@
 import type { Trajectory1 } from './types';
-import { finite, optionalFinite, timeVector } from './validate';
+import { finite, finiteOutput, optionalFinite, timeVector } from './validate';
 
 export interface CubicOptions {
   /** Initial velocity in units per second (default 0). */
@@ -49,5 +49,6 @@ export function cubic(q0: number, qf: number, t: readonly number[], options: Cub
   qd[0] = qd0;
   q[n - 1] = qf;
   qd[n - 1] = qdf;
+  finiteOutput('cubic', q, qd, qdd);
   return { t: [...t], q, qd, qdd, source: 'cubic' };
 }

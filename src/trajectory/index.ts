@@ -18,7 +18,32 @@ export type { JtrajOptions } from './jtraj';
 export { ctraj } from './ctraj';
 export type { CtrajOptions } from './ctraj';
 export type { CartesianResult, FollowOptions, FollowFailure } from './follow';
-export { minDuration, timing, scaledJtraj, scaledCtraj, PROFILE_PEAKS } from './scale';
-export type { JointLimits, MinDurationOptions, MoveTiming, ScaledOptions, ScaledCtrajOptions } from './scale';
+export { minDuration, timing, scaledJtraj, scaledCtraj, stretchToFit, PROFILE_PEAKS } from './scale';
+export { checkTrajectory, checkSetpoints, violationMessage } from './feasibility';
+export type {
+  Feasibility,
+  Feasible,
+  Violation,
+  ViolationKind,
+  JointBounds,
+  FeasibilityOptions,
+} from './feasibility';
+export {
+  MIN_PERIOD_S,
+  MAX_PERIOD_S,
+  MAX_DURATION_S,
+  MAX_SAMPLES,
+  durationProblem,
+  checkDuration,
+} from './bounds';
+export type {
+  JointLimits,
+  MinDurationOptions,
+  MoveTiming,
+  ScaledOptions,
+  ScaledCtrajOptions,
+  StretchOptions,
+  Stretched,
+} from './scale';
 export { viaPath, viaPathCartesian } from './via';
 export type { ViaOptions, ViaTrajectory, CartesianViaOptions } from './via';

@@ -2,7 +2,7 @@ import { InputError } from '../errors';
 import { evalLspb, lspbPhases, lspbProfile, type LspbProfile } from './lspb';
 import { quinticCoefficients } from './quintic';
 import type { Phase, Profile, TrajectoryN } from './types';
-import { profile as checkProfile, timeVector, vector } from './validate';
+import { finiteOutput, profile as checkProfile, timeVector, vector } from './validate';
 
 export interface JtrajOptions {
   /** The time profile every joint follows (default 'quintic', as the toolbox's jtraj). */
@@ -143,6 +143,7 @@ export function jtraj(
       qdd[n - 1] = [...qddf];
     }
   }
+  finiteOutput('jtraj', q, qd, qdd);
   const result: TrajectoryN = { t: [...t], q, qd, qdd, source: 'jtraj' };
   return phases ? { ...result, phases } : result;
 }

@@ -1,6 +1,6 @@
 import { InputError } from '../errors';
 import type { Phase, Trajectory1 } from './types';
-import { finite, timeVector } from './validate';
+import { finite, finiteOutput, timeVector } from './validate';
 
 export interface LspbOptions {
   /**
@@ -166,6 +166,7 @@ export function lspb(q0: number, qf: number, t: readonly number[], options: Lspb
     qd[k] = out[1]!;
     qdd[k] = out[2]!;
   }
+  finiteOutput('lspb', q, qd, qdd);
   return { t: [...t], q, qd, qdd, source: 'lspb', phases: lspbPhases(p), blendTime: p.tb, V: p.V };
 }
 

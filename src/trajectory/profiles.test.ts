@@ -26,7 +26,7 @@ describe('time helpers', () => {
   it('rejects bad durations, periods and counts with the allowed range', () => {
     expect(() => time(0, 0.02)).toThrow(/tf must be a positive finite number in s, got 0/);
     expect(() => time(1, NaN)).toThrow(/dt must be a positive/);
-    expect(() => timeVector(1, 1)).toThrow(/between 2 and 1e7, got 1/);
+    expect(() => timeVector(1, 1)).toThrow(/from 2 to 60001, got 1/);
     expect(() => timeVector(-1, 5)).toThrow(InputError);
   });
 });
@@ -102,11 +102,12 @@ describe('quintic', () => {
     expect(tr.qdd[0]).toBe(-3);
     expect(tr.qdd[40]).toBe(2);
   });
-  it('stays accurate for long and short durations (the toolbox lost q0 for T = 1000 before 1.5)', () => {
-    const long = quintic(1, 2, timeVector(1000, 5));
+  it('stays accurate at the longest and shortest durations allowed (300 s and 5 ms)', () => {
+    const long = quintic(1, 2, timeVector(300, 5));
     expect(long.q[2]).toBeCloseTo(1.5, 14);
-    const short = quintic(1, 2, timeVector(1e-3, 5));
-    expect(short.qd[2]).toBeCloseTo(1.875e3, 9);
+    expect(long.qd[2]).toBeCloseTo(1.875 / 300, 14);
+    const short = quintic(1, 2, timeVector(0.005, 5));
+    expect(short.qd[2]).toBeCloseTo(1.875 / 0.005, 9);
   });
 });
 

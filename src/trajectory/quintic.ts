@@ -1,5 +1,5 @@
 import type { Trajectory1 } from './types';
-import { finite, optionalFinite, timeVector } from './validate';
+import { finite, finiteOutput, optionalFinite, timeVector } from './validate';
 
 export interface QuinticOptions {
   /** Initial velocity in units per second (default 0). */
@@ -61,6 +61,7 @@ export function quintic(
   q[n - 1] = qf;
   qd[n - 1] = qdf;
   qdd[n - 1] = qddf;
+  finiteOutput('quintic', q, qd, qdd);
   return { t: [...t], q, qd, qdd, source: 'quintic' };
 }
 

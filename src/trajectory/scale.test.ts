@@ -2,7 +2,18 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER, deg, type Pose } from '../arm';
 import { InputError } from '../errors';
-import { jtraj, minDuration, scaledCtraj, scaledJtraj, timeVector, timing, PROFILES } from './index';
+import {
+  checkTrajectory,
+  ctraj,
+  jtraj,
+  minDuration,
+  scaledCtraj,
+  scaledJtraj,
+  time,
+  timeVector,
+  timing,
+  PROFILES,
+} from './index';
 
 const LIM = { maxSpeed: [1, 2, 4], maxAccel: [10, 10, 10] };
 
@@ -69,7 +80,7 @@ describe('minDuration / timing', () => {
       InputError,
     );
     expect(() => scaledJtraj([0], [1], { maxSpeed: [1], maxAccel: [1], dt: 0 })).toThrow(
-      /dt must be a positive/,
+      /dt must be a sample period from 0.005 s to 1 s, got 0/,
     );
   });
 });
@@ -111,11 +122,13 @@ describe('scaledJtraj', () => {
           const tmin = minDuration(q0, qf, o);
           expect(tf).toBeGreaterThanOrEqual(tmin);
           expect(tf).toBeLessThan(Math.max(tmin, 0) + dt * (1 + 1e-9));
-          // Shortest: at tmin itself, some joint reaches a limit (sampled finely, within 0.1 %).
+          // Shortest: at tmin itself, some joint reaches a limit (sampled finely, within 0.1 %). The
+          // profile is sampled at 1 s and scaled to tmin (speeds / tmin, accelerations / tmin^2), as
+          // tmin can be shorter than the shortest trajectory the generators accept.
           if (tmin > 0) {
             if (profile !== 'lspb') {
-              const fine = jtraj(q0, qf, timeVector(tmin, 1001), { profile });
-              const r = Math.max(peakRatio(fine.qd, v), peakRatio(fine.qdd, a));
+              const fine = jtraj(q0, qf, timeVector(1, 1001), { profile });
+              const r = Math.max(peakRatio(fine.qd, v) / tmin, peakRatio(fine.qdd, a) / (tmin * tmin));
               expect(r).toBeGreaterThan(0.998);
               expect(r).toBeLessThanOrEqual(1 + 1e-9);
             }
@@ -127,7 +140,7 @@ describe('scaledJtraj', () => {
   });
 
   it('lspb at the minimum: the binding joint cruises at its speed limit or accelerates at its limit', () => {
-    const tr = scaledJtraj([0, 0, 0], [3, 0.5, -1], { ...LIM, profile: 'lspb', dt: 0.001 });
+    const tr = scaledJtraj([0, 0, 0], [3, 0.5, -1], { ...LIM, profile: 'lspb', dt: 0.005 });
     expect(peakRatio(tr.qd, LIM.maxSpeed)).toBeGreaterThan(0.99);
     expect(peakRatio(tr.qdd, LIM.maxAccel)).toBeGreaterThan(0.99);
     expect(tr.phases!.filter((p) => p.name === 'cruise')).toHaveLength(3); // synchronised phases
@@ -143,7 +156,7 @@ describe('scaledCtraj', () => {
     { x: 16, y: 10, phi: deg(45) },
     { x: 10, y: 10, phi: deg(45) },
   ];
-  it('paper lines at the MG995 limits: every sample within them, one limit reached, fixed 20 ms rate', () => {
+  it('paper lines at the MG995 limits: every sample passes the check, one period less does not, 20 ms rate', () => {
     for (const [a, b] of [
       [HOME, GOALS[0]!],
       [GOALS[0]!, GOALS[1]!],
@@ -155,14 +168,13 @@ describe('scaledCtraj', () => {
         const n = r.traj.t.length;
         expect(r.traj.t[n - 1]).toBe(r.tf);
         expect(r.tf! / 0.02).toBeCloseTo(Math.round(r.tf! / 0.02), 9);
-        const qdd = r.traj.qdd.filter((_, i) => !r.singularSamples.includes(i));
-        const rv = peakRatio(r.traj.qd, PAPER.maxSpeed);
-        const ra = peakRatio(qdd, PAPER.maxAccel);
-        expect(rv).toBeLessThanOrEqual(1 + 1e-9);
-        expect(ra).toBeLessThanOrEqual(1 + 1e-9);
-        // Not needlessly slow: one period less would break a limit (speeds ~ 1/tf, accels ~ 1/tf^2).
-        const shorter = (r.tf! - 0.02) / r.tf!;
-        expect(Math.max(rv / shorter, Math.sqrt(ra) / shorter)).toBeGreaterThan(0.97);
+        // Every sample within the limits, singular ones included (the start at home, full stretch).
+        expect(peakRatio(r.traj.qd, PAPER.maxSpeed)).toBeLessThanOrEqual(1 + 1e-9);
+        expect(peakRatio(r.traj.qdd, PAPER.maxAccel)).toBeLessThanOrEqual(1 + 1e-9);
+        expect(checkTrajectory(PAPER, r.traj).ok).toBe(true);
+        // Not needlessly slow: one period less breaks a limit.
+        const shorter = ctraj(PAPER, a, b, time(r.tf! - 0.02, 0.02), { profile });
+        expect(shorter.ok && checkTrajectory(PAPER, shorter.traj).ok).toBe(false);
       }
     }
   });

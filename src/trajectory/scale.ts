@@ -9,6 +9,14 @@ import { ctraj, type CtrajOptions } from './ctraj';
 import type { CartesianResult } from './follow';
 import { jtraj } from './jtraj';
 import { negligibleMove } from './lspb';
+import { MAX_DURATION_S, checkPeriod } from './bounds';
+import {
+  checkTrajectory,
+  type Feasibility,
+  type FeasibilityOptions,
+  type JointBounds,
+  type Violation,
+} from './feasibility';
 import { fixedRateDuration, time, timeVector } from './time';
 import type { Profile, TrajectoryN } from './types';
 import { positive, profile as checkProfile, vector } from './validate';
@@ -145,7 +153,7 @@ export function scaledJtraj(
   qf: readonly number[],
   options: ScaledOptions,
 ): TrajectoryN {
-  const dt = options.dt === undefined ? 0.02 : positive(options.dt, 'dt', 's');
+  const dt = options.dt === undefined ? 0.02 : checkPeriod(options.dt, 'dt');
   const { tf: tmin } = timing(q0, qf, options);
   const prof = checkProfile(options.profile, 'profile', 'quintic');
   const tf = fixedRateDuration(tmin, dt);
@@ -157,6 +165,86 @@ export function scaledJtraj(
   const Vopt = lspbOptimalSpeed(a, b, options);
   const Vs = (Vopt * tmin) / tf;
   return jtraj(a, b, t, { profile: 'lspb', V: a.map((x, j) => (b[j]! - x) * Vs) });
+}
+
+export interface StretchOptions extends FeasibilityOptions {
+  /** Sample period, s: every duration tried is a whole number of periods (default 0.02). */
+  readonly dt?: number;
+  /** Most plans generated (default 16). */
+  readonly maxTries?: number;
+}
+
+/** What {@link stretchToFit} returns: the shortest plan found that fits, or why none does. */
+export type Stretched<P> =
+  | {
+      readonly ok: true;
+      readonly plan: P;
+      readonly duration: number;
+      readonly check: Feasibility & { ok: true };
+    }
+  | { readonly ok: false; readonly reason: string; readonly violation?: Violation };
+
+/**
+ * Stretch to fit: the shortest duration, a whole number of periods dt, at which the plan made by
+ * `generate(T)` passes {@link checkTrajectory} against `bounds`, and that plan.
+ *
+ * Uniform time scaling by k divides speeds by k and accelerations by k^2, so a plan that needs
+ * k_max (the check's shortest / T) fits at k_max T exactly; that is the first guess. A plan whose
+ * shape changes with T (a Cartesian line leaving a singular pose, where the first step's change of
+ * speed shrinks only as 1 / T at a fixed period) needs less than predicted: the excess is modelled
+ * as e(T) ~ T^-p, p fitted from the last two tries (1 for uniform scaling, at least 1/4), and T
+ * grows to where e = 1. A plan that fits with room to spare is shortened the same way, never below
+ * a duration that failed. At most `maxTries` plans; never longer than MAX_DURATION_S.
+ *
+ * `generate` returns the plan ({ traj } at least) or a string saying why it cannot be planned at T.
+ */
+export function stretchToFit<P extends { readonly traj: Pick<TrajectoryN, 't' | 'q' | 'qd' | 'qdd'> }>(
+  generate: (T: number) => P | string,
+  bounds: JointBounds,
+  T0: number,
+  options: StretchOptions = {},
+): Stretched<P> {
+  const dt = options.dt === undefined ? 0.02 : checkPeriod(options.dt, 'dt');
+  const tries = options.maxTries ?? 16;
+  const round = (T: number) => Math.min(fixedRateDuration(Math.max(T, dt), dt), MAX_DURATION_S);
+  let T = round(T0);
+  let best: { plan: P; T: number; check: Feasibility & { ok: true } } | null = null;
+  let failT = 0; // the longest duration known to fail
+  let last: Violation | null = null;
+  let prev: { T: number; e: number } | null = null;
+  for (let i = 0; i < tries; i++) {
+    const plan = generate(T);
+    if (typeof plan === 'string') return { ok: false, reason: plan };
+    const c = checkTrajectory(bounds, plan.traj, options);
+    if (!c.ok && c.shortest === null) return { ok: false, reason: c.message, violation: c };
+    const e = c.ok ? c.usage : c.shortest! / T;
+    if (c.ok) {
+      if (!best || T < best.T) best = { plan, T, check: c };
+    } else {
+      failT = Math.max(failT, T);
+      last = c;
+    }
+    // e(T) ~ T^-p: p from the last two tries (uniform scaling: p = 1).
+    let p = 1;
+    if (prev && prev.T !== T && prev.e > 0 && e > 0) {
+      p = Math.log(prev.e / e) / Math.log(T / prev.T);
+      if (!Number.isFinite(p)) p = 1;
+      p = Math.min(1, Math.max(0.25, p));
+    }
+    prev = { T, e };
+    let next = round(T * Math.pow(Math.max(e, 1e-6), 1 / p) * (c.ok ? 1 : 1 + 1e-6));
+    if (!c.ok && next <= T) next = round(T + dt);
+    if (c.ok && (next >= T || next <= failT)) break; // no shorter duration left to try
+    if (best && next >= best.T) break;
+    if (!c.ok && T >= MAX_DURATION_S) break;
+    T = next;
+  }
+  if (best) return { ok: true, plan: best.plan, duration: best.T, check: best.check };
+  return {
+    ok: false,
+    reason: last ? last.message : 'no duration up to the maximum fits',
+    ...(last ? { violation: last } : {}),
+  };
 }
 
 export interface ScaledCtrajOptions extends CtrajOptions {
@@ -178,13 +266,14 @@ export interface ScaledCtrajOptions extends CtrajOptions {
  *
  *     tf = max_j max(peak|qd_j| / maxSpeed_j, sqrt(peak|qdd_j| / maxAccel_j))      (seconds)
  *
- * rounded up to whole periods dt. The line is generated at that rate and checked: tf is stretched
- * by the excess while a sample exceeds a limit, and shrunk while the samples leave room, keeping
- * the shortest tf that passed (at most 12 generations). Singular samples (listed in `singularSamples`, e.g. a start at
- * full stretch, where the joint velocity steps and the acceleration is an impulse) are left out of
- * the acceleration check: no duration fixes those.
+ * is the first guess; {@link stretchToFit} then finds the shortest whole number of periods at which
+ * every sample passes {@link checkTrajectory}: ranges, speeds, accelerations, and the steps and
+ * changes of speed between samples. That last check matters at a singular pose (a line starting at
+ * full stretch, e.g. from home): there the joint speed steps from rest within one sample, and the
+ * line is slowed until the step is one the servo can make.
  *
- * Returns ctraj's result plus `tf`; a line that cannot be followed is returned as ctraj returns it.
+ * Returns ctraj's result plus `tf`; a line that cannot be followed is returned as ctraj returns it;
+ * one that no duration up to MAX_DURATION_S fits is refused (kind 'limit') with the reason.
  */
 export function scaledCtraj(
   arm: ArmModel,
@@ -193,7 +282,7 @@ export function scaledCtraj(
   options: ScaledCtrajOptions = {},
 ): CartesianResult & { readonly tf?: number } {
   ensureArm(arm);
-  const dt = options.dt === undefined ? 0.02 : positive(options.dt, 'dt', 's');
+  const dt = options.dt === undefined ? 0.02 : checkPeriod(options.dt, 'dt');
   const vmax = vector(options.maxSpeed ?? arm.maxSpeed, 'maxSpeed', 3);
   const amax = vector(options.maxAccel ?? arm.maxAccel, 'maxAccel', 3);
   vmax.forEach((x, j) => positive(x, `maxSpeed[${j}]`, 'rad/s'));
@@ -201,49 +290,32 @@ export function scaledCtraj(
   checkProfile(options.profile, 'profile', 'lspb');
   const probe = ctraj(arm, pose0, pose1, timeVector(1, 1001), options);
   if (!probe.ok) return probe;
-  let tf = excessOf(probe, vmax, amax);
-  // Generate at the rate, then correct: stretch while a sample exceeds a limit, shrink while the
-  // sampled peaks leave room (the probes can overestimate a peak the 20 ms samples never reach,
-  // e.g. the unbounded acceleration right after a start at a singular pose).
-  tf = fixedRateDuration(tf, dt);
-  let best: (CartesianResult & { ok: true }) | null = null;
-  let bestTf = Infinity;
-  for (let iter = 0; iter < 12; iter++) {
-    const r = ctraj(arm, pose0, pose1, time(tf, dt), options);
-    if (!r.ok) return r;
-    const excess = excessOf(r, vmax, amax);
-    // excess holds |qd| / max and sqrt(|qdd| / max): both scale as 1 / tf.
-    if (excess <= 1 + 1e-9) {
-      if (tf < bestTf) {
-        best = r;
-        bestTf = tf;
+  const bounds: JointBounds = { limits: arm.limits, maxSpeed: vmax, maxAccel: amax };
+  const first = checkTrajectory(bounds, probe.traj, { rest: true });
+  const guess = first.ok ? first.shortest : (first.shortest ?? 1);
+  let failure: CartesianResult | null = null;
+  const r = stretchToFit(
+    (T) => {
+      const c = ctraj(arm, pose0, pose1, time(T, dt), options);
+      if (!c.ok) {
+        failure = c;
+        return c.reason;
       }
-      const next = fixedRateDuration(tf * excess, dt);
-      if (next >= tf) break;
-      tf = next;
-    } else {
-      const next = fixedRateDuration(tf * excess * 1.0001, dt);
-      tf = best && next >= bestTf ? bestTf : Math.max(next, tf + dt);
-      if (best && tf === bestTf) break;
-    }
-  }
-  if (best) return { ...best, tf: bestTf };
-  // Not converged (pathological): the last, slowest attempt.
-  const r = ctraj(arm, pose0, pose1, time(tf, dt), options);
-  return r.ok ? { ...r, tf } : r;
-}
-
-/** max over samples and joints of |qd| / maxSpeed and sqrt(|qdd| / maxAccel) (singular samples: qd only). */
-function excessOf(
-  r: CartesianResult & { ok: true },
-  vmax: readonly number[],
-  amax: readonly number[],
-): number {
-  let e = 0;
-  const singular = new Set(r.singularSamples);
-  r.traj.qd.forEach((row) => row.forEach((v, j) => (e = Math.max(e, Math.abs(v) / vmax[j]!))));
-  r.traj.qdd.forEach((row, i) => {
-    if (!singular.has(i)) row.forEach((v, j) => (e = Math.max(e, Math.sqrt(Math.abs(v) / amax[j]!))));
-  });
-  return e;
+      return c;
+    },
+    bounds,
+    guess,
+    { dt },
+  );
+  if (r.ok) return { ...r.plan, tf: r.duration };
+  if (failure) return failure;
+  return {
+    ok: false,
+    sample: r.violation?.sample ?? 0,
+    t: r.violation?.t ?? 0,
+    kind: 'limit',
+    reason: r.reason,
+    poses: probe.poses,
+    q: [],
+  };
 }

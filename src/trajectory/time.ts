@@ -1,5 +1,6 @@
 /** Sample-time helpers: every time vector starts at 0 and ends exactly at tf. */
 import { InputError } from '../errors';
+import { MAX_SAMPLES } from './bounds';
 import { positive } from './validate';
 
 /**
@@ -14,8 +15,11 @@ export function time(tf: number, dt: number): number[] {
   positive(tf, 'tf', 's');
   positive(dt, 'dt', 's');
   const n = Math.max(1, Math.ceil(tf / dt - 1e-9));
-  if (n > 10_000_000) {
-    throw new InputError(`tf / dt must be at most 1e7 samples, got ${tf} / ${dt} = ${n}`, 'dt');
+  if (n + 1 > MAX_SAMPLES) {
+    throw new InputError(
+      `tf / dt must be at most ${MAX_SAMPLES - 1} periods, got ${tf} / ${dt} = ${n}`,
+      'dt',
+    );
   }
   const t = new Array<number>(n + 1);
   for (let k = 0; k < n; k++) t[k] = k * dt;
@@ -26,8 +30,8 @@ export function time(tf: number, dt: number): number[] {
 /** n equally spaced sample times from 0 to exactly tf: t[k] = tf k / (n - 1); n >= 2. */
 export function timeVector(tf: number, n: number): number[] {
   positive(tf, 'tf', 's');
-  if (!Number.isInteger(n) || n < 2 || n > 10_000_000) {
-    throw new InputError(`n must be a whole number of samples between 2 and 1e7, got ${n}`, 'n');
+  if (!Number.isInteger(n) || n < 2 || n > MAX_SAMPLES) {
+    throw new InputError(`n must be a whole number of samples from 2 to ${MAX_SAMPLES}, got ${n}`, 'n');
   }
   const t = new Array<number>(n);
   for (let k = 0; k < n - 1; k++) t[k] = (tf * k) / (n - 1);

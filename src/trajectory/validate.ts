@@ -1,5 +1,6 @@
 /** Input checks shared by the trajectory generators; each throws an InputError that says what is allowed. */
 import { InputError, describeValue } from '../errors';
+import { MAX_DURATION_S, MIN_PERIOD_S, checkSampleCount } from './bounds';
 import { PROFILES, type Profile } from './types';
 
 export function finite(value: unknown, field: string, what = 'a finite number'): number {
@@ -41,8 +42,9 @@ export function vector(value: unknown, field: string, length?: number): number[]
 }
 
 /**
- * A time vector: at least two samples, finite, starting at exactly 0, strictly increasing.
- * Returns the duration tf = t[t.length - 1].
+ * A time vector: at least two and at most MAX_SAMPLES samples (checked before anything is read),
+ * finite, starting at exactly 0, strictly increasing, lasting from MIN_PERIOD_S to MAX_DURATION_S
+ * (see bounds.ts). Returns the duration tf = t[t.length - 1].
  */
 export function timeVector(t: unknown, field = 't'): number {
   if (!Array.isArray(t) && !ArrayBuffer.isView(t)) {
@@ -55,6 +57,7 @@ export function timeVector(t: unknown, field = 't'): number {
   if (a.length < 2) {
     throw new InputError(`${field} must have at least 2 samples (0 and tf), got ${a.length}`, field);
   }
+  checkSampleCount(a.length, field);
   let prev = -Infinity;
   for (let k = 0; k < a.length; k++) {
     const x = a[k];
@@ -72,6 +75,12 @@ export function timeVector(t: unknown, field = 't'): number {
     }
     prev = x;
   }
+  if (prev < MIN_PERIOD_S * (1 - 1e-9) || prev > MAX_DURATION_S) {
+    throw new InputError(
+      `${field} must last from ${MIN_PERIOD_S} s (the shortest stream period) to ${MAX_DURATION_S} s (5 minutes), got ${prev} s`,
+      field,
+    );
+  }
   return prev;
 }
 
@@ -84,4 +93,26 @@ export function profile(value: unknown, field = 'profile', fallback: Profile = '
     );
   }
   return value as Profile;
+}
+
+/**
+ * Throws an InputError at the first non-finite value of a generator's output (inputs so large that
+ * the arithmetic overflows, e.g. |qf - q0| near 1e308): no generator returns NaN or Infinity.
+ */
+export function finiteOutput(
+  source: string,
+  ...series: readonly (readonly (number | readonly number[])[])[]
+): void {
+  for (const s of series) {
+    for (let k = 0; k < s.length; k++) {
+      const row = s[k]!;
+      const bad = typeof row === 'number' ? !Number.isFinite(row) : !row.every(Number.isFinite);
+      if (bad) {
+        throw new InputError(
+          `${source} overflows at sample ${k}: the inputs are too large for finite results (keep positions and rates within about 1e150)`,
+          source,
+        );
+      }
+    }
+  }
 }

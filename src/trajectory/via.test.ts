@@ -88,7 +88,9 @@ describe('viaPath', () => {
     expect(() => viaPath(VIAS, { qdmax: 1, tacc: -1 })).toThrow(
       /tacc must be a blend time in seconds >= 0, got -1/,
     );
-    expect(() => viaPath(VIAS, { qdmax: 1, dt: 0 })).toThrow(/dt must be a positive/);
+    expect(() => viaPath(VIAS, { qdmax: 1, dt: 0 })).toThrow(
+      /dt must be a sample period from 0.005 s to 1 s/,
+    );
     expect(() => viaPath(VIAS, { qdmax: 1, blend: 'cubic' as never })).toThrow(
       /blend must be 'quintic' or 'parabolic'/,
     );

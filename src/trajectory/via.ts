@@ -4,6 +4,7 @@ import { InputError, describeValue } from '../errors';
 import { checkPose } from '../kinematics/check';
 import { followCartesian, type CartesianResult, type FollowOptions } from './follow';
 import type { Phase, TrajectoryN } from './types';
+import { MAX_DURATION_S, checkPeriod } from './bounds';
 import { finite, positive, vector } from './validate';
 
 export interface ViaOptions {
@@ -95,7 +96,7 @@ export function viaPath(vias: readonly (readonly number[])[], options: ViaOption
   const P = vias.map((row, i) => vector(row, `vias[${i}]`, i === 0 ? undefined : vias[0]!.length));
   const m = P.length;
   const nj = P[0]!.length;
-  const dt = options.dt === undefined ? 0.02 : positive(options.dt, 'dt', 's');
+  const dt = options.dt === undefined ? 0.02 : checkPeriod(options.dt, 'dt');
   const blend = options.blend ?? 'quintic';
   if (blend !== 'quintic' && blend !== 'parabolic') {
     throw new InputError(`blend must be 'quintic' or 'parabolic', got ${describeValue(blend)}`, 'blend');
@@ -148,6 +149,12 @@ export function viaPath(vias: readonly (readonly number[])[], options: ViaOption
   for (let i = 0; i < m - 1; i++) arrive.push(arrive[i]! + T[i]!);
   const N = Math.round((arrive[m - 1]! + half) / dt);
   const tf = N * dt;
+  if (!(tf <= MAX_DURATION_S)) {
+    throw new InputError(
+      `the via path would last ${+tf.toFixed(2)} s; at most ${MAX_DURATION_S} s (5 minutes) is allowed: raise qdmax or shorten tsegment`,
+      options.qdmax === undefined ? 'tsegment' : 'qdmax',
+    );
+  }
   const vel = (k: number) => (k < 0 || k >= m - 1 ? null : v[k]!);
 
   const t = new Array<number>(N + 1);
