@@ -3,17 +3,26 @@ import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
 // What the shipped tree (src/ and web/ outside their *.test.ts) must not import.
-const shippedPaths = [
+const noTestRunners = [
   { name: 'vitest', message: 'Test code lives in *.test.ts or test-support/, not in the shipped tree.' },
   { name: '@playwright/test', message: 'Test code lives in e2e/, not in the shipped tree.' },
 ];
-const shippedPatterns = [
-  { group: ['node:*'], message: 'The shipped tree runs in a browser: Node-only code goes in tools/.' },
-  {
-    group: ['**/test-support/**', '**/tools/**'],
-    message: 'test-support/ and tools/ are for tests, benchmarks and scripts, not the shipped tree.',
-  },
-];
+const noNode = {
+  group: ['node:*'],
+  message: 'The shipped tree runs in a browser: Node-only code goes in tools/.',
+};
+const noTestSupport = {
+  group: ['**/test-support/**', '**/tools/**'],
+  message:
+    'test-support/ and tools/ are for tests, benchmarks and scripts; the page reaches them only from web/test-hooks/ (e2e build).',
+};
+// Vite injects CSS imported from a module as an inline <style> in dev, which the page's CSP
+// (style-src 'self') blocks: stylesheets are @imported from web/style.css instead.
+const noCssImport = {
+  group: ['*.css'],
+  message: "@import it from web/style.css: the CSP blocks Vite's inline <style> in dev.",
+};
+const restrict = (...patterns) => ['error', { paths: noTestRunners, patterns }];
 
 export default tseslint.config(
   {
@@ -24,6 +33,7 @@ export default tseslint.config(
       'playwright-report/',
       'firmware/build/',
       'web/public/',
+      'dist-e2e/',
     ],
   },
   js.configs.recommended,
@@ -36,27 +46,17 @@ export default tseslint.config(
     },
   },
   {
-    // The shipped tree (src/ and web/, their tests aside) runs in a browser: no test runner, no
-    // Node built-ins, nothing from test-support/ or tools/. Vite injects CSS imported from a
-    // module as an inline <style> in dev, which the page's CSP (style-src 'self') blocks:
-    // stylesheets are @imported from web/style.css instead.
+    // The page runs in a browser: no test runner, no Node built-ins, nothing from test-support/
+    // or tools/ (the e2e build's hooks in web/test-hooks/ aside: main.ts leaves them out of the
+    // production build).
     files: ['web/**/*.ts'],
-    ignores: ['web/**/*.test.ts'],
-    rules: {
-      'no-restricted-imports': [
-        'error',
-        {
-          paths: shippedPaths,
-          patterns: [
-            ...shippedPatterns,
-            {
-              group: ['*.css'],
-              message: "@import it from web/style.css: the CSP blocks Vite's inline <style> in dev.",
-            },
-          ],
-        },
-      ],
-    },
+    ignores: ['web/**/*.test.ts', 'web/test-hooks/**'],
+    rules: { 'no-restricted-imports': restrict(noNode, noTestSupport, noCssImport) },
+  },
+  {
+    files: ['web/test-hooks/**/*.ts'],
+    ignores: ['web/test-hooks/**/*.test.ts'],
+    rules: { 'no-restricted-imports': restrict(noNode, noCssImport) },
   },
   {
     // src/ is pure logic: it must not touch the DOM.
@@ -65,7 +65,7 @@ export default tseslint.config(
     languageOptions: { globals: { ...globals.es2022 } },
     rules: {
       'no-restricted-globals': ['error', 'document', 'window', 'localStorage', 'navigator'],
-      'no-restricted-imports': ['error', { paths: shippedPaths, patterns: shippedPatterns }],
+      'no-restricted-imports': restrict(noNode, noTestSupport),
     },
   },
 );

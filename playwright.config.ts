@@ -48,7 +48,9 @@ export default defineConfig({
     },
   ],
   webServer: {
-    command: `npx vite build --logLevel warn && npx vite preview --port ${port} --strictPort`,
+    // The e2e build (--mode e2e) carries the test hooks (web/test-hooks/); it goes to its own
+    // folder so dist/ only ever holds the production build.
+    command: `npx vite build --mode e2e --outDir ../dist-e2e --emptyOutDir --logLevel warn && npx vite preview --outDir ../dist-e2e --port ${port} --strictPort`,
     url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 120_000,

@@ -27,11 +27,7 @@
  * saved arm first). The three modules are picked up by import.meta.glob: no edit here needed.
  * `window.arm3r.registerPanel(fn)` is the same list, for code loaded later.
  *
- * Test hook (read-only, documented for e2e and bench): `window.__arm3r` = { ready, state(),
- * frames(), resetFrames(), toScreen(x, y) }. state() returns a plain snapshot in degrees and cm;
- * frames() the script time (ms, performance.now()) of each recent animation frame's work -- link
- * status, drag re-solve and re-plan, plots (drawn synchronously) and both views -- with whether it
- * handled a drag or played; toScreen(x, y) the top view's canvas pixel for a point in cm.
+ * Test hooks (`window.__arm3r` and friends) exist only in the e2e build: see web/test-hooks/.
  */
 import { sampleWorkspace } from '../src/kinematics';
 import { App } from './state/app';
@@ -46,7 +42,7 @@ import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
 import { sampleIndex } from '../src/app/plan';
-import { snapshot } from './state/snapshot';
+import { installTestHooks, type FrameRecord } from './test-hooks';
 
 // The learning panels register themselves when their files exist (see above).
 import.meta.glob(
@@ -210,7 +206,7 @@ writingPanel(app, view2d);
 // ---------------------------------------------------------------- frame loop
 const FRAME_LOG = 2000;
 /** Script time (ms) of each recent frame's work, and what the frame did. */
-const frameLog: { ms: number; drag: boolean; playing: boolean; at: number }[] = [];
+const frameLog: FrameRecord[] = [];
 let frameCount = 0;
 function frame(): void {
   const t0 = performance.now();
@@ -239,29 +235,9 @@ function frame(): void {
 }
 
 // ---------------------------------------------------------------- start
-declare global {
-  interface Window {
-    __arm3r?: {
-      readonly ready: boolean;
-      state(): ReturnType<typeof snapshot>;
-      frames(): { ms: number; drag: boolean; playing: boolean; at: number }[];
-      resetFrames(): void;
-      toScreen(x: number, y: number): { px: number; py: number };
-    };
-  }
-}
 let ready = false;
-window.__arm3r = Object.freeze({
-  get ready() {
-    return ready;
-  },
-  state: () => snapshot(app.state),
-  frames: () => frameLog.slice(),
-  resetFrames: () => {
-    frameLog.length = 0;
-  },
-  toScreen: (x: number, y: number) => view2d.toScreen(x, y),
-});
+// Vite replaces MODE by a constant, so the production build leaves the hooks out.
+if (import.meta.env.MODE === 'e2e') installTestHooks({ app, view2d, frames: frameLog, ready: () => ready });
 
 app
   .connect('simulated')

@@ -7,7 +7,7 @@
 import { expect, type Page } from '@playwright/test';
 import { openApp } from '../fixtures/app';
 import type { BoardTelemetry } from '../../src/virtual-arduino/board';
-import type { FaultStats } from '../../src/virtual-arduino/fault-transport';
+import type { FaultStats } from '../../test-support/virtual-arduino/fault-transport';
 import type { SpeedFigures } from '../../src/virtual-arduino/worker';
 
 export interface VirtualHook {

@@ -10,11 +10,7 @@ import { SerialLinkConnection } from '../../src/link/connection';
 import { simClock } from './sim-clock';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import { VirtualBoard } from '../../src/virtual-arduino/board';
-import {
-  faultyTransport,
-  type FaultSettings,
-  type FaultyTransport,
-} from '../../src/virtual-arduino/fault-transport';
+import { faultyTransport, type FaultSettings, type FaultyTransport } from './fault-transport';
 import type { Pulse } from '../../src/virtual-arduino/servo-pulses';
 
 export interface Harness {

@@ -10,18 +10,13 @@
  * open after power-on); Disconnect closes it; the board runs on (a stream cut off meets the
  * firmware's watchdog). The EEPROM (calibration) is kept in localStorage across visits.
  *
- * Test hook (documented for e2e and bench): `window.__arm3rVirtual` = { telemetry(), unplug(),
- * kill(), pressReset(), setNoise(rate, direction?), noiseStats(), timings() }.
+ * Tests reach the board through `wrapTransport` (fault injection) and the e2e build's
+ * `window.__arm3rVirtual` (web/test-hooks/virtual-arduino.ts); neither is in the production build.
  */
 import { SerialLinkConnection } from '../../src/link/connection';
 import type { SessionClock } from '../../src/link/session';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import type { BoardTelemetry } from '../../src/virtual-arduino/board';
-import {
-  faultyTransport,
-  type FaultSettings,
-  type FaultStats,
-} from '../../src/virtual-arduino/fault-transport';
 import type { FromBoard, SpeedFigures, ToBoard } from '../../src/virtual-arduino/worker';
 
 export const VIRTUAL_LABEL = 'Virtual Arduino (real firmware, no board)';
@@ -141,10 +136,11 @@ export class VirtualArduino {
     bootMs: null,
     startMs: null,
   };
-  /** Noise on the wire (the fault-injection tests switch it on through the test hook). */
-  readonly noise: FaultSettings = { rate: 0 };
-  private noiseStats_: FaultStats | null = null;
-  private seed = 1;
+  /**
+   * A seam for tests: every transport opened passes through it (the e2e build's test hooks put
+   * a fault-injecting transport here). Null in the page: the link talks to the worker directly.
+   */
+  wrapTransport: ((raw: ByteTransport) => ByteTransport) | null = null;
 
   constructor(private readonly hexUrl: string) {}
 
@@ -154,10 +150,6 @@ export class VirtualArduino {
 
   get timings(): VirtualTimings {
     return { ...this.timings_ };
-  }
-
-  get noiseStats(): FaultStats | null {
-    return this.noiseStats_ ? { ...this.noiseStats_ } : null;
   }
 
   get running(): boolean {
@@ -253,7 +245,7 @@ export class VirtualArduino {
     ev?.emitClose(reason);
   }
 
-  /** Opens the board's port: a ByteTransport over the worker (with the test hook's noise). */
+  /** Opens the board's port: a ByteTransport over the worker (through `wrapTransport`, if set). */
   async openTransport(): Promise<ByteTransport> {
     await this.start();
     this.events?.emitClose('another connection opened the Virtual Arduino');
@@ -276,9 +268,7 @@ export class VirtualArduino {
         events.emitClose(null);
       },
     };
-    const t = faultyTransport(raw, this.noise, this.seed++);
-    this.noiseStats_ = t.stats;
-    return t;
+    return this.wrapTransport ? this.wrapTransport(raw) : raw;
   }
 
   /** Pulls the cable out: the page's link closes; the board runs on (its watchdog will hold). */

@@ -105,22 +105,3 @@ function virtualPanel(app: App): HTMLElement {
 registerPanel((app) => {
   app.mountPanel({ id: 'virtual-arduino', title: 'Virtual Arduino', body: virtualPanel(app), order: 58 });
 });
-
-// Test hook (read-only figures and fault controls; see web/connection/virtual-arduino.ts).
-declare global {
-  interface Window {
-    __arm3rVirtual?: unknown;
-  }
-}
-window.__arm3rVirtual = Object.freeze({
-  telemetry: () => virtualArduino.telemetry,
-  timings: () => virtualArduino.timings,
-  unplug: () => virtualArduino.unplug(),
-  kill: () => virtualArduino.kill(),
-  pressReset: () => virtualArduino.pressReset(),
-  setNoise: (rate: number, direction: 'both' | 'to-board' | 'to-host' = 'both') => {
-    virtualArduino.noise.rate = rate;
-    virtualArduino.noise.direction = direction;
-  },
-  noiseStats: () => virtualArduino.noiseStats,
-});

@@ -543,13 +543,14 @@ export function writingPanel(app: App, view: WritingView | null): void {
   };
   requestAnimationFrame(loop);
 
-  // Test hook (read-only): the ink trail (cm) and the job's strokes.
-  (window as unknown as { __arm3rWriting?: unknown }).__arm3rWriting = Object.freeze({
-    ink: () => ink.map((l) => l.map((p) => [p.x, p.y])),
-    strokes: () => job?.strokes.map((s) => s.points.map((p) => [p[0], p[1]])) ?? [],
-    plan: () =>
-      job?.plan ? { durationS: job.plan.durationS, setpoints: job.plan.plan.setpoints.length } : null,
-  });
+  // Test hook (read-only, e2e build only: see web/test-hooks/): the ink trail (cm) and the job's strokes.
+  if (import.meta.env.MODE === 'e2e')
+    (window as unknown as { __arm3rWriting?: unknown }).__arm3rWriting = Object.freeze({
+      ink: () => ink.map((l) => l.map((p) => [p.x, p.y])),
+      strokes: () => job?.strokes.map((s) => s.points.map((p) => [p[0], p[1]])) ?? [],
+      plan: () =>
+        job?.plan ? { durationS: job.plan.durationS, setpoints: job.plan.plan.setpoints.length } : null,
+    });
 
   replan();
 }

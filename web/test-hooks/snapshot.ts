@@ -1,5 +1,5 @@
-/** A plain, read-only snapshot of the app state in degrees and cm, for the test hook. */
-import type { AppState } from './app';
+/** A plain, read-only snapshot of the app state in degrees and cm, for the e2e test hook. */
+import type { AppState } from '../state/app';
 
 const R2D = 180 / Math.PI;
 const deg = (q: readonly number[] | null) => (q ? q.map((v) => v * R2D) : null);

@@ -1,15 +1,15 @@
 /**
  * A fault-injecting ByteTransport: wraps any transport (the Virtual Arduino's, a test's) and
  * damages bytes on the wire, the way line noise on a long USB-serial cable does, for the
- * fault-injection tests (issue 5, section 3) and the page's test hook.
+ * fault-injection tests (issue 5, section 3) and the e2e build's test hooks (web/test-hooks/).
  *
  * Each byte, in the directions chosen, is damaged with probability `rate`, independently: one of
  * its eight bits flips (a single-bit error, the usual result of noise on an 8N1 line). The random
  * numbers come from a seeded generator (mulberry32), so a failing run can be repeated. The
  * settings are read on every byte, so a test can switch the noise on and off mid-session.
  */
-import type { ByteTransport } from '../link/transport';
-import { mulberry32 } from '../math/random';
+import type { ByteTransport } from '../../src/link/transport';
+import { mulberry32 } from '../../src/math/random';
 
 export interface FaultSettings {
   /** Probability that a byte is damaged, 0..1 (0 = a clean wire). */
