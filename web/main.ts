@@ -43,6 +43,7 @@ import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
 import { sampleIndex } from '../src/app/plan';
 import { installTestHooks, type FrameRecord } from './test-hooks';
+import { setupDisplay } from './panels/display';
 
 // The learning panels register themselves when their files exist (see above).
 import.meta.glob(
@@ -202,6 +203,7 @@ app.mountPanel({ id: 'trajectory', title: 'Trajectory', body: trajectoryPanel(ap
 app.mountPanel({ id: 'vias', title: 'Via points', body: viasPanel(app), order: 35, open: false });
 runPanelRegistrations(app);
 writingPanel(app, view2d);
+setupDisplay();
 
 // ---------------------------------------------------------------- frame loop
 const FRAME_LOG = 2000;
