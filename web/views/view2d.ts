@@ -11,6 +11,7 @@
 import type { ArmModel, JointVector, Pose } from '../../src/arm';
 import { forwardFrames } from '../../src/kinematics';
 import type { PathPoint } from './view3d';
+import { AxisLabelLayer } from './axis-labels';
 
 /** A reachability grid: cell (i, j) centred at (x0 + i cell, y0 + j cell), row-major by y. */
 export interface ShadeGrid {
@@ -70,6 +71,7 @@ export class View2D {
   private dpr = 1;
   private dragging = false;
   private readonly resizeObserver: ResizeObserver;
+  private readonly labels: AxisLabelLayer;
 
   constructor(
     private readonly host: HTMLElement,
@@ -84,6 +86,7 @@ export class View2D {
       'Top view: click or drag to set the target; arrow keys move it, Enter goes there',
     );
     host.appendChild(this.canvas);
+    this.labels = new AxisLabelLayer(host);
     this.ctx = this.canvas.getContext('2d')!;
 
     this.canvas.addEventListener('pointerdown', (e) => {
@@ -121,6 +124,9 @@ export class View2D {
         e.preventDefault();
       }
     });
+
+    // The page's type size changed (projector mode): the labels and the margins follow it.
+    document.addEventListener('arm3r:display', () => this.resize());
 
     this.resizeObserver = new ResizeObserver(() => this.resize());
     this.resizeObserver.observe(host);
@@ -210,7 +216,7 @@ export class View2D {
       xmax = reach + 1.5,
       ymin = -reach * 0.55,
       ymax = reach + 1.5;
-    const pad = 28;
+    const pad = Math.max(28, this.labelPx() * 2 + 4);
     this.scale = Math.max(1, Math.min((w - pad * 2) / (xmax - xmin), (h - pad * 2) / (ymax - ymin)));
     this.cx = w / 2 - ((xmin + xmax) / 2) * this.scale;
     this.cy = h / 2 + ((ymin + ymax) / 2) * this.scale;
@@ -232,6 +238,7 @@ export class View2D {
     this.ctx.fillRect(0, 0, w, h);
     this.drawShade();
     this.drawGrid(w, h);
+    this.labels.update({ width: w, height: h, cx: this.cx, cy: this.cy, scale: this.scale }, this.labelPx());
     this.ctx = real;
     this.bgDirty = false;
   }
@@ -296,24 +303,12 @@ export class View2D {
     ctx.moveTo(Math.round(this.cx) + 0.5, 0);
     ctx.lineTo(Math.round(this.cx) + 0.5, h);
     ctx.stroke();
-    // Labels every 5 cm along the bottom and the left edge.
-    ctx.fillStyle = COLORS.label;
-    ctx.font = '12px system-ui, sans-serif';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'bottom';
-    for (let x = Math.ceil(x0 / 5) * 5; x <= x1; x += 5) {
-      const p = this.cx + x * s;
-      if (p > 24 && p < w - 10) ctx.fillText(String(x), p, h - 4);
-    }
-    ctx.textAlign = 'left';
-    ctx.textBaseline = 'middle';
-    for (let y = Math.ceil(y0 / 5) * 5; y <= y1; y += 5) {
-      const p = this.cy - y * s;
-      if (p > 10 && p < h - 22) ctx.fillText(String(y), 4, p);
-    }
-    ctx.textAlign = 'right';
-    ctx.textBaseline = 'bottom';
-    ctx.fillText('x, y in cm', w - 6, h - 18);
+  }
+
+  /** The labels' size (CSS px): the page's type size, larger in projector mode. */
+  private labelPx(): number {
+    const page = parseFloat(getComputedStyle(this.host).fontSize) || 15;
+    return Math.round(Math.max(12, page * 0.82));
   }
 
   /** Each joint's allowed range as a wedge at the joint (red edge when within 5 deg of a limit). */
