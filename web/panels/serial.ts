@@ -70,17 +70,26 @@ function serialPanel(app: App): HTMLElement {
     const s = app.state.link;
     const on = !!link && s.state !== 'disconnected';
     const p = serialPorts.preferred;
+    const mine = link?.kind === 'webserial';
+    const opening = mine && s.state === 'connecting';
     setText(
       portText,
-      !p
-        ? 'No port allowed yet: Connect shows the browser’s list of serial ports.'
-        : !serialPorts.present
-          ? `Port: ${portName(p.getInfo())} (unplugged): plug it back in${wasUnplugged ? ' and the page reconnects by itself' : ''}.`
-          : `Port: ${portName(p.getInfo())}${on ? '' : ' (allowed): Connect opens it without asking.'}`,
+      opening && !p
+        ? 'Choose the Arduino in the browser’s list of serial ports…'
+        : opening
+          ? `Opening ${portName(p!.getInfo())}: waiting for the board to start (about 2 s)…`
+          : !p
+            ? 'No port allowed yet: Connect shows the browser’s list of serial ports.'
+            : !serialPorts.present
+              ? `Port: ${portName(p.getInfo())} (unplugged): plug it back in${wasUnplugged ? ' and the page reconnects by itself' : ''}.`
+              : `Port: ${portName(p.getInfo())}${on ? '' : ' (allowed): Connect opens it without asking.'}`,
     );
     if (!unavailable) {
-      setText(connect, on && link?.kind === 'webserial' ? 'Disconnect' : 'Connect');
-      setDisabled(choose, on && link?.kind === 'webserial');
+      // One button for the port: Connect, Connecting… while the chooser or the board's start-up
+      // is awaited, Disconnect once it is open.
+      setText(connect, opening ? 'Connecting…' : on && mine ? 'Disconnect' : 'Connect');
+      setDisabled(connect, opening);
+      setDisabled(choose, on && mine);
     }
     const fw = on ? s.firmware : null;
     const report = on ? link!.lastReport : null;
@@ -117,12 +126,19 @@ function serialPanel(app: App): HTMLElement {
   const renderJoints = (c: readonly number[] | null, m: readonly number[] | null) => {
     joints.replaceChildren(
       h('caption', {}, 'Joint angles (deg)'),
-      h('tr', {}, h('th', {}, ''), h('th', {}, 'command'), h('th', {}, 'feedback'), h('th', {}, 'error')),
+      h(
+        'tr',
+        {},
+        h('td', {}),
+        h('th', { scope: 'col' }, 'command'),
+        h('th', { scope: 'col' }, 'feedback'),
+        h('th', { scope: 'col' }, 'error'),
+      ),
       ...[0, 1, 2].map((j) =>
         h(
           'tr',
           {},
-          h('th', {}, `θ${j + 1}`),
+          h('th', { scope: 'row' }, `θ${j + 1}`),
           h('td', { id: `serial-c${j + 1}` }, deg(c?.[j])),
           h('td', { id: `serial-f${j + 1}` }, deg(m?.[j])),
           h('td', {}, c && m ? fixed((m[j]! - c[j]!) * R2D, 2) : '–'),
