@@ -91,7 +91,7 @@ export function trajectoryPanel(app: App): HTMLElement {
     'table',
     { class: 'boundary' },
     h('caption', { class: 'field-label' }, 'Boundary conditions (deg/s, deg/s²)'),
-    h('tr', {}, h('th', {}), ...[1, 2, 3].map((j) => h('th', { scope: 'col' }, `θ${j}`))),
+    h('tr', {}, h('td', {}), ...[1, 2, 3].map((j) => h('th', { scope: 'col' }, `θ${j}`))),
   );
   for (const n of bNames) {
     const cells = [0, 1, 2].map((j) => {
