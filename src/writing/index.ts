@@ -32,7 +32,15 @@ export { jointMargin, bestPhi, checkReach, checkStrokes } from './reach';
 export type { ToolPathOptions, PlanSegment, SegmentKind, WritingPlan, PlanFailure } from './toolpath';
 export { planWriting, strokeSections } from './toolpath';
 export type { SvgExportOptions, SvgImportOptions } from './svg';
-export { toSvg, parseSvg, fitStrokes, SVG_MAX_BYTES, SVG_MAX_POINTS } from './svg';
+export {
+  toSvg,
+  parseSvg,
+  fitStrokes,
+  SVG_MAX_BYTES,
+  SVG_MAX_POINTS,
+  SVG_MAX_ELEMENTS,
+  SVG_MAX_EXTENT_CM,
+} from './svg';
 
 /**
  * The default writing area for the paper's arm (src/arm PAPER): centred at (0, 17) cm, 18 cm along
