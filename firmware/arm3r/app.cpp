@@ -122,9 +122,9 @@ void app_loop() {
 
   if (!line_pending) {
     int16_t b;
-    bool before_cancel;
-    while ((b = uart_read(&before_cancel)) >= 0) {  // taking a byte is cheap: not counted as work
-      if (line.feed((uint8_t)b)) {
+    bool before_cancel, lost;
+    while ((b = uart_read(&before_cancel, &lost)) >= 0) {  // taking a byte is cheap: not counted as work
+      if (line.feed((uint8_t)b, lost)) {
         line_pending = true;
         line_before_cancel = before_cancel;  // its line end came before the cancel
         break;

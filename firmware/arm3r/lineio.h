@@ -18,9 +18,10 @@ enum Realtime : uint8_t {
   RT_CANCEL = 0x18,
 };
 
-// Bytes the UART interrupt puts in the ring in place of what it could not receive.
-#define RX_MARK_OVERFLOW 0x01  // bytes were lost before this point in the line
-#define RX_MARK_FRAMING 0x02   // a byte arrived with a framing error
+// What the UART interrupt stores for a byte that arrived with a framing error: its value is
+// garbage, and 0x02, like any byte outside 0x20..0x7E, makes the line a bad character (error 6).
+// (Lost bytes are not marked in the byte stream: RxRing flags them out of band.)
+#define RX_FRAMING_BYTE 0x02
 
 // Real-time bytes count only at the start of a line (after power-up, a line end or another
 // real-time byte); inside a line they are ordinary characters.
@@ -35,6 +36,32 @@ struct RxFilter {
   }
 };
 
+// The receive ring between the UART interrupt (receive) and the main loop (take). Bytes dropped
+// because the ring was full, or lost by the hardware (overrun), are flagged out of band: the line
+// end of a line that lost bytes carries a flag, one bit per slot beside the ring, so every byte
+// value keeps its own meaning (a 0x01 in a line is a bad character, error 6, not an overflow).
+// Concurrency: receive() runs in the interrupt; take() and free_bytes() run with interrupts off
+// (ATOMIC_BLOCK, a compiler memory barrier too), so the members need not be volatile.
+struct RxRing {
+  uint8_t buf[ARM3R_RX_SIZE];
+  uint8_t lost_end[(ARM3R_RX_SIZE + 7) / 8];  // bit i: the line end in slot i ends a line that lost bytes
+  uint8_t head, tail, count;
+  bool losing;  // bytes of the line being received were dropped
+
+  void init() {
+    head = tail = count = 0;
+    losing = false;
+  }
+  // One received byte that is not a real-time command. overrun: the hardware lost bytes before it.
+  void receive(uint8_t b, bool overrun);
+  // The next byte, or -1 when empty. *lost: it is a line end and its line lost bytes.
+  int16_t take(bool *lost);
+  uint8_t free_bytes() const { return (uint8_t)(ARM3R_RX_SIZE - count); }
+
+ private:
+  void put(uint8_t b, bool lost);
+};
+
 struct LineAssembler {
   char buf[ARM3R_LINE_MAX + 1];
   uint8_t len;
@@ -45,8 +72,9 @@ struct LineAssembler {
     err = 0;
   }
   // Feed one byte; true when a non-empty line (or a damaged one) is complete in buf/len/err.
+  // lost: with a line end, bytes of this line were lost on the way (error 5, RxRing::take).
   // After using it, call init().
-  bool feed(uint8_t b);
+  bool feed(uint8_t b, bool lost = false);
 };
 
 #endif

@@ -8,9 +8,7 @@
 #include "config.h"
 #include "lineio.h"
 
-static volatile uint8_t rx_buf[ARM3R_RX_SIZE];
-static volatile uint8_t rx_head, rx_tail, rx_count;
-static volatile bool rx_lost;  // bytes dropped in the current line: mark it at its end
+static RxRing rx;  // touched by the receive interrupt, and elsewhere only with interrupts off
 static volatile uint8_t tx_buf[ARM3R_TX_SIZE];
 static volatile uint8_t tx_head, tx_tail;
 // Real-time commands: a stop is a flag (never lost, handled first); the others keep their order
@@ -25,7 +23,7 @@ static RxFilter filter;
 
 void uart_init() {
   filter.init();
-  rx_head = rx_tail = rx_count = 0;
+  rx.init();
   tx_head = tx_tail = 0;
   // 115200 baud at 16 MHz with U2X: UBRR = 16 (2.1% error), as the Arduino core does.
   UCSR0A = _BV(U2X0);
@@ -35,50 +33,25 @@ void uart_init() {
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 }
 
-static inline void rx_put(uint8_t b) {
-  rx_buf[rx_head] = b;
-  rx_head = (uint8_t)((rx_head + 1) % ARM3R_RX_SIZE);
-  rx_count++;
-}
-
 ISR(USART0_RX_vect) {
   uint8_t status = UCSR0A;
   uint8_t b = UDR0;
   activity = true;
-  if (status & _BV(DOR0)) rx_lost = true;  // the hardware lost a byte before this one
-  if (status & _BV(FE0)) b = RX_MARK_FRAMING;
+  if (status & _BV(FE0)) b = RX_FRAMING_BYTE;
   uint8_t rt = filter.feed(b);
   if (rt != RT_NONE) {
     if (rt == RT_STOP) {
       rt_stop = true;
     } else if (rt == RT_CANCEL) {
       rt_cancel = true;
-      rx_before_cancel = rx_count;  // everything in the ring now came before it
+      rx_before_cancel = rx.count;  // everything in the ring now came before it
     } else if (rt_count < sizeof rt_fifo) {  // a flood of '?' beyond 8 unread is dropped
       rt_fifo[(uint8_t)(rt_head + rt_count) % sizeof rt_fifo] = rt;
       rt_count++;
     }
     return;
   }
-  uint8_t free_bytes = (uint8_t)(ARM3R_RX_SIZE - rx_count);
-  bool eol = b == '\n' || b == '\r';
-  // The last two slots are kept for an overflow mark and a line end, so a line that lost bytes
-  // is always marked as such.
-  if (!eol) {
-    if (free_bytes > 2 && !rx_lost) rx_put(b);
-    else rx_lost = true;
-    return;
-  }
-  if (rx_lost) {
-    if (free_bytes >= 2) {
-      rx_put(RX_MARK_OVERFLOW);
-      rx_put(b);
-      rx_lost = false;
-    }
-    return;  // no room even for the mark: the next line end will carry it
-  }
-  if (free_bytes >= 1) rx_put(b);
-  else rx_lost = true;
+  rx.receive(b, status & _BV(DOR0));  // DOR0: the hardware lost a byte before this one
 }
 
 ISR(USART0_UDRE_vect) {
@@ -90,24 +63,24 @@ ISR(USART0_UDRE_vect) {
   tx_tail = (uint8_t)((tx_tail + 1) % ARM3R_TX_SIZE);
 }
 
-int16_t uart_read(bool *before_cancel) {
-  int16_t b = -1;
+int16_t uart_read(bool *before_cancel, bool *lost) {
+  int16_t b;
   *before_cancel = false;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    if (rx_count) {
-      b = rx_buf[rx_tail];
-      rx_tail = (uint8_t)((rx_tail + 1) % ARM3R_RX_SIZE);
-      rx_count--;
-      if (rx_before_cancel) {
-        rx_before_cancel--;
-        *before_cancel = true;
-      }
+    b = rx.take(lost);
+    if (b >= 0 && rx_before_cancel) {
+      rx_before_cancel--;
+      *before_cancel = true;
     }
   }
   return b;
 }
 
-uint8_t uart_rx_free() { return (uint8_t)(ARM3R_RX_SIZE - rx_count); }
+uint8_t uart_rx_free() {
+  uint8_t n;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { n = rx.free_bytes(); }
+  return n;
+}
 
 void uart_write(uint8_t b) {
   uint8_t next = (uint8_t)((tx_head + 1) % ARM3R_TX_SIZE);

@@ -7,8 +7,9 @@
 
 void uart_init();
 // Next received byte, or -1 when the ring is empty. *before_cancel: the byte arrived before the
-// last cancel byte (a line ending in such a byte was sent before the cancel).
-int16_t uart_read(bool *before_cancel);
+// last cancel byte (a line ending in such a byte was sent before the cancel). *lost: the byte is
+// a line end and bytes of its line were lost (ring full or hardware overrun).
+int16_t uart_read(bool *before_cancel, bool *lost);
 uint8_t uart_rx_free();
 // Queue a byte for sending; waits while the transmit ring is full.
 void uart_write(uint8_t b);

@@ -2,8 +2,10 @@
 // handling, calibration maths, settings records.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "calibration.h"
 #include "command.h"
@@ -106,8 +108,7 @@ TEST(RxFilter, NoSingleBitFlipTurnsOneRealtimeByteIntoAnother) {
   // real-time byte is one of the in-ring marks.
   const uint8_t rt[] = {RT_STATUS, RT_HOLD, RT_RESUME, RT_STOP, RT_CANCEL};
   for (uint8_t a : rt) {
-    EXPECT_NE(a, RX_MARK_OVERFLOW);
-    EXPECT_NE(a, RX_MARK_FRAMING);
+    EXPECT_NE(a, RX_FRAMING_BYTE);
     for (int bit = 0; bit < 8; bit++) {
       uint8_t flipped = (uint8_t)(a ^ (1u << bit));
       if (a == RT_CANCEL || flipped == RT_CANCEL) {
@@ -147,10 +148,110 @@ TEST(LineAssembler, LinesEmptyLinesAndErrors) {
   a = feed_all(std::string(ARM3R_LINE_MAX + 5, 'x') + "\n", &n);
   EXPECT_EQ(n, 1);
   EXPECT_EQ(a.err, ERR_TOO_LONG);
-  a = feed_all(std::string("M 1 2") + (char)RX_MARK_OVERFLOW + "\n", &n);
-  EXPECT_EQ(a.err, ERR_OVERFLOW);
-  a = feed_all(std::string("M") + (char)RX_MARK_FRAMING + "\n", &n);
+  a = feed_all(std::string("M") + (char)RX_FRAMING_BYTE + "\n", &n);
   EXPECT_EQ(a.err, ERR_BAD_CHAR);
+  // docs/protocol.md 3: any byte outside 0x20..0x7E is a bad character, 0x01 included (it was
+  // once the ring's in-band overflow mark and answered error 5).
+  for (int b = 0; b < 0x100; b++) {
+    if (b == '\n' || b == '\r' || (b >= 0x20 && b <= 0x7E)) continue;
+    a = feed_all(std::string("M 1") + (char)b + " 2\n", &n);
+    EXPECT_EQ(n, 1) << "byte 0x" << std::hex << b;
+    EXPECT_EQ(a.err, ERR_BAD_CHAR) << "byte 0x" << std::hex << b;
+  }
+}
+
+// The receive path as the firmware runs it: the interrupt puts bytes in the ring (all of `burst`
+// before the main loop takes any, as when the loop is busy), then the loop assembles lines.
+struct RxPath {
+  RxRing ring;
+  LineAssembler line;
+  std::vector<std::pair<std::string, uint8_t>> lines;  // text and receive error
+  RxPath() {
+    ring.init();
+    line.init();
+  }
+  void burst(const std::string &bytes, bool overrun_first = false) {
+    for (size_t i = 0; i < bytes.size(); i++) ring.receive((uint8_t)bytes[i], overrun_first && i == 0);
+  }
+  void drain() {
+    bool lost;
+    int16_t b;
+    while ((b = ring.take(&lost)) >= 0) {
+      if (line.feed((uint8_t)b, lost)) {
+        lines.emplace_back(std::string(line.buf, line.len), line.err);
+        line.init();
+      }
+    }
+  }
+};
+
+TEST(RxRing, KeepsEveryByteValueAndFlagsLostBytesOutOfBand) {
+  RxPath p;
+  std::string all;
+  for (int b = 0; b < 0x100; b++)
+    if (b != '\n' && b != '\r') all += (char)b;
+  // 254 bytes: more than the ring holds, so in two bursts, each taken before the next.
+  for (size_t at = 0; at < all.size(); at += 100) {
+    p.burst(all.substr(at, 100));
+    bool lost;
+    for (size_t i = at; i < std::min(all.size(), at + 100); i++) {
+      EXPECT_EQ(p.ring.take(&lost), (int16_t)(uint8_t)all[i]);
+      EXPECT_FALSE(lost);
+    }
+  }
+  EXPECT_EQ(p.ring.free_bytes(), ARM3R_RX_SIZE);
+  // A 0x01 in a line is a bad character (error 6), not an overflow.
+  p.burst("N7 S 9000 -9000 9000 0\x01*0AD8\n");
+  p.drain();
+  ASSERT_EQ(p.lines.size(), 1u);
+  EXPECT_EQ(p.lines[0].second, ERR_BAD_CHAR);
+}
+
+TEST(RxRing, ALineThatDidNotFitIsAnOverflowAndTheNextLineIsIntact) {
+  RxPath p;
+  // 60 + 1 bytes fit; the second line's 100 bytes meet a full ring (one slot kept for its end).
+  p.burst(std::string(60, 'a') + "\n" + std::string(100, 'b') + "\n");
+  EXPECT_EQ(p.ring.free_bytes(), 0);
+  p.drain();
+  p.burst("M 1 2 3\n");
+  p.drain();
+  ASSERT_EQ(p.lines.size(), 3u);
+  EXPECT_EQ(p.lines[0].first, std::string(60, 'a'));
+  EXPECT_EQ(p.lines[0].second, ERR_NONE);
+  EXPECT_EQ(p.lines[1].second, ERR_OVERFLOW);
+  EXPECT_EQ(p.lines[1].first, std::string(ARM3R_RX_SIZE - 61 - 1, 'b'));  // what fitted, refused
+  EXPECT_EQ(p.lines[2].first, "M 1 2 3");
+  EXPECT_EQ(p.lines[2].second, ERR_NONE);
+}
+
+TEST(RxRing, NoRoomForTheLineEndMergesIntoTheNextLineFlagged) {
+  RxPath p;
+  p.burst(std::string(ARM3R_RX_SIZE - 1, 'a') + "\n");  // fills the ring exactly
+  p.burst("M 1\n");                                    // no room at all: dropped, end too
+  p.drain();
+  p.burst("M 2\nM 3\n");
+  p.drain();
+  ASSERT_EQ(p.lines.size(), 3u);
+  EXPECT_EQ(p.lines[0].second, ERR_TOO_LONG);  // 127 bytes: longer than a line may be
+  // "M 1" was lost with its end, so the ring drops bytes until a line end fits: "M 2" is refused
+  // with the flag (one error 5 for the two lines; the host resends from the expected number).
+  EXPECT_EQ(p.lines[1].first, "");
+  EXPECT_EQ(p.lines[1].second, ERR_OVERFLOW);
+  EXPECT_EQ(p.lines[2].first, "M 3");
+  EXPECT_EQ(p.lines[2].second, ERR_NONE);
+}
+
+TEST(RxRing, AHardwareOverrunRefusesThatLineOnly) {
+  RxPath p;
+  p.burst("M 1 2 3\n");
+  p.burst("M 4 5 6\n", true);  // the UART lost a byte before 'M'
+  p.burst("M 7 8 9\n");
+  p.drain();
+  ASSERT_EQ(p.lines.size(), 3u);
+  EXPECT_EQ(p.lines[0].second, ERR_NONE);
+  EXPECT_EQ(p.lines[1].second, ERR_OVERFLOW);
+  EXPECT_EQ(p.lines[1].first, "");  // the rest of a damaged line is dropped
+  EXPECT_EQ(p.lines[2].second, ERR_NONE);
 }
 
 class Cal : public ::testing::Test {

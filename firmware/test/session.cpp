@@ -63,6 +63,9 @@ Rig::Rig() : writer(sink), protocol(motion, settings, hal, writer) {
   hal.measured(pose);
   motion.init(pose);
   protocol.init();
+  filter.init();
+  ring.init();
+  assembler.init();
 }
 
 void Rig::boot() {
@@ -93,6 +96,40 @@ void Rig::realtime(char b) {
   if ((uint8_t)b == RT_CANCEL && pending) pending_before_cancel = true;  // as app.cpp does
   protocol.realtime((uint8_t)b);
   try_pending();  // the main loop takes the waiting line again in the same pass
+}
+
+static std::string unescape(const std::string &s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); i++) {
+    if (s[i] != '\\' || i + 1 == s.size()) {
+      out += s[i];
+      continue;
+    }
+    char e = s[++i];
+    if (e == 'n') out += '\n';
+    else if (e == 'r') out += '\r';
+    else if (e == 'x' && i + 2 < s.size()) {
+      out += (char)std::stoi(s.substr(i + 1, 2), nullptr, 16);
+      i += 2;
+    } else out += e;
+  }
+  return out;
+}
+
+void Rig::wire(const std::string &escaped) {
+  for (char ch : unescape(escaped)) {
+    uint8_t rt = filter.feed((uint8_t)ch);
+    if (rt) realtime((char)rt);
+    else ring.receive((uint8_t)ch, false);
+  }
+  bool lost;
+  int16_t b;
+  while ((b = ring.take(&lost)) >= 0) {
+    if (assembler.feed((uint8_t)b, lost)) {
+      send(std::string(assembler.buf, assembler.len), assembler.err);
+      assembler.init();
+    }
+  }
 }
 
 void Rig::frames(int n) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fake_hal.h"
+#include "lineio.h"
 
 struct Vector {
   std::string kind;
@@ -35,11 +36,18 @@ struct Rig {
   void boot();  // banner and the settings message, as app_setup writes them
   void send(const std::string &line, uint8_t rx_err = 0);
   void realtime(char b);
+  // Bytes on the wire (C escapes \n \r \\ \xHH) through the receive path: the real-time filter
+  // and the ring as the UART interrupt runs them, all before the main loop takes any, then the
+  // line assembler and the protocol.
+  void wire(const std::string &escaped);
   void frames(int n);
   std::vector<std::string> take_output();  // complete lines written so far, without '\n'
 
  private:
   void try_pending();
+  RxFilter filter;
+  RxRing ring;
+  LineAssembler assembler;
 };
 
 #endif

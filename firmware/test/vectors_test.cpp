@@ -64,6 +64,8 @@ TEST(Vectors, Sessions) {
         rig.send(v.fields.at(0));
       } else if (k == "bad") {
         rig.send(v.fields.at(1), (uint8_t)std::stoi(v.fields.at(0)));
+      } else if (k == "wire") {
+        rig.wire(v.fields.at(0));
       } else if (k == "rt") {
         // A printable byte as itself, a control byte as 0xHH (the cancel byte, 0x18).
         const std::string &f = v.fields.at(0);

@@ -108,6 +108,17 @@ describe('Arm3R firmware in avr8js: the link', { timeout: 120_000 }, () => {
     expect(res.linesPerS).toBeGreaterThanOrEqual(95);
   });
 
+  it('answers a line with a byte outside 0x20..0x7E (0x01 included) with error:6, then goes on', () => {
+    const b = boot();
+    for (const bad of ['\x01', '\x02', '\x7f', '\x00']) {
+      const from = b.host.replies.length;
+      b.host.raw(`M 9000 -9000${bad} 9000\n`);
+      const r = b.host.waitFor((x) => b.host.replies.indexOf(x) >= from && /^error:/.test(x.text), 200);
+      expect(r.text, JSON.stringify(bad)).toMatch(/^error:6 N\d+ bad character$/);
+    }
+    expect(b.host.command('M 9000 -9000 9000').reply.text).toMatch(/^ok/);
+  });
+
   it('after a board reset mid-stream: the banner again, the queue gone, and N0 expected', () => {
     const b = boot();
     settle(b, [1500, 1500, 1500, 1200], 500);
