@@ -110,6 +110,7 @@ void app_loop() {
     worked = true;
   }
 
+  servo_poll();
   uint8_t frames = servo_take_frames();
   if (frames) {
     worked = true;

@@ -5,7 +5,7 @@
 #include <avr/io.h>
 #include <util/atomic.h>
 
-#define SERVO_TOP 39999u  // 40000 counts of 0.5 us = 20 ms
+#include "servo_timing.h"
 
 static volatile uint8_t frames;
 static volatile bool enabled, apply_pending;
@@ -20,11 +20,13 @@ static void apply_outputs() {
   }
 }
 
-// At TOP, once per 20 ms frame. Outputs are connected here, between pulses, so the first pulse
-// after enabling is whole (no short pulse that makes a servo twitch).
-ISR(TIMER1_OVF_vect) {
-  frames++;
-  if (apply_pending) {
+// At TOP, once per 20 ms frame: the motion clock. (Not where the outputs are switched: by the
+// time a handler runs the pins have gone high at BOTTOM; see servo_timing.h.)
+ISR(TIMER1_OVF_vect) { frames++; }
+
+// With interrupts off: switch the outputs if every pin is low now (servo_timing.h).
+static void try_apply() {
+  if (apply_pending && servo_can_switch(TCNT1)) {
     apply_outputs();
     apply_pending = false;
   }
@@ -73,7 +75,13 @@ void servo_enable(bool on) {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     enabled = on;
     apply_pending = true;
+    try_apply();
   }
+}
+
+void servo_poll() {
+  if (!apply_pending) return;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { try_apply(); }
 }
 
 bool servo_enabled() { return enabled; }

@@ -13,7 +13,10 @@
 void servo_init();  // timers running, outputs off (pins low)
 // Pulse of channel 0..3 in timer ticks (0.5 us); takes effect at the next frame.
 void servo_set_ticks(uint8_t channel, uint16_t ticks);
-void servo_enable(bool on);  // connect / disconnect the compare outputs to the pins
+// Connect / disconnect the compare outputs to the pins: at once if every pin is low now, else at
+// the next servo_poll() that finds them so (within the same 20 ms period; servo_timing.h).
+void servo_enable(bool on);
+void servo_poll();  // every pass of the main loop: a pending switch
 bool servo_enabled();
 // Servo frames to compute now: one per 20 ms, due in the last 3 ms before the period ends (the
 // compare registers written then drive the next pulse), more if the loop was late.

@@ -107,6 +107,37 @@ describe('Arm3R firmware in avr8js: servo output', { timeout: 120_000 }, () => {
     expect(steps.filter((s) => s > 1).length).toBeGreaterThanOrEqual(9); // 400 us in >= 10 frames
   });
 
+  it('servos off means no pulse at all, and on starts with a whole pulse (no runt either way)', () => {
+    const b = boot();
+    const want = [1500, 1500, 1500, 1200];
+    settle(b, want, 500);
+    // Switch at many phases of the 20 ms frame (the commands arrive when the host sends them).
+    for (let k = 0; k < 6; k++) {
+      b.rig.pulses.clear();
+      expect(b.host.command('$E 0').reply.text).toMatch(/^ok/);
+      b.rig.vm.runMs(60 + 3.3 * k);
+      for (const pin of b.rig.pins) {
+        const h = b.rig.pulses.history(pin);
+        // At most the pulse already under way when the command was taken, and only whole.
+        expect(h.length, `pin ${pin}: pulses after $E 0`).toBeLessThanOrEqual(2);
+        for (const p of h)
+          expect(p.widthUs, `pin ${pin}`).toBeGreaterThanOrEqual(want[b.rig.pins.indexOf(pin)]! - 1);
+        expect(b.rig.pulses.current(pin, 25_000)).toBeNull();
+      }
+      b.rig.pulses.clear();
+      expect(b.host.command('$E 1').reply.text).toMatch(/^ok/);
+      b.rig.vm.runMs(50 + 2.9 * k);
+      b.rig.pins.forEach((pin, i) => {
+        const h = b.rig.pulses.history(pin);
+        expect(h.length, `pin ${pin}: pulses after $E 1`).toBeGreaterThanOrEqual(2);
+        // The first pulse is whole: the soft start's measured angle, within one ADC count (2.2 us)
+        // of the commanded one. (avr8js does not keep a disconnected output's state, so the late
+        // start real hardware showed is checked against the datasheet's model in servo_test.cpp.)
+        expect(Math.abs(h[0]!.widthUs - want[i]!), `pin ${pin} first pulse`).toBeLessThanOrEqual(4.5);
+      });
+    }
+  });
+
   it('interpolates a timed setpoint linearly, frame by frame, and on time', () => {
     const b = boot();
     settle(b, [1500, 1500, 1500, 1200], 500);
