@@ -22,7 +22,7 @@
 #define SERVO_SWITCH_UNTIL (SERVO_TOP - 200u)         // and TOP is at least 100 us away
 
 // Whether the compare outputs may be switched with the counter at `tcnt` (both timers count in
-// step). The window is 17.4 ms of each 20 ms period, so a main loop that checks on every pass
+// step). The window is 17.3 ms of each 20 ms period, so a main loop that checks on every pass
 // switches within the period it was asked in.
 inline bool servo_can_switch(uint16_t tcnt) { return tcnt >= SERVO_SWITCH_FROM && tcnt <= SERVO_SWITCH_UNTIL; }
 

@@ -282,6 +282,20 @@ TEST(Protocol, WatchdogIsArmedByStreamsOnly) {
   EXPECT_EQ(rig.motion.free_slots(), ARM3R_QUEUE);
 }
 
+TEST(Protocol, WatchdogStaysArmedInFeedHold) {
+  // docs/protocol.md 7: a held stream still has setpoints queued, so a host keeps polling.
+  Rig rig;
+  rig.send("S 12000 -9000 9000 0 3000");
+  rig.realtime('!');
+  rig.frames(49);  // 0.98 s, the last byte was the hold
+  EXPECT_EQ(rig.motion.alarm_code(), ALARM_NONE);
+  rig.realtime('?');
+  rig.frames(49);
+  EXPECT_EQ(rig.motion.alarm_code(), ALARM_NONE);
+  rig.frames(1);  // 1 s after the poll
+  EXPECT_EQ(rig.motion.alarm_code(), ALARM_HOST_SILENT);
+}
+
 TEST(Protocol, SaveWritesSettingsAndPose) {
   Rig rig;
   rig.send("$L 1 100 17000 30000");
