@@ -10,6 +10,10 @@ export default defineConfig({
       'scripts/**/*.test.ts',
     ],
     environment: 'node',
+    // A backstop against hangs, not a speed check: on a busy two-core machine a test that takes
+    // 1 s when quiet can take 10 s or more, and the default 5 s failed such tests.
+    testTimeout: 60_000,
+    hookTimeout: 180_000,
     reporters: ['default'],
   },
 });

@@ -15,6 +15,8 @@ describe('wrapNear', () => {
     for (const c of [-3 * P, -P, 0, P, 3 * P, -9, 9, -T, T])
       for (let d = -3; d <= 3; d++) xs.push(c + d * 4.5e-16, c * (1 + d * 1.2e-16));
     xs.push(-0, 0, 1e300, -1e300, NaN, Infinity, -Infinity, 1e-300);
-    for (const x of xs) expect(Object.is(wrapNear(x), wrapAngle(x)), `x = ${x}`).toBe(true);
+    // One assertion over the whole set (100,000 expect calls took over 5 s on a busy machine).
+    const differ = xs.filter((x) => !Object.is(wrapNear(x), wrapAngle(x)));
+    expect(differ).toEqual([]);
   });
 });

@@ -49,9 +49,12 @@ it(
     expect(w.text()).toMatch(/^Arm3R 0\.1\.0 proto:1 caps:/);
     w.send({ type: 'write', bytes: Uint8Array.from('$L\n', (c) => c.charCodeAt(0)) });
     expect(await w.until(() => /\[LIM:3 0 15000 20000\]/.test(w.text()), 3000)).toBe(true);
-    const tele = w.got.filter((m): m is Extract<FromBoard, { type: 'telemetry' }> => m.type === 'telemetry');
-    expect(tele.length).toBeGreaterThan(2);
-    const last = tele.at(-1)!.t;
+    // Telemetry comes every 50 ms of wall time; how many arrived depends on how busy the machine
+    // is, so wait for one that shows the LCD drawn rather than counting them.
+    const tele = () =>
+      w.got.filter((m): m is Extract<FromBoard, { type: 'telemetry' }> => m.type === 'telemetry');
+    expect(await w.until(() => tele().some((m) => /\S/.test(m.t.lcd.join(''))), 8000)).toBe(true);
+    const last = tele().at(-1)!.t;
     expect(last.lcd.join('')).toMatch(/\S/);
     expect(last.pulseUs.slice(0, 3).every((us) => us !== null && Math.abs(us - 1500) < 5)).toBe(true);
     // Real time: simulated time tracks the wall clock (never ahead of it).
