@@ -6,6 +6,9 @@
  *
  * - `open()` is the host opening the port: the DTR pulse resets the board (the first open after
  *   power-on finds it just booted and does not reset it again), then bytes flow both ways.
+ * - `setSignals({ dataTerminalReady })` is Web Serial's setSignals: on the Mega, DTR reaches the
+ *   reset pin through a 100 nF capacitor, so asserting it (false to true) resets the board, as
+ *   the IDE and avrdude do to start the bootloader; RTS is not wired.
  * - `close()` is the host closing the port or the cable coming out: bytes stop flowing; the board
  *   keeps running on its own supply, so a stream cut off mid-way meets the firmware's watchdog.
  * - `write(bytes)` queues host bytes on the 115200-baud wire (paced by the UART bridge).
@@ -14,6 +17,7 @@
  *   widths, resets and the UART's counters.
  */
 import { ArmRig, type RigOptions } from './rig';
+import type { FlashImage } from './hex';
 import type { ResetCause } from './virtual-mega';
 import type { UartStats } from './uart';
 
@@ -38,9 +42,11 @@ export class VirtualBoard {
   private connected = false;
   private opened = false;
   private out: number[] = [];
+  private dtr = false;
 
-  constructor(hex: string, options: RigOptions = {}) {
-    this.rig = new ArmRig(hex, options);
+  /** @param firmware the application (Intel HEX, an image, or null for none: see VirtualMega) */
+  constructor(firmware: string | FlashImage | null, options: RigOptions = {}) {
+    this.rig = new ArmRig(firmware, options);
     this.rig.vm.serial.onByte((b) => {
       if (this.connected) this.out.push(b);
     });
@@ -57,11 +63,21 @@ export class VirtualBoard {
     if (this.opened) this.rig.vm.reset('external');
     this.opened = true;
     this.connected = true;
+    this.dtr = true;
+  }
+
+  /** The host's modem signals (Web Serial's setSignals): asserting DTR resets the board. */
+  setSignals(signals: { readonly dataTerminalReady?: boolean }): void {
+    const dtr = signals.dataTerminalReady;
+    if (dtr === undefined || !this.connected) return;
+    if (dtr && !this.dtr) this.rig.vm.reset('external');
+    this.dtr = dtr;
   }
 
   /** The port closes (or the cable comes out): what the host had not yet sent is lost. */
   close(): void {
     this.connected = false;
+    this.dtr = false;
     this.rig.vm.serial.flushHost();
     this.out = [];
   }

@@ -13,6 +13,7 @@
 import { attachPot, potFromCounts, type PotCalibration } from './pots';
 import { PulseMonitor } from './servo-pulses';
 import { MG995, Servo, type ServoSpec } from './servo-model';
+import type { FlashImage } from './hex';
 import { VirtualMega, type VirtualMegaOptions } from './virtual-mega';
 
 export const ARM3R_WIRING = {
@@ -41,7 +42,8 @@ export class ArmRig {
   readonly servos: readonly Servo[];
   readonly pins: readonly number[];
 
-  constructor(firmware: string, options: RigOptions = {}) {
+  /** @param firmware the application (Intel HEX, an image, or null for none: see VirtualMega) */
+  constructor(firmware: string | FlashImage | null, options: RigOptions = {}) {
     this.vm = new VirtualMega(firmware, options);
     const start = options.startDeg ?? [0, 0, 0, 0];
     const spec = options.servo ?? MG995;

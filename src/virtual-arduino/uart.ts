@@ -28,6 +28,10 @@ export type ByteListener = (byte: number, cycle: number) => void;
 export type LineListener = (line: string, cycle: number) => void;
 
 const UCSRA_RXC = 0x80;
+const UCSRA_TXC = 0x40;
+const UCSRA_UDRE = 0x20;
+/** UCSR0A's flags the hardware sets (FE0, DOR0, UPE0 and the three status flags). */
+const UCSRA_READ_ONLY = UCSRA_RXC | UCSRA_UDRE | 0x10 | 0x08 | 0x04;
 const UCSRA_U2X = 0x02;
 const UCSRB_RXEN = 0x10;
 
@@ -151,6 +155,19 @@ export class UartBridge {
       const pending = cpu.data[megaUsart0.UCSRA]! & UCSRA_RXC;
       const r = ucsrb(value, oldValue, addr, mask);
       if (pending && value & UCSRB_RXEN) cpu.setInterruptFlag(rxc);
+      return r;
+    };
+    // avr8js's UCSR0A write keeps only U2X0 and MPCM0, so it also clears the read-only flags
+    // (UDRE0, RXC0). On the chip a write sets U2X0 and MPCM0 and clears TXC0 where it writes a 1;
+    // the other flags keep reading what the hardware says. The stk500v2 bootloader writes UCSR0A
+    // after every byte it sends (to clear TXC0) and once more as it starts the application: without
+    // this UDRE0 then reads 0, and a driver that waits for it never transmits again (until UCSR0B
+    // is rewritten); a byte that had just arrived would be lost too.
+    const ucsra = cpu.writeHooks[megaUsart0.UCSRA]!;
+    cpu.writeHooks[megaUsart0.UCSRA] = (value, oldValue, addr, mask) => {
+      const r = ucsra(value, oldValue, addr, mask);
+      const kept = (oldValue & UCSRA_READ_ONLY) | (oldValue & UCSRA_TXC & ~value);
+      cpu.data[megaUsart0.UCSRA] = (cpu.data[megaUsart0.UCSRA]! & ~(UCSRA_READ_ONLY | UCSRA_TXC)) | kept;
       return r;
     };
     // UDRE is a level, not an event: on the chip its interrupt keeps firing while UDRE0 and

@@ -12,7 +12,12 @@
  *   real time asks for, so a Web Worker can run it at 16 MHz wall-clock.
  * - `reset()`: the reset a host's DTR pulse gives when it opens the port (EXTRF); a watchdog
  *   reset in the firmware is handled the same way (WDRF). All on-chip state starts afresh; the
- *   EEPROM, the LCD and the host's listeners carry over, and `cycles` keeps counting.
+ *   flash, the EEPROM, the LCD and the host's listeners carry over, and `cycles` keeps counting.
+ *   MCUSR reads as the chip's does: the cause's flag added to those not yet cleared.
+ * - A bootloader (`options.bootloader`, e.g. the Mega's stk500v2 one): placed in the boot section
+ *   with the Mega's fuses (8 kB boot section, BOOTRST programmed), so every reset starts at the
+ *   boot reset vector (word 0x1F000); it can rewrite the application section with SPM
+ *   (self-programming.ts), and what it writes is in `flash` and survives resets.
  *
  * No DOM: runs in Node tests and in a Web Worker.
  */
@@ -32,6 +37,7 @@ import {
   type EEPROMBackend,
 } from 'avr8js';
 import { skipIdleTimerTicks } from './fast-timers';
+import { attachSelfProgramming, type SpmStats } from './self-programming';
 import { parseIntelHex, toProgramWords, type FlashImage } from './hex';
 import { I2cBus } from './i2c-bus';
 import { I2cLcd } from './lcd';
@@ -72,7 +78,16 @@ export interface VirtualMegaOptions {
   readonly lcdAddress?: number | null;
   /** AVCC and AREF (default 5 V). */
   readonly vcc?: number;
+  /**
+   * A bootloader image (Intel HEX or a flash image) for the boot section, 0x3E000..0x3FFFF. With
+   * one, resets start at the boot reset vector (the Mega's BOOTRST fuse); without, at 0.
+   */
+  readonly bootloader?: string | FlashImage;
 }
+
+/** The Mega's boot section (BOOTSZ = 00: 4096 words) and its reset vector. */
+export const MEGA_BOOT_START = 0x3e000;
+export const MEGA_BOOT_RESET_WORD = MEGA_BOOT_START / 2;
 
 /** Why the machine last (re)started, as MCUSR reports it. */
 export type ResetCause = 'power-on' | 'external' | 'watchdog';
@@ -109,7 +124,11 @@ export class VirtualMega {
   readonly eeprom: Uint8Array;
   /** Voltage sources of A0..A15 (default 0 V). */
   readonly analog: AnalogSource[] = new Array<AnalogSource>(16).fill(0);
-  private readonly program: Uint16Array;
+  /** The flash as 16-bit words (little-endian, as avr8js reads it); self-programming writes it. */
+  readonly flash: Uint16Array;
+  /** Where a reset starts (word address): 0, or the boot reset vector with a bootloader. */
+  readonly resetVector: number;
+  private readonly spm_: SpmStats = { fills: 0, erases: 0, writes: 0, refused: 0 };
   private readonly vcc: number;
   private m!: Machine;
   /** Cycles run by earlier machines (before the last reset). */
@@ -123,14 +142,16 @@ export class VirtualMega {
   readonly resets: Record<ResetCause, number> = { 'power-on': 1, external: 0, watchdog: 0 };
 
   /**
-   * @param firmware Intel HEX text, or a flash image (see hex.ts)
+   * @param firmware the application: Intel HEX text, a flash image (see hex.ts), or null for an
+   *   erased application section (a board with only its bootloader)
    */
-  constructor(firmware: string | FlashImage, options: VirtualMegaOptions = {}) {
-    const image = typeof firmware === 'string' ? parseIntelHex(firmware, MEGA_FLASH_BYTES) : firmware;
-    if (image.bytes.length !== MEGA_FLASH_BYTES) {
-      throw new RangeError(`a Mega flash image is ${MEGA_FLASH_BYTES} bytes, got ${image.bytes.length}`);
+  constructor(firmware: string | FlashImage | null, options: VirtualMegaOptions = {}) {
+    this.flash = new Uint16Array(MEGA_FLASH_BYTES / 2).fill(0xffff);
+    if (firmware !== null) this.place(firmware, 'the firmware', 0, MEGA_FLASH_BYTES);
+    if (options.bootloader !== undefined) {
+      this.place(options.bootloader, 'the bootloader', MEGA_BOOT_START, MEGA_FLASH_BYTES);
     }
-    this.program = toProgramWords(image);
+    this.resetVector = options.bootloader !== undefined ? MEGA_BOOT_RESET_WORD : 0;
     this.vcc = options.vcc ?? 5;
     this.eeprom = new Uint8Array(MEGA_EEPROM_BYTES).fill(0xff);
     if (options.eeprom) this.eeprom.set(options.eeprom.subarray(0, MEGA_EEPROM_BYTES));
@@ -138,7 +159,35 @@ export class VirtualMega {
     const lcdAddress = options.lcdAddress === undefined ? 0x27 : options.lcdAddress;
     this.lcd = lcdAddress === null ? null : new I2cLcd();
     if (this.lcd && lcdAddress !== null) this.i2c.attach(lcdAddress, this.lcd);
-    this.build('power-on');
+    this.build(MCUSR_BITS['power-on']);
+  }
+
+  /** Copies an image's programmed bytes (those not 0xFF) into the flash; they must lie in [from, to). */
+  private place(image: string | FlashImage, what: string, from: number, to: number): void {
+    const img = typeof image === 'string' ? parseIntelHex(image, MEGA_FLASH_BYTES) : image;
+    if (img.bytes.length !== MEGA_FLASH_BYTES) {
+      throw new RangeError(`a Mega flash image is ${MEGA_FLASH_BYTES} bytes, got ${img.bytes.length}`);
+    }
+    const words = toProgramWords(img);
+    for (let w = 0; w < words.length; w++) {
+      if (words[w] === 0xffff) continue;
+      if (w * 2 < from || w * 2 >= to) {
+        throw new RangeError(
+          `${what} has data at 0x${(w * 2).toString(16)}, outside 0x${from.toString(16)}..0x${(to - 1).toString(16)}`,
+        );
+      }
+      this.flash[w] = words[w]!;
+    }
+  }
+
+  /** Page erases and writes the bootloader has done (and refused, in the boot section). */
+  get spm(): SpmStats {
+    return { ...this.spm_ };
+  }
+
+  /** The flash as bytes (a copy). */
+  flashBytes(): Uint8Array {
+    return new Uint8Array(this.flash.buffer.slice(0));
   }
 
   /** The avr8js CPU of the current power-on lifetime (for tests and diagnostics). */
@@ -160,8 +209,11 @@ export class VirtualMega {
     return this.lastCause;
   }
 
-  private build(cause: ResetCause): void {
-    const cpu = new CPU(new Uint16Array(this.program), MEGA_SRAM_BYTES);
+  private build(mcusr: number): void {
+    // The CPU runs on the flash itself, so what the bootloader writes is there after a reset.
+    const cpu = new CPU(this.flash, MEGA_SRAM_BYTES);
+    cpu.pc = this.resetVector;
+    attachSelfProgramming(cpu, { freqHz: this.freqHz, bootStart: MEGA_BOOT_START, stats: this.spm_ });
     const ports = {} as Record<MegaPortName, AVRIOPort>;
     for (const name of Object.keys(MEGA_PORTS) as MegaPortName[]) {
       const port = new AVRIOPort(cpu, MEGA_PORTS[name]);
@@ -192,7 +244,7 @@ export class VirtualMega {
       this.resetPending = 'watchdog';
       this.runEnd = -1;
     };
-    cpu.data[megaWatchdog.MCUSR] = MCUSR_BITS[cause];
+    cpu.data[megaWatchdog.MCUSR] = mcusr;
     this.m = { cpu, ports, usart, adc, twi, timers };
     this.serial.connect(cpu, usart);
     this.i2c.connect(cpu, twi);
@@ -263,6 +315,7 @@ export class VirtualMega {
 
   /** Resets the board as the reset pin does (a host opening the port pulses DTR). */
   reset(cause: ResetCause = 'external'): void {
+    const mcusr = this.m.cpu.data[megaWatchdog.MCUSR]! | MCUSR_BITS[cause];
     this.cycleBase += this.m.cpu.cycles;
     this.lastCause = cause;
     this.resets[cause]++;
@@ -272,7 +325,7 @@ export class VirtualMega {
       const high = this.m.cpu.data[MEGA_PORTS[name].PIN]! & ddr;
       for (const l of list) if (high & l.mask) l.fn(false, this.cycleBase);
     }
-    this.build(cause);
+    this.build(mcusr);
     for (const fn of this.resetListeners) fn(cause);
   }
 

@@ -1,0 +1,154 @@
+/**
+ * A Mega 2560 with the real stk500v2 bootloader (Debian's arduino-core-avr build, the one real
+ * Megas ship) in avr8js, on a desk with a host: for the flasher's tests and figures, on simulated
+ * time only.
+ *
+ * - `transport`: the host's end of the USB cable, a ByteTransport (what Web Serial gives the page).
+ *   The host's writes reach the board's wire, and the board's bytes reach the host, `latencyMs`
+ *   later (a USB-serial adapter's latency; 0 = at the next host step).
+ * - `reset()`: the DTR pulse a host gives through setSignals, the seam flashImage's `reset` uses.
+ * - `run(ms)` / `settle(promise)`: steps the board `stepMs` at a time, delivering bytes and firing
+ *   the host's timers (the flasher's, on `clock`) in between.
+ * - `unplug()`: the cable comes out; the host's transport closes; `replug()` opens a new one
+ *   (the host opening the port: DTR resets the board).
+ */
+import { readFileSync } from 'node:fs';
+import type { SessionClock } from '../../src/link/session';
+import { TransportEvents, type ByteTransport } from '../../src/link/transport';
+import { VirtualBoard } from '../../src/virtual-arduino/board';
+import type { FlashImage } from '../../src/virtual-arduino/hex';
+import { simClock } from '../virtual-arduino/sim-clock';
+
+/** Where Debian's arduino-core-avr installs the Mega 2560's bootloader (GPL-2.0; scripts/setup.sh installs it). */
+export const BOOTLOADER_HEX =
+  '/usr/share/arduino/hardware/arduino/avr/bootloaders/stk500v2/stk500boot_v2_mega2560.hex';
+
+export function bootloaderHex(): string {
+  try {
+    return readFileSync(BOOTLOADER_HEX, 'utf8');
+  } catch (e) {
+    throw new Error(`${BOOTLOADER_HEX} is missing: install arduino-core-avr (bash scripts/setup.sh)`, {
+      cause: e,
+    });
+  }
+}
+
+export interface BenchOptions {
+  /** The application flashed at the start (default none: a board with only its bootloader). */
+  readonly app?: string | FlashImage | null;
+  /** Host step (default 0.1 ms). */
+  readonly stepMs?: number;
+  /** One-way latency of the host's USB-serial link (default 0). */
+  readonly latencyMs?: number;
+  readonly eeprom?: Uint8Array;
+}
+
+export interface FlashBench {
+  readonly board: VirtualBoard;
+  readonly clock: SessionClock;
+  /** The host's current transport (a new one after replug()). */
+  transport(): ByteTransport;
+  /** Simulated ms since power-on. */
+  now(): number;
+  run(ms: number, until?: () => boolean): Promise<void>;
+  /** Runs until `p` settles (at most `maxMs` simulated), then returns its value. */
+  settle<T>(p: Promise<T>, maxMs: number): Promise<T>;
+  /** A DTR pulse: the board resets into its bootloader. */
+  reset(): Promise<void>;
+  unplug(reason?: string): void;
+  replug(): ByteTransport;
+  /** Every byte the board sent to the host since the last call, as text (for banners). */
+  takeText(): string;
+}
+
+export function flashBench(options: BenchOptions = {}): FlashBench {
+  const board = new VirtualBoard(options.app ?? null, {
+    bootloader: bootloaderHex(),
+    ...(options.eeprom ? { eeprom: options.eeprom } : {}),
+  });
+  const vm = board.rig.vm;
+  const now = () => vm.timeS * 1000;
+  const { clock, fireDue } = simClock(now);
+  const stepMs = options.stepMs ?? 0.1;
+  const latency = options.latencyMs ?? 0;
+  /** Bytes on their way through the USB link, either direction, with when they arrive. */
+  const inFlight: { at: number; toBoard: boolean; bytes: Uint8Array }[] = [];
+  let events: TransportEvents | null = null;
+  let current: ByteTransport | null = null;
+  let text = '';
+
+  const open = (): ByteTransport => {
+    const ev = new TransportEvents();
+    events = ev;
+    board.open();
+    current = {
+      async write(bytes) {
+        if (ev.isClosed) throw new Error('the port is closed');
+        inFlight.push({ at: now() + latency, toBoard: true, bytes: bytes.slice() });
+      },
+      onData: (l) => ev.onData(l),
+      onClose: (l) => ev.onClose(l),
+      async close() {
+        board.close();
+        ev.emitClose(null);
+      },
+    };
+    return current;
+  };
+  open();
+
+  const deliver = () => {
+    const out = board.takeOutput();
+    if (out.length) {
+      for (const b of out) text += String.fromCharCode(b);
+      inFlight.push({ at: now() + latency, toBoard: false, bytes: out });
+    }
+    while (inFlight.length && inFlight[0]!.at <= now()) {
+      const m = inFlight.shift()!;
+      if (m.toBoard) board.write(m.bytes);
+      else if (events && !events.isClosed) events.emitData(m.bytes);
+    }
+  };
+
+  const run = async (ms: number, until?: () => boolean) => {
+    const end = now() + ms;
+    while (now() < end && !(until && until())) {
+      deliver();
+      vm.runMs(stepMs);
+      deliver();
+      fireDue();
+      await new Promise((r) => setImmediate(r));
+    }
+  };
+
+  return {
+    board,
+    clock,
+    transport: () => current!,
+    now,
+    run,
+    async settle<T>(p: Promise<T>, maxMs: number): Promise<T> {
+      let done = false;
+      const q = p.finally(() => (done = true));
+      q.catch(() => undefined);
+      await run(maxMs, () => done);
+      if (!done) throw new Error(`not settled within ${maxMs} ms of simulated time`);
+      return q;
+    },
+    async reset() {
+      board.setSignals({ dataTerminalReady: false });
+      board.setSignals({ dataTerminalReady: true });
+    },
+    unplug(reason = 'the USB cable was unplugged') {
+      board.close();
+      inFlight.length = 0;
+      events?.emitClose(reason);
+    },
+    replug: open,
+    takeText() {
+      const t = text;
+      text = '';
+      return t;
+    },
+  };
+}
