@@ -8,15 +8,15 @@ import type { BenchCase } from './case';
 import { PAPER } from '../src/arm/index';
 import type { JointVector, Pose } from '../src/arm/index';
 import {
-  IK_SCRATCH_LENGTH,
+  IkBranches,
   forward,
   forwardFrames,
   forwardInto,
-  ikCore,
   inverse,
   jacobian,
   sampleWorkspace,
   solve,
+  solveBranches,
   solveInto,
 } from '../src/kinematics/index';
 import { mulberry32 as rng } from '../src/math/random';
@@ -71,16 +71,16 @@ export const cases: BenchCase[] = [
     },
   },
   {
-    name: 'kinematics: ikCore (bare closed form, both branches + limit fit)',
+    name: 'kinematics: solveBranches (closed form, both branches + limit fit, no allocation)',
     targetNs: null,
     batch: 1000,
     setup: () => {
       const { poses } = inputs();
-      const s = new Float64Array(IK_SCRATCH_LENGTH);
+      const b = new IkBranches();
       let i = 0;
       return () => {
         const p = poses[i++ & MASK]!;
-        return ikCore(PAPER, p.x, p.y, p.phi, s);
+        return solveBranches(PAPER, p.x, p.y, p.phi, b);
       };
     },
   },

@@ -1,5 +1,5 @@
 /** The arm model: types, presets, validation, units. */
-export type { Vec3, JointVector, JointRange, Pose, ArmModel } from './model';
+export type { Vec3, JointVector, JointRange, JointRanges, Pose, Chain, ArmModel } from './model';
 export {
   PAPER,
   PAPER_PEN_HOLDER,
@@ -10,7 +10,8 @@ export {
   MG995_ACCEL_RAD_S2,
 } from './presets';
 export type { PresetId } from './presets';
-export { validateArm, assertArm, ensureArm } from './validate';
+export { validateArm, assertArm, ensureArm, validateChain, ensureChain } from './validate';
+export type { ChainValidation } from './validate';
 export type { ArmValidation } from './validate';
 export { deg, toDeg, wrapAngle, angleDiff, TWO_PI } from './units';
 export { InputError } from '../errors';

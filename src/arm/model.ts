@@ -21,13 +21,29 @@ export interface Pose {
   readonly phi: number;
 }
 
-export interface ArmModel {
+/** One closed range per joint, [[min, max] x 3], radians. */
+export type JointRanges = readonly [JointRange, JointRange, JointRange];
+
+/**
+ * The kinematic chain: what forward and inverse kinematics, the Jacobian and the workspace need.
+ * As a robot made from link lengths in the Robotics Toolbox: `forward({ links: [10.5, 9.8, 1] }, q)`.
+ *
+ * Without `limits` every joint turns freely: IK gives each joint its principal value in (-pi, pi]
+ * (or, given the current joints, the value a whole number of turns from it that is nearest).
+ */
+export interface Chain {
+  /** Link lengths [a1, a2, a3] in cm (> 0); a3 is the pen holder. */
+  readonly links: Vec3;
+  /** Joint limits [[min, max] x 3] in radians, min < max; a range may be wider than a turn. */
+  readonly limits?: JointRanges;
+}
+
+/** The full arm: the chain plus what time scaling and the page need (servo limits, a name, home). */
+export interface ArmModel extends Chain {
   /** Short human-readable name ("Paper (Table 1)"). */
   readonly name: string;
-  /** Link lengths [a1, a2, a3] in cm; a3 is the pen holder. */
-  readonly links: Vec3;
-  /** Joint limits [[min, max] x 3] in radians. */
-  readonly limits: readonly [JointRange, JointRange, JointRange];
+  /** Joint limits [[min, max] x 3] in radians (required for an arm that drives servos). */
+  readonly limits: JointRanges;
   /** Largest joint speed of each servo in rad/s (MG995: about 60 deg in 0.17 s at 4.8 V). */
   readonly maxSpeed: Vec3;
   /** Largest joint acceleration of each servo in rad/s^2. */

@@ -3,10 +3,15 @@
  * ("links[2] must be a positive finite length in cm, got -1").
  */
 import { InputError, describeValue } from '../errors';
-import type { ArmModel, JointRange, Vec3 } from './model';
+import type { ArmModel, Chain, JointRange, JointRanges, Vec3 } from './model';
 import { toDeg } from './units';
 
 export type ArmValidation = { ok: true; arm: ArmModel } | { ok: false; errors: string[] };
+
+/** Models already checked (by identity). Models are treated as immutable values. */
+const validated = new WeakSet<object>();
+/** Chains already checked (by identity), every checked arm among them. */
+const validatedChains = new WeakSet<object>();
 
 const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
 
@@ -41,6 +46,72 @@ function checkVec3(
   return ok ? ([arr[0], arr[1], arr[2]] as unknown as Vec3) : null;
 }
 
+/** Checks `value` as 3 [min, max] pairs of finite radians with min < max; null (and errors) if not. */
+function checkLimits(errors: string[], value: unknown): JointRanges | null {
+  if (!Array.isArray(value)) {
+    errors.push(`limits must be an array of 3 [min, max] pairs in radians, got ${describeValue(value)}`);
+    return null;
+  }
+  if (value.length !== 3) {
+    errors.push(`limits must have exactly 3 [min, max] pairs (one per joint), got ${value.length}`);
+    return null;
+  }
+  const out: JointRange[] = [];
+  for (let i = 0; i < 3; i++) {
+    const r: unknown = value[i];
+    if (!Array.isArray(r) || r.length !== 2) {
+      errors.push(`limits[${i}] must be a [min, max] pair in radians, got ${describeValue(r)}`);
+      continue;
+    }
+    const [lo, hi] = r as unknown[];
+    let pairOk = true;
+    if (!isFiniteNumber(lo)) {
+      errors.push(`limits[${i}][0] (min) must be a finite angle in radians, got ${describeValue(lo)}`);
+      pairOk = false;
+    }
+    if (!isFiniteNumber(hi)) {
+      errors.push(`limits[${i}][1] (max) must be a finite angle in radians, got ${describeValue(hi)}`);
+      pairOk = false;
+    }
+    if (pairOk && !((lo as number) < (hi as number))) {
+      errors.push(
+        `limits[${i}] min must be less than max, got min = ${fmtRad(lo as number)}, max = ${fmtRad(hi as number)}`,
+      );
+      pairOk = false;
+    }
+    if (pairOk) out.push(Object.freeze([lo as number, hi as number] as const));
+  }
+  return out.length === 3 ? [out[0]!, out[1]!, out[2]!] : null;
+}
+
+export type ChainValidation = { ok: true; chain: Chain } | { ok: false; errors: string[] };
+
+/**
+ * Checks that `value` is a usable {@link Chain}: links three positive finite lengths (cm) and, when
+ * given, limits three [min, max] pairs of finite radians with min < max. Other fields are ignored.
+ * Returns a frozen copy of the links and limits, or every problem found.
+ */
+export function validateChain(value: unknown): ChainValidation {
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) {
+    return {
+      ok: false,
+      errors: [`chain must be an object { links: [a1, a2, a3] (cm), limits? }, got ${describeValue(value)}`],
+    };
+  }
+  const m = value as Record<string, unknown>;
+  const errors: string[] = [];
+  const links = checkVec3(errors, m.links, 'links', 'length in cm', true);
+  const limits = m.limits === undefined ? undefined : checkLimits(errors, m.limits);
+  if (errors.length > 0 || !links || limits === null) return { ok: false, errors };
+  const chain: Chain = Object.freeze(
+    limits === undefined
+      ? { links: Object.freeze(links) }
+      : { links: Object.freeze(links), limits: Object.freeze(limits) },
+  );
+  validatedChains.add(chain);
+  return { ok: true, chain };
+}
+
 /**
  * Checks that `model` is a usable {@link ArmModel}: a non-empty name; links, maxSpeed and maxAccel
  * three positive finite numbers; limits three [min, max] pairs of finite radians with min < max;
@@ -59,40 +130,7 @@ export function validateArm(model: unknown): ArmValidation {
   const maxSpeed = checkVec3(errors, m.maxSpeed, 'maxSpeed', 'speed in rad/s', true);
   const maxAccel = checkVec3(errors, m.maxAccel, 'maxAccel', 'acceleration in rad/s^2', true);
   const home = checkVec3(errors, m.home, 'home', 'angle in radians', false);
-
-  let limits: [JointRange, JointRange, JointRange] | null = null;
-  if (!Array.isArray(m.limits)) {
-    errors.push(`limits must be an array of 3 [min, max] pairs in radians, got ${describeValue(m.limits)}`);
-  } else if (m.limits.length !== 3) {
-    errors.push(`limits must have exactly 3 [min, max] pairs (one per joint), got ${m.limits.length}`);
-  } else {
-    const out: JointRange[] = [];
-    for (let i = 0; i < 3; i++) {
-      const r: unknown = m.limits[i];
-      if (!Array.isArray(r) || r.length !== 2) {
-        errors.push(`limits[${i}] must be a [min, max] pair in radians, got ${describeValue(r)}`);
-        continue;
-      }
-      const [lo, hi] = r as unknown[];
-      let pairOk = true;
-      if (!isFiniteNumber(lo)) {
-        errors.push(`limits[${i}][0] (min) must be a finite angle in radians, got ${describeValue(lo)}`);
-        pairOk = false;
-      }
-      if (!isFiniteNumber(hi)) {
-        errors.push(`limits[${i}][1] (max) must be a finite angle in radians, got ${describeValue(hi)}`);
-        pairOk = false;
-      }
-      if (pairOk && !((lo as number) < (hi as number))) {
-        errors.push(
-          `limits[${i}] min must be less than max, got min = ${fmtRad(lo as number)}, max = ${fmtRad(hi as number)}`,
-        );
-        pairOk = false;
-      }
-      if (pairOk) out.push(Object.freeze([lo as number, hi as number] as const));
-    }
-    if (out.length === 3) limits = [out[0]!, out[1]!, out[2]!];
-  }
+  const limits = checkLimits(errors, m.limits);
 
   if (home && limits) {
     for (let i = 0; i < 3; i++) {
@@ -116,6 +154,7 @@ export function validateArm(model: unknown): ArmValidation {
     home: Object.freeze(home),
   });
   validated.add(arm);
+  validatedChains.add(arm);
   return { ok: true, arm };
 }
 
@@ -125,9 +164,6 @@ export function assertArm(model: unknown): ArmModel {
   if (!v.ok) throw new InputError(v.errors, 'arm');
   return v.arm;
 }
-
-/** Models already checked (by identity). Models are treated as immutable values. */
-const validated = new WeakSet<object>();
 
 /**
  * Used by the kinematics entry points: checks `arm` once (results cached by object identity, so the
@@ -143,8 +179,27 @@ export function ensureArm(arm: ArmModel): ArmModel {
   const v = validateArm(arm);
   if (!v.ok) throw new InputError(v.errors, 'arm');
   validated.add(arm);
+  validatedChains.add(arm);
   lastArm = arm;
   return arm;
 }
 // A sentinel, not null: ensureArm(null) must fail validation, not match the fast path.
 let lastArm: unknown = {};
+
+let lastChain: unknown = {};
+
+/**
+ * Used by the kinematics functions: checks `chain` once (cached by object identity, like
+ * {@link ensureArm}) and throws an {@link InputError} naming every bad field if it is not a valid
+ * {@link Chain}. Chains must be treated as immutable: mutating one after first use is not detected.
+ */
+export function ensureChain<C extends Chain>(chain: C): C {
+  if (chain === lastChain) return chain;
+  if (!validatedChains.has(chain)) {
+    const v = validateChain(chain);
+    if (!v.ok) throw new InputError(v.errors, 'chain');
+    validatedChains.add(chain);
+  }
+  lastChain = chain;
+  return chain;
+}

@@ -9,7 +9,7 @@
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { TWO_PI, toDeg, wrapAngle } from '../arm';
 import { chooseSolution, describeViolation, inverse } from '../kinematics';
-import type { IkResult, IkSolution } from '../kinematics';
+import type { Elbow, ElbowPreference, IkResult, IkSolution } from '../kinematics';
 import { degTerm, degText, num, term } from './format';
 
 /** One line of working: the paper's equation, the formula, the numbers put in, the result. */
@@ -33,7 +33,7 @@ export interface Step {
 }
 
 export interface BranchExplanation {
-  readonly elbow: 'up' | 'down';
+  readonly elbow: Elbow;
   /** The steps of eqs 16-23 for this branch, then one limit check per joint. */
   readonly steps: readonly Step[];
   /** The joint angles the library gives (rad), after fitting each into its range. */
@@ -53,7 +53,7 @@ export interface IkExplanation {
   /** Both branches (elbow up first), one at a singular pose, none when unreachable. */
   readonly branches: readonly BranchExplanation[];
   /** The elbow driven to, or null when no solution is within the limits. */
-  readonly chosen: 'up' | 'down' | null;
+  readonly chosen: Elbow | null;
   /** Why that one (or why none), in plain words. */
   readonly why: string;
 }
@@ -61,7 +61,7 @@ export interface IkExplanation {
 export interface ExplainOptions {
   /** The joints now: 'nearest' picks the solution needing the least travel from them. */
   readonly current?: JointVector;
-  readonly prefer?: 'nearest' | 'up' | 'down';
+  readonly prefer?: ElbowPreference;
 }
 
 const step = (
@@ -80,7 +80,7 @@ const step = (
  * pose or an invalid arm (as `inverse` does); otherwise never throws and never gives NaN.
  */
 export function explainInverse(arm: ArmModel, pose: Pose, options: ExplainOptions = {}): IkExplanation {
-  const result = inverse(arm, pose);
+  const result = inverse(arm, pose, options.current ? { current: options.current } : undefined);
   const [a1, a2, a3] = arm.links;
   // The paper's eqs 13-15, evaluated here; the library decides reachability and the solutions.
   const phi = wrapAngle(pose.phi);

@@ -1,32 +1,12 @@
 /**
  * Forward kinematics of the 3R planar arm (paper section 3.ii, eqs 3-8).
  */
-import type { ArmModel, JointVector, Pose } from '../arm/model';
-import { ensureArm } from '../arm/validate';
+import type { Chain, JointVector, Pose } from '../arm/model';
+import { wrapAngle } from '../arm/units';
 import { checkJoints } from './check';
-import { armParams } from './params';
+import { chainParams } from './params';
 import { identity } from './mat4';
 import type { Mat4 } from './mat4';
-import { sincos } from '../math/trig';
-import { wrapNear } from '../math/angle';
-
-/** sin, cos of theta1, theta1 + theta2, theta1 + theta2 + theta3 ({@link sincos} layout). */
-const sc = new Float64Array(6);
-
-/**
- * Writes sin and cos of theta1, theta1 + theta2 and theta1 + theta2 + theta3 to sc[0..5] and
- * returns theta1 + theta2 + theta3. One sincos call site in a loop rather than three calls: V8
- * then inlines sincos once, which leaves its inlining budget for the rest of the caller (with
- * three copies the third was not inlined).
- */
-function chainSincos(q: JointVector): number {
-  let t = 0;
-  for (let j = 0; j < 3; j++) {
-    t = j === 0 ? q[0] : t + q[j]!;
-    sincos(t, sc, 2 * j);
-  }
-  return t;
-}
 
 /**
  * The pen pose for joint angles q (eq 8, equivalently eqs 10-12):
@@ -35,31 +15,29 @@ function chainSincos(q: JointVector): number {
  * y   = a1 s1 + a2 s12 + a3 s123
  * phi = theta1 + theta2 + theta3        (wrapped to (-pi, pi])
  * ```
- * with c12 = cos(theta1 + theta2) etc. x, y in cm, phi in radians. The sines and cosines are
- * {@link sincos}'s (within 1.6e-16 of the exact values, like Math.sin / Math.cos, and cheaper).
+ * with c12 = cos(theta1 + theta2) etc. x, y in cm, phi in radians. `chain` is `{ links, limits? }`
+ * (limits are not used): `forward({ links: [10.5, 9.8, 1] }, [0, 0, 0])` is (21.3, 0, 0).
+ * @throws InputError on a non-finite q or an invalid chain.
  */
-export function forward(arm: ArmModel, q: JointVector): Pose {
-  const p = armParams(arm);
-  checkJoints(q);
-  const t123 = chainSincos(q);
-  return {
-    x: p[0]! * sc[1]! + p[1]! * sc[3]! + p[2]! * sc[5]!,
-    y: p[0]! * sc[0]! + p[1]! * sc[2]! + p[2]! * sc[4]!,
-    phi: wrapNear(t123),
-  };
+export function forward(chain: Chain, q: JointVector): Pose {
+  const out = forwardInto(chain, q, xyphi);
+  return { x: out[0]!, y: out[1]!, phi: out[2]! };
 }
+const xyphi = new Float64Array(3);
 
 /**
  * Allocation-free {@link forward}: writes [x (cm), y (cm), phi (rad, wrapped)] into `out` and
  * returns it. For hot loops (plots, samplers); same maths as eq 8.
  */
-export function forwardInto<T extends Float64Array | number[]>(arm: ArmModel, q: JointVector, out: T): T {
-  const p = armParams(arm);
+export function forwardInto<T extends Float64Array | number[]>(chain: Chain, q: JointVector, out: T): T {
+  const p = chainParams(chain);
   checkJoints(q);
-  const t123 = chainSincos(q);
-  out[0] = p[0]! * sc[1]! + p[1]! * sc[3]! + p[2]! * sc[5]!;
-  out[1] = p[0]! * sc[0]! + p[1]! * sc[2]! + p[2]! * sc[4]!;
-  out[2] = wrapNear(t123);
+  const t1 = q[0],
+    t12 = t1 + q[1],
+    t123 = t12 + q[2];
+  out[0] = p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123);
+  out[1] = p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123);
+  out[2] = wrapAngle(t123);
   return out;
 }
 
@@ -89,17 +67,21 @@ function planar(m: Float64Array, c: number, s: number, px: number, py: number): 
  * So the origins (m[12], m[13]) of frames 1..4 are shoulder, elbow, wrist and pen, and frame 4
  * equals the product of the standard DH link transforms `dhTransform(a_i, 0, 0, theta_i)`, i = 1..3.
  */
-export function forwardFrames(arm: ArmModel, q: JointVector): Mat4[] {
-  ensureArm(arm);
+export function forwardFrames(chain: Chain, q: JointVector): Mat4[] {
+  const p = chainParams(chain);
   checkJoints(q);
-  const [a1, a2, a3] = arm.links;
-  chainSincos(q);
-  const s1 = sc[0]!,
-    c1 = sc[1]!,
-    s12 = sc[2]!,
-    c12 = sc[3]!,
-    s123 = sc[4]!,
-    c123 = sc[5]!;
+  const a1 = p[0]!,
+    a2 = p[1]!,
+    a3 = p[2]!;
+  const t1 = q[0],
+    t12 = t1 + q[1],
+    t123 = t12 + q[2];
+  const s1 = Math.sin(t1),
+    c1 = Math.cos(t1),
+    s12 = Math.sin(t12),
+    c12 = Math.cos(t12),
+    s123 = Math.sin(t123),
+    c123 = Math.cos(t123);
   const ex = a1 * c1,
     ey = a1 * s1;
   const wx = ex + a2 * c12,

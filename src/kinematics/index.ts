@@ -1,28 +1,14 @@
 /**
  * Kinematics of the 3R planar arm: DH transforms, forward kinematics, closed-form inverse
  * kinematics with both elbows, limits and singularities, the Jacobian and the workspace.
+ * Every function takes a plain chain `{ links, limits? }` (an ArmModel is one).
  * Units: cm and radians. Matrices are column-major (three.js `Matrix4.elements` order).
  */
 export type { Mat4 } from './mat4';
 export { dhTransform, identity, multiply, at } from './mat4';
 export { forward, forwardInto, forwardFrames } from './forward';
-export {
-  inverse,
-  chooseSolution,
-  solve,
-  solveInto,
-  describeViolation,
-  ikCore,
-  IK_BEYOND,
-  IK_HOLE,
-  IK_SCRATCH_LENGTH,
-  REACH_TOL_REL,
-  LIMIT_CLAMP_RAD,
-  SINGULAR_TOL,
-  LIMIT_TOL_RAD,
-} from './inverse';
+export { inverse, chooseSolution, solve, solveInto, describeViolation } from './inverse';
 export type {
-  Elbow,
   LimitViolation,
   IkSolution,
   IkSteps,
@@ -32,8 +18,13 @@ export type {
   SolveOptions,
   SolveResult,
 } from './inverse';
+export { IkBranches, solveBranches } from './branches';
+export type { Reach, BranchOptions } from './branches';
+export { ELBOWS, ELBOW_PREFERENCES, pickElbow, checkPreference } from './elbow';
+export type { Elbow, ElbowPreference, BranchFacts } from './elbow';
 export { jacobian, manipulability, isSingular } from './jacobian';
 export { sampleWorkspace } from './workspace';
 export type { WorkspaceOptions, WorkspaceGrid } from './workspace';
+export type { Chain, JointRanges } from '../arm/model';
 export { deg, toDeg, wrapAngle, angleDiff, TWO_PI } from '../arm/units';
 export { InputError } from '../errors';

@@ -3,8 +3,9 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER, PAPER_PEN_HOLDER, deg, wrapAngle } from '../arm/index';
 import type { ArmModel, JointVector, Pose } from '../arm/index';
-import { LIMIT_TOL_RAD, chooseSolution, forward, inverse, solve, solveInto } from './index';
-import type { IkResult } from './index';
+import { chooseSolution, forward, inverse, solve, solveInto } from './index';
+import { LIMIT_TOL_RAD } from './ranges';
+import { ELBOW_PREFERENCES, type IkResult } from './index';
 
 const wide = (links: readonly [number, number, number]): ArmModel => ({
   name: 'wide',
@@ -146,7 +147,7 @@ describe('inverse: properties', () => {
     const opts = fc.record(
       {
         current: fc.tuple(ang, ang, ang),
-        prefer: fc.constantFrom('nearest', 'up', 'down') as fc.Arbitrary<'nearest' | 'up' | 'down'>,
+        prefer: fc.constantFrom(...ELBOW_PREFERENCES),
         strictElbow: fc.boolean(),
       },
       { requiredKeys: [] },

@@ -1,14 +1,12 @@
 /**
  * Velocity kinematics: the Jacobian of (x, y, phi) with respect to (theta1, theta2, theta3).
  */
-import type { ArmModel, JointVector } from '../arm/model';
-import { ensureArm } from '../arm/validate';
+import type { Chain, JointVector } from '../arm/model';
 import { InputError, describeValue } from '../errors';
 import { checkJoints } from './check';
-import { SINGULAR_TOL } from './inverse';
-import { sincos } from '../math/trig';
-
-const sc = new Float64Array(6);
+import { SINGULAR_TOL } from './branches';
+import { chainParams } from './params';
+import { ensureChain } from '../arm/validate';
 
 /**
  * The 3x3 Jacobian J = d(x, y, phi) / d(theta1, theta2, theta3) of eqs 10-12, rows (x, y, phi),
@@ -19,22 +17,21 @@ const sc = new Float64Array(6);
  * |              1                          1                 1    |
  * ```
  */
-export function jacobian(arm: ArmModel, q: JointVector): number[][] {
-  ensureArm(arm);
+export function jacobian(chain: Chain, q: JointVector): number[][] {
+  const p = chainParams(chain);
   checkJoints(q);
-  const [a1, a2, a3] = arm.links;
+  const a1 = p[0]!,
+    a2 = p[1]!,
+    a3 = p[2]!;
   const t1 = q[0],
     t12 = t1 + q[1],
     t123 = t12 + q[2];
-  sincos(t1, sc, 0);
-  sincos(t12, sc, 2);
-  sincos(t123, sc, 4);
-  const x3 = a3 * sc[5]!,
-    y3 = a3 * sc[4]!;
-  const x2 = a2 * sc[3]! + x3,
-    y2 = a2 * sc[2]! + y3;
-  const x1 = a1 * sc[1]! + x2,
-    y1 = a1 * sc[0]! + y2;
+  const x3 = a3 * Math.cos(t123),
+    y3 = a3 * Math.sin(t123);
+  const x2 = a2 * Math.cos(t12) + x3,
+    y2 = a2 * Math.sin(t12) + y3;
+  const x1 = a1 * Math.cos(t1) + x2,
+    y1 = a1 * Math.sin(t1) + y2;
   return [
     [-y1, -y2, -y3],
     [x1, x2, x3],
@@ -46,10 +43,10 @@ export function jacobian(arm: ArmModel, q: JointVector): number[][] {
  * Yoshikawa's manipulability |det J|. For this arm det J = a1 a2 sin(theta2) (cm^2): zero when
  * the arm is stretched (theta2 = 0) or folded (theta2 = +-pi), largest at theta2 = +-pi/2.
  */
-export function manipulability(arm: ArmModel, q: JointVector): number {
-  ensureArm(arm);
+export function manipulability(chain: Chain, q: JointVector): number {
+  const p = chainParams(chain);
   checkJoints(q);
-  return Math.abs(arm.links[0] * arm.links[1] * Math.sin(q[1]));
+  return Math.abs(p[0]! * p[1]! * Math.sin(q[1]));
 }
 
 /**
@@ -57,8 +54,8 @@ export function manipulability(arm: ArmModel, q: JointVector): number {
  * {@link SINGULAR_TOL}, the threshold inverse() uses), i.e. stretched or folded, where the two elbow
  * branches meet and the Jacobian loses rank.
  */
-export function isSingular(arm: ArmModel, q: JointVector, tol: number = SINGULAR_TOL): boolean {
-  ensureArm(arm);
+export function isSingular(chain: Chain, q: JointVector, tol: number = SINGULAR_TOL): boolean {
+  ensureChain(chain);
   checkJoints(q);
   if (!(Number.isFinite(tol) && tol >= 0)) {
     throw new InputError(

@@ -1,36 +1,28 @@
 /**
- * The numbers of an arm model that the hot paths read (link lengths, joint limits), validated once
- * per arm object and copied into one Float64Array. Presets are deeply frozen, and V8 reads numbers
- * out of frozen arrays several times slower than out of a typed array (about 15 ns per limit pair
- * against 2 ns on Node 20), so FK and IK read this copy instead of `arm.links` / `arm.limits`.
- * Like {@link ensureArm}, it treats models as immutable: mutating one after first use is not seen.
+ * The numbers of a chain that the kinematics read (link lengths, joint ranges), validated once per
+ * chain object and resolved into one Float64Array: a chain without limits gets the range
+ * (-inf, inf) for every joint, so the IK treats a free joint and a limited one alike.
+ * Like {@link ensureChain}, it treats chains as immutable: mutating one after first use is not seen.
  */
-import type { ArmModel } from '../arm/model';
-import { ensureArm } from '../arm/validate';
+import type { Chain } from '../arm/model';
+import { ensureChain } from '../arm/validate';
 
 /** Layout: [0..2] links a1, a2, a3 (cm); [3 + 2j], [4 + 2j] min and max of joint j (rad). */
-export type ArmParams = Float64Array;
+export type ChainParams = Float64Array;
 
-const cache = new WeakMap<ArmModel, ArmParams>();
-let lastArm: unknown = cache; // a sentinel no caller can pass
-let lastParams: ArmParams = new Float64Array(9);
+const cache = new WeakMap<Chain, ChainParams>();
 
-/** The validated numbers of `arm` (see {@link ArmParams}). @throws InputError on an invalid arm. */
-export function armParams(arm: ArmModel): ArmParams {
-  if (arm === lastArm) return lastParams;
-  return armParamsSlow(arm);
-}
-
-function armParamsSlow(arm: ArmModel): ArmParams {
-  ensureArm(arm);
-  let p = cache.get(arm);
+/** The validated numbers of `chain` (see {@link ChainParams}). @throws InputError on an invalid chain. */
+export function chainParams(chain: Chain): ChainParams {
+  let p = cache.get(chain);
   if (p === undefined) {
-    const [a1, a2, a3] = arm.links;
-    const [r0, r1, r2] = arm.limits;
-    p = Float64Array.of(a1, a2, a3, r0[0], r0[1], r1[0], r1[1], r2[0], r2[1]);
-    cache.set(arm, p);
+    ensureChain(chain);
+    const [a1, a2, a3] = chain.links;
+    const r = chain.limits;
+    p = r
+      ? Float64Array.of(a1, a2, a3, r[0][0], r[0][1], r[1][0], r[1][1], r[2][0], r[2][1])
+      : Float64Array.of(a1, a2, a3, -Infinity, Infinity, -Infinity, Infinity, -Infinity, Infinity);
+    cache.set(chain, p);
   }
-  lastArm = arm;
-  lastParams = p;
   return p;
 }

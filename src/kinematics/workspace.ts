@@ -2,10 +2,10 @@
  * The region the pen can reach for a fixed orientation phi, sampled on a grid, for the 2D view to
  * shade (recomputed when phi changes: about a millisecond at 0.5 cm).
  */
-import type { ArmModel } from '../arm/model';
-import { ensureArm } from '../arm/validate';
+import type { Chain } from '../arm/model';
 import { InputError, describeValue } from '../errors';
-import { IK_SCRATCH_LENGTH, ikCore } from './inverse';
+import { IkBranches, branchesOf, SINGULAR_TOL } from './branches';
+import { chainParams } from './params';
 
 export interface WorkspaceOptions {
   /** Grid spacing in cm (default 0.5; allowed 0.05 .. 10). */
@@ -35,10 +35,10 @@ export interface WorkspaceGrid {
 /**
  * Samples the pen's workspace at orientation `phi` (rad): runs the closed-form IK (both branches,
  * limits checked, no allocation) at every grid point of the square of half-side a1 + a2 + a3.
- * @throws InputError on a non-finite phi, a resolution out of range, or an invalid arm.
+ * @throws InputError on a non-finite phi, a resolution out of range, or an invalid chain.
  */
-export function sampleWorkspace(arm: ArmModel, phi: number, options: WorkspaceOptions = {}): WorkspaceGrid {
-  ensureArm(arm);
+export function sampleWorkspace(chain: Chain, phi: number, options: WorkspaceOptions = {}): WorkspaceGrid {
+  const p = chainParams(chain);
   if (!Number.isFinite(phi))
     throw new InputError(`phi must be a finite angle in radians, got ${describeValue(phi)}`, 'phi');
   const res = options.resolutionCm ?? 0.5;
@@ -48,7 +48,7 @@ export function sampleWorkspace(arm: ArmModel, phi: number, options: WorkspaceOp
       'resolutionCm',
     );
   }
-  const reach = arm.links[0] + arm.links[1] + arm.links[2];
+  const reach = p[0]! + p[1]! + p[2]!;
   const half = Math.ceil(reach / res);
   const n = 2 * half + 1;
   const xs = new Float64Array(n);
@@ -56,18 +56,16 @@ export function sampleWorkspace(arm: ArmModel, phi: number, options: WorkspaceOp
   const ys = xs.slice();
   const reachable = new Uint8Array(n * n);
   const geometric = new Uint8Array(n * n);
-  const s = new Float64Array(IK_SCRATCH_LENGTH);
+  const b = new IkBranches();
   let count = 0;
   for (let j = 0; j < n; j++) {
     const y = ys[j]!;
     const row = j * n;
     for (let i = 0; i < n; i++) {
-      const code = ikCore(arm, xs[i]!, y, phi, s);
-      if (code < 0) continue;
+      branchesOf(p, xs[i]!, y, phi, undefined, SINGULAR_TOL, b);
+      if (b.count === 0) continue;
       geometric[row + i] = 1;
-      const up = s[6] === 0 && s[7] === 0 && s[8] === 0;
-      const down = s[9] === 0 && s[10] === 0 && s[11] === 0;
-      if (up || down) {
+      if (b.upOk || b.downOk) {
         reachable[row + i] = 1;
         count++;
       }

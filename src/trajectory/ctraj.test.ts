@@ -192,7 +192,7 @@ describe('ctraj', () => {
 
   it('validates its inputs', () => {
     expect(() => ctraj(PAPER, HOME, GOALS[0]!, t, { elbow: 'left' as never })).toThrow(
-      /elbow must be 'up' or 'down', got "left"/,
+      /elbow must be one of nearest, up, down, got "left"/,
     );
     expect(() => ctraj(PAPER, HOME, GOALS[0]!, t, { current: [0, NaN, 0] })).toThrow(/current\[1\]/);
     expect(() => ctraj(PAPER, { x: NaN, y: 0, phi: 0 }, HOME, t)).toThrow(

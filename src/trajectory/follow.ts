@@ -2,31 +2,27 @@
  * Following a Cartesian path with the closed-form IK, sample by sample: the shared engine of
  * {@link ctraj} and {@link viaPathCartesian}.
  */
-import type { ArmModel, JointVector, Pose } from '../arm/model';
-import { ensureArm } from '../arm/validate';
+import type { Chain, JointVector, Pose } from '../arm/model';
 import { toDeg } from '../arm/units';
-import {
-  chooseSolution,
-  describeViolation,
-  ikCore,
-  inverse,
-  IK_SCRATCH_LENGTH,
-  type Elbow,
-  type IkSolution,
-} from '../kinematics';
-import { InputError, describeValue } from '../errors';
+import { describeViolation, inverse, type Elbow, type ElbowPreference, type IkSolution } from '../kinematics';
+import { IkBranches, branchesOf, SINGULAR_TOL } from '../kinematics/branches';
+import { checkPreference, pickElbow } from '../kinematics/elbow';
+import { chainParams } from '../kinematics/params';
+import { checkJoints } from '../kinematics/check';
 import type { TrajectoryN } from './types';
-import { armParams } from '../kinematics/params';
-import { sincos } from '../math/trig';
+
+/** A chain to follow a path with; its `home`, when it has one, is where the arm starts by default. */
+export type FollowChain = Chain & { readonly home?: JointVector };
 
 export interface FollowOptions {
   /**
    * The joint configuration the arm is in before the move (radians): the first sample takes the
-   * solution within limits nearest to it. Default: the arm's home.
+   * solution within limits nearest to it. Default: the arm's home (a chain without one: the first
+   * sample takes elbow up when both are within limits).
    */
   readonly current?: JointVector;
-  /** Elbow to start on ('up' / 'down'); default: whichever is nearest to `current`. */
-  readonly elbow?: Elbow;
+  /** Elbow to start on ('up' / 'down'); default 'nearest': whichever is nearest to `current`. */
+  readonly elbow?: ElbowPreference;
 }
 
 /** Why a Cartesian path cannot be followed. */
@@ -78,7 +74,7 @@ const where = (p: Pose) => `(${fmt1(p.x)}, ${fmt1(p.y)}) cm, phi ${fmtDeg(p.phi)
  * @internal
  */
 export function followCartesian(
-  arm: ArmModel,
+  arm: FollowChain,
   t: readonly number[],
   X: ArrayLike<number>,
   Xd: ArrayLike<number>,
@@ -86,10 +82,8 @@ export function followCartesian(
   source: string,
   options: FollowOptions,
 ): CartesianResult {
-  ensureArm(arm);
-  if (options.elbow !== undefined && options.elbow !== 'up' && options.elbow !== 'down') {
-    throw new InputError(`elbow must be 'up' or 'down', got ${describeValue(options.elbow)}`, 'elbow');
-  }
+  const p = chainParams(arm);
+  checkPreference(options.elbow, 'elbow');
   const n = t.length;
   const poses: Pose[] = new Array(n);
   for (let k = 0; k < n; k++) poses[k] = { x: X[3 * k]!, y: X[3 * k + 1]!, phi: X[3 * k + 2]! };
@@ -108,24 +102,27 @@ export function followCartesian(
     q,
   });
 
-  // First sample: the kinematics module's own choice (nearest to current, or the preferred elbow).
-  const first = inverse(arm, poses[0]!);
-  const start = chooseSolution(first, {
-    current: options.current ?? arm.home,
-    ...(options.elbow ? { prefer: options.elbow } : {}),
-  });
-  if (!start) {
+  // First sample: the one rule (kinematics/elbow.ts), from the joints before the move, on the
+  // preferred elbow when one is given.
+  const b = scratch;
+  if (options.current !== undefined) checkJoints(options.current, 'current');
+  const start = options.current ?? arm.home;
+  branchesOf(p, X[0]!, X[1]!, X[2]!, start, SINGULAR_TOL, b);
+  const first = pickElbow(b, options.elbow ?? 'nearest');
+  if (first === null) {
+    const r = inverse(arm, poses[0]!);
     return fail(
       0,
-      first.reachable ? 'limit' : 'unreachable',
-      `is the start and ${first.reason ?? 'has no solution'}`,
+      r.reachable ? 'limit' : 'unreachable',
+      `is the start and ${r.reason ?? 'has no solution'}`,
     );
   }
-  let p0 = start.q[0],
-    p1 = start.q[1],
-    p2 = start.q[2];
-  let prevElbow: Elbow = start.elbow;
-  const s = scratch;
+  const q0 = first === 'up' ? b.up : b.down;
+  let p0 = q0[0]!,
+    p1 = q0[1]!,
+    p2 = q0[2]!;
+  let prevElbow: Elbow = first;
+  const prev: [number, number, number] = [p0, p1, p2];
 
   for (let k = 0; k < n; k++) {
     let c0 = p0,
@@ -133,26 +130,23 @@ export function followCartesian(
       c2 = p2;
     let elbow = prevElbow;
     if (k > 0) {
-      // ikCore: both branches fitted into the joint ranges, no allocation (see kinematics/inverse.ts).
-      const code = ikCore(arm, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, s);
-      if (code < 0) return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, poses[k]!).reason}`);
-      const upOk = s[6] === 0 && s[7] === 0 && s[8] === 0;
-      const downOk = s[9] === 0 && s[10] === 0 && s[11] === 0;
-      if (!upOk && !downOk) {
+      // The same rule, from the previous sample: the branch within limits nearest it (a joint whose
+      // range is a turn wide or more keeps to the value nearest its last one, across +-180 deg).
+      prev[0] = p0;
+      prev[1] = p1;
+      prev[2] = p2;
+      branchesOf(p, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, prev, SINGULAR_TOL, b);
+      if (b.count === 0)
+        return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, poses[k]!).reason}`);
+      const pick = pickElbow(b);
+      if (pick === null) {
         return fail(k, 'limit', `breaks a joint limit: ${limitText(arm, poses[k]!, prevElbow)}`);
       }
-      // The solution within limits nearest the previous sample (plain differences: the values are
-      // fitted into the joint ranges, which the servos cannot wrap past).
-      let o = downOk ? 3 : 0;
-      if (code === 2 && upOk && downOk) {
-        const du = sq(s[0]! - p0) + sq(s[1]! - p1) + sq(s[2]! - p2);
-        const dd = sq(s[3]! - p0) + sq(s[4]! - p1) + sq(s[5]! - p2);
-        o = du <= dd ? 0 : 3;
-      }
-      c0 = s[o]!;
-      c1 = s[o + 1]!;
-      c2 = s[o + 2]!;
-      elbow = code === 1 ? prevElbow : o === 0 ? 'up' : 'down';
+      const qk = pick === 'up' ? b.up : b.down;
+      c0 = qk[0]!;
+      c1 = qk[1]!;
+      c2 = qk[2]!;
+      elbow = b.merged ? prevElbow : pick;
     }
     const cur = [c0, c1, c2];
     const rd = [0, 0, 0];
@@ -209,10 +203,9 @@ export function followCartesian(
   };
 }
 
-const sq = (x: number) => x * x;
-const scratch = new Float64Array(IK_SCRATCH_LENGTH);
+const scratch = new IkBranches();
 
-function limitText(arm: ArmModel, p: Pose, elbow: Elbow): string {
+function limitText(arm: Chain, p: Pose, elbow: Elbow): string {
   const res = inverse(arm, p);
   const sol: IkSolution | undefined = res.solutions.find((s) => s.elbow === elbow) ?? res.solutions[0];
   if (sol && sol.violations.length > 0) {
@@ -240,9 +233,6 @@ function diff(
   return [0, 1, 2].map((j) => (y[hi]![j]! - y[lo]![j]!) / h);
 }
 
-/** Scratch for jointRates' sines and cosines: theta1 at 0, 1 and phi at 2, 3. */
-const trig = new Float64Array(4);
-
 /**
  * Joint velocities and accelerations from the pen's, through the wrist point w = p - a3 (cos phi,
  * sin phi) and the 2-link Jacobian M of (theta1, theta2) -> w, det M = a1 a2 sin theta2:
@@ -260,7 +250,7 @@ const trig = new Float64Array(4);
  * @internal
  */
 export function jointRates(
-  arm: ArmModel,
+  arm: Chain,
   q: readonly number[],
   X: ArrayLike<number>,
   Xd: ArrayLike<number>,
@@ -269,7 +259,7 @@ export function jointRates(
   qd: number[],
   qdd: number[],
 ): boolean {
-  const p = armParams(arm); // the links from a typed array: faster than the (frozen) arm.links
+  const p = chainParams(arm);
   const a1 = p[0]!,
     a2 = p[1]!,
     a3 = p[2]!;
@@ -279,15 +269,12 @@ export function jointRates(
     xdd = Xdd[i]!,
     ydd = Xdd[i + 1]!,
     pdd = Xdd[i + 2]!;
-  // Four trig calls: theta12's from the wrist point, w = a1 (c1, s1) + a2 (c12, s12), and
+  // theta1 + theta2's sine and cosine from the wrist point, w = a1 (c1, s1) + a2 (c12, s12), and
   // sin theta2 = s12 c1 - c12 s1.
-  const sc = trig;
-  sincos(q[0]!, sc, 0);
-  sincos(X[i + 2]!, sc, 2);
-  const s1 = sc[0]!,
-    c1 = sc[1]!,
-    sp = sc[2]!,
-    cp = sc[3]!;
+  const s1 = Math.sin(q[0]!),
+    c1 = Math.cos(q[0]!),
+    sp = Math.sin(X[i + 2]!),
+    cp = Math.cos(X[i + 2]!);
   const c12 = (X[i]! - a3 * cp - a1 * c1) / a2,
     s12 = (X[i + 1]! - a3 * sp - a1 * s1) / a2;
   const s2 = s12 * c1 - c12 * s1;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { PAPER, PAPER_PEN_HOLDER, deg } from '../arm';
-import { IK_SCRATCH_LENGTH } from '../kinematics';
+import { IkBranches } from '../kinematics';
 import { densify } from './geometry';
 import { layoutText } from './layout';
 import { bestPhi, checkReach, minMargin } from './reach';
@@ -19,7 +19,7 @@ describe('reach', () => {
   it('bestPhi is at least as good as every phi on a 1 deg grid (within 0.25 deg of search step)', () => {
     const pts = densify(layoutText('0123456789', DEFAULT_AREA, DEFAULT_STYLE).strokes, 0.5);
     const best = bestPhi(PAPER, pts);
-    const s = new Float64Array(IK_SCRATCH_LENGTH);
+    const s = new IkBranches();
     const xs = pts.map((p) => p.x),
       ys = pts.map((p) => p.y);
     let gridBest = -Infinity;

@@ -7,7 +7,7 @@ import type { ArmModel } from '../arm/model';
 import { ensureArm } from '../arm/validate';
 import { toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
-import { IK_SCRATCH_LENGTH, ikCore, inverse } from '../kinematics';
+import { IkBranches, inverse, solveBranches } from '../kinematics';
 import { densify, type Stroke } from './geometry';
 
 /** Margin given to a point that is out of reach, minus its distance past the reach (so search still ranks it). */
@@ -17,36 +17,30 @@ const UNREACHABLE = -100;
  * The joint margin of the pen at (x, y) cm with orientation phi: over the IK solutions, the best
  * of min_j (distance of theta_j to its nearer limit), radians. >= 0 when a solution is within
  * limits; < 0 when only solutions outside the limits exist (minus the largest excess, rad); below
- * -100 when out of reach. No allocation (scratch of IK_SCRATCH_LENGTH).
+ * -100 when out of reach. No allocation (pass one {@link IkBranches} for the whole loop).
  */
-export function jointMargin(arm: ArmModel, x: number, y: number, phi: number, scratch: Float64Array): number {
-  const code = ikCore(arm, x, y, phi, scratch);
-  if (code < 0) {
-    const r = Math.sqrt(scratch[14]!);
+export function jointMargin(arm: ArmModel, x: number, y: number, phi: number, scratch: IkBranches): number {
+  const b = solveBranches(arm, x, y, phi, scratch);
+  if (b.count === 0) {
     const a1 = arm.links[0],
       a2 = arm.links[1];
-    return UNREACHABLE - (code === -1 ? r - (a1 + a2) : Math.abs(a1 - a2) - r);
+    return UNREACHABLE - (b.reach === 'beyond' ? b.r - (a1 + a2) : Math.abs(a1 - a2) - b.r);
   }
-  let best = -Infinity;
-  for (let b = 0; b < (code === 2 ? 2 : 1); b++) {
-    const oq = b === 0 ? 3 : 0; // down first (the singular slot), then up
-    const oe = oq + 6;
-    let m = Infinity;
-    let excess = 0;
-    for (let j = 0; j < 3; j++) {
-      const e = scratch[oe + j]!;
-      if (e !== 0) excess = Math.max(excess, Math.abs(e));
-      const lim = arm.limits[j]!;
-      const q = scratch[oq + j]!;
-      const a = q - lim[0],
-        b = lim[1] - q;
-      if (a < m) m = a;
-      if (b < m) m = b;
-    }
-    const v = excess > 0 ? -excess : m;
-    if (v > best) best = v;
+  const down = branchMargin(arm, b.down, b.downExcess);
+  return b.count === 2 ? Math.max(down, branchMargin(arm, b.up, b.upExcess)) : down;
+}
+
+/** min_j distance of q_j to its nearer limit (rad), or minus the largest excess when one is outside. */
+function branchMargin(arm: ArmModel, q: Float64Array, excess: Float64Array): number {
+  let m = Infinity;
+  let over = 0;
+  for (let j = 0; j < 3; j++) {
+    const e = Math.abs(excess[j]!);
+    if (e > over) over = e;
+    const [lo, hi] = arm.limits[j]!;
+    m = Math.min(m, q[j]! - lo, hi - q[j]!);
   }
-  return best;
+  return over > 0 ? -over : m;
 }
 
 export interface PhiChoice {
@@ -62,7 +56,7 @@ export function minMargin(
   xs: ArrayLike<number>,
   ys: ArrayLike<number>,
   phi: number,
-  scratch: Float64Array,
+  scratch: IkBranches,
 ): number {
   let m = Infinity;
   for (let i = 0; i < xs.length; i++) {
@@ -88,7 +82,7 @@ export function bestPhi(arm: ArmModel, points: readonly { x: number; y: number }
   const stride = Math.max(1, Math.ceil(points.length / 48));
   const sx = xs.filter((_, i) => i % stride === 0),
     sy = ys.filter((_, i) => i % stride === 0);
-  const s = new Float64Array(IK_SCRATCH_LENGTH);
+  const s = new IkBranches();
   const search = (X: Float64Array, Y: Float64Array, from: number, to: number, step: number, seed: number) => {
     let bestP = seed,
       bestM = -Infinity;
@@ -180,7 +174,7 @@ export function checkReach(
       `phi must be a finite angle in radians or 'auto', got ${describeValue(options.phi)}`,
       'phi',
     );
-  const s = new Float64Array(IK_SCRATCH_LENGTH);
+  const s = new IkBranches();
   const problems: ReachProblem[] = [];
   let margin = Infinity;
   for (const p of pts) {

@@ -25,7 +25,7 @@ import type { ArmModel, JointVector } from '../arm/model';
 import { ensureArm } from '../arm/validate';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
-import { IK_SCRATCH_LENGTH, ikCore, inverse } from '../kinematics';
+import { inverse, solveInto } from '../kinematics';
 import { scaledJtraj } from '../trajectory';
 import type { MotionPlan, PenState, Setpoint } from '../connection/types';
 import { dedupe, distToPolyline, polylineLength, type Point, type Stroke } from './geometry';
@@ -266,8 +266,8 @@ function pointAt(sec: Piece[], u: number, out: [number, number], hint: { i: numb
 // ------------------------------------------------------------------------------ IK along a path
 
 /**
- * Joint angles for the pen at (x, y, phi) within limits, the branch nearest `prev`, into `out`.
- * Returns false when there is none.
+ * Joint angles for the pen at (x, y, phi) within limits, the branch nearest `prev` (the kinematics'
+ * one rule), into `out`. Returns false when there is none.
  */
 function ikNear(
   arm: ArmModel,
@@ -275,26 +275,9 @@ function ikNear(
   y: number,
   phi: number,
   prev: readonly number[],
-  s: Float64Array,
   out: number[],
 ): boolean {
-  const code = ikCore(arm, x, y, phi, s);
-  if (code < 0) return false;
-  let best = -1,
-    bestD = Infinity;
-  for (const o of code === 2 ? [0, 3] : [3]) {
-    if (s[o + 6] !== 0 || s[o + 7] !== 0 || s[o + 8] !== 0) continue;
-    const d = (s[o]! - prev[0]!) ** 2 + (s[o + 1]! - prev[1]!) ** 2 + (s[o + 2]! - prev[2]!) ** 2;
-    if (d < bestD) {
-      bestD = d;
-      best = o;
-    }
-  }
-  if (best < 0) return false;
-  out[0] = s[best]!;
-  out[1] = s[best + 1]!;
-  out[2] = s[best + 2]!;
-  return true;
+  return solveInto(arm, { x, y, phi }, out, { current: prev as JointVector }) !== null;
 }
 
 const f2 = (v: number) => (+v.toFixed(2)).toString();
@@ -321,7 +304,6 @@ function sectionLimits(
   phi: number,
   q0: readonly number[],
   o: Opts,
-  s: Float64Array,
 ): { V: number; A: number } | string {
   const n = Math.max(8, Math.ceil(L / 0.1));
   const h = L / n;
@@ -332,7 +314,7 @@ function sectionLimits(
   for (let k = 0; k <= n; k++) {
     pointAt(sec, k * h, pt, hint);
     const q = [0, 0, 0];
-    if (!ikNear(arm, pt[0], pt[1], phi, prev, s, q)) return whyNot(arm, pt[0], pt[1], phi);
+    if (!ikNear(arm, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
     qs.push(q);
     prev[0] = q[0]!;
     prev[1] = q[1]!;
@@ -383,7 +365,6 @@ export function planWriting(
   const phi = reach.phi;
   if (!reach.ok) return { ok: false, message: reach.message!, reach };
 
-  const s = new Float64Array(IK_SCRATCH_LENGTH);
   const sp: Setpoint[] = [];
   const segments: PlanSegment[] = [];
   const push = (q: readonly number[], pen: PenState) => sp.push({ q: [q[0]!, q[1]!, q[2]!], pen });
@@ -417,7 +398,7 @@ export function planWriting(
   for (let si = 0; si < clean.length; si++) {
     const pts = clean[si]!.points;
     const q0 = [0, 0, 0];
-    if (!ikNear(arm, pts[0]![0], pts[0]![1], phi, q, s, q0)) {
+    if (!ikNear(arm, pts[0]![0], pts[0]![1], phi, q, q0)) {
       return { ok: false, message: `stroke ${si} cannot start: ${whyNot(arm, pts[0]![0], pts[0]![1], phi)}` };
     }
     const t0 = sp.length;
@@ -430,7 +411,7 @@ export function planWriting(
     const first = sp.length;
     for (const sec of pts.length > 1 ? strokeSections(pts, o) : []) {
       // The deviation is measured against the vertices the run spans (never nearer than the whole stroke).
-      const r = drawSection(arm, sec.pieces, phi, q, o, s, pts.slice(sec.from, sec.to + 1));
+      const r = drawSection(arm, sec.pieces, phi, q, o, pts.slice(sec.from, sec.to + 1));
       if (typeof r === 'string') return { ok: false, message: `stroke ${si}${strokeName(clean[si]!)}: ${r}` };
       for (let k = 1; k < r.q.length; k++) push(r.q[k]!, 'down');
       q = r.q[r.q.length - 1]!;
@@ -477,12 +458,11 @@ function drawSection(
   phi: number,
   q0: readonly number[],
   o: Opts,
-  s: Float64Array,
   ideal: readonly Point[],
 ): { q: number[][]; dev: number } | string {
   let L = 0;
   for (const p of sec) L += p.len;
-  const lim = sectionLimits(arm, sec, L, phi, q0, o, s);
+  const lim = sectionLimits(arm, sec, L, phi, q0, o);
   if (typeof lim === 'string') return lim;
   const A = lim.A;
   let V = lim.V;
@@ -498,7 +478,7 @@ function drawSection(
       const u = Math.min(L, Math.max(0, tr.q[k]![0]!));
       pointAt(sec, u, pt, hint);
       const q = [0, 0, 0];
-      if (!ikNear(arm, pt[0], pt[1], phi, prev, s, q)) return whyNot(arm, pt[0], pt[1], phi);
+      if (!ikNear(arm, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
       out.push(q);
       // Forward kinematics of the sample and of the midpoint the firmware interpolates to.
       for (const w of k === 0 ? [1] : [0.5, 1]) {
