@@ -8,7 +8,7 @@
  */
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { InputError } from '../errors';
-import { forward, forwardInto, solve } from '../kinematics';
+import { forward, forwardInto, solve, type ElbowPreference } from '../kinematics';
 import {
   ctraj,
   jtraj,
@@ -25,7 +25,6 @@ import {
 import type { MotionPlan, PenState } from '../connection/types';
 
 export type Space = 'joint' | 'cartesian';
-export type ElbowChoice = 'nearest' | 'up' | 'down';
 
 export interface MoveSettings {
   readonly profile: Profile;
@@ -210,7 +209,7 @@ export function planCartesianMove(
   arm: ArmModel,
   from: JointVector,
   target: Pose,
-  elbow: ElbowChoice,
+  elbow: ElbowPreference,
   s: MoveSettings,
 ): PlanResult {
   try {
@@ -291,7 +290,7 @@ export function planMove(
   arm: ArmModel,
   from: JointVector,
   target: Pose,
-  elbow: ElbowChoice,
+  elbow: ElbowPreference,
   s: MoveSettings,
 ): PlanResult {
   try {

@@ -10,10 +10,10 @@
  * cut the corners: the path passes near, not through, the inner via points.
  */
 import type { ArmModel, JointVector, Pose } from '../arm';
-import { forward, solve } from '../kinematics';
+import { forward, solve, type ElbowPreference } from '../kinematics';
 import { scaledCtraj, viaPath, viaPathCartesian, type TrajectoryN } from '../trajectory';
 import { InputError } from '../errors';
-import type { ElbowChoice, MoveSettings, PathPoint, PlanResult } from './plan';
+import type { MoveSettings, PathPoint, PlanResult } from './plan';
 
 const fmt = (v: number) => String(+v.toFixed(1));
 /** Blend time at each via point for Cartesian paths, s. */
@@ -24,7 +24,7 @@ export function solveVias(
   arm: ArmModel,
   from: JointVector,
   vias: readonly Pose[],
-  elbow: ElbowChoice,
+  elbow: ElbowPreference,
 ): { ok: true; qs: JointVector[] } | { ok: false; message: string } {
   const qs: JointVector[] = [];
   let prev = from;
@@ -59,7 +59,7 @@ export function planViaMove(
   arm: ArmModel,
   from: JointVector,
   vias: readonly Pose[],
-  elbow: ElbowChoice,
+  elbow: ElbowPreference,
   s: MoveSettings,
 ): PlanResult {
   if (vias.length === 0) return { ok: false, message: 'the via-point list is empty: add at least one point' };

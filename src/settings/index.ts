@@ -1,8 +1,6 @@
 /** Settings: schema and validation, JSON export/import, share links, saved settings. */
 export {
   DEFAULT_SETTINGS,
-  ELBOWS,
-  PROFILES,
   SPACES,
   MAX_VIAS,
   RULES,
@@ -16,8 +14,6 @@ export {
   toDocument as settingsToDocument,
 } from './schema';
 export type {
-  Elbow,
-  Profile,
   Space,
   MovePlan,
   Settings,

@@ -32,6 +32,8 @@
  * markup) and returns every problem with the field's path and what is allowed.
  */
 import { PRESET_IDS, validateArm, deg, toDeg } from '../arm';
+import { ELBOW_PREFERENCES, type ElbowPreference } from '../kinematics/elbow';
+import { PROFILES, type Profile } from '../trajectory/types';
 import type { ArmModel, JointVector, Pose, PresetId } from '../arm';
 import {
   Problems,
@@ -48,11 +50,7 @@ import {
 export const SETTINGS_FORMAT = 'arm3r-settings';
 export const SETTINGS_VERSION = 1;
 
-export const ELBOWS = ['nearest', 'up', 'down'] as const;
-export const PROFILES = ['cubic', 'quintic', 'lspb'] as const;
 export const SPACES = ['joint', 'cartesian'] as const;
-export type Elbow = (typeof ELBOWS)[number];
-export type Profile = (typeof PROFILES)[number];
 export type Space = (typeof SPACES)[number];
 
 /** Most via points a move may carry. */
@@ -65,7 +63,7 @@ export interface MovePlan {
   /** The goal pose of the pen (cm, cm, rad). */
   readonly target: Pose;
   /** Which IK branch to aim for. */
-  readonly elbow: Elbow;
+  readonly elbow: ElbowPreference;
   readonly profile: Profile;
   readonly space: Space;
   /** Duration in seconds, or 'auto': as fast as the servos allow. */
@@ -187,7 +185,7 @@ export type ArmDocument =
 export interface MoveDocument {
   startDeg: number[] | null;
   target: PoseDocument;
-  elbow: Elbow;
+  elbow: ElbowPreference;
   profile: Profile;
   space: Space;
   durationS: number | 'auto';
@@ -457,7 +455,7 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
   const start = optionalVec(get('startDeg'), `${path}.startDeg`, RULES.jointDeg, problems);
   const target = readPose(get('target'), `${path}.target`, problems);
   const or = <T>(v: unknown, d: T) => (v === undefined ? d : v);
-  const elbow = checkChoice(or(get('elbow'), 'nearest'), `${path}.elbow`, ELBOWS, problems);
+  const elbow = checkChoice(or(get('elbow'), 'nearest'), `${path}.elbow`, ELBOW_PREFERENCES, problems);
   const profile = checkChoice(or(get('profile'), 'quintic'), `${path}.profile`, PROFILES, problems);
   const space = checkChoice(or(get('space'), 'joint'), `${path}.space`, SPACES, problems);
   const durRaw = or(get('durationS'), 'auto');

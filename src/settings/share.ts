@@ -24,11 +24,11 @@
 import { PRESET_IDS, deg } from '../arm';
 import type { JointVector, Pose, PresetId } from '../arm';
 import { Problems, charName, checkChoice, checkName, checkNumber, describe, type NumberRule } from './check';
+import { ELBOW_PREFERENCES } from '../kinematics/elbow';
+import { PROFILES } from '../trajectory/types';
 import {
-  ELBOWS,
   MAX_VIAS,
   PRESET_ID_LIST,
-  PROFILES,
   RULES,
   SETTINGS_VERSION,
   SPACES,
@@ -207,7 +207,7 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
     if (!params.has('to')) problems.add('a move in the share link needs "to" (x cm, y cm, phi deg)');
     const from = reader.optional('from', 3, RULES.jointDeg);
     const to = reader.pose('to', params.get('to'));
-    const elbow = checkChoice(params.get('elbow') ?? 'nearest', 'elbow', ELBOWS, problems);
+    const elbow = checkChoice(params.get('elbow') ?? 'nearest', 'elbow', ELBOW_PREFERENCES, problems);
     const profile = checkChoice(params.get('profile') ?? 'quintic', 'profile', PROFILES, problems);
     const space = checkChoice(params.get('space') ?? 'joint', 'space', SPACES, problems);
     const T = params.get('T') ?? 'auto';

@@ -46,7 +46,8 @@ export interface TrajectoryN {
   readonly phases?: Phase[];
 }
 
-/** The time profiles every multi-axis generator can use. */
-export type Profile = 'cubic' | 'quintic' | 'lspb';
+/** The time profiles every generator can use, in the order the page lists them. */
+export const PROFILES = ['cubic', 'quintic', 'lspb'] as const;
 
-export const PROFILES: readonly Profile[] = ['cubic', 'quintic', 'lspb'];
+/** A time profile: cubic, quintic or LSPB (trapezoidal velocity). */
+export type Profile = (typeof PROFILES)[number];

@@ -4,9 +4,15 @@
  * nothing. The fields follow the target when it is set elsewhere (dragging in the top view).
  */
 import { parseFields, type FieldSpec } from '../../src/app/fields';
-import type { ElbowChoice } from '../../src/app/plan';
+import { ELBOW_PREFERENCES, type ElbowPreference } from '../../src/kinematics';
 import type { App } from '../state/app';
 import { D2R, fixed, h, numberInput, R2D, field } from './dom';
+
+const ELBOW_LABELS: Record<ElbowPreference, string> = {
+  nearest: 'nearest to now',
+  up: 'elbow up (θ2 < 0)',
+  down: 'elbow down (θ2 > 0)',
+};
 
 const SPECS: Record<'x' | 'y' | 'phi', FieldSpec> = {
   x: { label: 'x', unit: 'cm', what: 'a position' },
@@ -23,9 +29,7 @@ export function posePanel(app: App): HTMLElement {
   const elbow = h(
     'select',
     { id: 'pose-elbow' },
-    h('option', { value: 'nearest' }, 'nearest to now'),
-    h('option', { value: 'up' }, 'elbow up (θ2 < 0)'),
-    h('option', { value: 'down' }, 'elbow down (θ2 > 0)'),
+    ...ELBOW_PREFERENCES.map((value) => h('option', { value }, ELBOW_LABELS[value])),
   );
   const go = h('button', { type: 'submit', class: 'primary', id: 'pose-go' }, 'Go');
   const msg = h('p', { class: 'msg', id: 'pose-msg', role: 'status', 'aria-live': 'polite' });
@@ -90,7 +94,7 @@ export function posePanel(app: App): HTMLElement {
     app.setTarget({ x: r.values.x, y: r.values.y, phi: r.values.phi * D2R });
   };
   for (const i of Object.values(inputs)) i.addEventListener('input', onInput);
-  elbow.addEventListener('change', () => app.setElbow(elbow.value as ElbowChoice));
+  elbow.addEventListener('change', () => app.setElbow(elbow.value as ElbowPreference));
 
   form.addEventListener('submit', (e) => {
     e.preventDefault();

@@ -7,9 +7,11 @@
 import type { JointVector } from '../../src/arm';
 import { parseField } from '../../src/app/fields';
 import type { MoveSettings, Space } from '../../src/app/plan';
-import type { Profile } from '../../src/trajectory';
+import { PROFILES, type Profile } from '../../src/trajectory';
 import type { App } from '../state/app';
 import { D2R, field, fixed, h, numberInput, R2D, segmented, setDisabled, setText } from './dom';
+
+const PROFILE_LABELS: Record<Profile, string> = { cubic: 'Cubic', quintic: 'Quintic', lspb: 'LSPB' };
 
 export function trajectoryPanel(app: App): HTMLElement {
   const root = h('div', { role: 'group', 'aria-label': 'Trajectory' });
@@ -18,11 +20,7 @@ export function trajectoryPanel(app: App): HTMLElement {
   const profile = segmented<Profile>(
     'Profile',
     'traj-profile',
-    [
-      { value: 'cubic', label: 'Cubic' },
-      { value: 'quintic', label: 'Quintic' },
-      { value: 'lspb', label: 'LSPB' },
-    ],
+    PROFILES.map((value) => ({ value, label: PROFILE_LABELS[value] })),
     s0.profile,
     (v) => apply({ profile: v }),
   );

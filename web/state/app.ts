@@ -11,14 +11,13 @@ import {
   planMove,
   sampleAt,
   toMotionPlan,
-  type ElbowChoice,
   type MoveSettings,
   type PathPoint,
   type PlannedMove,
   type PlanResult,
 } from '../../src/app/plan';
 import { planViaMove } from '../../src/app/via';
-import { forwardInto, solve } from '../../src/kinematics';
+import { forwardInto, solve, type ElbowPreference } from '../../src/kinematics';
 import type { Connection, LinkStatus } from '../../src/connection/types';
 import { connectionEntries } from './connections';
 
@@ -46,7 +45,7 @@ export interface AppState {
   readonly commanded: JointVector | null;
   /** The target pen pose (cm, rad) and whether/how it can be reached. */
   readonly target: Pose;
-  readonly elbow: ElbowChoice;
+  readonly elbow: ElbowPreference;
   readonly targetCheck: TargetCheck;
   /** Trajectory panel settings. */
   readonly settings: MoveSettings;
@@ -284,7 +283,7 @@ export class App {
     });
   }
 
-  private check(arm: ArmModel, target: Pose, elbow: ElbowChoice, current: JointVector): TargetCheck {
+  private check(arm: ArmModel, target: Pose, elbow: ElbowPreference, current: JointVector): TargetCheck {
     try {
       const r = solve(arm, target, { current, prefer: elbow });
       return r.ok ? { ok: true, q: r.q } : { ok: false, message: r.message };
@@ -305,7 +304,7 @@ export class App {
     return targetCheck;
   }
 
-  setElbow(elbow: ElbowChoice): void {
+  setElbow(elbow: ElbowPreference): void {
     this.store.set({ elbow });
     this.setTarget(this.state.target);
   }
