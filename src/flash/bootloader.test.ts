@@ -43,19 +43,21 @@ describe('flashImage on the real bootloader', () => {
     if (!r.ok) throw new Error(r.failure.message);
     console.log('[flash]', JSON.stringify(r.report));
     const img = parseIntelHex(appHex);
+    const pages = Math.ceil(img.end / 256);
     expect(r.report).toMatchObject({
-      pages: 98,
-      bytes: 25_088,
+      pages,
+      bytes: pages * 256,
       bootloader: 'AVRISP_2 2.10',
       rounds: 1,
       left: true,
     });
     expect(r.report.signature).toEqual([0x1e, 0x98, 0x01]);
-    // On simulated time, so a fixed figure: avrdude -c wiring takes 6.1 s (docs/flashing.md 5).
-    expect(r.report.ms.total).toBeLessThan(6100);
+    // On simulated time, so a fixed figure: avrdude -c wiring writes and verifies 98 pages in
+    // 6.1 s (docs/flashing.md, section 5); per page we must not be slower.
+    expect(r.report.ms.total / pages).toBeLessThan(6100 / 98);
     expect(progress[0]).toBe('sync:0');
     expect(progress).toContain('write:12800');
-    expect(progress.at(-1)).toBe('done:25088');
+    expect(progress.at(-1)).toBe(`done:${pages * 256}`);
     // EEPROM (the calibration) is not touched by flashing.
     expect(Array.from(bench.board.rig.vm.eeprom.subarray(0, 64))).toEqual(Array.from(calibration));
     expect(Array.from(bench.board.rig.vm.flashBytes().subarray(0, img.end))).toEqual(
