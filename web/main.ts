@@ -4,11 +4,10 @@
  * the panels, and runs one requestAnimationFrame loop that applies the link's status and redraws
  * what changed. No maths here: kinematics and planning are in src/.
  *
- * Hooks for other panels (examples, "How it was computed", settings, CSV export):
- *
- *   // web/panels/examples.ts (likewise explain.ts, settings.ts): imported automatically below
- *   import { registerPanel } from '../state/panels';
- *   registerPanel((app) => app.mountPanel({ id: 'examples', title: 'Paper examples', body, order: 40 }));
+ * The page's connections and panels are listed here, once (CONNECTIONS and PANELS below): a new
+ * panel is a module exporting `mountXPanel(app)`, which calls app.mountPanel({...}), added to PANELS;
+ * a new link is a ConnectionEntry (web/state/connections.ts) added to CONNECTIONS. What a panel
+ * can use of the App:
  *
  *   app.state                              // AppState: arm, q (followed, rad), commanded, target
  *                                          //   (cm, rad), targetCheck, settings (MoveSettings),
@@ -22,22 +21,28 @@
  *   app.plan() / app.planVias() / app.setPlan(move) / app.go() / app.play() / app.pause()
  *   app.moveJoints(q) / app.home() / app.stop() / app.reportError(e)
  *
- * registerPanel(fn) queues fn(app) until the App exists (after the pose, joint, trajectory and via
- * panels are mounted, before the simulated arm connects, so a settings panel can app.setArm() a
- * saved arm first). The three modules are picked up by import.meta.glob: no edit here needed.
- * `window.arm3r.registerPanel(fn)` is the same list, for code loaded later.
+ * The panels are mounted in the order listed (each takes its place in the column by its `order`),
+ * before the simulated arm connects, so the settings panel can app.setArm() a saved arm first.
  *
  * Test hooks (`window.__arm3r` and friends) exist only in the e2e build: see web/test-hooks/.
  */
 import { sampleWorkspace } from '../src/kinematics';
 import { App } from './state/app';
-import { runPanelRegistrations } from './state/panels';
+import { simulatedEntry, type ConnectionEntry } from './state/connections';
+import { webSerialEntry } from './connection/webserial';
+import { virtualArduinoEntry } from './connection/virtual-arduino';
 import { posePanel } from './panels/pose';
 import { jointsPanel } from './panels/joints';
 import { trajectoryPanel } from './panels/trajectory';
 import { viasPanel } from './panels/vias';
 import { linkBar } from './panels/link';
 import { writingPanel } from './panels/writing';
+import { mountExamplesPanel } from './panels/examples';
+import { mountExplainPanel } from './panels/explain';
+import { mountSettingsPanel } from './panels/settings';
+import { mountExportPanel } from './panels/export';
+import { mountSerialPanels } from './panels/serial';
+import { mountVirtualArduinoPanel } from './panels/virtual-arduino';
 import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
@@ -45,25 +50,13 @@ import { sampleIndex } from '../src/app/plan';
 import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
 
-// The learning panels register themselves when their files exist (see above).
-import.meta.glob(
-  [
-    './panels/examples.ts',
-    './panels/explain.ts',
-    './panels/settings.ts',
-    './panels/export.ts',
-    './panels/serial.ts',
-    './panels/virtual-arduino.ts',
-  ],
-  {
-    eager: true,
-  },
-);
+/** The connection menu, in this order; the first is the one the page opens at load. */
+const CONNECTIONS: readonly ConnectionEntry[] = [simulatedEntry, webSerialEntry, virtualArduinoEntry];
 
 const $ = (id: string) => document.getElementById(id)!;
 
 const controls = $('controls');
-export const app = new App({ panelHost: controls });
+export const app = new App({ panelHost: controls, connections: CONNECTIONS });
 
 // ---------------------------------------------------------------- errors shown in the page
 const errorsEl = $('errors');
@@ -195,14 +188,30 @@ app.store.subscribe((s, prev) => {
 });
 
 // ---------------------------------------------------------------- panels
+/** Every panel of the page, mounted in this order (each finds its place in the column by `order`). */
+const PANELS: readonly ((app: App) => void)[] = [
+  (a) => a.mountPanel({ id: 'pose', title: 'Target pose', body: posePanel(a), order: 10 }),
+  (a) => a.mountPanel({ id: 'joints', title: 'Joints', body: jointsPanel(a), order: 20 }),
+  (a) => a.mountPanel({ id: 'trajectory', title: 'Trajectory', body: trajectoryPanel(a), order: 30 }),
+  (a) => a.mountPanel({ id: 'vias', title: 'Via points', body: viasPanel(a), order: 35, open: false }),
+  mountExamplesPanel,
+  mountExplainPanel,
+  mountSettingsPanel,
+  mountExportPanel,
+  mountSerialPanels,
+  mountVirtualArduinoPanel,
+  (a) => writingPanel(a, view2d),
+];
+
 linkBar(app, $('link'));
 $('loading').remove();
-app.mountPanel({ id: 'pose', title: 'Target pose', body: posePanel(app), order: 10 });
-app.mountPanel({ id: 'joints', title: 'Joints', body: jointsPanel(app), order: 20 });
-app.mountPanel({ id: 'trajectory', title: 'Trajectory', body: trajectoryPanel(app), order: 30 });
-app.mountPanel({ id: 'vias', title: 'Via points', body: viasPanel(app), order: 35, open: false });
-runPanelRegistrations(app);
-writingPanel(app, view2d);
+for (const mount of PANELS) {
+  try {
+    mount(app);
+  } catch (e) {
+    app.reportError(e);
+  }
+}
 setupDisplay();
 
 // ---------------------------------------------------------------- frame loop
@@ -242,7 +251,7 @@ let ready = false;
 if (import.meta.env.MODE === 'e2e') installTestHooks({ app, view2d, frames: frameLog, ready: () => ready });
 
 app
-  .connect('simulated')
+  .connect(CONNECTIONS[0]!.id)
   .then(() => {
     app.preview();
     ready = true;

@@ -6,7 +6,7 @@
  * Angles are joint angles in radians (the kinematic theta, not servo angles); conversion to the
  * wire's 0.01 degree units and to servo pulses happens behind the interface.
  */
-import type { JointVector } from '../arm/model';
+import type { ArmModel, JointVector } from '../arm/model';
 
 export type PenState = 'up' | 'down';
 
@@ -84,6 +84,13 @@ export interface Connection {
   open(): Promise<void>;
   /** Close the link in order; safe to call twice. */
   close(): Promise<void>;
+
+  /**
+   * The arm model the page plans for (a preset or a custom arm): every link refuses commands
+   * outside its joint limits from then on (a device may refuse more, by its own limits). The
+   * joints stay where they are.
+   */
+  setArm(arm: ArmModel): void;
 
   /** Move to q now, slew-limited by the device. */
   moveTo(q: JointVector): Promise<void>;

@@ -7,7 +7,7 @@
  * status reports (polled at 5 Hz by the session): `C:` is the commanded pose, `F:` the measured
  * (potentiometer feedback) pose the page traces against the command.
  */
-import type { JointVector } from '../arm/model';
+import type { ArmModel, JointVector } from '../arm/model';
 import type {
   Connection,
   FirmwareInfo,
@@ -43,7 +43,13 @@ export interface SerialLinkOptions {
   readonly moveSpeed?: number;
   /** Time source for the streamer (ms). */
   readonly now?: () => number;
+  /** The arm model the page plans for (see setArm); none: only the board's limits apply. */
+  readonly arm?: ArmModel;
 }
+
+/** Commands within this of an arm limit (rad) are the planner's rounding, not a violation. */
+const ARM_LIMIT_SLACK_RAD = 1e-6;
+const toDeg = (r: number) => (r * 180) / Math.PI;
 
 const STATE: Record<StatusReport['state'], LinkState> = {
   Idle: 'idle',
@@ -77,11 +83,37 @@ export class SerialLinkConnection implements Connection {
   private readonly trafficListeners = new Set<(dir: 'in' | 'out', text: string) => void>();
   private snapshot: LinkStatus | null = null;
   private opening: Promise<void> | null = null;
+  private arm: ArmModel | null;
 
   constructor(options: SerialLinkOptions) {
     this.options = options;
     this.kind = options.kind;
     this.label = options.label;
+    this.arm = options.arm ?? null;
+  }
+
+  /**
+   * The arm the page plans for: commands outside its joint limits are refused here, before a
+   * byte is sent, as well as by the board's own limits (`$L`), which stay as the board has them.
+   */
+  setArm(arm: ArmModel): void {
+    this.arm = arm;
+  }
+
+  /** Null when q is within the arm model's limits, else a message naming the joint and range. */
+  private outsideArm(q: JointVector, what: string): string | null {
+    const arm = this.arm;
+    if (!arm) return null;
+    for (let j = 0; j < 3; j++) {
+      const v = q[j]!;
+      const [min, max] = arm.limits[j]!;
+      if (v < min - ARM_LIMIT_SLACK_RAD || v > max + ARM_LIMIT_SLACK_RAD)
+        return (
+          `${what}: joint ${j + 1} = ${toDeg(v).toFixed(1)} deg is outside the limits of the arm ` +
+          `“${arm.name}” [${toDeg(min).toFixed(1)}, ${toDeg(max).toFixed(1)}] deg`
+        );
+    }
+    return null;
   }
 
   /** The protocol session while open (for the console and the status panel). */
@@ -242,7 +274,7 @@ export class SerialLinkConnection implements Connection {
   async moveTo(q: JointVector): Promise<void> {
     this.requireSession();
     const a = jointsToWire(q);
-    const bad = checkWireJoints(a, this.limits_, 'target');
+    const bad = this.outsideArm(q, 'target') ?? checkWireJoints(a, this.limits_, 'target');
     if (bad) {
       this.message = bad;
       this.emit();
@@ -268,6 +300,10 @@ export class SerialLinkConnection implements Connection {
         reason: `${this.label} is not connected`,
         stats: { linesSent: 0, rejected: 0, resent: 0 },
       };
+    for (const [i, sp] of plan.setpoints.entries()) {
+      const bad = this.outsideArm(sp.q, `setpoint ${i}`);
+      if (bad) return { completed: false, reason: bad, stats: { linesSent: 0, rejected: 0, resent: 0 } };
+    }
     this.runStop?.abort('replaced by a new move');
     const stop = new AbortController();
     this.runStop = stop;

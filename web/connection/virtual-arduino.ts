@@ -13,7 +13,9 @@
  * Tests reach the board through `wrapTransport` (fault injection) and the e2e build's
  * `window.__arm3rVirtual` (web/test-hooks/virtual-arduino.ts); neither is in the production build.
  */
+import type { ArmModel } from '../../src/arm';
 import { SerialLinkConnection } from '../../src/link/connection';
+import type { ConnectionEntry } from '../state/connections';
 import type { SessionClock } from '../../src/link/session';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import type { BoardTelemetry } from '../../src/virtual-arduino/board';
@@ -297,12 +299,26 @@ export const virtualArduino = new VirtualArduino(
 );
 
 /** A Connection to the Virtual Arduino, through the same protocol session as Web Serial. */
-export function createVirtualArduinoConnection(board: VirtualArduino = virtualArduino): SerialLinkConnection {
+export function createVirtualArduinoConnection(
+  board: VirtualArduino = virtualArduino,
+  arm?: ArmModel,
+): SerialLinkConnection {
   return new SerialLinkConnection({
     kind: 'virtual-arduino',
     label: VIRTUAL_LABEL,
+    ...(arm ? { arm } : {}),
     openTransport: () => board.openTransport(),
     session: { clock: board.clock },
     now: () => board.clock.now(),
   });
 }
+
+export const VIRTUAL_ID = 'virtual-arduino';
+
+/** The connection menu's entry for the Virtual Arduino. */
+export const virtualArduinoEntry: ConnectionEntry = {
+  id: VIRTUAL_ID,
+  label: VIRTUAL_LABEL,
+  unavailable: virtualArduinoUnavailable,
+  create: ({ arm }) => createVirtualArduinoConnection(virtualArduino, arm),
+};

@@ -17,7 +17,9 @@
  *   chosen, a browser without Web Serial.
  */
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
+import type { ArmModel } from '../../src/arm';
 import { SerialLinkConnection } from '../../src/link/connection';
+import type { ConnectionEntry } from '../state/connections';
 
 export const BAUD_RATE = 115200;
 /** Host-side receive buffer (Chrome's default is 255 bytes). */
@@ -260,10 +262,14 @@ export function serialLink(app: { readonly connection: unknown }): SerialLinkCon
 }
 
 /** A Connection to a real board over Web Serial. */
-export function createWebSerialConnection(ports: SerialPorts = serialPorts): SerialLinkConnection {
+export function createWebSerialConnection(
+  ports: SerialPorts = serialPorts,
+  arm?: ArmModel,
+): SerialLinkConnection {
   return new SerialLinkConnection({
     kind: 'webserial',
-    label: 'USB cable (Web Serial)',
+    label: WEBSERIAL_LABEL,
+    ...(arm ? { arm } : {}),
     openTransport: async () => {
       const port = await ports.pick();
       const t = await openSerialTransport(port);
@@ -272,3 +278,14 @@ export function createWebSerialConnection(ports: SerialPorts = serialPorts): Ser
     },
   });
 }
+
+export const WEBSERIAL_ID = 'webserial';
+export const WEBSERIAL_LABEL = 'USB cable (Web Serial)';
+
+/** The connection menu's entry for a real board over USB. */
+export const webSerialEntry: ConnectionEntry = {
+  id: WEBSERIAL_ID,
+  label: WEBSERIAL_LABEL,
+  unavailable: webSerialUnavailable,
+  create: ({ arm }) => createWebSerialConnection(serialPorts, arm),
+};

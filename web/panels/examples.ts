@@ -23,7 +23,6 @@ import {
 } from '../../src/examples';
 import { forward, solve } from '../../src/kinematics';
 import type { App } from '../state/app';
-import { registerPanel } from '../state/panels';
 import { fixed, h } from './dom';
 import { applySettings } from './settings';
 
@@ -270,12 +269,12 @@ function examplesPanel(app: App): HTMLElement {
   return root;
 }
 
-registerPanel((app) =>
+export function mountExamplesPanel(app: App): void {
   app.mountPanel({
     id: 'examples',
     title: 'Paper examples',
     body: examplesPanel(app),
     order: 40,
     open: false,
-  }),
-);
+  });
+}

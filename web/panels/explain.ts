@@ -16,7 +16,6 @@ import {
   type Step,
 } from '../../src/explain';
 import type { App } from '../state/app';
-import { registerPanel } from '../state/panels';
 import { h } from './dom';
 
 const REDRAW_MS = 250;
@@ -171,7 +170,7 @@ function explainPanel(app: App): { body: HTMLElement; redraw: () => void } {
   return { body, redraw };
 }
 
-registerPanel((app) => {
+export function mountExplainPanel(app: App): void {
   const { body, redraw } = explainPanel(app);
   const details = app.mountPanel({
     id: 'explain',
@@ -183,4 +182,4 @@ registerPanel((app) => {
   details.addEventListener('toggle', () => {
     if (details.open) redraw();
   });
-});
+}

@@ -5,7 +5,6 @@
  */
 import { csvFileName, trajectoryCsv, type AngleUnit } from '../../src/export';
 import type { App } from '../state/app';
-import { registerPanel } from '../state/panels';
 import { h, segmented } from './dom';
 
 function exportPanel(app: App): HTMLElement {
@@ -62,6 +61,6 @@ function exportPanel(app: App): HTMLElement {
   return root;
 }
 
-registerPanel((app) =>
-  app.mountPanel({ id: 'export', title: 'Export CSV', body: exportPanel(app), order: 38, open: false }),
-);
+export function mountExportPanel(app: App): void {
+  app.mountPanel({ id: 'export', title: 'Export CSV', body: exportPanel(app), order: 38, open: false });
+}

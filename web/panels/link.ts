@@ -1,6 +1,6 @@
 /**
  * The connection bar (top of the page, one row at every width): which link drives the arm, as one
- * menu (the simulated arm by default; others register in web/state/connections.ts; choosing one
+ * menu (the simulated arm by default; web/main.ts lists the others; choosing one
  * connects it), its state, its last message, E-STOP and "Clear e-stop". Connecting and
  * disconnecting a particular link (a USB port, the Virtual Arduino) is done in that link's own
  * panel, next to what it concerns; the bar offers "Connect" only when nothing is connected.
@@ -8,7 +8,7 @@
  * A message already shown in the page's alert bar (an E-stop, a port that was not chosen) is not
  * repeated here. Where the browser has no Web Serial it says so, and why, in place of the link.
  */
-import { connectionEntries, onConnectionsChanged, webSerialNote } from '../state/connections';
+import { webSerialNote } from '../state/connections';
 import type { App } from '../state/app';
 import { h, setText } from './dom';
 
@@ -42,7 +42,7 @@ export function linkBar(app: App, host: HTMLElement): void {
   const fillMenu = () => {
     const current = app.state.connectionId;
     select.replaceChildren(
-      ...connectionEntries().map((e) => {
+      ...app.connections.map((e) => {
         const why = e.unavailable?.() ?? null;
         return h(
           'option',
@@ -87,7 +87,6 @@ export function linkBar(app: App, host: HTMLElement): void {
   };
   fillMenu();
   render();
-  onConnectionsChanged(fillMenu);
   app.store.subscribe((s, prev) => {
     if (
       s.link.state !== prev.link.state ||

@@ -1,7 +1,8 @@
 /**
- * The serial link in the page: registers "USB cable (Web Serial)" in the connection menu, and the
- * Serial panel (port, Connect/Disconnect, firmware version, state, queue level, feedback angles
- * against the commanded ones, line statistics). The console and calibration panels are in
+ * The serial link in the page (its entry in the connection menu, "USB cable (Web Serial)", is
+ * `webSerialEntry` in web/connection/webserial.ts): the Serial panel (port, Connect/Disconnect,
+ * firmware version, state, queue level, feedback angles against the commanded ones, line
+ * statistics). The console and calibration panels are in
  * console.ts and calibration.ts; all three work with any SerialLinkConnection (Web Serial now,
  * the Virtual Arduino later).
  *
@@ -9,28 +10,19 @@
  * chooser); when the board that was unplugged while connected comes back (a `connect` event with
  * the same USB ids) it reconnects, from a safe state: a new session, nothing resumed.
  */
-import { registerConnection } from '../state/connections';
-import { registerPanel } from '../state/panels';
 import type { App } from '../state/app';
 import {
-  createWebSerialConnection,
   portName,
   serialLink,
   serialPorts,
   webSerialUnavailable,
+  WEBSERIAL_ID,
 } from '../connection/webserial';
 import { consolePanel } from './console';
 import { calibrationPanel } from './calibration';
 import { fixed, h, R2D, setDisabled, setText } from './dom';
 
-export const WEBSERIAL_ID = 'webserial';
-
-registerConnection({
-  id: WEBSERIAL_ID,
-  label: 'USB cable (Web Serial)',
-  unavailable: webSerialUnavailable,
-  create: () => createWebSerialConnection(serialPorts),
-});
+export { WEBSERIAL_ID };
 
 function serialPanel(app: App): HTMLElement {
   const root = h('div', { class: 'serial', id: 'serial-panel' });
@@ -174,7 +166,8 @@ function serialPanel(app: App): HTMLElement {
 
 let wasUnplugged = false;
 
-registerPanel((app) => {
+/** The Serial link, console and calibration panels, and reconnecting a replugged board. */
+export function mountSerialPanels(app: App): void {
   // Remember an unplug while connected, and reconnect when the same board comes back. (Subscribed
   // before the panel so the panel's text already knows when it redraws.)
   app.store.subscribe((s, prev) => {
@@ -202,4 +195,4 @@ registerPanel((app) => {
     order: 62,
     open: false,
   });
-});
+}

@@ -26,7 +26,6 @@ import {
   type Settings,
 } from '../../src/settings';
 import type { App } from '../state/app';
-import { registerPanel } from '../state/panels';
 import { R2D, field, fixed, h, numberInput } from './dom';
 
 const ZERO: JointVector = [0, 0, 0];
@@ -349,9 +348,9 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   return root;
 }
 
-registerPanel((app) => {
+export function mountSettingsPanel(app: App): void {
   const body = settingsPanel(app, browserStorage());
   const details = app.mountPanel({ id: 'settings', title: 'Settings', body, order: 50, open: false });
   // A refused share link or unusable saved settings: open the panel so the message is seen.
   if (body.querySelector('#settings-errors')?.childElementCount) details.open = true;
-});
+}

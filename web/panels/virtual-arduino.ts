@@ -1,16 +1,13 @@
 /**
- * The Virtual Arduino in the page: registers "Virtual Arduino (real firmware, no board)" in the
- * connection menu (next to the simulated arm and Web Serial), and its panel: the board's LCD as the
+ * The Virtual Arduino's panel (its entry in the connection menu, "Virtual Arduino (real firmware,
+ * no board)", is `virtualArduinoEntry` in web/connection/virtual-arduino.ts): the board's LCD as the
  * firmware draws it, how fast the simulation runs, and the board's reset button and cable (for a
  * classroom demo of what the link does when things go wrong). The serial status, console and
  * calibration panels work with it as with a real board (serial.ts).
  */
-import { registerConnection } from '../state/connections';
-import { registerPanel } from '../state/panels';
 import type { App } from '../state/app';
 import {
-  createVirtualArduinoConnection,
-  VIRTUAL_LABEL,
+  VIRTUAL_ID,
   virtualArduino,
   virtualArduinoUnavailable,
   type VirtualTelemetry,
@@ -18,14 +15,7 @@ import {
 import { lcdView } from './lcd';
 import { fixed, h } from './dom';
 
-export const VIRTUAL_ID = 'virtual-arduino';
-
-registerConnection({
-  id: VIRTUAL_ID,
-  label: VIRTUAL_LABEL,
-  unavailable: virtualArduinoUnavailable,
-  create: () => createVirtualArduinoConnection(virtualArduino),
-});
+export { VIRTUAL_ID };
 
 function virtualPanel(app: App): HTMLElement {
   const root = h('div', { class: 'virtual-arduino', id: 'va-panel' });
@@ -102,6 +92,6 @@ function virtualPanel(app: App): HTMLElement {
   return root;
 }
 
-registerPanel((app) => {
+export function mountVirtualArduinoPanel(app: App): void {
   app.mountPanel({ id: 'virtual-arduino', title: 'Virtual Arduino', body: virtualPanel(app), order: 58 });
-});
+}

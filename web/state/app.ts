@@ -19,7 +19,7 @@ import {
 import { planViaMove } from '../../src/app/via';
 import { forwardInto, solve, type ElbowPreference } from '../../src/kinematics';
 import type { Connection, LinkStatus } from '../../src/connection/types';
-import { connectionEntries } from './connections';
+import { simulatedEntry, type ConnectionEntry } from './connections';
 
 export type PlaybackState = 'idle' | 'playing' | 'paused';
 
@@ -98,8 +98,18 @@ export class App {
   private playStartT = 0;
   private readonly panelHost: HTMLElement | null;
   private readonly fk = new Float64Array(3);
+  /** The connection menu, in order (web/main.ts lists them). */
+  readonly connections: readonly ConnectionEntry[];
 
-  constructor(options: { arm?: ArmModel; panelHost?: HTMLElement | null } = {}) {
+  constructor(
+    options: {
+      arm?: ArmModel;
+      panelHost?: HTMLElement | null;
+      /** The links the page offers (default: the simulated arm only). */
+      connections?: readonly ConnectionEntry[];
+    } = {},
+  ) {
+    this.connections = options.connections ?? [simulatedEntry];
     const arm = options.arm ?? PAPER;
     const target: Pose = { x: 12, y: 10, phi: Math.PI / 2 };
     this.store = createStore<AppState>({
@@ -170,7 +180,7 @@ export class App {
 
   /** Switch to the connection with this id (closing the current one) and open it. */
   async connect(id: string): Promise<void> {
-    const entry = connectionEntries().find((e) => e.id === id);
+    const entry = this.connections.find((e) => e.id === id);
     if (!entry) throw new Error(`no connection called “${id}”`);
     const why = entry.unavailable?.() ?? null;
     if (why) throw new Error(why);
@@ -270,8 +280,7 @@ export class App {
 
   setArm(arm: ArmModel): void {
     this.runId++;
-    const c = this.connection_ as (Connection & { setArm?: (a: ArmModel) => void }) | null;
-    c?.setArm?.(arm);
+    this.connection_?.setArm(arm);
     const s = this.state;
     this.store.set({
       arm,

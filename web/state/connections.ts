@@ -1,9 +1,9 @@
 /**
- * The connection menu's registry. Adding a link is one call:
+ * The connection menu's entries. The page's list is written out once, in web/main.ts, and given
+ * to the App; each link's module exports its entry:
  *
- *   registerConnection({ id: 'webserial', label: 'USB cable (Web Serial)',
- *     unavailable: () => ('serial' in navigator ? null : 'This browser has no Web Serial ...'),
- *     create: ({ arm }) => new WebSerialConnection({ arm }) });
+ *   export const webSerialEntry: ConnectionEntry = { id: 'webserial', label: 'USB cable (Web Serial)',
+ *     unavailable: webSerialUnavailable, create: ({ arm }) => createWebSerialConnection(serialPorts, arm) };
  *
  * `unavailable` returns null when the link can be used here, or the reason it cannot (shown in the
  * menu instead of a broken option).
@@ -24,33 +24,17 @@ export interface ConnectionEntry {
   readonly create: (ctx: ConnectionContext) => Connection;
 }
 
-const entries: ConnectionEntry[] = [];
-const listeners = new Set<() => void>();
-
-export function registerConnection(entry: ConnectionEntry): void {
-  const i = entries.findIndex((e) => e.id === entry.id);
-  if (i >= 0) entries[i] = entry;
-  else entries.push(entry);
-  for (const l of listeners) l();
-}
-
-export function connectionEntries(): readonly ConnectionEntry[] {
-  return entries;
-}
-
-export function onConnectionsChanged(listener: () => void): () => void {
-  listeners.add(listener);
-  return () => listeners.delete(listener);
-}
-
 /** Whether this browser has the Web Serial API, and if not, why the serial link is missing. */
 export function webSerialNote(): string | null {
   if (typeof navigator !== 'undefined' && 'serial' in navigator) return null;
   return 'This browser has no Web Serial API (Firefox and Safari do not ship it), so it cannot talk to the Arduino over USB; use Chrome or Edge for the real arm. The simulated arm works here.';
 }
 
-registerConnection({
-  id: 'simulated',
+export const SIMULATED_ID = 'simulated';
+
+/** The page's default link: a simulated arm, no hardware needed. */
+export const simulatedEntry: ConnectionEntry = {
+  id: SIMULATED_ID,
   label: 'Simulated arm',
   create: ({ arm }) => new SimulatedArm({ arm }),
-});
+};
