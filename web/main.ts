@@ -46,6 +46,7 @@ import { mountVirtualArduinoPanel } from './panels/virtual-arduino';
 import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
+import { InkOverlay } from './views/ink';
 import { sampleIndex } from '../src/app/plan';
 import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
@@ -96,6 +97,8 @@ const view2d = new View2D($('view2d'), {
   },
 });
 const plots = new Plots($('plots'));
+/** The writing draft and the ink, over the top view. */
+const inkOverlay = new InkOverlay(view2d);
 
 let shadeKey = '';
 function updateShade(): void {
@@ -200,7 +203,7 @@ const PANELS: readonly ((app: App) => void)[] = [
   mountExportPanel,
   mountSerialPanels,
   mountVirtualArduinoPanel,
-  (a) => writingPanel(a, view2d),
+  (a) => writingPanel(a, inkOverlay),
 ];
 
 linkBar(app, $('link'));
@@ -228,12 +231,13 @@ function frame(): void {
       pendingPick = null;
       app.setTarget({ ...app.state.target, x: p.x, y: p.y });
     }
-    app.tick(t0);
+    app.tick();
     if (followedDirty && frameCount % 3 === 0) {
       followedDirty = false;
       plots.flushFollowed();
     }
     view2d.render();
+    inkOverlay.render();
     view3d.render();
   } catch (e) {
     app.reportError(e);

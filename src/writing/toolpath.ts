@@ -59,6 +59,8 @@ export interface ToolPathOptions {
   /** Joint speed / acceleration limits (default arm.maxSpeed / arm.maxAccel). */
   readonly maxSpeed?: readonly number[];
   readonly maxAccel?: readonly number[];
+  /** Called after each stroke is planned (strokes done, of all), for a progress bar. */
+  readonly onProgress?: (strokesDone: number, strokes: number) => void;
 }
 
 export type SegmentKind = 'lift' | 'travel' | 'dwell' | 'drop' | 'draw';
@@ -422,6 +424,7 @@ export function planWriting(
       drawS += (sp.length - first) * o.dt;
     }
     hold(q, 'up', o.settle, 'lift', si);
+    opts.onProgress?.(si + 1, clean.length);
   }
   if (o.ret) {
     const t0 = sp.length;

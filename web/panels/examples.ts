@@ -141,7 +141,8 @@ async function driveTo(app: App, q: JointVector): Promise<void> {
   const r = planJointMove(s.arm, s.q, q, { ...s.settings, profile: 'quintic', duration: 'auto' });
   if (!r.ok) throw new Error(r.message);
   app.setPlan(r.move);
-  await app.play();
+  const run = await app.play({ kind: 'example', label: 'Driving to the example’s start' });
+  if (!run.ok) throw new Error(run.message);
 }
 
 /**
@@ -262,7 +263,7 @@ function examplesPanel(app: App): HTMLElement {
     }
     await applySettings(app, exampleSettings(ex), false);
     status.textContent = `Moving to the goal (${ex.move.duration === 'auto' ? 'fastest' : `${ex.move.duration} s`} ${ex.move.profile})…`;
-    const r = await app.go();
+    const r = await app.go({ kind: 'example', label: `${ex.figure}: ${ex.title}` });
     if (!r.ok) throw new Error(r.message);
   }
 

@@ -1,41 +1,25 @@
 /**
- * Writing panel: type text (or import a simple SVG), see it previewed in the writing area (strokes
- * solid, pen-up moves dashed, strokes out of reach in red), the estimated writing time, and Write:
- * the plan is streamed through the current Connection with progress and time left, pause, resume
- * and abort. Where the pen was down the arm leaves an ink trail, drawn in this panel's preview and
- * over the page's top view (a transparent canvas on top of it, mapped with View2D.toScreen).
- * Export SVG saves the job's strokes. All planning is in src/writing; this file only wires it.
+ * Writing panel: a form. Type text (or import a simple SVG), see it previewed in the writing area
+ * (strokes solid, pen-up moves dashed, strokes out of reach in red), the estimated writing time,
+ * and Write. The job is built in the planning worker (web/state/planner.ts, src/writing/job.ts)
+ * and run by the App like every other job (app.run): progress, time left, Pause / Resume and
+ * Abort act on it there. The ink is the App's (state.ink), drawn by web/views/ink.ts over the
+ * top view and in this panel's preview. Export SVG saves the job's strokes.
  */
 import { parseField, parseFields, type FieldSpec } from '../../src/app/fields';
-import type { ArmModel, JointVector } from '../../src/arm';
-import { forwardInto } from '../../src/kinematics';
-import type { LinkStatus } from '../../src/connection/types';
+import { fractionDone, isActive, type JobStatus } from '../../src/app/job';
+import type { JointVector } from '../../src/arm';
+import { DEFAULT_AREA, DEFAULT_STYLE, toSvg, type FontId } from '../../src/writing';
 import {
-  DEFAULT_AREA,
-  DEFAULT_STYLE,
-  FONTS,
-  boundsOf,
-  fitStrokes,
-  layoutText,
-  parseSvg,
-  planWriting,
-  toSvg,
-  type FontId,
-  type ReachReport,
-  type Stroke,
-  type WritingArea,
-  type WritingPlan,
-} from '../../src/writing';
+  writingJob,
+  type WritingBuild,
+  type WritingRequest,
+  type WritingSource,
+} from '../../src/writing/job';
 import type { App } from '../state/app';
+import { WritingPlanner } from '../state/planner';
+import { drawPreview, type InkOverlay, type WritingDraft } from '../views/ink';
 import { D2R, field, fixed, h, numberInput, R2D } from './dom';
-
-/** What the panel needs of the top view: its host element and the cm -> canvas pixel mapping. */
-export interface WritingView {
-  readonly canvas: HTMLCanvasElement;
-  toScreen(x: number, y: number): { px: number; py: number };
-}
-
-type Pt = { x: number; y: number };
 
 const SPECS: Record<'height' | 'x' | 'y' | 'angle', FieldSpec> = {
   height: { label: 'letter height', unit: 'cm', what: 'a height', min: 0.1, max: 20 },
@@ -44,18 +28,15 @@ const SPECS: Record<'height' | 'x' | 'y' | 'angle', FieldSpec> = {
   angle: { label: 'angle', unit: 'deg', what: 'an angle' },
 };
 
-const COLORS = { ink: '#0f172a', stroke: '#2563eb', bad: '#dc2626', travel: '#94a3b8', area: '#16a34a' };
+/** Largest SVG file taken (bytes); the SVG parser has its own limits on what is inside. */
+const MAX_SVG_FILE_BYTES = 1_000_000;
+/** Typing waits this long before planning again (ms). */
+const REPLAN_DELAY_MS = 150;
+/** A plan made from a pose this far (rad) from where the arm is now is made again before writing. */
+const START_TOLERANCE_RAD = 1e-4;
 
-interface Job {
-  strokes: Stroke[];
-  area: WritingArea;
-  plan: WritingPlan | null;
-  reach: ReachReport | null;
-  message: string | null;
-}
-
-/** Builds the panel and mounts it (order 40), with the ink overlay on the top view. */
-export function writingPanel(app: App, view: WritingView | null): void {
+/** The form's elements. */
+function writingForm() {
   const text = h('textarea', {
     id: 'writing-text',
     rows: 2,
@@ -71,7 +52,6 @@ export function writingPanel(app: App, view: WritingView | null): void {
     h('option', { value: 'arm3r' }, 'Arm3R (capitals, digits)'),
     h('option', { value: 'hershey' }, 'Hershey Simplex (all ASCII)'),
   );
-  const fontId = (): FontId => (font.value === 'hershey' ? 'hershey' : 'arm3r');
   const inputs = {
     height: numberInput({ id: 'writing-height', step: '0.1', value: String(DEFAULT_STYLE.charHeight) }),
     x: numberInput({ id: 'writing-x', step: '0.5', value: String(DEFAULT_AREA.x) }),
@@ -79,7 +59,7 @@ export function writingPanel(app: App, view: WritingView | null): void {
     angle: numberInput({ id: 'writing-angle', step: '5', value: '0' }),
   };
   // The pen's orientation while writing: empty = the phi that keeps the joints farthest from their limits.
-  const phiInput = numberInput({ id: 'writing-phi', step: '5', value: '', placeholder: 'auto' });
+  const phi = numberInput({ id: 'writing-phi', step: '5', value: '', placeholder: 'auto' });
   const corners = h(
     'select',
     { id: 'writing-corners' },
@@ -91,7 +71,7 @@ export function writingPanel(app: App, view: WritingView | null): void {
     width: 320,
     height: 120,
     role: 'img',
-    'aria-label': 'Writing preview: strokes solid, pen-up moves dashed, ink trail dark',
+    'aria-label': 'Writing preview: strokes solid, pen-up moves dashed, ink dark (measured: thin orange)',
   });
   css(preview, {
     width: '100%',
@@ -105,15 +85,16 @@ export function writingPanel(app: App, view: WritingView | null): void {
   const write = h('button', { type: 'button', class: 'primary', id: 'writing-write' }, 'Write');
   const pause = h('button', { type: 'button', id: 'writing-pause', disabled: true }, 'Pause');
   const abort = h('button', { type: 'button', id: 'writing-abort', disabled: true }, 'Abort');
+  const stopPlanning = h(
+    'button',
+    { type: 'button', id: 'writing-stop-planning', hidden: true },
+    'Stop planning',
+  );
   const progress = h('progress', { id: 'writing-progress', max: 1, value: 0 });
   css(progress, { width: '100%' });
   const left = h('span', { class: 'msg msg-note', id: 'writing-left' });
   const exportBtn = h('button', { type: 'button', id: 'writing-export' }, 'Export SVG');
-  const importInput = h('input', {
-    type: 'file',
-    accept: '.svg,image/svg+xml',
-    id: 'writing-import',
-  });
+  const importInput = h('input', { type: 'file', accept: '.svg,image/svg+xml', id: 'writing-import' });
   css(importInput, { maxWidth: '100%' });
   const useText = h('button', { type: 'button', id: 'writing-use-text', hidden: true }, 'Back to text');
   const body = h(
@@ -128,139 +109,185 @@ export function writingPanel(app: App, view: WritingView | null): void {
       field('Angle (deg)', inputs.angle),
     ),
     h('div', { class: 'row' }, field('Area centre x (cm)', inputs.x), field('y (cm)', inputs.y)),
-    h('div', { class: 'row' }, field('Pen angle φ (deg; empty: auto)', phiInput), field('Corners', corners)),
+    h('div', { class: 'row' }, field('Pen angle φ (deg; empty: auto)', phi), field('Corners', corners)),
     preview,
     info,
     msg,
-    h('div', { class: 'row' }, write, pause, abort),
+    h('div', { class: 'row' }, write, pause, abort, stopPlanning),
     progress,
     left,
     h('div', { class: 'row' }, exportBtn, useText),
     field('Import SVG (lines, polylines, paths; fitted into the area)', importInput),
   );
-  app.mountPanel({ id: 'writing', title: 'Writing', body, order: 40 });
+  return {
+    body,
+    text,
+    font,
+    inputs,
+    phi,
+    corners,
+    preview,
+    info,
+    msg,
+    write,
+    pause,
+    abort,
+    stopPlanning,
+    progress,
+    left,
+    exportBtn,
+    importInput,
+    useText,
+  };
+}
 
-  let svgStrokes: Stroke[] | null = null;
-  let job: Job | null = null;
-  let ink: Pt[][] = [];
-  let running: AbortController | null = null;
-  let held = false;
+type Form = ReturnType<typeof writingForm>;
 
-  // ------------------------------------------------------------------ planning
-  function area(): WritingArea | string {
-    const r = parseFields(
-      { height: inputs.height.value, x: inputs.x.value, y: inputs.y.value, angle: inputs.angle.value },
-      SPECS,
-    );
-    for (const k of Object.keys(inputs) as (keyof typeof inputs)[])
-      inputs[k].setAttribute('aria-invalid', String(!r.ok && Boolean(r.errors[k])));
-    if (!r.ok) return r.messages.join('; ');
-    return {
-      ...DEFAULT_AREA,
-      x: r.values.x,
-      y: r.values.y,
-      angle: r.values.angle * D2R,
-      height: r.values.height,
-    };
+const fontId = (f: Form): FontId => (f.font.value === 'hershey' ? 'hershey' : 'arm3r');
+
+/** The area fields, parsed (marking the bad ones), or the message saying what is wrong. */
+function readArea(f: Form): WritingRequest['area'] | string {
+  const i = f.inputs;
+  const r = parseFields({ height: i.height.value, x: i.x.value, y: i.y.value, angle: i.angle.value }, SPECS);
+  for (const k of Object.keys(i) as (keyof typeof i)[])
+    i[k].setAttribute('aria-invalid', String(!r.ok && Boolean(r.errors[k])));
+  if (!r.ok) return `${r.messages.join('; ')}.`;
+  return { x: r.values.x, y: r.values.y, angle: r.values.angle * D2R, letterHeight: r.values.height };
+}
+
+/** The pen angle: 'auto' when the field is empty, else radians; or why the text is not an angle. */
+function readPhi(input: HTMLInputElement): number | 'auto' | { message: string } {
+  const bad = (message: string) => {
+    input.setAttribute('aria-invalid', 'true');
+    return { message: `${message}.` };
+  };
+  input.setAttribute('aria-invalid', 'false');
+  if (input.validity.badInput)
+    return bad('pen angle φ must be an angle in deg from -180 to 180, or empty for auto');
+  if (input.value.trim() === '') return 'auto';
+  const r = parseField(input.value, {
+    label: 'pen angle φ',
+    unit: 'deg',
+    what: 'an angle',
+    min: -180,
+    max: 180,
+  });
+  return r.ok ? r.value * D2R : bad(r.message);
+}
+
+/** The line under the progress bar for a writing job (wallS: since it started). */
+function jobLine(job: JobStatus, wallS: number): string {
+  const pct = fixed(fractionDone(job) * 100, 0);
+  const periodS = job.periodS ?? 0;
+  const plannedS = (job.total - 1) * periodS;
+  switch (job.phase) {
+    case 'running':
+    case 'held':
+    case 'aborting':
+      return `${job.done} of ${job.total} setpoints, ${fixed((job.total - job.done) * periodS, 1)} s left`;
+    case 'done':
+      return `Written in ${fixed(wallS, 1)} s (planned ${fixed(plannedS, 1)} s).`;
+    case 'aborted':
+      return `Aborted at ${pct} %: the arm holds there with the pen lifted.`;
+    case 'stopped':
+      return `Stopped at ${pct} % by the E-STOP.`;
+    case 'failed':
+      return `Stopped at ${pct} %.`;
+  }
+}
+
+/** Builds the panel and mounts it (order 40); `overlay` draws the draft and ink over the top view. */
+export function writingPanel(app: App, overlay: InkOverlay | null): void {
+  const f = writingForm();
+  app.mountPanel({ id: 'writing', title: 'Writing', body: f.body, order: 40 });
+  const planner = new WritingPlanner();
+
+  let svg: string | null = null;
+  /** The last build and the pose it was planned from. */
+  let build: WritingBuild | null = null;
+  let builtFrom: JointVector | null = null;
+  let formMessage: string | null = null;
+  /** The writing job shown (this panel's or a script's) and when the panel first saw it. */
+  let shown: { id: number; t0: number } | null = null;
+
+  const startQ = (): JointVector => app.state.link.commanded ?? app.state.q;
+
+  function request(): WritingRequest | string {
+    const area = readArea(f);
+    if (typeof area === 'string') return area;
+    const phi = readPhi(f.phi);
+    if (typeof phi === 'object') return phi.message;
+    const source: WritingSource =
+      svg !== null ? { kind: 'svg', svg } : { kind: 'text', text: f.text.value, font: fontId(f) };
+    return { source, area, phi, corners: f.corners.value === 'stop' ? 'stop' : 'blend', start: startQ() };
   }
 
-  /** The pen angle: 'auto' when the field is empty, else radians; or why the text is not an angle. */
-  function penPhi(): { ok: true; phi: number | 'auto' } | { ok: false; message: string } {
-    const bad = (message: string) => {
-      phiInput.setAttribute('aria-invalid', 'true');
-      return { ok: false as const, message };
-    };
-    phiInput.setAttribute('aria-invalid', 'false');
-    if (phiInput.validity.badInput)
-      return bad('pen angle φ must be an angle in deg from -180 to 180, or empty for auto');
-    if (phiInput.value.trim() === '') return { ok: true, phi: 'auto' };
-    const r = parseField(phiInput.value, {
-      label: 'pen angle φ',
-      unit: 'deg',
-      what: 'an angle',
-      min: -180,
-      max: 180,
+  /** Plans again (in the worker); resolves with the build, or null when superseded or refused. */
+  async function replan(): Promise<WritingBuild | null> {
+    const req = request();
+    if (typeof req === 'string') {
+      planner.cancel();
+      build = null;
+      formMessage = req;
+      show();
+      return null;
+    }
+    formMessage = null;
+    f.stopPlanning.hidden = false;
+    f.write.disabled = true;
+    f.info.textContent = 'Planning…';
+    const b = await planner.plan(app.state.arm, req, (p) => {
+      f.info.textContent = `Planning: ${p.done} of ${p.total} strokes…`;
     });
-    return r.ok ? { ok: true, phi: r.value * D2R } : bad(r.message);
+    if (!b) return null; // a newer request (or Stop planning) took over
+    f.stopPlanning.hidden = true;
+    build = b;
+    builtFrom = req.start;
+    show();
+    return b;
   }
 
-  function startQ(): JointVector {
-    return app.state.link.commanded ?? app.state.q;
+  function draft(): WritingDraft | null {
+    if (!build) return null;
+    return {
+      strokes: build.strokes,
+      area: build.area,
+      bad: new Set(build.ok ? [] : (build.reach?.badStrokes ?? [])),
+    };
   }
 
-  function replan(): void {
-    if (running) return;
-    const a = area();
-    if (typeof a === 'string') {
-      job = null;
-      show(`${a}.`);
-      return;
-    }
-    let strokes: Stroke[];
-    try {
-      if (svgStrokes)
-        strokes = fitStrokes(svgStrokes, { ...a, width: DEFAULT_AREA.width, height: a.height * 2 });
-      else
-        strokes = layoutText(
-          text.value,
-          { ...a, width: DEFAULT_AREA.width, height: a.height * 2 },
-          { charHeight: a.height },
-          FONTS[fontId()],
-        ).strokes;
-    } catch (e) {
-      job = null;
-      show(e instanceof Error ? e.message : String(e));
-      return;
-    }
-    const shownArea = { ...a, width: DEFAULT_AREA.width, height: Math.max(a.height * 2, 1) };
-    if (strokes.length === 0) {
-      job = {
-        strokes,
-        area: shownArea,
-        plan: null,
-        reach: null,
-        message: 'Nothing to write: type some text.',
-      };
-      show(job.message);
-      return;
-    }
-    let plan: WritingPlan | null = null;
-    let message: string | null = null;
-    let reach: ReachReport | null = null;
-    const pen = penPhi();
-    if (!pen.ok) {
-      job = { strokes, area: shownArea, plan: null, reach: null, message: `${pen.message}.` };
-      show(job.message);
-      return;
-    }
-    try {
-      const r = planWriting(app.state.arm, strokes, {
-        corners: corners.value === 'stop' ? 'stop' : 'blend',
-        start: startQ(),
-        phi: pen.phi,
-      });
-      if (r.ok) plan = r;
-      else {
-        message = r.message;
-        reach = r.reach ?? null;
-      }
-    } catch (e) {
-      message = e instanceof Error ? e.message : String(e);
-    }
-    job = { strokes: plan ? plan.strokes : strokes, area: shownArea, plan, reach, message };
-    show(message);
-  }
-
-  function show(message: string | null): void {
-    msg.textContent = message ? `Cannot write this: ${message}` : '';
-    const p = job?.plan;
-    info.textContent = p
+  function show(): void {
+    const why = formMessage ?? (build && !build.ok ? build.message : null);
+    f.msg.textContent = why ? `Cannot write this: ${why}` : '';
+    const p = build?.ok ? build.plan : null;
+    f.info.textContent = p
       ? `Estimated writing time ${fixed(p.durationS, 1)} s (${fixed(p.drawS, 1)} s drawing), ` +
         `${p.strokes.length} strokes, ${fixed(p.inkCm, 1)} cm of ink, pen at φ = ${fixed(p.phi * R2D, 1)}°.`
       : '';
-    write.disabled = !p || running !== null;
-    exportBtn.disabled = !job || job.strokes.length === 0;
-    drawAll();
+    f.exportBtn.disabled = !build || build.strokes.length === 0;
+    renderJob();
+    redraw();
+  }
+
+  function redraw(): void {
+    const d = draft();
+    drawPreview(f.preview, d, app.state.ink);
+    overlay?.setDraft(d);
+  }
+
+  function renderJob(): void {
+    const job = app.state.job;
+    const writing = job?.kind === 'writing' ? job : null;
+    if (writing && shown?.id !== writing.id) shown = { id: writing.id, t0: performance.now() };
+    const running = writing !== null && isActive(writing.phase);
+    f.write.disabled = !build?.ok || running || planner.busy;
+    f.pause.disabled = !running || writing.phase === 'aborting';
+    f.abort.disabled = !running || writing.phase === 'aborting';
+    f.pause.textContent = writing?.phase === 'held' ? 'Resume' : 'Pause';
+    if (writing && shown) {
+      f.progress.value = fractionDone(writing);
+      f.left.textContent = jobLine(writing, (performance.now() - shown.t0) / 1000);
+    }
   }
 
   let timer: ReturnType<typeof setTimeout> | null = null;
@@ -268,49 +295,54 @@ export function writingPanel(app: App, view: WritingView | null): void {
     if (timer) clearTimeout(timer);
     timer = setTimeout(() => {
       timer = null;
-      replan();
-    }, 150);
+      void replan();
+    }, REPLAN_DELAY_MS);
   };
-  text.addEventListener('input', () => {
-    svgStrokes = null;
-    useText.hidden = true;
+  const backToText = () => {
+    svg = null;
+    f.useText.hidden = true;
+  };
+  f.text.addEventListener('input', () => {
+    backToText();
     soon();
   });
-  for (const i of Object.values(inputs)) i.addEventListener('input', soon);
-  phiInput.addEventListener('input', soon);
-  corners.addEventListener('change', replan);
-  font.addEventListener('change', () => {
-    text.style.textTransform = fontId() === 'arm3r' ? 'uppercase' : 'none';
-    replan();
+  for (const i of Object.values(f.inputs)) i.addEventListener('input', soon);
+  f.phi.addEventListener('input', soon);
+  f.corners.addEventListener('change', () => void replan());
+  f.font.addEventListener('change', () => {
+    f.text.style.textTransform = fontId(f) === 'arm3r' ? 'uppercase' : 'none';
+    void replan();
   });
-  useText.addEventListener('click', () => {
-    svgStrokes = null;
-    useText.hidden = true;
-    replan();
+  f.useText.addEventListener('click', () => {
+    backToText();
+    void replan();
   });
-  app.store.subscribe((s, prev) => {
-    if (s.arm !== prev.arm) replan();
+  f.stopPlanning.addEventListener('click', () => {
+    planner.cancel();
+    f.stopPlanning.hidden = true;
+    build = null;
+    formMessage = 'planning was stopped; change the text or a field to plan again.';
+    show();
   });
 
-  // ------------------------------------------------------------------ SVG
-  importInput.addEventListener('change', async () => {
-    const f = importInput.files?.[0];
-    if (!f) return;
-    try {
-      if (f.size > 1_000_000) throw new Error(`the file is ${f.size} bytes; at most 1000000 are allowed`);
-      svgStrokes = parseSvg(await f.text());
-      useText.hidden = false;
-      replan();
-    } catch (e) {
-      svgStrokes = null;
-      show(e instanceof Error ? e.message : String(e));
+  f.importInput.addEventListener('change', async () => {
+    const file = f.importInput.files?.[0];
+    f.importInput.value = '';
+    if (!file) return;
+    if (file.size > MAX_SVG_FILE_BYTES) {
+      build = null;
+      formMessage = `the file is ${file.size} bytes; at most ${MAX_SVG_FILE_BYTES} are allowed.`;
+      show();
+      return;
     }
-    importInput.value = '';
+    svg = await file.text();
+    f.useText.hidden = false;
+    void replan();
   });
-  exportBtn.addEventListener('click', () => {
-    if (!job) return;
-    const svg = toSvg(job.strokes, { title: svgStrokes ? 'Arm3R drawing' : `Arm3R: ${text.value}` });
-    const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
+  f.exportBtn.addEventListener('click', () => {
+    if (!build) return;
+    const doc = toSvg(build.strokes, { title: svg !== null ? 'Arm3R drawing' : `Arm3R: ${f.text.value}` });
+    const url = URL.createObjectURL(new Blob([doc], { type: 'image/svg+xml' }));
     const a = h('a', { href: url, download: 'arm3r-writing.svg' });
     document.body.append(a);
     a.click();
@@ -318,257 +350,46 @@ export function writingPanel(app: App, view: WritingView | null): void {
     setTimeout(() => URL.revokeObjectURL(url), 1000);
   });
 
-  // ------------------------------------------------------------------ writing
-  write.addEventListener('click', async () => {
-    replan();
-    const conn = app.connection;
-    const p = job?.plan;
-    if (!p) return;
-    if (!conn || app.state.link.state !== 'idle') {
-      show(`the arm is ${app.state.link.state}: connect it and wait until it is idle`);
-      return;
-    }
-    running = new AbortController();
-    held = false;
-    ink = [];
-    write.disabled = true;
-    pause.disabled = false;
-    abort.disabled = false;
-    pause.textContent = 'Pause';
-    progress.value = 0;
-    const fk = new Float64Array(3);
-    let penWas: LinkStatus['pen'] = 'up';
-    const arm: ArmModel = app.state.arm;
-    const unsubscribe = conn.subscribe((st) => {
-      if (st.pen === 'down' && st.measured) {
-        forwardInto(arm, st.measured, fk);
-        if (penWas !== 'down' || ink.length === 0) ink.push([]);
-        const line = ink[ink.length - 1]!;
-        const last = line[line.length - 1];
-        if (!last || Math.abs(last.x - fk[0]!) > 1e-4 || Math.abs(last.y - fk[1]!) > 1e-4)
-          line.push({ x: fk[0]!, y: fk[1]! });
-        inkDirty = true;
-      }
-      penWas = st.pen;
-    });
-    const t0 = performance.now();
-    try {
-      const r = await conn.run(p.plan, {
-        signal: running.signal,
-        onProgress: (pr) => {
-          progress.value = pr.done / pr.total;
-          left.textContent = `${pr.done} of ${pr.total} setpoints, ${fixed((pr.total - pr.done) * p.plan.periodS, 1)} s left`;
-        },
-      });
-      const aborted = !r.completed && running.signal.aborted;
-      if (aborted && conn.status().state !== 'disconnected') {
-        // Abort: the arm holds where it is; lift the pen so it does not bleed into the paper.
-        await conn.setPen('up');
-      }
-      left.textContent = r.completed
-        ? `Written in ${fixed((performance.now() - t0) / 1000, 1)} s (planned ${fixed(p.durationS, 1)} s).`
-        : aborted
-          ? `Aborted at ${fixed(progress.value * 100, 0)} %: the arm holds there with the pen lifted.`
-          : `Stopped: ${r.reason ?? 'not completed'}.`;
-      if (r.completed) progress.value = 1;
-    } catch (e) {
-      app.reportError(e);
-    } finally {
-      unsubscribe();
-      running = null;
-      pause.disabled = true;
-      abort.disabled = true;
-      pause.textContent = 'Pause';
-      replan();
+  f.write.addEventListener('click', async () => {
+    // A plan made from elsewhere (the arm moved since) is made again from where the arm is.
+    let b = build;
+    const from = builtFrom;
+    const q = startQ();
+    if (!b?.ok || !from || from.some((v, j) => Math.abs(v - q[j]!) > START_TOLERANCE_RAD)) b = await replan();
+    if (!b?.ok) return;
+    const label = svg !== null ? 'Drawing the SVG' : `Writing “${f.text.value}”`;
+    await app.run(writingJob(b.plan, label));
+  });
+  f.pause.addEventListener('click', () => {
+    if (app.state.job?.phase === 'held') app.resume();
+    else app.hold();
+  });
+  f.abort.addEventListener('click', () => void app.abort());
+
+  app.store.subscribe((s, prev) => {
+    if (s.arm !== prev.arm) void replan();
+    if (s.job !== prev.job) renderJob();
+    if (s.ink !== prev.ink) {
+      drawPreview(f.preview, draft(), s.ink);
+      overlay?.setInk(s.ink);
     }
   });
-  pause.addEventListener('click', () => {
-    const conn = app.connection;
-    if (!conn || !running) return;
-    if (held) conn.resume();
-    else conn.hold();
-    held = !held;
-    pause.textContent = held ? 'Resume' : 'Pause';
-  });
-  abort.addEventListener('click', () => running?.abort());
 
-  // ------------------------------------------------------------------ drawing
-  const overlay = view ? makeOverlay(view.canvas) : null;
-  let inkDirty = false;
-  let lastMap = '';
-
-  function drawJob(
-    ctx: CanvasRenderingContext2D,
-    map: (x: number, y: number) => { px: number; py: number },
-    pxPerCm: number,
-  ): void {
-    if (!job) return;
-    const bad = new Set(job.reach?.badStrokes ?? []);
-    const a = job.area;
-    const c = Math.cos(a.angle),
-      s = Math.sin(a.angle);
-    const corner = (u: number, v: number) => map(a.x + u * c - v * s, a.y + u * s + v * c);
-    ctx.setLineDash([4, 3]);
-    ctx.strokeStyle = COLORS.area;
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    const hw = a.width / 2,
-      hh = a.height / 2;
-    [corner(-hw, -hh), corner(hw, -hh), corner(hw, hh), corner(-hw, hh)].forEach((p, i) =>
-      i ? ctx.lineTo(p.px, p.py) : ctx.moveTo(p.px, p.py),
-    );
-    ctx.closePath();
-    ctx.stroke();
-    // Pen-up travel, dashed: from each stroke's end to the next stroke's start.
-    ctx.strokeStyle = COLORS.travel;
-    ctx.beginPath();
-    for (let i = 1; i < job.strokes.length; i++) {
-      const e = job.strokes[i - 1]!.points.at(-1)!,
-        b = job.strokes[i]!.points[0]!;
-      const p = map(e[0], e[1]),
-        q = map(b[0], b[1]);
-      ctx.moveTo(p.px, p.py);
-      ctx.lineTo(q.px, q.py);
-    }
-    ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.lineCap = 'round';
-    ctx.lineJoin = 'round';
-    ctx.lineWidth = Math.max(1.5, 0.05 * pxPerCm);
-    job.strokes.forEach((st, i) => {
-      ctx.strokeStyle = bad.has(i) ? COLORS.bad : COLORS.stroke;
-      ctx.globalAlpha = ink.length ? 0.35 : 1;
-      ctx.beginPath();
-      st.points.forEach(([x, y], k) => {
-        const p = map(x, y);
-        if (k) ctx.lineTo(p.px, p.py);
-        else ctx.moveTo(p.px, p.py);
-      });
-      if (st.points.length === 1)
-        ctx.lineTo(map(st.points[0]![0], st.points[0]![1]).px + 0.01, map(0, st.points[0]![1]).py);
-      ctx.stroke();
-    });
-    ctx.globalAlpha = 1;
-    // The ink trail: where the pen was down.
-    ctx.strokeStyle = COLORS.ink;
-    ctx.lineWidth = Math.max(1.5, 0.06 * pxPerCm);
-    for (const line of ink) {
-      ctx.beginPath();
-      line.forEach((pt, k) => {
-        const p = map(pt.x, pt.y);
-        if (k) ctx.lineTo(p.px, p.py);
-        else ctx.moveTo(p.px, p.py);
-      });
-      if (line.length === 1)
-        ctx.lineTo(map(line[0]!.x, line[0]!.y).px + 0.01, map(line[0]!.x, line[0]!.y).py);
-      ctx.stroke();
-    }
-  }
-
-  function drawPreview(): void {
-    const ctx = preview.getContext('2d');
-    if (!ctx) return;
-    const w = preview.width,
-      hgt = preview.height;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, w, hgt);
-    if (!job) return;
-    const b = boundsOf(job.strokes);
-    const a = job.area;
-    // Fit the area (and any stroke outside it) into the canvas.
-    const pts = [
-      ...(b
-        ? [
-            { x: b.minX, y: b.minY },
-            { x: b.maxX, y: b.maxY },
-          ]
-        : []),
-      { x: a.x - a.width / 2, y: a.y - a.height / 2 },
-      { x: a.x + a.width / 2, y: a.y + a.height / 2 },
-    ];
-    const minX = Math.min(...pts.map((p) => p.x)),
-      maxX = Math.max(...pts.map((p) => p.x));
-    const minY = Math.min(...pts.map((p) => p.y)),
-      maxY = Math.max(...pts.map((p) => p.y));
-    const k = Math.min((w - 12) / Math.max(maxX - minX, 1e-3), (hgt - 12) / Math.max(maxY - minY, 1e-3));
-    const ox = w / 2 - ((minX + maxX) / 2) * k,
-      oy = hgt / 2 + ((minY + maxY) / 2) * k;
-    drawJob(ctx, (x, y) => ({ px: ox + x * k, py: oy - y * k }), k);
-  }
-
-  function drawOverlay(): void {
-    if (!overlay || !view) return;
-    const { canvas, ctx } = overlay;
-    const host = view.canvas;
-    const dpr = window.devicePixelRatio || 1;
-    const w = host.clientWidth,
-      hgt = host.clientHeight;
-    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(hgt * dpr)) {
-      canvas.width = Math.round(w * dpr);
-      canvas.height = Math.round(hgt * dpr);
-    }
-    canvas.style.left = `${host.offsetLeft}px`;
-    canvas.style.top = `${host.offsetTop}px`;
-    canvas.style.width = `${w}px`;
-    canvas.style.height = `${hgt}px`;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, canvas.width, canvas.height);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const o = view.toScreen(0, 0),
-      u = view.toScreen(1, 0);
-    drawJob(ctx, (x, y) => view.toScreen(x, y), u.px - o.px);
-  }
-
-  function drawAll(): void {
-    drawPreview();
-    drawOverlay();
-  }
-
-  // Redraw when the ink grows (at most once a frame) or the top view re-fits or resizes.
-  const loop = () => {
-    if (view) {
-      const o = view.toScreen(0, 0),
-        u = view.toScreen(1, 0);
-      const key = `${o.px},${o.py},${u.px},${view.canvas.clientWidth},${view.canvas.clientHeight}`;
-      if (key !== lastMap) {
-        lastMap = key;
-        drawOverlay();
-      }
-    }
-    if (inkDirty) {
-      inkDirty = false;
-      drawAll();
-    }
-    requestAnimationFrame(loop);
-  };
-  requestAnimationFrame(loop);
-
-  // Test hook (read-only, e2e build only: see web/test-hooks/): the ink trail (cm) and the job's strokes.
+  // Test hook (read-only, e2e build only: see web/test-hooks/): the ink (cm: commanded and
+  // measured) and the job's strokes.
+  const runs = (r: readonly (readonly { x: number; y: number }[])[]) =>
+    r.map((l) => l.map((p) => [p.x, p.y]));
   if (import.meta.env.MODE === 'e2e')
     (window as unknown as { __arm3rWriting?: unknown }).__arm3rWriting = Object.freeze({
-      ink: () => ink.map((l) => l.map((p) => [p.x, p.y])),
-      strokes: () => job?.strokes.map((s) => s.points.map((p) => [p[0], p[1]])) ?? [],
+      ink: () => runs(app.state.ink.commanded),
+      measuredInk: () => runs(app.state.ink.measured),
+      strokes: () => build?.strokes.map((s) => s.points.map((p) => [p[0], p[1]])) ?? [],
       plan: () =>
-        job?.plan ? { durationS: job.plan.durationS, setpoints: job.plan.plan.setpoints.length } : null,
+        build?.ok ? { durationS: build.plan.durationS, setpoints: build.plan.plan.setpoints.length } : null,
+      planning: () => planner.busy,
     });
 
-  replan();
-}
-
-function makeOverlay(
-  under: HTMLCanvasElement,
-): { canvas: HTMLCanvasElement; ctx: CanvasRenderingContext2D } | null {
-  const parent = under.parentElement;
-  if (!parent) return null;
-  const canvas = h('canvas', {
-    id: 'writing-ink',
-    'aria-hidden': 'true',
-  });
-  css(canvas, { position: 'absolute', pointerEvents: 'none', left: '0', top: '0' });
-  if (getComputedStyle(parent).position === 'static') parent.style.position = 'relative';
-  under.after(canvas); // above the view's canvas, below its legend and other overlays
-  const ctx = canvas.getContext('2d');
-  return ctx ? { canvas, ctx } : null;
+  void replan();
 }
 
 /** Inline styles through the CSSOM (the page's CSP forbids style attributes). */

@@ -75,9 +75,15 @@ describe('App (page state and actions, simulated arm)', () => {
   it('e-stop latches: moves are refused (shown as an error) until cleared', async () => {
     const app = await connectedApp();
     app.stop();
-    await app.moveJoints([deg(10), 0, 0]);
+    const refused = await app.moveJoints([deg(10), 0, 0]);
     app.tick();
-    expect(app.state.errors.some((e) => /the e-stop is latched: clear it before moving/.test(e))).toBe(true);
+    const clearFirst = 'E-STOP is on: press “Clear e-stop” at the top of the page first, then try again.';
+    expect(refused).toMatchObject({ ok: false, message: clearFirst });
+    expect(app.state.errors).toContain(clearFirst);
+    // Go says the same, not "The move did not finish".
+    const go = await app.go();
+    expect(go).toMatchObject({ ok: false, message: clearFirst });
+    expect(app.state.errors.some((e) => /did not finish/.test(e))).toBe(false);
     expect(app.state.link.state).toBe('stopped');
     await app.clearFault();
     await app.moveJoints([deg(10), 0, 0]);

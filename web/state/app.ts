@@ -2,6 +2,18 @@
  * The page's one state store and the actions that change it. Views and panels read the store and
  * call actions; only this file talks to the Connection (through the interface, never knowing
  * which link it is). The maths is in src/: IK and planning come from src/app/plan.ts.
+ *
+ * Everything that moves the arm is a job (src/app/job.ts: a planned move, a via path, writing, a
+ * paper example, a joint slew, the pen), started here with run(spec) or one of the actions built
+ * on it (go, play, moveJoints, home, setPen). `state.job` is the one place that says what runs:
+ * its kind, progress and phase. One job runs at a time: starting one ends the one running (it is
+ * aborted, "replaced by a new move"). hold(), resume() and abort() act on the running job; stop()
+ * is the e-stop. The trace (the followed pen path, and the ink where the pen was down) is
+ * recorded here only (src/app/job-trace.ts).
+ *
+ * Every job action returns a promise of a JobResult that resolves when the arm has done it (or
+ * the job ended otherwise); a result that is not ok carries the message the page shows. The
+ * promise itself never rejects: a scripting API wraps it as `if (!r.ok) throw new Error(r.message)`.
  */
 import { PAPER, type ArmModel, type JointVector, type Pose } from '../../src/arm';
 import { createStore, type Store } from '../../src/app/store';
@@ -17,9 +29,22 @@ import {
   type PlanResult,
 } from '../../src/app/plan';
 import { planViaMove } from '../../src/app/via';
-import { forwardInto, solve, type ElbowPreference } from '../../src/kinematics';
-import type { Connection, LinkStatus } from '../../src/connection/types';
+import {
+  jobStep,
+  newJobStatus,
+  refusedJobStatus,
+  startRefusal,
+  timeAt,
+  type JobEvent,
+  type JobKind,
+  type JobSpec,
+  type JobStatus,
+} from '../../src/app/job';
+import { NO_INK, TraceRecorder, type Ink } from '../../src/app/job-trace';
+import { solve, type ElbowPreference } from '../../src/kinematics';
+import type { Connection, LinkStatus, PenState, RunProgress } from '../../src/connection/types';
 import { simulatedEntry, type ConnectionEntry } from './connections';
+import { runAction } from './job-runner';
 
 export type PlaybackState = 'idle' | 'playing' | 'paused';
 
@@ -56,8 +81,12 @@ export interface AppState {
   /** Why the last planning failed (plain words), or null. */
   readonly planMessage: string | null;
   readonly playback: Playback;
-  /** Pen path (cm) followed during the last move. */
+  /** Pen path (cm) followed during the last job (measured). */
   readonly trace: readonly PathPoint[];
+  /** Where the pen was down: the commanded (executed setpoints) and the measured ink, cm. */
+  readonly ink: Ink;
+  /** The job running, or the last one (what it is, its progress and phase), or null. */
+  readonly job: JobStatus | null;
   /** Errors to show in the page (newest last). */
   readonly errors: readonly string[];
 }
@@ -84,20 +113,40 @@ const DISCONNECTED: LinkStatus = {
 };
 
 const same = (a: JointVector, b: JointVector, tol = 1e-9) => a.every((v, i) => Math.abs(v - b[i]!) <= tol);
-const MAX_TRACE = 6000;
+
+/** How a job action ended: ok, or the message the page shows (and the job's final status). */
+export type JobResult =
+  | { readonly ok: true; readonly job: JobStatus }
+  | { readonly ok: false; readonly job: JobStatus | null; readonly message: string };
+
+/** Options of the move actions (go, play): what the job is called in the page. */
+export interface MoveJobOptions {
+  readonly kind?: Extract<JobKind, 'move' | 'via' | 'example'>;
+  readonly label?: string;
+}
+
+/** The job running now: its spec, its status (kept here, applied to the store once a frame). */
+interface ActiveJob {
+  readonly spec: JobSpec;
+  status: JobStatus;
+  readonly control: AbortController;
+  /** The move shown in the trajectory panel that this job plays, if any. */
+  readonly move: PlannedMove | null;
+  readonly ended: Promise<JobResult>;
+}
 
 export class App {
   readonly store: Store<AppState>;
   private connection_: Connection | null = null;
   private unsubscribeLink: (() => void) | null = null;
   private pendingStatus: LinkStatus | null = null;
-  private trace: PathPoint[] = [];
-  private traceDirty = false;
-  private runId = 0;
-  private playStartWall = 0;
-  private playStartT = 0;
+  private readonly recorder: TraceRecorder;
+  private active: ActiveJob | null = null;
+  /** Id of the last job started (or refused). */
+  private jobSeq = 0;
+  /** The active job's status or playback time changed since the store last heard. */
+  private jobDirty = false;
   private readonly panelHost: HTMLElement | null;
-  private readonly fk = new Float64Array(3);
   /** The connection menu, in order (web/main.ts lists them). */
   readonly connections: readonly ConnectionEntry[];
 
@@ -127,8 +176,11 @@ export class App {
       planMessage: null,
       playback: { t: 0, state: 'idle', speed: 1 },
       trace: [],
+      ink: NO_INK,
+      job: null,
       errors: [],
     });
+    this.recorder = new TraceRecorder(arm);
     this.panelHost = options.panelHost ?? null;
   }
 
@@ -201,11 +253,12 @@ export class App {
   async disconnect(): Promise<void> {
     const c = this.connection_;
     if (!c) return;
-    this.runId++;
+    const running = this.abortJob('the link was closed');
     this.unsubscribeLink?.();
     this.unsubscribeLink = null;
     this.connection_ = null;
     await c.close();
+    await running;
     this.store.set((s) => ({
       link: DISCONNECTED,
       commanded: null,
@@ -213,9 +266,10 @@ export class App {
     }));
   }
 
-  /** E-stop: never throws. */
+  /** E-stop: the arm holds still now and the link latches until clearFault(). Never throws. */
   stop(): void {
-    this.runId++;
+    const a = this.active;
+    if (a) this.dispatch(a, { type: 'estop' });
     this.connection_?.stop();
     this.store.set((s) => ({ playback: { ...s.playback, state: 'idle' } }));
   }
@@ -225,37 +279,16 @@ export class App {
   }
 
   private onStatus(s: LinkStatus): void {
-    const prev = this.pendingStatus ?? this.state.link;
     this.pendingStatus = s;
-    if (s.measured) {
-      const starting = s.state === 'moving' && prev.state !== 'moving' && prev.state !== 'hold';
-      const ending = s.state === 'idle' && (prev.state === 'moving' || prev.state === 'hold');
-      if (starting) this.trace = [];
-      if (s.state === 'moving' || s.state === 'hold' || starting || ending) {
-        forwardInto(this.state.arm, s.measured, this.fk);
-        const last = this.trace[this.trace.length - 1];
-        if (!last || Math.abs(last.x - this.fk[0]!) > 1e-4 || Math.abs(last.y - this.fk[1]!) > 1e-4) {
-          if (this.trace.length < MAX_TRACE) this.trace.push({ x: this.fk[0]!, y: this.fk[1]! });
-          this.traceDirty = true;
-        }
-      }
-    }
+    this.recorder.sample(s, this.active !== null || s.state === 'moving' || s.state === 'hold');
   }
 
   /**
-   * Once per frame: apply the latest link status, the trace and the playback clock to the store
-   * (the link may report at 100 Hz; the page redraws at the display's rate).
+   * Once per frame: apply the latest link status, the trace and ink, and the running job's
+   * progress to the store (the link may report at 100 Hz; the page redraws at the display's rate).
    */
-  tick(nowMs: number = performance.now()): void {
+  tick(): void {
     this.flush();
-    const pb = this.state.playback;
-    if (pb.state === 'playing' && this.state.plan) {
-      const t = Math.min(
-        this.state.plan.duration,
-        this.playStartT + ((nowMs - this.playStartWall) / 1000) * pb.speed,
-      );
-      if (t !== pb.t) this.store.set({ playback: { ...pb, t } });
-    }
   }
 
   private flush(): void {
@@ -269,9 +302,19 @@ export class App {
       if (s.message && s.message !== this.state.link.message && s.state === 'stopped')
         patch.errors = [...this.state.errors, s.message];
     }
-    if (this.traceDirty) {
-      this.traceDirty = false;
-      patch.trace = this.trace.slice();
+    const path = this.recorder.takePath();
+    if (path) patch.trace = path;
+    const ink = this.recorder.takeInk();
+    if (ink) patch.ink = ink;
+    if (this.jobDirty && this.active) {
+      this.jobDirty = false;
+      const a = this.active;
+      patch.job = a.status;
+      const timing = a.spec.timing;
+      if (timing && a.spec.action.type === 'stream' && a.move === this.state.plan) {
+        const t = timeAt(timing, a.spec.action.plan.periodS, a.status.done);
+        if (t !== this.state.playback.t) patch.playback = { ...this.state.playback, t };
+      }
     }
     this.store.set(patch);
   }
@@ -279,14 +322,18 @@ export class App {
   // ---------------------------------------------------------------- arm and target
 
   setArm(arm: ArmModel): void {
-    this.runId++;
+    void this.abortJob('the arm model changed');
     this.connection_?.setArm(arm);
+    this.recorder.setArm(arm);
+    this.recorder.takePath();
+    this.recorder.takeInk();
     const s = this.state;
     this.store.set({
       arm,
       plan: null,
       planMessage: null,
       trace: [],
+      ink: NO_INK,
       targetCheck: this.check(arm, s.target, s.elbow, s.q),
       playback: { ...s.playback, t: 0, state: 'idle' },
     });
@@ -351,7 +398,6 @@ export class App {
 
   /** Show a move planned elsewhere (the examples panel); it plays from its own start pose. */
   setPlan(move: PlannedMove | null): void {
-    this.runId++;
     this.store.set((s) => ({
       plan: move,
       planMessage: null,
@@ -367,48 +413,182 @@ export class App {
     );
   }
 
+  // ---------------------------------------------------------------- jobs
+
+  /**
+   * Run a job: the one running is ended first (aborted: replaced by this one). Resolves when the
+   * job has ended, with ok or the message the page shows; a failure is also shown in the page's
+   * alert bar (an abort or an e-stop is not: the e-stop says so itself).
+   */
+  async run(spec: JobSpec): Promise<JobResult> {
+    const id = ++this.jobSeq;
+    const replacing = this.active;
+    if (replacing) await this.abortJob('replaced by a new move', { holdSlew: spec.action.type !== 'slew' });
+    if (id !== this.jobSeq) {
+      // Another job was started while this one waited for the previous to end: it never runs.
+      const job = { ...refusedJobStatus(id, spec, ''), phase: 'aborted' as const };
+      return { ok: false, job, message: 'replaced by a new move before it started' };
+    }
+    const c = this.connection_;
+    const refusal = startRefusal(c ? c.status().state : null);
+    if (!c || refusal) {
+      const message = refusal ?? 'No arm connected.';
+      const job = refusedJobStatus(id, spec, message);
+      this.store.set({ job });
+      this.reportError(message);
+      return { ok: false, job, message };
+    }
+    const control = new AbortController();
+    let resolveEnded!: (r: JobResult) => void;
+    const ended = new Promise<JobResult>((r) => (resolveEnded = r));
+    const move = spec.timing ? this.state.plan : null;
+    const a: ActiveJob = { spec, status: newJobStatus(id, spec), control, move, ended };
+    this.active = a;
+    const continuePath = spec.action.type === 'slew' && replacing?.spec.action.type === 'slew';
+    this.recorder.startJob(spec.action.type === 'stream' ? spec.action.plan : null, {
+      ...(spec.freshInk ? { freshInk: true } : {}),
+      continuePath,
+    });
+    this.store.set((st) => ({
+      job: a.status,
+      ...(spec.timing
+        ? { playback: { ...st.playback, t: spec.timing.fromT, state: 'playing' as const } }
+        : {}),
+    }));
+    this.flush();
+
+    const end = await runAction(c, spec.action, control.signal, (p) => this.onProgress(a, p));
+    if (a.status.phase === 'aborting' && spec.liftOnAbort && this.connection_ === c) {
+      const st = c.status().state;
+      if (st !== 'disconnected' && st !== 'stopped' && st !== 'fault')
+        await c.setPen('up').catch((e: unknown) => this.reportError(e));
+    }
+    if (end.completed) this.recorder.progress(a.status.total);
+    this.recorder.endJob();
+    a.status = jobStep(a.status, { type: 'end', ...end });
+    this.active = null;
+    this.jobDirty = false;
+    this.flush();
+    const status = a.status;
+    this.store.set((st) => ({
+      job: status,
+      ...(spec.timing && move === st.plan
+        ? {
+            playback: {
+              ...st.playback,
+              state: 'idle' as const,
+              t: status.phase === 'done' ? spec.timing.duration : st.playback.t,
+            },
+          }
+        : {}),
+    }));
+    if (status.phase === 'failed' && status.message) this.reportError(status.message);
+    const result: JobResult =
+      status.phase === 'done'
+        ? { ok: true, job: status }
+        : { ok: false, job: status, message: status.message ?? 'not completed' };
+    resolveEnded(result);
+    return result;
+  }
+
+  /** Feed hold of the running stream (writing, a move): the arm pauses where it is. */
+  hold(): void {
+    const a = this.active;
+    if (!a || a.status.phase !== 'running' || a.spec.action.type !== 'stream') return;
+    this.connection_?.hold();
+    this.dispatch(a, { type: 'hold' });
+    if (a.spec.timing) this.store.set((s) => ({ playback: { ...s.playback, state: 'paused' } }));
+  }
+
+  /** Resume the held job. */
+  resume(): void {
+    const a = this.active;
+    if (!a || a.status.phase !== 'held') return;
+    this.connection_?.resume();
+    this.dispatch(a, { type: 'resume' });
+    if (a.spec.timing) this.store.set((s) => ({ playback: { ...s.playback, state: 'playing' } }));
+  }
+
+  /**
+   * Abort the running job: the arm comes to rest where it is (a writing job then lifts the pen).
+   * Resolves when it has ended.
+   */
+  abort(): Promise<void> {
+    return this.abortJob(null);
+  }
+
+  private async abortJob(reason: string | null, options: { holdSlew?: boolean } = {}): Promise<void> {
+    const a = this.active;
+    if (!a) return;
+    if (a.status.phase === 'held') this.connection_?.resume();
+    this.dispatch(a, { type: 'abort', ...(reason ? { reason } : {}) });
+    a.control.abort(reason ?? 'cancelled');
+    // A slew has nothing queued to cancel: command the arm to stay where it is measured.
+    const c = this.connection_;
+    const m = c?.status().measured;
+    if (a.spec.action.type === 'slew' && (options.holdSlew ?? true) && c && m)
+      await c.moveTo(m).catch(() => undefined);
+    await a.ended;
+  }
+
+  private dispatch(a: ActiveJob, e: JobEvent): void {
+    const next = jobStep(a.status, e);
+    if (next === a.status) return;
+    a.status = next;
+    if (e.type === 'progress') this.jobDirty = true;
+    else this.store.set({ job: next });
+  }
+
+  private onProgress(a: ActiveJob, p: RunProgress): void {
+    if (this.active !== a) return;
+    this.dispatch(a, { type: 'progress', sent: p.sent, done: p.done });
+    this.recorder.progress(a.status.done);
+  }
+
   // ---------------------------------------------------------------- moving
 
-  /** Go: plan from here to the target and play it. Nothing moves when the target cannot be reached. */
-  async go(): Promise<PlanResult> {
-    if (this.state.playback.state !== 'idle') this.cancelRun();
+  /**
+   * Go: plan from here to the target and play it (a move running now is ended first, so the new
+   * one starts where the arm holds). Nothing moves when the target cannot be reached.
+   */
+  async go(options: MoveJobOptions = {}): Promise<PlanResult> {
+    await this.abortJob('replaced by a new move');
     const r = this.plan();
-    if (r.ok) await this.play();
-    return r;
+    if (!r.ok) return r;
+    const run = await this.play(options);
+    return run.ok ? r : { ok: false, message: run.message };
   }
 
   /** Drive the joints straight to q (the joint sliders); the link slews at the servos' speed. */
-  async moveJoints(q: JointVector): Promise<void> {
-    const c = this.requireConnection();
-    if (this.state.playback.state !== 'idle') this.cancelRun();
-    try {
-      await c.moveTo(q);
-    } catch (e) {
-      this.reportError(e);
-    }
-    this.flush();
+  moveJoints(q: JointVector, kind: Extract<JobKind, 'joints' | 'home'> = 'joints'): Promise<JobResult> {
+    const label = kind === 'home' ? 'Home' : 'Joint move';
+    return this.run({ kind, label, action: { type: 'slew', q } });
   }
 
-  home(): Promise<void> {
-    return this.moveJoints(this.state.arm.home);
+  home(): Promise<JobResult> {
+    return this.moveJoints(this.state.arm.home, 'home');
   }
 
-  /** Play the plan from the scrub position (from the start when at the end), or resume a pause. */
-  async play(): Promise<void> {
-    const c = this.requireConnection();
+  /** Lift or lower the pen where the arm is. */
+  setPen(pen: PenState): Promise<JobResult> {
+    return this.run({ kind: 'pen', label: `Pen ${pen}`, action: { type: 'pen', pen } });
+  }
+
+  /**
+   * Play the plan from the scrub position (from the start when at the end), or resume a pause.
+   * The pen stays as it is (up, unless it was put down).
+   */
+  async play(options: MoveJobOptions = {}): Promise<JobResult> {
     const s = this.state;
-    if (s.playback.state === 'playing') return;
-    if (s.playback.state === 'paused') {
-      this.playStartWall = performance.now();
-      this.playStartT = s.playback.t;
-      c.resume();
-      this.store.set({ playback: { ...s.playback, state: 'playing' } });
-      return;
+    const a = this.active;
+    if (a?.spec.timing && a.move === s.plan) {
+      if (a.status.phase === 'held') this.resume();
+      return a.ended;
     }
     let move = s.plan;
     if (!move) {
       const r = this.plan();
-      if (!r.ok) return;
+      if (!r.ok) return { ok: false, job: null, message: r.message };
       move = r.move;
     }
     let fromT = s.playback.t >= move.duration - 1e-9 ? 0 : s.playback.t;
@@ -420,42 +600,33 @@ export class App {
           : this.plan();
       if (!r.ok) {
         this.applyPlan(r);
-        return;
+        return { ok: false, job: null, message: r.message };
       }
       move = r.move;
       this.applyPlan(r);
       fromT = 0;
     }
-    const id = ++this.runId;
     const speed = this.state.playback.speed;
-    const mp = toMotionPlan(move, { fromT, speed });
-    this.playStartWall = performance.now();
-    this.playStartT = fromT;
-    this.store.set((st) => ({ playback: { ...st.playback, t: fromT, state: 'playing' } }));
-    const running = c.run(mp);
-    this.flush();
-    const result = await running;
-    if (id !== this.runId) return;
-    this.flush();
-    this.store.set((st) => ({
-      playback: { ...st.playback, state: 'idle', t: result.completed ? move.duration : st.playback.t },
-    }));
-    if (!result.completed && result.reason) this.reportError(`The move did not finish: ${result.reason}`);
+    const plan = toMotionPlan(move, { fromT, speed, pen: this.state.link.pen });
+    const kind = options.kind ?? (move.space === 'via' ? 'via' : 'move');
+    return this.run({
+      kind,
+      label: options.label ?? (kind === 'via' ? 'Move through the via points' : 'Move to the target'),
+      action: { type: 'stream', plan },
+      timing: { fromT, speed, duration: move.duration },
+    });
   }
 
+  /** Pause the move playing (feed hold); play() or resume() goes on. */
   pause(): void {
-    const s = this.state;
-    if (s.playback.state !== 'playing') return;
-    this.connection_?.hold();
-    this.tick();
-    this.store.set({ playback: { ...this.state.playback, state: 'paused' } });
+    if (this.state.playback.state === 'playing') this.hold();
   }
 
   /** Show the plan at time t (the ghost arm and the plot cursor); only when not playing. */
   scrub(t: number): void {
     const s = this.state;
     if (!s.plan || s.playback.state === 'playing') return;
-    if (s.playback.state === 'paused') this.cancelRun();
+    if (s.playback.state === 'paused') void this.abortJob('the time was moved');
     const tt = Math.max(0, Math.min(s.plan.duration, t));
     this.store.set({ playback: { ...this.state.playback, t: tt, state: 'idle' } });
   }
@@ -470,16 +641,10 @@ export class App {
     return s.plan ? sampleAt(s.plan.traj, s.playback.t) : null;
   }
 
-  private cancelRun(): void {
-    this.runId++;
-    const c = this.connection_;
-    if (c && (c.status().state === 'moving' || c.status().state === 'hold')) {
-      // Hold where it is: a new move starts from here.
-      const m = c.status().measured;
-      if (c.status().state === 'hold') c.resume();
-      if (m) void c.moveTo(m).catch((e: unknown) => this.reportError(e));
-    }
-    this.store.set((s) => ({ playback: { ...s.playback, state: 'idle' } }));
+  /** Forget the ink drawn so far. */
+  clearInk(): void {
+    this.recorder.clearInk();
+    this.flush();
   }
 
   private requireConnection(): Connection {

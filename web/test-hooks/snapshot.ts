@@ -29,6 +29,7 @@ export function snapshot(s: AppState) {
     planMessage: s.planMessage,
     playback: { ...s.playback },
     trace: s.trace.map((p) => ({ x: p.x, y: p.y })),
+    job: s.job ? { ...s.job } : null,
     errors: [...s.errors],
   };
 }
