@@ -165,3 +165,91 @@ test('figures: JS size, time to interactive, drag re-plan per frame, playback ra
     expect(pct(dragFrames, 50)).toBeLessThanOrEqual(16);
   }
 });
+
+/**
+ * Long tasks (the Long Tasks API: main-thread tasks over 50 ms) while the Writing panel plans a
+ * typed text and a big SVG drawing (in the planning worker) and while the arm writes it: the
+ * figure is reported; only ARM3R_PERF_STRICT=1 asserts that there are none.
+ */
+test('figures: long tasks on the main thread while planning and writing', async ({ page }, info) => {
+  test.setTimeout(240_000);
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.addInitScript(() => {
+    const w = window as unknown as { __longTasks: { at: number; ms: number }[] };
+    w.__longTasks = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) w.__longTasks.push({ at: e.startTime, ms: e.duration });
+    }).observe({ type: 'longtask', buffered: true });
+  });
+  await page.goto('/');
+  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+  await page.evaluate(() => new Promise((r) => setTimeout(r, 500)));
+  const now = () => page.evaluate(() => performance.now());
+  const tasksSince = (t0: number) =>
+    page.evaluate(
+      (t) =>
+        (window as unknown as { __longTasks: { at: number; ms: number }[] }).__longTasks.filter(
+          (x) => x.at >= t,
+        ),
+      t0,
+    );
+  const summary = (xs: { ms: number }[]) =>
+    xs.length ? `${xs.length}, longest ${Math.max(...xs.map((x) => x.ms)).toFixed(0)} ms` : 'none';
+  const planned = () =>
+    expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/, { timeout: 120_000 });
+
+  // Typing a text, key by key (each key plans again after a short pause).
+  let t0 = await now();
+  await page.locator('#writing-text').fill('');
+  await page.locator('#writing-text').pressSequentially('HELLO 0123456789', { delay: 40 });
+  await planned();
+  const typing = await tasksSince(t0);
+
+  // A big drawing: 150 polylines of 60 points (9000 points), parsed, fitted and planned.
+  const lines: string[] = [];
+  for (let i = 0; i < 150; i++) {
+    const pts = Array.from({ length: 60 }, (_, k) => {
+      const u = k / 59;
+      return `${(i * 2 + u * 1.5).toFixed(3)},${(10 + 8 * Math.sin(u * Math.PI * 2 + i)).toFixed(3)}`;
+    });
+    lines.push(`<polyline points="${pts.join(' ')}"/>`);
+  }
+  const svg = `<svg xmlns="http://www.w3.org/2000/svg">${lines.join('')}</svg>`;
+  t0 = await now();
+  const started = Date.now();
+  await page
+    .locator('#writing-import')
+    .setInputFiles({ name: 'big.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(svg) });
+  await planned();
+  const planS = (Date.now() - started) / 1000;
+  const importing = await tasksSince(t0);
+  const setpoints = await page.evaluate(
+    () =>
+      (
+        window as unknown as { __arm3rWriting: { plan(): { setpoints: number } | null } }
+      ).__arm3rWriting.plan()!.setpoints,
+  );
+
+  // Writing it for a while (progress, ink drawn over the top view and in the preview), then abort.
+  t0 = await now();
+  await page.locator('#writing-write').click();
+  await expect(page.locator('#writing-left')).toHaveText(/s left/);
+  await page.evaluate(() => new Promise((r) => setTimeout(r, 8000)));
+  await page.locator('#writing-abort').click();
+  await expect(page.locator('#writing-left')).toHaveText(/Aborted/);
+  const writing = await tasksSince(t0);
+
+  const table = [
+    `Long tasks (> 50 ms) on the main thread, headless Chromium 1280x720, load average ${loadavg()
+      .map((l) => l.toFixed(1))
+      .join(' ')} on ${cpus().length} cores`,
+    '| input | long tasks |',
+    '|---|---|',
+    `| typing "HELLO 0123456789" key by key (planned in the worker) | ${summary(typing)} |`,
+    `| importing a 9000-point SVG (150 polylines; ${setpoints} setpoints, planned in ${planS.toFixed(1)} s) | ${summary(importing)} |`,
+    `| writing it for 8 s, then abort | ${summary(writing)} |`,
+  ].join('\n');
+  console.log('\n' + table + '\n');
+  await info.attach('long-tasks.md', { body: table, contentType: 'text/markdown' });
+  if (strict) expect([...typing, ...importing, ...writing]).toEqual([]);
+});

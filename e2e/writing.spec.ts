@@ -1,7 +1,9 @@
 /**
- * Writing: type a number, see it previewed with its writing time, write it with the simulated arm,
- * and check the ink trail (where the pen was down, from the arm's measured joints) lies within
- * 0.5 mm of the strokes; a text out of reach or with a missing character says why and writes nothing.
+ * Writing: type a number, see it previewed with its writing time, write it with the simulated arm
+ * as a job of the App (state().job: its kind, phase and progress), hold, resume and abort it, and
+ * check the ink (commanded: the executed pen-down setpoints; measured: the arm's reported joints)
+ * lies within 0.5 mm of the strokes; a text out of reach or with a missing character says why and
+ * writes nothing; during an E-STOP, Write and Go say to clear it first.
  */
 import { expect, test } from '@playwright/test';
 import { keepScreenshot, openApp, state } from './fixtures/app';
@@ -11,10 +13,22 @@ declare global {
   interface Window {
     __arm3rWriting?: {
       ink(): number[][][];
+      measuredInk(): number[][][];
       strokes(): number[][][];
       plan(): { durationS: number; setpoints: number } | null;
     };
   }
+}
+
+/** The largest distance (cm) of the points from the nearest stroke. */
+function worstDistance(points: number[][], strokes: number[][][]): number {
+  let worst = 0;
+  for (const [x, y] of points) {
+    let d = Infinity;
+    for (const s of strokes) d = Math.min(d, distToPolyline(x!, y!, s));
+    worst = Math.max(worst, d);
+  }
+  return worst;
 }
 
 function distToPolyline(px: number, py: number, pts: number[][]): number {
@@ -47,31 +61,36 @@ test('writes a number with the simulated arm: the ink trail is within 0.5 mm of 
   await page.locator('#writing-write').click();
   await expect(page.locator('#writing-abort')).toBeEnabled();
   await expect(page.locator('#writing-left')).toHaveText(/s left/);
-  // Pause holds the arm (feed hold), Resume goes on.
+  const job = async () => (await state(page)).job;
+  expect(await job()).toMatchObject({ kind: 'writing', label: 'Writing “42”', total: plan!.setpoints });
+  // Pause holds the job and the arm (feed hold): the progress stops; Resume goes on.
   await page.locator('#writing-pause').click();
   await expect(page.locator('#link-state')).toHaveText('hold');
   await expect(page.locator('#writing-pause')).toHaveText('Resume');
+  expect((await job())!.phase).toBe('held');
   await page.waitForTimeout(300);
+  const held = (await job())!.done;
+  await page.waitForTimeout(300);
+  expect((await job())!.done).toBe(held);
   await page.locator('#writing-pause').click();
   await expect(page.locator('#link-state')).toHaveText('moving');
+  expect((await job())!.phase).toBe('running');
   await expect(page.locator('#writing-left')).toHaveText(/Written in [\d.]+ s \(planned [\d.]+ s\)\./, {
     timeout: (plan!.durationS + 20) * 1000,
   });
-  const { ink, strokes } = await page.evaluate(() => ({
+  expect(await job()).toMatchObject({ phase: 'done', done: plan!.setpoints, message: null });
+  const { ink, measured, strokes } = await page.evaluate(() => ({
     ink: window.__arm3rWriting!.ink(),
+    measured: window.__arm3rWriting!.measuredInk(),
     strokes: window.__arm3rWriting!.strokes(),
   }));
-  const points = ink.flat();
-  expect(points.length).toBeGreaterThan(50);
+  expect(ink.flat().length).toBeGreaterThan(50);
   // Every stroke was inked: each has ink points near it.
   expect(ink.length).toBe(strokes.length);
-  let worst = 0;
-  for (const [x, y] of points) {
-    let d = Infinity;
-    for (const s of strokes) d = Math.min(d, distToPolyline(x!, y!, s));
-    worst = Math.max(worst, d);
-  }
-  expect(worst).toBeLessThanOrEqual(0.05);
+  expect(worstDistance(ink.flat(), strokes)).toBeLessThanOrEqual(0.05);
+  // The simulated arm reports its servo model every 10 ms: the measured ink follows closely too.
+  expect(measured.flat().length).toBeGreaterThan(0);
+  expect(worstDistance(measured.flat(), strokes)).toBeLessThanOrEqual(0.05);
   await keepScreenshot(page, 'body', 'writing-42.png', testInfo);
   expect(problems()).toEqual([]);
 });
@@ -164,6 +183,12 @@ test('abort: the arm holds where it is, the pen is lifted, the ink stops, and Wr
   await expect(page.locator('#writing-left')).toHaveText(
     /Aborted at \d+ %: the arm holds there with the pen lifted\./,
   );
+  expect((await state(page)).job).toMatchObject({
+    kind: 'writing',
+    phase: 'aborted',
+    message: 'The writing was aborted.',
+  });
+  expect((await state(page)).errors).toEqual([]); // an abort is not an error
   await expect.poll(async () => (await state(page)).pen).toBe('up');
   await expect(page.locator('#link-state')).toHaveText('idle');
   const q0 = (await state(page)).qDeg;
@@ -213,4 +238,32 @@ test('through the mocked serial port: the pen goes down only at a stroke start a
   }
   expect(downs).toBe(strokes.length);
   expect(ups).toBe(strokes.length);
+  // The ink of a board: the commanded trace is every executed pen-down setpoint (the board reports
+  // its position at 5 Hz only; ink drawn from those reports alone made a '0' a heptagon).
+  const penDown = new Set(setpoints.filter((s) => s.pen === '1').map((s) => s.a)).size;
+  const ink = await page.evaluate(() => window.__arm3rWriting!.ink());
+  expect(ink).toHaveLength(strokes.length);
+  expect(ink.flat().length).toBeGreaterThanOrEqual(penDown - 1);
+  expect(worstDistance(ink.flat(), strokes)).toBeLessThanOrEqual(0.05);
+});
+
+test('during an E-STOP, Write and Go say to clear it first, and nothing moves', async ({ page }) => {
+  await openApp(page);
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
+  await page.locator('#link-estop').click();
+  await expect(page.locator('#link-state')).toHaveText('stopped');
+  const q0 = (await state(page)).qDeg;
+  const clearFirst = 'E-STOP is on: press “Clear e-stop” at the top of the page first, then try again.';
+  await page.locator('#writing-write').click();
+  await expect.poll(async () => (await state(page)).errors.at(-1)).toBe(clearFirst);
+  expect((await state(page)).job).toMatchObject({ kind: 'writing', phase: 'failed', message: clearFirst });
+  await page.locator('#pose-go').click();
+  await expect.poll(async () => (await state(page)).job?.kind).toBe('move');
+  expect((await state(page)).job!.message).toBe(clearFirst);
+  const s = await state(page);
+  expect(s.errors.some((e) => /did not finish/.test(e))).toBe(false);
+  s.qDeg.forEach((v, j) => expect(v).toBe(q0[j]));
+  await page.locator('#link-clear').click();
+  await expect(page.locator('#link-state')).toHaveText('idle');
+  await expect(page.locator('#writing-write')).toBeEnabled();
 });
