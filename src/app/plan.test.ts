@@ -10,6 +10,7 @@ import {
   toMotionPlan,
   type MoveSettings,
 } from './plan';
+import { checkTrajectory } from '../trajectory';
 import { planViaMove } from './via';
 
 const home: JointVector = [0, 0, 0];
@@ -45,12 +46,12 @@ describe('planMove', () => {
     if (!r.ok) expect(r.message).toMatch(/beyond reach/);
   });
 
-  it('refuses an LSPB cruise speed outside its range, giving the range in deg/s', () => {
+  it('refuses an LSPB cruise speed outside its range, giving the range in °/s', () => {
     const r = planMove(PAPER, home, goal, 'nearest', settings({ profile: 'lspb', lspbV: deg(500) }));
     expect(r.ok).toBe(false);
     if (!r.ok)
       expect(r.message).toMatch(
-        /V = 500 deg\/s is out of range for this move: allowed [\d.]+ to [\d.]+ deg\/s/,
+        /V = 500 °\/s is out of range for this move: allowed [\d.]+ to [\d.]+ °\/s \(θ3 moves/,
       );
     const ok = planMove(PAPER, home, goal, 'nearest', settings({ profile: 'lspb', lspbV: deg(60) }));
     expect(ok.ok).toBe(true);
@@ -140,6 +141,102 @@ describe('planMove', () => {
   });
 });
 
+describe('planMove: a plan the servos cannot follow is never ok', () => {
+  const at = (duration: number | 'auto', p: Partial<MoveSettings> = {}) =>
+    planMove(PAPER, home, goal, 'nearest', settings({ duration, ...p }));
+
+  it('a 0.2 s quintic is refused on the duration, with the joint, the peak, the limit and the shortest', () => {
+    const r = at(0.2);
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.field).toBe('duration');
+    expect(r.message).toBe(
+      '0.2 s is too fast for θ3: it needs 14015 °/s², the servo does 1719 °/s²; 0.58 s is the shortest',
+    );
+    expect(r.violation).toMatchObject({ kind: 'accel', joint: 2 });
+    expect(r.shortest).toBe(0.58);
+    // Stretch to fit: the same move at the shortest duration is ok, and one period less is not.
+    const ok = at(r.shortest!);
+    expect(ok.ok).toBe(true);
+    if (ok.ok) expect(ok.move.check.usage).toBeLessThanOrEqual(1);
+    expect(at(0.56).ok).toBe(false);
+  });
+
+  it('a 0.3 s Cartesian line from home is refused, and fits at the duration it names', () => {
+    const r = at(0.3, { space: 'cartesian' });
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.message).toMatch(/^0.3 s is too fast for θ\d: .*; [\d.]+ s is the shortest$/);
+    expect(r.message.length).toBeLessThan(140);
+    const ok = at(r.shortest!, { space: 'cartesian' });
+    expect(ok.ok).toBe(true);
+  });
+
+  it('the 2 s LSPB Cartesian line from home (singular start): refused, θ2 leaves full stretch too fast', () => {
+    const r = at(2, { space: 'cartesian', profile: 'lspb' });
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.violation?.name).toBe('θ2');
+    expect(r.violation?.t).toBeLessThanOrEqual(0.02);
+    expect(r.message).toMatch(/^2 s is too fast for θ2: /);
+    expect(at(r.shortest!, { space: 'cartesian', profile: 'lspb' }).ok).toBe(true);
+  });
+
+  it('as fast as the servos allow: every profile and space is ok and passes the check', () => {
+    for (const space of ['joint', 'cartesian'] as const)
+      for (const profile of ['cubic', 'quintic', 'lspb'] as const) {
+        const r = at('auto', { space, profile });
+        expect(r.ok).toBe(true);
+        if (r.ok) expect(checkTrajectory(PAPER, r.move.traj).ok).toBe(true);
+      }
+  });
+
+  it('durations outside one period to 300 s are refused with the range, before anything is planned', () => {
+    for (const T of [1e-300, 0.001, 0.019, 301, 3600, NaN, Infinity, -1]) {
+      for (const space of ['joint', 'cartesian'] as const) {
+        const r = at(T, { space, profile: 'lspb' });
+        expect(r.ok).toBe(false);
+        if (!r.ok) {
+          expect(r.field).toBe('duration');
+          expect(r.message).toMatch(
+            /^duration must be from 0.02 s \(one sample period\) to 300 s \(5 minutes\), got /,
+          );
+        }
+      }
+    }
+    expect(at(0.02).ok).toBe(false); // in range, but too fast: refused by the check instead
+  });
+
+  it('a boundary velocity the arm cannot reach from rest is refused, and no duration fixes it', () => {
+    const r = at(2, { qd0: [deg(300), 0, 0] });
+    expect(r.ok).toBe(false);
+    if (!r.ok)
+      expect(r.message).toMatch(
+        /too fast for θ1: its speed jumps by 300 °\/s in 20 ms.*no duration up to 300 s fits/,
+      );
+  });
+
+  it('a via path refuses a fixed duration the servos cannot keep, with the shortest', () => {
+    const vias = [{ x: 16, y: 10, phi: deg(45) }, goal];
+    const cart = (duration: number) => settings({ space: 'cartesian', duration });
+    const r = planViaMove(PAPER, home, vias, 'nearest', cart(0.3));
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.message).toMatch(/^0.3 s is too fast for θ\d/);
+    expect(planViaMove(PAPER, home, vias, 'nearest', cart(r.shortest!)).ok).toBe(true);
+    expect(planViaMove(PAPER, home, vias, 'nearest', settings({ duration: 1e-300 })).ok).toBe(false);
+  });
+
+  it('playback faster than real time is refused when the servos cannot keep up', () => {
+    const r = at('auto');
+    if (!r.ok) throw new Error(r.message);
+    expect(() => toMotionPlan(r.move, { speed: 2 })).toThrow(
+      /^at 2× the move is too fast for θ\d's servo; it plays at up to 1(\.\d+)?×/,
+    );
+    expect(toMotionPlan(r.move, { speed: 0.5 }).setpoints.length).toBeGreaterThan(r.move.traj.t.length);
+  });
+});
+
 describe('playback helpers', () => {
   const r = planMove(PAPER, home, goal, 'nearest', settings());
   if (!r.ok) throw new Error(r.message);
@@ -193,9 +290,24 @@ describe('planViaMove', () => {
     }
   });
   it('Cartesian: straight segments, ends on the last point', () => {
-    const r = planViaMove(PAPER, home, vias, 'nearest', settings({ space: 'cartesian' }));
+    const r = planViaMove(PAPER, home, vias, 'nearest', settings({ space: 'cartesian', duration: 'auto' }));
     expect(r.ok).toBe(true);
     if (r.ok) expect(r.move.pen.at(-1)!.x).toBeCloseTo(12, 6);
+  });
+  it('Cartesian from home in 2 s: refused (θ2 leaves full stretch too fast), with the duration that fits', () => {
+    const r = planViaMove(PAPER, home, vias, 'nearest', settings({ space: 'cartesian', duration: 2 }));
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.field).toBe('duration');
+    expect(r.message).toMatch(/^2 s is too fast for θ2: .*; [\d.]+ s is the shortest$/);
+    const ok = planViaMove(
+      PAPER,
+      home,
+      vias,
+      'nearest',
+      settings({ space: 'cartesian', duration: r.shortest! }),
+    );
+    expect(ok.ok).toBe(true);
   });
   it('names the via point that cannot be reached, and refuses an empty list', () => {
     const r = planViaMove(PAPER, home, [vias[0]!, { x: 40, y: 0, phi: 0 }], 'nearest', settings());

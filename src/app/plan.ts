@@ -4,23 +4,37 @@
  * library (jtraj, ctraj, viaPath, time scaling) and returns plain data the views and plots draw
  * and the connection runs, or a message in plain words saying what stops the move.
  *
+ * Every plan returned as ok has passed the trajectory library's feasibility check
+ * (checkTrajectory: joint ranges, servo speeds and accelerations at every sample, steps and changes
+ * of speed between samples, from and to rest) and holds only finite numbers; a plan that breaks a
+ * limit is refused with the check's message and, when a longer duration fits, that duration
+ * (`shortest`, found by planning again: stretch to fit). Durations run from one sample period to
+ * MAX_DURATION_S (300 s); anything outside is refused with the range.
+ *
  * Units: radians, cm, seconds (the panels convert to degrees).
  */
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { InputError } from '../errors';
 import { forward, forwardInto, solve, type ElbowPreference } from '../kinematics';
 import {
+  checkPeriod,
+  checkTrajectory,
   ctraj,
+  durationProblem,
   jtraj,
   lspb,
   lspbSpeedRange,
   scaledCtraj,
   scaledJtraj,
+  stretchToFit,
   time,
+  violationMessage,
   type CartesianResult,
+  type Feasible,
   type Phase,
   type Profile,
   type TrajectoryN,
+  type Violation,
 } from '../trajectory';
 import type { MotionPlan, PenState } from '../connection/types';
 
@@ -87,17 +101,70 @@ export interface PlannedMove {
   readonly phases: readonly Phase[];
   readonly speedRange: SpeedRange | null;
   readonly periodS: number;
+  /** The feasibility check it passed: the share of the limits used and the shortest duration. */
+  readonly check: Feasible;
 }
 
-export type PlanResult =
-  | { readonly ok: true; readonly move: PlannedMove }
-  | { readonly ok: false; readonly message: string; readonly field?: string };
+/** Why a plan was refused. */
+export interface PlanFailure {
+  readonly ok: false;
+  /** Plain words, with θ and ° when a servo limit is broken. */
+  readonly message: string;
+  /** The field the user can change: 'duration' when the servos cannot keep up, 'target', 'V', ... */
+  readonly field?: string;
+  /** The check that failed, when a servo limit is what stops the plan. */
+  readonly violation?: Violation;
+  /** The shortest duration (s, whole periods) at which the same move fits: stretch to fit. */
+  readonly shortest?: number;
+}
 
-const fail = (message: string, field?: string): PlanResult => ({
+export type PlanResult = { readonly ok: true; readonly move: PlannedMove } | PlanFailure;
+
+const fail = (message: string, field?: string): PlanFailure => ({
   ok: false,
   message,
   ...(field ? { field } : {}),
 });
+
+/**
+ * A planned trajectory checked against the arm: the check when it fits, else the refusal. With a
+ * fixed duration, `replan(T)` plans the same move at another duration, and the refusal carries the
+ * shortest one that fits (stretchToFit); with 'auto' the time scaling already chose the shortest,
+ * so a failure there is reported as it is.
+ */
+function refuse(
+  arm: ArmModel,
+  traj: TrajectoryN,
+  s: MoveSettings,
+  replan: ((T: number) => TrajectoryN | string) | null,
+): PlanFailure | Feasible {
+  const c = checkTrajectory(arm, traj);
+  if (c.ok) return c;
+  if (!replan || c.shortest === null) return { ...fail(c.message, 'duration'), violation: c };
+  const stretched = stretchToFit(
+    (T) => {
+      const tr = replan(T);
+      return typeof tr === 'string' ? tr : { traj: tr };
+    },
+    arm,
+    c.shortest,
+    { dt: s.periodS },
+  );
+  const shortest = stretched.ok ? +stretched.duration.toFixed(6) : null;
+  return {
+    ...fail(violationMessage(c, shortest), 'duration'),
+    violation: c,
+    ...(shortest !== null ? { shortest } : {}),
+  };
+}
+
+/** Why the panel's duration cannot be planned at its period, or null. @internal (plan.ts and via.ts) */
+export function timingProblem(s: MoveSettings): PlanFailure | null {
+  checkPeriod(s.periodS, 'periodS');
+  if (s.duration === 'auto') return null;
+  const p = durationProblem(s.duration, s.periodS, 'duration');
+  return p ? fail(p, 'duration') : null;
+}
 
 function messageOf(e: unknown): { message: string; field?: string } {
   if (e instanceof InputError) return { message: e.message, ...(e.field ? { field: e.field } : {}) };
@@ -119,10 +186,48 @@ function farthestJoint(from: JointVector, to: JointVector): number {
   return best;
 }
 
+/** The joint trajectory of a fixed-duration move (the panel's profile, V and boundary conditions). */
+function jointTraj(
+  from: JointVector,
+  to: JointVector,
+  s: MoveSettings,
+  T: number,
+): { traj: TrajectoryN; speedRange: SpeedRange | null } | PlanFailure {
+  const k = farthestJoint(from, to);
+  const D = to[k]! - from[k]!;
+  const t = time(T, s.periodS);
+  let V: number[] | undefined;
+  let speedRange: SpeedRange | null = null;
+  if (s.profile === 'lspb') {
+    const range = lspbSpeedRange(D, T);
+    const used = s.lspbV ?? (1.5 * Math.abs(D)) / T;
+    speedRange = { ...range, unit: 'rad/s', used };
+    if (Math.abs(D) > 0) {
+      if (used < range.min * (1 - 1e-9) || used > range.max * (1 + 1e-9))
+        return fail(
+          `cruise speed V = ${fmtDeg(used)} °/s is out of range for this move: allowed ` +
+            `${fmtDeg(range.min)} to ${fmtDeg(range.max)} °/s (θ${k + 1} moves ` +
+            `${fmtDeg(Math.abs(D))}° in ${+T.toFixed(2)} s)`,
+          'V',
+        );
+      V = [0, 1, 2].map((j) => (used * Math.abs(to[j]! - from[j]!)) / Math.abs(D));
+    }
+  }
+  const traj = jtraj(from, to, t, {
+    profile: s.profile,
+    ...(s.profile !== 'lspb' ? { qd0: s.qd0, qdf: s.qdf } : {}),
+    ...(s.profile === 'quintic' ? { qdd0: s.qdd0, qddf: s.qddf } : {}),
+    ...(V ? { V } : {}),
+  });
+  return { traj, speedRange };
+}
+
 /**
  * Plan a joint-space move from `from` to the joint angles `to`. With duration 'auto' the time
  * scaling picks the shortest duration within every joint's speed and acceleration limit (rest to
  * rest: the LSPB speed and the boundary conditions are then chosen by the scaling, not the panel).
+ * A fixed duration is planned as asked and checked; if the servos cannot follow it, the refusal
+ * says why and which duration would do (`shortest`).
  */
 export function planJointMove(
   arm: ArmModel,
@@ -131,10 +236,10 @@ export function planJointMove(
   s: MoveSettings,
 ): PlanResult {
   try {
+    const bad = timingProblem(s);
+    if (bad) return bad;
     let traj: TrajectoryN;
     let T: number;
-    const k = farthestJoint(from, to);
-    const D = to[k]! - from[k]!;
     let speedRange: SpeedRange | null = null;
     if (s.duration === 'auto') {
       traj = scaledJtraj(from, to, {
@@ -145,38 +250,30 @@ export function planJointMove(
       });
       T = traj.t[traj.t.length - 1]!;
       if (s.profile === 'lspb') {
+        const k = farthestJoint(from, to);
         const used = traj.qd.reduce((m, row) => Math.max(m, Math.abs(row[k]!)), 0);
-        speedRange = { ...lspbSpeedRange(D, T), unit: 'rad/s', used };
+        speedRange = { ...lspbSpeedRange(to[k]! - from[k]!, T), unit: 'rad/s', used };
       }
     } else {
       T = s.duration;
-      const t = time(T, s.periodS);
-      let V: number[] | undefined;
-      if (s.profile === 'lspb') {
-        const range = lspbSpeedRange(D, T);
-        const used = s.lspbV ?? (1.5 * Math.abs(D)) / T;
-        speedRange = { ...range, unit: 'rad/s', used };
-        if (Math.abs(D) > 0) {
-          if (used < range.min * (1 - 1e-9) || used > range.max * (1 + 1e-9))
-            return fail(
-              `cruise speed V = ${fmtDeg(used)} deg/s is out of range for this move: allowed ` +
-                `${fmtDeg(range.min)} to ${fmtDeg(range.max)} deg/s (joint ${k + 1} moves ` +
-                `${fmtDeg(Math.abs(D))} deg in ${+T.toFixed(2)} s)`,
-              'V',
-            );
-          V = [0, 1, 2].map((j) => (used * Math.abs(to[j]! - from[j]!)) / Math.abs(D));
-        }
-      }
-      traj = jtraj(from, to, t, {
-        profile: s.profile,
-        ...(s.profile !== 'lspb' ? { qd0: s.qd0, qdf: s.qdf } : {}),
-        ...(s.profile === 'quintic' ? { qdd0: s.qdd0, qddf: s.qddf } : {}),
-        ...(V ? { V } : {}),
-      });
+      const r = jointTraj(from, to, s, T);
+      if ('ok' in r) return r;
+      ({ traj, speedRange } = r);
     }
-    const pen = penPath(arm, traj.q);
     const outOfLimits = firstLimitBreak(arm, traj.q);
     if (outOfLimits) return fail(outOfLimits, 'boundary');
+    const check = refuse(
+      arm,
+      traj,
+      s,
+      s.duration === 'auto'
+        ? null
+        : (T2) => {
+            const r = jointTraj(from, to, s, T2);
+            return 'ok' in r ? r.message : r.traj;
+          },
+    );
+    if (!check.ok) return check;
     return {
       ok: true,
       move: {
@@ -186,11 +283,12 @@ export function planJointMove(
         to,
         target: forward(arm, to),
         traj,
-        pen,
+        pen: penPath(arm, traj.q),
         duration: T,
         phases: traj.phases ?? [],
         speedRange,
         periodS: s.periodS,
+        check,
       },
     };
   } catch (e) {
@@ -200,10 +298,50 @@ export function planJointMove(
 }
 
 /**
+ * The Cartesian line of a fixed-duration move: ctraj with the panel's profile and, for LSPB, the
+ * cruise speed along the line (cm/s), checked against its range [L / T, 2 L / T].
+ */
+function cartesianLine(
+  arm: ArmModel,
+  p0: Pose,
+  target: Pose,
+  follow: { current: JointVector; elbow?: 'up' | 'down' },
+  s: MoveSettings,
+  T: number,
+): CartesianResult | PlanFailure {
+  // The cruise speed along the line, cm/s: the path parameter's rate V / L.
+  let V: number | undefined;
+  if (s.profile === 'lspb' && s.lspbV !== null) {
+    const L = Math.hypot(target.x - p0.x, target.y - p0.y);
+    const range = lspbSpeedRange(L, T);
+    if (L < 1e-6)
+      return fail(
+        'the pen stays in place (only φ turns), so there is no cruise speed along the line: leave V empty',
+        'V',
+      );
+    if (s.lspbV < range.min * (1 - 1e-9) || s.lspbV > range.max * (1 + 1e-9))
+      return fail(
+        `cruise speed V = ${+s.lspbV.toFixed(2)} cm/s is out of range for this line: allowed ` +
+          `${+range.min.toFixed(2)} to ${+range.max.toFixed(2)} cm/s (the pen moves ` +
+          `${+L.toFixed(2)} cm in ${+T.toFixed(2)} s)`,
+        'V',
+      );
+    V = Math.min(2 / T, Math.max(1 / T, s.lspbV / L));
+  }
+  return ctraj(arm, p0, target, time(T, s.periodS), {
+    ...follow,
+    profile: s.profile,
+    ...(V !== undefined ? { V } : {}),
+  });
+}
+
+/**
  * Plan a Cartesian straight line of the pen from where it is to `target` (IK at every sample, the
  * branch nearest the previous sample). The path parameter follows the profile; with LSPB and a fixed
  * duration the cruise speed along the line is `lspbV` in cm/s (null: the toolbox's default
- * 1.5 L / T), checked against its range [L / T, 2 L / T].
+ * 1.5 L / T), checked against its range [L / T, 2 L / T]. The joints are checked against the
+ * servos as a joint move is (a line from a singular pose such as home starts with a step of speed
+ * that only a longer duration, or 'auto', makes one the servos can follow).
  */
 export function planCartesianMove(
   arm: ArmModel,
@@ -213,45 +351,32 @@ export function planCartesianMove(
   s: MoveSettings,
 ): PlanResult {
   try {
+    const bad = timingProblem(s);
+    if (bad) return bad;
     const p0 = forward(arm, from);
     const follow = { current: from, ...(elbow !== 'nearest' ? { elbow } : {}) };
-    let r: CartesianResult;
-    let T: number;
+    let r: CartesianResult | PlanFailure;
     if (s.duration === 'auto') {
-      const sr = scaledCtraj(arm, p0, target, { ...follow, profile: s.profile, dt: s.periodS });
-      r = sr;
-      T = sr.tf ?? 0;
+      r = scaledCtraj(arm, p0, target, { ...follow, profile: s.profile, dt: s.periodS });
     } else {
-      T = s.duration;
-      // The cruise speed along the line, cm/s: the path parameter's rate V / L.
-      let V: number | undefined;
-      if (s.profile === 'lspb' && s.lspbV !== null) {
-        const L = Math.hypot(target.x - p0.x, target.y - p0.y);
-        const range = lspbSpeedRange(L, T);
-        if (L < 1e-6)
-          return fail(
-            'the pen stays in place (only φ turns), so there is no cruise speed along the line: ' +
-              'leave V empty',
-            'V',
-          );
-        if (s.lspbV < range.min * (1 - 1e-9) || s.lspbV > range.max * (1 + 1e-9))
-          return fail(
-            `cruise speed V = ${+s.lspbV.toFixed(2)} cm/s is out of range for this line: allowed ` +
-              `${+range.min.toFixed(2)} to ${+range.max.toFixed(2)} cm/s (the pen moves ` +
-              `${+L.toFixed(2)} cm in ${+T.toFixed(2)} s)`,
-            'V',
-          );
-        V = Math.min(2 / T, Math.max(1 / T, s.lspbV / L));
-      }
-      r = ctraj(arm, p0, target, time(T, s.periodS), {
-        ...follow,
-        profile: s.profile,
-        ...(V !== undefined ? { V } : {}),
-      });
+      r = cartesianLine(arm, p0, target, follow, s, s.duration);
+      if ('message' in r) return r;
     }
     if (!r.ok) return fail(`the straight line cannot be followed: ${r.reason}`, 'target');
     const traj = r.traj;
-    T = traj.t[traj.t.length - 1]!;
+    const T = traj.t[traj.t.length - 1]!;
+    const check = refuse(
+      arm,
+      traj,
+      s,
+      s.duration === 'auto'
+        ? null
+        : (T2) => {
+            const c = cartesianLine(arm, p0, target, follow, s, T2);
+            return 'message' in c ? c.message : c.ok ? c.traj : c.reason;
+          },
+    );
+    if (!check.ok) return check;
     const L = Math.hypot(target.x - p0.x, target.y - p0.y);
     const usedV = s.duration !== 'auto' && s.lspbV !== null ? s.lspbV : (1.5 * L) / T;
     const speedRange: SpeedRange | null =
@@ -277,6 +402,7 @@ export function planCartesianMove(
         phases,
         speedRange,
         periodS: s.periodS,
+        check,
       },
     };
   } catch (e) {
@@ -304,7 +430,10 @@ export function planMove(
   }
 }
 
-/** A message for the first sample whose joints leave the limits (quintic boundary overshoot), or null. */
+/**
+ * A message for the first sample whose joints leave the limits (a quintic's boundary velocities
+ * overshooting), or null: no duration fixes that, the boundary conditions do.
+ */
 function firstLimitBreak(arm: ArmModel, q: readonly (readonly number[])[]): string | null {
   for (let i = 0; i < q.length; i++) {
     for (let j = 0; j < 3; j++) {
@@ -312,8 +441,8 @@ function firstLimitBreak(arm: ArmModel, q: readonly (readonly number[])[]): stri
       const [min, max] = arm.limits[j]!;
       if (v < min - 1e-9 || v > max + 1e-9) {
         return (
-          `the move would take joint ${j + 1} to ${fmtDeg(v)} deg, outside its limits ` +
-          `[${fmtDeg(min)}, ${fmtDeg(max)}] deg (check the boundary velocities and accelerations)`
+          `θ${j + 1} would reach ${fmtDeg(v)}°, outside its range ${fmtDeg(min)}° to ${fmtDeg(max)}°: ` +
+          `check the boundary velocities and accelerations`
         );
       }
     }
@@ -365,6 +494,17 @@ export function toMotionPlan(
   const speed = options.speed ?? 1;
   if (!(speed > 0) || !Number.isFinite(speed))
     throw new InputError(`speed must be a positive factor, got ${speed}`, 'speed');
+  // Played `speed` times faster, speeds grow by speed and accelerations by speed^2: the check's
+  // usage (a time-scaling factor) grows by speed.
+  const usage = move.check.usage * speed;
+  if (usage > 1 + 1e-9) {
+    const by = move.check.limitedBy;
+    throw new InputError(
+      `at ${speed}× the move is too fast for ${by ? `${by.name}'s servo` : 'the servos'}; ` +
+        `it plays at up to ${Math.floor((100 * speed) / usage) / 100}×: choose a slower speed or a longer duration`,
+      'speed',
+    );
+  }
   const fromT = Math.max(0, Math.min(move.duration, options.fromT ?? 0));
   const pen = options.pen ?? 'up';
   const dt = move.periodS;

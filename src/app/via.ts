@@ -8,12 +8,28 @@
  * Timing: 'auto' runs each segment at the servos' speed with blends long enough for their
  * acceleration; a fixed duration is shared out between the segments by their length. The blends
  * cut the corners: the path passes near, not through, the inner via points.
+ *
+ * Every path returned as ok has passed checkTrajectory (ranges, speeds, accelerations, steps and
+ * changes of speed between samples, from and to rest). One that does not is refused with the
+ * message; with a fixed duration the refusal carries the shortest duration that fits (the same
+ * path planned again, longer: stretch to fit). An 'auto' path whose blends still ask too much
+ * (a Cartesian path's fixed 0.2 s blends near a singular pose) is stretched in time as a whole
+ * (segments and blends longer by the same factor) until it fits.
  */
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { forward, solve, type ElbowPreference } from '../kinematics';
-import { scaledCtraj, viaPath, viaPathCartesian, type TrajectoryN } from '../trajectory';
+import {
+  checkTrajectory,
+  scaledCtraj,
+  stretchToFit,
+  viaPath,
+  viaPathCartesian,
+  violationMessage,
+  type Feasible,
+  type TrajectoryN,
+} from '../trajectory';
 import { InputError } from '../errors';
-import type { MoveSettings, PathPoint, PlanResult } from './plan';
+import { timingProblem, type MoveSettings, type PathPoint, type PlanResult } from './plan';
 
 const fmt = (v: number) => String(+v.toFixed(1));
 /** Blend time at each via point for Cartesian paths, s. */
@@ -54,6 +70,89 @@ function penOf(arm: ArmModel, q: readonly (readonly number[])[]): PathPoint[] {
   });
 }
 
+/** A via path as a function of its total duration, and the duration to plan it at first. */
+interface ViaShape {
+  readonly generate: (T: number) => ViaPlan | string;
+  readonly T0: number;
+}
+
+interface ViaPlan {
+  readonly traj: TrajectoryN;
+  readonly pen: PathPoint[];
+}
+
+/**
+ * Joint space: a fixed duration T is shared between the segments by their largest joint travel;
+ * 'auto' runs each segment at the servos' speed with blends for their acceleration (T0 = 1), and
+ * generate(k) plans it with those limits divided by k and k^2: the same path, k times slower.
+ */
+function jointShape(arm: ArmModel, pts: readonly JointVector[], s: MoveSettings): ViaShape {
+  const dt = s.periodS;
+  const penOfTraj = (traj: TrajectoryN): ViaPlan => ({ traj, pen: penOf(arm, traj.q) });
+  if (s.duration === 'auto') {
+    return {
+      T0: 1,
+      generate: (k) =>
+        penOfTraj(
+          viaPath(pts, {
+            dt,
+            qdmax: arm.maxSpeed.map((v) => v / k),
+            qddmax: arm.maxAccel.map((a) => a / (k * k)),
+          }),
+        ),
+    };
+  }
+  const travel = pts.slice(1).map((q, i) => Math.max(...q.map((v, j) => Math.abs(v - pts[i]![j]!))));
+  return {
+    T0: s.duration,
+    generate: (T) =>
+      penOfTraj(viaPath(pts, { dt, qddmax: arm.maxAccel, tsegment: shareDuration(T, travel, dt) })),
+  };
+}
+
+/**
+ * Cartesian space: straight segments of the pen with CARTESIAN_BLEND_S blends. A fixed duration T
+ * is shared by the pen's travel; 'auto' times each segment as the fastest rest-to-rest line
+ * (scaledCtraj, quintic) and generate(T) scales those times and the blend by T / T0.
+ */
+function cartesianShape(
+  arm: ArmModel,
+  from: JointVector,
+  vias: readonly Pose[],
+  elbow: ElbowPreference,
+  s: MoveSettings,
+): ViaShape | { ok: false; message: string } {
+  const dt = s.periodS;
+  const poses = [forward(arm, from), ...vias];
+  const follow = { current: from, ...(elbow !== 'nearest' ? { elbow } : {}) };
+  const plan = (tsegment: number[], tacc: number): ViaPlan | string => {
+    const r = viaPathCartesian(arm, poses, { ...follow, dt, tsegment, tacc });
+    if (!r.ok) return `the path through the via points cannot be followed: ${r.reason}`;
+    return { traj: r.traj, pen: r.poses.map((p) => ({ x: p.x, y: p.y })) };
+  };
+  if (s.duration === 'auto') {
+    const tsegment: number[] = [];
+    let q = from;
+    for (let i = 1; i < poses.length; i++) {
+      const seg = scaledCtraj(arm, poses[i - 1]!, poses[i]!, { current: q, profile: 'quintic', dt });
+      if (!seg.ok) return { ok: false, message: `segment to via point ${i}: ${seg.reason}` };
+      tsegment.push(seg.tf ?? dt);
+      q = seg.q[seg.q.length - 1]! as unknown as JointVector;
+    }
+    const T0 = tsegment.reduce((a, b) => a + b, 0);
+    return {
+      T0,
+      generate: (T) =>
+        plan(
+          tsegment.map((x) => (x * T) / T0),
+          (CARTESIAN_BLEND_S * T) / T0,
+        ),
+    };
+  }
+  const lengths = poses.slice(1).map((p, i) => Math.hypot(p.x - poses[i]!.x, p.y - poses[i]!.y));
+  return { T0: s.duration, generate: (T) => plan(shareDuration(T, lengths, dt), CARTESIAN_BLEND_S) };
+}
+
 /** Plan from `from` through the via points (the last is the goal), in the panel's space. */
 export function planViaMove(
   arm: ArmModel,
@@ -66,46 +165,38 @@ export function planViaMove(
   const solved = solveVias(arm, from, vias, elbow);
   if (!solved.ok) return solved;
   try {
-    let traj: TrajectoryN;
-    let pen: PathPoint[];
-    if (s.space === 'joint') {
-      const pts = [from, ...solved.qs];
-      const travel = pts.slice(1).map((q, i) => Math.max(...q.map((v, j) => Math.abs(v - pts[i]![j]!))));
-      traj = viaPath(pts, {
-        dt: s.periodS,
-        qddmax: arm.maxAccel,
-        ...(s.duration === 'auto'
-          ? { qdmax: arm.maxSpeed }
-          : { tsegment: shareDuration(s.duration, travel, s.periodS) }),
-      });
-      pen = penOf(arm, traj.q);
-    } else {
-      const poses = [forward(arm, from), ...vias];
-      const follow = { current: from, ...(elbow !== 'nearest' ? { elbow } : {}) };
-      let tsegment: number[];
-      if (s.duration === 'auto') {
-        tsegment = [];
-        let q = from;
-        for (let i = 1; i < poses.length; i++) {
-          const seg = scaledCtraj(arm, poses[i - 1]!, poses[i]!, {
-            current: q,
-            profile: 'quintic',
-            dt: s.periodS,
-          });
-          if (!seg.ok) return { ok: false, message: `segment to via point ${i}: ${seg.reason}` };
-          tsegment.push(seg.tf ?? s.periodS);
-          q = seg.q[seg.q.length - 1]! as unknown as JointVector;
-        }
-      } else {
-        const lengths = poses.slice(1).map((p, i) => Math.hypot(p.x - poses[i]!.x, p.y - poses[i]!.y));
-        tsegment = shareDuration(s.duration, lengths, s.periodS);
+    const bad = timingProblem(s);
+    if (bad) return bad;
+    const shape =
+      s.space === 'joint'
+        ? jointShape(arm, [from, ...solved.qs], s)
+        : cartesianShape(arm, from, vias, elbow, s);
+    if ('ok' in shape) return shape;
+    let plan = shape.generate(shape.T0);
+    if (typeof plan === 'string') return { ok: false, message: plan };
+    const c = checkTrajectory(arm, plan.traj);
+    let check: Feasible;
+    if (c.ok) check = c;
+    else {
+      if (c.shortest === null) return { ok: false, message: c.message, field: 'duration', violation: c };
+      const k = c.shortest / c.duration;
+      const stretched = stretchToFit(shape.generate, arm, shape.T0 * k, { dt: s.periodS });
+      if (s.duration !== 'auto' || !stretched.ok) {
+        const shortest = stretched.ok && s.duration !== 'auto' ? +stretched.duration.toFixed(6) : null;
+        // The duration the user typed (the path lasts a blend longer).
+        const asked = s.duration === 'auto' ? c.duration : s.duration;
+        return {
+          ok: false,
+          message: violationMessage({ ...c, duration: asked }, shortest),
+          field: 'duration',
+          violation: c,
+          ...(shortest !== null ? { shortest } : {}),
+        };
       }
-      const r = viaPathCartesian(arm, poses, { ...follow, dt: s.periodS, tsegment, tacc: CARTESIAN_BLEND_S });
-      if (!r.ok)
-        return { ok: false, message: `the path through the via points cannot be followed: ${r.reason}` };
-      traj = r.traj;
-      pen = r.poses.map((p) => ({ x: p.x, y: p.y }));
+      plan = stretched.plan;
+      check = stretched.check;
     }
+    const traj = plan.traj;
     const last = traj.q[traj.q.length - 1]! as unknown as JointVector;
     return {
       ok: true,
@@ -116,11 +207,12 @@ export function planViaMove(
         to: last,
         target: forward(arm, last),
         traj,
-        pen,
+        pen: plan.pen,
         duration: traj.t[traj.t.length - 1]!,
         phases: traj.phases ?? [],
         speedRange: null,
         periodS: s.periodS,
+        check,
       },
     };
   } catch (e) {

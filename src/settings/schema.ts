@@ -35,11 +35,13 @@ import { PRESET_IDS, validateArm, deg, toDeg } from '../arm';
 import { ELBOW_PREFERENCES, type ElbowPreference } from '../kinematics/elbow';
 import { PROFILES, type Profile } from '../trajectory/types';
 import type { ArmModel, JointVector, Pose, PresetId } from '../arm';
+import { MAX_DURATION_S } from '../trajectory/bounds';
 import {
   Problems,
   checkChoice,
   checkName,
   checkNumber,
+  allowedText,
   checkNumbers,
   describe,
   isRecord,
@@ -147,6 +149,12 @@ function sameArm(a: ArmModel, b: ArmModel): boolean {
 // ---------------------------------------------------------------------------------------------
 // Ranges (UI units). Generous enough for any classroom arm, small enough to refuse nonsense.
 
+/**
+ * The page streams at 20 ms (src/app/plan.ts DEFAULT_SETTINGS.periodS): a move lasts at least one
+ * period and at most the trajectory library's MAX_DURATION_S (300 s, 5 minutes).
+ */
+export const PAGE_PERIOD_S = 0.02;
+
 export const RULES = {
   linkCm: { min: 0, minExclusive: true, max: 200, unit: 'cm', what: 'a link length' },
   limitDeg: { min: -360, max: 360, unit: 'deg', what: 'a joint limit' },
@@ -157,7 +165,7 @@ export const RULES = {
   boundaryAccDegPerS2: { min: -36000, max: 36000, unit: 'deg/s^2', what: 'a boundary acceleration' },
   positionCm: { min: -1000, max: 1000, unit: 'cm', what: 'a position' },
   phiDeg: { min: -360, max: 360, unit: 'deg', what: 'an orientation' },
-  durationS: { min: 0, minExclusive: true, max: 3600, unit: 's', what: 'a duration' },
+  durationS: { min: PAGE_PERIOD_S, max: MAX_DURATION_S, unit: 's', what: 'a duration' },
   lspbVDegPerS: { min: 0, minExclusive: true, max: 3600, unit: 'deg/s', what: 'an LSPB cruise speed' },
   lspbVCmPerS: { min: 0, minExclusive: true, max: 1000, unit: 'cm/s', what: 'an LSPB cruise speed' },
 } as const satisfies Record<string, NumberRule>;
@@ -502,7 +510,7 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
 function checkDuration(raw: unknown, path: string, problems: Problems): number | undefined {
   if (typeof raw === 'number') return checkNumber(raw, path, RULES.durationS, problems);
   problems.add(
-    `${path} must be "auto" (as fast as the servos allow) or a duration more than 0 and at most 3600 s; got ${describe(raw)}`,
+    `${path} must be "auto" (as fast as the servos allow) or ${allowedText(RULES.durationS)}; got ${describe(raw)}`,
   );
   return undefined;
 }

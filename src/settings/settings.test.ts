@@ -81,7 +81,7 @@ const moveArb: fc.Arbitrary<MovePlan> = fc
     elbow: fc.constantFrom('nearest', 'up', 'down'),
     profile: fc.constantFrom('cubic', 'quintic', 'lspb'),
     space: fc.constantFrom('joint', 'cartesian'),
-    duration: fc.oneof(fc.constant('auto' as const), finite(0.001, 3600)),
+    duration: fc.oneof(fc.constant('auto' as const), finite(0.02, 300)),
     lspbV: fc.option(finite(0.001, 17), { nil: null }),
     qd0: optVec(3600),
     qdf: optVec(3600),
@@ -211,6 +211,17 @@ describe('settings JSON', () => {
       'an overflow to Infinity',
       withMove({ durationS: 'x' }).replace('"x"', '1e999'),
       /durationS .* got Infinity/,
+    ],
+    [
+      'a duration shorter than one sample period',
+      withMove({ durationS: 0.001 }),
+      /move\.durationS must be a duration at least 0.02 and at most 300 s; got 0.001/,
+    ],
+    ['an hour-long move', withMove({ durationS: 3600 }), /durationS must be .* at most 300 s; got 3600/],
+    [
+      'a text duration',
+      withMove({ durationS: 'fast' }),
+      /must be "auto" \(as fast as the servos allow\) or a duration at least 0.02 and at most 300 s/,
     ],
     [
       'a cruise speed without its unit',
@@ -409,6 +420,23 @@ describe('share link', () => {
     ],
     ['an overflowing exponent', '#v=1&to=1e999,0,0', /"to x" must be a position .* got Infinity/],
     ['hex', '#v=1&T=0x10', /"T" must be "auto" or a plain decimal number/],
+    // Durations: one 20 ms sample period to 300 s (5 minutes); the share links.
+    [
+      'T = 0.001 s',
+      '#v=1&to=12,10,90&T=0.001',
+      /"T" must be a duration at least 0.02 and at most 300 s; got 0.001/,
+    ],
+    [
+      'T = 1e-300 s',
+      '#v=1&to=12,10,90&profile=lspb&T=1e-300',
+      /"T" must be a duration at least 0.02 and at most 300 s; got 1e-300/,
+    ],
+    [
+      'T = 3600 s',
+      '#v=1&to=12,10,90&T=3600&space=cartesian',
+      /"T" must be a duration at least 0.02 and at most 300 s; got 3600/,
+    ],
+    ['T = 0', '#v=1&to=12,10,90&T=0', /"T" must be a duration at least 0.02/],
     ['an empty number', '#v=1&to=,10,90', /"to x" must be a plain decimal number .* got nothing/],
     ['a wrong count', '#v=1&to=12,10', /"to" must be x,y,phi \(cm, cm, deg\); got 2 values/],
     ['a repeated parameter', '#v=1&to=1,1,0&to=2,2,0', /gives "to" more than once/],

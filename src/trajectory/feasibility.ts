@@ -81,6 +81,8 @@ export interface Feasible {
   readonly usage: number;
   /** usage x duration: the shortest duration the same plan would fit in by uniform time scaling, s. */
   readonly shortest: number;
+  /** Which limit comes nearest (null when nothing moves). */
+  readonly limitedBy: { readonly kind: ViolationKind; readonly joint: number; readonly name: string } | null;
 }
 
 export type Feasibility = Feasible | Violation;
@@ -306,7 +308,10 @@ function verdict(
     const v = { ok: false as const, ...b, name: names[b.joint!]!, duration, shortest: null };
     return { ...v, message: violationMessage(v) };
   }
-  if (w.k <= 1 + TOL) return { ok: true, duration, usage: w.k, shortest: w.k * duration };
+  if (w.k <= 1 + TOL) {
+    const limitedBy = w.k > 0 ? { kind: w.kind, joint: w.joint, name: names[w.joint]! } : null;
+    return { ok: true, duration, usage: w.k, shortest: w.k * duration, limitedBy };
+  }
   const v: Omit<Violation, 'message'> = {
     ok: false,
     kind: w.kind,
@@ -345,7 +350,9 @@ export function violationMessage(
 ): string {
   const tail =
     shortest === null
-      ? ''
+      ? v.kind === 'range' || v.kind === 'nonfinite' || v.kind === 'time'
+        ? ''
+        : `; no duration up to ${MAX_DURATION_S} s fits`
       : shortest > MAX_DURATION_S
         ? `; not even ${MAX_DURATION_S} s is slow enough`
         : `; ${sec(ceilCentis(shortest))} s is the shortest`;

@@ -189,10 +189,24 @@ export function followCartesian(
 
   // Singular samples: finite differences of the neighbouring samples (central inside, one-sided at
   // the ends; a sample at rest, Xd = 0, keeps qd = 0).
+  // The nearest regular samples either side of each sample, found once (linear in n, also when
+  // every sample is singular, as on a motionless line at full stretch).
+  const prevOk = new Int32Array(n);
+  const nextOk = new Int32Array(n);
+  const isSingular = new Uint8Array(n);
+  for (const k of singular) isSingular[k] = 1;
+  for (let k = 0, last = -1; k < n; k++) {
+    prevOk[k] = last;
+    if (!isSingular[k]) last = k;
+  }
+  for (let k = n - 1, next = n; k >= 0; k--) {
+    nextOk[k] = next;
+    if (!isSingular[k]) next = k;
+  }
   for (const k of singular) {
     const atRest = Xd[3 * k] === 0 && Xd[3 * k + 1] === 0 && Xd[3 * k + 2] === 0;
-    qd[k] = atRest ? [0, 0, 0] : diff(t, q, k);
-    qdd[k] = diff(t, qd, k, singular);
+    qd[k] = atRest ? [0, 0, 0] : diff(t, q, k, k - 1, k + 1);
+    qdd[k] = diff(t, qd, k, prevOk[k]!, nextOk[k]!);
   }
   return {
     ok: true,
@@ -214,18 +228,8 @@ function limitText(arm: Chain, p: Pose, elbow: Elbow): string {
   return res.reason ?? 'no solution within limits';
 }
 
-/** Finite-difference derivative of rows y at sample k, skipping rows listed in `bad`. */
-function diff(
-  t: readonly number[],
-  y: readonly number[][],
-  k: number,
-  bad: readonly number[] = [],
-): number[] {
-  const ok = (i: number) => i >= 0 && i < t.length && !bad.includes(i) && i !== k;
-  let a = k - 1;
-  let b = k + 1;
-  while (a >= 0 && !ok(a)) a--;
-  while (b < t.length && !ok(b)) b++;
+/** Finite-difference derivative of rows y at sample k from samples a < k < b (k itself at an end). */
+function diff(t: readonly number[], y: readonly number[][], k: number, a: number, b: number): number[] {
   const lo = a >= 0 ? a : k;
   const hi = b < t.length ? b : k;
   if (lo === hi) return [0, 0, 0];

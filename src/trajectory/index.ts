@@ -35,6 +35,7 @@ export {
   MAX_SAMPLES,
   durationProblem,
   checkDuration,
+  checkPeriod,
 } from './bounds';
 export type {
   JointLimits,

@@ -26,7 +26,7 @@ import { ensureArm } from '../arm/validate';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { inverse, solveInto } from '../kinematics';
-import { scaledJtraj } from '../trajectory';
+import { checkSetpoints, scaledJtraj } from '../trajectory';
 import type { MotionPlan, PenState, Setpoint } from '../connection/types';
 import { dedupe, distToPolyline, polylineLength, type Point, type Stroke } from './geometry';
 import { checkReach, checkStrokes, type ReachReport } from './reach';
@@ -431,6 +431,14 @@ export function planWriting(
     travel(q, o.start, null);
     travelS += (sp.length - t0) * o.dt;
   }
+  // The setpoints as the firmware will follow them, checked against the servos before anything is
+  // returned as a plan (speed between setpoints, change of speed at each, ranges, from and to rest).
+  const fit = checkSetpoints(
+    { limits: arm.limits, maxSpeed: o.vmax, maxAccel: o.amax },
+    sp.map((p) => p.q),
+    o.dt,
+  );
+  if (!fit.ok) return { ok: false, message: `the servos cannot follow this writing plan: ${fit.message}` };
   return {
     ok: true,
     plan: { periodS: o.dt, setpoints: sp },

@@ -41,7 +41,7 @@ describe('the settings panel’s mapping between the page state and settings', (
 
   it('a second page given the share link or the file plans the same move from the same start', async () => {
     const a = await connectedApp();
-    a.setSettings({ profile: 'cubic', duration: 0.3 });
+    a.setSettings({ profile: 'cubic', duration: 0.7 });
     a.setTarget({ x: 12, y: 10, phi: deg(90) });
     expect((await a.go()).ok).toBe(true); // the next move starts away from home
     a.setTarget({ x: 14, y: 8, phi: deg(60) });
@@ -64,7 +64,7 @@ describe('the settings panel’s mapping between the page state and settings', (
       const s = b.state;
       expect(s.arm).toBe(PAPER);
       s.q.forEach((v, j) => expect(v).toBeCloseTo(a.state.q[j]!, 3)); // driven to the start first
-      expect(s.settings).toMatchObject({ profile: 'cubic', duration: 0.3 });
+      expect(s.settings).toMatchObject({ profile: 'cubic', duration: 0.7 });
       expect(s.plan).not.toBeNull();
       s.plan!.to.forEach((v, j) => expect(v).toBeCloseTo(planA.to[j]!, 9));
       expect(s.plan!.duration).toBe(planA.duration);

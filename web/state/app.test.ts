@@ -7,7 +7,7 @@ const R2D = 180 / Math.PI;
 async function connectedApp() {
   const app = new App();
   await app.connect('simulated');
-  app.setSettings({ duration: 0.2 });
+  app.setSettings({ duration: 'auto' }); // the shortest plan the servos can follow
   return app;
 }
 
@@ -30,7 +30,7 @@ describe('App (page state and actions, simulated arm)', () => {
     expect(r.ok).toBe(true);
     // The run resolves when the arm has settled.
     const s = app.state;
-    expect(s.playback).toMatchObject({ state: 'idle', t: 0.2 });
+    expect(s.playback).toMatchObject({ state: 'idle', t: r.ok ? r.move.duration : NaN });
     if (!s.targetCheck.ok) throw new Error('unreachable');
     const q = s.targetCheck.q;
     s.q.forEach((v, j) => expect(v).toBeCloseTo(q[j]!, 3));
