@@ -87,7 +87,7 @@ test('LSPB shows the valid cruise-speed range and refuses a speed outside it', a
   await expect(page.locator('#traj-v-range')).toHaveText(/allowed 48\.7 to 97\.3 deg\/s for this move/);
   await page.locator('#traj-v').fill('120');
   await expect(page.locator('#traj-msg')).toHaveText(
-    /V = 120 deg\/s is out of range for this move: allowed 48\.7 to 97\.3 deg\/s/,
+    /V = 120 °\/s is out of range for this move: allowed 48\.7 to 97\.3 °\/s \(θ3 moves 97\.3° in 2 s\)/,
   );
   expect((await state(page)).plan).toBeNull();
   await page.locator('#traj-v').fill('97.3');
@@ -105,25 +105,30 @@ test('a Cartesian line takes its LSPB cruise speed in cm/s along the line, with 
 }) => {
   await openApp(page);
   await choose(page, 'LSPB', 'Joint', '2');
+  // Away from home first: a line from home starts at full stretch, where the servos need a slow
+  // start (e2e/speed.spec.ts).
+  await setPose(page, 16, 10, 45);
+  await page.locator('#pose-go').click();
+  await waitIdle(page);
   await page.locator('#traj-v').fill('60');
   // A speed typed in deg/s is not one in cm/s: switching the space clears it.
   await page.getByRole('radio', { name: 'Cartesian line', exact: true }).check();
   await expect(page.locator('#traj-v')).toHaveValue('');
   await expect(page.locator('#traj-v')).toBeEnabled();
-  await setPose(page, 12, 10, 90);
+  await setPose(page, 10, 10, 45);
   await page.locator('#traj-plan').click();
-  // From home (21.3, 0): L = 13.66 cm in 2 s, V in [6.83, 13.66] cm/s.
+  // From (16, 10): L = 6 cm in 2 s, V in [3, 6] cm/s.
   await expect(page.locator('#traj-v-range')).toHaveText(
-    /allowed 6\.8 to 13\.7 cm\/s for this move \(used: 10\.2\)/,
+    /allowed 3\.0 to 6\.0 cm\/s for this move \(used: 4\.5\)/,
   );
   await page.locator('#traj-v').fill('20');
   await expect(page.locator('#traj-msg')).toHaveText(
-    /V = 20 cm\/s is out of range for this line: allowed 6\.83 to 13\.66 cm\/s/,
+    /V = 20 cm\/s is out of range for this line: allowed 3 to 6 cm\/s/,
   );
   expect((await state(page)).plan).toBeNull();
-  await page.locator('#traj-v').fill('8');
+  await page.locator('#traj-v').fill('4');
   await expect(page.locator('#traj-msg')).toHaveText('');
-  await expect(page.locator('#traj-v-range')).toHaveText(/\(used: 8\.0\)/);
+  await expect(page.locator('#traj-v-range')).toHaveText(/\(used: 4\.0\)/);
   expect((await state(page)).plan).not.toBeNull();
 });
 
