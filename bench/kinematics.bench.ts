@@ -123,9 +123,8 @@ export const cases: BenchCase[] = [
     },
   },
   // References, no target: the same maths with no checks, no limits and no choice, reading the link
-  // lengths from local constants, with V8's Math.sin / Math.cos / Math.atan2 (the rows above use
-  // src/math/trig's sincos and atan2 instead). Timed in the same run, they show what the Math calls
-  // alone cost on this machine at this load.
+  // lengths from local constants. Timed in the same run, they show what the trigonometry alone
+  // costs on this machine at this load, against the checked library rows above.
   {
     name: 'kinematics: reference bare FK (Math.sin/cos, no checks)',
     targetNs: null,

@@ -10,7 +10,6 @@ import { checkJoints } from './check';
 import type { BranchFacts } from './elbow';
 import { chainParams, type ChainParams } from './params';
 import { LIMIT_TOL_RAD, currentIn, fitJoint, jointTravel } from './ranges';
-import { sincos } from '../math/trig';
 
 /**
  * Relative reach tolerance. A wrist within REACH_TOL_REL * (a1 + a2) of the outer circle
@@ -72,7 +71,6 @@ export class IkBranches implements BranchFacts {
 
 /** The current joints brought into the ranges ({@link currentIn}); NaN where not known. */
 const cIn = new Float64Array(3);
-const scPhi = new Float64Array(2);
 
 /**
  * Eqs 13-16 for the pen pose (x, y, phi): the wrist point, r, and cos / sin of theta2, into `out`.
@@ -87,9 +85,8 @@ function wristAndElbow(p: ChainParams, x: number, y: number, phi: number, out: I
   const a1 = p[0]!,
     a2 = p[1]!,
     a3 = p[2]!;
-  sincos(phi, scPhi, 0);
-  const wx = x - a3 * scPhi[1]!;
-  const wy = y - a3 * scPhi[0]!;
+  const wx = x - a3 * Math.cos(phi);
+  const wy = y - a3 * Math.sin(phi);
   const r2 = wx * wx + wy * wy;
   const r = Math.sqrt(r2);
   const rMax = a1 + a2;
@@ -159,7 +156,7 @@ function fitBranch(
   return ok;
 }
 
-function travel2(q: Float64Array, current: JointVector): number {
+function travel2(q: Float64Array, current: ArrayLike<number>): number {
   let d = 0;
   for (let j = 0; j < 3; j++) {
     const t = jointTravel(q[j]!, current[j]!, cIn[j]!);
@@ -188,7 +185,7 @@ export function branchesOf(
   x: number,
   y: number,
   phiRad: number,
-  current: JointVector | undefined,
+  current: ArrayLike<number> | undefined,
   singularTol: number,
   out: IkBranches,
 ): IkBranches {

@@ -1,6 +1,6 @@
 /**
- * Input checks shared by the kinematics functions. Each is a few compares that V8 inlines into
- * the hot paths; building the message is left to a separate function that runs only on bad input.
+ * Input checks shared by the kinematics functions. Each is a few compares on good input; the
+ * message, which names the field, the value and what is allowed, is built only on bad input.
  */
 import { InputError, describeValue } from '../errors';
 import type { JointVector, Pose } from '../arm/model';
