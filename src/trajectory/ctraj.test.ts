@@ -145,14 +145,17 @@ describe('ctraj', () => {
     if (r.ok) return;
     expect(r.kind).toBe('jump');
     expect(r.reason).toMatch(
-      /would make the joints jump: theta1 from 180 deg to [0-9.]+ deg in 10 ms and the elbow would switch from up to down \(elbow up: theta1 = -\d/,
+      /would make the joints jump between samples 116 and 117 \(t = 1\.16 to 1\.17 s\), with the pen at \(-3\.6\d?, 8\) cm, phi 90 deg: theta2 from -134\.4 deg to 134\.4 deg and the elbow would switch from up to down \(elbow up: theta1 = -\d/,
     );
   });
 
   it('a joint that would wrap through its +-180 deg stops is a jump too', () => {
     const r = ctraj(WIDE, { x: 15, y: 1, phi: deg(90) }, { x: -15, y: 1, phi: deg(90) }, t);
     expect(r.ok).toBe(false);
-    if (!r.ok) expect(r.reason).toMatch(/theta3 from 179.\d deg to -179(\.\d)? deg/);
+    if (!r.ok)
+      expect(r.reason).toMatch(
+        /jump between samples 83 and 84 \(t = 0\.83 to 0\.84 s\), .*: theta3 from 180 deg to -180 deg/,
+      );
   });
 
   it('stays on the elbow it started on (both elbows within limits)', () => {

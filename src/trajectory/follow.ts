@@ -1,6 +1,6 @@
 /**
- * Following a Cartesian path with the closed-form IK, sample by sample: the shared engine of
- * {@link ctraj} and {@link viaPathCartesian}.
+ * Following a Cartesian path with the closed-form IK, sample by sample: {@link followPath}, the
+ * engine of {@link ctraj} and {@link viaPathCartesian}, for any sampled path of the pen.
  */
 import type { Chain, JointVector, Pose } from '../arm/model';
 import { toDeg } from '../arm/units';
@@ -10,6 +10,9 @@ import { checkPreference, pickElbow } from '../kinematics/elbow';
 import { chainParams } from '../kinematics/params';
 import { checkJoints } from '../kinematics/check';
 import type { TrajectoryN } from './types';
+import { trackBetween, JUMP_STEP_RAD, type Break } from './continuity';
+import { timeVector } from './validate';
+import { InputError } from '../errors';
 
 /** A chain to follow a path with; its `home`, when it has one, is where the arm starts by default. */
 export type FollowChain = Chain & { readonly home?: JointVector };
@@ -58,19 +61,75 @@ export type CartesianResult =
 
 /** |sin theta2| below which the Jacobian is not inverted (qd, qdd fall back to finite differences). */
 const SINGULAR_SIN = 1e-9;
-/** A joint step is checked for a jump only when it exceeds this (radians, 1 deg). */
-const JUMP_MIN_STEP = Math.PI / 180;
 
 const fmt1 = (x: number) => (+x.toFixed(2)).toString();
 const fmtDeg = (rad: number) => `${+toDeg(rad).toFixed(1)} deg`;
 const where = (p: Pose) => `(${fmt1(p.x)}, ${fmt1(p.y)}) cm, phi ${fmtDeg(p.phi)}`;
 
 /**
- * Follows the Cartesian samples (x, y, phi) = X[3k .. 3k+2] with velocities Xd and accelerations
- * Xdd (per second, same flat layout) at times t, choosing at each sample the IK solution within
- * limits nearest to the previous sample's joints. qd and qdd are analytic, through the Jacobian of
- * the wrist (see {@link jointRates}). Stops at the first sample that is unreachable, outside the
- * limits, or where the joints would jump.
+ * A sampled path of the pen in the plane, as {@link linePath} and {@link viaPath} make them:
+ * sample k is at time t[k] (seconds from 0, increasing), with the pose (x, y in cm, phi in rad)
+ * `pose[3k]`, `pose[3k + 1]`, `pose[3k + 2]`, and its velocity (per second) and acceleration (per
+ * second squared) at the same offsets of `velocity` and `acceleration`. phi is continuous (not
+ * wrapped), so a turn through +-180 deg reads as one.
+ */
+export interface CartesianPath {
+  readonly t: readonly number[];
+  readonly pose: ArrayLike<number>;
+  readonly velocity: ArrayLike<number>;
+  readonly acceleration: ArrayLike<number>;
+}
+
+function checkPath(path: CartesianPath): void {
+  timeVector(path?.t, 't');
+  const n = path.t.length;
+  for (const k of ['pose', 'velocity', 'acceleration'] as const) {
+    const a = path[k];
+    if (a == null || a.length !== 3 * n) {
+      throw new InputError(
+        `path.${k} must hold 3 numbers (x, y, phi) per sample, ${3 * n} for ${n} samples, got ${a == null ? a : a.length}`,
+        `path.${k}`,
+      );
+    }
+    for (let i = 0; i < a.length; i++) {
+      if (!Number.isFinite(a[i])) {
+        throw new InputError(`path.${k}[${i}] must be a finite number, got ${a[i]}`, `path.${k}`);
+      }
+    }
+  }
+}
+
+/**
+ * Follows a Cartesian path with the closed-form IK: the joints at every sample, with their
+ * velocities and accelerations, or the first sample that cannot be followed and why.
+ *
+ * - The first sample takes the solution within limits chosen by the one elbow rule
+ *   (kinematics/elbow.ts) from `options.current` (default the arm's home), on `options.elbow`
+ *   when given; every later sample takes the solution within limits nearest the previous sample's
+ *   joints, so the arm never swaps elbow mid-path, and a joint whose range is a turn wide or more
+ *   keeps going across +-180 deg.
+ * - Between samples whose joints differ by more than 1 deg, the path is checked for continuity
+ *   (see continuity.ts): a jump is a switch of branch or a joint wrapping through its stops, found
+ *   by bisecting the interval, however coarse or fine the sampling.
+ * - qd and qdd are analytic: the pen's velocity and acceleration mapped through the Jacobian of the
+ *   wrist (see `jointRates`); at a singular sample (|sin theta2| < 1e-9), where it cannot be
+ *   inverted, finite differences of the neighbouring samples (listed in `singularSamples`).
+ *
+ * Fails with `{ ok: false, sample, t, kind, reason }`: `unreachable` (beyond reach or inside the
+ * inner hole), `limit` (outside the joint limits on every branch), `jump`.
+ * @throws InputError for an invalid chain, path or options.
+ */
+export function followPath(
+  arm: FollowChain,
+  path: CartesianPath,
+  options: FollowOptions = {},
+): CartesianResult {
+  checkPath(path);
+  return followCartesian(arm, path.t, path.pose, path.velocity, path.acceleration, 'followPath', options);
+}
+
+/**
+ * {@link followPath} on arrays already checked, with the name of the generator (`traj.source`).
  * @internal
  */
 export function followCartesian(
@@ -92,6 +151,28 @@ export function followCartesian(
   const qd: number[][] = [];
   const qdd: number[][] = [];
   const singular: number[] = [];
+  const failBetween = (k: number, br: Break): CartesianResult => {
+    // The pen position is exact; the time is only known to lie between the two samples.
+    const pose = { x: br.pose[0], y: br.pose[1], phi: br.pose[2] };
+    const when = `between samples ${k - 1} and ${k} (t = ${+t[k - 1]!.toFixed(4)} to ${+t[k]!.toFixed(4)} s), with the pen at ${where(pose)}`;
+    if (br.kind === 'unreachable')
+      return fail(k, br.kind, `leaves the workspace ${when}: ${inverse(arm, pose).reason}`);
+    const fromElbow: Elbow = br.from[1]! < 0 ? 'up' : 'down';
+    if (br.kind === 'limit')
+      return fail(k, br.kind, `breaks a joint limit ${when}: ${limitText(arm, pose, fromElbow)}`);
+    const toElbow: Elbow = br.to[1]! < 0 ? 'up' : 'down';
+    const j = br.joint;
+    const branch =
+      toElbow !== fromElbow
+        ? ` and the elbow would switch from ${fromElbow} to ${toElbow} (${limitText(arm, pose, fromElbow)})`
+        : '';
+    return fail(
+      k,
+      'jump',
+      `would make the joints jump ${when}: theta${j + 1} from ${fmtDeg(br.from[j]!)} to ${fmtDeg(br.to[j]!)}` +
+        `${branch}; the path passes a singularity or the edge of the limits`,
+    );
+  };
   const fail = (k: number, kind: FollowFailure, why: string): CartesianResult => ({
     ok: false,
     sample: k,
@@ -147,6 +228,18 @@ export function followCartesian(
       c1 = qk[1]!;
       c2 = qk[2]!;
       elbow = b.merged ? prevElbow : pick;
+      if (Math.max(Math.abs(c0 - p0), Math.abs(c1 - p1), Math.abs(c2 - p2)) > JUMP_STEP_RAD) {
+        // A large step: carry the joints along the path between the samples (continuity.ts), so
+        // that the sample takes the continuation of the path, or the break is reported.
+        const xa = [X[3 * k - 3]!, X[3 * k - 2]!, X[3 * k - 1]!];
+        const xb = [X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!];
+        const tr = trackBetween(p, xa, prev, xb);
+        if (!tr.ok) return failBetween(k, tr);
+        c0 = tr.q[0]!;
+        c1 = tr.q[1]!;
+        c2 = tr.q[2]!;
+        elbow = b.merged ? prevElbow : c1 < 0 ? 'up' : 'down';
+      }
     }
     const cur = [c0, c1, c2];
     const rd = [0, 0, 0];
@@ -154,29 +247,6 @@ export function followCartesian(
     if (!jointRates(arm, cur, X, Xd, Xdd, 3 * k, rd, rdd)) {
       singular.push(k);
       rd[0] = rd[1] = rd[2] = NaN;
-    }
-    if (k > 0) {
-      // A jump: a joint step the joint velocities do not account for (trapezoid rule over the step).
-      const dt = t[k]! - t[k - 1]!;
-      const vPrev = qd[k - 1]!;
-      for (let j = 0; j < 3; j++) {
-        const step = cur[j]! - (j === 0 ? p0 : j === 1 ? p1 : p2);
-        if (Math.abs(step) <= JUMP_MIN_STEP) continue;
-        const predicted = ((vPrev[j]! + rd[j]!) / 2) * dt;
-        if (Math.abs(step - predicted) <= 0.5 * Math.abs(step)) continue;
-        if (!Number.isFinite(predicted) && Math.abs(step) < 0.2) continue; // next to a singular sample
-        const prevQ = j === 0 ? p0 : j === 1 ? p1 : p2;
-        const branch =
-          elbow !== prevElbow
-            ? ` and the elbow would switch from ${prevElbow} to ${elbow} (${limitText(arm, poses[k]!, prevElbow)})`
-            : '';
-        return fail(
-          k,
-          'jump',
-          `would make the joints jump: theta${j + 1} from ${fmtDeg(prevQ)} to ${fmtDeg(cur[j]!)} ` +
-            `in ${+(dt * 1000).toFixed(1)} ms${branch}; the line passes a singularity or the edge of the limits`,
-        );
-      }
     }
     q.push(cur);
     qd.push(rd);

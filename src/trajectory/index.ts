@@ -1,7 +1,8 @@
 /**
  * Trajectories for the 3R arm, after the Robotics Toolbox's trajectory module: cubic, quintic and
- * LSPB (trapezoidal) profiles, multi-joint jtraj, Cartesian straight lines (ctraj), via-point paths
- * (viaPath, like mstraj) and time scaling to the servos' speed and acceleration limits.
+ * LSPB (trapezoidal) profiles, multi-joint jtraj, Cartesian straight lines (ctraj, or linePath then
+ * followPath for any sampled pen path), via-point paths (viaPath, like mstraj) and time scaling to
+ * the servos' speed and acceleration limits.
  * Every generator returns plain data {t, q, qd, qdd}: time-major, seconds from 0, radians / cm.
  */
 export type { Phase, Trajectory1, TrajectoryN, Profile } from './types';
@@ -15,9 +16,10 @@ export { lspb, trapezoidal, lspbProfile, lspbSpeedRange } from './lspb';
 export type { LspbOptions, LspbProfile } from './lspb';
 export { jtraj } from './jtraj';
 export type { JtrajOptions } from './jtraj';
-export { ctraj } from './ctraj';
-export type { CtrajOptions } from './ctraj';
-export type { CartesianResult, FollowOptions, FollowFailure } from './follow';
+export { ctraj, linePath } from './ctraj';
+export type { CtrajOptions, PathParameter } from './ctraj';
+export { followPath } from './follow';
+export type { CartesianPath, CartesianResult, FollowChain, FollowOptions, FollowFailure } from './follow';
 export { minDuration, timing, scaledJtraj, scaledCtraj, stretchToFit, PROFILE_PEAKS } from './scale';
 export { checkTrajectory, checkSetpoints, violationMessage } from './feasibility';
 export type {
