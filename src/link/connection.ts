@@ -23,10 +23,14 @@ import { LinkError, ProtocolSession, type SessionOptions, type SessionStats } fr
 import { streamPlan } from './streamer';
 import { checkWireJoints, jointsFromWire, jointsToWire, type WireLimit } from './units';
 import {
+  QUEUE_SLOTS,
+  WIRE_RANGE,
+  capSize,
   clearFault,
   commandBody,
   getLimits,
   move,
+  parseLimitData,
   penDown,
   penUp,
   type Banner,
@@ -238,8 +242,8 @@ export class SerialLinkConnection implements Connection {
     });
     if (!r?.ok) return;
     for (const d of r.data) {
-      const m = /^\[LIM:(\d) (-?\d+) (-?\d+) (\d+)\]$/.exec(d);
-      if (m) this.limits_[Number(m[1]) - 1] = { min: Number(m[2]), max: Number(m[3]), vmax: Number(m[4]) };
+      const l = parseLimitData(d);
+      if (l) this.limits_[l.joint - 1] = { min: l.min, max: l.max, vmax: l.vmax };
     }
   }
 
@@ -313,7 +317,7 @@ export class SerialLinkConnection implements Connection {
     const ctx = {
       session,
       limits: this.limits_,
-      queueSize: Number(session.banner?.caps['queue']) || 32,
+      queueSize: capSize(session.banner, 'queue', 1, WIRE_RANGE.u8[1]) ?? QUEUE_SLOTS,
       onStatus: (l: (s: StatusReport) => void) => {
         this.statusListeners.add(l);
         return () => this.statusListeners.delete(l);

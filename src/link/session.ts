@@ -33,6 +33,8 @@ import type { ByteTransport } from './transport';
 import { asciiBytes } from './transport';
 import { LineSplitter } from './lines';
 import {
+  WIRE_RANGE,
+  capSize,
   frameLine,
   parseBanner,
   parseReply,
@@ -427,8 +429,9 @@ export class ProtocolSession {
 
   private adopt(banner: Banner): void {
     this.banner_ = banner;
-    const rx = Number(banner.caps['rx']);
-    if (Number.isInteger(rx) && rx >= 32) this.rxSize = rx;
+    // The firmware reports free receive bytes as a uint8, so its buffer is at most 255 bytes.
+    const rx = capSize(banner, 'rx', 32, WIRE_RANGE.u8[1]);
+    if (rx !== null) this.rxSize = rx;
   }
 
   private waitBanner(ms: number): Promise<Banner | null> {

@@ -10,6 +10,9 @@ import {
   hex4,
   move,
   parseLine,
+  capSize,
+  parseBanner,
+  parseLimitData,
   parseReply,
   radToCentideg,
   setpoint,
@@ -149,6 +152,52 @@ describe('replies', () => {
         expect(parseReply(line.slice(0, i) + ch + line.slice(i + 1)).kind).toBe('corrupt');
       }),
     );
+  });
+
+  it('bounds every number as the firmware types it: a reply is in range or unknown, never 1e23 or Infinity', () => {
+    // Any decimal field, including 400 digits: a value inside the field's C type comes back as
+    // itself; anything else makes the whole line unknown.
+    const digits = fc.oneof(
+      fc.integer({ min: -300, max: 300 }).map(String),
+      fc.constantFrom('999999999', '1000000000', '2147483647', '-2147483648', '2147483648', '4294967296'),
+      fc.bigInt({ min: -(2n ** 40n), max: 2n ** 40n }).map(String),
+      fc.integer({ min: 11, max: 400 }).map((n) => '9'.repeat(n)),
+    );
+    const inRange = (v: string, lo: number, hi: number) => /^-?\d{1,10}$/.test(v) && +v >= lo && +v <= hi;
+    fc.assert(
+      fc.property(digits, digits, digits, (a, b, c) => {
+        const ok = parseReply(
+          withCrc(`ok N${a.replace('-', '')} Q${b.replace('-', '')} R${c.replace('-', '')}`),
+        );
+        const want =
+          inRange(a.replace('-', ''), 0, 999_999_999) &&
+          inRange(b.replace('-', ''), 0, 255) &&
+          inRange(c.replace('-', ''), 0, 255);
+        expect(ok.kind).toBe(want ? 'ok' : 'unknown');
+        const st = parseReply(withCrc(`<Run|C:${a},${b},0|F:0,0,${c}|P:0|Q:3|R:100|N:7|E:1|A:0>`));
+        const i32 = (v: string) => inRange(v, -(2 ** 31), 2 ** 31 - 1);
+        expect(st.kind).toBe(i32(a) && i32(b) && i32(c) ? 'status' : 'unknown');
+        if (st.kind === 'status')
+          for (const v of [...st.c, ...st.f]) expect(Number.isSafeInteger(v)).toBe(true);
+        const al = parseReply(withCrc(`ALARM:${a.replace('-', '')} x`));
+        expect(al.kind).toBe(inRange(a.replace('-', ''), 0, 255) ? 'alarm' : 'unknown');
+      }),
+    );
+  });
+
+  it('trusts banner sizes and stored limits only within their firmware types', () => {
+    const banner = (caps: string) => parseBanner(`Arm3R 0.1.0 proto:1 caps:${caps}`);
+    expect(capSize(banner('rx=128,queue=32'), 'rx', 32, 255)).toBe(128);
+    expect(capSize(banner('rx=99999999999999999999999'), 'rx', 32, 255)).toBeNull();
+    expect(capSize(banner('rx=1e3'), 'rx', 32, 255)).toBeNull();
+    expect(capSize(banner('rx=-64'), 'rx', 32, 255)).toBeNull();
+    expect(capSize(banner('rx'), 'rx', 32, 255)).toBeNull();
+    expect(capSize(null, 'rx', 32, 255)).toBeNull();
+    expect(parseLimitData('[LIM:2 -12000 0 35300]')).toEqual({ joint: 2, min: -12000, max: 0, vmax: 35300 });
+    expect(parseLimitData('[LIM:2 -99999999999999999999 0 35300]')).toBeNull();
+    expect(parseLimitData('[LIM:2 -12000 0 65536]')).toBeNull();
+    expect(parseLimitData('[LIM:4 0 1 1]')).toBeNull();
+    expect(parseLimitData('[LIM:1 10 -10 1]')).toBeNull();
   });
 
   it('ignores a trailing CR', () => {

@@ -2,9 +2,41 @@
  * Parsing what the firmware sends (docs/protocol.md section 3). Every line ends in `*XXXX`, the
  * CRC-16 of the text before it; a line whose CRC is missing or wrong is `corrupt` (line noise) and
  * must be treated as never received.
+ *
+ * Every number is bounded as the firmware bounds it (docs/protocol.md section 3.7): at most 10
+ * digits, and within the range of the C type the firmware writes it from (uint8 codes and counts,
+ * line numbers 0..999999999 and "expected next" up to one more, int32 angles). A line with a
+ * number outside its field's range is no line the firmware sends: it is `unknown`, never a reply
+ * carrying 1e23 or Infinity.
  */
-import { FIRMWARE_NAME, isResendCode } from './constants';
+import { FIRMWARE_NAME, LINE_NUMBER_MAX, isResendCode } from './constants';
 import { crc16, hex4 } from './crc';
+
+/** The ranges of the numbers in replies: the C types of firmware/arm3r/report.h. */
+export const WIRE_RANGE = {
+  /** uint8_t: error and alarm codes, free queue slots, free receive bytes, the protocol version. */
+  u8: [0, 255],
+  /** A line number the firmware acknowledges (it accepts at most 9 digits). */
+  line: [0, LINE_NUMBER_MAX],
+  /** The line number the firmware expects next (one past the last accepted). */
+  next: [0, LINE_NUMBER_MAX + 1],
+  /** int32_t: joint angles in 0.01 degree. */
+  i32: [-2147483648, 2147483647],
+  /** int16_t: stored joint limits, 0.01 degree. */
+  i16: [-32768, 32767],
+  /** uint16_t: stored slew limits, 0.01 degree/s. */
+  u16: [0, 65535],
+} as const satisfies Record<string, readonly [number, number]>;
+
+/**
+ * The decimal integer `s` when it is an optional '-' and 1 to 10 digits (the most an int32 or a
+ * uint32 takes) and lies within range, else null. At 10 digits Number() is exact.
+ */
+export function wireInt(s: string | undefined, range: readonly [number, number]): number | null {
+  if (s === undefined || !/^-?[0-9]{1,10}$/.test(s)) return null;
+  const v = Number(s);
+  return Number.isInteger(v) && v >= range[0] && v <= range[1] ? v : null;
+}
 
 export type FirmwareState = 'Idle' | 'Run' | 'Hold' | 'Stop' | 'Alarm';
 export const FIRMWARE_STATES: readonly FirmwareState[] = ['Idle', 'Run', 'Hold', 'Stop', 'Alarm'];
@@ -79,6 +111,8 @@ export type Reply =
 export function parseBanner(text: string): Banner | null {
   const m = /^(\S+) (\S+) proto:(\d+)(?: caps:(\S*))?$/.exec(text);
   if (!m || m[1] !== FIRMWARE_NAME) return null;
+  const protocol = wireInt(m[3], WIRE_RANGE.u8);
+  if (protocol === null) return null;
   const capList = m[4] ? m[4].split(',').filter((c) => c.length > 0) : [];
   const caps: Record<string, string | true> = {};
   for (const c of capList) {
@@ -86,31 +120,79 @@ export function parseBanner(text: string): Banner | null {
     if (eq > 0) caps[c.slice(0, eq)] = c.slice(eq + 1);
     else caps[c] = true;
   }
-  return { kind: 'banner', text, name: m[1], version: m[2]!, protocol: Number(m[3]), capList, caps };
+  return { kind: 'banner', text, name: m[1], version: m[2]!, protocol, capList, caps };
+}
+
+/**
+ * A size from the banner's capabilities (`rx=128`, `queue=32`) when it is a decimal integer
+ * within [lo, hi], else null (missing, a bare word, or a value the host must not trust: a
+ * receive buffer of 1e23 bytes would let the host flood the firmware).
+ */
+export function capSize(
+  banner: Banner | null | undefined,
+  key: string,
+  lo: number,
+  hi: number,
+): number | null {
+  const v = banner?.caps[key];
+  return typeof v === 'string' && v[0] !== '-' ? wireInt(v, [lo, hi]) : null;
 }
 
 const INT = '-?[0-9]+';
+const UINT = '[0-9]+';
 const STATUS = new RegExp(
   `^<(Idle|Run|Hold|Stop|Alarm)\\|C:(${INT}),(${INT}),(${INT})\\|F:(${INT}),(${INT}),(${INT})` +
-    `\\|P:([01])\\|Q:([0-9]+)\\|R:([0-9]+)\\|N:([0-9]+)\\|E:([01])\\|A:([0-9]+)>$`,
+    `\\|P:([01])\\|Q:(${UINT})\\|R:(${UINT})\\|N:(${UINT})\\|E:([01])\\|A:(${UINT})>$`,
 );
 
 function parseStatus(body: string): StatusReport | null {
   const m = STATUS.exec(body);
   if (!m) return null;
-  const n = (i: number): number => Number(m[i]);
+  const n = (i: number, range: readonly [number, number]) => wireInt(m[i], range);
+  const c = [n(2, WIRE_RANGE.i32), n(3, WIRE_RANGE.i32), n(4, WIRE_RANGE.i32)];
+  const f = [n(5, WIRE_RANGE.i32), n(6, WIRE_RANGE.i32), n(7, WIRE_RANGE.i32)];
+  const q = n(9, WIRE_RANGE.u8),
+    r = n(10, WIRE_RANGE.u8),
+    next = n(11, WIRE_RANGE.next),
+    alarm = n(13, WIRE_RANGE.u8);
+  if (q === null || r === null || next === null || alarm === null) return null;
+  if (c.includes(null) || f.includes(null)) return null;
   return {
     kind: 'status',
     state: m[1] as FirmwareState,
-    c: [n(2), n(3), n(4)],
-    f: [n(5), n(6), n(7)],
-    pen: n(8) === 1 ? 1 : 0,
-    q: n(9),
-    r: n(10),
-    next: n(11),
-    enabled: n(12) === 1,
-    alarm: n(13),
+    c: [c[0]!, c[1]!, c[2]!],
+    f: [f[0]!, f[1]!, f[2]!],
+    pen: m[8] === '1' ? 1 : 0,
+    q,
+    r,
+    next,
+    enabled: m[12] === '1',
+    alarm,
   };
+}
+
+/** One joint's stored limits from `$L` (0.01 degree, 0.01 degree/s). */
+export interface JointLimitData {
+  /** 1..3 */
+  readonly joint: number;
+  readonly min: number;
+  readonly max: number;
+  readonly vmax: number;
+}
+
+/**
+ * The data line `[LIM:j min max vmax]` (the text of a `data` reply with its brackets), each number
+ * within its firmware type (min and max int16, vmax uint16) and j a joint; null otherwise.
+ */
+export function parseLimitData(line: string): JointLimitData | null {
+  const m = /^\[LIM:([0-9]+) (-?[0-9]+) (-?[0-9]+) ([0-9]+)\]$/.exec(line);
+  if (!m) return null;
+  const joint = wireInt(m[1], [1, 3]),
+    min = wireInt(m[2], WIRE_RANGE.i16),
+    max = wireInt(m[3], WIRE_RANGE.i16),
+    vmax = wireInt(m[4], WIRE_RANGE.u16);
+  if (joint === null || min === null || max === null || vmax === null || min > max) return null;
+  return { joint, min, max, vmax };
 }
 
 /** Splits `text*XXXX`; null when the CRC is missing or wrong. */
@@ -129,25 +211,32 @@ export function parseReply(line: string): Reply {
   const body = checkCrc(raw);
   if (body === null) return { kind: 'corrupt', line: raw };
   if (body.startsWith(`${FIRMWARE_NAME} `)) return parseBanner(body) ?? { kind: 'unknown', text: body };
+  const unknown = { kind: 'unknown', text: body } as const;
   let m = /^ok(?: N([0-9]+))? Q([0-9]+) R([0-9]+)$/.exec(body);
-  if (m) return { kind: 'ok', n: m[1] !== undefined ? Number(m[1]) : null, q: Number(m[2]), r: Number(m[3]) };
+  if (m) {
+    const n = wireInt(m[1], WIRE_RANGE.line),
+      q = wireInt(m[2], WIRE_RANGE.u8),
+      r = wireInt(m[3], WIRE_RANGE.u8);
+    if ((m[1] !== undefined && n === null) || q === null || r === null) return unknown;
+    return { kind: 'ok', n, q, r };
+  }
   m = /^error:([0-9]+)(?: N([0-9]+))? (.*)$/.exec(body);
   if (m) {
-    const code = Number(m[1]);
-    return {
-      kind: 'error',
-      code,
-      n: m[2] !== undefined ? Number(m[2]) : null,
-      text: m[3]!,
-      resend: isResendCode(code),
-    };
+    const code = wireInt(m[1], WIRE_RANGE.u8);
+    // A transmission error carries the line expected next, a command error the rejected line.
+    const n = code === null ? null : wireInt(m[2], isResendCode(code) ? WIRE_RANGE.next : WIRE_RANGE.line);
+    if (code === null || (m[2] !== undefined && n === null)) return unknown;
+    return { kind: 'error', code, n, text: m[3]!, resend: isResendCode(code) };
   }
-  if (body.startsWith('<')) return parseStatus(body) ?? { kind: 'unknown', text: body };
+  if (body.startsWith('<')) return parseStatus(body) ?? unknown;
   m = /^ALARM:([0-9]+) (.*)$/.exec(body);
-  if (m) return { kind: 'alarm', code: Number(m[1]), text: m[2]! };
+  if (m) {
+    const code = wireInt(m[1], WIRE_RANGE.u8);
+    return code === null ? unknown : { kind: 'alarm', code, text: m[2]! };
+  }
   m = /^\[MSG:(.*)\]$/.exec(body);
   if (m) return { kind: 'message', text: m[1]! };
   m = /^\[([A-Z]+):(.*)\]$/.exec(body);
   if (m) return { kind: 'data', tag: m[1]!, text: m[2]! };
-  return { kind: 'unknown', text: body };
+  return unknown;
 }
