@@ -77,9 +77,14 @@ export function polylineLength(points: readonly Point[]): number {
  */
 export function dedupe(points: readonly Point[], tol = 1e-9): Point[] {
   const out: Point[] = [];
+  const tol2 = tol * tol;
   for (const p of points) {
     const q = out[out.length - 1];
-    if (q && Math.hypot(p[0] - q[0], p[1] - q[1]) <= tol) continue;
+    if (q) {
+      const dx = p[0] - q[0],
+        dy = p[1] - q[1];
+      if (dx * dx + dy * dy <= tol2) continue;
+    }
     out.push(p);
   }
   return out;

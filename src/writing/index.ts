@@ -31,6 +31,15 @@ export type { PhiChoice, ReachProblem, ReachReport, ReachOptions } from './reach
 export { jointMargin, bestPhi, checkReach, checkStrokes } from './reach';
 export type { ToolPathOptions, PlanSegment, SegmentKind, WritingPlan, PlanFailure } from './toolpath';
 export { planWriting, strokeSections } from './toolpath';
+export type { DrawingCheck, JobTiming } from './limits';
+export {
+  checkDrawing,
+  WRITING_MAX_STROKES,
+  WRITING_MAX_POINTS,
+  WRITING_MAX_INK_CM,
+  WRITING_MAX_DURATION_S,
+} from './limits';
+export { simplifyPolyline } from './simplify';
 export type { SvgExportOptions, SvgImportOptions } from './svg';
 export {
   toSvg,

@@ -18,7 +18,7 @@
  * cubic n = ceil(sqrt(0.75 max(|P0 - 2P1 + P2|, |P1 - 2P2 + P3|) / tol)),
  * quadratic n = ceil(sqrt(|P0 - 2P1 + P2| / (4 tol))).
  */
-import { SVGPathData, type SVGCommand } from 'svg-pathdata';
+import { SVGPathData, SVGPathDataTransformer, type SVGCommand } from 'svg-pathdata';
 import { addEllipseArc } from './svg-ellipse';
 import type { InkSink } from './svg-ink';
 import { SVG_MAX_ABS, SVG_MAX_NUMBER_CHARS, numberEnd } from './svg-numbers';
@@ -83,14 +83,35 @@ export function pathSegments(d: string): number {
   return segments;
 }
 
-/** Every number of the commands within SVG_MAX_ABS (the parser accepts "1e400" as Infinity). */
-function checkNumbers(commands: readonly SVGCommand[]): void {
-  for (const cmd of commands) {
-    for (const [k, v] of Object.entries(cmd)) {
-      if (typeof v === 'number' && k !== 'type' && !(Math.abs(v) <= SVG_MAX_ABS))
-        svgFail(`path number out of range (|v| <= ${SVG_MAX_ABS}): ${v}`);
-    }
+/** Every number of the command within SVG_MAX_ABS (the parser accepts "1e400" as Infinity). */
+function checkNumbers(c: SVGCommand): void {
+  const ok = (v: number) => Math.abs(v) <= SVG_MAX_ABS;
+  let fine: boolean;
+  switch (c.type) {
+    case SVGPathData.CLOSE_PATH:
+      return;
+    case SVGPathData.HORIZ_LINE_TO:
+      fine = ok(c.x);
+      break;
+    case SVGPathData.VERT_LINE_TO:
+      fine = ok(c.y);
+      break;
+    case SVGPathData.CURVE_TO:
+      fine = ok(c.x1) && ok(c.y1) && ok(c.x2) && ok(c.y2) && ok(c.x) && ok(c.y);
+      break;
+    case SVGPathData.SMOOTH_CURVE_TO:
+      fine = ok(c.x2) && ok(c.y2) && ok(c.x) && ok(c.y);
+      break;
+    case SVGPathData.QUAD_TO:
+      fine = ok(c.x1) && ok(c.y1) && ok(c.x) && ok(c.y);
+      break;
+    case SVGPathData.ARC:
+      fine = ok(c.rX) && ok(c.rY) && ok(c.xRot) && ok(c.x) && ok(c.y);
+      break;
+    default:
+      fine = ok(c.x) && ok(c.y);
   }
+  if (!fine) svgFail(`path number out of range (|v| <= ${SVG_MAX_ABS}) in ${JSON.stringify(c).slice(0, 80)}`);
 }
 
 const dist2 = (p: readonly number[], q: readonly number[], r: readonly number[]) =>
@@ -113,14 +134,20 @@ export function flattenPath(d: string, m: Matrix, tol: number, ink: InkSink): vo
   }
   if (commands.length === 0) return;
   if (commands[0]!.type !== SVGPathData.MOVE_TO) svgFail('path data must start with a moveto (M)');
-  checkNumbers(commands);
-  const abs = new SVGPathData(commands).toAbs().normalizeHVZ(false).normalizeST().annotateArcs().commands;
+  // The library's transformers, applied to each command in turn (each keeps its own current point).
+  const T = SVGPathDataTransformer;
+  const toAbs = T.TO_ABS(),
+    hvToL = T.NORMALIZE_HVZ(false),
+    stToCQ = T.NORMALIZE_ST(),
+    arcs = T.ANNOTATE_ARCS();
   const what = '<path>';
   let cx = 0,
     cy = 0,
     sx = 0,
     sy = 0;
-  for (const c of abs) {
+  for (const raw of commands) {
+    checkNumbers(raw);
+    const c = arcs(stToCQ(hvToL(toAbs(raw)))) as SVGCommand;
     switch (c.type) {
       case SVGPathData.MOVE_TO:
         ink.begin();

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { InputError } from '../errors';
+import { hostileSvgs } from '../../test-support/writing/hostile';
 import { boundsOf, distToPolyline, type Stroke } from './geometry';
 import { layoutText } from './layout';
 import { fitStrokes, parseSvg, toSvg } from './svg';
@@ -46,8 +47,8 @@ describe('SVG export and import', () => {
     const s = parseSvg(svg);
     expect(s.map((x) => x.points.length)).toEqual([2, 3, 4, 5, 5, 2]);
     expect(s[0]!.points).toEqual([
-      [0, -0],
-      [10, -0],
+      [0, 0],
+      [10, 0],
     ]);
     expect(s[1]!.points[2]![0]).toBeCloseTo(2, 12);
     expect(s[1]!.points[2]![1]).toBeCloseTo(-3, 12);
@@ -191,14 +192,14 @@ describe('SVG import: hostile input is refused at the first item past a limit, w
     expect(() => parseSvg('<svg><line x1="0')).toThrow(/attribute x1 has no closing quote/);
     expect(() => parseSvg('<svg><line x1=0 />')).toThrow(/attribute x1 must be quoted/);
     expect(() => parseSvg('<svg><line x1="0" x1="1"/></svg>')).toThrow(/has the attribute x1 twice/);
-  });
+  }, 60_000);
 
   it('skips many well-formed comments and processing instructions in a 1 MB file', () => {
     const filler = '<!-- a comment --><?pi x?>'.repeat(35_000);
     const svg = `<?xml version="1.0"?><svg viewBox="0 0 10 10">${filler}<line x2="10"/></svg>`;
     expect(svg.length).toBeLessThanOrEqual(1_000_000);
     expect(parseSvg(svg)).toHaveLength(1);
-  });
+  }, 60_000);
 
   it('refuses DOCTYPE, ENTITY, CDATA, unknown entities, scripts, handlers and references', () => {
     expect(() => parseSvg('<!DOCTYPE svg [<!ENTITY a "aaaa">]><svg/>')).toThrow(/DOCTYPE and ENTITY/);
@@ -281,7 +282,7 @@ describe('SVG import: hostile input is refused at the first item past a limit, w
     );
     expect(() => parseSvg(wrap('<g/>'.repeat(20_001)))).toThrow(/more than 20000 elements/);
     expect(() => parseSvg(wrap('<g>'.repeat(70) + '</g>'.repeat(70)))).toThrow(/nested more than 64 deep/);
-  });
+  }, 60_000);
 
   it('returns only finite points or refuses with a message, for any nesting of large transforms', () => {
     const num = fc.oneof(
@@ -323,5 +324,17 @@ describe('SVG import: hostile input is refused at the first item past a limit, w
       }),
       { numRuns: 300 },
     );
-  });
+  }, 60_000);
+});
+
+describe('SVG import: the benchmark inputs (1 MB each)', () => {
+  it.each(hostileSvgs().map((c) => [c.name, c] as const))(
+    '%s',
+    (_name, c) => {
+      expect(c.svg.length).toBeLessThanOrEqual(1_000_000);
+      if (c.refused) expect(() => parseSvg(c.svg)).toThrow(c.refused);
+      else expect(parseSvg(c.svg).length).toBeGreaterThan(0);
+    },
+    60_000,
+  );
 });

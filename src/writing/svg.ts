@@ -211,7 +211,8 @@ export function parseSvg(svg: string, options: SvgImportOptions = {}): Stroke[] 
     if (!skip && !GROUP.has(t.name) && !SHAPES.has(t.name))
       svgFail(`<${t.raw}> is not supported (allowed: ${ALLOWED}; ignored: ${[...SKIP].join(', ')})`);
     if (t.name === 'svg' && parent) svgFail('nested <svg> elements are not supported');
-    let m: Matrix = parent ? parent.m : rootMatrix(t.attrs);
+    // The root's matrix also flips y (SVG's y points down, the strokes' up).
+    let m: Matrix = parent ? parent.m : compose([1, 0, 0, -1, 0, 0], rootMatrix(t.attrs), '<svg>');
     const tr = t.attrs.get('transform');
     if (tr !== undefined && !skip) m = compose(m, parseTransform(tr, `<${t.name}>`), `<${t.name}>`);
     if (SHAPES.has(t.name)) shape(t.name, t.attrs, m, tolCm, ink);
@@ -219,18 +220,9 @@ export function parseSvg(svg: string, options: SvgImportOptions = {}): Stroke[] 
   });
   if (!sawRoot) svgFail('no <svg> element found');
   if (stack.length) svgFail(`<${stack[stack.length - 1]!.name}> is not closed`);
-  // y up: flip and keep the drawing where it was relative to its top.
   // A lone moveto draws nothing; a zero-length segment ("M x y Z", a line onto itself) is a dot.
   const drawn: Stroke[] = [];
-  for (const pl of ink.polylines) {
-    if (pl.length < 2) continue;
-    drawn.push({
-      points: dedupe(
-        pl.map(([x, y]) => [x, -y] as Point),
-        1e-7,
-      ),
-    });
-  }
+  for (const pl of ink.polylines) if (pl.length >= 2) drawn.push({ points: dedupe(pl, 1e-7) });
   if (drawn.length === 0)
     svgFail('nothing to draw: no line, polyline, polygon, rect, circle, ellipse or path with points');
   return drawn;

@@ -26,10 +26,12 @@ import { ensureArm } from '../arm/validate';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { inverse, solveInto } from '../kinematics';
-import { checkSetpoints, scaledJtraj } from '../trajectory';
+import { MAX_DURATION_S, checkSetpoints, scaledJtraj } from '../trajectory';
 import type { MotionPlan, PenState, Setpoint } from '../connection/types';
-import { dedupe, distToPolyline, polylineLength, type Point, type Stroke } from './geometry';
+import { dedupe, distToPolyline, type Point, type Stroke } from './geometry';
+import { WRITING_MAX_DURATION_S, checkDrawing } from './limits';
 import { checkReach, checkStrokes, type ReachReport } from './reach';
+import { simplifyPolyline } from './simplify';
 
 export interface ToolPathOptions {
   /** Pen orientation: fixed (rad) or 'auto' (default): the phi keeping the joints farthest from their limits. */
@@ -346,10 +348,21 @@ function sectionLimits(
 
 // ------------------------------------------------------------------------------ the plan
 
+/** Thrown inside planWriting when the setpoints pass the job's duration cap. */
+class JobTooLong extends Error {}
+
 /**
- * Plans writing the strokes (cm, in the arm's plane): checks them against reach and limits first
- * (nothing is planned when any point is out, and the failure says which strokes and why), then
- * builds the setpoints: lift, then for each stroke travel, dwell, drop, draw, lift; then the return.
+ * Plans writing the strokes (cm, in the arm's plane):
+ * 1. checks them against the job's caps (strokes, points, ink, the shortest possible duration)
+ *    in time linear in the points and before anything is sampled (limits.ts);
+ * 2. simplifies each stroke within a quarter of the pen tolerance (simplify.ts: Ramer-Douglas-
+ *    Peucker, Hausdorff distance <= toleranceCm / 4), and plans the simplified stroke within the
+ *    remaining three quarters, so the modelled pen stays within toleranceCm of the stroke as
+ *    given (the triangle inequality); strokes that lose no vertex keep the whole tolerance;
+ * 3. checks reach and limits along the strokes (nothing is planned when any point is out, and the
+ *    failure says which strokes and why);
+ * 4. builds the setpoints: lift, then for each stroke travel, dwell, drop, draw, lift; then the
+ *    return; refused as soon as they pass WRITING_MAX_DURATION_S.
  * @throws InputError on bad options or strokes that are not finite points.
  */
 export function planWriting(
@@ -362,14 +375,22 @@ export function planWriting(
   const o = options(arm, opts);
   const clean: Stroke[] = strokes.map((st) => ({ ...st, points: dedupe(st.points) }));
   if (clean.length === 0) return { ok: false, message: 'there is nothing to write: no strokes' };
+  const bounds = checkDrawing(clean, { settle: o.settle, dwell: o.dwell, penSpeed: o.penSpeed });
+  if (!bounds.ok) return { ok: false, message: bounds.message };
+  const simplifyTol = o.tol / 4;
+  const drawn: Stroke[] = clean.map((st) => ({ ...st, points: simplifyPolyline(st.points, simplifyTol) }));
   // Reach (nothing is planned when a point is out): phi searched on points every 0.5 cm, checked every 0.1 cm.
-  const reach = checkReach(arm, clean, { phi: o.phi });
+  const reach = checkReach(arm, drawn, { phi: o.phi });
   const phi = reach.phi;
   if (!reach.ok) return { ok: false, message: reach.message!, reach };
 
   const sp: Setpoint[] = [];
   const segments: PlanSegment[] = [];
-  const push = (q: readonly number[], pen: PenState) => sp.push({ q: [q[0]!, q[1]!, q[2]!], pen });
+  const maxSetpoints = Math.floor(WRITING_MAX_DURATION_S / o.dt + 1e-9) + 1;
+  const push = (q: readonly number[], pen: PenState) => {
+    if (sp.length >= maxSetpoints) throw new JobTooLong();
+    sp.push({ q: [q[0]!, q[1]!, q[2]!], pen });
+  };
   const hold = (
     q: readonly number[],
     pen: PenState,
@@ -389,47 +410,60 @@ export function planWriting(
     segments.push({ kind: 'travel', stroke, first, last: sp.length - 1 });
   };
 
-  push(o.start, 'up');
-  hold(o.start, 'up', o.settle, 'lift', null);
-  let q: number[] = [...o.start];
   let drawS = 0,
     travelS = 0,
-    inkCm = 0,
     maxDev = 0;
+  try {
+    push(o.start, 'up');
+    hold(o.start, 'up', o.settle, 'lift', null);
+    let q: number[] = [...o.start];
 
-  for (let si = 0; si < clean.length; si++) {
-    const pts = clean[si]!.points;
-    const q0 = [0, 0, 0];
-    if (!ikNear(arm, pts[0]![0], pts[0]![1], phi, q, q0)) {
-      return { ok: false, message: `stroke ${si} cannot start: ${whyNot(arm, pts[0]![0], pts[0]![1], phi)}` };
+    for (let si = 0; si < drawn.length; si++) {
+      const pts = drawn[si]!.points;
+      // A simplified stroke is planned within what simplification left of the tolerance.
+      const slack = pts.length < clean[si]!.points.length ? simplifyTol : 0;
+      const q0 = [0, 0, 0];
+      if (!ikNear(arm, pts[0]![0], pts[0]![1], phi, q, q0)) {
+        return {
+          ok: false,
+          message: `stroke ${si} cannot start: ${whyNot(arm, pts[0]![0], pts[0]![1], phi)}`,
+        };
+      }
+      const t0 = sp.length;
+      travel(q, q0, si);
+      travelS += (sp.length - t0) * o.dt;
+      if (o.dwell > 0) hold(q0, 'up', o.dwell, 'dwell', si);
+      hold(q0, 'down', o.settle, 'drop', si);
+      q = q0;
+      const first = sp.length;
+      for (const sec of pts.length > 1 ? strokeSections(pts, o) : []) {
+        // The deviation is measured against the vertices the run spans (never nearer than the whole stroke).
+        const ideal = pts.slice(sec.from, sec.to + 1);
+        const r = drawSection(arm, sec.pieces, phi, q, o, o.tol - slack, ideal);
+        if (typeof r === 'string')
+          return { ok: false, message: `stroke ${si}${strokeName(clean[si]!)}: ${r}` };
+        for (let k = 1; k < r.q.length; k++) push(r.q[k]!, 'down');
+        q = r.q[r.q.length - 1]!;
+        maxDev = Math.max(maxDev, r.dev + slack);
+      }
+      if (sp.length > first) {
+        segments.push({ kind: 'draw', stroke: si, first, last: sp.length - 1 });
+        drawS += (sp.length - first) * o.dt;
+      }
+      hold(q, 'up', o.settle, 'lift', si);
+      opts.onProgress?.(si + 1, clean.length);
     }
-    const t0 = sp.length;
-    travel(q, q0, si);
-    travelS += (sp.length - t0) * o.dt;
-    if (o.dwell > 0) hold(q0, 'up', o.dwell, 'dwell', si);
-    hold(q0, 'down', o.settle, 'drop', si);
-    q = q0;
-    inkCm += polylineLength(pts);
-    const first = sp.length;
-    for (const sec of pts.length > 1 ? strokeSections(pts, o) : []) {
-      // The deviation is measured against the vertices the run spans (never nearer than the whole stroke).
-      const r = drawSection(arm, sec.pieces, phi, q, o, pts.slice(sec.from, sec.to + 1));
-      if (typeof r === 'string') return { ok: false, message: `stroke ${si}${strokeName(clean[si]!)}: ${r}` };
-      for (let k = 1; k < r.q.length; k++) push(r.q[k]!, 'down');
-      q = r.q[r.q.length - 1]!;
-      maxDev = Math.max(maxDev, r.dev);
+    if (o.ret) {
+      const t0 = sp.length;
+      travel(q, o.start, null);
+      travelS += (sp.length - t0) * o.dt;
     }
-    if (sp.length > first) {
-      segments.push({ kind: 'draw', stroke: si, first, last: sp.length - 1 });
-      drawS += (sp.length - first) * o.dt;
-    }
-    hold(q, 'up', o.settle, 'lift', si);
-    opts.onProgress?.(si + 1, clean.length);
-  }
-  if (o.ret) {
-    const t0 = sp.length;
-    travel(q, o.start, null);
-    travelS += (sp.length - t0) * o.dt;
+  } catch (e) {
+    if (!(e instanceof JobTooLong)) throw e;
+    return {
+      ok: false,
+      message: `the job would take more than ${WRITING_MAX_DURATION_S} s (30 minutes) at the speeds the joints allow; write less at a time`,
+    };
   }
   // The setpoints as the firmware will follow them, checked against the servos before anything is
   // returned as a plan (speed between setpoints, change of speed at each, ranges, from and to rest).
@@ -449,7 +483,7 @@ export function planWriting(
     drawS,
     travelS,
     strokes: clean,
-    inkCm,
+    inkCm: bounds.inkCm,
     maxDeviationCm: maxDev,
   };
 }
@@ -469,6 +503,7 @@ function drawSection(
   phi: number,
   q0: readonly number[],
   o: Opts,
+  tol: number,
   ideal: readonly Point[],
 ): { q: number[][]; dev: number } | string {
   let L = 0;
@@ -479,6 +514,10 @@ function drawSection(
   let V = lim.V;
   const [a1, a2, a3] = arm.links;
   for (let attempt = 0; attempt < 10; attempt++) {
+    // Rest to rest at cruise V and acceleration A: L / V + V / A, or 2 sqrt(L / A) when V is not reached.
+    const T = L >= (V * V) / A ? L / V + V / A : 2 * Math.sqrt(L / A);
+    if (!(T <= MAX_DURATION_S))
+      return `a run of ${f2(L)} cm would take ${Math.ceil(T)} s at the ${f2(V)} cm/s the joints allow there; at most ${MAX_DURATION_S} s per run`;
     const tr = scaledJtraj([0], [L], { maxSpeed: [V], maxAccel: [A], profile: 'lspb', dt: o.dt });
     const out: number[][] = [];
     const prev = [...q0];
@@ -504,8 +543,8 @@ function drawSection(
       prev[1] = q[1]!;
       prev[2] = q[2]!;
     }
-    if (dev <= o.tol) return { q: out, dev };
+    if (dev <= tol) return { q: out, dev };
     V *= 0.7;
   }
-  return `cannot keep the pen within ${o.tol * 10} mm of the stroke even at ${f2(V)} cm/s`;
+  return `cannot keep the pen within ${+(tol * 10).toFixed(3)} mm of the stroke even at ${f2(V)} cm/s`;
 }
