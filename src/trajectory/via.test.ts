@@ -169,3 +169,72 @@ describe('viaPathCartesian', () => {
     expect(() => viaPathCartesian(PAPER, [HOME], { qdmax: [5, 5, 1] })).toThrow(/at least 2 poses/);
   });
 });
+
+describe('viaPath: start and end velocities, a blend time per via (the toolbox qd0, qdf, tacc per via)', () => {
+  const opts = { dt: 0.01, qdmax: [1, 0.8] };
+
+  it('starts at the start with velocity qd0 and ends at the goal with qdf; qd is the derivative of q', () => {
+    const qd0 = [0.5, -0.3],
+      qdf = [-0.2, 0.4];
+    const p = viaPath(VIAS, { ...opts, tacc: 0.4, qd0, qdf });
+    const n = p.t.length;
+    expect(p.q[0]).toEqual(VIAS[0]);
+    expect(p.q[n - 1]).toEqual(VIAS[3]);
+    expect(p.qd[0]).toEqual(qd0);
+    expect(p.qd[n - 1]).toEqual(qdf);
+    for (let j = 0; j < 2; j++) {
+      const d = centralDiff(
+        p.t,
+        p.q.map((r) => r[j]!),
+      );
+      expect(
+        maxAbsDiff(
+          d,
+          p.qd.map((r) => r[j]!),
+          1,
+        ),
+      ).toBeLessThan(1e-3);
+      // Just inside both ends the velocity is still that given (the blend has barely begun).
+      expect(p.qd[1]![j]!).toBeCloseTo(qd0[j]!, 2);
+      expect(p.qd[n - 2]![j]!).toBeCloseTo(qdf[j]!, 2);
+    }
+    for (const r of p.qd)
+      r.forEach((v, j) => expect(Math.abs(v)).toBeLessThanOrEqual(opts.qdmax[j]! + 1e-12));
+  });
+
+  it('a blend time per via point: each blend lasts its own time, and each miss scales with it', () => {
+    const tacc = [0.2, 0.6, 0.1, 0.4];
+    const p = viaPath(VIAS, { ...opts, tacc });
+    expect(p.blendTimes.map((x) => +x.toFixed(9))).toEqual(tacc);
+    expect(p.tacc).toBeCloseTo(0.6, 12);
+    const blends = p.phases!.filter((ph) => ph.name === 'blend').map((ph) => +(ph.t1 - ph.t0).toFixed(9));
+    expect(blends).toEqual(tacc);
+    const same = viaPath(VIAS, { ...opts, tacc: 0.6 });
+    // Same segment velocities where the segment times agree: miss is 3/32 |dv| tau.
+    expect(p.miss[1]!).toBeCloseTo(same.miss[1]!, 9);
+    expect(p.miss[2]! / same.miss[2]!).toBeCloseTo(0.1 / 0.6, 9);
+  });
+
+  it('with qddmax each per-via blend is raised on its own; one shared tacc is raised for all', () => {
+    const qddmax = [2, 2];
+    const own = viaPath(VIAS, { ...opts, tacc: [0, 0, 0, 0], qddmax });
+    const all = viaPath(VIAS, { ...opts, tacc: 0, qddmax });
+    expect(new Set(all.blendTimes).size).toBe(1);
+    expect(new Set(own.blendTimes).size).toBeGreaterThan(1);
+    expect(Math.max(...own.blendTimes)).toBeCloseTo(all.tacc, 9);
+    for (const p of [own, all])
+      for (const r of p.qdd) r.forEach((a) => expect(Math.abs(a)).toBeLessThanOrEqual(2 + 1e-9));
+    expect(own.t[own.t.length - 1]!).toBeLessThan(all.t[all.t.length - 1]!);
+  });
+
+  it('refuses blend times and velocities of the wrong length, with the allowed form', () => {
+    expect(() => viaPath(VIAS, { ...opts, tacc: [0.2, 0.2] })).toThrow(
+      /tacc must be one blend time, or one per via point \(4, start and goal included\), got 2/,
+    );
+    expect(() => viaPath(VIAS, { ...opts, tacc: [0.2, -1, 0, 0] })).toThrow(
+      /tacc\[1\] must be a blend time in seconds >= 0, got -1/,
+    );
+    expect(() => viaPath(VIAS, { ...opts, qd0: [1] })).toThrow(/qd0 must have 2 elements/);
+    expect(() => viaPath(VIAS, { ...opts, qdf: [1, NaN] })).toThrow(/qdf\[1\] must be a finite number/);
+  });
+});
