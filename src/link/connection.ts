@@ -49,6 +49,11 @@ export interface SerialLinkOptions {
   readonly now?: () => number;
   /** The arm model the page plans for (see setArm); none: only the board's limits apply. */
   readonly arm?: ArmModel;
+  /**
+   * Resets the board as the host can (Web Serial: a DTR pulse through setSignals; the Virtual
+   * Arduino: its reset line), for Reset board. None: the board cannot be reset from the page.
+   */
+  readonly resetBoard?: () => Promise<void>;
 }
 
 /** Commands within this of an arm limit (rad) are the planner's rounding, not a violation. */
@@ -82,12 +87,16 @@ export class SerialLinkConnection implements Connection {
   private localState: LinkState | null = null;
   private limits_: WireLimit[] = DEFAULT_LIMITS.map((l) => ({ ...l }));
   private runStop: AbortController | null = null;
+  /** The streamed run on the board, to cancel when a new move replaces it (see replaceRun). */
+  private running: { replace: AbortController; done: Promise<RunResult> } | null = null;
   private readonly listeners = new Set<(s: LinkStatus) => void>();
   private readonly statusListeners = new Set<(s: StatusReport) => void>();
   private readonly trafficListeners = new Set<(dir: 'in' | 'out', text: string) => void>();
   private snapshot: LinkStatus | null = null;
   private opening: Promise<void> | null = null;
   private arm: ArmModel | null;
+  /** The next open pulses the board's reset before waiting for its banner (resetBoard). */
+  private resetOnOpen = false;
 
   constructor(options: SerialLinkOptions) {
     this.options = options;
@@ -162,11 +171,22 @@ export class SerialLinkConnection implements Connection {
     this.report = null;
     this.emit();
     let transport: ByteTransport;
+    const reset = this.resetOnOpen;
+    this.resetOnOpen = false;
     try {
       transport = await this.options.openTransport();
     } catch (e) {
       this.fail(e);
       throw e;
+    }
+    if (reset) {
+      try {
+        await this.options.resetBoard?.();
+      } catch (e) {
+        await transport.close().catch(() => undefined);
+        this.fail(e);
+        throw e;
+      }
     }
     const session = new ProtocolSession(
       transport,
@@ -180,11 +200,14 @@ export class SerialLinkConnection implements Connection {
         message: (text) => {
           if (text.startsWith('stopped')) this.localState = 'stopped';
         },
-        reset: () => {
-          this.message =
-            'The board reset by itself (its start-up banner arrived in the middle of the session): any move in progress was aborted and the arm holds its start pose. Check the servo power supply (a brown-out resets the board).';
+        reset: (_banner, expected) => {
+          this.message = expected
+            ? 'The board was reset and has started again: the arm holds its start pose.'
+            : 'The board reset by itself (its start-up banner arrived in the middle of the session): any move in progress was aborted and the arm holds its start pose. Check the servo power supply (a brown-out resets the board).';
           this.runStop?.abort(
-            'the board reset in the middle of the move (its banner arrived again); the stream was aborted',
+            expected
+              ? 'the board was reset (Reset board); the stream was aborted'
+              : 'the board reset in the middle of the move (its banner arrived again); the stream was aborted',
           );
           this.localState = null;
           this.emit();
@@ -223,6 +246,37 @@ export class SerialLinkConnection implements Connection {
     this.phase = 'ready';
     session.poll();
     this.emit();
+  }
+
+  /** Whether Reset board can work on this link. */
+  get canReset(): boolean {
+    return this.options.resetBoard !== undefined;
+  }
+
+  /**
+   * Reset board, for a hung board: a DTR pulse (SerialLinkOptions.resetBoard). While connected,
+   * the session first stops writing (ProtocolSession.expectReset: no byte may reach the
+   * bootloader's wait, or it stays there), any move ends, and the link resynchronises on the
+   * banner; until it comes the state shows 'connecting'. While disconnected, the link is opened
+   * and the board reset before the banner is awaited (for a board that opening does not reset).
+   */
+  async resetBoard(): Promise<void> {
+    const pulse = this.options.resetBoard;
+    if (!pulse)
+      throw new Error(`${this.label} cannot be reset from the page: press the reset button on the board.`);
+    const s = this.session_;
+    if (!s || this.phase !== 'ready') {
+      if (this.phase === 'connecting') return;
+      this.resetOnOpen = true;
+      return this.open();
+    }
+    const quiet = s.expectReset('the board was reset (Reset board)');
+    this.runStop?.abort('the board was reset (Reset board); the stream was aborted');
+    this.message = 'Resetting the board: waiting for it to start again (about 1 s)…';
+    this.report = null;
+    this.emit();
+    await quiet;
+    await pulse();
   }
 
   private fail(e: unknown): void {
@@ -284,16 +338,42 @@ export class SerialLinkConnection implements Connection {
       this.emit();
       throw new Error(bad);
     }
-    // A new move replaces a stream: stop feeding it (what is queued on the board still runs).
-    this.runStop?.abort('replaced by a new move');
+    await this.replaceRun('replaced by a new move');
     const vmax = Math.min(...this.limits_.map((l) => l.vmax));
     const speed = Math.max(1000, Math.min(vmax, Math.round(this.options.moveSpeed ?? 6000)));
     await this.command(commandBody(move(a, speed)));
   }
 
   async setPen(pen: PenState): Promise<void> {
-    this.runStop?.abort('replaced by a pen move');
+    this.requireSession();
+    await this.replaceRun('replaced by a pen move');
     await this.command(commandBody(pen === 'down' ? penDown() : penUp()));
+  }
+
+  /**
+   * A new move replaces the streamed run, if one is on: its setpoints still queued on the board
+   * are cancelled there (the streamer sends the cancel byte, 0x18, and waits until a status report
+   * shows the board Idle with its queue empty, at most its cancelWaitMs), so the new move starts
+   * from where the arm is instead of after the rest of the old stream. When the board did not
+   * confirm, the new move is refused rather than queued behind setpoints that may still run.
+   */
+  private async replaceRun(reason: string): Promise<void> {
+    const r = this.running;
+    if (!r) return;
+    r.replace.abort(reason);
+    await r.done;
+    const rep = this.report;
+    if (this.session_ && rep && (rep.state === 'Run' || rep.state === 'Hold') && rep.q < this.queueSize()) {
+      const msg = `The new move was not sent: the board did not confirm that the previous move was cancelled (${rep.state}, ${this.queueSize() - rep.q} setpoints queued). Press E-STOP if the arm still moves.`;
+      this.message = msg;
+      this.emit();
+      throw new Error(msg);
+    }
+  }
+
+  /** The board's setpoint queue size (`queue=` in the banner, bounded). */
+  private queueSize(): number {
+    return capSize(this.session_?.banner ?? null, 'queue', 1, WIRE_RANGE.u8[1]) ?? QUEUE_SLOTS;
   }
 
   async run(plan: MotionPlan, options: RunOptions = {}): Promise<RunResult> {
@@ -308,8 +388,24 @@ export class SerialLinkConnection implements Connection {
       const bad = this.outsideArm(sp.q, `setpoint ${i}`);
       if (bad) return { completed: false, reason: bad, stats: { linesSent: 0, rejected: 0, resent: 0 } };
     }
+    try {
+      await this.replaceRun('replaced by a new move');
+    } catch (e) {
+      return {
+        completed: false,
+        reason: (e as Error).message,
+        stats: { linesSent: 0, rejected: 0, resent: 0 },
+      };
+    }
+    if (this.session_ !== session || this.phase !== 'ready')
+      return {
+        completed: false,
+        reason: `${this.label} is not connected`,
+        stats: { linesSent: 0, rejected: 0, resent: 0 },
+      };
     this.runStop?.abort('replaced by a new move');
     const stop = new AbortController();
+    const replace = new AbortController();
     this.runStop = stop;
     this.localState = 'moving';
     this.message = null;
@@ -317,22 +413,27 @@ export class SerialLinkConnection implements Connection {
     const ctx = {
       session,
       limits: this.limits_,
-      queueSize: capSize(session.banner, 'queue', 1, WIRE_RANGE.u8[1]) ?? QUEUE_SLOTS,
+      queueSize: this.queueSize(),
       onStatus: (l: (s: StatusReport) => void) => {
         this.statusListeners.add(l);
         return () => this.statusListeners.delete(l);
       },
       stop: stop.signal,
+      replace: replace.signal,
       ...(this.options.now ? { now: this.options.now } : {}),
     };
+    const done = streamPlan(ctx, plan, options);
+    const mine = { replace, done };
+    this.running = mine;
     try {
-      const result = await streamPlan(ctx, plan, options);
-      if (!result.completed && result.reason && !this.message) {
+      const result = await done;
+      if (!result.completed && result.reason && !this.message && !replace.signal.aborted) {
         this.message = `The move did not finish: ${result.reason}.`;
       }
       return result;
     } finally {
       if (this.runStop === stop) this.runStop = null;
+      if (this.running === mine) this.running = null;
       if (this.localState === 'moving') this.localState = null;
       this.emit();
     }
@@ -390,6 +491,7 @@ export class SerialLinkConnection implements Connection {
     if (!this.snapshot) {
       const rep = this.report;
       let state: LinkState = this.phase === 'ready' ? (rep ? STATE[rep.state] : 'idle') : this.phase;
+      if (this.phase === 'ready' && this.session_?.resetting) state = 'connecting';
       if (this.phase === 'ready' && this.localState && (state === 'idle' || state === 'moving'))
         state = this.localState;
       this.snapshot = {

@@ -1,21 +1,17 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import type { MotionPlan } from '../connection/types';
-import { fakeLink, type FakeLink, type FakeLinkOptions } from '../../test-support/link/fake-link';
+import { fakeLink, type FakeLink } from '../../test-support/link/fake-link';
+import { connection, D, opened, sweep, timerClock } from '../../test-support/link/fake-connection';
 import { createFakeFirmware } from '../../test-support/link/fake-firmware';
 import { SerialLinkConnection } from './connection';
-import { LinkError, ProtocolSession, type SessionClock, type SessionOptions } from './session';
+import { LinkError, ProtocolSession, type SessionClock } from './session';
 import { streamPlan } from './streamer';
 import { TransportEvents, asciiBytes } from './transport';
 import { LineSplitter } from './lines';
 import { crc16, frameLine, hex4, parseReply } from '../protocol';
 import { centidegToRad, radToCentideg } from './units';
 
-const clock = {
-  now: () => Date.now(),
-  setTimeout: (f: () => void, ms: number) => setTimeout(f, ms),
-  clearTimeout: (h: unknown) => clearTimeout(h as never),
-};
-const D = Math.PI / 180;
+const clock = timerClock;
 
 beforeEach(() => {
   vi.useFakeTimers({ now: 1_000_000 });
@@ -23,37 +19,6 @@ beforeEach(() => {
 afterEach(() => {
   vi.useRealTimers();
 });
-
-function connection(link: FakeLink, session: Omit<SessionOptions, 'clock'> = {}): SerialLinkConnection {
-  return new SerialLinkConnection({
-    kind: 'webserial',
-    label: 'Test board',
-    openTransport: async () => link.transport,
-    session: { clock, ...session },
-    now: () => Date.now(),
-  });
-}
-
-async function opened(options: FakeLinkOptions = {}, session: Omit<SessionOptions, 'clock'> = {}) {
-  const link = fakeLink(options);
-  const c = connection(link, session);
-  const p = c.open();
-  await vi.advanceTimersByTimeAsync((options.bannerDelayMs ?? 300) + 100);
-  await p;
-  return { link, c };
-}
-
-/** A plan from home, sweeping every joint, at period ms. */
-function sweep(n: number, periodS = 0.02): MotionPlan {
-  const setpoints = Array.from({ length: n }, (_, i) => {
-    const u = Math.sin((Math.PI * i) / (n - 1)) ** 2;
-    return {
-      q: [(90 + 30 * u) * D, (-90 + 20 * u) * D, (90 - 25 * u) * D] as const,
-      pen: (i > n / 2 ? 'down' : 'up') as 'up' | 'down',
-    };
-  });
-  return { periodS, setpoints };
-}
 
 const wireOf = (plan: MotionPlan) =>
   plan.setpoints.map((s) => [...s.q.map(radToCentideg), s.pen === 'down' ? 1 : 0]);
@@ -145,6 +110,7 @@ describe('opening the session', () => {
     expect(e).toBeInstanceOf(Error);
     expect((e as Error).message).toMatch(/did not announce itself within 4\.0 s/);
     expect((e as Error).message).toMatch(/hello from a sketch/);
+    expect(e).toMatchObject({ kind: 'no-banner', detail: { heard: ['hello from a sketch'] } });
     expect(written.join('')).toBe('\n$I\n');
     expect(c.status().state).toBe('disconnected');
     expect(c.status().message).toMatch(/Arm3R firmware/);
@@ -162,11 +128,15 @@ describe('opening the session', () => {
       {},
       { clock },
     );
-    const p = s.start().catch((e: Error) => e.message);
+    const p = s.start().catch((e: LinkError) => e);
     const b = 'Arm3R 0.9.0 proto:2 caps:rx=128';
     events.emitData(asciiBytes(`${b}*${hex4(crc16(b))}\n`));
     await vi.advanceTimersByTimeAsync(10);
-    expect(await p).toMatch(/speaking protocol 2; this page speaks protocol 1/);
+    const e = await p;
+    expect(e).toMatchObject({ kind: 'protocol', detail: { banner: { version: '0.9.0', protocol: 2 } } });
+    expect((e as LinkError).message).toMatch(
+      /speaking protocol 2; this page speaks protocol 1\. This page is older than the board’s firmware/,
+    );
   });
 
   it('takes a banner preceded by reset noise on its line', async () => {
@@ -560,20 +530,6 @@ describe('more failure modes', () => {
     c.resume();
     await vi.advanceTimersByTimeAsync(2000);
     expect(await run).toMatchObject({ completed: true });
-    link.stop();
-  });
-
-  it('moveTo during a stream stops feeding it', async () => {
-    const { link, c } = await opened();
-    const run = c.run(sweep(300));
-    await vi.advanceTimersByTimeAsync(300);
-    const m = c.moveTo([90 * D, -90 * D, 90 * D]);
-    const r = await run;
-    expect(r).toMatchObject({ completed: false, reason: 'replaced by a new move' });
-    await vi.advanceTimersByTimeAsync(2000);
-    await m;
-    expect(link.fw.stats.setpoints.length).toBeLessThan(100);
-    expect(link.fw.stats.setpoints.at(-1)).toEqual([9000, -9000, 9000, 0]);
     link.stop();
   });
 });

@@ -28,6 +28,11 @@
  * - **Reset**: a banner in mid-session (or `error:3` expecting N0 after higher numbers) means the
  *   board reset: every queued and unanswered line fails with a LinkError('reset') and numbering
  *   restarts with `N0 $I`.
+ * - **The bootloader's wait**: after a reset a Mega 2560's bootloader listens for a programmer
+ *   for about 0.83 s before it starts the firmware, and any byte in that time keeps it there
+ *   (until 5 s pass without one; see `BOOT_WAIT_MS`). So when the host resets the board itself
+ *   (`expectReset`, the page's Reset board) the session writes nothing at all, polls and probes
+ *   included, until the banner, and the silence watch does not count that time.
  */
 import type { ByteTransport } from './transport';
 import { asciiBytes } from './transport';
@@ -37,6 +42,7 @@ import {
   capSize,
   frameLine,
   parseBanner,
+  PROTOCOL_VERSION,
   parseReply,
   REALTIME,
   type Banner,
@@ -51,6 +57,25 @@ export interface SessionClock {
   clearTimeout(handle: unknown): void;
 }
 
+/**
+ * What a Mega 2560 does after a reset before the Arm3R firmware speaks, measured on the real
+ * bootloader (stk500boot_v2_mega2560, what every Mega and its clones ship) and our firmware in
+ * avr8js: the bootloader waits 834.8 ms for a programmer (docs/flashing.md), then starts the
+ * firmware, whose banner is its first act (836 ms after the reset in all). A byte from the host in
+ * that wait makes the bootloader stay and listen until 5 s have passed without one (measured: a
+ * `?` 300 ms after the reset delays the banner to 5.3 s), so the host keeps quiet until the
+ * banner, or for the whole wait when none comes.
+ */
+export const BOOT_WAIT_MS = 835;
+
+/**
+ * How long a session waits for the banner after a reset before it asks with `$I` (opening the
+ * port, `expectReset`): the bootloader's wait plus the firmware's start (0.84 s) with room for a
+ * clone's slower USB adapter and a busy page: 3 s. Past it, silence means the board runs
+ * something else or nothing (an empty board, another sketch): the page offers to install Arm3R.
+ */
+export const BANNER_TIMEOUT_MS = 3000;
+
 export const defaultClock: SessionClock = {
   now: () => (typeof performance !== 'undefined' ? performance.now() : Date.now()),
   setTimeout: (fn, ms) => setTimeout(fn, ms),
@@ -59,7 +84,7 @@ export const defaultClock: SessionClock = {
 
 export interface SessionOptions {
   readonly clock?: SessionClock;
-  /** Wait for the boot banner this long before asking with `$I` (default 3000 ms). */
+  /** Wait for the boot banner this long before asking with `$I` (default BANNER_TIMEOUT_MS, 3000 ms). */
   readonly bannerTimeoutMs?: number;
   /** Then wait this long for the `$I` answer (default 1000 ms). */
   readonly probeTimeoutMs?: number;
@@ -83,13 +108,18 @@ export interface SessionOptions {
   readonly silenceMs?: number;
 }
 
-export type LinkErrorKind = 'closed' | 'reset' | 'timeout' | 'cancelled' | 'protocol';
+export type LinkErrorKind = 'closed' | 'reset' | 'timeout' | 'cancelled' | 'protocol' | 'no-banner';
 
-/** A line that could not be answered: the link closed, the board reset, ... */
+/**
+ * A line that could not be answered (the link closed, the board reset, ...), or a session that
+ * could not start: 'no-banner' (nothing announced itself as the Arm3R firmware: another sketch,
+ * an empty board; `heard` holds what came instead) or 'protocol' (`banner` is the board's).
+ */
 export class LinkError extends Error {
   constructor(
     readonly kind: LinkErrorKind,
     message: string,
+    readonly detail: { readonly banner?: Banner; readonly heard?: readonly string[] } = {},
   ) {
     super(message);
     this.name = 'LinkError';
@@ -115,8 +145,11 @@ export interface SessionEvents {
   status?(s: StatusReport): void;
   message?(text: string): void;
   alarm?(code: number, text: string): void;
-  /** The board reset mid-session (the banner was seen again). */
-  reset?(banner: Banner | null): void;
+  /**
+   * The board reset mid-session (the banner was seen again); `expected` when the host reset it
+   * (expectReset, the page's Reset board).
+   */
+  reset?(banner: Banner | null, expected: boolean): void;
   closed?(reason: string): void;
   /** Every line on the wire, both ways (for a console): 'out' as sent, 'in' as received. */
   traffic?(dir: 'in' | 'out', text: string): void;
@@ -187,6 +220,8 @@ export class ProtocolSession {
   /** The silence count starts here at the earliest (watch start, a page stall, new work). */
   private quietFrom = 0;
   private lastCheck = 0;
+  /** The host reset the board (expectReset) and its banner has not come yet. */
+  private resetWait: { timer: unknown; probed: boolean } | null = null;
 
   constructor(
     private readonly transport: ByteTransport,
@@ -195,7 +230,7 @@ export class ProtocolSession {
   ) {
     this.clock = options.clock ?? defaultClock;
     this.opts = {
-      bannerTimeoutMs: options.bannerTimeoutMs ?? 3000,
+      bannerTimeoutMs: options.bannerTimeoutMs ?? BANNER_TIMEOUT_MS,
       probeTimeoutMs: options.probeTimeoutMs ?? 1000,
       pollMs: options.pollMs ?? 200,
       stallMs: options.stallMs ?? 1500,
@@ -265,18 +300,22 @@ export class ProtocolSession {
       const what = heard.length
         ? `it sent “${heard.join(' / ').slice(0, 80)}”, which is not the Arm3R firmware (or the baud rate is not 115200)`
         : 'nothing was received';
-      this.failAll(new LinkError('timeout', 'no banner'));
+      this.failAll(new LinkError('no-banner', 'no banner'));
       throw new LinkError(
-        'timeout',
+        'no-banner',
         `The board did not announce itself within ${total} s: ${what}. ` +
-          'Check that the Arm3R firmware (firmware/ in this project) is flashed and that no other program (the Arduino IDE’s Serial Monitor) holds the port, then connect again.',
+          'If it is a Mega 2560 without the Arm3R firmware (new, or running another sketch), install the firmware; else check that no other program (the Arduino IDE’s Serial Monitor) holds the port, then connect again.',
+        { heard },
       );
     }
-    if (banner.protocol !== 1) {
+    if (banner.protocol !== PROTOCOL_VERSION) {
       throw new LinkError(
         'protocol',
-        `The board runs ${banner.name} ${banner.version} speaking protocol ${banner.protocol}; this page speaks protocol 1. ` +
-          'Flash the firmware from this project’s firmware/ folder.',
+        `The board runs ${banner.name} ${banner.version} speaking protocol ${banner.protocol}; this page speaks protocol ${PROTOCOL_VERSION}. ` +
+          (banner.protocol < PROTOCOL_VERSION
+            ? 'Its firmware is older than this page: update it (install the firmware this page ships).'
+            : 'This page is older than the board’s firmware: open the Arm3R page that came with that firmware.'),
+        { banner },
       );
     }
     this.adopt(banner);
@@ -349,13 +388,13 @@ export class ProtocolSession {
    * LF ends a partial line left by a line end lost to noise (an empty line is ignored).
    */
   realtime(cmd: RealtimeByte): void {
-    if (this.phase === 'closed' || this.phase === 'new') return;
+    if (this.phase === 'closed' || this.phase === 'new' || this.resetWait) return;
     this.writeRaw(cmd === REALTIME.stop || cmd === REALTIME.cancel ? '\n' + cmd : cmd);
   }
 
   /** Asks for a status report now (unless one is outstanding). */
   poll(): void {
-    if (this.phase !== 'ready') return;
+    if (this.phase !== 'ready' || this.resetWait) return;
     const now = this.clock.now();
     if (this.statusOutstandingSince !== null && now - this.statusOutstandingSince < 1000) return;
     // Real-time bytes count only at a line start, so a partial line in the firmware swallows every
@@ -376,7 +415,7 @@ export class ProtocolSession {
    * long. Harmless to a live board (an empty line is ignored).
    */
   probe(): void {
-    if (this.phase !== 'ready') return;
+    if (this.phase !== 'ready' || this.resetWait) return;
     this.statusOutstandingSince ??= this.clock.now();
     this.writeRaw('\n?');
   }
@@ -394,6 +433,46 @@ export class ProtocolSession {
     const f = (reason: string) => onSilent(reason);
     this.runs.add(f);
     return () => void this.runs.delete(f);
+  }
+
+  /**
+   * The host is about to reset the board (a DTR pulse: the page's Reset board). Every queued and
+   * unanswered line fails with LinkError('reset', reason) at once (a reset loses them), and from
+   * now until the board's banner the session writes nothing, not even polls, so the bootloader's
+   * wait (BOOT_WAIT_MS) passes untouched and the firmware starts; the silence watch does not
+   * count that time. The banner then resynchronises as for any reset (`N0 $I`), reported as
+   * `reset(banner, true)`. No banner within `bannerTimeoutMs`: it asks with `$I` once, and after
+   * `probeTimeoutMs` more the board is given up (abandon, with a reason that says no firmware
+   * started). Resolves when every byte queued before the call has been written: pulse then.
+   */
+  expectReset(reason = 'the board was reset'): Promise<void> {
+    if (this.phase !== 'ready' || this.resetWait) return this.writeChain.catch(() => undefined);
+    this.failAll(new LinkError('reset', reason));
+    this.nextN = 0;
+    this.statusOutstandingSince = null;
+    const wait = { timer: null as unknown, probed: false };
+    this.resetWait = wait;
+    const overdue = () => {
+      if (this.resetWait !== wait) return;
+      if (!wait.probed) {
+        wait.probed = true;
+        this.writeRaw('\n$I\n', false, true);
+        wait.timer = this.clock.setTimeout(overdue, this.opts.probeTimeoutMs);
+        return;
+      }
+      this.resetWait = null;
+      const total = ((this.opts.bannerTimeoutMs + this.opts.probeTimeoutMs) / 1000).toFixed(1);
+      this.abandon(
+        `the board did not start again after the reset: no Arm3R banner within ${total} s (an empty board, or one running another program). Install the Arm3R firmware, or check the cable and connect again`,
+      );
+    };
+    wait.timer = this.clock.setTimeout(overdue, this.opts.bannerTimeoutMs);
+    return this.writeChain.catch(() => undefined);
+  }
+
+  /** True between expectReset and the board's banner. */
+  get resetting(): boolean {
+    return this.resetWait !== null;
   }
 
   async close(): Promise<void> {
@@ -455,18 +534,25 @@ export class ProtocolSession {
     });
   }
 
-  /** Queues a write; once the session is closed only `evenClosed` ones (abandon's stop) go out. */
-  private writeRaw(text: string, evenClosed = false): void {
+  /**
+   * Queues a write; once the session is closed only `evenClosed` ones (abandon's stop) go out,
+   * and while the board resets (expectReset) only `evenResetting` ones (its `$I` probe).
+   */
+  private writeRaw(text: string, evenClosed = false, evenResetting = false): void {
     const bytes = asciiBytes(text);
     this.writeChain = this.writeChain
-      .then(() => (this.phase === 'closed' && !evenClosed ? undefined : this.transport.write(bytes)))
+      .then(() =>
+        (this.phase === 'closed' && !evenClosed) || (this.resetWait && !evenResetting && !evenClosed)
+          ? undefined
+          : this.transport.write(bytes),
+      )
       .catch((e: unknown) => {
         this.onTransportClosed(`writing to the board failed (${e instanceof Error ? e.message : String(e)})`);
       });
   }
 
   private pump(): void {
-    if (this.phase !== 'ready' || this.resending) return;
+    if (this.phase !== 'ready' || this.resending || this.resetWait) return;
     while (this.waiting.length) {
       const e = this.waiting[0]!;
       if (this.inflight.length && this.inflightBytes + e.bytes > this.rxSize) break;
@@ -527,6 +613,14 @@ export class ProtocolSession {
       return;
     }
     if (this.phase !== 'ready') return;
+    if (this.resetWait && r.kind === 'data' && r.tag === 'INFO') {
+      const b = parseBanner(r.text);
+      if (b) {
+        this.boardReset(b);
+        return;
+      }
+    }
+    if (this.resetWait && r.kind !== 'banner') return; // the old firmware's last words
     switch (r.kind) {
       case 'banner':
         this.boardReset(r);
@@ -655,13 +749,16 @@ export class ProtocolSession {
   }
 
   private boardReset(banner: Banner | null): void {
+    const expected = this.resetWait !== null;
+    if (this.resetWait) this.clock.clearTimeout(this.resetWait.timer);
+    this.resetWait = null;
     if (banner) this.adopt(banner);
     this.failAll(new LinkError('reset', 'the board reset'));
     this.nextN = 0;
     this.statusOutstandingSince = null;
-    this.events.reset?.(banner);
-    // Resynchronise: numbering starts again at N0.
+    // Resynchronise: numbering starts again at N0 (before the listener sends anything).
     this.send('$I').catch(() => undefined);
+    this.events.reset?.(banner, expected);
   }
 
   private failAll(err: Error): void {
@@ -709,7 +806,7 @@ export class ProtocolSession {
       const t = this.clock.now();
       if (t - this.lastCheck > tick + limit / 2) this.quietFrom = t;
       this.lastCheck = t;
-      if (!this.watched()) this.quietFrom = t;
+      if (!this.watched() || this.resetWait) this.quietFrom = t;
       else {
         const quiet = t - Math.max(this.lastByteAt_, this.quietFrom);
         if (quiet >= limit) {
@@ -761,6 +858,8 @@ export class ProtocolSession {
     this.closeReason = reason;
     if (this.pollTimer !== null) this.clock.clearTimeout(this.pollTimer);
     if (this.watchTimer !== null) this.clock.clearTimeout(this.watchTimer);
+    if (this.resetWait) this.clock.clearTimeout(this.resetWait.timer);
+    this.resetWait = null;
     this.runs.clear();
     this.bannerWaiter?.(null);
     for (const u of this.unsubscribe.splice(0)) u();

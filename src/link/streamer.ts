@@ -22,8 +22,8 @@
  * byte is sent (it cannot hurt a live board and stops a half-alive one) and no line after it, and
  * the link reports itself closed, so the page shows it disconnected with that message.
  *
- * The user's abort (`options.signal`) of a run that has setpoints on the board drops the lines not
- * yet sent and then sends the cancel byte (0x18, docs/protocol.md 4): the firmware drops its queue
+ * The user's abort (`options.signal`) of a run that has setpoints on the board, and its
+ * replacement by a new move (`replace`), drop the lines not yet sent and then send the cancel byte (0x18, docs/protocol.md 4): the firmware drops its queue
  * and the lines still in its receive buffer (answered `error:30`), and holds where the arm is,
  * without latching. The run resolves once every line it wrote is answered and a status report
  * after the cancel shows the board Idle with its queue empty (the firmware answers the cancel with
@@ -49,6 +49,13 @@ export interface StreamContext {
   readonly onStatus: (listener: (s: StatusReport) => void) => () => void;
   /** Aborted by the connection: e-stop, close, board reset (reason as the abort reason string). */
   readonly stop: AbortSignal;
+  /**
+   * Aborted by the connection when a new move (`moveTo`, `setPen`, another run) replaces this
+   * one: as the user's abort, the setpoints already on the board are cancelled there (the cancel
+   * byte) and the run resolves once the board has confirmed, so the new move starts from rest
+   * instead of after the old stream's queue. The abort reason string is the run's reason.
+   */
+  readonly replace?: AbortSignal;
   /** Lines in the session beyond the last reply (default 8). */
   readonly window?: number;
   /** After the last ok, wait at most the plan's remaining time plus this for the queue to drain. */
@@ -132,14 +139,18 @@ export async function streamPlan(
   const abortReason = (s: AbortSignal) => (typeof s.reason === 'string' ? s.reason : 'cancelled');
   const onStop = () => end(abortReason(ctx.stop));
   let userAborted = false;
-  const onUser = () => {
+  const cancelled = (reason: string) => {
     if (ended === null) userAborted = true;
-    end('cancelled');
+    end(reason);
   };
+  const onUser = () => cancelled('cancelled');
+  const onReplace = () => cancelled(ctx.replace ? abortReason(ctx.replace) : 'replaced');
   ctx.stop.addEventListener('abort', onStop);
   options.signal?.addEventListener('abort', onUser);
+  ctx.replace?.addEventListener('abort', onReplace);
   if (ctx.stop.aborted) onStop();
   if (options.signal?.aborted) onUser();
+  if (ctx.replace?.aborted) onReplace();
   const seen: { status: StatusReport | null } = { status: null };
   const latest = (): StatusReport | null => seen.status;
   const unsubscribe = ctx.onStatus((s) => {
@@ -262,13 +273,14 @@ export async function streamPlan(
       const dropped = session.cancelUnsent('cancelled', owner);
       if (sent - dropped > 0) {
         const unconfirmed = await cancelOnBoard();
-        if (unconfirmed) ended = `cancelled, but ${unconfirmed}`;
+        if (unconfirmed) ended = `${ended ?? 'cancelled'}, but ${unconfirmed}`;
       }
     }
   } finally {
     unwatch();
     ctx.stop.removeEventListener('abort', onStop);
     options.signal?.removeEventListener('abort', onUser);
+    ctx.replace?.removeEventListener('abort', onReplace);
     unsubscribe();
     if (ended !== null) session.cancelUnsent(ended, owner);
   }

@@ -26,6 +26,17 @@ export interface FakeFirmwareOptions {
   readonly wireBytesPerMs?: number;
   /** Version in the banner (default 0.1.0). */
   readonly firmwareVersion?: string;
+  /** Protocol in the banner (default 1). */
+  readonly protocol?: number;
+  /**
+   * A Mega's bootloader before the firmware (default 0: none modelled): after power-on or a reset
+   * it listens this long (the real one: 835 ms) before starting the firmware, whose banner then
+   * comes `bannerDelayMs` later. A byte from the host in that time keeps it in the bootloader
+   * until 5 s pass without one, as the real one does.
+   */
+  readonly bootloaderWaitMs?: number;
+  /** What the board runs: the Arm3R firmware (default), nothing (an empty board), or another sketch that prints a line every 500 ms. */
+  readonly app?: 'arm3r' | 'none' | 'other';
 }
 
 export interface FakeFirmwareStats {
@@ -38,6 +49,10 @@ export interface FakeFirmwareStats {
   setpoints: number[][];
   /** Every line received, as text, in order. */
   received: string[];
+  /** Bytes the bootloader received (each one kept it listening: see bootloaderWaitMs). */
+  bootloaderBytes: number;
+  /** Times (ms) the firmware started, after each power-on or reset. */
+  starts: number[];
 }
 
 export interface FakeFirmware {
@@ -61,6 +76,8 @@ export function createFakeFirmware(
   const RX = options.rxSize ?? 128;
   const RATE = options.wireBytesPerMs ?? 11.52;
   const VERSION = options.firmwareVersion ?? '0.1.0';
+  const BOOT_WAIT = options.bootloaderWaitMs ?? 0;
+  const APP = options.app ?? 'arm3r';
   const QUEUE = 32;
   const FRAME = 20;
   const LIMITS = [
@@ -70,7 +87,7 @@ export function createFakeFirmware(
   ];
   const CAPS =
     'joints=3,pen,queue=32,rx=' + RX + ',line=80,period=20,frame=20,watchdog=1000,feedback,lcd,eeprom,crc16';
-  const BANNER = 'Arm3R ' + VERSION + ' proto:1 caps:' + CAPS;
+  const BANNER = 'Arm3R ' + VERSION + ' proto:' + (options.protocol ?? 1) + ' caps:' + CAPS;
 
   const crc = (s: string): string => {
     let c = 0xffff;
@@ -87,11 +104,23 @@ export function createFakeFirmware(
     out(b);
   };
 
-  const stats: FakeFirmwareStats = { dropped: 0, lines: 0, executed: 0, setpoints: [], received: [] };
+  const stats: FakeFirmwareStats = {
+    dropped: 0,
+    lines: 0,
+    executed: 0,
+    setpoints: [],
+    received: [],
+    bootloaderBytes: 0,
+    starts: [],
+  };
 
   // --- state (re-initialised by boot)
   let bootAt = 0;
   let booted = false;
+  /** When the bootloader hands over to the firmware (it moves on with every byte it receives). */
+  let appAt = 0;
+  let started = false;
+  let otherAt = 0;
   let wire: number[] = [];
   let wireClock = 0;
   let rx: number[] = [];
@@ -119,7 +148,9 @@ export function createFakeFirmware(
   let cancels = 0;
 
   const boot = (t: number) => {
-    bootAt = t;
+    appAt = t + BOOT_WAIT;
+    started = false;
+    bootAt = appAt;
     booted = false;
     wire = [];
     wireClock = t;
@@ -516,6 +547,29 @@ export function createFakeFirmware(
       while (now < t) {
         const step = Math.min(t - now, 1);
         now += step;
+        if (!started) {
+          // In the bootloader: every byte keeps it listening, 5 s from the last one.
+          if (wire.length && BOOT_WAIT > 0) {
+            stats.bootloaderBytes += wire.length;
+            wire = [];
+            appAt = Math.max(appAt, now + 5000);
+            bootAt = appAt;
+          }
+          wireClock = now;
+          frameAt = now;
+          if (now < appAt) continue;
+          started = true;
+          stats.starts.push(now);
+          otherAt = now;
+        }
+        if (APP !== 'arm3r') {
+          wire = [];
+          if (APP === 'other' && now - otherAt >= 500) {
+            otherAt = now;
+            out(Uint8Array.from('Hello from my sketch\r\n', (ch) => ch.charCodeAt(0)));
+          }
+          continue;
+        }
         if (!booted && now - bootAt >= BANNER_DELAY) {
           booted = true;
           send(BANNER);
