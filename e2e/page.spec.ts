@@ -45,9 +45,7 @@ test('an unreachable pose says why next to the fields and nothing moves', async 
   expect(s.link).toBe('idle');
   // Reachable but outside the joint limits: names the joint and by how much.
   await setPose(page, 5, -5, -60);
-  await expect(page.locator('#pose-msg')).toHaveText(
-    /theta2 = -145.2 deg is 25.2 deg below its min -120 deg/,
-  );
+  await expect(page.locator('#pose-msg')).toHaveText(/θ2 = -145.2° \(min -120°\)/);
   await page.locator('#pose-x').press('Enter');
   await page.waitForTimeout(300);
   s = await state(page);

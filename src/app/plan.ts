@@ -420,7 +420,7 @@ export function planMove(
   s: MoveSettings,
 ): PlanResult {
   try {
-    const ik = solve(arm, target, { current: from, prefer: elbow });
+    const ik = solve(arm, target, { current: from, prefer: elbow, strictElbow: elbow !== 'nearest' });
     if (!ik.ok) return fail(ik.message, 'target');
     if (s.space === 'joint') return planJointMove(arm, from, ik.q, s);
     return planCartesianMove(arm, from, target, elbow, s);

@@ -45,7 +45,7 @@ export function solveVias(
   const qs: JointVector[] = [];
   let prev = from;
   for (const [i, p] of vias.entries()) {
-    const r = solve(arm, p, { current: prev, prefer: elbow });
+    const r = solve(arm, p, { current: prev, prefer: elbow, strictElbow: elbow !== 'nearest' });
     if (!r.ok)
       return {
         ok: false,

@@ -26,11 +26,11 @@ describe('explainInverse', () => {
     expect(down!.q.map((v) => +toDeg(v).toFixed(1))).toEqual([-3.7, 84.8, 8.9]);
     expect(up!.withinLimits).toBe(true);
     expect(down!.withinLimits).toBe(false);
-    expect(down!.violations.join(' ')).toMatch(/theta1 = -3.7 deg is 3.7 deg below its min 0 deg/);
+    expect(down!.violations.join(' ')).toMatch(/θ1 = -3.7° is 3.7° below its min 0°/);
     expect(e.chosen).toBe('up');
     expect(up!.chosen && !down!.chosen).toBe(true);
     expect(e.why).toMatch(
-      /^Only elbow up is within the joint limits: elbow down is outside the limits \(theta1 = -3.7 deg/,
+      /^Only elbow up is within the joint limits: elbow down is outside the limits \(θ1 = -3.7°/,
     );
   });
 

@@ -6,7 +6,9 @@
  * stretched or folded) they are one solution. Every place that drives the arm (solve, solveInto,
  * chooseSolution, the Cartesian follower) chooses with {@link pickElbow}.
  */
+import type { Chain } from '../arm/model';
 import { InputError, describeValue } from '../errors';
+import { LIMIT_TOL_RAD } from './ranges';
 
 /** The elbow branches: 'up' is theta2 in (-pi, 0), 'down' is theta2 in [0, pi]. */
 export const ELBOWS = ['up', 'down'] as const;
@@ -67,4 +69,15 @@ export function checkPreference(prefer: unknown, field = 'prefer'): void {
     `${field} must be one of ${ELBOW_PREFERENCES.join(', ')}, got ${describeValue(prefer)}`,
     field,
   );
+}
+
+/**
+ * Which elbow branches the chain's theta2 range allows at all: 'down' needs some theta2 > 0, 'up'
+ * some theta2 < 0 (the paper's [-120, 0] deg allows only 'up'; theta2 = 0 exactly, full stretch,
+ * counts as either and so makes neither possible on its own). Without limits, both.
+ */
+export function elbowsInRange(chain: Chain): { readonly up: boolean; readonly down: boolean } {
+  const r = chain.limits?.[1];
+  if (!r) return { up: true, down: true };
+  return { up: r[0] < -LIMIT_TOL_RAD, down: r[1] > LIMIT_TOL_RAD };
 }

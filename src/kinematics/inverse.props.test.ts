@@ -128,7 +128,7 @@ describe('inverse: properties', () => {
           must((r.reason === null) === any, 'reason iff none within limits', r.reason);
           if (!any) {
             must(
-              /^outside the joint limits .*theta\d = -?[\d.]+ deg is [\d.e-]+ deg (above|below)/.test(
+              /^outside the joint limits: .*θ\d = -?[\d.]+° (is [\d.e-]+° (above|below)|\((min|max) -?[\d.]+°\))/.test(
                 r.reason!,
               ),
               'limits reason',

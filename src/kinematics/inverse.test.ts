@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { PAPER, PAPER_PEN_HOLDER, deg, toDeg } from '../arm/index';
 import type { ArmModel, JointVector, Pose } from '../arm/index';
 import { InputError } from '../errors';
-import { chooseSolution, forward, inverse, solve } from './index';
+import { chooseSolution, elbowsInRange, forward, inverse, solve } from './index';
 
 const pose = (x: number, y: number, phiDeg: number): Pose => ({ x, y, phi: deg(phiDeg) });
 const degs = (q: JointVector) => q.map(toDeg);
@@ -74,7 +74,7 @@ describe('inverse: the paper cases (field notes section 1)', () => {
     const table1: ArmModel = { ...PAPER_PEN_HOLDER, limits: PAPER.limits };
     const s = solve(table1, pose(10, 10, 45));
     expect(s.ok).toBe(false);
-    if (!s.ok) expect(s.message).toMatch(/theta2 = -156\.8 deg is 36\.8 deg below its min -120 deg/);
+    if (!s.ok) expect(s.message).toMatch(/θ2 = -156\.8° \(min -120°\)/);
   });
 });
 
@@ -146,9 +146,27 @@ describe('chooseSolution', () => {
     expect(chooseSolution(r, { prefer: 'down', strictElbow: true })).toBeNull();
     const s = solve(PAPER, pose(12, 10, 90), { prefer: 'down', strictElbow: true });
     expect(s.ok).toBe(false);
-    if (!s.ok) expect(s.message).toMatch(/elbow down .*theta2 = 84\.8 deg is 84\.8 deg above its max 0 deg/);
+    if (!s.ok)
+      expect(s.message).toMatch(/^elbow down would need θ1 = -3\.7° \(min 0°\), θ2 = 84\.8° \(max 0°\)$/);
   });
   it('returns null when no solution is within limits', () => {
     expect(chooseSolution(inverse(PAPER, pose(25, 0, 0)))).toBeNull();
+  });
+});
+
+describe('elbowsInRange: the branches an arm’s θ2 range allows', () => {
+  it('the paper arms (θ2 in [-120, 0] and [-165, 0] deg) have elbow up only', () => {
+    expect(elbowsInRange(PAPER)).toEqual({ up: true, down: false });
+    expect(elbowsInRange(PAPER_PEN_HOLDER)).toEqual({ up: true, down: false });
+  });
+  it('a θ2 range either side of 0 has both; one above 0 has down only', () => {
+    const both: ArmModel = { ...PAPER, limits: [PAPER.limits[0], [deg(-120), deg(120)], PAPER.limits[2]] };
+    const down: ArmModel = { ...PAPER, limits: [PAPER.limits[0], [0, deg(120)], PAPER.limits[2]] };
+    expect(elbowsInRange(both)).toEqual({ up: true, down: true });
+    expect(elbowsInRange(down)).toEqual({ up: false, down: true });
+  });
+  it('agrees with solve: an elbow it rules out is never given, even where the pose is reachable', () => {
+    const s = solve(PAPER, pose(12, 10, 90), { prefer: 'down', strictElbow: true });
+    expect(s.ok).toBe(false);
   });
 });

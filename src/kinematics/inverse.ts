@@ -112,30 +112,34 @@ function fmtApart(n: number, other: number): string {
   return n.toPrecision(12);
 }
 
-const fmtDeg = (rad: number) => `${+toDeg(rad).toFixed(1)} deg`;
+const fmtDeg = (rad: number) => `${+toDeg(rad).toFixed(1)}°`;
 
-/** "theta1 = 190 deg is 10 deg above its max 180 deg" */
+/** "θ1 = 190° is 10° above its max 180°" */
 export function describeViolation(v: LimitViolation): string {
   const side = v.value > v.max ? `above its max ${fmtDeg(v.max)}` : `below its min ${fmtDeg(v.min)}`;
   const by = toDeg(v.by);
-  const byText = by >= 0.05 ? `${+by.toFixed(1)} deg` : `${+by.toPrecision(2)} deg`;
-  return `theta${v.joint + 1} = ${fmtDeg(v.value)} is ${byText} ${side}`;
+  const byText = by >= 0.05 ? `${+by.toFixed(1)}°` : `${+by.toPrecision(2)}°`;
+  return `θ${v.joint + 1} = ${fmtDeg(v.value)} is ${byText} ${side}`;
 }
 
+/** "θ2 = -131.4° (min -120°)": the short form, for a list of several. */
+function describeViolationShort(v: LimitViolation): string {
+  const bound = v.value > v.max ? `max ${fmtDeg(v.max)}` : `min ${fmtDeg(v.min)}`;
+  return `θ${v.joint + 1} = ${fmtDeg(v.value)} (${bound})`;
+}
+
+/**
+ * "outside the joint limits: elbow up needs θ2 = -131.4° (min -120°); elbow down needs ...":
+ * every joint out of its range on every branch, each once, short.
+ */
 function describeLimits(solutions: readonly IkSolution[]): string {
-  const parts = solutions.map(
-    (s) =>
-      `elbow ${s.elbow}${s.singular ? ' (singular)' : ''}: ${s.violations.map(describeViolation).join(', ')}`,
-  );
-  const which =
-    solutions.length === 1
-      ? 'the only solution'
-      : solutions.every(
-            (s) => s.violations.length === 1 && s.violations[0]!.joint === solutions[0]!.violations[0]!.joint,
-          )
-        ? `theta${solutions[0]!.violations[0]!.joint + 1} out of limits on both branches`
-        : 'both branches';
-  return `outside the joint limits (${which}): ${parts.join('; ')}`;
+  const one = solutions.length === 1;
+  const parts = solutions.map((s) => {
+    const list = s.violations.map(one ? describeViolation : describeViolationShort).join(', ');
+    if (one) return s.singular ? `${list} (at full stretch or fold)` : list;
+    return `elbow ${s.elbow}${s.singular ? ' (singular)' : ''} needs ${list}`;
+  });
+  return `outside the joint limits: ${parts.join('; ')}`;
 }
 
 function describeReach(reach: Reach, steps: IkSteps): string {
@@ -316,7 +320,7 @@ export function solve(chain: Chain, pose: Pose, options: SolveOptions = {}): Sol
     // Reachable within limits, but not on the elbow asked for (strictElbow).
     const other = result.solutions.find((s) => s.elbow === options.prefer);
     message = other
-      ? `elbow ${options.prefer} is ${describeLimits([other])}`
+      ? `elbow ${options.prefer} would need ${other.violations.map(describeViolationShort).join(', ')}`
       : `no elbow-${options.prefer} solution for this pose`;
   }
   return { ok: false, message, result };

@@ -128,9 +128,7 @@ describe('ctraj', () => {
     expect(r.ok).toBe(false);
     if (r.ok) return;
     expect(r.kind).toBe('limit');
-    expect(r.reason).toMatch(
-      /breaks a joint limit: elbow up: theta2 = -12\d.\d deg is \d.\d deg below its min -120 deg/,
-    );
+    expect(r.reason).toMatch(/breaks a joint limit: elbow up: θ2 = -12\d.\d° is \d.\d° below its min -120°/);
   });
 
   it('a start outside the limits fails at sample 0', () => {
@@ -145,7 +143,7 @@ describe('ctraj', () => {
     if (r.ok) return;
     expect(r.kind).toBe('jump');
     expect(r.reason).toMatch(
-      /would make the joints jump between samples 116 and 117 \(t = 1\.16 to 1\.17 s\), with the pen at \(-3\.6\d?, 8\) cm, phi 90 deg: theta2 from -134\.4 deg to 134\.4 deg and the elbow would switch from up to down \(elbow up: theta1 = -\d/,
+      /would make the joints jump between samples 116 and 117 \(t = 1\.16 to 1\.17 s\), with the pen at \(-3\.6\d?, 8\) cm, phi 90 deg: theta2 from -134\.4 deg to 134\.4 deg and the elbow would switch from up to down \(elbow up: θ1 = -\d/,
     );
   });
 

@@ -44,7 +44,7 @@ describe('reach', () => {
     const L = layoutText('1', DEFAULT_AREA, DEFAULT_STYLE);
     const r = checkReach(PAPER, L.strokes, { phi: deg(-90) });
     expect(r.ok).toBe(false);
-    expect(r.message).toMatch(/theta\d = .* deg is .* (above its max|below its min)/);
+    expect(r.message).toMatch(/outside the joint limits: .*θ\d = -?[\d.]+° \((min|max) -?[\d.]+°\)/);
     expect(checkReach(PAPER_PEN_HOLDER, L.strokes).phi).toBeTypeOf('number');
   });
 

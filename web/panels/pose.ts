@@ -2,9 +2,16 @@
  * Pose panel: x, y (cm), phi (deg), the elbow choice, Go. The target is solved with IK as the
  * fields change; an unreachable or out-of-limits pose says why next to the fields and Go moves
  * nothing. The fields follow the target when it is set elsewhere (dragging in the top view).
+ *
+ * The elbow menu offers only the branches the arm's θ2 range allows (elbow down is θ2 > 0, up
+ * θ2 < 0; the paper's θ2 in [-120, 0]° allows only up): an impossible one is disabled and the note
+ * under the menu says why. A chosen branch is honoured or refused with why, never swapped for the
+ * other, and the message changes with the choice.
  */
 import { parseFields, type FieldSpec } from '../../src/app/fields';
-import { ELBOW_PREFERENCES, type ElbowPreference } from '../../src/kinematics';
+import { ELBOW_PREFERENCES, elbowsInRange, type ElbowPreference } from '../../src/kinematics';
+import { PAPER } from '../../src/arm';
+import { presetIdOf } from '../../src/settings';
 import type { App } from '../state/app';
 import { D2R, fixed, h, numberInput, R2D, field } from './dom';
 
@@ -26,14 +33,20 @@ export function posePanel(app: App): HTMLElement {
     y: numberInput({ id: 'pose-y', step: '0.1', 'aria-describedby': 'pose-msg' }),
     phi: numberInput({ id: 'pose-phi', step: '1', 'aria-describedby': 'pose-msg' }),
   };
+  const elbowOptions = Object.fromEntries(
+    ELBOW_PREFERENCES.map((value) => [value, h('option', { value }, ELBOW_LABELS[value])]),
+  ) as Record<ElbowPreference, HTMLOptionElement>;
   const elbow = h(
     'select',
-    { id: 'pose-elbow' },
-    ...ELBOW_PREFERENCES.map((value) => h('option', { value }, ELBOW_LABELS[value])),
+    { id: 'pose-elbow', 'aria-describedby': 'pose-elbow-note pose-msg' },
+    ...ELBOW_PREFERENCES.map((value) => elbowOptions[value]),
   );
+  const elbowNote = h('p', { class: 'msg msg-note', id: 'pose-elbow-note' });
   const go = h('button', { type: 'submit', class: 'primary', id: 'pose-go' }, 'Go');
   const msg = h('p', { class: 'msg', id: 'pose-msg', role: 'status', 'aria-live': 'polite' });
   const ik = h('p', { class: 'readout', id: 'pose-ik', 'aria-live': 'off' });
+  // The arm the pose is solved for: a saved or example arm solves the same pose differently.
+  const armLine = h('p', { class: 'msg msg-note', id: 'pose-arm' });
   const form = h(
     'form',
     { 'aria-label': 'Target pose', novalidate: true },
@@ -45,8 +58,10 @@ export function posePanel(app: App): HTMLElement {
       field('φ (deg)', inputs.phi),
     ),
     h('div', { class: 'row' }, field('Elbow', elbow), go),
+    elbowNote,
     msg,
     ik,
+    armLine,
   );
 
   const read = () => parseFields({ x: inputs.x.value, y: inputs.y.value, phi: inputs.phi.value }, SPECS);
@@ -56,20 +71,54 @@ export function posePanel(app: App): HTMLElement {
       inputs[k].setAttribute('aria-invalid', String(Boolean(errors[k])));
   };
 
+  /** Which branches this arm's θ2 range allows: the others disabled, and why, under the menu. */
+  const renderElbows = () => {
+    const arm = app.state.arm;
+    const allowed = elbowsInRange(arm);
+    const [lo, hi] = arm.limits[1].map((v) => fixed(v * R2D, 0));
+    elbowOptions.up.disabled = !allowed.up;
+    elbowOptions.down.disabled = !allowed.down;
+    const only = !allowed.down ? 'up' : !allowed.up ? 'down' : null;
+    elbowNote.textContent = only
+      ? `Elbow ${only === 'up' ? 'down needs θ2 > 0°' : 'up needs θ2 < 0°'}; this arm's θ2 is in [${lo}, ${hi}]°, so it goes elbow ${only}.`
+      : '';
+  };
+
+  const renderArm = () => {
+    const arm = app.state.arm;
+    const a = arm.links.map((v) => String(+v.toFixed(2))).join(', ');
+    armLine.textContent =
+      `Arm: ${arm.name}, a = (${a}) cm` +
+      (presetIdOf(arm) === 'paper'
+        ? '.'
+        : `; not the default “${PAPER.name}” (Settings changes it; it is kept in this browser).`);
+  };
+
   const render = () => {
     const s = app.state;
     const r = read();
     if (!r.ok) return; // field messages stay until fixed
     showFieldErrors({});
+    const chosen = s.elbow;
     if (s.targetCheck.ok) {
-      msg.className = 'msg msg-ok';
-      msg.textContent = 'Reachable.';
       const q = s.targetCheck.q;
-      ik.textContent = `IK: θ = (${q.map((v) => fixed(v * R2D, 1)).join(', ')})° · elbow ${q[1] < 0 ? 'up' : 'down'}`;
+      const branch = q[1] < 0 ? 'up' : 'down';
+      msg.className = 'msg msg-ok';
+      msg.textContent = chosen === 'nearest' ? 'Reachable.' : `Reachable elbow ${branch}, as chosen.`;
+      ik.textContent = `IK: θ = (${q.map((v) => fixed(v * R2D, 1)).join(', ')})° · elbow ${branch}`;
       ik.hidden = false;
+      elbow.setAttribute('aria-invalid', 'false');
     } else {
       msg.className = 'msg msg-bad';
-      msg.textContent = `Cannot go there: ${s.targetCheck.message}.`;
+      const allowed = elbowsInRange(s.arm);
+      const impossible = chosen !== 'nearest' && !allowed[chosen];
+      msg.textContent = impossible
+        ? `Cannot go there elbow ${chosen}: this arm's θ2 range has no elbow-${chosen} pose; choose “nearest to now” or elbow ${chosen === 'up' ? 'down' : 'up'}.`
+        : `Cannot go there: ${s.targetCheck.message}.`;
+      // The elbow is what is wrong when the pose is reachable on the other branch.
+      const otherOk =
+        chosen !== 'nearest' && /^(elbow (up|down) would need|no elbow-)/.test(s.targetCheck.message);
+      elbow.setAttribute('aria-invalid', String(impossible || otherOk));
       ik.hidden = true;
     }
   };
@@ -115,11 +164,18 @@ export function posePanel(app: App): HTMLElement {
   });
 
   fill();
+  renderElbows();
+  renderArm();
   render();
   app.store.subscribe((s, prev) => {
     if (s.target !== prev.target) fill();
     if (s.target !== prev.target || s.targetCheck !== prev.targetCheck) render();
     if (s.elbow !== prev.elbow) elbow.value = s.elbow;
+    if (s.arm !== prev.arm) {
+      renderElbows();
+      renderArm();
+    }
+    if (s.elbow !== prev.elbow || s.arm !== prev.arm) render();
   });
   return form;
 }

@@ -341,7 +341,8 @@ export class App {
 
   private check(arm: ArmModel, target: Pose, elbow: ElbowPreference, current: JointVector): TargetCheck {
     try {
-      const r = solve(arm, target, { current, prefer: elbow });
+      // A chosen elbow is honoured or refused with why, never swapped for the other.
+      const r = solve(arm, target, { current, prefer: elbow, strictElbow: elbow !== 'nearest' });
       return r.ok ? { ok: true, q: r.q } : { ok: false, message: r.message };
     } catch (e) {
       return { ok: false, message: e instanceof Error ? e.message : String(e) };
