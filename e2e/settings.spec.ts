@@ -70,7 +70,11 @@ test('a custom arm takes its servos’ speed and acceleration: slower servos pla
   await page.locator('#custom-accel3').fill('0');
   await page.locator('#custom-apply').click();
   await expect(page.locator('#settings-errors')).toContainText('The arm was not changed');
-  await expect(page.locator('#settings-errors')).toContainText('maxAccelDegPerS2[2]');
+  // Said under the field, in the page's names, the field marked invalid.
+  await expect(page.locator('#custom-accel3')).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('#custom-accel3-msg')).toHaveText(
+    'θ3 servo acceleration = 0°/s² is out of range: allowed more than 0 and at most 36000°/s².',
+  );
   expect((await state(page)).arm).not.toBe('Slow servos');
   await page.locator('#custom-accel3').fill('200');
   await page.locator('#custom-apply').click();

@@ -21,7 +21,7 @@ describe('parseField', () => {
     const d = { label: 'duration', unit: 's', min: 0, minExclusive: true, max: 60 };
     expect(parseField('0', d)).toEqual({
       ok: false,
-      message: 'duration = 0 s is out of range: allowed from 0 to 60 s',
+      message: 'duration = 0 s is out of range: allowed more than 0 and at most 60 s',
     });
     expect(parseField('61', d).ok).toBe(false);
     expect(parseField('60', d)).toEqual({ ok: true, value: 60 });

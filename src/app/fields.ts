@@ -23,6 +23,8 @@ const fmt = (v: number) => String(+v.toFixed(3));
 /** Parse one field. Accepts a decimal comma ("12,5") as students type it on some keyboards. */
 export function parseField(text: string, spec: FieldSpec): FieldResult {
   const s = text.trim().replace(',', '.');
+  // "190°", "5 cm": a degree sign is written against its number.
+  const unit = spec.unit.startsWith('°') ? spec.unit : ` ${spec.unit}`;
   const what = spec.what ?? 'a number';
   if (s === '') return { ok: false, message: `${spec.label} is empty: enter ${what} in ${spec.unit}` };
   const v = Number(s);
@@ -37,11 +39,13 @@ export function parseField(text: string, spec: FieldSpec): FieldResult {
   if (low || high) {
     const range =
       min !== undefined && max !== undefined
-        ? `from ${fmt(min)} to ${fmt(max)} ${spec.unit}`
+        ? spec.minExclusive
+          ? `more than ${fmt(min)} and at most ${fmt(max)}${unit}`
+          : `from ${fmt(min)} to ${fmt(max)}${unit}`
         : min !== undefined
-          ? `${spec.minExclusive ? 'above' : 'at least'} ${fmt(min)} ${spec.unit}`
-          : `at most ${fmt(max!)} ${spec.unit}`;
-    return { ok: false, message: `${spec.label} = ${fmt(v)} ${spec.unit} is out of range: allowed ${range}` };
+          ? `${spec.minExclusive ? 'above' : 'at least'} ${fmt(min)}${unit}`
+          : `at most ${fmt(max!)}${unit}`;
+    return { ok: false, message: `${spec.label} = ${fmt(v)}${unit} is out of range: allowed ${range}` };
   }
   return { ok: true, value: v };
 }

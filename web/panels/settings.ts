@@ -26,6 +26,7 @@ import {
   type Settings,
 } from '../../src/settings';
 import type { App } from '../state/app';
+import { parseField, type FieldSpec } from '../../src/app/fields';
 import { R2D, field, fixed, h, numberInput } from './dom';
 
 const ZERO: JointVector = [0, 0, 0];
@@ -111,6 +112,66 @@ function download(name: string, text: string, type: string): void {
 
 const LIMIT_LABELS = ['θ1', 'θ2', 'θ3'];
 
+/** The custom arm's fields as the page names them, with the ranges src/settings allows. */
+const LINK_SPEC = (i: number): FieldSpec => ({
+  label: `a${i + 1}`,
+  unit: 'cm',
+  what: 'a link length',
+  min: 0,
+  minExclusive: true,
+  max: 200,
+});
+const LIMIT_SPEC = (j: number, end: 'min' | 'max'): FieldSpec => ({
+  label: `${LIMIT_LABELS[j]} ${end}`,
+  unit: '°',
+  what: 'an angle',
+  min: -360,
+  max: 360,
+});
+const SPEED_SPEC = (j: number): FieldSpec => ({
+  label: `${LIMIT_LABELS[j]} servo speed`,
+  unit: '°/s',
+  what: 'a speed',
+  min: 0,
+  minExclusive: true,
+  max: 3600,
+});
+const ACCEL_SPEC = (j: number): FieldSpec => ({
+  label: `${LIMIT_LABELS[j]} servo acceleration`,
+  unit: '°/s²',
+  what: 'an acceleration',
+  min: 0,
+  minExclusive: true,
+  max: 36000,
+});
+
+/**
+ * A message of src/settings about the custom arm ("custom arm.limitsDeg[1][0] must be ...") in the
+ * page's names ("θ2 min must be ..."), for what the field checks above do not catch.
+ */
+export function pageWording(message: string): string {
+  return message
+    .replace(/^custom arm\.name\b/, 'Name')
+    .replace(/^custom arm\.linksCm\[(\d)\]/, (_, i: string) => `a${Number(i) + 1}`)
+    .replace(
+      /^custom arm\.limitsDeg\[(\d)\]\[(\d)\]/,
+      (_, j: string, e: string) => `${LIMIT_LABELS[Number(j)]} ${e === '0' ? 'min' : 'max'}`,
+    )
+    .replace(
+      /^custom arm\.maxSpeedDegPerS\[(\d)\]/,
+      (_, j: string) => `${LIMIT_LABELS[Number(j)]} servo speed`,
+    )
+    .replace(
+      /^custom arm\.maxAccelDegPerS2\[(\d)\]/,
+      (_, j: string) => `${LIMIT_LABELS[Number(j)]} servo acceleration`,
+    )
+    .replace(/^custom arm joint (\d) limits/, (_, j: string) => `${LIMIT_LABELS[Number(j) - 1]} limits`)
+    .replace(/^custom arm: /, '')
+    .replace(/ deg\/s\^2\b/g, ' °/s²')
+    .replace(/ deg\/s\b/g, ' °/s')
+    .replace(/ deg\b/g, '°');
+}
+
 export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElement {
   const root = h('div', { class: 'settings' });
 
@@ -133,24 +194,38 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     numberInput({ id: `custom-accel${i}`, min: 0, 'aria-label': `θ${i} servo acceleration (°/s²)` }),
   );
   const applyArm = h('button', { type: 'button', id: 'custom-apply' }, 'Use this arm');
+  // Each field's own message, under it; the field is marked invalid while it has one.
+  const fieldMsgs = new Map<HTMLInputElement, HTMLElement>();
+  const withMsg = (label: string, input: HTMLInputElement): HTMLElement => {
+    const m = h('span', { class: 'msg msg-bad field-msg', id: `${input.id}-msg`, 'aria-live': 'polite' });
+    input.setAttribute('aria-describedby', m.id);
+    fieldMsgs.set(input, m);
+    const f = field(label, input);
+    f.append(m);
+    return f;
+  };
+  const setFieldMsg = (input: HTMLInputElement, text: string) => {
+    input.setAttribute('aria-invalid', String(text !== ''));
+    fieldMsgs.get(input)!.textContent = text;
+  };
   const custom = h(
     'fieldset',
     { class: 'custom-arm', id: 'custom-arm' },
     h('legend', {}, 'Custom arm (cm, degrees)'),
-    h('div', { class: 'row' }, field('Name', name)),
-    h('div', { class: 'row' }, ...links.map((l, i) => field(`a${i + 1} (cm)`, l))),
+    h('div', { class: 'row' }, withMsg('Name', name)),
+    h('div', { class: 'row' }, ...links.map((l, i) => withMsg(`a${i + 1} (cm)`, l))),
     ...limits.map(([lo, hi], j) =>
       h(
         'div',
         { class: 'row' },
-        field(`${LIMIT_LABELS[j]} min (°)`, lo!),
-        field(`${LIMIT_LABELS[j]} max (°)`, hi!),
+        withMsg(`${LIMIT_LABELS[j]} min (°)`, lo!),
+        withMsg(`${LIMIT_LABELS[j]} max (°)`, hi!),
       ),
     ),
     h('p', { class: 'custom-arm-group' }, 'Servo speed (°/s)'),
-    h('div', { class: 'row' }, ...speeds.map((v, j) => field(`${LIMIT_LABELS[j]}`, v))),
+    h('div', { class: 'row' }, ...speeds.map((v, j) => withMsg(`${LIMIT_LABELS[j]}`, v))),
     h('p', { class: 'custom-arm-group' }, 'Servo acceleration (°/s²)'),
-    h('div', { class: 'row' }, ...accels.map((v, j) => field(`${LIMIT_LABELS[j]}`, v))),
+    h('div', { class: 'row' }, ...accels.map((v, j) => withMsg(`${LIMIT_LABELS[j]}`, v))),
     h('div', { class: 'row' }, applyArm),
   );
 
@@ -203,6 +278,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   }
 
   function fillCustom(arm: ArmModel): void {
+    for (const i of fieldMsgs.keys()) setFieldMsg(i, '');
     name.value = arm.name;
     links.forEach((l, i) => (l.value = String(arm.links[i])));
     limits.forEach(([lo, hi], j) => {
@@ -234,7 +310,42 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     showStatus(`Arm: ${app.state.arm.name}.`);
   });
 
+  /** Each field checked on its own, its message under it; true when all are numbers in range. */
+  function checkCustomFields(): boolean {
+    let ok = true;
+    const check = (input: HTMLInputElement, spec: FieldSpec) => {
+      const r = parseField(input.value, spec);
+      setFieldMsg(input, r.ok ? '' : `${r.message}.`);
+      if (!r.ok) ok = false;
+      return r.ok ? r.value : NaN;
+    };
+    links.forEach((l, i) => check(l, LINK_SPEC(i)));
+    limits.forEach(([lo, hi], j) => {
+      const a = check(lo!, LIMIT_SPEC(j, 'min'));
+      const b = check(hi!, LIMIT_SPEC(j, 'max'));
+      if (Number.isFinite(a) && Number.isFinite(b) && !(a < b)) {
+        setFieldMsg(hi!, `${LIMIT_LABELS[j]} max must be more than its min (${a}°).`);
+        ok = false;
+      }
+    });
+    speeds.forEach((v, j) => check(v, SPEED_SPEC(j)));
+    accels.forEach((v, j) => check(v, ACCEL_SPEC(j)));
+    setFieldMsg(name, name.value.trim() === '' ? 'Name is empty: give the arm a name.' : '');
+    return ok && name.value.trim() !== '';
+  }
+
+  // A marked field is checked again as it is corrected.
+  for (const i of fieldMsgs.keys())
+    i.addEventListener('input', () => {
+      if (i.getAttribute('aria-invalid') === 'true') checkCustomFields();
+    });
+
   applyArm.addEventListener('click', () => {
+    if (!checkCustomFields()) {
+      showErrors('The arm was not changed: see the marked fields.', []);
+      custom.querySelector<HTMLElement>('[aria-invalid="true"]')?.focus();
+      return;
+    }
     const num = (i: HTMLInputElement) => (i.value.trim() === '' ? NaN : Number(i.value.replace(',', '.')));
     const lim = limits.map(([lo, hi]) => [num(lo!), num(hi!)]);
     const doc = {
@@ -248,7 +359,11 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     };
     const r = readArmDocument(doc, 'custom arm');
     if (!r.ok) {
-      showErrors('The arm was not changed:', r.errors);
+      // What the per-field checks cannot see (the name's characters, the arm as a whole).
+      const list = r.errors.map(pageWording);
+      if (list.some((e) => e.startsWith('Name ')))
+        setFieldMsg(name, list.find((e) => e.startsWith('Name '))! + '.');
+      showErrors('The arm was not changed:', list);
       return;
     }
     app.setArm(r.arm);
