@@ -6,6 +6,9 @@
  * - Figs 10, 11, 13 (poses): the arm is driven to the figure's joint angles.
  * - Figs 14-15 (moves): the arm goes home, then plays the planned move to the goal; the page's
  *   plots show it.
+ * A figure drawn with another arm (Figs 11, 13-15) switches the page's arm, which is saved in this
+ * browser like any arm chosen in Settings: the figure's view says so, with what changed and a
+ * button back to the arm that was in use. What a figure shows is scrolled into view.
  * The data is src/examples; text is set with textContent only.
  */
 import uPlot from 'uplot';
@@ -156,6 +159,21 @@ async function switchArm(app: App, arm: ArmModel): Promise<void> {
   app.setArm(arm);
 }
 
+/** "a3 = 10 cm (was 1), θ2 in [-165, 0]° (was [-120, 0]°)": what differs between two arms. */
+export function armDifference(from: ArmModel, to: ArmModel): string {
+  const parts: string[] = [];
+  const cm = (v: number) => String(+v.toFixed(2));
+  const range = (r: readonly [number, number]) => `[${fixed(toDeg(r[0]), 0)}, ${fixed(toDeg(r[1]), 0)}]°`;
+  to.links.forEach((a, i) => {
+    if (a !== from.links[i]) parts.push(`a${i + 1} = ${cm(a)} cm (was ${cm(from.links[i]!)})`);
+  });
+  to.limits.forEach((r, j) => {
+    const o = from.limits[j]!;
+    if (r[0] !== o[0] || r[1] !== o[1]) parts.push(`θ${j + 1} in ${range(r)} (was ${range(o)})`);
+  });
+  return parts.length ? parts.join(', ') : 'the same links and limits';
+}
+
 function examplesPanel(app: App): HTMLElement {
   const root = h('div', { class: 'examples' });
   root.append(
@@ -210,6 +228,8 @@ function examplesPanel(app: App): HTMLElement {
       view.replaceChildren(...header(ex));
       view.append(profileView(ex, Math.max(240, Math.min(320, view.clientWidth || 300))));
       view.dataset.state = 'done';
+      // The plots are drawn under the list of figures: bring them into sight.
+      view.scrollIntoView({ block: 'start' });
       return;
     }
     busy = true;
@@ -217,13 +237,16 @@ function examplesPanel(app: App): HTMLElement {
     const status = h('p', { class: 'readout', id: 'example-status', role: 'status' }, 'Moving…');
     const expected = h('p', { class: 'readout', id: 'example-expected' });
     const got = h('p', { class: 'readout', id: 'example-readout' });
+    const before = app.state.arm;
     view.replaceChildren(
       ...header(ex),
       h('p', { class: 'msg' }, `Arm: ${ex.arm.name}`),
+      ...[armNotice(before, ex.arm)].filter((n) => n !== null),
       expected,
       status,
       got,
     );
+    view.scrollIntoView({ block: 'nearest' });
     try {
       if (ex.kind === 'pose') await loadPose(ex, expected);
       else await loadMove(ex, expected, status);
@@ -239,6 +262,36 @@ function examplesPanel(app: App): HTMLElement {
       busy = false;
       for (const b of buttons) b.disabled = false;
     }
+  }
+
+  /**
+   * Where a figure needs another arm: what changes, that it is saved like any arm, and a button
+   * back to the arm in use before (it drives home first when the joints are outside its limits).
+   */
+  function armNotice(before: ArmModel, arm: ArmModel): HTMLElement | null {
+    if (before === arm) return null;
+    const back = h('button', { type: 'button', id: 'example-arm-back' }, `Back to “${before.name}”`);
+    const note = h(
+      'p',
+      { class: 'msg msg-warn', id: 'example-arm-note', role: 'status' },
+      `This figure uses the arm “${arm.name}”: ${armDifference(before, arm)}. The page now uses it ` +
+        'and keeps it in this browser (Settings) until you choose another. ',
+      back,
+    );
+    back.addEventListener('click', () => {
+      if (busy) return;
+      busy = true;
+      back.disabled = true;
+      switchArm(app, before)
+        .then(() => {
+          note.textContent = `Back to “${before.name}”.`;
+        })
+        .catch((e: unknown) => app.reportError(e))
+        .finally(() => {
+          busy = false;
+        });
+    });
+    return note;
   }
 
   async function loadPose(ex: PoseExample, expected: HTMLElement): Promise<void> {
