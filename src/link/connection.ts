@@ -518,7 +518,9 @@ export class SerialLinkConnection implements Connection {
     this.report = s;
     // The firmware's word wins once it has caught up with what the host did.
     if (this.localState === 'stopped' && s.state === 'Stop') this.localState = null;
-    if (this.localState === 'moving' && s.state !== 'Idle') this.localState = null;
+    // 'moving' lasts as long as the host streams the move: a board that runs its queue dry between
+    // setpoints (a simulation slower than real time, a busy host) reports Idle mid-move, and the
+    // page must not say "idle" then. Hold, Stop and Alarm still win (see status()).
     if (s.state === 'Alarm' && !this.message)
       this.message = `Alarm ${s.alarm}: the board holds still. Clear the fault to move again.`;
     for (const l of [...this.statusListeners]) l(s);

@@ -190,6 +190,34 @@ describe('moving and streaming', () => {
     link.stop();
   });
 
+  it('says moving for the whole run, even where the board reports Idle mid-move (its queue ran dry)', async () => {
+    // A board simulated slower than real time, or a busy host, lets the queue run dry between
+    // setpoints: reports 3 to 6 of the run say Idle (re-framed with a good CRC).
+    let reports = 0;
+    const { link, c } = await opened({
+      toHost: (l) => {
+        const t = String.fromCharCode(...l).replace(/\*[0-9A-F]{4}\n$/, '');
+        if (!t.startsWith('<Run|')) return l;
+        reports++;
+        if (reports < 3 || reports > 6) return l;
+        const body = '<Idle|' + t.slice(5);
+        return asciiBytes(`${body}*${hex4(crc16(body))}\n`);
+      },
+    });
+    const states = new Set<string>();
+    let running = true;
+    const probe = setInterval(() => running && states.add(c.status().state), 5);
+    const run = c.run(sweep(200, 0.01)).finally(() => (running = false));
+    await vi.advanceTimersByTimeAsync(6000);
+    const r = await run;
+    clearInterval(probe);
+    expect(r).toMatchObject({ completed: true, reason: null });
+    expect(reports).toBeGreaterThan(6);
+    expect([...states]).toEqual(['moving']);
+    expect(c.status().state).toBe('idle');
+    link.stop();
+  });
+
   it('a host that does not count bytes overruns the 128-byte buffer: the fake drops bytes and says error:5', async () => {
     const sent: Uint8Array[] = [];
     const fw = createFakeFirmware(0, (b) => sent.push(b), { bannerDelayMs: 0 });
