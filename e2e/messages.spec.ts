@@ -147,3 +147,17 @@ test('an E-stop is said once: in the alert bar, not again in the header', async 
   const header = (await page.locator('.topbar').boundingBox())!;
   expect(header.height).toBeLessThanOrEqual(52);
 });
+
+test('the Virtual Arduino: its start pose explained, its LCD’s fields explained, no “0.00×” before its speed is measured', async ({
+  page,
+}) => {
+  await openApp(page);
+  await page.locator('#link-select').selectOption('virtual-arduino');
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
+  await expect(page.locator('#va-start')).toHaveText(
+    'The board started its servos centred, at θ = (90, -90, 90)°, so the arm is drawn there, not at the page’s home (0, 0, 0)°: the page shows where the board says the arm is. Home moves it there.',
+  );
+  await expect(page.locator('#va-lcd-key')).toBeVisible();
+  await expect(page.locator('#va-lcd-key')).toContainText('Q = free places in its move queue');
+  await expect(page.locator('#va-figures')).not.toContainText('0.00×');
+});
