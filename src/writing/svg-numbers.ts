@@ -67,9 +67,15 @@ export function boundedNumber(s: string, from: number, to: number, what: string)
 
 /**
  * The numbers of a list separated by white space and/or commas ("0,0 10,5", "0 0 100 50"),
- * each bounded as above. @throws InputError naming `what` when anything else is found.
+ * each bounded as above, at most `maxCount` of them (counted as they are read, so a refusal costs
+ * no more than the cap). @throws InputError naming `what` when anything else is found.
  */
-export function scanNumbers(s: string, what: string): number[] {
+export function scanNumbers(
+  s: string,
+  what: string,
+  maxCount = Infinity,
+  limitText = `at most ${maxCount} are allowed here`,
+): number[] {
   const out: number[] = [];
   let i = 0;
   const n = s.length;
@@ -82,6 +88,7 @@ export function scanNumbers(s: string, what: string): number[] {
     const end = numberEnd(s, i);
     if (end < 0) svgFail(`${what} has something that is not a number: ${describeValue(s.slice(i, i + 20))}`);
     out.push(boundedNumber(s, i, end, what));
+    if (out.length > maxCount) svgFail(`${what} has more than ${maxCount} numbers; ${limitText}`);
     i = end;
   }
   return out;

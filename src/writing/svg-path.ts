@@ -26,7 +26,7 @@ import { svgFail } from './svg-scan';
 import { apply, type Matrix } from './svg-transform';
 
 /** Numbers per segment of each path command (lower case the same). */
-const ARITY: Readonly<Record<string, number>> = {
+const ARITY_OF: Readonly<Record<string, number>> = {
   M: 2,
   L: 2,
   H: 1,
@@ -38,6 +38,12 @@ const ARITY: Readonly<Record<string, number>> = {
   A: 7,
   Z: 0,
 };
+/** ARITY_OF by character code, both cases; -1 for anything that is not a command. */
+const ARITY = new Int8Array(128).fill(-1);
+for (const [k, v] of Object.entries(ARITY_OF)) {
+  ARITY[k.charCodeAt(0)] = v;
+  ARITY[k.toLowerCase().charCodeAt(0)] = v;
+}
 
 const isSep = (c: number) => c === 0x20 || c === 0x09 || c === 0x0a || c === 0x0d || c === 0x2c;
 
@@ -46,9 +52,10 @@ const isSep = (c: number) => c === 0x20 || c === 0x09 || c === 0x0a || c === 0x0
  * command takes, each Z), counted in one pass. Arc flags written without separators ("a5 5 0 11
  * 10 0") count as fewer numbers, which keeps it a lower bound.
  * @throws InputError for a character that is neither a command nor part of a number, or a number
- * longer than SVG_MAX_NUMBER_CHARS.
+ * longer than SVG_MAX_NUMBER_CHARS. Stops counting once past `stopAfter` (the caller refuses
+ * then, so a refusal costs no more than the cap, whatever the length of the data).
  */
-export function pathSegments(d: string): number {
+export function pathSegments(d: string, stopAfter = Infinity): number {
   let segments = 0;
   let arity = -1;
   let pending = 0;
@@ -59,8 +66,8 @@ export function pathSegments(d: string): number {
       i++;
       continue;
     }
-    const a = ARITY[String.fromCharCode(c & ~0x20)];
-    if (a !== undefined) {
+    const a = c < 128 ? ARITY[c]! : -1;
+    if (a >= 0) {
       arity = a;
       pending = 0;
       if (a === 0) segments++;
@@ -78,6 +85,7 @@ export function pathSegments(d: string): number {
       segments++;
       pending = 0;
     }
+    if (segments > stopAfter) return segments;
     i = end;
   }
   return segments;
@@ -125,7 +133,7 @@ const MAX_CHORDS = 10_000;
  * `tol` cm of the curves. @throws InputError for malformed data, out-of-range numbers or caps.
  */
 export function flattenPath(d: string, m: Matrix, tol: number, ink: InkSink): void {
-  ink.reserve(pathSegments(d), '<path> d');
+  ink.reserve(pathSegments(d, ink.maxPoints - ink.points), '<path> d');
   let commands: SVGCommand[];
   try {
     commands = SVGPathData.parse(d);

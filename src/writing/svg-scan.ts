@@ -56,7 +56,7 @@ const NAMED: Readonly<Record<string, string>> = { amp: '&', lt: '<', gt: '>', qu
 export function decodeEntities(s: string): string {
   let amp = s.indexOf('&');
   if (amp < 0) return s;
-  let out = '';
+  const out: string[] = [];
   let from = 0;
   while (amp >= 0) {
     const semi = s.indexOf(';', amp);
@@ -73,11 +73,12 @@ export function decodeEntities(s: string): string {
       svgFail(
         `the entity &${e}; is not allowed (only &amp; &lt; &gt; &quot; &apos; and character references)`,
       );
-    out += s.slice(from, amp) + ch;
+    out.push(s.slice(from, amp), ch);
     from = semi + 1;
     amp = s.indexOf('&', from);
   }
-  return out + s.slice(from);
+  out.push(s.slice(from));
+  return out.join('');
 }
 
 /**

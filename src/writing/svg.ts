@@ -125,7 +125,14 @@ function shape(name: string, a: ReadonlyMap<string, string>, m: Matrix, tol: num
       [attrNum(a, 'x2', name, 0), attrNum(a, 'y2', name, 0)],
     ]);
   } else if (name === 'polyline' || name === 'polygon') {
-    const v = scanNumbers(a.get('points') ?? '', `<${name}> points`);
+    // Two numbers per point, within what is left of the point cap (a polygon closes with one more).
+    const left = ink.maxPoints - ink.points - (name === 'polygon' ? 1 : 0);
+    const v = scanNumbers(
+      a.get('points') ?? '',
+      `<${name}> points`,
+      2 * Math.max(0, left),
+      `that is more than the ${left} points left of the ${SVG_MAX_POINTS} allowed in all`,
+    );
     if (v.length % 2 || v.length < 2) svgFail(`<${name}> points must be x,y pairs, got ${v.length} numbers`);
     const pts: [number, number][] = [];
     for (let i = 0; i < v.length; i += 2) pts.push([v[i]!, v[i + 1]!]);

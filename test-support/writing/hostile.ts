@@ -51,7 +51,7 @@ export function hostileSvgs(): { name: string; svg: string; refused: RegExp | nu
     {
       name: 'polyline points past the cap',
       svg: inWrap('1,2 ', '<polyline points="', '"/>'),
-      refused: /at most 100000 are allowed/,
+      refused: /points left of the 100000 allowed in all/,
     },
     {
       name: 'nested scale(1e7) fifty times',
