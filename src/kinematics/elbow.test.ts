@@ -1,7 +1,7 @@
 /** The one elbow rule, and its use by solveInto, chooseSolution, solve and the Cartesian follower. */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { PAPER, PAPER_PEN_HOLDER, deg, type ArmModel, type JointVector, type Pose } from '../arm/index';
+import { PAPER, PAPER_PEN_HOLDER, deg, type Chain, type JointVector, type Pose } from '../arm/index';
 import {
   ELBOW_PREFERENCES,
   chooseSolution,
@@ -56,22 +56,17 @@ describe('pickElbow: one rule', () => {
   });
 });
 
-const free = (links: readonly [number, number, number]): ArmModel => ({
-  name: 'free',
-  links,
-  limits: [
-    [-Math.PI, Math.PI],
-    [-Math.PI, Math.PI],
-    [-Math.PI, Math.PI],
-  ],
-  maxSpeed: [1, 1, 1],
-  maxAccel: [1, 1, 1],
-  home: [0, 0, 0],
-});
+/** A plain chain whose joints each turn a full turn, [-pi, pi]. */
+const TURN = [-Math.PI, Math.PI] as const;
+const free = (links: readonly [number, number, number]): Chain => ({ links, limits: [TURN, TURN, TURN] });
 
 describe('every caller chooses by the same rule', () => {
   const len = fc.double({ min: 0.5, max: 25, noNaN: true });
-  const arm = fc.oneof(fc.constant(PAPER), fc.constant(PAPER_PEN_HOLDER), fc.tuple(len, len, len).map(free));
+  const arm = fc.oneof(
+    fc.constant<Chain>(PAPER),
+    fc.constant<Chain>(PAPER_PEN_HOLDER),
+    fc.tuple(len, len, len).map(free),
+  );
   const ang = fc.double({ min: -4, max: 4, noNaN: true });
   const coord = fc.double({ min: -35, max: 35, noNaN: true });
   const pref = fc.constantFrom(...ELBOW_PREFERENCES);
