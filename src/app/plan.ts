@@ -15,7 +15,7 @@
  */
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { InputError } from '../errors';
-import { forward, forwardInto, solve, type ElbowPreference } from '../kinematics';
+import { forward, forwardInto, solve, type Elbow, type ElbowPreference } from '../kinematics';
 import {
   checkPeriod,
   checkTrajectory,
@@ -305,7 +305,7 @@ function cartesianLine(
   arm: ArmModel,
   p0: Pose,
   target: Pose,
-  follow: { current: JointVector; elbow?: 'up' | 'down' },
+  follow: { current: JointVector; elbow?: Elbow },
   s: MoveSettings,
   T: number,
 ): CartesianResult | PlanFailure {

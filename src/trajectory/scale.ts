@@ -38,7 +38,7 @@ export interface MinDurationOptions extends JointLimits {
  * cubic 3 tau^2 - 2 tau^3: 1.5 and 6 (at the ends); quintic 10 tau^3 - 15 tau^4 + 6 tau^5: 15/8 and
  * 10 / sqrt(3) (at tau = 1/2 -+ sqrt(3)/6). lspb is solved exactly instead (see {@link timing}).
  */
-export const PROFILE_PEAKS: Readonly<Record<'cubic' | 'quintic', { speed: number; accel: number }>> = {
+export const PROFILE_PEAKS: Readonly<Record<Exclude<Profile, 'lspb'>, { speed: number; accel: number }>> = {
   cubic: { speed: 1.5, accel: 6 },
   quintic: { speed: 15 / 8, accel: 10 / Math.sqrt(3) },
 };
