@@ -11,9 +11,13 @@ import { ensureChain } from '../arm/validate';
 export type ChainParams = Float64Array;
 
 const cache = new WeakMap<Chain, ChainParams>();
+/** The chain of the last call and its numbers: loops call with one chain many times in a row. */
+let lastChain: unknown = cache; // a sentinel no caller can pass
+let lastParams: ChainParams = new Float64Array(9);
 
 /** The validated numbers of `chain` (see {@link ChainParams}). @throws InputError on an invalid chain. */
 export function chainParams(chain: Chain): ChainParams {
+  if (chain === lastChain) return lastParams;
   let p = cache.get(chain);
   if (p === undefined) {
     ensureChain(chain);
@@ -24,5 +28,7 @@ export function chainParams(chain: Chain): ChainParams {
       : Float64Array.of(a1, a2, a3, -Infinity, Infinity, -Infinity, Infinity, -Infinity, Infinity);
     cache.set(chain, p);
   }
+  lastChain = chain;
+  lastParams = p;
   return p;
 }
