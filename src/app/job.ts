@@ -16,7 +16,7 @@
 import type { JointVector } from '../arm/model';
 import type { LinkState, MotionPlan, PenState } from '../connection/types';
 
-export type JobKind = 'move' | 'via' | 'writing' | 'example' | 'joints' | 'home' | 'pen';
+export type JobKind = 'move' | 'via' | 'writing' | 'example' | 'joints' | 'home' | 'pen' | 'wait';
 
 /** What the Connection is asked to do. */
 export type JobAction =
@@ -114,6 +114,7 @@ const NOUN: Record<JobKind, string> = {
   joints: 'The joint move',
   home: 'The move home',
   pen: 'The pen',
+  wait: 'The wait',
 };
 
 /** The page's words for a job that ended without finishing. */

@@ -1,0 +1,36 @@
+/**
+ * Programs: steps the arm runs in order (move, joints, line, via, pen, wait, write, home), in page
+ * units (cm, degrees, s), read from JSON with bounds (validate.ts), planned and checked as a whole
+ * before anything moves, and compiled to the App's jobs (check.ts).
+ */
+export type {
+  Program,
+  Step,
+  StepKind,
+  PagePose,
+  Timing,
+  MoveStep,
+  JointsStep,
+  LineStep,
+  ViaStep,
+  PenStep,
+  WaitStep,
+  WriteStep,
+  HomeStep,
+} from './types';
+export { PROGRAM_VERSION, STEP_KINDS } from './types';
+export type { ProgramParse } from './validate';
+export {
+  parseProgram,
+  emptyProgram,
+  programToJson,
+  MAX_PROGRAM_CHARS,
+  MAX_STEPS,
+  MAX_VIA_POINTS,
+  MAX_TEXT_CHARS,
+  MAX_NAME_CHARS,
+  MAX_WAIT_S,
+} from './validate';
+export type { CheckOptions, CompiledStep, ProgramCheck } from './check';
+export { checkProgram, stepLabel, WAIT_PERIOD_S, DEFAULT_LETTER_CM } from './check';
+export { PAPER_WRITING_DEMO, EXAMPLE_PROGRAMS } from './examples';

@@ -1,0 +1,221 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { PAPER } from '../arm/presets';
+import { forward } from '../kinematics';
+import {
+  checkProgram,
+  emptyProgram,
+  MAX_STEPS,
+  PAPER_WRITING_DEMO,
+  parseProgram,
+  programToJson,
+  type Program,
+  type Step,
+} from './index';
+
+const prog = (steps: unknown[], extra: Record<string, unknown> = {}) => ({
+  arm3r: 'program',
+  version: 1,
+  name: 'test',
+  steps,
+  ...extra,
+});
+
+const refused = (input: unknown) => {
+  const r = parseProgram(input);
+  if (r.ok) throw new Error('expected a refusal');
+  return r;
+};
+
+describe('parseProgram', () => {
+  it('reads back what programToJson wrote, and the example program', () => {
+    const text = programToJson(PAPER_WRITING_DEMO);
+    const r = parseProgram(text);
+    expect(r).toEqual({ ok: true, program: PAPER_WRITING_DEMO });
+    expect(parseProgram(JSON.parse(text))).toEqual(r);
+  });
+
+  it('says what a file is not', () => {
+    expect(refused('{"steps": [').message).toMatch(/not JSON/);
+    expect(refused({ steps: [] }).message).toMatch(/not an Arm3R program/);
+    expect(refused(prog([], { version: 2 })).message).toMatch(
+      /version 2, saved by a newer Arm3R; this page reads version 1/,
+    );
+    expect(refused(prog([], { version: '1' })).message).toMatch(/version must be 1, got "1"/);
+    expect(refused(prog([], { colour: 'red' })).message).toMatch(
+      /unknown field “colour”; allowed: arm3r, version, name, steps/,
+    );
+  });
+
+  it('names the step, the field as the page shows it, the value and what is allowed', () => {
+    const move = (pose: unknown) => prog([{ kind: 'home' }, { kind: 'move', pose }]);
+    let r = refused(move({ x: '12cm', y: 10, phi: 90 }));
+    expect(r.step).toBe(2);
+    expect(r.message).toBe('step 2 (move): x must be a number of cm from -1000 to 1000, got "12cm"');
+    r = refused(move({ x: 12, y: 10, phi: NaN }));
+    expect(r.message).toMatch(/^step 2 \(move\): φ must be a number of ° from -720 to 720, got NaN/);
+    r = refused(move({ x: 12, y: 10 }));
+    expect(r.message).toMatch(/φ must be .* got undefined/);
+    r = refused(prog([{ kind: 'joints', q: [0, -200000, 0] }]));
+    expect(r.message).toMatch(/^step 1 \(joints\): θ2 must be a number of ° from -720 to 720, got -200000/);
+    r = refused(prog([{ kind: 'move', pose: { x: 1, y: 1, phi: 0 }, duration: 1e-300 }]));
+    expect(r.message).toMatch(/duration must be a number of s \(or "auto"\) from 0.005 to 300, got 1e-300/);
+    r = refused(prog([{ kind: 'dance' }]));
+    expect(r.message).toMatch(
+      /kind must be one of move, joints, line, via, pen, wait, write, home, got "dance"/,
+    );
+    r = refused(prog([{ kind: 'pen', pen: 'sideways' }]));
+    expect(r.message).toMatch(/pen must be one of up, down/);
+    r = refused(prog([{ kind: 'wait', seconds: 3600 }]));
+    expect(r.message).toMatch(/seconds must be a number of s from 0 to 300, got 3600/);
+    r = refused(prog([{ kind: 'write', text: '   ' }]));
+    expect(r.message).toMatch(/text is empty/);
+    r = refused(prog([{ kind: 'write', text: '4'.repeat(201) }]));
+    expect(r.message).toMatch(/text is 201 characters long; at most 200/);
+    r = refused(prog([{ kind: 'home', speed: 3 }]));
+    expect(r.message).toMatch(/a home step has an unknown field “speed”; allowed: kind, profile, duration/);
+  });
+
+  it('is bounded: size, steps and via points are refused past their limits, in linear time', () => {
+    expect(refused('x'.repeat(300_000)).message).toMatch(/300000 characters long; at most 256000/);
+    const many = Array.from({ length: MAX_STEPS + 1 }, () => ({ kind: 'home' }));
+    expect(refused(prog(many)).message).toMatch(/501 steps; at most 500/);
+    const pts = Array.from({ length: 51 }, () => ({ x: 1, y: 1, phi: 0 }));
+    expect(refused(prog([{ kind: 'via', points: pts }])).message).toMatch(
+      /points must be a list of 1 to 50 poses, got "51 points"/,
+    );
+    // A deeply nested value where a number belongs is refused at the first level it is read.
+    let deep: unknown = 1;
+    for (let i = 0; i < 10_000; i++) deep = { x: deep };
+    expect(refused(prog([{ kind: 'move', pose: { x: deep, y: 0, phi: 0 } }])).message).toMatch(
+      /x must be a number/,
+    );
+  });
+});
+
+const demoFromHome = () => checkProgram(PAPER, PAPER_WRITING_DEMO, { start: PAPER.home });
+
+describe('checkProgram', () => {
+  it('plans the paper’s writing demo from home: every step a job, ending home', () => {
+    const r = demoFromHome();
+    if (!r.ok) throw new Error(r.message);
+    expect(r.steps.map((s) => s.job.kind)).toEqual(['home', 'move', 'writing', 'wait', 'home']);
+    expect(r.steps.map((s) => s.label)).toEqual([
+      'Home',
+      'Move to (12, 10, 90°)',
+      'Write “42”',
+      'Wait 1 s',
+      'Home',
+    ]);
+    const move = r.steps[1]!;
+    const p = forward(PAPER, move.endQ);
+    expect(p.x).toBeCloseTo(12, 6);
+    expect(p.y).toBeCloseTo(10, 6);
+    expect(move.durationS).toBe(2);
+    // The wait holds where the writing ended, for a second.
+    const wait = r.steps[3]!;
+    expect(wait.endQ).toEqual(r.steps[2]!.endQ);
+    if (wait.job.action.type !== 'stream') throw new Error('a wait streams a held pose');
+    expect((wait.job.action.plan.setpoints.length - 1) * wait.job.action.plan.periodS).toBeCloseTo(1, 9);
+    expect(r.endQ.every((v, j) => Math.abs(v - PAPER.home[j]!) < 1e-9)).toBe(true);
+    expect(Number.isFinite(r.durationS) && r.durationS > 5).toBe(true);
+  });
+
+  const check = (steps: Step[]) =>
+    checkProgram(PAPER, { ...emptyProgram('t'), steps } as Program, { start: PAPER.home });
+
+  it('refuses the whole program at the first step the arm cannot do, saying which and why', () => {
+    const far = check([
+      { kind: 'move', pose: { x: 12, y: 10, phi: 90 } },
+      { kind: 'line', pose: { x: 40, y: 0, phi: 0 } },
+      { kind: 'home' },
+    ]);
+    expect(far.ok).toBe(false);
+    if (far.ok) return;
+    expect(far.step).toBe(2);
+    expect(far.message).toMatch(/^step 2 \(Line to \(40, 0, 0°\)\): .*reach/);
+    expect(far.steps).toHaveLength(1);
+
+    const fast = check([{ kind: 'move', pose: { x: 12, y: 10, phi: 90 }, duration: 0.1 }]);
+    expect(fast.ok).toBe(false);
+    if (!fast.ok)
+      expect(fast.message).toMatch(
+        /^step 1 \(Move to \(12, 10, 90°\)\): 0.1 s is too fast for θ\d.*shortest/,
+      );
+
+    const limits = check([{ kind: 'joints', q: [90, 30, 0] }]);
+    expect(limits.ok).toBe(false);
+    if (!limits.ok) expect(limits.message).toMatch(/^step 1 \(Joints to \(90°, 30°, 0°\)\): .*θ2/);
+
+    const empty = check([]);
+    expect(empty).toMatchObject({ ok: false, step: 0, message: expect.stringMatching(/no steps/) });
+  });
+
+  it('carries the pen through the steps: moves after pen down stream with the pen down', () => {
+    const r = check([
+      { kind: 'move', pose: { x: 12, y: 10, phi: 90 } },
+      { kind: 'pen', pen: 'down' },
+      { kind: 'line', pose: { x: 12, y: 14, phi: 90 } },
+      { kind: 'pen', pen: 'up' },
+      { kind: 'home' },
+    ]);
+    if (!r.ok) throw new Error(r.message);
+    const pens = r.steps.map((s) =>
+      s.job.action.type === 'stream'
+        ? [...new Set(s.job.action.plan.setpoints.map((p) => p.pen))].join()
+        : s.job.action.type,
+    );
+    expect(pens).toEqual(['up', 'pen', 'down', 'pen', 'up']);
+  });
+
+  it('every program it passes streams only finite joint angles within the joint limits (random moves)', () => {
+    const poseArb = fc.record({
+      x: fc.double({ min: -25, max: 25, noNaN: true }),
+      y: fc.double({ min: -5, max: 25, noNaN: true }),
+      phi: fc.double({ min: -180, max: 180, noNaN: true }),
+    });
+    const stepArb: fc.Arbitrary<Step> = fc.oneof(
+      poseArb.map((pose) => ({ kind: 'move' as const, pose })),
+      poseArb.map((pose) => ({ kind: 'line' as const, pose, duration: 4 })),
+      fc
+        .tuple(fc.double({ min: -10, max: 190, noNaN: true }), fc.double({ min: -130, max: 10, noNaN: true }))
+        .map(([a, b]) => ({ kind: 'joints' as const, q: [a, b, 30] as [number, number, number] })),
+      fc.constant({ kind: 'home' as const }),
+    );
+    fc.assert(
+      fc.property(fc.array(stepArb, { minLength: 1, maxLength: 4 }), (steps) => {
+        const r = check(steps);
+        if (!r.ok) {
+          expect(r.message).toMatch(/^step \d+ \(.+\): \S/);
+          return;
+        }
+        for (const s of r.steps) {
+          if (s.job.action.type !== 'stream') continue;
+          for (const sp of s.job.action.plan.setpoints)
+            sp.q.forEach((v, j) => {
+              expect(Number.isFinite(v)).toBe(true);
+              expect(v).toBeGreaterThanOrEqual(PAPER.limits[j]![0] - 1e-9);
+              expect(v).toBeLessThanOrEqual(PAPER.limits[j]![1] + 1e-9);
+            });
+        }
+      }),
+      { numRuns: 40, seed: 12 },
+    );
+  });
+
+  it('a write step places the text where it says and lifts the pen at the end', () => {
+    const r = check([{ kind: 'write', text: '7', x: 0, y: 17, height: 2 }]);
+    if (!r.ok) throw new Error(r.message);
+    const w = r.steps[0]!;
+    expect(w.endPen).toBe('up');
+    if (w.job.action.type !== 'stream') throw new Error('writing streams');
+    const sps = w.job.action.plan.setpoints;
+    expect(sps.some((p) => p.pen === 'down')).toBe(true);
+    expect(sps.at(-1)!.pen).toBe('up');
+    const down = sps.filter((p) => p.pen === 'down').map((p) => forward(PAPER, p.q));
+    for (const p of down) {
+      expect(Math.abs(p.x)).toBeLessThan(2);
+      expect(Math.abs(p.y - 17)).toBeLessThan(2);
+    }
+  });
+});
