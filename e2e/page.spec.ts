@@ -4,11 +4,23 @@
  * requests.
  */
 import { expect, test } from '@playwright/test';
-import { canvasStats, keepScreenshot, openApp, setPose, state, waitIdle } from './fixtures/app';
+import {
+  canvasStats,
+  freezeTime,
+  installClock,
+  keepScreenshot,
+  openApp,
+  runTime,
+  runUntilIdle,
+  setPose,
+  state,
+  waitIdle,
+} from './fixtures/app';
 
 test('the paper goal (12, 10, 90 deg): the arm moves there and the joint read-outs match IK', async ({
   page,
 }) => {
+  await installClock(page);
   const { problems } = await openApp(page);
   expect((await state(page)).link).toBe('idle');
   await expect(page.locator('#link-state')).toHaveText('idle');
@@ -19,26 +31,35 @@ test('the paper goal (12, 10, 90 deg): the arm moves there and the joint read-ou
   const ik = before.targetQDeg!;
   // The paper's elbow-up branch for a = (10.5, 9.8, 1): (77.5, -84.8, 97.3) deg (field notes).
   expect(ik.map((v) => +v.toFixed(1))).toEqual([77.5, -84.8, 97.3]);
+  // The move plays on frozen page time (fixtures/app.ts), so its trace does not depend on how
+  // busy the machine is: the simulated arm reports every 10 ms of page time.
+  await freezeTime(page);
   await page.locator('#pose-go').click();
-  await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
-  const s = await waitIdle(page);
+  await runTime(page, 16);
+  expect((await state(page)).playback.state).toBe('playing');
+  const s = await runUntilIdle(page);
+  await page.clock.resume();
   s.qDeg.forEach((v, j) => expect(Math.abs(v - ik[j]!)).toBeLessThan(0.05));
   for (let j = 0; j < 3; j++) {
     await expect(page.locator(`#joint-${j + 1}`)).toHaveValue(ik[j]!.toFixed(1));
   }
   await expect(page.locator('#pen-readout')).toHaveText('Pen: x = 12.00 cm, y = 10.00 cm, φ = 90.0°');
-  expect(s.trace.length).toBeGreaterThan(10);
+  expect(s.trace.length).toBeGreaterThan(50);
+  expect(Math.hypot(s.trace.at(-1)!.x - 12, s.trace.at(-1)!.y - 10)).toBeLessThan(0.01);
   expect(problems()).toEqual([]);
 });
 
 test('an unreachable pose says why next to the fields and nothing moves', async ({ page }) => {
+  await installClock(page);
   await openApp(page);
   await setPose(page, 30, 0, 0);
   await expect(page.locator('#pose-msg')).toHaveText(
     /Cannot go there: beyond reach: r = [\d.]+ cm > [\d.]+ cm/,
   );
+  // Nothing moves for 400 ms of page time (every timer and frame in it run, however busy).
+  await freezeTime(page);
   await page.locator('#pose-go').click();
-  await page.waitForTimeout(400);
+  await runTime(page, 400);
   let s = await state(page);
   expect(s.qDeg).toEqual([0, 0, 0]);
   expect(s.playback.state).toBe('idle');
@@ -47,9 +68,10 @@ test('an unreachable pose says why next to the fields and nothing moves', async 
   await setPose(page, 5, -5, -60);
   await expect(page.locator('#pose-msg')).toHaveText(/θ2 = -145.2° \(min -120°\)/);
   await page.locator('#pose-x').press('Enter');
-  await page.waitForTimeout(300);
+  await runTime(page, 300);
   s = await state(page);
   expect(s.qDeg).toEqual([0, 0, 0]);
+  await page.clock.resume();
   // A field that is not a number.
   await page.locator('#pose-y').fill('');
   await expect(page.locator('#pose-msg')).toHaveText('y is empty: enter a position in cm.');

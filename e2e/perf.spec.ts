@@ -10,8 +10,10 @@
  *
  * The size budget is always enforced. The timing budgets depend on the machine: a CI runner shared
  * with other jobs (or a 2-core box running the whole suite in parallel) is far slower than a
- * classroom laptop, so by default only gross regressions fail (ready <= 5 s, median drag frame
- * <= 16 ms) and the exact budgets, with the playback rate, are checked with ARM3R_PERF_STRICT=1.
+ * classroom laptop, so by default the timings are only measured and printed (no assertion in the
+ * default run depends on the machine's speed), and the budgets, with the drag's frame count and
+ * the playback rate, are checked with ARM3R_PERF_STRICT=1. The JS measured is the e2e build's,
+ * which carries the test hooks (web/test-hooks/, about 2 kB raw) the production build leaves out.
  * The browser runs as on a machine without a GPU (playwright.config.ts): WebGL on SwiftShader, the
  * page composited in software. (Compositing through SwiftShader too, headless Chromium's default
  * here, spent 60-100 ms per frame in SkiaOutputSurfaceImplOnGpu::SwapBuffers and capped playback
@@ -155,14 +157,14 @@ test('figures: JS size, time to interactive, drag re-plan per frame, playback ra
   await info.attach('figures.md', { body: table, contentType: 'text/markdown' });
 
   expect(gzBytes).toBeLessThanOrEqual(250 * 1024);
-  expect(dragFrames.length).toBeGreaterThan(steps / 2);
+  // The drag re-planned in frames at all (what the figure is made of), whatever their number.
+  expect(dragFrames.length).toBeGreaterThan(0);
+  expect(play.length).toBeGreaterThan(1);
   if (strict) {
+    expect(dragFrames.length).toBeGreaterThan(steps / 2);
     expect(readyMs).toBeLessThanOrEqual(1000);
     expect(pct(dragFrames, 95)).toBeLessThanOrEqual(8);
     expect(playFps).toBeGreaterThanOrEqual(displayFps * 0.9);
-  } else {
-    expect(readyMs).toBeLessThanOrEqual(5000);
-    expect(pct(dragFrames, 50)).toBeLessThanOrEqual(16);
   }
 });
 

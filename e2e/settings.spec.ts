@@ -167,7 +167,10 @@ test('saved settings come back after a reload; tampered ones are ignored with a 
   await openSettings(page);
   await page.locator('#settings-arm').selectOption('paper-pen-holder');
   await expect.poll(async () => (await state(page)).arm).toBe('Paper, 10 cm pen holder');
-  await page.waitForTimeout(500); // saving is debounced
+  // Saving is debounced: wait until it is written, however late the machine runs the timer.
+  await expect
+    .poll(() => page.evaluate(() => localStorage.getItem('arm3r.settings.v1') ?? ''))
+    .toContain('paper-pen-holder');
   await page.reload();
   await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
   expect((await state(page)).arm).toBe('Paper, 10 cm pen holder');

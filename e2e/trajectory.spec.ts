@@ -2,9 +2,21 @@
  * Trajectory planning in the page: every profile in joint space and as a Cartesian line plans with
  * the right plot series, plays to the target on the simulated arm, and a Cartesian line's traced
  * path is straight; LSPB's cruise-speed range; pause, resume, scrub and speed; via points.
+ * Moves play on the page's frozen clock (fixtures/app.ts, installClock), so what the simulated
+ * arm traces does not depend on how busy the machine is.
  */
 import { expect, test, type Page } from '@playwright/test';
-import { canvasStats, deviationFromChord, openApp, setPose, state, waitIdle } from './fixtures/app';
+import {
+  canvasStats,
+  deviationFromChord,
+  freezeTime,
+  installClock,
+  openApp,
+  runTime,
+  runUntilIdle,
+  setPose,
+  state,
+} from './fixtures/app';
 
 async function choose(page: Page, profile: string, space: string, duration = '1') {
   await page.getByRole('radio', { name: profile, exact: true }).check();
@@ -39,14 +51,20 @@ async function planAndCheckPlots(page: Page, profile: string) {
   return s;
 }
 
+/** Plays the plan on frozen page time until the arm is idle; the page's time runs on after. */
 async function playToEnd(page: Page) {
+  await freezeTime(page);
   await page.locator('#traj-play').click();
-  await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
-  return waitIdle(page);
+  await runTime(page, 16);
+  expect((await state(page)).playback.state).toBe('playing');
+  const done = await runUntilIdle(page);
+  await page.clock.resume();
+  return done;
 }
 
 for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
   test(`${profile}: joint space and a Cartesian line plan, plot and play to the target`, async ({ page }) => {
+    await installClock(page);
     const { problems } = await openApp(page);
     // Joint space, home -> (16, 10, 45 deg).
     await choose(page, profile, 'Joint');
@@ -69,8 +87,11 @@ for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
     expect(deviationFromChord(line.plan!.pen)).toBeLessThan(1e-6);
     done = await playToEnd(page);
     await expect(page.locator('#pen-readout')).toHaveText('Pen: x = 10.00 cm, y = 10.00 cm, φ = 45.0°');
-    // The followed trace: straight to within the servos' lag (the chord is y = 10).
-    expect(done.trace.length).toBeGreaterThan(20);
+    // The followed trace: from the start to the goal, straight to within the servos' lag (the
+    // chord is y = 10). On page time the simulated arm reports every 10 ms: a 1 s line leaves
+    // about 100 points, however slowly the machine ran them.
+    expect(done.trace.length).toBeGreaterThan(50);
+    expect(Math.hypot(done.trace[0]!.x - 16, done.trace[0]!.y - 10)).toBeLessThan(0.05);
     const last = done.trace[done.trace.length - 1]!;
     expect(Math.abs(last.x - 10)).toBeLessThan(0.005);
     expect(Math.max(...done.trace.map((p) => Math.abs(p.y - 10)))).toBeLessThan(0.15);
@@ -133,26 +154,32 @@ test('a Cartesian line takes its LSPB cruise speed in cm/s along the line, with 
 });
 
 test('pause, resume, scrub and playback speed', async ({ page }) => {
+  await installClock(page);
   await openApp(page);
   await choose(page, 'Quintic', 'Joint', '2');
   await setPose(page, 12, 10, 90);
   await page.locator('#traj-plan').click();
-  await page.locator('#traj-speed').selectOption('0.5'); // 4 s of real time
+  await page.locator('#traj-speed').selectOption('0.5'); // 4 s of page time
+  await freezeTime(page);
   await page.locator('#traj-play').click();
+  await runTime(page, 1000);
   await expect(page.locator('#traj-play')).toHaveText('Pause');
   await page.locator('#traj-play').click(); // Pause
   let s = await state(page);
   expect(s.playback.state).toBe('paused');
   expect(s.link).toBe('hold');
-  expect(s.playback.t).toBeLessThan(1.9);
+  // 1 s of page time at half speed is 0.5 s into the plan.
+  expect(s.playback.t).toBeCloseTo(0.5, 6);
   await expect(page.locator('#traj-play')).toHaveText('Resume');
-  await page.waitForTimeout(400);
+  await runTime(page, 400);
   const held = (await state(page)).qDeg;
-  await page.waitForTimeout(200);
+  await runTime(page, 600);
   (await state(page)).qDeg.forEach((v, j) => expect(Math.abs(v - held[j]!)).toBeLessThan(0.01));
+  expect((await state(page)).playback.t).toBeCloseTo(0.5, 6);
   await page.locator('#traj-play').click(); // Resume
   await expect(page.locator('#traj-play')).toHaveText('Pause');
-  s = await waitIdle(page);
+  s = await runUntilIdle(page);
+  await page.clock.resume();
   expect(s.playback.t).toBe(2);
   s.qDeg.forEach((v, j) => expect(Math.abs(v - s.plan!.toDeg![j]!)).toBeLessThan(0.05));
   // Scrub: shows the plan at that time (time read-out), moves nothing.
@@ -162,6 +189,7 @@ test('pause, resume, scrub and playback speed', async ({ page }) => {
 });
 
 test('via points: add, edit, reorder, remove, run', async ({ page }) => {
+  await installClock(page);
   await openApp(page);
   await page.locator('#panel-vias > summary').click();
   await choose(page, 'Quintic', 'Joint', '2');
@@ -183,9 +211,12 @@ test('via points: add, edit, reorder, remove, run', async ({ page }) => {
   expect((await state(page)).qDeg).toEqual([0, 0, 0]);
   await page.getByRole('button', { name: 'Remove via 1' }).click();
   await expect(rows).toHaveCount(2);
+  await freezeTime(page);
   await page.locator('#vias-run').click();
-  await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
-  const s = await waitIdle(page);
+  await runTime(page, 16);
+  expect((await state(page)).playback.state).toBe('playing');
+  const s = await runUntilIdle(page);
+  await page.clock.resume();
   expect(s.plan!.space).toBe('via');
   await expect(page.locator('#pen-readout')).toHaveText('Pen: x = 10.00 cm, y = 10.00 cm, φ = 45.0°');
   // The path went near the first via point (12, 11).

@@ -6,7 +6,7 @@
  * writes nothing; during an E-STOP, Write and Go say to clear it first.
  */
 import { expect, test } from '@playwright/test';
-import { keepScreenshot, openApp, state } from './fixtures/app';
+import { freezeTime, installClock, keepScreenshot, openApp, runTime, runUntil, state } from './fixtures/app';
 import { installMockSerial, mockLog, writtenLines } from './serial/mock-serial';
 
 declare global {
@@ -49,7 +49,7 @@ function distToPolyline(px: number, py: number, pts: number[][]): number {
 test('writes a number with the simulated arm: the ink trail is within 0.5 mm of the strokes', async ({
   page,
 }, testInfo) => {
-  test.setTimeout(90_000);
+  await installClock(page);
   const { problems } = await openApp(page);
   await page.locator('#writing-text').fill('42');
   // Replanned (after a short debounce): '4' and '2' are one stroke each.
@@ -58,26 +58,39 @@ test('writes a number with the simulated arm: the ink trail is within 0.5 mm of 
   await expect(page.locator('#writing-msg')).toHaveText('');
   const plan = await page.evaluate(() => window.__arm3rWriting!.plan());
   expect(plan).not.toBeNull();
+  // The writing runs on frozen page time (fixtures/app.ts): the simulated arm reports every 10 ms
+  // of it, so the measured ink, the hold and the time it takes are the same on a busy machine as
+  // on a quiet one.
+  await freezeTime(page);
   await page.locator('#writing-write').click();
+  await runTime(page, 500);
   await expect(page.locator('#writing-abort')).toBeEnabled();
   await expect(page.locator('#writing-left')).toHaveText(/s left/);
   const job = async () => (await state(page)).job;
   expect(await job()).toMatchObject({ kind: 'writing', label: 'Writing “42”', total: plan!.setpoints });
   // Pause holds the job and the arm (feed hold): the progress stops; Resume goes on.
   await page.locator('#writing-pause').click();
+  await runTime(page, 50);
   await expect(page.locator('#link-state')).toHaveText('hold');
   await expect(page.locator('#writing-pause')).toHaveText('Resume');
   expect((await job())!.phase).toBe('held');
-  await page.waitForTimeout(300);
+  await runTime(page, 300);
   const held = (await job())!.done;
-  await page.waitForTimeout(300);
+  await runTime(page, 300);
   expect((await job())!.done).toBe(held);
   await page.locator('#writing-pause').click();
+  await runTime(page, 50);
   await expect(page.locator('#link-state')).toHaveText('moving');
   expect((await job())!.phase).toBe('running');
-  await expect(page.locator('#writing-left')).toHaveText(/Written in [\d.]+ s \(planned [\d.]+ s\)\./, {
-    timeout: (plan!.durationS + 20) * 1000,
-  });
+  const written = /Written in [\d.]+ s \(planned [\d.]+ s\)\./;
+  await runUntil(
+    page,
+    async () => written.test((await page.locator('#writing-left').textContent()) ?? ''),
+    'the writing done',
+    (plan!.durationS + 5) * 1000,
+    500,
+  );
+  await page.clock.resume();
   expect(await job()).toMatchObject({ phase: 'done', done: plan!.setpoints, message: null });
   const { ink, measured, strokes } = await page.evaluate(() => ({
     ink: window.__arm3rWriting!.ink(),

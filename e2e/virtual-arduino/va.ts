@@ -87,6 +87,23 @@ export function outLines(out: string): string[] {
     .filter((l) => /^N\d+ /.test(l));
 }
 
+/** The board's simulated time (s since power-on), from the worker's latest telemetry (10 Hz). */
+export async function boardTimeS(page: Page): Promise<number> {
+  return (await va(page, 'telemetry'))?.board.timeS ?? 0;
+}
+
+/**
+ * Waits until `ms` of the board's time has passed: what the firmware does in that time (its
+ * watchdog, a servo settling) then has happened however slowly the machine simulates it (at load
+ * 4-5 on two cores the board ran at about 0.2x real time).
+ */
+export async function waitBoardMs(page: Page, ms: number): Promise<void> {
+  const t0 = await boardTimeS(page);
+  await expect
+    .poll(async () => (await boardTimeS(page)) - t0, { timeout: 60_000 + 10 * ms })
+    .toBeGreaterThanOrEqual(ms / 1000);
+}
+
 /** Opens the page and connects the Virtual Arduino from the connection menu. */
 export async function connectVirtual(page: Page): Promise<{ problems: () => string[]; ms: number }> {
   await recordWire(page);

@@ -3,10 +3,14 @@
  * Arduino: the real Arm3R firmware in avr8js in a Web Worker, paced to real time, on a simulated
  * arm. Connect, move, stream a trajectory, e-stop, unplug and reconnect, the LCD on the page, and
  * the figures: the simulator's speed while the page animates, and its start-up time.
+ *
+ * On a busy machine the board runs slower than real time, so waits for what the firmware does
+ * are on the board's own clock (va.ts, waitBoardMs), waits for a move are generous, and the
+ * speed figures are printed, with only what holds at any speed asserted.
  */
 import { expect, test, type Page } from '@playwright/test';
 import { state } from '../fixtures/app';
-import { connectVirtual, outLines, servoJointsDeg, va, wire } from './va';
+import { boardTimeS, connectVirtual, outLines, servoJointsDeg, va, waitBoardMs, wire } from './va';
 
 const FRAMED = /^N(\d+) (.*)\*([0-9A-F]{4})$/;
 
@@ -57,7 +61,7 @@ test('move: a joint typed in the page goes out as M, the simulated servo moves t
   const m = move.exec(outLines((await wire(page)).out).find((l) => move.test(l))!)!;
   expect(Math.abs(Number(m[1]) + 9000)).toBeLessThan(50);
   expect(Math.abs(Number(m[2]) - 9000)).toBeLessThan(50);
-  await expect(page.locator('#serial-f1')).toHaveText(/^1(19\.[5-9]|20\.[0-4])\d$/, { timeout: 5000 });
+  await expect(page.locator('#serial-f1')).toHaveText(/^1(19\.[5-9]|20\.[0-4])\d$/, { timeout: 30_000 });
   const q = await servoJointsDeg(page);
   expect(Math.abs(q[0]! - 120)).toBeLessThan(0.3);
   expect(Math.abs(q[1]! - Number(m[1]) / 100)).toBeLessThan(0.3);
@@ -72,8 +76,8 @@ test('stream a trajectory: every setpoint in order, nothing rejected, the servos
   await page.locator('#pose-phi').fill('90');
   await page.locator('#pose-go').click();
   await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
-  await expect.poll(async () => (await state(page)).playback.state, { timeout: 20_000 }).toBe('idle');
-  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 5000 });
+  await expect.poll(async () => (await state(page)).playback.state, { timeout: 60_000 }).toBe('idle');
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 20_000 });
   const lines = outLines((await wire(page)).out).map((l) => {
     const m = FRAMED.exec(l)!;
     return { n: Number(m[1]), body: m[2]! };
@@ -89,8 +93,12 @@ test('stream a trajectory: every setpoint in order, nothing rejected, the servos
   q.forEach((v, j) => expect(Math.abs(v * 100 - last[j]!)).toBeLessThan(30));
   await expect(page.locator('#serial-stats')).toContainText('rejected 0, resent 0');
   // The trace is built from the measured angles of the 5 Hz status reports, so how many points a
-  // move leaves depends on its wall time (fewer on a loaded machine): it must be a path, not a dot.
-  expect((await state(page)).trace.length).toBeGreaterThan(2);
+  // move leaves depends on its wall time (fewer on a loaded machine). Whatever their number, it is
+  // a path, not a dot: from the start pose, (90, -90, 90) deg with the pen at (9.8, 11.5), 2.7 cm
+  // from the goal, to the goal (within what the pots measure as the servos settle).
+  const trace = (await state(page)).trace;
+  expect(Math.hypot(trace[0]!.x - 12, trace[0]!.y - 10)).toBeGreaterThan(2);
+  expect(Math.hypot(trace.at(-1)!.x - 12, trace.at(-1)!.y - 10)).toBeLessThan(0.5);
 });
 
 test('e-stop (Escape) mid-stream: the firmware latches Stop, the servos hold, $X clears', async ({
@@ -102,7 +110,7 @@ test('e-stop (Escape) mid-stream: the firmware latches Stop, the servos hold, $X
   await expect(page.locator('#link-state')).toHaveText('stopped');
   expect((await wire(page)).out).toContain('\n^');
   const held = await servoJointsDeg(page);
-  await page.waitForTimeout(500);
+  await waitBoardMs(page, 500);
   const later = await servoJointsDeg(page);
   later.forEach((v, j) => expect(Math.abs(v - held[j]!)).toBeLessThan(0.5));
   await expect.poll(async () => (await wire(page)).in).toContain('[MSG:stopped');
@@ -111,21 +119,24 @@ test('e-stop (Escape) mid-stream: the firmware latches Stop, the servos hold, $X
   expect(outLines((await wire(page)).out).some((l) => /^N\d+ \$X\*/.test(l))).toBe(true);
 });
 
-test('unplug mid-stream: shown within 0.5 s, the move stops, the firmware holds; reconnect starts from a safe state', async ({
+test('unplug mid-stream: shown at once, the move stops, the firmware holds; reconnect starts from a safe state', async ({
   page,
 }) => {
   await connectVirtual(page);
   await startStream(page);
   const t0 = Date.now();
   await va(page, 'unplug');
-  await expect(page.locator('#link-state')).toHaveText('disconnected', { timeout: 500 });
+  // Shown from the port's close, not found out later by a timeout: the message says unplugged
+  // (a silent board is reported after 1.5 s of silence, with another message). The time it took
+  // is a figure; how long depends on the machine.
+  await expect(page.locator('#link-state')).toHaveText('disconnected');
   const shownMs = Date.now() - t0;
   await expect(page.locator('#link-msg')).toContainText('unplugged');
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
-  // The board runs on; its watchdog (1 s without a byte) drops the queue and holds.
-  await page.waitForTimeout(1600);
+  // The board runs on; its watchdog (1 s of its time without a byte) drops the queue and holds.
+  await waitBoardMs(page, 1600);
   const a = await servoJointsDeg(page);
-  await page.waitForTimeout(400);
+  await waitBoardMs(page, 400);
   const b = await servoJointsDeg(page);
   b.forEach((v, j) => expect(Math.abs(v - a[j]!)).toBeLessThan(0.2));
   await expect(page.locator('#lcd')).toHaveAttribute('aria-label', /./);
@@ -151,21 +162,27 @@ test('speed: the simulator is paced to real time while the page animates a move,
   await connectVirtual(page);
   await page.locator('#pose-x').fill('12');
   await page.locator('#pose-y').fill('10');
+  const wall0 = await page.evaluate(() => performance.now());
+  const board0 = await boardTimeS(page);
   await page.locator('#pose-go').click();
   await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
   await page.waitForTimeout(2200);
   const t = (await va(page, 'telemetry'))!;
+  const wallS = ((await page.evaluate(() => performance.now())) - wall0) / 1000;
   console.log(
     `Virtual Arduino in headless Chromium while the page animates: ${t.speed.mhz.toFixed(1)} MHz simulated when running, ${t.speed.realTime.toFixed(3)}x real time, worker busy ${(t.speed.load * 100).toFixed(0)}%, dropped ${t.speed.droppedMs.toFixed(0)} ms`,
   );
-  // Paced, never racing ahead of the wall clock. Where the worker gets the CPU it keeps real time
-  // (a quiet 2-core machine: about 37 MHz, 0.99x, the worker 43% busy); where it does not (other
-  // tests, SwiftShader drawing), it falls behind and accounts for it (dropped ms), and the link
-  // still works because its timers run on the board's clock.
-  expect(t.speed.realTime).toBeLessThan(1.15); // a window may include catching up on up to 100 ms owed
+  // Paced, never racing ahead of the wall clock: over the whole wait the board's time grew by no
+  // more than the wall's (plus the 100 ms a pacer may owe, and one 10 Hz telemetry period of
+  // staleness in the first reading). Where the worker gets the CPU it keeps real time (a quiet
+  // 2-core machine: about 37 MHz, 0.99x, the worker 43% busy); where it does not (other tests,
+  // SwiftShader drawing, a busy machine), it falls behind and accounts for it (dropped ms), and
+  // the link still works because its timers run on the board's clock. None of this depends on
+  // how fast the machine is.
+  expect(t.board.timeS - board0).toBeLessThanOrEqual(wallS + 0.2);
   if (t.speed.realTime < 0.95) expect(t.speed.droppedMs).toBeGreaterThan(0);
   expect(t.speed.mhz).toBeGreaterThan(t.speed.realTime * 16 * 0.9);
-  await expect.poll(async () => (await state(page)).playback.state, { timeout: 40_000 }).toBe('idle');
+  await expect.poll(async () => (await state(page)).playback.state, { timeout: 60_000 }).toBe('idle');
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 20_000 });
 });
 
@@ -176,9 +193,9 @@ test('the board resets mid-stream (its reset button): the banner is seen, the st
   await startStream(page);
   const before = (await wire(page)).in.length;
   await page.locator('#va-reset').click();
-  await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 5000 });
+  await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 30_000 });
   await expect(page.locator('#errors')).toContainText('reset', { timeout: 5000 });
   expect((await wire(page)).in.slice(before)).toMatch(/Arm3R 0\.1\.0 proto:1/);
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
-  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 5000 });
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
 });

@@ -4,8 +4,10 @@
  * Web Worker runs in the page (web/connection/virtual-arduino.worker.ts) and what the Node fault
  * tests drive on a simulated clock; no DOM, no timers of its own.
  *
- * - `open()` is the host opening the port: the DTR pulse resets the board (the first open after
- *   power-on finds it just booted and does not reset it again), then bytes flow both ways.
+ * - `open()` is the host opening the port: the DTR pulse resets the board, then bytes flow both
+ *   ways. The first open after power-on finds it just booted and does not reset it again; it gets
+ *   what the firmware sent since power-on (its banner), as the reset would have made it send it,
+ *   however late the open comes (a page too busy to answer the worker at once).
  * - `setSignals({ dataTerminalReady })` is Web Serial's setSignals: on the Mega, DTR reaches the
  *   reset pin through a 100 nF capacitor, so asserting it (false to true) resets the board, as
  *   the IDE and avrdude do to start the bootloader; RTS is not wired.
@@ -37,6 +39,9 @@ export interface BoardTelemetry {
   readonly open: boolean;
 }
 
+/** What the firmware may send before the first open that still reaches the host (its banner). */
+const BOOT_OUTPUT_MAX = 1024;
+
 export class VirtualBoard {
   readonly rig: ArmRig;
   private connected = false;
@@ -48,7 +53,7 @@ export class VirtualBoard {
   constructor(firmware: string | FlashImage | null, options: RigOptions = {}) {
     this.rig = new ArmRig(firmware, options);
     this.rig.vm.serial.onByte((b) => {
-      if (this.connected) this.out.push(b);
+      if (this.connected || (!this.opened && this.out.length < BOOT_OUTPUT_MAX)) this.out.push(b);
     });
   }
 
@@ -59,8 +64,10 @@ export class VirtualBoard {
   /** The host opens the port: DTR resets the board (except on the first open after power-on). */
   open(): void {
     this.rig.vm.serial.flushHost();
-    this.out = [];
-    if (this.opened) this.rig.vm.reset('external');
+    if (this.opened) {
+      this.out = [];
+      this.rig.vm.reset('external');
+    }
     this.opened = true;
     this.connected = true;
     this.dtr = true;
@@ -97,7 +104,7 @@ export class VirtualBoard {
 
   /** The bytes the firmware sent to the host since the last call (empty while closed). */
   takeOutput(): Uint8Array {
-    if (this.out.length === 0) return EMPTY;
+    if (!this.connected || this.out.length === 0) return EMPTY;
     const b = Uint8Array.from(this.out);
     this.out = [];
     return b;
