@@ -68,10 +68,17 @@ function saveEeprom(bytes: Uint8Array): void {
 
 /**
  * The board's clock as the page sees it: the simulated time the worker last reported, run on by
- * the wall clock at the simulation's measured speed (never backwards). The link's timers (banner
- * wait, status polls, stall detection, the streamer's deadlines) run on it, so on a machine too
- * busy to simulate in real time the host slows down with the board instead of timing out on it.
+ * the wall clock at the simulation's measured speed (never backwards), but never more than
+ * AHEAD_MAX_MS past the last report: the worker reports at least every 100 ms of wall time while
+ * it runs, so a longer silence means the board is not running either (a starved worker), and its
+ * time must not run on. The link's timers (banner wait, status polls, stall detection, the
+ * streamer's deadlines) run on it, so on a machine too busy to simulate in real time the host
+ * slows down with the board instead of timing out on it (at load 20 on two cores, before the cap,
+ * the first second at an assumed 1x made a board at 0.16x look silent for 3 s while it booted).
  */
+/** How far the board's clock may run on past the worker's last report (ms of board time). */
+const AHEAD_MAX_MS = 100;
+
 export class BoardClock implements SessionClock {
   private simMs = 0;
   private wallAt = performance.now();
@@ -97,7 +104,7 @@ export class BoardClock implements SessionClock {
   }
 
   now(): number {
-    const t = this.simMs + (performance.now() - this.wallAt) * this.rate;
+    const t = this.simMs + Math.min(AHEAD_MAX_MS, (performance.now() - this.wallAt) * this.rate);
     this.last = Math.max(this.last, t);
     return this.last;
   }
