@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { ArmModel, JointVector } from '../arm/model';
-import { manualClock, SimulatedArm } from './simulated';
+import { manualClock } from '../../test-support/clock';
+import { SimulatedArm } from './simulated';
 import type { MotionPlan } from './types';
 
 const d = (x: number) => (x * Math.PI) / 180;

@@ -12,10 +12,11 @@
  * than 1e-6 rad out) or not finite is refused with a message naming the joint and the range; within
  * 1e-6 rad it is clamped.
  *
- * Time comes from an injectable SimClock (milliseconds), so tests run the simulation instantly
- * with `manualClock()`.
+ * Time comes from an injectable Clock (src/clock.ts, milliseconds), so tests run the simulation
+ * instantly on simulated time (test-support/clock.ts, `manualClock()`).
  */
 import type { ArmModel, JointVector } from '../arm/model';
+import { every, realClock, type Clock } from '../clock';
 import type {
   Connection,
   FirmwareInfo,
@@ -26,56 +27,9 @@ import type {
   RunResult,
 } from './types';
 
-/** Where the simulation gets its time and its tick from (milliseconds). */
-export interface SimClock {
-  now(): number;
-  setInterval(fn: () => void, ms: number): unknown;
-  clearInterval(handle: unknown): void;
-}
-
-export const realClock: SimClock = {
-  now: () => performance.now(),
-  setInterval: (fn, ms) => setInterval(fn, ms),
-  clearInterval: (h) => clearInterval(h as ReturnType<typeof setInterval>),
-};
-
-/** A clock for tests: time moves only when advance() is called, running due ticks in order. */
-export interface ManualClock extends SimClock {
-  advance(ms: number): void;
-}
-
-export function manualClock(startMs = 0): ManualClock {
-  let now = startMs;
-  let nextId = 1;
-  const timers = new Map<number, { fn: () => void; ms: number; due: number }>();
-  return {
-    now: () => now,
-    setInterval(fn, ms) {
-      const id = nextId++;
-      timers.set(id, { fn, ms, due: now + ms });
-      return id;
-    },
-    clearInterval(h) {
-      timers.delete(h as number);
-    },
-    advance(ms) {
-      const end = now + ms;
-      for (;;) {
-        let first: { fn: () => void; ms: number; due: number } | null = null;
-        for (const t of timers.values()) if (t.due <= end && (!first || t.due < first.due)) first = t;
-        if (!first) break;
-        now = first.due;
-        first.due += first.ms;
-        first.fn();
-      }
-      now = end;
-    },
-  };
-}
-
 export interface SimulatedArmOptions {
   arm: ArmModel;
-  clock?: SimClock;
+  clock?: Clock;
   /** Simulation step in ms (default 10). */
   tickMs?: number;
   /** Servo lag time constant in s (default 0.04). */
@@ -114,7 +68,7 @@ export class SimulatedArm implements Connection {
   readonly label = 'Simulated arm';
 
   private arm: ArmModel;
-  private readonly clock: SimClock;
+  private readonly clock: Clock;
   private readonly tickMs: number;
   private readonly lagS: number;
   private state: LinkStatus['state'] = 'disconnected';
@@ -124,7 +78,7 @@ export class SimulatedArm implements Connection {
   private pen: PenState = 'up';
   private message: string | null = null;
   private run_: ActiveRun | null = null;
-  private timer: unknown = null;
+  private stopTicks: (() => void) | null = null;
   private lastTick = 0;
   private readonly listeners = new Set<(s: LinkStatus) => void>();
   private snapshot: LinkStatus | null = null;
@@ -299,15 +253,14 @@ export class SimulatedArm implements Connection {
   }
 
   private startTimer(): void {
-    if (this.timer !== null) return;
+    if (this.stopTicks !== null) return;
     this.lastTick = this.clock.now();
-    this.timer = this.clock.setInterval(() => this.tick(), this.tickMs);
+    this.stopTicks = every(this.clock, this.tickMs, () => this.tick());
   }
 
   private stopTimer(): void {
-    if (this.timer === null) return;
-    this.clock.clearInterval(this.timer);
-    this.timer = null;
+    this.stopTicks?.();
+    this.stopTicks = null;
   }
 
   private applySetpoint(r: ActiveRun): void {

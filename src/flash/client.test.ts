@@ -4,7 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { TransportEvents, type ByteTransport } from '../link/transport';
-import { simClock } from '../../test-support/virtual-arduino/sim-clock';
+import { drivenClock } from '../../test-support/clock';
 import { ClientError, Stk500Client } from './client';
 import { encodeFrame, FrameDecoder } from './frame';
 import * as cmd from './commands';
@@ -12,7 +12,7 @@ import * as cmd from './commands';
 /** A board that answers each message with `answer(seq, body)` (null: silence) after `delayMs`. */
 function scripted(answer: (seq: number, body: Uint8Array, n: number) => Uint8Array | null, delayMs = 2) {
   let t = 0;
-  const { clock, fireDue } = simClock(() => t);
+  const clock = drivenClock(() => t);
   const events = new TransportEvents();
   const decoder = new FrameDecoder();
   const sent: number[] = [];
@@ -37,7 +37,7 @@ function scripted(answer: (seq: number, body: Uint8Array, n: number) => Uint8Arr
     q.catch(() => undefined);
     for (let i = 0; i < 1_000_000 && !done; i++) {
       t += 0.1;
-      fireDue();
+      clock.fireDue();
       for (let k = 0; k < 4; k++) await Promise.resolve();
     }
     return q;

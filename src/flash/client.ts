@@ -15,7 +15,7 @@
  * Timers run on the given clock, so tests drive it on the simulated board's time. The transport
  * closing (unplugged) or the signal aborting ends the wait at once with a ClientError.
  */
-import type { SessionClock } from '../link/session';
+import type { Clock } from '../clock';
 import type { ByteTransport } from '../link/transport';
 import { answerSize } from './commands';
 import { encodeFrame, FRAME_OVERHEAD, FrameDecoder } from './frame';
@@ -38,7 +38,7 @@ export type Outcome =
   | { readonly kind: 'timeout' };
 
 export interface ClientOptions {
-  readonly clock: SessionClock;
+  readonly clock: Clock;
   /** The line's rate (default 115200, the Mega bootloader's). */
   readonly baud?: number;
   /** Allowance for latency on top of wire and work time, per exchange (default 50 ms). */
@@ -77,7 +77,7 @@ interface Waiting {
 
 export class Stk500Client {
   readonly stats: ClientStats = { sent: 0, resends: 0, damaged: 0, timeouts: 0, strays: 0 };
-  private readonly clock: SessionClock;
+  private readonly clock: Clock;
   private readonly msPerByte: number;
   private readonly slackMs: number;
   private readonly decoder = new FrameDecoder();

@@ -24,8 +24,7 @@
  * its 5 s) is met by resetting the board and starting again from step 1, at most `resets`
  * times. Everything is bounded: attempts per command, per page, resets, rounds.
  */
-import type { SessionClock } from '../link/session';
-import { defaultClock } from '../link/session';
+import { realClock, type Clock } from '../clock';
 import type { ByteTransport } from '../link/transport';
 import { ClientError, Stk500Client, type Outcome } from './client';
 import * as cmd from './commands';
@@ -54,7 +53,7 @@ export interface FlashOptions {
    */
   readonly reset?: () => Promise<void>;
   /** Timers (default: the wall clock); tests pass the simulated board's. */
-  readonly clock?: SessionClock;
+  readonly clock?: Clock;
   readonly baud?: number;
   /** Latency allowance per exchange (default 50 ms). */
   readonly slackMs?: number;
@@ -157,7 +156,7 @@ type Step = 'start' | 'write' | 'verify' | 'leave';
 
 class FlashRun {
   private readonly client: Stk500Client;
-  private readonly clock: SessionClock;
+  private readonly clock: Clock;
   private readonly pages: number;
   private readonly image: Uint8Array;
   private step: Step = 'start';
@@ -176,7 +175,7 @@ class FlashRun {
     private readonly chip: ChipGeometry,
     private readonly opts: FlashOptions,
   ) {
-    this.clock = opts.clock ?? defaultClock;
+    this.clock = opts.clock ?? realClock;
     this.client = new Stk500Client(transport, {
       clock: this.clock,
       ...(opts.baud !== undefined ? { baud: opts.baud } : {}),

@@ -4,7 +4,8 @@ import { fakeLink, type FakeLink } from '../../test-support/link/fake-link';
 import { connection, D, opened, sweep, timerClock } from '../../test-support/link/fake-connection';
 import { createFakeFirmware } from '../../test-support/link/fake-firmware';
 import { SerialLinkConnection } from './connection';
-import { LinkError, ProtocolSession, type SessionClock } from './session';
+import { LinkError, ProtocolSession } from './session';
+import { manualClock } from '../../test-support/clock';
 import { streamPlan } from './streamer';
 import { TransportEvents, asciiBytes } from './transport';
 import { LineSplitter } from './lines';
@@ -751,21 +752,10 @@ describe('a board that stops answering (the port stays open)', () => {
   it('the silence watch does not blame the board for time this page itself was stalled (a check far later than asked)', async () => {
     // A run on a real session whose transport acknowledges every line at once, on a hand-driven
     // clock; no status report ever comes (and no polling), so the run sits in its drain wait.
-    let t = 0;
-    const timers = new Map<number, { at: number; fn: () => void }>();
-    let id = 0;
-    const manual: SessionClock = {
-      now: () => t,
-      setTimeout: (fn, ms) => (timers.set(++id, { at: t + ms, fn }), id),
-      clearTimeout: (h) => void timers.delete(h as number),
-    };
-    /** Moves the clock to `to`, firing due timers: in steps of 1 ms, or in one jump (a stall). */
-    const advance = (to: number, jump = false) => {
-      while (t < to) {
-        t = jump ? to : t + 1;
-        for (const [k, x] of [...timers]) if (x.at <= t && timers.delete(k)) x.fn();
-      }
-    };
+    const manual = manualClock();
+    /** Moves the clock to `to`, firing due timers at their times, or in one jump (a stall). */
+    const advance = (to: number, jump = false) =>
+      jump ? manual.jump(to - manual.now()) : manual.advanceTo(to);
     const events = new TransportEvents();
     const line = (b: string) => asciiBytes(`${b}*${hex4(crc16(b))}\n`);
     const abandoned: string[] = [];
@@ -788,7 +778,7 @@ describe('a board that stops answering (the port stays open)', () => {
     await started;
     const probes: number[] = [];
     const probe = session.probe.bind(session);
-    session.probe = () => (probes.push(t), probe());
+    session.probe = () => (probes.push(manual.now()), probe());
     const stop = new AbortController();
     let result: string | null | undefined;
     void streamPlan(
@@ -798,7 +788,7 @@ describe('a board that stops answering (the port stays open)', () => {
         queueSize: 32,
         onStatus: () => () => undefined,
         stop: stop.signal,
-        now: () => t,
+        now: () => manual.now(),
       },
       sweep(5),
     ).then((r) => (result = r.reason));

@@ -12,7 +12,7 @@ import { expectedUs, DEFAULT_CAL } from '../../test-support/virtual-arduino/firm
 import type { MotionPlan } from '../connection/types';
 import { SerialLinkConnection } from './connection';
 import { TransportEvents, type ByteTransport } from './transport';
-import { simClock } from '../../test-support/virtual-arduino/sim-clock';
+import { drivenClock } from '../../test-support/clock';
 
 const D = Math.PI / 180;
 let hex = '';
@@ -24,7 +24,7 @@ function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
   const rig = new ArmRig(hex, { startDeg: [0, 0, 0, 0] });
   const vm = rig.vm;
   const now = () => vm.timeS * 1000;
-  const { clock, fireDue } = simClock(now);
+  const clock = drivenClock(now);
   const events = new TransportEvents();
   let inbox: number[] = [];
   vm.serial.onByte((b) => inbox.push(b));
@@ -50,7 +50,7 @@ function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
         inbox = [];
         events.emitData(b);
       }
-      fireDue();
+      clock.fireDue();
       await new Promise((r) => setImmediate(r));
     }
   };

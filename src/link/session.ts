@@ -50,12 +50,7 @@ import {
   type Reply,
   type StatusReport,
 } from '../protocol';
-
-export interface SessionClock {
-  now(): number;
-  setTimeout(fn: () => void, ms: number): unknown;
-  clearTimeout(handle: unknown): void;
-}
+import { realClock, type Clock } from '../clock';
 
 /**
  * What a Mega 2560 does after a reset before the Arm3R firmware speaks, measured on the real
@@ -76,14 +71,9 @@ export const BOOT_WAIT_MS = 835;
  */
 export const BANNER_TIMEOUT_MS = 3000;
 
-export const defaultClock: SessionClock = {
-  now: () => (typeof performance !== 'undefined' ? performance.now() : Date.now()),
-  setTimeout: (fn, ms) => setTimeout(fn, ms),
-  clearTimeout: (h) => clearTimeout(h as ReturnType<typeof setTimeout>),
-};
-
 export interface SessionOptions {
-  readonly clock?: SessionClock;
+  /** Where the session's timers run (default the wall clock). */
+  readonly clock?: Clock;
   /** Wait for the boot banner this long before asking with `$I` (default BANNER_TIMEOUT_MS, 3000 ms). */
   readonly bannerTimeoutMs?: number;
   /** Then wait this long for the `$I` answer (default 1000 ms). */
@@ -189,7 +179,7 @@ type Phase = 'new' | 'banner' | 'ready' | 'closed';
 export class ProtocolSession {
   readonly stats: SessionStats = { linesSent: 0, rejected: 0, resent: 0, corrupt: 0 };
   /** The session's time source (its timers, `lastByteAt`); the streamer's silence watch uses it. */
-  readonly clock: SessionClock;
+  readonly clock: Clock;
   private readonly opts: Required<Omit<SessionOptions, 'clock'>>;
   private readonly splitter: LineSplitter;
   private phase: Phase = 'new';
@@ -228,7 +218,7 @@ export class ProtocolSession {
     private readonly events: SessionEvents = {},
     options: SessionOptions = {},
   ) {
-    this.clock = options.clock ?? defaultClock;
+    this.clock = options.clock ?? realClock;
     this.opts = {
       bannerTimeoutMs: options.bannerTimeoutMs ?? BANNER_TIMEOUT_MS,
       probeTimeoutMs: options.probeTimeoutMs ?? 1000,

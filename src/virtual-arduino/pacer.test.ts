@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { manualClock } from '../../test-support/clock';
 import { RealTimePacer, runRealTime, simulatedSpeed } from './pacer';
 
 describe('RealTimePacer', () => {
@@ -33,25 +34,13 @@ describe('RealTimePacer', () => {
 
 describe('runRealTime', () => {
   it('runs the cycles the wall clock owes, slice by slice, until stopped', () => {
-    let t = 0;
-    const queue: (() => void)[] = [];
+    const clock = manualClock();
     const runs: number[] = [];
-    const stop = runRealTime(
-      { runCycles: (c) => runs.push(c) },
-      {
-        now: () => t,
-        schedule: (fn) => {
-          queue.push(fn);
-          return () => queue.splice(queue.indexOf(fn), 1);
-        },
-      },
-    );
-    for (let i = 0; i < 3; i++) {
-      t += 10;
-      queue.shift()!();
-    }
+    const stop = runRealTime({ runCycles: (c) => runs.push(c) }, { clock });
+    clock.advance(30);
     expect(runs).toEqual([160_000, 160_000, 160_000]);
     stop();
-    expect(queue).toEqual([]);
+    clock.advance(100);
+    expect(runs).toHaveLength(3);
   });
 });

@@ -7,6 +7,8 @@
  * is dropped rather than run in a burst, and counted in `droppedMs`, so the board never races to
  * catch up (servo pulses and serial timing stay as a real board's, only late).
  */
+import { every, realClock, type Clock } from '../clock';
+
 export class RealTimePacer {
   private last: number | null = null;
   private owed = 0;
@@ -62,10 +64,8 @@ export interface CycleRunner {
 }
 
 export interface RealTimeLoopOptions {
-  /** Wall clock in milliseconds (default performance.now). */
-  readonly now?: () => number;
-  /** Schedules the next slice (default setTimeout); returns a cancel function. */
-  readonly schedule?: (fn: () => void, ms: number) => () => void;
+  /** The wall clock the board keeps up with, and where the slices are scheduled (default real). */
+  readonly clock?: Clock;
   /** Time between slices, ms (default 10). */
   readonly sliceMs?: number;
   readonly pacer?: RealTimePacer;
@@ -78,29 +78,15 @@ export interface RealTimeLoopOptions {
  * VirtualMega. Returns a function that stops it.
  */
 export function runRealTime(board: CycleRunner, options: RealTimeLoopOptions = {}): () => void {
-  const now = options.now ?? (() => performance.now());
-  const schedule =
-    options.schedule ??
-    ((fn: () => void, ms: number) => {
-      const id = setTimeout(fn, ms);
-      return () => clearTimeout(id);
-    });
+  const clock = options.clock ?? realClock;
+  const now = () => clock.now();
   const sliceMs = options.sliceMs ?? 10;
   const pacer = options.pacer ?? new RealTimePacer();
-  let stopped = false;
-  let cancel: () => void = () => {};
-  const slice = () => {
-    if (stopped) return;
+  pacer.resume(now());
+  return every(clock, sliceMs, () => {
     const t0 = now();
     const cycles = pacer.due(t0);
     if (cycles > 0) board.runCycles(cycles);
     options.onSlice?.(cycles, now() - t0);
-    if (!stopped) cancel = schedule(slice, sliceMs);
-  };
-  pacer.resume(now());
-  cancel = schedule(slice, sliceMs);
-  return () => {
-    stopped = true;
-    cancel();
-  };
+  });
 }

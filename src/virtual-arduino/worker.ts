@@ -12,6 +12,7 @@
  */
 import { VirtualBoard, type BoardTelemetry } from './board';
 import { RealTimePacer, runRealTime } from './pacer';
+import { realClock, type Clock } from '../clock';
 
 export type ToBoard =
   | { readonly type: 'boot'; readonly hex: string; readonly eeprom?: Uint8Array }
@@ -45,13 +46,15 @@ export interface BoardScope {
 }
 
 export interface ServeOptions {
-  readonly now?: () => number;
+  /** The wall clock the board is paced to (default the real one). */
+  readonly clock?: Clock;
   readonly sliceMs?: number;
   readonly telemetryMs?: number;
 }
 
 export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void {
-  const now = options.now ?? (() => performance.now());
+  const clock = options.clock ?? realClock;
+  const now = () => clock.now();
   const telemetryMs = options.telemetryMs ?? 100;
   let board: VirtualBoard | null = null;
   let stop: (() => void) | null = null;
@@ -117,7 +120,7 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
                 }
               },
             },
-            { now, pacer, sliceMs: options.sliceMs ?? 10, onSlice: afterSlice },
+            { clock, pacer, sliceMs: options.sliceMs ?? 10, onSlice: afterSlice },
           );
           return;
         }

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { PAPER, deg } from '../arm';
 import { forward } from '../kinematics';
-import { SimulatedArm, manualClock } from '../connection/simulated';
+import { manualClock } from '../../test-support/clock';
+import { SimulatedArm } from '../connection/simulated';
 import type { JointVector } from '../arm/model';
 import { distToPolyline, type Stroke } from './geometry';
 import { HERSHEY_SIMPLEX } from './font';

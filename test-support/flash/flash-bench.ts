@@ -13,11 +13,11 @@
  *   (the host opening the port: DTR resets the board).
  */
 import { readFileSync } from 'node:fs';
-import type { SessionClock } from '../../src/link/session';
+import type { Clock } from '../../src/clock';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import { VirtualBoard } from '../../src/virtual-arduino/board';
 import type { FlashImage } from '../../src/virtual-arduino/hex';
-import { simClock } from '../virtual-arduino/sim-clock';
+import { drivenClock } from '../clock';
 
 /** Where Debian's arduino-core-avr installs the Mega 2560's bootloader (GPL-2.0; scripts/setup.sh installs it). */
 export const BOOTLOADER_HEX =
@@ -45,7 +45,7 @@ export interface BenchOptions {
 
 export interface FlashBench {
   readonly board: VirtualBoard;
-  readonly clock: SessionClock;
+  readonly clock: Clock;
   /** The host's current transport (a new one after replug()). */
   transport(): ByteTransport;
   /** Simulated ms since power-on. */
@@ -68,7 +68,7 @@ export function flashBench(options: BenchOptions = {}): FlashBench {
   });
   const vm = board.rig.vm;
   const now = () => vm.timeS * 1000;
-  const { clock, fireDue } = simClock(now);
+  const clock = drivenClock(now);
   const stepMs = options.stepMs ?? 0.1;
   const latency = options.latencyMs ?? 0;
   /** Bytes on their way through the USB link, either direction, with when they arrive. */
@@ -116,7 +116,7 @@ export function flashBench(options: BenchOptions = {}): FlashBench {
       deliver();
       vm.runMs(stepMs);
       deliver();
-      fireDue();
+      clock.fireDue();
       await new Promise((r) => setImmediate(r));
     }
   };

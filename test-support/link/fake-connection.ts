@@ -2,6 +2,7 @@
  * A SerialLinkConnection on the fake firmware (fake-link.ts) under vitest's fake timers, and a
  * plan to stream, for the Node tests of src/link.
  */
+import type { Clock } from '../../src/clock';
 import { vi } from 'vitest';
 import type { MotionPlan } from '../../src/connection/types';
 import { SerialLinkConnection, type SerialLinkOptions } from '../../src/link/connection';
@@ -9,7 +10,7 @@ import type { SessionOptions } from '../../src/link/session';
 import { fakeLink, type FakeLink, type FakeLinkOptions } from './fake-link';
 
 /** The session's clock on the (faked) global timers. */
-export const timerClock = {
+export const timerClock: Clock = {
   now: () => Date.now(),
   setTimeout: (f: () => void, ms: number) => setTimeout(f, ms),
   clearTimeout: (h: unknown) => clearTimeout(h as never),

@@ -7,7 +7,7 @@
  * servo pulses are recorded, so a test can check what the arm really did.
  */
 import { SerialLinkConnection } from '../../src/link/connection';
-import { simClock } from './sim-clock';
+import { drivenClock } from '../clock';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import { VirtualBoard } from '../../src/virtual-arduino/board';
 import { faultyTransport, type FaultSettings, type FaultyTransport } from './fault-transport';
@@ -52,7 +52,7 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
   const board = new VirtualBoard(hex, { history: true });
   const vm = board.rig.vm;
   const now = () => vm.timeS * 1000;
-  const { clock, fireDue } = simClock(now);
+  const clock = drivenClock(now);
   const faults: FaultSettings = { rate: 0 };
   let events: TransportEvents | null = null;
   let current: FaultyTransport | null = null;
@@ -96,7 +96,7 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
       vm.runMs(1);
       const out = board.takeOutput();
       if (out.length && events && !events.isClosed && !muted) events.emitData(out);
-      fireDue();
+      clock.fireDue();
       await new Promise((r) => setImmediate(r));
     }
   };

@@ -16,7 +16,7 @@
 import type { ArmModel } from '../../src/arm';
 import { SerialLinkConnection } from '../../src/link/connection';
 import type { ConnectionEntry } from '../state/connections';
-import type { SessionClock } from '../../src/link/session';
+import { BoardClock } from '../../src/virtual-arduino/board-clock';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import type { BoardTelemetry } from '../../src/virtual-arduino/board';
 import type { FromBoard, SpeedFigures, ToBoard } from '../../src/virtual-arduino/worker';
@@ -63,72 +63,6 @@ function saveEeprom(bytes: Uint8Array): void {
     localStorage.setItem(EEPROM_KEY, btoa(s));
   } catch {
     // storage full or disabled: calibration lasts until the page closes
-  }
-}
-
-/**
- * The board's clock as the page sees it: the simulated time the worker last reported, run on by
- * the wall clock at the simulation's measured speed (never backwards), but never more than
- * AHEAD_MAX_MS past the last report: the worker reports at least every 100 ms of wall time while
- * it runs, so a longer silence means the board is not running either (a starved worker), and its
- * time must not run on. The link's timers (banner wait, status polls, stall detection, the
- * streamer's deadlines) run on it, so on a machine too busy to simulate in real time the host
- * slows down with the board instead of timing out on it (at load 20 on two cores, before the cap,
- * the first second at an assumed 1x made a board at 0.16x look silent for 3 s while it booted).
- */
-/** How far the board's clock may run on past the worker's last report (ms of board time). */
-const AHEAD_MAX_MS = 100;
-
-export class BoardClock implements SessionClock {
-  private simMs = 0;
-  private wallAt = performance.now();
-  private rate = 1;
-  private last = 0;
-  private readonly timers = new Map<number, { at: number; fn: () => void }>();
-  private nextId = 1;
-  private ticker: ReturnType<typeof setInterval> | null = null;
-
-  /** A new board powered up: its time starts at 0 now. */
-  restart(): void {
-    this.simMs = 0;
-    this.last = 0;
-    this.rate = 1;
-    this.wallAt = performance.now();
-  }
-
-  sync(simMs: number, realTime?: number): void {
-    this.simMs = simMs;
-    this.wallAt = performance.now();
-    if (realTime !== undefined && realTime > 0.01) this.rate = Math.min(1, realTime);
-    this.fire();
-  }
-
-  now(): number {
-    const t = this.simMs + Math.min(AHEAD_MAX_MS, (performance.now() - this.wallAt) * this.rate);
-    this.last = Math.max(this.last, t);
-    return this.last;
-  }
-
-  setTimeout(fn: () => void, ms: number): unknown {
-    const id = this.nextId++;
-    this.timers.set(id, { at: this.now() + ms, fn });
-    this.ticker ??= setInterval(() => this.fire(), 10);
-    return id;
-  }
-
-  clearTimeout(handle: unknown): void {
-    this.timers.delete(handle as number);
-  }
-
-  private fire(): void {
-    const now = this.now();
-    for (const [id, t] of [...this.timers]) {
-      if (t.at <= now && this.timers.delete(id)) t.fn();
-    }
-    if (this.timers.size === 0 && this.ticker !== null) {
-      clearInterval(this.ticker);
-      this.ticker = null;
-    }
   }
 }
 
