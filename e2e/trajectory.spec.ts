@@ -16,6 +16,7 @@ import {
   runUntilIdle,
   setPose,
   state,
+  waitIdle,
 } from './fixtures/app';
 
 async function choose(page: Page, profile: string, space: string, duration = '1') {
@@ -165,6 +166,7 @@ test('pause, resume, scrub and playback speed', async ({ page }) => {
   await runTime(page, 1000);
   await expect(page.locator('#traj-play')).toHaveText('Pause');
   await page.locator('#traj-play').click(); // Pause
+  await runTime(page, 50); // the link's hold is applied at the next frame
   let s = await state(page);
   expect(s.playback.state).toBe('paused');
   expect(s.link).toBe('hold');

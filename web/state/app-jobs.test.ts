@@ -5,7 +5,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { PAPER } from '../../src/arm';
-import { manualClock, SimulatedArm, type ManualClock } from '../../src/connection/simulated';
+import { SimulatedArm } from '../../src/connection/simulated';
+import { manualClock, type ManualClock } from '../../test-support/clock';
 import { distToPolyline } from '../../src/writing';
 import { buildWriting, writingJob } from '../../src/writing/job';
 import { App } from './app';
