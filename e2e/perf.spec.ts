@@ -195,15 +195,43 @@ test('figures: long tasks on the main thread while planning and writing', async 
         ),
       t0,
     );
+  /** The frame loop's work per frame (ms) since t (its median and 95th percentile). */
+  const framesSince = async (t: number) => {
+    const ms = (await page.evaluate(() => window.__arm3r!.frames()))
+      .filter((f) => f.at >= t)
+      .map((f) => f.ms);
+    return `${ms.length} frames, median ${pct(ms, 50).toFixed(1)} ms, p95 ${pct(ms, 95).toFixed(1)} ms`;
+  };
   const summary = (xs: { ms: number }[]) =>
     xs.length ? `${xs.length}, longest ${Math.max(...xs.map((x) => x.ms)).toFixed(0)} ms` : 'none';
   const planned = () =>
     expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/, { timeout: 120_000 });
 
-  // Typing a text, key by key (each key plans again after a short pause).
+  const hook = '__arm3rWriting' as const;
+  type WritingHook = { strokes(): unknown[]; planning(): boolean; plan(): { setpoints: number } | null };
+  const writingState = () =>
+    page.evaluate((k) => {
+      const w = (window as unknown as Record<string, WritingHook>)[k]!;
+      return { strokes: w.strokes().length, planning: w.planning(), setpoints: w.plan()?.setpoints ?? 0 };
+    }, hook);
+
+  // Baseline: the page idle for 3 s (the frame loop runs, nothing changes).
   let t0 = await now();
+  await page.evaluate(() => new Promise((r) => setTimeout(r, 3000)));
+  const idle = await tasksSince(t0);
+
+  // Baseline: a 2 s move played (the views, plots and link busy as while writing).
+  t0 = await now();
+  await page.locator('#traj-play').click();
+  await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
+  await waitIdle(page);
+  const moving = await tasksSince(t0);
+  const movingFrames = await framesSince(t0);
+
+  // Typing a text, key by key (each key plans again after a short pause).
+  t0 = await now();
   await page.locator('#writing-text').fill('');
-  await page.locator('#writing-text').pressSequentially('HELLO 0123456789', { delay: 40 });
+  await page.locator('#writing-text').pressSequentially('HELLO 42', { delay: 40 });
   await planned();
   const typing = await tasksSince(t0);
 
@@ -217,20 +245,28 @@ test('figures: long tasks on the main thread while planning and writing', async 
     lines.push(`<polyline points="${pts.join(' ')}"/>`);
   }
   const svg = `<svg xmlns="http://www.w3.org/2000/svg">${lines.join('')}</svg>`;
+  const typedSetpoints = (await writingState()).setpoints;
   t0 = await now();
   const started = Date.now();
   await page
     .locator('#writing-import')
     .setInputFiles({ name: 'big.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(svg) });
+  // Polled without reading the strokes (copying 9000 points each time would load the page).
+  await expect
+    .poll(
+      () =>
+        page.evaluate((k) => {
+          const w = (window as unknown as Record<string, WritingHook>)[k]!;
+          return !w.planning() && (w.plan()?.setpoints ?? 0) !== 0;
+        }, hook),
+      { timeout: 180_000 },
+    )
+    .toBe(true);
+  await expect.poll(async () => (await writingState()).setpoints !== typedSetpoints).toBe(true);
   await planned();
   const planS = (Date.now() - started) / 1000;
   const importing = await tasksSince(t0);
-  const setpoints = await page.evaluate(
-    () =>
-      (
-        window as unknown as { __arm3rWriting: { plan(): { setpoints: number } | null } }
-      ).__arm3rWriting.plan()!.setpoints,
-  );
+  const { setpoints, strokes } = await writingState();
 
   // Writing it for a while (progress, ink drawn over the top view and in the preview), then abort.
   t0 = await now();
@@ -240,16 +276,19 @@ test('figures: long tasks on the main thread while planning and writing', async 
   await page.locator('#writing-abort').click();
   await expect(page.locator('#writing-left')).toHaveText(/Aborted/);
   const writing = await tasksSince(t0);
+  const writingFrames = await framesSince(t0);
 
   const table = [
     `Long tasks (> 50 ms) on the main thread, headless Chromium 1280x720, load average ${loadavg()
       .map((l) => l.toFixed(1))
       .join(' ')} on ${cpus().length} cores`,
-    '| input | long tasks |',
-    '|---|---|',
-    `| typing "HELLO 0123456789" key by key (planned in the worker) | ${summary(typing)} |`,
-    `| importing a 9000-point SVG (150 polylines; ${setpoints} setpoints, planned in ${planS.toFixed(1)} s) | ${summary(importing)} |`,
-    `| writing it for 8 s, then abort | ${summary(writing)} |`,
+    '| input | long tasks | frame loop work |',
+    '|---|---|---|',
+    `| the page idle for 3 s (baseline) | ${summary(idle)} | |`,
+    `| a 2 s move played (baseline) | ${summary(moving)} | ${movingFrames} |`,
+    `| typing "HELLO 42" key by key (planned in the worker) | ${summary(typing)} | |`,
+    `| importing a 9000-point SVG (150 polylines: ${strokes} strokes, ${setpoints} setpoints, ready in ${planS.toFixed(1)} s) | ${summary(importing)} | |`,
+    `| writing it for 8 s, then abort | ${summary(writing)} | ${writingFrames} |`,
   ].join('\n');
   console.log('\n' + table + '\n');
   await info.attach('long-tasks.md', { body: table, contentType: 'text/markdown' });

@@ -8,6 +8,7 @@
 import { expect, test } from '@playwright/test';
 import { freezeTime, installClock, keepScreenshot, openApp, runTime, runUntil, state } from './fixtures/app';
 import { installMockSerial, mockLog, writtenLines } from './serial/mock-serial';
+import { connectVirtual } from './virtual-arduino/va';
 
 declare global {
   interface Window {
@@ -185,6 +186,10 @@ test('abort: the arm holds where it is, the pen is lifted, the ink stops, and Wr
 }) => {
   test.setTimeout(60_000);
   await openApp(page);
+  // Nothing is planned until the panel is used (the planner loads then).
+  await expect(page.locator('#writing-info')).toHaveText(/Click or type here to plan the writing/);
+  expect(await page.evaluate(() => window.__arm3rWriting!.plan())).toBeNull();
+  await page.locator('#writing-text').focus();
   await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/); // '0123456789'
   await page.locator('#writing-write').click();
   // Wait until it has written something with the pen down.
@@ -262,6 +267,7 @@ test('through the mocked serial port: the pen goes down only at a stroke start a
 
 test('during an E-STOP, Write and Go say to clear it first, and nothing moves', async ({ page }) => {
   await openApp(page);
+  await page.locator('#writing-text').focus();
   await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
   await page.locator('#link-estop').click();
   await expect(page.locator('#link-state')).toHaveText('stopped');
@@ -279,4 +285,29 @@ test('during an E-STOP, Write and Go say to clear it first, and nothing moves', 
   await page.locator('#link-clear').click();
   await expect(page.locator('#link-state')).toHaveText('idle');
   await expect(page.locator('#writing-write')).toBeEnabled();
+});
+
+test('the Virtual Arduino writes a smooth 0: the ink is the executed setpoints, the board’s reports the measured trace', async ({
+  page,
+}) => {
+  test.setTimeout(300_000);
+  await connectVirtual(page);
+  await page.locator('#writing-text').fill('0');
+  await expect.poll(() => page.evaluate(() => window.__arm3rWriting!.strokes().length)).toBe(1);
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
+  const plan = (await page.evaluate(() => window.__arm3rWriting!.plan()))!;
+  await page.locator('#writing-write').click();
+  await expect(page.locator('#writing-left')).toHaveText(/Written in/, { timeout: 240_000 });
+  const { ink, measured, strokes } = await page.evaluate(() => ({
+    ink: window.__arm3rWriting!.ink(),
+    measured: window.__arm3rWriting!.measuredInk(),
+    strokes: window.__arm3rWriting!.strokes(),
+  }));
+  // The board reports its position at 5 Hz: a trace of those alone made the '0' a heptagon. The
+  // commanded trace has a point for every pen-down setpoint the board executed (50 Hz).
+  expect(ink).toHaveLength(1);
+  expect(ink[0]!.length).toBeGreaterThan(40);
+  expect(worstDistance(ink[0]!, strokes)).toBeLessThanOrEqual(0.02);
+  expect(measured.flat().length).toBeGreaterThan(0);
+  expect((await state(page)).job).toMatchObject({ kind: 'writing', phase: 'done', done: plan.setpoints });
 });

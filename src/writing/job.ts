@@ -11,7 +11,6 @@
  * across it; an SVG drawing is fitted into it keeping its aspect ratio.
  */
 import type { ArmModel, JointVector } from '../arm/model';
-import type { JobSpec } from '../app/job';
 import { FONTS, type FontId } from './font';
 import type { Stroke } from './geometry';
 import { layoutText, type WritingArea } from './layout';
@@ -133,13 +132,4 @@ export function buildWriting(
   }
 }
 
-/** The job that writes a plan: lifts the pen if aborted, starts a new ink trace. */
-export function writingJob(plan: WritingPlan, label: string): JobSpec {
-  return {
-    kind: 'writing',
-    label,
-    action: { type: 'stream', plan: plan.plan },
-    liftOnAbort: true,
-    freshInk: true,
-  };
-}
+export { writingJob } from './job-spec';

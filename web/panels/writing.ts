@@ -4,21 +4,20 @@
  * and Write. The job is built in the planning worker (web/state/planner.ts, src/writing/job.ts)
  * and run by the App like every other job (app.run): progress, time left, Pause / Resume and
  * Abort act on it there. The ink is the App's (state.ink), drawn by web/views/ink.ts over the
- * top view and in this panel's preview. Export SVG saves the job's strokes.
+ * top view and in this panel's preview. Export SVG saves the job's strokes. Nothing is planned
+ * (and the planner's code is not loaded) until the panel is first used.
  */
 import { parseField, parseFields, type FieldSpec } from '../../src/app/fields';
 import { fractionDone, isActive, type JobStatus } from '../../src/app/job';
 import type { JointVector } from '../../src/arm';
-import { DEFAULT_AREA, DEFAULT_STYLE, toSvg, type FontId } from '../../src/writing';
-import {
-  writingJob,
-  type WritingBuild,
-  type WritingRequest,
-  type WritingSource,
-} from '../../src/writing/job';
+import { DEFAULT_AREA, DEFAULT_STYLE } from '../../src/writing/defaults';
+import type { FontId } from '../../src/writing/font';
+import type { WritingBuild, WritingRequest } from '../../src/writing/job';
+import { writingJob } from '../../src/writing/job-spec';
+import type { PlannerRequest } from '../../src/writing/planner-service';
 import type { App } from '../state/app';
 import { WritingPlanner } from '../state/planner';
-import { drawPreview, type InkOverlay, type WritingDraft } from '../views/ink';
+import { InkPreview, type InkOverlay, type WritingDraft } from '../views/ink';
 import { D2R, field, fixed, h, numberInput, R2D } from './dom';
 
 const SPECS: Record<'height' | 'x' | 'y' | 'angle', FieldSpec> = {
@@ -28,8 +27,6 @@ const SPECS: Record<'height' | 'x' | 'y' | 'angle', FieldSpec> = {
   angle: { label: 'angle', unit: 'deg', what: 'an angle' },
 };
 
-/** Largest SVG file taken (bytes); the SVG parser has its own limits on what is inside. */
-const MAX_SVG_FILE_BYTES = 1_000_000;
 /** Typing waits this long before planning again (ms). */
 const REPLAN_DELAY_MS = 150;
 /** A plan made from a pose this far (rad) from where the arm is now is made again before writing. */
@@ -201,29 +198,34 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   const f = writingForm();
   app.mountPanel({ id: 'writing', title: 'Writing', body: f.body, order: 40 });
   const planner = new WritingPlanner();
+  const preview = new InkPreview(f.preview);
 
-  let svg: string | null = null;
+  /** The SVG file drawn instead of the text (the planning worker reads it), or null. */
+  let svg: File | null = null;
   /** The last build and the pose it was planned from. */
   let build: WritingBuild | null = null;
   let builtFrom: JointVector | null = null;
   let formMessage: string | null = null;
+  /** Whether the panel has been used (the planner is loaded then, see the end). */
+  let started = false;
   /** The writing job shown (this panel's or a script's) and when the panel first saw it. */
   let shown: { id: number; t0: number } | null = null;
 
   const startQ = (): JointVector => app.state.link.commanded ?? app.state.q;
 
-  function request(): WritingRequest | string {
+  function request(): PlannerRequest | string {
     const area = readArea(f);
     if (typeof area === 'string') return area;
     const phi = readPhi(f.phi);
     if (typeof phi === 'object') return phi.message;
-    const source: WritingSource =
-      svg !== null ? { kind: 'svg', svg } : { kind: 'text', text: f.text.value, font: fontId(f) };
+    const source: PlannerRequest['source'] =
+      svg !== null ? { kind: 'svg-file', file: svg } : { kind: 'text', text: f.text.value, font: fontId(f) };
     return { source, area, phi, corners: f.corners.value === 'stop' ? 'stop' : 'blend', start: startQ() };
   }
 
   /** Plans again (in the worker); resolves with the build, or null when superseded or refused. */
   async function replan(): Promise<WritingBuild | null> {
+    started = true;
     const req = request();
     if (typeof req === 'string') {
       planner.cancel();
@@ -247,7 +249,13 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
     return b;
   }
 
+  /** The draft shown for the current build (one object per build: the views repaint on a new one). */
+  let shownDraft: { of: WritingBuild | null; draft: WritingDraft | null } = { of: null, draft: null };
   function draft(): WritingDraft | null {
+    if (shownDraft.of !== build) shownDraft = { of: build, draft: makeDraft() };
+    return shownDraft.draft;
+  }
+  function makeDraft(): WritingDraft | null {
     if (!build) return null;
     return {
       strokes: build.strokes,
@@ -271,7 +279,7 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
 
   function redraw(): void {
     const d = draft();
-    drawPreview(f.preview, d, app.state.ink);
+    preview.paint(d, app.state.ink);
     overlay?.setDraft(d);
   }
 
@@ -325,22 +333,18 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
     show();
   });
 
-  f.importInput.addEventListener('change', async () => {
+  f.importInput.addEventListener('change', () => {
     const file = f.importInput.files?.[0];
     f.importInput.value = '';
     if (!file) return;
-    if (file.size > MAX_SVG_FILE_BYTES) {
-      build = null;
-      formMessage = `the file is ${file.size} bytes; at most ${MAX_SVG_FILE_BYTES} are allowed.`;
-      show();
-      return;
-    }
-    svg = await file.text();
+    svg = file;
     f.useText.hidden = false;
     void replan();
   });
-  f.exportBtn.addEventListener('click', () => {
+  f.exportBtn.addEventListener('click', async () => {
     if (!build) return;
+    // The SVG writer is loaded when first used (it is not in the page's main bundle).
+    const { toSvg } = await import('../../src/writing/svg');
     const doc = toSvg(build.strokes, { title: svg !== null ? 'Arm3R drawing' : `Arm3R: ${f.text.value}` });
     const url = URL.createObjectURL(new Blob([doc], { type: 'image/svg+xml' }));
     const a = h('a', { href: url, download: 'arm3r-writing.svg' });
@@ -367,10 +371,10 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   f.abort.addEventListener('click', () => void app.abort());
 
   app.store.subscribe((s, prev) => {
-    if (s.arm !== prev.arm) void replan();
+    if (s.arm !== prev.arm && started) void replan();
     if (s.job !== prev.job) renderJob();
     if (s.ink !== prev.ink) {
-      drawPreview(f.preview, draft(), s.ink);
+      preview.paint(draft(), s.ink);
       overlay?.setInk(s.ink);
     }
   });
@@ -389,7 +393,17 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
       planning: () => planner.busy,
     });
 
-  void replan();
+  // The planner (a worker with the font data, the SVG parser and the planner: about 30 kB) is
+  // loaded when the panel is first used, not with the page: until then nothing is planned or
+  // drawn over the top view.
+  const start = () => {
+    if (started) return;
+    started = true;
+    void replan();
+  };
+  f.body.addEventListener('focusin', start);
+  f.body.addEventListener('pointerdown', start);
+  f.info.textContent = 'Click or type here to plan the writing: its time, and a preview in the top view.';
 }
 
 /** Inline styles through the CSSOM (the page's CSP forbids style attributes). */

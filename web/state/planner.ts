@@ -2,11 +2,12 @@
  * The page's planner: builds writing jobs in a Web Worker (web/workers/planner.worker.ts), so
  * the page stays responsive while a long text or a big SVG is planned. One request at a time: a
  * new one, or cancel(), ends the one being built (the worker is terminated and a fresh one
- * started for the next request). Where a browser has no Worker it plans on the main thread.
+ * started for the next request). Where a browser has no Worker it plans on the main thread (the
+ * planner is then loaded on demand). An SVG file is handed over as the File: the worker reads it.
  */
 import type { ArmModel } from '../../src/arm';
-import { buildWriting, type WritingBuild, type WritingRequest } from '../../src/writing/job';
-import type { FromPlanner, ToPlanner } from '../../src/writing/planner-service';
+import type { WritingBuild } from '../../src/writing/job';
+import type { FromPlanner, PlannerRequest, ToPlanner } from '../../src/writing/planner-service';
 
 export interface PlanProgress {
   readonly done: number;
@@ -35,11 +36,13 @@ export class WritingPlanner {
    */
   plan(
     arm: ArmModel,
-    request: WritingRequest,
+    request: PlannerRequest,
     onProgress?: (p: PlanProgress) => void,
   ): Promise<WritingBuild | null> {
     this.cancel();
-    if (typeof Worker === 'undefined') return Promise.resolve(buildWriting(arm, request));
+    // (Loaded on demand: the planner stays out of the page's main bundle.)
+    if (typeof Worker === 'undefined')
+      return import('../../src/writing/planner-service').then((m) => m.buildRequest(arm, request));
     const id = ++this.seq;
     return new Promise((resolve) => {
       this.pending = { id, resolve, onProgress };

@@ -7,11 +7,13 @@
  * the link measured the pen, as often as it reports).
  *
  * No loop of its own: the page's frame loop calls render(), which draws only when the scene or
- * the top view's mapping changed.
+ * the top view's mapping changed, and then only what is new: the draft is cached and ink that
+ * extends what was drawn is added point by point (InkPainter), so a long drawing costs the same
+ * per frame as a short one.
  */
 import type { Ink, InkRuns } from '../../src/app/job-trace';
-import type { Stroke, WritingArea } from '../../src/writing';
-import { boundsOf } from '../../src/writing';
+import { boundsOf, type Stroke } from '../../src/writing/geometry';
+import type { WritingArea } from '../../src/writing/layout';
 
 /** What the Writing panel has planned (or failed to plan), for the views. */
 export interface WritingDraft {
@@ -90,54 +92,163 @@ function polyline(ctx: CanvasRenderingContext2D, map: Map, n: number, at: (k: nu
   ctx.stroke();
 }
 
-function drawRuns(ctx: CanvasRenderingContext2D, map: Map, runs: InkRuns): void {
-  for (const run of runs) polyline(ctx, map, run.length, (k) => [run[k]!.x, run[k]!.y]);
-}
-
-/** Draws the draft and the ink with the given mapping (pxPerCm: the scale, for line widths). */
-export function drawWriting(
+/** Draws the draft (area, travel, strokes; faded once there is ink). */
+function drawDraft(
   ctx: CanvasRenderingContext2D,
   map: Map,
   pxPerCm: number,
-  draft: WritingDraft | null,
-  ink: Ink,
+  draft: WritingDraft,
+  inked: boolean,
 ): void {
-  const inked = ink.commanded.length > 0 || ink.measured.length > 0;
-  if (draft) {
-    if (draft.area) drawArea(ctx, map, draft.area);
-    drawTravel(ctx, map, draft.strokes);
-    ctx.lineCap = 'round';
-    ctx.lineJoin = 'round';
-    ctx.lineWidth = Math.max(1.5, 0.05 * pxPerCm);
-    ctx.globalAlpha = inked ? 0.35 : 1;
-    draft.strokes.forEach((st, i) => {
-      ctx.strokeStyle = draft.bad.has(i) ? COLORS.bad : COLORS.stroke;
-      polyline(ctx, map, st.points.length, (k) => [st.points[k]![0], st.points[k]![1]]);
-    });
-    ctx.globalAlpha = 1;
-  }
+  if (draft.area) drawArea(ctx, map, draft.area);
+  drawTravel(ctx, map, draft.strokes);
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
-  ctx.strokeStyle = COLORS.ink;
-  ctx.lineWidth = Math.max(1.5, 0.06 * pxPerCm);
-  drawRuns(ctx, map, ink.commanded);
-  ctx.strokeStyle = COLORS.measured;
-  ctx.lineWidth = 1;
-  drawRuns(ctx, map, ink.measured);
+  ctx.lineWidth = Math.max(1.5, 0.05 * pxPerCm);
+  ctx.globalAlpha = inked ? 0.35 : 1;
+  draft.strokes.forEach((st, i) => {
+    ctx.strokeStyle = draft.bad.has(i) ? COLORS.bad : COLORS.stroke;
+    polyline(ctx, map, st.points.length, (k) => [st.points[k]![0], st.points[k]![1]]);
+  });
+  ctx.globalAlpha = 1;
 }
 
-/** Draws the draft and ink fitted into a small canvas (the Writing panel's preview). */
-export function drawPreview(canvas: HTMLCanvasElement, draft: WritingDraft | null, ink: Ink): void {
-  const ctx = canvas.getContext('2d');
-  if (!ctx) return;
-  const w = canvas.width,
-    h = canvas.height;
-  ctx.setTransform(1, 0, 0, 1, 0, 0);
-  ctx.clearRect(0, 0, w, h);
-  if (!draft) return;
+/** Where the drawing of an ink trace got to: its runs as drawn, and points drawn of the last. */
+interface Cursor {
+  runs: InkRuns;
+  last: number;
+}
+
+const START: Cursor = { runs: [], last: 0 };
+
+/**
+ * Whether the runs extend what the cursor drew: only the last run of a trace grows (the App's
+ * trace recorder, src/app/job-trace.ts, shares every earlier run and its points between
+ * snapshots), so they do when every earlier run is the same, and the last drawn run starts with
+ * the same point and is at least as long. A new or cleared trace does not.
+ */
+function extendsCursor(runs: InkRuns, from: Cursor): boolean {
+  const n = from.runs.length;
+  if (runs.length < n) return false;
+  for (let i = 0; i < n - 1; i++) if (runs[i] !== from.runs[i]) return false;
+  if (n === 0) return true;
+  const was = from.runs[n - 1]!,
+    now = runs[n - 1]!;
+  return now.length >= from.last && (from.last === 0 || now[0] === was[0]);
+}
+
+/** Draws what the runs have beyond the cursor (which they extend) and returns the new cursor. */
+function drawFrom(ctx: CanvasRenderingContext2D, map: Map, runs: InkRuns, from: Cursor): Cursor {
+  const n = from.runs.length;
+  for (let i = Math.max(0, n - 1); i < runs.length; i++) {
+    const run = runs[i]!;
+    // Continue the last drawn run from its last drawn point (joining the segments).
+    const k0 = i === n - 1 ? Math.max(0, from.last - 1) : 0;
+    if (k0 > 0 && k0 >= run.length - 1) continue;
+    polyline(ctx, map, run.length - k0, (k) => [run[k0 + k]!.x, run[k0 + k]!.y]);
+  }
+  return { runs, last: runs.length ? runs[runs.length - 1]!.length : 0 };
+}
+
+/**
+ * Paints the draft and the ink on one canvas, cheaply while ink is added: the draft is drawn
+ * into a cache when it (or the mapping) changes, and each repaint then only adds the ink points
+ * that are new. Anything else (a new mapping, new ink that does not extend the old) repaints all.
+ */
+class InkPainter {
+  private readonly cache = document.createElement('canvas');
+  private key = '';
+  private draftOf: WritingDraft | null = null;
+  private commanded: Cursor = START;
+  private measured: Cursor = START;
+
+  /**
+   * @param key identifies the mapping and the canvas size: a new key repaints everything.
+   * @param scale canvas pixels per CSS pixel of the mapping (the device pixel ratio).
+   */
+  paint(
+    target: HTMLCanvasElement,
+    map: Map,
+    pxPerCm: number,
+    draft: WritingDraft | null,
+    ink: Ink,
+    key: string,
+    scale = 1,
+  ): void {
+    const ctx = target.getContext('2d');
+    if (!ctx) return;
+    const inked = ink.commanded.length > 0 || ink.measured.length > 0;
+    const full = `${key}|${inked}`;
+    if (full !== this.key || this.draftOf !== draft) {
+      this.key = full;
+      this.draftOf = draft;
+      this.cache.width = target.width;
+      this.cache.height = target.height;
+      const c = this.cache.getContext('2d');
+      if (c && draft) {
+        c.setTransform(scale, 0, 0, scale, 0, 0);
+        drawDraft(c, map, pxPerCm, draft, inked);
+      }
+      this.commanded = START;
+      this.measured = START;
+    }
+    if (
+      this.commanded === START ||
+      !extendsCursor(ink.commanded, this.commanded) ||
+      !extendsCursor(ink.measured, this.measured)
+    ) {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, target.width, target.height);
+      ctx.drawImage(this.cache, 0, 0);
+      this.commanded = START;
+      this.measured = START;
+    }
+    ctx.setTransform(scale, 0, 0, scale, 0, 0);
+    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
+    ctx.strokeStyle = COLORS.ink;
+    ctx.lineWidth = Math.max(1.5, 0.06 * pxPerCm);
+    this.commanded = drawFrom(ctx, map, ink.commanded, this.commanded);
+    ctx.strokeStyle = COLORS.measured;
+    ctx.lineWidth = 1;
+    this.measured = drawFrom(ctx, map, ink.measured, this.measured);
+  }
+}
+
+/** The Writing panel's small preview: the draft and ink fitted into its canvas. */
+export class InkPreview {
+  private readonly painter = new InkPainter();
+  private fit: { ox: number; oy: number; k: number } | null = null;
+  private fitFor: WritingDraft | null = null;
+
+  constructor(private readonly canvas: HTMLCanvasElement) {}
+
+  paint(draft: WritingDraft | null, ink: Ink): void {
+    if (draft !== this.fitFor) {
+      this.fitFor = draft;
+      this.fit = draft ? fitInto(this.canvas.width, this.canvas.height, draft) : null;
+    }
+    const f = this.fit;
+    if (!f) {
+      this.canvas.getContext('2d')?.clearRect(0, 0, this.canvas.width, this.canvas.height);
+      return;
+    }
+    const key = `${f.ox},${f.oy},${f.k},${this.canvas.width},${this.canvas.height}`;
+    this.painter.paint(
+      this.canvas,
+      (x, y) => ({ px: f.ox + x * f.k, py: f.oy - y * f.k }),
+      f.k,
+      draft,
+      ink,
+      key,
+    );
+  }
+}
+
+/** The scale and offset that fit the draft's area (and any stroke outside it) into w x h pixels. */
+function fitInto(w: number, h: number, draft: WritingDraft): { ox: number; oy: number; k: number } | null {
   const b = boundsOf(draft.strokes);
   const a = draft.area;
-  // Fit the area (and any stroke outside it) into the canvas.
   const xs: number[] = [],
     ys: number[] = [];
   if (b) {
@@ -148,21 +259,19 @@ export function drawPreview(canvas: HTMLCanvasElement, draft: WritingDraft | nul
     xs.push(a.x - a.width / 2, a.x + a.width / 2);
     ys.push(a.y - a.height / 2, a.y + a.height / 2);
   }
-  if (xs.length === 0) return;
+  if (xs.length === 0) return null;
   const minX = Math.min(...xs),
     maxX = Math.max(...xs),
     minY = Math.min(...ys),
     maxY = Math.max(...ys);
   const k = Math.min((w - 12) / Math.max(maxX - minX, 1e-3), (h - 12) / Math.max(maxY - minY, 1e-3));
-  const ox = w / 2 - ((minX + maxX) / 2) * k,
-    oy = h / 2 + ((minY + maxY) / 2) * k;
-  drawWriting(ctx, (x, y) => ({ px: ox + x * k, py: oy - y * k }), k, draft, ink);
+  return { ox: w / 2 - ((minX + maxX) / 2) * k, oy: h / 2 + ((minY + maxY) / 2) * k, k };
 }
 
 /** The transparent canvas over the top view. */
 export class InkOverlay {
   private readonly canvas: HTMLCanvasElement;
-  private readonly ctx: CanvasRenderingContext2D | null;
+  private readonly painter = new InkPainter();
   private draft: WritingDraft | null = null;
   private ink: Ink = { commanded: [], measured: [] };
   private dirty = true;
@@ -177,7 +286,6 @@ export class InkOverlay {
     if (parent && getComputedStyle(parent).position === 'static') parent.style.position = 'relative';
     host.canvas.after(canvas); // above the view's canvas, below its legend and other overlays
     this.canvas = canvas;
-    this.ctx = canvas.getContext('2d');
   }
 
   setDraft(draft: WritingDraft | null): void {
@@ -190,34 +298,37 @@ export class InkOverlay {
     this.dirty = true;
   }
 
-  /** Once a frame: redraws when the scene changed or the top view re-fitted or resized. */
+  /** Once a frame: paints when the scene changed or the top view re-fitted or resized. */
   render(): void {
     const host = this.host.canvas;
     const o = this.host.toScreen(0, 0),
       u = this.host.toScreen(1, 0);
-    const key = `${o.px},${o.py},${u.px},${host.clientWidth},${host.clientHeight},${host.offsetLeft},${host.offsetTop}`;
-    if (!this.dirty && key === this.lastKey) return;
-    this.dirty = false;
-    this.lastKey = key;
-    const ctx = this.ctx;
-    if (!ctx) return;
-    const canvas = this.canvas;
     const dpr = window.devicePixelRatio || 1;
     const w = host.clientWidth,
       h = host.clientHeight;
-    if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+    const key = `${o.px},${o.py},${u.px},${w},${h},${host.offsetLeft},${host.offsetTop},${dpr}`;
+    if (!this.dirty && key === this.lastKey) return;
+    this.dirty = false;
+    if (key !== this.lastKey) {
+      this.lastKey = key;
+      const canvas = this.canvas;
       canvas.width = Math.round(w * dpr);
       canvas.height = Math.round(h * dpr);
+      Object.assign(canvas.style, {
+        left: `${host.offsetLeft}px`,
+        top: `${host.offsetTop}px`,
+        width: `${w}px`,
+        height: `${h}px`,
+      });
     }
-    Object.assign(canvas.style, {
-      left: `${host.offsetLeft}px`,
-      top: `${host.offsetTop}px`,
-      width: `${w}px`,
-      height: `${h}px`,
-    });
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, canvas.width, canvas.height);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    drawWriting(ctx, (x, y) => this.host.toScreen(x, y), u.px - o.px, this.draft, this.ink);
+    this.painter.paint(
+      this.canvas,
+      (x, y) => this.host.toScreen(x, y),
+      u.px - o.px,
+      this.draft,
+      this.ink,
+      key,
+      dpr,
+    );
   }
 }
