@@ -36,6 +36,12 @@ export interface CheckOptions {
   readonly pen?: PenState;
   /** The page's move settings the steps' own options override (default: quintic, periodS 0.02). */
   readonly settings?: MoveSettings;
+  /**
+   * Plan from this step on (0-based, default 0), `start` being where the arm is before it: the
+   * rest of a program stepped through one at a time, after the arm was moved in between. Steps
+   * keep their numbers in the program.
+   */
+  readonly from?: number;
 }
 
 /** A step planned and ready to run. */
@@ -227,6 +233,7 @@ function planStep(
  * that cannot be done is the answer, "step 3 (Line to (30, 0, 0°)): beyond reach ...".
  */
 export function checkProgram(arm: ArmModel, program: Program, options: CheckOptions): ProgramCheck {
+  const from = Math.max(0, Math.floor(options.from ?? 0));
   if (program.steps.length === 0)
     return {
       ok: false,
@@ -234,12 +241,19 @@ export function checkProgram(arm: ArmModel, program: Program, options: CheckOpti
       message: 'the program has no steps: add one (Teach adds the arm’s pose)',
       steps: [],
     };
+  if (from >= program.steps.length)
+    return {
+      ok: false,
+      step: 0,
+      message: `the program has ${program.steps.length} steps; there is no step ${from + 1} to start from`,
+      steps: [],
+    };
   const base = options.settings ?? DEFAULT_SETTINGS;
   let q = options.start;
   let pen: PenState = options.pen ?? 'up';
   let total = 0;
   const steps: CompiledStep[] = [];
-  for (let i = 0; i < program.steps.length; i++) {
+  for (let i = from; i < program.steps.length; i++) {
     const s = program.steps[i]!;
     const label = stepLabel(s);
     let r: Planned;

@@ -203,6 +203,27 @@ describe('checkProgram', () => {
     );
   });
 
+  it('plans from a later step (stepping after the arm was moved), keeping the program’s step numbers', () => {
+    const steps: Step[] = [
+      { kind: 'move', pose: { x: 12, y: 10, phi: 90 } },
+      { kind: 'move', pose: { x: 0, y: 17, phi: 90 } },
+      { kind: 'line', pose: { x: 40, y: 0, phi: 0 } },
+    ];
+    const p = { ...emptyProgram('t'), steps } as Program;
+    const start = [0.5, -1, 1] as const;
+    const r = checkProgram(PAPER, p, { start, from: 1 });
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.step).toBe(3);
+    expect(r.message).toMatch(/^step 3 \(Line to \(40, 0, 0°\)\): /);
+    expect(r.steps.map((s) => s.index)).toEqual([1]);
+    const first = r.steps[0]!.job.action;
+    if (first.type !== 'stream') throw new Error('a move streams');
+    expect(first.plan.setpoints[0]!.q).toEqual(start);
+    const past = checkProgram(PAPER, p, { start, from: 3 });
+    expect(past).toMatchObject({ ok: false, step: 0, message: expect.stringMatching(/no step 4/) });
+  });
+
   it('a write step places the text where it says and lifts the pen at the end', () => {
     const r = check([{ kind: 'write', text: '7', x: 0, y: 17, height: 2 }]);
     if (!r.ok) throw new Error(r.message);

@@ -1,0 +1,216 @@
+/**
+ * Runs a program (src/program) through the App, one step's job after the other: the one sequencer
+ * the Program panel and the scripting API share, so a program does the same from a click and from
+ * a script.
+ *
+ * A program is checked as a whole from where the arm is (checkProgram: every step planned from the
+ * pose the previous one ends at, within reach, limits and the servos' speeds) before anything
+ * moves; a program that fails anywhere is refused with the step number and why. Then:
+ *
+ * - run(program): every step in order; with `loop`, again from where it ended (each pass checked
+ *   before it starts: a pass that would fail is refused before it moves) until stop().
+ * - step(program): the next step only. When the arm was moved since the last step (a drag, a
+ *   slider), the rest of the program is checked again from where it is now.
+ * - stop(): the running step is aborted (the arm comes to rest where it is) and the run ends.
+ *
+ * Each step is one App job, so E-STOP, the link closing or another move started in the page end
+ * the run too, with the App's message. Progress (the step, the pass, the planned seconds done) is
+ * in `store`, updated as the App reports the job's progress.
+ */
+import type { JointVector } from '../../src/arm';
+import { createStore, type Store } from '../../src/app/store';
+import { fractionDone } from '../../src/app/job';
+import { checkProgram, type CompiledStep, type Program, type ProgramCheck } from '../../src/program';
+import type { App } from './app';
+
+export type ProgramRunMode = 'run' | 'loop' | 'step';
+
+export interface ProgramRunState {
+  /** True while a step's job runs (in any mode). */
+  readonly running: boolean;
+  /** How the program was last started, or null before it ever was. */
+  readonly mode: ProgramRunMode | null;
+  /** The step running, or the last one run (0-based), or null. */
+  readonly current: number | null;
+  /** The step step() runs next (0-based). */
+  readonly next: number;
+  /** Passes through the whole program completed since run() started (a loop counts them). */
+  readonly passes: number;
+  /** Planned time of this pass done so far and in all, s. */
+  readonly doneS: number;
+  readonly totalS: number;
+  /** The step the last check refused (1-based) and why, or null. */
+  readonly refused: { readonly step: number; readonly message: string } | null;
+  /** How the last run ended when it did not finish (stopped, E-STOP, replaced), or null. */
+  readonly message: string | null;
+}
+
+export type ProgramRunResult =
+  | { readonly ok: true; readonly passes: number }
+  | {
+      readonly ok: false;
+      /** The step (1-based) refused or not finished, or null when none had started. */
+      readonly step: number | null;
+      readonly message: string;
+    };
+
+const IDLE: ProgramRunState = {
+  running: false,
+  mode: null,
+  current: null,
+  next: 0,
+  passes: 0,
+  doneS: 0,
+  totalS: 0,
+  refused: null,
+  message: null,
+};
+
+/** The arm counts as where a step left it within this (rad, 0.3°): a drag or a slider moves it more. */
+const SAME_POSE_RAD = 0.005;
+const samePose = (a: JointVector, b: JointVector) => a.every((v, j) => Math.abs(v - b[j]!) <= SAME_POSE_RAD);
+
+export class ProgramRunner {
+  readonly store: Store<ProgramRunState> = createStore(IDLE);
+  /** Set by stop(): the run ends after the step running now. */
+  private stopping = false;
+  /** The compiled rest of the program stepped through, and the program it was compiled from. */
+  private stepped: { program: Program; steps: readonly CompiledStep[] } | null = null;
+  /** The step job running now: its planned duration and where the pass stood before it, s. */
+  private currentStep: { durationS: number; beforeS: number } | null = null;
+
+  constructor(private readonly app: App) {
+    app.store.subscribe((s, prev) => {
+      const c = this.currentStep;
+      if (!c || s.job === prev.job || !s.job) return;
+      this.store.set({ doneS: c.beforeS + c.durationS * fractionDone(s.job) });
+    });
+  }
+
+  get state(): ProgramRunState {
+    return this.store.get();
+  }
+
+  /** Check the program from where the arm is now (or from step `from`); nothing moves. */
+  check(program: Program, from = 0): ProgramCheck {
+    const s = this.app.state;
+    const r = checkProgram(s.arm, program, { start: s.q, pen: s.link.pen, from });
+    this.store.set({ refused: r.ok ? null : { step: r.step, message: r.message } });
+    return r;
+  }
+
+  /** Run the whole program (again and again with `loop`, until stop()). */
+  async run(program: Program, options: { loop?: boolean } = {}): Promise<ProgramRunResult> {
+    if (this.state.running) return this.busy();
+    const mode: ProgramRunMode = options.loop ? 'loop' : 'run';
+    this.stepped = null;
+    this.stopping = false;
+    let passes = 0;
+    this.store.set({ mode, passes, next: 0, current: null, message: null, doneS: 0 });
+    for (;;) {
+      const c = this.check(program);
+      if (!c.ok) {
+        const message = passes > 0 ? `pass ${passes + 1} was not started: ${c.message}` : c.message;
+        this.store.set({ message: passes > 0 ? message : null });
+        return { ok: false, step: c.step, message };
+      }
+      const end = await this.runSteps(c.steps, c.durationS);
+      if (!end.ok) return end;
+      passes++;
+      this.store.set({ passes, next: 0 });
+      if (!options.loop) return { ok: true, passes };
+      if (this.stopping) return this.stopped(null);
+    }
+  }
+
+  /**
+   * Run the next step only (the first after the last one, or after the end of the program). The
+   * rest of the program is checked from where the arm is first, when the arm moved since.
+   */
+  async step(program: Program): Promise<ProgramRunResult> {
+    if (this.state.running) return this.busy();
+    this.stopping = false;
+    let next = this.stepped?.program === program ? this.state.next : 0;
+    if (next >= program.steps.length) next = 0;
+    let steps = this.stepped?.program === program ? this.stepped.steps : null;
+    const first = steps?.[0];
+    if (!first || first.index !== next || !samePose(this.startOf(first), this.app.state.q)) {
+      const c = this.check(program, next);
+      if (!c.ok) {
+        this.stepped = null;
+        return { ok: false, step: c.step, message: c.message };
+      }
+      steps = c.steps;
+    }
+    const [one, ...rest] = steps!;
+    this.store.set({ mode: 'step', message: null, next, doneS: 0 });
+    const end = await this.runSteps([one!], one!.durationS);
+    if (!end.ok) {
+      this.stepped = null;
+      return end;
+    }
+    this.stepped = { program, steps: rest };
+    this.store.set({ next: next + 1 });
+    return { ok: true, passes: next + 1 === program.steps.length ? 1 : 0 };
+  }
+
+  /** Forget where stepping was (the program was edited): the next step() starts at step 1. */
+  reset(): void {
+    if (this.state.running) return;
+    this.stepped = null;
+    this.store.set({ next: 0, current: null, doneS: 0, refused: null, message: null });
+  }
+
+  /** Stop the run: the step running is aborted, the arm comes to rest where it is. */
+  async stop(): Promise<void> {
+    if (!this.state.running) return;
+    this.stopping = true;
+    await this.app.abort();
+  }
+
+  /** Where the arm must be for the first of these compiled steps: the step before it ended there. */
+  private startOf(step: CompiledStep): JointVector {
+    // A compiled step's stream starts at the pose it was planned from (its first setpoint); a pen
+    // step does not move, so it starts wherever the arm is.
+    const action = step.job.action;
+    return action.type === 'stream' ? action.plan.setpoints[0]!.q : this.app.state.q;
+  }
+
+  private async runSteps(steps: readonly CompiledStep[], totalS: number): Promise<ProgramRunResult> {
+    this.store.set({ running: true, totalS, doneS: 0 });
+    let beforeS = 0;
+    try {
+      for (const s of steps) {
+        if (this.stopping) return this.stopped(s.index);
+        this.currentStep = { durationS: s.durationS, beforeS };
+        this.store.set({ current: s.index, next: s.index });
+        // A move's plan is shown (the plots, the planned path) and its time line followed.
+        if (s.move) this.app.setPlan(s.move);
+        const timing = s.move ? { fromT: 0, speed: 1, duration: s.move.duration } : undefined;
+        const r = await this.app.run(timing ? { ...s.job, timing } : s.job);
+        this.currentStep = null;
+        if (!r.ok) {
+          if (this.stopping) return this.stopped(s.index);
+          this.store.set({ message: r.message });
+          return { ok: false, step: s.index + 1, message: `step ${s.index + 1} (${s.label}): ${r.message}` };
+        }
+        beforeS += s.durationS;
+        this.store.set({ doneS: beforeS });
+      }
+      return { ok: true, passes: 1 };
+    } finally {
+      this.currentStep = null;
+      this.store.set({ running: false });
+    }
+  }
+
+  private stopped(index: number | null): ProgramRunResult {
+    const message = 'the program was stopped';
+    this.store.set({ message: 'Stopped.' });
+    return { ok: false, step: index === null ? null : index + 1, message };
+  }
+
+  private busy(): ProgramRunResult {
+    return { ok: false, step: null, message: 'a program is running: stop it first' };
+  }
+}
