@@ -3,11 +3,15 @@
  * (joint, Cartesian straight line), a duration or "as fast as the servos allow", the LSPB cruise
  * speed with its valid range, the quintic's boundary velocities and accelerations; Plan, Play /
  * Pause, a scrub slider and the playback speed.
+ *
+ * Speed: next to the duration the plan's servo check is shown (src/app/plan.ts runs it on every
+ * plan): how near the plan comes to a limit, or why the servos cannot follow it, with the field
+ * marked invalid and a "Stretch to fit" button that applies the shortest duration that fits.
  */
 import type { JointVector } from '../../src/arm';
 import { parseField } from '../../src/app/fields';
-import type { MoveSettings, Space } from '../../src/app/plan';
-import { PROFILES, type Profile } from '../../src/trajectory';
+import type { MoveSettings, PlannedMove, Space } from '../../src/app/plan';
+import { MAX_DURATION_S, PROFILES, type Profile, type ViolationKind } from '../../src/trajectory';
 import type { App } from '../state/app';
 import { D2R, field, fixed, h, numberInput, R2D, segmented, setDisabled, setText } from './dom';
 
@@ -47,8 +51,10 @@ export function trajectoryPanel(app: App): HTMLElement {
   const durInput = numberInput({
     id: 'traj-duration',
     step: '0.1',
-    min: '0.05',
+    min: String(s0.periodS),
+    max: String(MAX_DURATION_S),
     'aria-label': 'Duration (s)',
+    'aria-describedby': 'traj-duration-msg',
   });
   durInput.value = s0.duration === 'auto' ? '2' : String(s0.duration);
   const timing = segmented<'fixed' | 'auto'>(
@@ -61,7 +67,14 @@ export function trajectoryPanel(app: App): HTMLElement {
     s0.duration === 'auto' ? 'auto' : 'fixed',
     () => readTiming(),
   );
-  const durRow = h('div', { class: 'row' }, field('Duration (s)', durInput));
+  // The plan's servo check, where the duration is typed.
+  const stretchBtn = h(
+    'button',
+    { type: 'button', id: 'traj-stretch', hidden: true, 'aria-describedby': 'traj-duration-msg' },
+    'Stretch to fit',
+  );
+  const durMsg = h('p', { class: 'msg msg-note', id: 'traj-duration-msg', 'aria-live': 'polite' });
+  const durRow = h('div', { class: 'row' }, field('Duration (s)', durInput), stretchBtn);
 
   // LSPB cruise speed
   const vInput = numberInput({
@@ -132,6 +145,7 @@ export function trajectoryPanel(app: App): HTMLElement {
     space.element,
     timing.element,
     durRow,
+    durMsg,
     vRow,
     bBox,
     h('div', { class: 'row' }, planBtn, playBtn, field('Speed', speed)),
@@ -141,11 +155,36 @@ export function trajectoryPanel(app: App): HTMLElement {
   );
 
   const localErrors = new Map<string, string>();
-  /** The panel's field errors first, then why planning failed. */
+  /** The panel's field errors first, then why planning failed (a duration problem is shown at the field). */
   const showLocal = () => {
-    const pm = app.state.planMessage;
-    msg.textContent = [...localErrors.values(), ...(pm ? [`Cannot plan: ${pm}.`] : [])].join(' ');
+    const pm = app.state.planFailure?.field === 'duration' ? null : app.state.planMessage;
+    const local = [...localErrors].filter(([k]) => k !== 'duration').map(([, m]) => m);
+    msg.textContent = [...local, ...(pm ? [`Cannot plan: ${pm}.`] : [])].join(' ');
+    renderDuration();
   };
+
+  /** The duration's message: a typing error, why the servos cannot follow the plan, or its check. */
+  function renderDuration() {
+    const s = app.state;
+    const auto = s.settings.duration === 'auto';
+    const local = auto ? undefined : localErrors.get('duration');
+    const f = !auto && s.planFailure?.field === 'duration' ? s.planFailure : null;
+    const bad = local !== undefined || f !== null;
+    durInput.setAttribute('aria-invalid', String(bad));
+    const text = local ?? (f ? `${f.message}.` : s.plan ? checkNote(s.plan, auto) : '');
+    setText(durMsg, text);
+    durMsg.className = `msg ${bad ? 'msg-bad' : 'msg-note'}`;
+    stretchBtn.hidden = local !== undefined || f?.shortest === undefined;
+  }
+
+  stretchBtn.addEventListener('click', () => {
+    const T = app.state.planFailure?.shortest;
+    if (T === undefined) return;
+    durInput.value = String(T);
+    localErrors.delete('duration');
+    apply({ duration: T });
+    showLocal();
+  });
 
   function apply(patch: Partial<MoveSettings>) {
     app.setSettings(patch);
@@ -159,14 +198,14 @@ export function trajectoryPanel(app: App): HTMLElement {
       apply({ duration: 'auto' });
       return;
     }
+    // One sample period to MAX_DURATION_S: the range the planner accepts.
     const r = parseField(durInput.value, {
       label: 'duration',
       unit: 's',
       what: 'a time',
-      min: 0.05,
-      max: 120,
+      min: app.state.settings.periodS,
+      max: MAX_DURATION_S,
     });
-    durInput.setAttribute('aria-invalid', String(!r.ok));
     if (!r.ok) localErrors.set('duration', r.message + '.');
     else {
       localErrors.delete('duration');
@@ -246,6 +285,10 @@ export function trajectoryPanel(app: App): HTMLElement {
     vRow.hidden = !lspb;
     const cart = s.space === 'cartesian';
     const auto = s.duration === 'auto';
+    // Settings applied from elsewhere (a share link, a file, Stretch to fit) show in the fields.
+    timing.set(auto ? 'auto' : 'fixed');
+    durInput.disabled = auto;
+    if (!auto && Number(durInput.value) !== s.duration) durInput.value = String(s.duration);
     vLabel.textContent = `Cruise speed V (${cart ? 'cm/s along the line' : 'deg/s, farthest joint'})`;
     vInput.disabled = auto;
     vNote.textContent = auto
@@ -261,7 +304,7 @@ export function trajectoryPanel(app: App): HTMLElement {
       bRows[n]!.classList.toggle('is-off', !on);
     }
     bNote.textContent = !joint
-      ? 'A Cartesian line starts and ends at rest.'
+      ? 'A Cartesian line starts and ends at rest; from full stretch (home) its start needs time.'
       : auto
         ? 'As fast as the servos allow plans rest to rest.'
         : s.profile === 'cubic'
@@ -314,8 +357,35 @@ export function trajectoryPanel(app: App): HTMLElement {
   renderPlayback();
   app.store.subscribe((s, prev) => {
     if (s.settings !== prev.settings) renderSettings();
-    if (s.plan !== prev.plan || s.planMessage !== prev.planMessage) renderPlan();
+    if (s.plan !== prev.plan || s.planMessage !== prev.planMessage || s.planFailure !== prev.planFailure)
+      renderPlan();
     if (s.playback !== prev.playback || s.plan !== prev.plan) renderPlayback();
   });
   return root;
+}
+
+/** What each kind of limit is called next to the duration. */
+const LIMIT_WORDS: Record<ViolationKind, string> = {
+  speed: 'speed',
+  step: 'speed',
+  accel: 'acceleration',
+  jump: 'acceleration',
+  range: 'range',
+  nonfinite: 'range',
+  time: 'range',
+};
+
+/**
+ * The check of a plan that fits: the share of the nearest limit it uses. The check's usage is a
+ * time-scaling factor k: a speed uses k of its limit, an acceleration k^2.
+ */
+function checkNote(p: PlannedMove, auto: boolean): string {
+  const by = p.check.limitedBy;
+  if (!by) return 'Nothing moves.';
+  const k = p.check.usage;
+  const word = LIMIT_WORDS[by.kind];
+  const share = Math.round(100 * (word === 'acceleration' ? k * k : k));
+  return auto
+    ? `As fast as the servos allow: ${fixed(p.duration, 2)} s, set by ${by.name}'s ${word}.`
+    : `The servos can follow it: ${by.name} uses ${share}% of its ${word}.`;
 }

@@ -26,6 +26,7 @@ import {
   type MoveSettings,
   type PathPoint,
   type PlannedMove,
+  type PlanFailure,
   type PlanResult,
 } from '../../src/app/plan';
 import { planViaMove } from '../../src/app/via';
@@ -80,6 +81,8 @@ export interface AppState {
   readonly plan: PlannedMove | null;
   /** Why the last planning failed (plain words), or null. */
   readonly planMessage: string | null;
+  /** The same failure in full (its field, the servo check, the shortest duration that fits), or null. */
+  readonly planFailure: PlanFailure | null;
   readonly playback: Playback;
   /** Pen path (cm) followed during the last job (measured). */
   readonly trace: readonly PathPoint[];
@@ -174,6 +177,7 @@ export class App {
       vias: [],
       plan: null,
       planMessage: null,
+      planFailure: null,
       playback: { t: 0, state: 'idle', speed: 1 },
       trace: [],
       ink: NO_INK,
@@ -332,6 +336,7 @@ export class App {
       arm,
       plan: null,
       planMessage: null,
+      planFailure: null,
       trace: [],
       ink: NO_INK,
       targetCheck: this.check(arm, s.target, s.elbow, s.q),
@@ -402,6 +407,7 @@ export class App {
     this.store.set((s) => ({
       plan: move,
       planMessage: null,
+      planFailure: null,
       playback: { ...s.playback, t: 0, state: 'idle' },
     }));
   }
@@ -409,8 +415,18 @@ export class App {
   private applyPlan(r: PlanResult): void {
     this.store.set((s) =>
       r.ok
-        ? { plan: r.move, planMessage: null, playback: { ...s.playback, t: 0, state: 'idle' } }
-        : { plan: null, planMessage: r.message, playback: { ...s.playback, t: 0, state: 'idle' } },
+        ? {
+            plan: r.move,
+            planMessage: null,
+            planFailure: null,
+            playback: { ...s.playback, t: 0, state: 'idle' },
+          }
+        : {
+            plan: null,
+            planMessage: r.message,
+            planFailure: r,
+            playback: { ...s.playback, t: 0, state: 'idle' },
+          },
     );
   }
 
