@@ -103,6 +103,11 @@ export interface PlannedMove {
   readonly periodS: number;
   /** The feasibility check it passed: the share of the limits used and the shortest duration. */
   readonly check: Feasible;
+  /**
+   * A Cartesian line timed along its path ('auto' from or to a singular pose such as home): slow
+   * where the joints need it; its path parameter follows no named profile (no blends, no V).
+   */
+  readonly alongPath?: true;
 }
 
 /** Why a plan was refused. */
@@ -356,8 +361,11 @@ export function planCartesianMove(
     const p0 = forward(arm, from);
     const follow = { current: from, ...(elbow !== 'nearest' ? { elbow } : {}) };
     let r: CartesianResult | PlanFailure;
+    let alongPath = false;
     if (s.duration === 'auto') {
-      r = scaledCtraj(arm, p0, target, { ...follow, profile: s.profile, dt: s.periodS });
+      const sr = scaledCtraj(arm, p0, target, { ...follow, profile: s.profile, dt: s.periodS });
+      alongPath = sr.ok && sr.alongPath === true;
+      r = sr;
     } else {
       r = cartesianLine(arm, p0, target, follow, s, s.duration);
       if ('message' in r) return r;
@@ -380,14 +388,16 @@ export function planCartesianMove(
     const L = Math.hypot(target.x - p0.x, target.y - p0.y);
     const usedV = s.duration !== 'auto' && s.lspbV !== null ? s.lspbV : (1.5 * L) / T;
     const speedRange: SpeedRange | null =
-      s.profile === 'lspb' ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;
+      s.profile === 'lspb' && !alongPath ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;
     const to = traj.q[traj.q.length - 1]! as unknown as JointVector;
-    // The line's blends are those of its path parameter s(t).
-    const phases = traj.phases?.length
-      ? traj.phases
-      : s.profile === 'lspb'
-        ? (lspb(0, 1, traj.t).phases ?? [])
-        : [];
+    // The line's blends are those of its path parameter s(t) (none when timed along the path).
+    const phases = alongPath
+      ? []
+      : traj.phases?.length
+        ? traj.phases
+        : s.profile === 'lspb'
+          ? (lspb(0, 1, traj.t).phases ?? [])
+          : [];
     return {
       ok: true,
       move: {
@@ -403,6 +413,7 @@ export function planCartesianMove(
         speedRange,
         periodS: s.periodS,
         check,
+        ...(alongPath ? { alongPath: true as const } : {}),
       },
     };
   } catch (e) {

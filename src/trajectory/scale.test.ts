@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { PAPER, deg, type Pose } from '../arm';
+import { PAPER, deg, type JointVector, type Pose } from '../arm';
+import { forward } from '../kinematics';
 import { InputError } from '../errors';
 import {
   checkTrajectory,
@@ -9,6 +10,7 @@ import {
   minDuration,
   scaledCtraj,
   scaledJtraj,
+  stretchToFit,
   time,
   timeVector,
   timing,
@@ -172,12 +174,60 @@ describe('scaledCtraj', () => {
         expect(peakRatio(r.traj.qd, PAPER.maxSpeed)).toBeLessThanOrEqual(1 + 1e-9);
         expect(peakRatio(r.traj.qdd, PAPER.maxAccel)).toBeLessThanOrEqual(1 + 1e-9);
         expect(checkTrajectory(PAPER, r.traj).ok).toBe(true);
-        // Not needlessly slow: one period less breaks a limit.
+        // Not needlessly slow: one period less breaks a limit (for a profile-shaped line; the line
+        // from home is timed along its path, tested below).
+        if (r.alongPath) continue;
         const shorter = ctraj(PAPER, a, b, time(r.tf! - 0.02, 0.02), { profile });
         expect(shorter.ok && checkTrajectory(PAPER, shorter.traj).ok).toBe(false);
       }
     }
   });
+  it('a line from home (full stretch) is timed along its path: 0.58 s instead of 1.66-5.52 s', () => {
+    for (const profile of PROFILES) {
+      const byProfile = stretchToFit(
+        (T) => {
+          const c = ctraj(PAPER, HOME, GOALS[0]!, time(T, 0.02), { profile });
+          return c.ok ? c : c.reason;
+        },
+        PAPER,
+        1,
+      );
+      const r = scaledCtraj(PAPER, HOME, GOALS[0]!, { profile });
+      if (!r.ok || !byProfile.ok) throw new Error('not planned');
+      expect(r.alongPath).toBe(true);
+      expect(r.tf).toBeLessThan(0.7);
+      expect(byProfile.duration).toBeGreaterThan(1.6); // 1.66 s quintic, 4.8 s LSPB, 5.52 s cubic
+      expect(checkTrajectory(PAPER, r.traj).ok).toBe(true);
+      // Still the straight line, from rest to rest, ending on the goal.
+      const n = r.poses.length;
+      for (const p of r.poses) {
+        const u = (p.x - HOME.x) / (GOALS[0]!.x - HOME.x);
+        expect(p.y).toBeCloseTo(u * GOALS[0]!.y, 9);
+      }
+      expect(r.poses[n - 1]!.x).toBe(GOALS[0]!.x);
+      expect(r.traj.qd[0]).toEqual([0, 0, 0]);
+    }
+  });
+
+  it('property: lines from home to any reachable pose, timed along the path, pass the check', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0.05, max: 0.95, noNaN: true }),
+        fc.double({ min: 0.05, max: 0.95, noNaN: true }),
+        fc.double({ min: 0.05, max: 0.95, noNaN: true }),
+        (u1, u2, u3) => {
+          const q = PAPER.limits.map(([lo, hi], j) => lo + [u1, u2, u3][j]! * (hi - lo));
+          const goal = forward(PAPER, q as unknown as JointVector);
+          const r = scaledCtraj(PAPER, HOME, goal);
+          if (!r.ok) return; // the line may leave the workspace or the ranges: ctraj says why
+          const c = checkTrajectory(PAPER, r.traj);
+          expect(c.ok).toBe(true);
+        },
+      ),
+      { numRuns: 40 },
+    );
+  }, 120_000);
+
   it('a motionless line is one period; a failing line says why', () => {
     const r = scaledCtraj(PAPER, GOALS[1]!, GOALS[1]!);
     expect(r.ok && r.tf).toBe(0.02);

@@ -5,8 +5,9 @@
  */
 import type { ArmModel, Pose } from '../arm/model';
 import { ensureArm } from '../arm/validate';
-import { ctraj, type CtrajOptions } from './ctraj';
-import type { CartesianResult } from './follow';
+import { ctraj, followLine, type CtrajOptions } from './ctraj';
+import type { CartesianResult, FollowOptions } from './follow';
+import { sampleTiming, timeAlongLine } from './path-timing';
 import { jtraj } from './jtraj';
 import { negligibleMove } from './lspb';
 import { MAX_DURATION_S, checkPeriod } from './bounds';
@@ -256,21 +257,30 @@ export interface ScaledCtrajOptions extends CtrajOptions {
   readonly maxAccel?: readonly number[];
 }
 
+/** |sin θ2| below which a line's first or last pose counts as near a singular pose (θ2 within 5.7° of 0 or 180°). */
+export const NEAR_SINGULAR_SIN = 0.1;
+
 /**
  * A Cartesian straight line ({@link ctraj}) at the joints' limits, sampled at a fixed rate.
  *
  * Along the line q(t) = Q(s(t / tf)) for a fixed profile shape s, so the joint velocities scale
  * exactly as 1 / tf and the accelerations as 1 / tf^2 (qd = Q' s' / tf, qdd = (Q'' s'^2 + Q' s'') / tf^2).
- * The line is therefore generated once at tf = 1 s on 1001 samples, its peaks |qd_j|, |qdd_j| are
- * measured, and
+ * The line is therefore generated once at tf = 1 s on 1001 samples, its peaks measured, and
  *
  *     tf = max_j max(peak|qd_j| / maxSpeed_j, sqrt(peak|qdd_j| / maxAccel_j))      (seconds)
  *
  * is the first guess; {@link stretchToFit} then finds the shortest whole number of periods at which
  * every sample passes {@link checkTrajectory}: ranges, speeds, accelerations, and the steps and
- * changes of speed between samples. That last check matters at a singular pose (a line starting at
- * full stretch, e.g. from home): there the joint speed steps from rest within one sample, and the
- * line is slowed until the step is one the servo can make.
+ * changes of speed between samples.
+ *
+ * Near a singular pose. At full stretch (home) or fully folded the joint rates of a line grow
+ * without bound (theta2 ~ sqrt(s) as the wrist leaves the boundary circle), so with any of the
+ * three profiles the joint speed steps from rest within the first sample, and only a long duration
+ * makes that step one the servo can make (the LSPB line from home: 4.8 s). When the line starts or
+ * ends near a singular pose (|sin theta2| < NEAR_SINGULAR_SIN), it is also timed along the path
+ * ({@link timeAlongLine}: slow where the joints need it, as fast as the limits allow elsewhere),
+ * and that timing is used when it is shorter; the result then has `alongPath: true` and its path
+ * parameter follows no named profile.
  *
  * Returns ctraj's result plus `tf`; a line that cannot be followed is returned as ctraj returns it;
  * one that no duration up to MAX_DURATION_S fits is refused (kind 'limit') with the reason.
@@ -280,7 +290,7 @@ export function scaledCtraj(
   pose0: Pose,
   pose1: Pose,
   options: ScaledCtrajOptions = {},
-): CartesianResult & { readonly tf?: number } {
+): CartesianResult & { readonly tf?: number; readonly alongPath?: boolean } {
   ensureArm(arm);
   const dt = options.dt === undefined ? 0.02 : checkPeriod(options.dt, 'dt');
   const vmax = vector(options.maxSpeed ?? arm.maxSpeed, 'maxSpeed', 3);
@@ -307,6 +317,13 @@ export function scaledCtraj(
     guess,
     { dt },
   );
+  const q = probe.q;
+  const nearSingular = [q[0]!, q[q.length - 1]!].some(
+    (row) => Math.abs(Math.sin(row[1]!)) < NEAR_SINGULAR_SIN,
+  );
+  const path = nearSingular ? alongPath(arm, pose0, pose1, bounds, dt, options) : null;
+  if (path && (!r.ok || path.duration < r.duration))
+    return { ...path.plan, tf: path.duration, alongPath: true };
   if (r.ok) return { ...r.plan, tf: r.duration };
   if (failure) return failure;
   return {
@@ -318,4 +335,28 @@ export function scaledCtraj(
     poses: probe.poses,
     q: [],
   };
+}
+
+/** The line timed along its path and stretched to fit at the period dt, or null if that fails. */
+function alongPath(
+  arm: ArmModel,
+  pose0: Pose,
+  pose1: Pose,
+  bounds: JointBounds,
+  dt: number,
+  options: FollowOptions,
+): { plan: CartesianResult & { ok: true }; duration: number } | null {
+  const timing = timeAlongLine(arm, pose0, pose1, bounds.maxSpeed, bounds.maxAccel, options);
+  if ('ok' in timing || !(timing.duration > 0 && timing.duration <= MAX_DURATION_S)) return null;
+  const r = stretchToFit(
+    (T) => {
+      const p = sampleTiming(timing, T, dt);
+      const c = followLine(arm, pose0, pose1, p.t, p.s, p.sd, p.sdd, options);
+      return c.ok ? c : c.reason;
+    },
+    bounds,
+    timing.duration,
+    { dt },
+  );
+  return r.ok ? { plan: r.plan, duration: r.duration } : null;
 }

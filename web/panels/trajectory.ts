@@ -304,7 +304,7 @@ export function trajectoryPanel(app: App): HTMLElement {
       bRows[n]!.classList.toggle('is-off', !on);
     }
     bNote.textContent = !joint
-      ? 'A Cartesian line starts and ends at rest; from full stretch (home) its start needs time.'
+      ? 'A Cartesian line starts and ends at rest. From full stretch (home) its start needs time; as fast as the servos allow slows only there.'
       : auto
         ? 'As fast as the servos allow plans rest to rest.'
         : s.profile === 'cubic'
@@ -385,7 +385,7 @@ function checkNote(p: PlannedMove, auto: boolean): string {
   const k = p.check.usage;
   const word = LIMIT_WORDS[by.kind];
   const share = Math.round(100 * (word === 'acceleration' ? k * k : k));
-  return auto
-    ? `As fast as the servos allow: ${fixed(p.duration, 2)} s, set by ${by.name}'s ${word}.`
-    : `The servos can follow it: ${by.name} uses ${share}% of its ${word}.`;
+  if (!auto) return `The servos can follow it: ${by.name} uses ${share}% of its ${word}.`;
+  const how = p.alongPath ? ', timed along the path (slow only near full stretch)' : '';
+  return `As fast as the servos allow: ${fixed(p.duration, 2)} s${how}, set by ${by.name}'s ${word}.`;
 }
