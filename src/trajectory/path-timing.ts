@@ -23,8 +23,8 @@
  * and stretched uniformly until it fits ({@link stretchToFit}).
  */
 import type { ArmModel, Pose } from '../arm/model';
-import { followLine } from './ctraj';
-import type { CartesianResult, FollowOptions } from './follow';
+import { linePath } from './ctraj';
+import { followPath, type CartesianResult, type FollowOptions } from './follow';
 import { fixedRateDuration } from './time';
 
 /** Grid intervals along the line. */
@@ -67,7 +67,8 @@ export function timeAlongLine(
   const ones = new Array<number>(M + 1).fill(1);
   const zeros = new Array<number>(M + 1).fill(0);
   // With s as the "time", sd = 1 and sdd = 0, the follower's rates are the path derivatives.
-  const path = followLine(arm, pose0, pose1, Array.from(s), Array.from(s), ones, zeros, options);
+  const grid1 = Array.from(s);
+  const path = followPath(arm, linePath(pose0, pose1, grid1, { s: grid1, sd: ones, sdd: zeros }), options);
   if (!path.ok) return path;
   const d1 = path.traj.qd,
     d2 = path.traj.qdd;

@@ -5,8 +5,8 @@
  */
 import type { ArmModel, Pose } from '../arm/model';
 import { ensureArm } from '../arm/validate';
-import { ctraj, followLine, type CtrajOptions } from './ctraj';
-import type { CartesianResult, FollowOptions } from './follow';
+import { ctraj, linePath, type CtrajOptions } from './ctraj';
+import { followPath, type CartesianResult, type FollowOptions } from './follow';
 import { sampleTiming, timeAlongLine } from './path-timing';
 import { jtraj } from './jtraj';
 import { negligibleMove } from './lspb';
@@ -351,7 +351,7 @@ function alongPath(
   const r = stretchToFit(
     (T) => {
       const p = sampleTiming(timing, T, dt);
-      const c = followLine(arm, pose0, pose1, p.t, p.s, p.sd, p.sdd, options);
+      const c = followPath(arm, linePath(pose0, pose1, p.t, p), options);
       return c.ok ? c : c.reason;
     },
     bounds,
