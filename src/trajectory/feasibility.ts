@@ -143,6 +143,21 @@ function checkBounds(b: JointBounds, nj: number): void {
   }
 }
 
+/** Each joint's range and the reciprocals of its limits, read once. */
+function perJoint(b: JointBounds, nj: number) {
+  const lo = new Float64Array(nj),
+    hi = new Float64Array(nj),
+    invV = new Float64Array(nj),
+    invA = new Float64Array(nj);
+  for (let j = 0; j < nj; j++) {
+    lo[j] = b.limits[j]![0];
+    hi[j] = b.limits[j]![1];
+    invV[j] = 1 / b.maxSpeed[j]!;
+    invA[j] = 1 / b.maxAccel[j]!;
+  }
+  return { lo, hi, invV, invA };
+}
+
 function defaultNames(nj: number, names?: readonly string[]): string[] {
   return Array.from({ length: nj }, (_, j) => names?.[j] ?? `θ${j + 1}`);
 }
@@ -183,6 +198,7 @@ export function checkTrajectory(
   const rest = options.rest ?? true;
   const vmax = bounds.maxSpeed,
     amax = bounds.maxAccel;
+  const { lo, hi, invV, invA } = perJoint(bounds, nj);
   for (let k = 0; k < n; k++) {
     const rq = q[k]!,
       rqd = qd[k]!,
@@ -191,6 +207,9 @@ export function checkTrajectory(
       return timeViolation(`sample ${k} must have a value for each of the ${nj} joints`, t);
     }
     const dt = k > 0 ? t[k]! - t[k - 1]! : 0;
+    const idt = k > 0 ? 1 / dt : 0;
+    const pq = k > 0 ? q[k - 1]! : rq,
+      pqd = k > 0 ? qd[k - 1]! : rqd;
     for (let j = 0; j < nj; j++) {
       const x = rq[j]!,
         v = rqd[j]!,
@@ -199,16 +218,21 @@ export function checkTrajectory(
         w.fail('nonfinite', j, k, t[k]!, Number.isFinite(x) ? (Number.isFinite(v) ? a : v) : x, 0);
         continue;
       }
-      const [lo, hi] = bounds.limits[j]!;
-      if (x < lo - TOL) w.fail('range', j, k, t[k]!, x, lo);
-      else if (x > hi + TOL) w.fail('range', j, k, t[k]!, x, hi);
-      w.see(Math.abs(v) / vmax[j]!, 'speed', j, k, Math.abs(v), vmax[j]!);
-      w.see(Math.sqrt(Math.abs(a) / amax[j]!), 'accel', j, k, Math.abs(a), amax[j]!);
+      if (x < lo[j]! - TOL) w.fail('range', j, k, t[k]!, x, lo[j]!);
+      else if (x > hi[j]! + TOL) w.fail('range', j, k, t[k]!, x, hi[j]!);
+      // Speed-like ratios are the factor k itself, acceleration-like ones k^2: each is compared
+      // with the worst so far before anything else is computed.
+      const rv = Math.abs(v) * invV[j]!;
+      if (rv > w.k) w.see(rv, 'speed', j, k, Math.abs(v), vmax[j]!);
+      const ra = Math.abs(a) * invA[j]!;
+      if (ra > w.k * w.k) w.see(Math.sqrt(ra), 'accel', j, k, Math.abs(a), amax[j]!);
       if (k > 0) {
-        const step = Math.abs(x - q[k - 1]![j]!);
-        w.see(step / (vmax[j]! * dt), 'step', j, k, step / dt, vmax[j]!, dt);
-        const dv = Math.abs(v - qd[k - 1]![j]!);
-        w.see(Math.sqrt(dv / (amax[j]! * dt)), 'jump', j, k, dv, amax[j]! * dt, dt);
+        const step = Math.abs(x - pq[j]!);
+        const rs = step * idt * invV[j]!;
+        if (rs > w.k) w.see(rs, 'step', j, k, step * idt, vmax[j]!, dt);
+        const dv = Math.abs(v - pqd[j]!);
+        const rj = dv * idt * invA[j]!;
+        if (rj > w.k * w.k) w.see(Math.sqrt(rj), 'jump', j, k, dv, amax[j]! * dt, dt);
       }
     }
   }
@@ -249,31 +273,36 @@ export function checkSetpoints(
   if (n === 0) return timeViolation('the plan has no setpoints', [0]);
   const rest = options.rest ?? true;
   const w = new Worst();
-  const prevV = new Array<number>(nj).fill(0);
+  const prevV = new Float64Array(nj);
+  const { lo, hi, invV, invA } = perJoint(bounds, nj);
+  const idt = 1 / dt;
   for (let k = 0; k < n; k++) {
     const row = q[k];
     if (row?.length !== nj)
       return timeViolation(`setpoint ${k} must have a value for each of the ${nj} joints`, [0]);
+    const nextRow = k + 1 < n ? q[k + 1]! : row;
+    const atEdge = k === 0 || k === n - 1;
     for (let j = 0; j < nj; j++) {
       const x = row[j]!;
       if (!Number.isFinite(x)) {
         w.fail('nonfinite', j, k, at(k), x, 0);
         continue;
       }
-      const [lo, hi] = bounds.limits[j]!;
-      if (x < lo - TOL) w.fail('range', j, k, at(k), x, lo);
-      else if (x > hi + TOL) w.fail('range', j, k, at(k), x, hi);
+      if (x < lo[j]! - TOL) w.fail('range', j, k, at(k), x, lo[j]!);
+      else if (x > hi[j]! + TOL) w.fail('range', j, k, at(k), x, hi[j]!);
       // The speed toward the next setpoint (0 after the last one when the plan ends at rest).
-      const next = k + 1 < n ? q[k + 1]![j]! : x;
-      const v = (next - x) / dt;
-      if (k + 1 < n && Number.isFinite(v))
-        w.see(Math.abs(v) / bounds.maxSpeed[j]!, 'step', j, k + 1, Math.abs(v), bounds.maxSpeed[j]!, dt);
-      const atEdge = k === 0 || k === n - 1;
-      const dv = Math.abs(v - prevV[j]!);
-      if (Number.isFinite(dv) && (rest || !atEdge)) {
-        w.see(Math.sqrt(dv / (bounds.maxAccel[j]! * dt)), 'jump', j, k, dv, bounds.maxAccel[j]! * dt, dt);
+      const v = (nextRow[j]! - x) * idt;
+      if (!Number.isFinite(v)) {
+        prevV[j] = 0;
+        continue;
       }
-      prevV[j] = Number.isFinite(v) ? v : 0;
+      const rs = Math.abs(v) * invV[j]!;
+      if (rs > w.k) w.see(rs, 'step', j, k + 1, Math.abs(v), bounds.maxSpeed[j]!, dt);
+      const dv = Math.abs(v - prevV[j]!);
+      const rj = dv * idt * invA[j]!;
+      if ((rest || !atEdge) && rj > w.k * w.k)
+        w.see(Math.sqrt(rj), 'jump', j, k, dv, bounds.maxAccel[j]! * dt, dt);
+      prevV[j] = v;
     }
   }
   return verdict(w, at(n - 1), at, names);

@@ -89,20 +89,26 @@ export function timeAlongLine(
     }
     xv[i] = lim;
   }
-  // The interval of u allowed at point i with x: each joint gives |q' u + q'' x| <= amax.
-  const uRange = (i: number, x: number): [number, number] => {
+  // The interval [ur[0], ur[1]] of u allowed at point i with x: each joint gives
+  // |q' u + q'' x| <= amax (written into a scratch pair: this runs some 70,000 times per line).
+  const ur = new Float64Array(2);
+  const uRange = (i: number, x: number): Float64Array => {
     let lo = -Infinity,
       hi = Infinity;
+    const r1 = d1[i]!,
+      r2 = d2[i]!;
     for (let j = 0; j < nj; j++) {
-      const a = d1[i]![j]!,
-        b = d2[i]![j]! * x;
+      const a = r1[j]!,
+        b = r2[j]! * x;
       if (a === 0) continue;
       const u1 = (-amax[j]! - b) / a,
         u2 = (amax[j]! - b) / a;
       lo = Math.max(lo, Math.min(u1, u2));
       hi = Math.min(hi, Math.max(u1, u2));
     }
-    return [lo, hi];
+    ur[0] = lo;
+    ur[1] = hi;
+    return ur;
   };
   // Backward: the largest x_i from which x_{i+1} <= b_{i+1} can be reached (and x stays >= 0).
   const b = new Float64Array(M + 1);
@@ -110,15 +116,16 @@ export function timeAlongLine(
   for (let i = M - 1; i >= 0; i--) {
     const ds = s[i + 1]! - s[i]!;
     const ok = (x: number) => {
-      const [lo, hi] = uRange(i, x);
-      return lo <= hi && x + 2 * ds * lo <= b[i + 1]! && x + 2 * ds * hi >= 0;
+      const u = uRange(i, x);
+      return u[0]! <= u[1]! && x + 2 * ds * u[0]! <= b[i + 1]! && x + 2 * ds * u[1]! >= 0;
     };
     // The allowed x form an interval [0, xb] (the conditions are convex in x): bisection.
     let lo = 0,
       hi = Number.isFinite(xv[i]!) ? xv[i]! : 1e12;
     if (ok(hi)) b[i] = hi;
     else {
-      for (let k = 0; k < 60; k++) {
+      // 50 halvings: x to about 1e-15 of its bound.
+      for (let k = 0; k < 50; k++) {
         const mid = (lo + hi) / 2;
         if (ok(mid)) lo = mid;
         else hi = mid;
@@ -132,7 +139,7 @@ export function timeAlongLine(
   x[0] = 0;
   for (let i = 0; i < M; i++) {
     const ds = s[i + 1]! - s[i]!;
-    const [, hi] = uRange(i, x[i]!);
+    const hi = uRange(i, x[i]!)[1]!;
     x[i + 1] = Math.max(0, Math.min(b[i + 1]!, x[i]! + 2 * ds * hi));
     const v = Math.sqrt(x[i]!) + Math.sqrt(x[i + 1]!);
     t[i + 1] = t[i]! + (v > 0 ? (2 * ds) / v : Infinity);
