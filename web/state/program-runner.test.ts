@@ -7,7 +7,8 @@
 import { describe, expect, it } from 'vitest';
 import { deg, type JointVector } from '../../src/arm';
 import { forward } from '../../src/kinematics';
-import { manualClock, SimulatedArm, type ManualClock } from '../../src/connection/simulated';
+import { SimulatedArm } from '../../src/connection/simulated';
+import { manualClock, type ManualClock } from '../../test-support/clock';
 import type { Program, Step } from '../../src/program';
 import { App } from './app';
 import { ProgramRunner } from './program-runner';
