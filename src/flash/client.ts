@@ -4,8 +4,9 @@
  *
  * - `exchange(body)` is one attempt: frame, send, wait. It ends with the answer, `damaged` (a
  *   message arrived but its checksum did not match) or `timeout`. The timeout is what the command
- *   needs on the wire at `baud` (10 bits a byte both ways), plus the board's work (`workMs`: a
- *   page erase and write), plus `slackMs` for USB and scheduling latency; while an answer is
+ *   needs on the wire at `baud` (10 bits a byte both ways, after whatever was written before it
+ *   is out), plus the board's work (`workMs`: a page erase and write), plus `slackMs` for USB
+ *   and scheduling latency; while an answer is
  *   arriving it is extended to cover the bytes it still announces, so a slow host does not cut
  *   off an answer that is on its way.
  * - `command(body)` retries an exchange (up to `attempts`) and returns the answer; only for
@@ -52,7 +53,7 @@ export interface ExchangeOptions {
 }
 
 export interface CommandOptions extends ExchangeOptions {
-  /** Attempts before giving up (default 5). */
+  /** Attempts before giving up (default 10). */
   readonly attempts?: number;
 }
 
@@ -64,11 +65,15 @@ export interface ClientStats {
   timeouts: number;
   /** Well-formed messages that answered nothing we were waiting for (late answers). */
   strays: number;
+  /** Zero bytes sent to end a message the bootloader may be stuck in (see command()). */
+  filler: number;
 }
 
 interface Waiting {
   readonly seq: number;
   readonly cmd: number;
+  /** The message's body: the same bytes coming back are an echo, not an answer. */
+  readonly body: Uint8Array;
   readonly settle: (o: Outcome | ClientError) => void;
   timer: unknown;
   /** When the wait ends (clock ms). */
@@ -76,12 +81,14 @@ interface Waiting {
 }
 
 export class Stk500Client {
-  readonly stats: ClientStats = { sent: 0, resends: 0, damaged: 0, timeouts: 0, strays: 0 };
+  readonly stats: ClientStats = { sent: 0, resends: 0, damaged: 0, timeouts: 0, strays: 0, filler: 0 };
   private readonly clock: Clock;
   private readonly msPerByte: number;
   private readonly slackMs: number;
   private readonly decoder = new FrameDecoder();
   private seq = 0;
+  /** When the bytes written so far will have left on the wire (clock ms), at the line's rate. */
+  private wireFreeAt = 0;
   private waiting: Waiting | null = null;
   private ended: ClientError | null = null;
   private readonly unsubscribe: (() => void)[] = [];
@@ -126,16 +133,15 @@ export class Stk500Client {
     this.seq = (this.seq + 1) & 0xff;
     const seq = this.seq;
     const frame = encodeFrame(seq, body);
-    const budget =
-      this.wireMs(frame.length) +
-      (options.workMs ?? 0) +
-      this.wireMs(answerSize(body) + FRAME_OVERHEAD) +
-      this.slackMs;
+    // The answer can start once the message is out, behind anything written before it.
+    const sent = this.queue(frame.length);
+    const deadline =
+      sent + (options.workMs ?? 0) + this.wireMs(answerSize(body) + FRAME_OVERHEAD) + this.slackMs;
     this.decoder.reset();
     const result = new Promise<Outcome | ClientError>((resolve) => {
-      this.waiting = { seq, cmd: body[0]!, settle: resolve, timer: null, deadline: 0 };
+      this.waiting = { seq, cmd: body[0]!, body, settle: resolve, timer: null, deadline: 0 };
     });
-    this.arm(this.clock.now() + budget);
+    this.arm(deadline);
     this.stats.sent++;
     try {
       await this.transport.write(frame);
@@ -149,18 +155,53 @@ export class Stk500Client {
     return r;
   }
 
-  /** `exchange` until an answer comes, at most `attempts` times; throws ClientError('no-answer'). */
+  /**
+   * Sends bytes outside any message (filler: see flash.ts), without waiting for anything. Zeros
+   * are never taken for a message start, and the bootloader's monitor wants '!'.
+   */
+  async sendRaw(bytes: Uint8Array): Promise<void> {
+    if (this.ended) throw this.ended;
+    this.queue(bytes.length);
+    try {
+      await this.transport.write(bytes);
+    } catch (e) {
+      this.end(new ClientError('closed', e instanceof Error ? e.message : String(e)));
+      throw this.ended;
+    }
+  }
+
+  /**
+   * `exchange` until an answer comes, at most `attempts` times; throws ClientError('no-answer').
+   * After each timeout it sends zeros before trying again: an unanswered message may have left
+   * the bootloader inside a long one (a damaged size byte: one flipped bit of a page write's size
+   * announces up to 33,034 bytes, and the bootloader does not check it against its buffer), and
+   * zeros finish that message for it (they never start one). 300 bytes after the second timeout,
+   * doubling up to 8 kB: 33.9 kB over the default ten attempts. A damaged answer is resent at once.
+   */
   async command(body: Uint8Array, options: CommandOptions = {}): Promise<Uint8Array> {
-    const attempts = options.attempts ?? 5;
+    const attempts = options.attempts ?? 10;
+    let filler = 0;
     for (let i = 0; i < attempts; i++) {
       if (i > 0) this.stats.resends++;
       const r = await this.exchange(body, options);
       if (r.kind === 'answer') return r.body;
+      // The first retry is plain (most lost messages are just damaged); then filler.
+      if (r.kind === 'timeout' && i >= 1 && i < attempts - 1) {
+        filler = Math.min(filler ? filler * 2 : 300, 8192);
+        this.stats.filler += filler;
+        await this.sendRaw(new Uint8Array(filler));
+      }
     }
     throw new ClientError(
       'no-answer',
       `no answer to command 0x${body[0]!.toString(16)} after ${attempts} tries`,
     );
+  }
+
+  /** Counts `bytes` onto the wire; when they will have left (clock ms). */
+  private queue(bytes: number): number {
+    this.wireFreeAt = Math.max(this.clock.now(), this.wireFreeAt) + this.wireMs(bytes);
+    return this.wireFreeAt;
   }
 
   /** Moves the end of the wait to `deadline` (clock ms), if that is later. */
@@ -194,7 +235,9 @@ export class Stk500Client {
         continue;
       }
       const { seq, body } = e.frame;
-      if (w && seq === w.seq && body[0] === w.cmd) this.settle({ kind: 'answer', body });
+      // A board running a serial echo sends our own message back: that is no answer.
+      const echo = w !== null && sameBytes(body, w.body);
+      if (w && seq === w.seq && body[0] === w.cmd && !echo) this.settle({ kind: 'answer', body });
       else this.stats.strays++;
     }
     // An answer under way: wait for the bytes it announces rather than cut it off.
@@ -202,4 +245,8 @@ export class Stk500Client {
       this.arm(this.clock.now() + this.wireMs(this.decoder.remaining) + this.slackMs);
     }
   }
+}
+
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  return a.length === b.length && a.every((x, i) => x === b[i]);
 }

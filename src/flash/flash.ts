@@ -59,7 +59,7 @@ export interface FlashOptions {
   readonly slackMs?: number;
   /** How long to keep asking for sign-on after a reset (default 1000 ms; the bootloader listens ~830 ms). */
   readonly syncWindowMs?: number;
-  /** Resets the flasher may use to recover, after the first (default 2). */
+  /** Resets the flasher may use to recover, after the first (default 3). */
   readonly resets?: number;
   readonly chip?: ChipGeometry;
 }
@@ -83,6 +83,8 @@ export interface FlashReport {
   readonly timeouts: number;
   /** Write-and-verify rounds (1 unless a difference was found). */
   readonly rounds: number;
+  /** Writes started again from page 0 after the bootloader read past its buffer (see writeAll). */
+  readonly restarts: number;
   /** Resets used to recover (not counting the first). */
   readonly recoveries: number;
   /** Whether the bootloader answered leave-programming-mode (else it starts the program within 5 s). */
@@ -99,7 +101,17 @@ const PAGE_WORK_MS = 10;
 const PAGE_ATTEMPTS = 400;
 /** No well-formed answer for this long while working = the bootloader is gone. */
 const SILENCE_MS = 2000;
-const ROUNDS = 2;
+/** Write-and-verify rounds before a difference is reported. */
+const ROUNDS = 3;
+/** Writes started again from page 0 because the bootloader read a message past its buffer. */
+const RESTARTS = 4;
+/** Reads of a page that differs, to tell a damaged read from a wrong page. */
+const CONFIRM_READS = 3;
+
+function firstDifference(a: Uint8Array, b: Uint8Array): number {
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return i;
+  return -1;
+}
 
 class Fail extends Error {
   constructor(readonly failure: FlashFailure) {
@@ -165,6 +177,7 @@ class FlashRun {
   private addressPage: number | null = null;
   private heardAt: number;
   private round = 1;
+  private restarts = 0;
   private recoveries = 0;
   private bootloader = '';
   private signature: number[] = [];
@@ -194,16 +207,27 @@ class FlashRun {
 
   async run(): Promise<FlashReport> {
     const t0 = this.clock.now();
-    await this.connect(true);
-    const tSync = this.clock.now();
+    let tSync = 0;
     let writeMs = 0;
     let verifyMs = 0;
+    let connected = false;
     for (;;) {
       try {
+        if (!connected) {
+          const tc = this.clock.now();
+          await this.connect(this.recoveries === 0);
+          tSync += this.clock.now() - tc;
+          connected = true;
+        }
         const tw = this.clock.now();
-        await this.writeAll();
+        const clean = await this.writeAll();
         const tv = this.clock.now();
         writeMs += tv - tw;
+        if (!clean && this.restarts < RESTARTS) {
+          this.restarts++;
+          await this.restartErase();
+          continue;
+        }
         const bad = await this.verifyAll();
         verifyMs += this.clock.now() - tv;
         if (bad === null) break;
@@ -212,7 +236,7 @@ class FlashRun {
             kind: 'verify',
             address: bad,
             message:
-              `The board's flash differs from the image at ${hexAddress(bad)} after writing it twice. ` +
+              `The board's flash differs from the image at ${hexAddress(bad)} after writing it ${ROUNDS} times. ` +
               `${BOOTLOADER_INTACT}; if it keeps failing, try another USB cable or port.`,
           });
         }
@@ -220,9 +244,12 @@ class FlashRun {
         await this.restartErase();
       } catch (e) {
         if (!(e instanceof ClientError && e.kind === 'no-answer') || !this.canRecover()) throw e;
+        // The bootloader went quiet (a reset mid-way, a stall past its 5 s, a damaged size byte
+        // that has it waiting for thousands of bytes): reset it and start again from page 0,
+        // where a new bootloader's erase pointer is.
         this.recoveries++;
         this.round = 1;
-        await this.connect(false);
+        connected = false;
       }
     }
     this.step = 'leave';
@@ -235,18 +262,19 @@ class FlashRun {
       pages: this.pages,
       bootloader: this.bootloader,
       signature: this.signature,
-      ms: { sync: tSync - t0, write: writeMs, verify: verifyMs, total: this.clock.now() - t0 },
+      ms: { sync: tSync, write: writeMs, verify: verifyMs, total: this.clock.now() - t0 },
       resends: s.resends,
       damaged: s.damaged,
       timeouts: s.timeouts,
       rounds: this.round,
+      restarts: this.restarts,
       recoveries: this.recoveries,
       left,
     };
   }
 
   private canRecover(): boolean {
-    return this.opts.reset !== undefined && this.recoveries < (this.opts.resets ?? 2);
+    return this.opts.reset !== undefined && this.recoveries < (this.opts.resets ?? 3);
   }
 
   private progress(phase: FlashPhase, done: number): void {
@@ -284,9 +312,11 @@ class FlashRun {
     const end = this.clock.now() + (this.opts.syncWindowMs ?? 1000);
     while (this.clock.now() < end) {
       const r = await this.client.exchange(cmd.signOn());
-      if (r.kind === 'answer') {
+      // An answer is a status and a name: anything shorter is not a bootloader's sign-on.
+      const name = r.kind === 'answer' ? cmd.signOnName(r.body) : null;
+      if (name !== null) {
         this.heard();
-        return cmd.signOnName(r.body) ?? 'STK500v2';
+        return name;
       }
     }
     return null;
@@ -334,6 +364,7 @@ class FlashRun {
   /** Sets the bootloader's erase pointer back to page 0 (its chip erase answers FAILED on purpose). */
   private async restartErase(): Promise<void> {
     this.ok(await this.client.command(cmd.chipErase()), 'chip erase', true);
+    this.addressPage = null;
   }
 
   private async loadAddress(page: number): Promise<void> {
@@ -358,15 +389,23 @@ class FlashRun {
     throw new ClientError('no-answer', `no answer at page ${page + 1}`);
   }
 
-  private async writeAll(): Promise<void> {
+  /**
+   * Writes every page; false when the client had to send filler meanwhile: the bootloader then
+   * read a message longer than its buffer, which overwrites the variables beside it (its erase
+   * pointer among them, seen in avr8js), so the pages from there on cannot be trusted.
+   */
+  private async writeAll(): Promise<boolean> {
     this.step = 'write';
     const size = this.chip.pageBytes;
+    const filler = this.client.stats.filler;
     for (let p = 0; p < this.pages; p++) {
       this.page = p;
       const data = this.image.subarray(p * size, (p + 1) * size);
       this.ok(await this.pageCommand(p, cmd.programFlash(data), PAGE_WORK_MS), `to write page ${p + 1}`);
+      if (this.client.stats.filler !== filler) return false;
       this.progress('write', (p + 1) * size);
     }
+    return true;
   }
 
   /** Reads every page back; the first address that differs, or null. */
@@ -376,9 +415,15 @@ class FlashRun {
     this.progress('verify', 0);
     for (let p = 0; p < this.pages; p++) {
       this.page = p;
-      const got = await this.readPage(p);
       const want = this.image.subarray(p * size, (p + 1) * size);
-      for (let i = 0; i < size; i++) if (got[i] !== want[i]) return p * size + i;
+      // Two bit errors in one message can cancel in the XOR checksum: a page that differs is read
+      // again, and is wrong only if no read of it matches.
+      let bad = -1;
+      for (let k = 0; k < CONFIRM_READS; k++) {
+        bad = firstDifference(await this.readPage(p), want);
+        if (bad < 0) break;
+      }
+      if (bad >= 0) return p * size + bad;
       this.progress('verify', (p + 1) * size);
     }
     return null;

@@ -137,6 +137,7 @@ export class VirtualMega {
   private resetPending: ResetCause | null = null;
   private readonly pinListeners = new Map<MegaPortName, { mask: number; fn: PinListener }[]>();
   private readonly resetListeners: ((cause: ResetCause) => void)[] = [];
+  private readonly flashListeners: ((pageAddress: number, kind: 'erase' | 'write') => void)[] = [];
   private lastCause: ResetCause = 'power-on';
   /** Resets since construction, by cause. */
   readonly resets: Record<ResetCause, number> = { 'power-on': 1, external: 0, watchdog: 0 };
@@ -213,7 +214,14 @@ export class VirtualMega {
     // The CPU runs on the flash itself, so what the bootloader writes is there after a reset.
     const cpu = new CPU(this.flash, MEGA_SRAM_BYTES);
     cpu.pc = this.resetVector;
-    attachSelfProgramming(cpu, { freqHz: this.freqHz, bootStart: MEGA_BOOT_START, stats: this.spm_ });
+    attachSelfProgramming(cpu, {
+      freqHz: this.freqHz,
+      bootStart: MEGA_BOOT_START,
+      stats: this.spm_,
+      onPageChange: (page, kind) => {
+        for (const fn of this.flashListeners) fn(page, kind);
+      },
+    });
     const ports = {} as Record<MegaPortName, AVRIOPort>;
     for (const name of Object.keys(MEGA_PORTS) as MegaPortName[]) {
       const port = new AVRIOPort(cpu, MEGA_PORTS[name]);
@@ -302,6 +310,15 @@ export class VirtualMega {
   setInput(pin: number, high: boolean): void {
     const { port, bit } = megaPin(pin);
     this.m.ports[port].setPin(bit, high);
+  }
+
+  /** Calls `fn(pageAddress, kind)` each time self-programming has erased or written a page. */
+  onFlashChange(fn: (pageAddress: number, kind: 'erase' | 'write') => void): () => void {
+    this.flashListeners.push(fn);
+    return () => {
+      const i = this.flashListeners.indexOf(fn);
+      if (i >= 0) this.flashListeners.splice(i, 1);
+    };
   }
 
   /** Calls `fn(cause)` after each reset, once the new machine exists. */

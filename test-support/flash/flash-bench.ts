@@ -16,7 +16,7 @@ import { readFileSync } from 'node:fs';
 import type { Clock } from '../../src/clock';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import { VirtualBoard } from '../../src/virtual-arduino/board';
-import type { FlashImage } from '../../src/virtual-arduino/hex';
+import { parseIntelHex, type FlashImage } from '../../src/virtual-arduino/hex';
 import { drivenClock } from '../clock';
 
 /** Where Debian's arduino-core-avr installs the Mega 2560's bootloader (GPL-2.0; scripts/setup.sh installs it). */
@@ -41,6 +41,8 @@ export interface BenchOptions {
   /** One-way latency of the host's USB-serial link (default 0). */
   readonly latencyMs?: number;
   readonly eeprom?: Uint8Array;
+  /** Without its bootloader (a board programmed with an ISP programmer); default false. */
+  readonly noBootloader?: boolean;
 }
 
 export interface FlashBench {
@@ -63,7 +65,7 @@ export interface FlashBench {
 
 export function flashBench(options: BenchOptions = {}): FlashBench {
   const board = new VirtualBoard(options.app ?? null, {
-    bootloader: bootloaderHex(),
+    ...(options.noBootloader ? {} : { bootloader: bootloaderHex() }),
     ...(options.eeprom ? { eeprom: options.eeprom } : {}),
   });
   const vm = board.rig.vm;
@@ -151,4 +153,23 @@ export function flashBench(options: BenchOptions = {}): FlashBench {
       return t;
     },
   };
+}
+
+/**
+ * A small image for the fault tests: the uart_echo test program (it prints "ready" when it runs)
+ * followed by a table of seeded random bytes, `pages` pages in all.
+ */
+export function testImage(program: string, pages: number): Uint8Array {
+  const bytes = new Uint8Array(pages * 256);
+  let x = 0x2545f491;
+  for (let i = 0; i < bytes.length; i++) {
+    x ^= x << 13;
+    x ^= x >>> 17;
+    x ^= x << 5;
+    bytes[i] = x & 0xff;
+  }
+  const img = parseIntelHex(program);
+  if (img.end > bytes.length) throw new RangeError(`the program is ${img.end} bytes, over ${pages} pages`);
+  bytes.set(img.bytes.subarray(0, img.end));
+  return bytes;
 }
