@@ -4,13 +4,13 @@ import { forward } from '../kinematics';
 import type { MotionPlan, PenState } from '../connection/types';
 import { TraceRecorder } from './job-trace';
 
-/** A circle of 1 cm radius drawn with the pen down, in 60 setpoints, after a pen-up setpoint. */
-function circlePlan(): { plan: MotionPlan; centre: { x: number; y: number } } {
+/** A small loop drawn with the pen down, in 60 setpoints, between two pen-up setpoints. */
+function circlePlan(): { plan: MotionPlan } {
   const q = (i: number) => [1.2 + 0.08 * Math.cos(i / 9), -1.4 + 0.1 * Math.sin(i / 9), 1.6] as const;
   const setpoints = [{ q: q(0), pen: 'up' as PenState }];
   for (let i = 0; i < 60; i++) setpoints.push({ q: q(i), pen: 'down' });
   setpoints.push({ q: q(59), pen: 'up' });
-  return { plan: { periodS: 0.02, setpoints }, centre: { x: 0, y: 0 } };
+  return { plan: { periodS: 0.02, setpoints } };
 }
 
 describe('TraceRecorder: the commanded ink comes from the setpoints executed, not the link’s reports', () => {
