@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import { PAPER, deg, type Pose } from '../arm';
 import { InputError } from '../errors';
 import { solve } from '../kinematics';
@@ -11,6 +12,7 @@ import {
   durationProblem,
   jtraj,
   lspb,
+  minDuration,
   quintic,
   scaledJtraj,
   stretchToFit,
@@ -286,4 +288,43 @@ describe('stretchToFit', () => {
     const shorter = ctraj(PAPER, HOME_POSE, GOAL, time(r.duration - 0.02, 0.02), { profile: 'lspb' });
     expect(shorter.ok && checkTrajectory(PAPER, shorter.traj).ok).toBe(false);
   });
+});
+
+describe('nothing non-finite is returned: every generator returns finite numbers or throws InputError', () => {
+  const any = fc.oneof(
+    fc.double({ min: -1e308, max: 1e308, noNaN: true }),
+    fc.double({ min: -10, max: 10, noNaN: true }),
+  );
+  const T = fc.oneof(fc.double({ min: 0.005, max: 300, noNaN: true }), fc.constantFrom(0.005, 300));
+  const allFinite = (...xs: readonly (number | readonly number[])[][]) =>
+    xs.every((s) => s.every((r) => (typeof r === 'number' ? Number.isFinite(r) : r.every(Number.isFinite))));
+  const finiteOrRefused = (f: () => { q: unknown; qd: unknown; qdd: unknown } | number) => {
+    let r: { q: unknown; qd: unknown; qdd: unknown } | number;
+    try {
+      r = f();
+    } catch (e) {
+      expect(e).toBeInstanceOf(InputError);
+      return;
+    }
+    if (typeof r === 'number') expect(Number.isFinite(r)).toBe(true);
+    else expect(allFinite(r.q as number[], r.qd as number[], r.qdd as number[])).toBe(true);
+  };
+  it('cubic, quintic, lspb, jtraj, viaPath, scaledJtraj, minDuration', () => {
+    fc.assert(
+      fc.property(any, any, any, any, T, (a, b, v, w, tf) => {
+        const t = timeVector(tf, 7);
+        finiteOrRefused(() => cubic(a, b, t, { qd0: v, qdf: w }));
+        finiteOrRefused(() => quintic(a, b, t, { qd0: v, qdf: w, qdd0: w, qddf: v }));
+        finiteOrRefused(() => lspb(a, b, t));
+        finiteOrRefused(() => jtraj([a, v], [b, w], t, { qd0: [v, 0], qdd0: [w, 0] }));
+        finiteOrRefused(() => jtraj([a, v], [b, w], t, { profile: 'lspb' }));
+        finiteOrRefused(() => viaPath([[a], [b], [v]], { qdmax: 1, qddmax: 10 }));
+        finiteOrRefused(() => viaPath([[a], [b]], { tsegment: [tf] }));
+        const lim = { maxSpeed: [1, 2], maxAccel: [5, 5] };
+        finiteOrRefused(() => scaledJtraj([a, v], [b, w], lim));
+        finiteOrRefused(() => minDuration([a, v], [b, w], lim));
+      }),
+      { numRuns: 300 },
+    );
+  }, 120_000);
 });

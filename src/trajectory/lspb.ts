@@ -1,6 +1,6 @@
 import { InputError } from '../errors';
 import type { Phase, Trajectory1 } from './types';
-import { finite, finiteOutput, timeVector } from './validate';
+import { finite, finiteOutput, positive, timeVector } from './validate';
 
 export interface LspbOptions {
   /**
@@ -39,6 +39,8 @@ export interface LspbProfile {
  * at both ends); at the upper bound the cruise vanishes (a triangle).
  */
 export function lspbSpeedRange(distance: number, tf: number): { min: number; max: number } {
+  finite(distance, 'distance');
+  positive(tf, 'tf', 's');
   const d = Math.abs(distance);
   return { min: d / tf, max: (2 * d) / tf };
 }
@@ -55,6 +57,7 @@ export function lspbProfile(q0: number, qf: number, tf: number, V?: number): Lsp
   finite(q0, 'q0');
   finite(qf, 'qf');
   const D = qf - q0;
+  if (!Number.isFinite(D)) throw new InputError('qf - q0 overflows: the positions are too large', 'qf');
   if (negligibleMove(q0, qf)) {
     return { q0, qf, tf, V: 0, tb: 0, a: 0 };
   }

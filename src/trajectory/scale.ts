@@ -4,6 +4,7 @@
  * fixed period the firmware streams at.
  */
 import type { ArmModel, Pose } from '../arm/model';
+import { InputError } from '../errors';
 import { ensureArm } from '../arm/validate';
 import { ctraj, linePath, type CtrajOptions } from './ctraj';
 import { followPath, type CartesianResult, type FollowOptions } from './follow';
@@ -59,6 +60,10 @@ function checkLimits(q0: readonly number[], qf: readonly number[], o: JointLimit
   const acc = vector(o?.maxAccel, 'maxAccel', a.length);
   v.forEach((x, j) => positive(x, `maxSpeed[${j}]`, 'rad/s'));
   acc.forEach((x, j) => positive(x, `maxAccel[${j}]`, 'rad/s^2'));
+  a.forEach((x, j) => {
+    if (!Number.isFinite(b[j]! - x))
+      throw new InputError(`qf[${j}] - q0[${j}] overflows: the joint values are too large`, 'qf');
+  });
   return { a, b, v, acc };
 }
 
@@ -98,16 +103,24 @@ export function timing(
     }
   }
   if (jv < 0) return { tf: 0, limitedBy: null };
+  let r: MoveTiming;
   if (prof === 'lspb') {
-    if (vs * vs <= as) return { tf: 1 / vs + vs / as, limitedBy: { joint: jv, limit: 'speed' } };
-    return { tf: 2 / Math.sqrt(as), limitedBy: { joint: ja, limit: 'accel' } };
+    r =
+      vs * vs <= as
+        ? { tf: 1 / vs + vs / as, limitedBy: { joint: jv, limit: 'speed' } }
+        : { tf: 2 / Math.sqrt(as), limitedBy: { joint: ja, limit: 'accel' } };
+  } else {
+    const k = PROFILE_PEAKS[prof];
+    const tv = k.speed / vs;
+    const ta = Math.sqrt(k.accel / as);
+    r =
+      tv >= ta
+        ? { tf: tv, limitedBy: { joint: jv, limit: 'speed' } }
+        : { tf: ta, limitedBy: { joint: ja, limit: 'accel' } };
   }
-  const k = PROFILE_PEAKS[prof];
-  const tv = k.speed / vs;
-  const ta = Math.sqrt(k.accel / as);
-  return tv >= ta
-    ? { tf: tv, limitedBy: { joint: jv, limit: 'speed' } }
-    : { tf: ta, limitedBy: { joint: ja, limit: 'accel' } };
+  if (!Number.isFinite(r.tf))
+    throw new InputError('the move is too long to time: its duration overflows', 'qf');
+  return r;
 }
 
 /** The cruise speed of s in the time-optimal lspb: vs, or sqrt(as) for the triangle. */

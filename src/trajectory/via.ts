@@ -5,7 +5,7 @@ import { checkPose } from '../kinematics/check';
 import { followCartesian, type CartesianResult, type FollowChain, type FollowOptions } from './follow';
 import type { Phase, TrajectoryN } from './types';
 import { MAX_DURATION_S, checkPeriod } from './bounds';
-import { finite, positive, vector } from './validate';
+import { finite, finiteOutput, positive, vector } from './validate';
 
 export interface ViaOptions {
   /** Sample period in seconds (default 0.02); segment and blend times are rounded up to whole periods. */
@@ -256,6 +256,7 @@ export function viaPath(vias: readonly (readonly number[])[], options: ViaOption
       worst = Math.max(worst, Math.abs(v[k]![j]! - v[k - 1]![j]!) * missK * tau[k]!);
     return worst;
   });
+  finiteOutput('viaPath', q, qd, qdd);
   return {
     t,
     q,
