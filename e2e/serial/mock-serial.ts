@@ -4,10 +4,14 @@
  * (field notes, section 4), with the fake Arm3R firmware (test-support/link/fake-firmware.ts) at the other
  * end of the cable:
  *
- * - `requestPort()` needs a user gesture (SecurityError otherwise); `getPorts()` lists granted ports;
- * - `readable`/`writable` are null until `open()`; `open()` on an open port is InvalidStateError,
- *   on a busy or unplugged one NetworkError; `close()` rejects while a stream is locked;
- * - opening resets the board (DTR): the banner comes a little after `open()`;
+ * - `requestPort()` needs a user gesture (SecurityError otherwise) and records its filters;
+ *   `getPorts()` lists granted ports; several boards (`ports`), identical ones included;
+ * - `readable`/`writable` are null until `open()`; `open()` on an open port is InvalidStateError
+ *   (`leftOpen`: a port an earlier teardown left open, until close()), on a busy or unplugged one
+ *   NetworkError; `close()` rejects while a stream is locked;
+ * - opening resets the board (DTR): the banner comes a little after `open()`; `setSignals` with
+ *   DTR going from off to on resets it too (the Mega's reset capacitor), and with the fake's
+ *   bootloader model (`firmware.bootloaderWaitMs`) a byte in the bootloader's wait keeps it there;
  * - replies arrive split across reads (random chunks of 1..maxChunk bytes);
  * - the firmware's 128-byte receive buffer drops bytes on overflow;
  * - unplug errors both streams and fires `disconnect`; replug is a new SerialPort with the same
@@ -18,9 +22,21 @@
 import type { Page } from '@playwright/test';
 import { createFakeFirmware, type FakeFirmwareOptions } from '../../test-support/link/fake-firmware';
 
+/** One board on the desk: its USB ids and its firmware (default an Arduino Mega with Arm3R). */
+export interface MockBoard {
+  readonly info?: { usbVendorId: number; usbProductId: number };
+  readonly firmware?: FakeFirmwareOptions;
+  /** Granted at load (default: the `granted` option). */
+  readonly granted?: boolean;
+}
+
 export interface MockSerialOptions {
   /** A port is already granted at load (getPorts() returns it). */
   readonly granted?: boolean;
+  /** Several boards (default one, from `firmware`); the chooser returns the first not yet granted. */
+  readonly boards?: readonly MockBoard[];
+  /** The first board's port is open already, left so by a teardown that failed (InvalidStateError). */
+  readonly leftOpen?: boolean;
   /** The user cancels the chooser (NotFoundError). */
   readonly cancelChooser?: boolean;
   /** open() fails as when another tab or program holds the port. */
@@ -34,8 +50,17 @@ export interface MockSerialOptions {
 export interface MockLog {
   /** Every byte the page wrote, as text. */
   written: string;
-  /** Each open(): options and time (ms since page start). */
-  opens: { baudRate: number; bufferSize: number; at: number }[];
+  /** Each open(): options, time (ms since page start) and which board (index in `boards`). */
+  opens: { baudRate: number; bufferSize: number; at: number; board: number }[];
+  /** open() calls refused because the port was open already. */
+  invalidState: number;
+  closes: number;
+  /** Each setSignals(), with the board and the time. */
+  signals: { board: number; dtr?: boolean; rts?: boolean; at: number }[];
+  /** The filters of each requestPort() (null: none). */
+  filters: (number[] | null)[];
+  /** Bytes each board's bootloader received (see FakeFirmwareOptions.bootloaderWaitMs). */
+  bootloaderBytes: number[];
   /** When the banner was sent, per open. */
   bannerAt: number[];
   /** When the first byte was written after each open. */
@@ -62,6 +87,11 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
   const log: MockLog = {
     written: '',
     opens: [],
+    invalidState: 0,
+    closes: 0,
+    signals: [],
+    filters: [],
+    bootloaderBytes: [],
     bannerAt: [],
     firstWriteAt: [],
     requestPortCalls: 0,
@@ -82,18 +112,40 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
     serial.dispatchEvent(ev);
   };
 
+  const boards: MockBoard[] = opts.boards?.length ? [...opts.boards] : [{ firmware: opts.firmware ?? {} }];
+
   class MockPort extends EventTarget {
     readable: ReadableStream<Uint8Array> | null = null;
     writable: WritableStream<Uint8Array> | null = null;
     plugged = true;
     fw: ReturnType<typeof createFakeFirmware> | null = null;
+    /** Open, as far as open() is concerned (a port left open has no streams of ours). */
+    isOpen = false;
+    private dtr = false;
     private timer: ReturnType<typeof setInterval> | null = null;
     private ctrl: ReadableStreamDefaultController<Uint8Array> | null = null;
     private unanswered: number[] = [];
     private partial = 0;
 
+    constructor(readonly board: number) {
+      super();
+    }
+
     getInfo() {
-      return { ...INFO };
+      return { ...(boards[this.board]!.info ?? INFO) };
+    }
+
+    async setSignals(s: { dataTerminalReady?: boolean; requestToSend?: boolean }) {
+      if (!this.isOpen) throw new DOMException('The port is closed.', 'InvalidStateError');
+      log.signals.push({
+        board: this.board,
+        ...(s.dataTerminalReady !== undefined ? { dtr: s.dataTerminalReady } : {}),
+        ...(s.requestToSend !== undefined ? { rts: s.requestToSend } : {}),
+        at: performance.now(),
+      });
+      if (s.dataTerminalReady === undefined) return;
+      if (s.dataTerminalReady && !this.dtr) this.fw?.reset(performance.now());
+      this.dtr = s.dataTerminalReady;
     }
 
     async open(o: { baudRate: number; bufferSize?: number }) {
@@ -101,11 +153,15 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
         throw new TypeError(
           "Failed to execute 'open' on 'SerialPort': required member baudRate is undefined.",
         );
-      if (this.readable || this.writable)
+      if (this.isOpen || this.readable || this.writable) {
+        log.invalidState++;
         throw new DOMException('The port is already open.', 'InvalidStateError');
+      }
       if (!this.plugged || busy) throw new DOMException('Failed to open serial port.', 'NetworkError');
+      this.isOpen = true;
+      this.dtr = true;
       const t0 = performance.now();
-      log.opens.push({ baudRate: o.baudRate, bufferSize: o.bufferSize ?? 255, at: t0 });
+      log.opens.push({ baudRate: o.baudRate, bufferSize: o.bufferSize ?? 255, at: t0, board: this.board });
       const pending: number[] = [];
       let bannerSeen = false;
       const fw = createFw(
@@ -120,7 +176,7 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
           if (/^(ok|error:)/.test(text)) this.unanswered.shift();
           for (const b of bytes) pending.push(b);
         },
-        opts.firmware ?? {},
+        boards[this.board]!.firmware ?? {},
       );
       this.fw = fw;
       this.unanswered = [];
@@ -172,10 +228,14 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
     async close() {
       if (this.readable?.locked || this.writable?.locked)
         throw new TypeError("Failed to execute 'close' on 'SerialPort': Cannot cancel a locked stream");
+      if (!this.isOpen) throw new DOMException('The port is already closed.', 'InvalidStateError');
+      log.closes++;
       this.stop();
     }
 
     stop() {
+      this.isOpen = false;
+      this.dtr = false;
       if (this.timer) clearInterval(this.timer);
       this.timer = null;
       this.readable = null;
@@ -197,16 +257,23 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
       this.timer = null;
       this.readable = null;
       this.writable = null;
+      this.isOpen = false;
       fire('disconnect', this);
     }
   }
 
-  let current = new MockPort();
-  if (opts.granted) granted.push(current);
+  const ports = boards.map((_, i) => new MockPort(i));
+  ports.forEach((p, i) => {
+    if (boards[i]!.granted ?? opts.granted) granted.push(p);
+  });
+  if (opts.leftOpen) ports[0]!.isOpen = true;
+  /** The board the tests act on (unplug, replug, reset, the log's firmware): the one opened last. */
+  const latest = () => ports[log.opens.at(-1)?.board ?? 0]!;
 
   const api = Object.assign(serial, {
-    async requestPort() {
+    async requestPort(o?: { filters?: { usbVendorId?: number }[] }) {
       log.requestPortCalls++;
+      log.filters.push(o?.filters ? o.filters.map((f) => f.usbVendorId ?? -1) : null);
       const ua = (navigator as Navigator & { userActivation?: { isActive: boolean } }).userActivation;
       if (ua && !ua.isActive)
         throw new DOMException(
@@ -214,9 +281,10 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
           'SecurityError',
         );
       if (opts.cancelChooser) throw new DOMException('No port selected by the user.', 'NotFoundError');
-      if (!current.plugged) throw new DOMException('No port selected by the user.', 'NotFoundError');
-      if (!granted.includes(current)) granted.push(current);
-      return current;
+      const pick = ports.find((p) => p.plugged && !granted.includes(p)) ?? ports.find((p) => p.plugged);
+      if (!pick) throw new DOMException('No port selected by the user.', 'NotFoundError');
+      if (!granted.includes(pick)) granted.push(pick);
+      return pick;
     },
     async getPorts() {
       return granted.filter((p) => p.plugged);
@@ -226,9 +294,13 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
 
   const control = {
     log(): MockLog {
-      const fw = current.fw;
+      const fw = latest().fw;
       return {
         ...log,
+        bootloaderBytes: ports.map((p) => (p.fw ? p.fw.stats.bootloaderBytes : 0)),
+        opens: log.opens.slice(),
+        signals: log.signals.slice(),
+        filters: log.filters.slice(),
         dropped: fw ? fw.stats.dropped : 0,
         setpoints: fw ? fw.stats.setpoints.map((s) => s.slice()) : [],
         received: fw ? fw.stats.received.slice() : [],
@@ -236,16 +308,17 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
       };
     },
     unplug() {
-      current.unplug();
+      latest().unplug();
     },
     replug() {
-      const wasGranted = granted.includes(current);
-      current = new MockPort();
-      if (wasGranted) granted.push(current);
-      fire('connect', current);
+      const old = latest();
+      const back = new MockPort(old.board);
+      ports[old.board] = back;
+      if (granted.includes(old)) granted.push(back);
+      fire('connect', back);
     },
     reset() {
-      current.fw?.reset(performance.now());
+      latest().fw?.reset(performance.now());
     },
     setBusy(b: boolean) {
       busy = b;

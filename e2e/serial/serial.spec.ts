@@ -76,7 +76,7 @@ test('a granted port is reopened at load without the chooser; disconnect and con
 }) => {
   await installMockSerial(page, { granted: true });
   await openApp(page);
-  await expect(page.locator('#serial-port')).toContainText('Arduino 2341:0042');
+  await expect(page.locator('#serial-port')).toContainText('Arduino Mega 2560 (2341:0042)');
   await page.locator('#serial-connect').click();
   await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
   expect((await mockLog(page)).requestPortCalls).toBe(0);
@@ -177,7 +177,7 @@ test('unplug mid-stream: shown at once, the move stops; replug reconnects from a
   // (a board that goes silent is reported after 1.5 s with another message).
   await expect(page.locator('#link-state')).toHaveText('disconnected');
   await expect(page.locator('#link-msg')).toContainText('unplugged');
-  await expect(page.locator('#serial-port')).toContainText('(unplugged)');
+  await expect(page.locator('#serial-port')).toContainText('was unplugged: plug it back in');
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
   const before = (await mockLog(page)).written.length;
   await mockDo(page, 'replug');

@@ -97,6 +97,7 @@ export class SerialLinkConnection implements Connection {
   private arm: ArmModel | null;
   /** The next open pulses the board's reset before waiting for its banner (resetBoard). */
   private resetOnOpen = false;
+  private openFailure_: LinkError | null = null;
 
   constructor(options: SerialLinkOptions) {
     this.options = options;
@@ -244,6 +245,7 @@ export class SerialLinkConnection implements Connection {
       throw e;
     }
     this.phase = 'ready';
+    this.openFailure_ = null;
     session.poll();
     this.emit();
   }
@@ -279,7 +281,18 @@ export class SerialLinkConnection implements Connection {
     await pulse();
   }
 
+  /**
+   * Why the last open failed, when the board answered but not as this page's firmware: 'no-banner'
+   * (with what was heard) or 'protocol' (with the board's banner), for the version handshake.
+   * Null after a successful open or another kind of failure.
+   */
+  get openFailure(): LinkError | null {
+    return this.openFailure_;
+  }
+
   private fail(e: unknown): void {
+    this.openFailure_ =
+      e instanceof LinkError && (e.kind === 'no-banner' || e.kind === 'protocol') ? e : null;
     this.phase = 'disconnected';
     this.message = e instanceof Error ? e.message : String(e);
     this.emit();

@@ -5,7 +5,7 @@
  * messages for the errors a user can meet.
  */
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { describeOpenError, openSerialTransport, BUFFER_SIZE } from './webserial';
+import { describeOpenError, identifyPort, openSerialTransport, pulseReset, BUFFER_SIZE } from './webserial';
 
 class FakePort {
   readable: ReadableStream<Uint8Array> | null = null;
@@ -33,6 +33,28 @@ class FakePort {
   }
   getInfo() {
     return { usbVendorId: 0x2341, usbProductId: 0x0042 };
+  }
+  signals: string[] = [];
+  setSignals(s: SerialOutputSignals) {
+    this.signals.push(`DTR=${s.dataTerminalReady} RTS=${s.requestToSend}`);
+    return Promise.resolve();
+  }
+}
+
+/** A port that is open already (Chrome: open() is InvalidStateError) until it is closed. */
+class LeftOpenPort extends FakePort {
+  isOpen = true;
+  opens = 0;
+  override open(o: { baudRate: number; bufferSize?: number }) {
+    this.opens++;
+    if (this.isOpen)
+      return Promise.reject(new DOMException('The port is already open.', 'InvalidStateError'));
+    this.isOpen = true;
+    return super.open(o);
+  }
+  override close() {
+    const r = super.close();
+    return r.then(() => void (this.isOpen = false));
   }
 }
 
@@ -111,8 +133,74 @@ describe('openSerialTransport', () => {
       /right after a click/,
     );
     expect(describeOpenError(new DOMException('The port is already open.', 'InvalidStateError'))).toMatch(
-      /already open in this page/,
+      /still open from an earlier connection .* Unplug the board’s USB cable, plug it back in/,
+    );
+    expect(describeOpenError(new DOMException('none', 'NotFoundError'), false)).toMatch(
+      /tick “Show all serial ports”/,
     );
     expect(describeOpenError(new Error('weird'))).toMatch(/could not be opened \(weird\)/);
+  });
+
+  it('a port left open by an earlier connection whose teardown failed is closed and opened again', async () => {
+    // The earlier transport's teardown failed half-way: its reader still holds the stream.
+    const port = new LeftOpenPort();
+    port.isOpen = false;
+    const first = await openSerialTransport(port as unknown as SerialPort);
+    const closeRejects = port.close.bind(port);
+    port.close = () => Promise.reject(new TypeError('Cannot cancel a locked stream'));
+    await first.close(); // closing failed: the port is still open
+    port.close = closeRejects;
+    expect(port.isOpen).toBe(true);
+    // The next Connect: InvalidStateError, then our own earlier teardown and close, then open again.
+    const t = await openSerialTransport(port as unknown as SerialPort);
+    expect(port.opens).toBe(3);
+    const got: number[] = [];
+    t.onData((b) => got.push(...b));
+    port.ctrl!.enqueue(Uint8Array.from([0x6f]));
+    await tick();
+    expect(got).toEqual([0x6f]);
+    await t.close();
+  });
+
+  it('a port left open by someone else with its streams free is closed and opened again too', async () => {
+    const port = new LeftOpenPort();
+    port.readable = new ReadableStream();
+    port.writable = new WritableStream();
+    const t = await openSerialTransport(port as unknown as SerialPort);
+    expect(port.opens).toBe(2);
+    await t.close();
+  });
+
+  it('a port that stays open after closing: the message says to replug, not to disconnect first', async () => {
+    const port = new LeftOpenPort();
+    port.close = () => Promise.reject(new TypeError('Cannot cancel a locked stream'));
+    await expect(openSerialTransport(port as unknown as SerialPort)).rejects.toThrow(/plug it back in/);
+  });
+});
+
+describe('resetting the board through the port', () => {
+  it('Reset board is DTR and RTS off, then on (the edge that resets a Mega), as the IDE does', async () => {
+    const port = new FakePort();
+    const waits: number[] = [];
+    await pulseReset(port as unknown as SerialPort, async (ms) => void waits.push(ms));
+    expect(port.signals).toEqual(['DTR=false RTS=false', 'DTR=true RTS=true']);
+    expect(waits).toEqual([50, 50]);
+  });
+
+  it('a port without signals: the message says to press the reset button', async () => {
+    const port = new FakePort();
+    port.setSignals = () =>
+      Promise.reject(new DOMException('Failed to set control signals.', 'NetworkError'));
+    await expect(pulseReset(port as unknown as SerialPort, async () => undefined)).rejects.toThrow(
+      /press the reset button on the board/,
+    );
+  });
+
+  it('Identify opens the port, pulses and closes it', async () => {
+    const port = new FakePort();
+    await identifyPort(port as unknown as SerialPort);
+    expect(port.opened).not.toBeNull();
+    expect(port.signals).toHaveLength(2);
+    expect(port.closed).toBe(true);
   });
 });

@@ -1,81 +1,109 @@
 /**
- * The Web Serial transport: a ByteTransport over a `SerialPort`, and the port bookkeeping the
- * page needs (field notes, section 4):
+ * The Web Serial transport: a ByteTransport over a `SerialPort` (field notes, section 4), the
+ * board's reset through the port's signals, and the connection menu's entry. Which port to open
+ * is serial-ports.ts's business; the error messages are in webserial-errors.ts.
  *
- * - `requestPort()` only from a click (the Connect button); `getPorts()` at load, so a port the
- *   user already allowed is opened again without the chooser;
  * - `open()` with a `bufferSize` well above the 255-byte default, so nothing is lost while the
  *   page is busy drawing;
  * - one reader: `port.readable` is piped (`pipeTo`, awaitable and cancellable) into the session's
  *   line splitter; after a non-fatal read error (buffer overrun, framing, parity, break) a new
  *   `readable` is taken, and the lost bytes are the protocol's CRC/resend's business;
  * - one long-lived writer;
- * - `connect`/`disconnect` events on `navigator.serial`, matched by `getInfo()` (a replugged
- *   board is a new SerialPort object);
+ * - a port left open by an earlier connection whose teardown failed (InvalidStateError) is
+ *   closed and opened again;
+ * - the `disconnect` event ends the transport (unplugged);
  * - close in order: cancel the reader, await the pipe, release the writer, close the port;
- * - errors that say what to do: port busy in another tab or program, Linux `dialout`, no port
- *   chosen, a browser without Web Serial.
+ * - Reset board: a DTR/RTS pulse through `setSignals`, as the Arduino IDE resets a Mega.
  */
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import type { ArmModel } from '../../src/arm';
 import { SerialLinkConnection } from '../../src/link/connection';
 import type { ConnectionEntry } from '../state/connections';
+import { describeOpenError, errName, webSerialUnavailable } from './webserial-errors';
+import { serialPorts, type SerialPorts } from './serial-ports';
+
+export { describeOpenError, webSerialUnavailable } from './webserial-errors';
+export { portName, serialPorts, PORT_FILTERS } from './serial-ports';
 
 export const BAUD_RATE = 115200;
 /** Host-side receive buffer (Chrome's default is 255 bytes). */
 export const BUFFER_SIZE = 16384;
 
-/** Why this browser cannot use Web Serial, or null when it can. */
-export function webSerialUnavailable(): string | null {
-  if (typeof navigator !== 'undefined' && 'serial' in navigator && navigator.serial) {
-    if (typeof window !== 'undefined' && window.isSecureContext === false)
-      return 'Web Serial needs a secure page: open Arm3R over https:// or from localhost.';
-    return null;
-  }
-  return 'This browser has no Web Serial API (Firefox and Safari do not ship it), so it cannot talk to the Arduino over USB. Use Chrome or Edge on a desktop computer for the real arm; the simulated arm works here.';
-}
-
 const NON_FATAL = new Set(['BufferOverrunError', 'BreakError', 'FramingError', 'ParityError']);
 
-const errName = (e: unknown): string => (e instanceof Error || e instanceof DOMException ? e.name : '');
+const OPEN_OPTIONS = (bufferSize: number): SerialOptions => ({
+  baudRate: BAUD_RATE,
+  bufferSize,
+  dataBits: 8,
+  stopBits: 1,
+  parity: 'none',
+  flowControl: 'none',
+});
 
-/** A plain-words message for a failure to choose or open a port. */
-export function describeOpenError(e: unknown): string {
-  const name = errName(e);
-  const raw = e instanceof Error || e instanceof DOMException ? e.message : String(e);
-  switch (name) {
-    case 'NotFoundError':
-      return 'No port was chosen. Click Connect and pick the Arduino in the list (it may be called “Arduino Mega 2560”, “USB Serial” or “USB2.0-Serial”); if it is not listed, check the cable (some USB cables only charge).';
-    case 'SecurityError':
-      return 'The browser refused to show the port list: it only does so right after a click on Connect, and not inside an embedded frame. Click Connect again.';
-    case 'InvalidStateError':
-      return 'This port is already open in this page: disconnect first, then connect again.';
-    case 'NetworkError':
-      return (
-        'The port could not be opened. Another program or tab is probably using it: close the Arduino IDE’s Serial Monitor, other serial terminals and any other Arm3R tab, then connect again. ' +
-        'On Linux, your user must also be allowed to use serial ports: run “sudo usermod -aG dialout $USER”, then log out and back in.'
-      );
-    default:
-      return `The port could not be opened (${raw || name || 'unknown error'}).`;
+/** How to end each transport this page opened, per port, until it has closed (see openPort). */
+const openHere = new WeakMap<SerialPort, () => Promise<void>>();
+
+/**
+ * Opens the port. A port still open (InvalidStateError: an earlier connection's teardown failed
+ * half-way, say a reader that never let go) is closed and opened again, as esptool-js does: first
+ * our own earlier transport's close, then whatever streams are left unlocked, then the port.
+ * If it still fails, the message says to replug the board, not "disconnect first".
+ */
+async function openPort(port: SerialPort, options: SerialOptions): Promise<void> {
+  try {
+    await port.open(options);
+    return;
+  } catch (e) {
+    if (errName(e) !== 'InvalidStateError') throw new Error(describeOpenError(e), { cause: e });
+  }
+  await openHere
+    .get(port)?.()
+    .catch(() => undefined);
+  if (port.readable && !port.readable.locked) await port.readable.cancel().catch(() => undefined);
+  if (port.writable && !port.writable.locked) await port.writable.abort().catch(() => undefined);
+  await port.close().catch(() => undefined);
+  try {
+    await port.open(options);
+  } catch (e) {
+    throw new Error(describeOpenError(e), { cause: e });
   }
 }
 
-const sameInfo = (a: SerialPortInfo | null, b: SerialPortInfo): boolean =>
-  !!a && a.usbVendorId === b.usbVendorId && a.usbProductId === b.usbProductId;
+/**
+ * The Mega's reset from the host, as the Arduino IDE (avrdude -c wiring) gives it: DTR and RTS
+ * off, then on. DTR reaches the reset pin through a 100 nF capacitor, so asserting it resets the
+ * board into its bootloader. The 50 ms off lets the capacitor recharge (its time constant with the
+ * 10 k pull-up is 1 ms); the 50 ms after is avrdude's settling time.
+ */
+export async function pulseReset(
+  port: SerialPort,
+  sleep: (ms: number) => Promise<void> = (ms) => new Promise((r) => setTimeout(r, ms)),
+): Promise<void> {
+  try {
+    await port.setSignals({ dataTerminalReady: false, requestToSend: false });
+    await sleep(50);
+    await port.setSignals({ dataTerminalReady: true, requestToSend: true });
+    await sleep(50);
+  } catch (e) {
+    throw new Error(
+      `The board could not be reset from the page (${e instanceof Error ? e.message : String(e)}): press the reset button on the board.`,
+      { cause: e },
+    );
+  }
+}
 
-/** A short name for a port: its USB vendor:product ids, or "serial port". */
-export function portName(info: SerialPortInfo | null): string {
-  if (!info || info.usbVendorId === undefined) return 'serial port';
-  const hex = (v: number | undefined) => (v ?? 0).toString(16).padStart(4, '0');
-  const known: Record<number, string> = {
-    0x2341: 'Arduino',
-    0x2a03: 'Arduino',
-    0x1a86: 'CH340',
-    0x0403: 'FTDI',
-    0x10c4: 'CP210x',
-  };
-  const who = known[info.usbVendorId] ?? 'USB';
-  return `${who} ${hex(info.usbVendorId)}:${hex(info.usbProductId)}`;
+/**
+ * Identify: tells two identical boards apart. Opens the port and resets the board (opening does on
+ * a Mega, and the pulse does where it does not), so its L LED blinks as the bootloader starts,
+ * then closes it. Only for a port not in use.
+ */
+export async function identifyPort(port: SerialPort): Promise<void> {
+  await openPort(port, OPEN_OPTIONS(255));
+  try {
+    await pulseReset(port);
+  } finally {
+    await port.close().catch(() => undefined);
+  }
 }
 
 /** Opens the port and returns the byte transport over it. */
@@ -83,18 +111,7 @@ export async function openSerialTransport(
   port: SerialPort,
   bufferSize = BUFFER_SIZE,
 ): Promise<ByteTransport> {
-  try {
-    await port.open({
-      baudRate: BAUD_RATE,
-      bufferSize,
-      dataBits: 8,
-      stopBits: 1,
-      parity: 'none',
-      flowControl: 'none',
-    });
-  } catch (e) {
-    throw new Error(describeOpenError(e), { cause: e });
-  }
+  await openPort(port, OPEN_OPTIONS(bufferSize));
   const events = new TransportEvents();
   const abort = new AbortController();
   let closing = false;
@@ -130,8 +147,14 @@ export async function openSerialTransport(
       }
       writer = null;
     }
-    await port.close().catch(() => undefined);
+    const closed = await port.close().then(
+      () => true,
+      () => false,
+    );
+    // Not closed (a stream still locked): the next open finds it open and calls this again.
+    if (closed && openHere.get(port) === release) openHere.delete(port);
   };
+  openHere.set(port, release);
 
   const onDisconnect = (ev: Event) => {
     if (ev.target === port) void lost('the USB cable was unplugged');
@@ -166,96 +189,6 @@ export async function openSerialTransport(
   };
 }
 
-type PortsListener = () => void;
-
-/**
- * The ports this page may use: the one to open next (granted earlier, or the last one used), and
- * the connect/disconnect events matched by getInfo(). One instance per page.
- */
-export class SerialPorts {
-  /** The port Connect opens without asking (a granted one), or null: Connect shows the chooser. */
-  preferred: SerialPort | null = null;
-  /** The last port opened, by its USB ids (a replug is a new SerialPort with the same ids). */
-  lastInfo: SerialPortInfo | null = null;
-  /** Present: false after its disconnect event, true again after connect. */
-  present = false;
-  /** Next Connect shows the chooser even when a port is preferred. */
-  chooseNext = false;
-  private readonly listeners = new Set<PortsListener>();
-  private readonly replugListeners = new Set<(port: SerialPort) => void>();
-  private started = false;
-
-  /** getPorts() at load, and the connect/disconnect listeners. */
-  async start(): Promise<void> {
-    if (this.started || webSerialUnavailable()) return;
-    this.started = true;
-    navigator.serial.addEventListener('connect', (ev) => {
-      const port = ev.target as SerialPort;
-      const info = port.getInfo();
-      if (!this.preferred || sameInfo(this.lastInfo, info)) {
-        this.preferred = port;
-        this.present = true;
-        this.changed();
-        if (sameInfo(this.lastInfo, info)) for (const l of [...this.replugListeners]) l(port);
-      }
-    });
-    navigator.serial.addEventListener('disconnect', (ev) => {
-      if (ev.target === this.preferred) {
-        this.present = false;
-        this.changed();
-      }
-    });
-    const granted = await navigator.serial.getPorts().catch(() => [] as SerialPort[]);
-    if (granted.length && !this.preferred) {
-      this.preferred = granted[0]!;
-      this.lastInfo = this.preferred.getInfo();
-      this.present = true;
-      this.changed();
-    }
-  }
-
-  /** The port to open: the preferred one, or the user's choice (needs a click: requestPort). */
-  async pick(): Promise<SerialPort> {
-    const why = webSerialUnavailable();
-    if (why) throw new Error(why);
-    if (this.preferred && this.present && !this.chooseNext) return this.preferred;
-    this.chooseNext = false;
-    let port: SerialPort;
-    try {
-      port = await navigator.serial.requestPort();
-    } catch (e) {
-      throw new Error(describeOpenError(e), { cause: e });
-    }
-    this.preferred = port;
-    this.present = true;
-    this.changed();
-    return port;
-  }
-
-  /** Called with the transport's port when a link opens. */
-  used(port: SerialPort): void {
-    this.lastInfo = port.getInfo();
-    this.changed();
-  }
-
-  onChange(l: PortsListener): () => void {
-    this.listeners.add(l);
-    return () => this.listeners.delete(l);
-  }
-
-  /** The board that was used last came back (a new SerialPort with the same USB ids). */
-  onReplug(l: (port: SerialPort) => void): () => void {
-    this.replugListeners.add(l);
-    return () => this.replugListeners.delete(l);
-  }
-
-  private changed(): void {
-    for (const l of [...this.listeners]) l();
-  }
-}
-
-export const serialPorts = new SerialPorts();
-
 /** The serial link the page drives (Web Serial or the Virtual Arduino), or null. */
 export function serialLink(app: { readonly connection: unknown }): SerialLinkConnection | null {
   return app.connection instanceof SerialLinkConnection ? app.connection : null;
@@ -266,6 +199,7 @@ export function createWebSerialConnection(
   ports: SerialPorts = serialPorts,
   arm?: ArmModel,
 ): SerialLinkConnection {
+  let open: SerialPort | null = null;
   return new SerialLinkConnection({
     kind: 'webserial',
     label: WEBSERIAL_LABEL,
@@ -273,8 +207,13 @@ export function createWebSerialConnection(
     openTransport: async () => {
       const port = await ports.pick();
       const t = await openSerialTransport(port);
+      open = port;
       ports.used(port);
       return t;
+    },
+    resetBoard: async () => {
+      if (!open) throw new Error('Connect first: the page resets the board through its open port.');
+      await pulseReset(open);
     },
   });
 }

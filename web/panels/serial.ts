@@ -1,88 +1,51 @@
 /**
  * The serial link in the page (its entry in the connection menu, "USB cable (Web Serial)", is
- * `webSerialEntry` in web/connection/webserial.ts): the Serial panel (port, Connect/Disconnect,
- * firmware version, state, queue level, feedback angles against the commanded ones, line
- * statistics). The console and calibration panels are in
- * console.ts and calibration.ts; all three work with any SerialLinkConnection (Web Serial now,
- * the Virtual Arduino later).
+ * `webSerialEntry` in web/connection/webserial.ts): the Serial panel, made of the port controls
+ * (serial-port.ts: which board, Connect/Disconnect, Identify, Reset board), the firmware's version
+ * against the page's (serial-firmware.ts), and the link's state, queue level, feedback angles
+ * against the commanded ones and line statistics (here). The console and calibration panels are in
+ * console.ts and calibration.ts; all of them work with any SerialLinkConnection (Web Serial or the
+ * Virtual Arduino).
  *
- * At load it asks getPorts() for a port the user allowed before (Connect then opens it without the
- * chooser); when the board that was unplugged while connected comes back (a `connect` event with
- * the same USB ids) it reconnects, from a safe state: a new session, nothing resumed.
+ * At load it asks getPorts() for the ports the user allowed before (one: Connect opens it without
+ * the chooser; several: the user picks); when the board that was unplugged while connected comes
+ * back (a `connect` event with the same USB ids, and no other allowed port alike) it reconnects,
+ * from a safe state: a new session, nothing resumed.
  */
 import type { App } from '../state/app';
-import {
-  portName,
-  serialLink,
-  serialPorts,
-  webSerialUnavailable,
-  WEBSERIAL_ID,
-} from '../connection/webserial';
+import { serialLink, WEBSERIAL_ID } from '../connection/webserial';
+import { serialPorts } from '../connection/serial-ports';
+import { webSerialUnavailable } from '../connection/webserial-errors';
+import { portControls } from './serial-port';
+import { firmwareStatus } from './serial-firmware';
 import { consolePanel } from './console';
 import { calibrationPanel } from './calibration';
-import { fixed, h, R2D, setDisabled, setText } from './dom';
+import { fixed, h, R2D, setText } from './dom';
 
 export { WEBSERIAL_ID };
 
 function serialPanel(app: App): HTMLElement {
   const root = h('div', { class: 'serial', id: 'serial-panel' });
-  const portText = h('p', { class: 'serial-port', id: 'serial-port' });
-  const connect = h('button', { type: 'button', class: 'primary', id: 'serial-connect' }, 'Connect');
-  const choose = h('button', { type: 'button', id: 'serial-choose' }, 'Choose another port…');
+  const port = portControls(app, () => wasUnplugged);
+  const firmware = firmwareStatus(app);
   const msg = h('p', { class: 'msg msg-note', id: 'serial-msg', role: 'status' });
   const dl = h('dl', { class: 'serial-status', id: 'serial-status' });
   const joints = h('table', { class: 'serial-joints', id: 'serial-joints' });
   const stats = h('p', { class: 'serial-stats', id: 'serial-stats' });
-  root.append(portText, h('div', { class: 'row' }, connect, choose), msg, dl, joints, stats);
+  root.append(port.element, msg, firmware.element, dl, joints, stats);
 
   const unavailable = webSerialUnavailable();
-  if (unavailable) {
-    connect.disabled = true;
-    choose.disabled = true;
-    msg.textContent = unavailable;
-  }
-
-  const act = (forceChoose: boolean) => {
-    const link = serialLink(app);
-    if (link && link.kind === 'webserial' && !forceChoose && app.state.link.state !== 'disconnected') {
-      app.disconnect().catch((e: unknown) => app.reportError(e));
-      return;
-    }
-    serialPorts.chooseNext = forceChoose;
-    app.connect(WEBSERIAL_ID).catch((e: unknown) => app.reportError(e));
-  };
-  connect.addEventListener('click', () => act(false));
-  choose.addEventListener('click', () => act(true));
+  if (unavailable) msg.textContent = unavailable;
 
   const row = (k: string, v: string, id: string) => [h('dt', {}, k), h('dd', { id }, v)];
   const deg = (rad: number | undefined) => (rad === undefined ? '–' : fixed(rad * R2D, 2));
 
   const render = () => {
+    port.render();
+    firmware.render();
     const link = serialLink(app);
     const s = app.state.link;
     const on = !!link && s.state !== 'disconnected';
-    const p = serialPorts.preferred;
-    const mine = link?.kind === 'webserial';
-    const opening = mine && s.state === 'connecting';
-    setText(
-      portText,
-      opening && !p
-        ? 'Choose the Arduino in the browser’s list of serial ports…'
-        : opening
-          ? `Opening ${portName(p!.getInfo())}: waiting for the board to start (about 2 s)…`
-          : !p
-            ? 'No port allowed yet: Connect shows the browser’s list of serial ports.'
-            : !serialPorts.present
-              ? `Port: ${portName(p.getInfo())} (unplugged): plug it back in${wasUnplugged ? ' and the page reconnects by itself' : ''}.`
-              : `Port: ${portName(p.getInfo())}${on ? '' : ' (allowed): Connect opens it without asking.'}`,
-    );
-    if (!unavailable) {
-      // One button for the port: Connect, Connecting… while the chooser or the board's start-up
-      // is awaited, Disconnect once it is open.
-      setText(connect, opening ? 'Connecting…' : on && mine ? 'Disconnect' : 'Connect');
-      setDisabled(connect, opening);
-      setDisabled(choose, on && mine);
-    }
     const fw = on ? s.firmware : null;
     const report = on ? link!.lastReport : null;
     const texts = [

@@ -1,0 +1,47 @@
+/**
+ * Web Serial's failures in words that say what to do: no Web Serial in this browser, no port
+ * chosen, the chooser refused, a port left open, a port busy in another tab or program (and Linux's
+ * `dialout` group).
+ */
+
+/** Why this browser cannot use Web Serial, or null when it can. */
+export function webSerialUnavailable(): string | null {
+  if (typeof navigator !== 'undefined' && 'serial' in navigator && navigator.serial) {
+    if (typeof window !== 'undefined' && window.isSecureContext === false)
+      return 'Web Serial needs a secure page: open Arm3R over https:// or from localhost.';
+    return null;
+  }
+  return 'This browser has no Web Serial API (Firefox and Safari do not ship it), so it cannot talk to the Arduino over USB. Use Chrome or Edge on a desktop computer for the real arm; the simulated arm works here.';
+}
+
+export const errName = (e: unknown): string =>
+  e instanceof Error || e instanceof DOMException ? e.name : '';
+
+/**
+ * A plain-words message for a failure to choose or open a port. `showAll`: the chooser listed
+ * every port (else only Arduinos and USB-serial chips, see PORT_FILTERS).
+ */
+export function describeOpenError(e: unknown, showAll = true): string {
+  const name = errName(e);
+  const raw = e instanceof Error || e instanceof DOMException ? e.message : String(e);
+  switch (name) {
+    case 'NotFoundError':
+      return (
+        'No port was chosen. Click Connect and pick the Arduino in the list (it may be called “Arduino Mega 2560”, “USB Serial” or “USB2.0-Serial”); if it is not listed, check the cable (some USB cables only charge)' +
+        (showAll
+          ? '.'
+          : ', or tick “Show all serial ports” (the list shows Arduinos and the usual USB-serial chips only).')
+      );
+    case 'SecurityError':
+      return 'The browser refused to show the port list: it only does so right after a click on Connect, and not inside an embedded frame. Click Connect again.';
+    case 'InvalidStateError':
+      return 'This port is still open from an earlier connection that did not close, and closing it failed. Unplug the board’s USB cable, plug it back in and connect again (or reload the page).';
+    case 'NetworkError':
+      return (
+        'The port could not be opened. Another program or tab is probably using it: close the Arduino IDE’s Serial Monitor, other serial terminals and any other Arm3R tab, then connect again. ' +
+        'On Linux, your user must also be allowed to use serial ports: run “sudo usermod -aG dialout $USER”, then log out and back in.'
+      );
+    default:
+      return `The port could not be opened (${raw || name || 'unknown error'}).`;
+  }
+}

@@ -1,0 +1,90 @@
+/**
+ * The firmware part of the Serial link panel: the version handshake (src/link/firmware-version.ts).
+ * When a serial link opens, the board's banner is compared with the firmware image the page ships:
+ * the same, nothing to say; older, said, with Update; newer, the page says it is older; no banner
+ * (another sketch, an empty board), Install is offered.
+ */
+import type { App } from '../state/app';
+import type { SerialLinkConnection } from '../../src/link/connection';
+import { describeHandshake, handshake, type Handshake } from '../../src/link/firmware-version';
+import { serialLink } from '../connection/webserial';
+import { shippedFirmware } from '../connection/shipped-firmware';
+import { h, setText } from './dom';
+
+export interface FirmwareStatus {
+  readonly element: HTMLElement;
+  render(): void;
+  /** The last handshake of the link shown (null before one, or after the link changed). */
+  readonly current: Handshake | null;
+}
+
+/** What the link's last open tells: its banner when it opened, else why it was refused. */
+function boardSaid(
+  link: SerialLinkConnection,
+  state: string,
+): { key: string; h: (page: Parameters<typeof handshake>[1]) => Handshake } | null {
+  const fw = link.status().firmware;
+  if (fw && state !== 'disconnected' && state !== 'connecting')
+    return { key: `fw:${fw.name} ${fw.version} ${fw.protocol}`, h: (page) => handshake(fw, page) };
+  const f = link.openFailure;
+  if (f?.kind === 'protocol' && f.detail.banner)
+    return { key: `proto:${f.detail.banner.text}`, h: (page) => handshake(f.detail.banner!, page) };
+  if (f?.kind === 'no-banner')
+    return {
+      key: `none:${(f.detail.heard ?? []).join('|')}`,
+      h: () => ({ kind: 'none', heard: f.detail.heard ?? [] }),
+    };
+  return null;
+}
+
+export function firmwareStatus(app: App, onHandshake: () => void = () => undefined): FirmwareStatus {
+  const msg = h('p', { class: 'msg msg-note', id: 'serial-fw-msg', role: 'status' });
+  const element = h('div', { class: 'serial-firmware', id: 'serial-firmware' }, msg);
+  let shownKey = '';
+  let current: Handshake | null = null;
+  let link: SerialLinkConnection | null = null;
+
+  const show = (hs: Handshake | null) => {
+    current = hs;
+    const text = hs ? describeHandshake(hs) : null;
+    setText(msg, text ?? '');
+    msg.hidden = !text;
+    msg.dataset['handshake'] = hs?.kind ?? '';
+    onHandshake();
+  };
+
+  const render = () => {
+    const l = serialLink(app);
+    if (l !== link) {
+      link = l;
+      shownKey = '';
+      show(null);
+    }
+    if (!l) return;
+    const said = boardSaid(l, app.state.link.state);
+    const key = said?.key ?? (app.state.link.state === 'connecting' ? 'connecting' : shownKey);
+    if (key === shownKey) return;
+    shownKey = key;
+    if (!said) {
+      if (key === 'connecting') show(null);
+      return;
+    }
+    shippedFirmware().then(
+      (page) => {
+        if (shownKey === key && link === l) show(said.h(page.id));
+      },
+      (e: unknown) => {
+        if (shownKey === key && link === l) show(said.h(null));
+        app.reportError(e);
+      },
+    );
+  };
+  show(null);
+  return {
+    element,
+    render,
+    get current() {
+      return current;
+    },
+  };
+}
