@@ -161,3 +161,16 @@ test('the Virtual Arduino: its start pose explained, its LCD’s fields explaine
   await expect(page.locator('#va-lcd-key')).toContainText('Q = free places in its move queue');
   await expect(page.locator('#va-figures')).not.toContainText('0.00×');
 });
+
+test('the Trajectory panel: the boundary conditions folded by default; a line says what Play does', async ({
+  page,
+}) => {
+  await openApp(page);
+  await expect(page.locator('#traj-advanced')).not.toHaveAttribute('open');
+  await expect(page.locator('#traj-qd0-1')).toBeHidden();
+  await expect(page.locator('#traj-play-note')).toHaveText(
+    'Plan only draws the move. Play drives the arm along it: Simulated arm (no hardware).',
+  );
+  await page.locator('#traj-advanced > summary').click();
+  await expect(page.locator('#traj-qd0-1')).toBeVisible();
+});

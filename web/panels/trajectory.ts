@@ -7,6 +7,11 @@
  * Speed: next to the duration the plan's servo check is shown (src/app/plan.ts runs it on every
  * plan): how near the plan comes to a limit, or why the servos cannot follow it, with the field
  * marked invalid and a "Stretch to fit" button that applies the shortest duration that fits.
+ *
+ * Beginners first: the boundary conditions (twelve boxes, all 0 = rest to rest) are folded under
+ * "Start and end velocities" and open by themselves when a value is not 0 (a share link, a
+ * file). A line under Play says what it does: Plan only draws the move; Play drives the arm
+ * through the connection in use, and says which.
  */
 import type { JointVector } from '../../src/arm';
 import { parseField } from '../../src/app/fields';
@@ -117,7 +122,13 @@ export function trajectoryPanel(app: App): HTMLElement {
     bTable.append(tr);
   }
   const bNote = h('p', { class: 'msg msg-note', id: 'traj-boundary-note' });
-  const bBox = h('div', { id: 'traj-boundary' }, bTable, bNote);
+  const bFold = h(
+    'details',
+    { class: 'advanced', id: 'traj-advanced' },
+    h('summary', {}, 'Start and end velocities, accelerations (0: from rest to rest)'),
+    bTable,
+  );
+  const bBox = h('div', { id: 'traj-boundary' }, bFold, bNote);
 
   // Actions and playback
   const planBtn = h('button', { type: 'button', id: 'traj-plan' }, 'Plan');
@@ -138,6 +149,7 @@ export function trajectoryPanel(app: App): HTMLElement {
     ...[0.25, 0.5, 1, 2].map((v) => h('option', { value: String(v), selected: v === 1 }, `${v}×`)),
   );
   const info = h('p', { class: 'readout', id: 'traj-info' });
+  const playNote = h('p', { class: 'msg msg-note', id: 'traj-play-note' });
   const msg = h('p', { class: 'msg msg-bad', id: 'traj-msg', role: 'status', 'aria-live': 'polite' });
 
   root.append(
@@ -149,6 +161,7 @@ export function trajectoryPanel(app: App): HTMLElement {
     vRow,
     bBox,
     h('div', { class: 'row' }, planBtn, playBtn, field('Speed', speed)),
+    playNote,
     h('div', { class: 'field' }, h('label', { for: scrub.id }, 'Time'), scrub, timeOut),
     info,
     msg,
@@ -298,6 +311,8 @@ export function trajectoryPanel(app: App): HTMLElement {
         : 'Empty: the default 1.5 D / T.';
     const joint = !cart;
     bBox.hidden = s.profile === 'lspb';
+    // Conditions that are not rest to rest are never hidden.
+    if (bNames.some((n) => s[n].some((v) => v !== 0))) bFold.open = true;
     for (const n of bNames) {
       const on = joint && !auto && (s.profile === 'quintic' || !n.startsWith('qdd'));
       for (const i of bInputs[n]) i.disabled = !on;
@@ -339,6 +354,17 @@ export function trajectoryPanel(app: App): HTMLElement {
     showLocal();
   }
 
+  /** What Play does, with the link it drives. */
+  function renderPlayNote() {
+    const c = app.connection;
+    setText(
+      playNote,
+      c && app.state.link.state !== 'disconnected'
+        ? `Plan only draws the move. Play drives the arm along it: ${c.label}${c.kind === 'simulated' ? ' (no hardware)' : ''}.`
+        : 'Plan only draws the move. Play needs a connection (top of the page) to drive the arm.',
+    );
+  }
+
   function renderPlayback() {
     const pb = app.state.playback;
     const label = pb.state === 'playing' ? 'Pause' : pb.state === 'paused' ? 'Resume' : 'Play';
@@ -355,7 +381,9 @@ export function trajectoryPanel(app: App): HTMLElement {
   renderSettings();
   renderPlan();
   renderPlayback();
+  renderPlayNote();
   app.store.subscribe((s, prev) => {
+    if (s.connectionId !== prev.connectionId || s.link.state !== prev.link.state) renderPlayNote();
     if (s.settings !== prev.settings) renderSettings();
     if (s.plan !== prev.plan || s.planMessage !== prev.planMessage || s.planFailure !== prev.planFailure)
       renderPlan();
