@@ -50,6 +50,7 @@ import { InkOverlay } from './views/ink';
 import { sampleIndex } from '../src/app/plan';
 import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
+import { wireWritingView } from './views/writing-focus';
 
 /** The connection menu, in this order; the first is the one the page opens at load. */
 const CONNECTIONS: readonly ConnectionEntry[] = [simulatedEntry, webSerialEntry, virtualArduinoEntry];
@@ -216,6 +217,7 @@ for (const mount of PANELS) {
   }
 }
 setupDisplay();
+wireWritingView(app, view2d, inkOverlay);
 
 // ---------------------------------------------------------------- frame loop
 const FRAME_LOG = 2000;

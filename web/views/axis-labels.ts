@@ -3,8 +3,8 @@
  * elements over the canvas (real text: sharp at any zoom, sized with the page's type, measurable
  * by a test, and never drawn over by the arm or the ink).
  *
- * Labels run along the bottom edge (x) and the left edge (y), every 5 cm or, where 5 cm is too
- * short for a label at this scale, every 10, 20, 50 or 100 cm, so two labels are never closer than
+ * Labels run along the bottom edge (x) and the left edge (y), every 1, 2, 5, 10, 20, 50 or 100 cm:
+ * the shortest step long enough at this scale, so two labels are never closer than
  * the widest label plus a gap. Pure placement (`placeAxisLabels`) is separate from the DOM.
  */
 
@@ -28,9 +28,12 @@ export interface AxisLabel {
   readonly py: number;
 }
 
-/** The smallest of 5, 10, 20, 50, 100 cm whose length at this scale (px per cm) is at least minPx. */
+/**
+ * The smallest of 1, 2, 5, 10, 20, 50, 100 cm whose length at this scale (px per cm) is at least
+ * minPx (1 and 2 cm when the view is zoomed in, to the writing area say).
+ */
 export function labelStep(pxPerCm: number, minPx: number): number {
-  for (const step of [5, 10, 20, 50]) if (step * pxPerCm >= minPx) return step;
+  for (const step of [1, 2, 5, 10, 20, 50]) if (step * pxPerCm >= minPx) return step;
   return 100;
 }
 

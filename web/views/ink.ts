@@ -273,6 +273,8 @@ export class InkOverlay {
   private readonly canvas: HTMLCanvasElement;
   private readonly painter = new InkPainter();
   private draft: WritingDraft | null = null;
+  /** Whether the draft is drawn (web/views/writing-focus.ts: while writing or editing it). */
+  private draftShown = true;
   private ink: Ink = { commanded: [], measured: [] };
   private dirty = true;
   private lastKey = '';
@@ -290,6 +292,17 @@ export class InkOverlay {
 
   setDraft(draft: WritingDraft | null): void {
     this.draft = draft;
+    this.dirty = true;
+  }
+
+  /** The draft shown (strokes and area, cm), or null: for zooming the top view to it. */
+  get currentDraft(): WritingDraft | null {
+    return this.draft;
+  }
+
+  setDraftShown(on: boolean): void {
+    if (on === this.draftShown) return;
+    this.draftShown = on;
     this.dirty = true;
   }
 
@@ -325,7 +338,7 @@ export class InkOverlay {
       this.canvas,
       (x, y) => this.host.toScreen(x, y),
       u.px - o.px,
-      this.draft,
+      this.draftShown ? this.draft : null,
       this.ink,
       key,
       dpr,

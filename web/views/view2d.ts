@@ -7,6 +7,12 @@
  * Clicking or dragging picks a target (onPick, in cm); with the keyboard, the arrow keys move the
  * target by 0.5 cm (2 cm with Shift) and Enter asks to go there (onCommit). Joint positions come
  * from the kinematics' frames; this file only draws.
+ *
+ * Layers, bottom to top: background (shade, grid), limit wedges, the last move's trace, the
+ * planned path, the arm (ghost, then followed), the target; over the canvas the writing's ink
+ * (web/views/ink.ts, its own canvas) and the axis labels (text). The trace can be hidden
+ * (setTraceShown: a writing job's path is shown as ink instead), and the view can zoom to a box
+ * (zoomTo: the writing area while writing), with a "Whole reach" button back.
  */
 import type { ArmModel, JointVector, Pose } from '../../src/arm';
 import { forwardFrames } from '../../src/kinematics';
@@ -24,6 +30,14 @@ export interface ShadeGrid {
 }
 
 export type PickPhase = 'start' | 'move' | 'end';
+
+/** A box in cm (the writing area, for zoomTo). */
+export interface ZoomBox {
+  readonly minX: number;
+  readonly maxX: number;
+  readonly minY: number;
+  readonly maxY: number;
+}
 
 export interface View2DOptions {
   onPick: (x: number, y: number, phase: PickPhase) => void;
@@ -62,6 +76,10 @@ export class View2D {
   private targetOk = true;
   private planned: readonly PathPoint[] = [];
   private traced: readonly PathPoint[] = [];
+  private traceShown = true;
+  /** The box (cm) the view is zoomed to, or null: the arm's whole reach. */
+  private focus: ZoomBox | null = null;
+  private readonly wholeButton: HTMLButtonElement;
   private shade: ShadeGrid | null = null;
   private shadeImage: HTMLCanvasElement | null = null;
   private dirty = true;
@@ -87,6 +105,15 @@ export class View2D {
     );
     host.appendChild(this.canvas);
     this.labels = new AxisLabelLayer(host);
+    this.wholeButton = document.createElement('button');
+    this.wholeButton.type = 'button';
+    this.wholeButton.className = 'view-zoom-out';
+    this.wholeButton.id = 'view2d-whole';
+    this.wholeButton.textContent = 'Whole reach';
+    this.wholeButton.title = 'Zoom out to the arm’s whole reach';
+    this.wholeButton.hidden = true;
+    this.wholeButton.addEventListener('click', () => this.zoomTo(null));
+    host.appendChild(this.wholeButton);
     this.ctx = this.canvas.getContext('2d')!;
 
     this.canvas.addEventListener('pointerdown', (e) => {
@@ -159,6 +186,37 @@ export class View2D {
     this.invalidate();
   }
 
+  /** Show or hide the last move's trace (a writing job's path is drawn as ink instead). */
+  setTraceShown(on: boolean): void {
+    if (on === this.traceShown) return;
+    this.traceShown = on;
+    this.invalidate();
+  }
+
+  /**
+   * Zoom to a box (cm), with a margin, or back to the arm's whole reach (null). A box smaller than
+   * 4 cm across is widened to 4 cm, so a dot of writing is not blown up to the whole view.
+   */
+  zoomTo(box: ZoomBox | null): void {
+    const valid =
+      box &&
+      [box.minX, box.maxX, box.minY, box.maxY].every(Number.isFinite) &&
+      box.maxX >= box.minX &&
+      box.maxY >= box.minY;
+    const next = valid ? box : null;
+    if (next === this.focus) return;
+    this.focus = next;
+    this.wholeButton.hidden = next === null;
+    this.fit();
+    this.bgDirty = true;
+    this.invalidate();
+  }
+
+  /** Whether the view is zoomed to a box (not the whole reach). */
+  get zoomed(): boolean {
+    return this.focus !== null;
+  }
+
   /** The reachable region at the current phi (null: none drawn). */
   setShade(grid: ShadeGrid | null): void {
     if (grid === this.shade) return;
@@ -212,10 +270,17 @@ export class View2D {
     const w = this.canvas.width / this.dpr;
     const h = this.canvas.height / this.dpr;
     const reach = this.arm ? this.arm.links[0] + this.arm.links[1] + this.arm.links[2] : 22;
-    const xmin = -reach - 1.5,
+    let xmin = -reach - 1.5,
       xmax = reach + 1.5,
       ymin = -reach * 0.55,
       ymax = reach + 1.5;
+    const f = this.focus;
+    if (f) {
+      // The box with a margin of an eighth of its size (at least 1 cm), at least 4 cm across.
+      const mx = Math.max(1, (f.maxX - f.minX) / 8, (4 - (f.maxX - f.minX)) / 2);
+      const my = Math.max(1, (f.maxY - f.minY) / 8, (4 - (f.maxY - f.minY)) / 2);
+      [xmin, xmax, ymin, ymax] = [f.minX - mx, f.maxX + mx, f.minY - my, f.maxY + my];
+    }
     const pad = Math.max(28, this.labelPx() * 2 + 4);
     this.scale = Math.max(1, Math.min((w - pad * 2) / (xmax - xmin), (h - pad * 2) / (ymax - ymin)));
     this.cx = w / 2 - ((xmin + xmax) / 2) * this.scale;
@@ -251,7 +316,7 @@ export class View2D {
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     if (this.arm && this.followed) this.drawLimits(this.arm, this.followed);
     this.drawPath(this.planned, COLORS.planned, [6, 4], 2);
-    this.drawPath(this.traced, COLORS.traced, [], 2.5);
+    if (this.traceShown) this.drawPath(this.traced, COLORS.traced, [], 2.5);
     if (this.arm && this.commanded && this.followed && differs(this.commanded, this.followed))
       this.drawArm(this.arm, this.commanded, true);
     if (this.arm && this.followed) this.drawArm(this.arm, this.followed, false);
