@@ -22,7 +22,10 @@ import type { JobSpec } from '../app/job';
 import type { MotionPlan, PenState } from '../connection/types';
 import { buildWriting } from '../writing/job';
 import { DEFAULT_AREA } from '../writing';
+import { stepLabel } from './label';
 import type { PagePose, Program, Step } from './types';
+
+export { stepLabel };
 
 /** Setpoint period of a wait, s: the arm holds still, so a coarse period does. */
 export const WAIT_PERIOD_S = 0.1;
@@ -77,31 +80,7 @@ export type ProgramCheck =
       readonly steps: readonly CompiledStep[];
     };
 
-const fmt = (v: number) => String(Math.round(v * 100) / 100);
-const poseText = (p: PagePose) => `(${fmt(p.x)}, ${fmt(p.y)}, ${fmt(p.phi)}°)`;
 const toPose = (p: PagePose): Pose => ({ x: p.x, y: p.y, phi: deg(p.phi) });
-
-/** A short description of a step in the page's words. */
-export function stepLabel(s: Step): string {
-  switch (s.kind) {
-    case 'move':
-      return `Move to ${poseText(s.pose)}`;
-    case 'line':
-      return `Line to ${poseText(s.pose)}`;
-    case 'joints':
-      return `Joints to (${s.q.map(fmt).join('°, ')}°)`;
-    case 'via':
-      return `Via ${s.points.length} point${s.points.length === 1 ? '' : 's'} to ${poseText(s.points[s.points.length - 1]!)}`;
-    case 'pen':
-      return `Pen ${s.pen}`;
-    case 'wait':
-      return `Wait ${fmt(s.seconds)} s`;
-    case 'write':
-      return `Write “${s.text.length > 24 ? `${s.text.slice(0, 23)}…` : s.text}”`;
-    case 'home':
-      return 'Home';
-  }
-}
 
 function settingsFor(
   base: MoveSettings,

@@ -19,9 +19,10 @@ export type {
   HomeStep,
 } from './types';
 export { PROGRAM_VERSION, STEP_KINDS } from './types';
-export type { ProgramParse } from './validate';
+export type { ProgramParse, StepParse } from './validate';
 export {
   parseProgram,
+  parseStep,
   emptyProgram,
   programToJson,
   MAX_PROGRAM_CHARS,
@@ -34,3 +35,7 @@ export {
 export type { CheckOptions, CompiledStep, ProgramCheck } from './check';
 export { checkProgram, stepLabel, WAIT_PERIOD_S, DEFAULT_LETTER_CM } from './check';
 export { PAPER_WRITING_DEMO, EXAMPLE_PROGRAMS } from './examples';
+export type { EditResult } from './edit';
+export { insertStep, replaceStep, moveStep, duplicateStep, deleteStep } from './edit';
+export type { TeachKind } from './teach';
+export { teachStep, pagePoseOf, elbowOf, TEACH_KINDS } from './teach';

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER } from '../arm/presets';
 import { forward } from '../kinematics';
+import { FONTS } from '../writing/font';
 import {
   checkProgram,
   emptyProgram,
@@ -12,6 +13,7 @@ import {
   type Program,
   type Step,
 } from './index';
+import { PROGRAM_FONTS } from './types';
 
 const prog = (steps: unknown[], extra: Record<string, unknown> = {}) => ({
   arm3r: 'program',
@@ -33,6 +35,13 @@ describe('parseProgram', () => {
     const r = parseProgram(text);
     expect(r).toEqual({ ok: true, program: PAPER_WRITING_DEMO });
     expect(parseProgram(JSON.parse(text))).toEqual(r);
+  });
+
+  it('offers the writing fonts there are, by id', () => {
+    expect([...PROGRAM_FONTS].sort()).toEqual(Object.keys(FONTS).sort());
+    expect(refused(prog([{ kind: 'write', text: 'a', font: 'comic' }])).message).toMatch(
+      /font must be one of arm3r, hershey, got "comic"/,
+    );
   });
 
   it('says what a file is not', () => {

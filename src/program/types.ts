@@ -95,6 +95,12 @@ export interface HomeStep extends Timing {
   readonly kind: 'home';
 }
 
+/**
+ * The fonts a write step may name: the ids of src/writing/font.ts's FONTS, listed here so reading
+ * a program does not load the fonts' data (a test checks the two lists agree).
+ */
+export const PROGRAM_FONTS = Object.freeze(['arm3r', 'hershey'] as const satisfies readonly FontId[]);
+
 export type Step = MoveStep | JointsStep | LineStep | ViaStep | PenStep | WaitStep | WriteStep | HomeStep;
 export type StepKind = Step['kind'];
 

@@ -11,8 +11,15 @@ import { describeValue } from '../errors';
 import { ELBOW_PREFERENCES } from '../kinematics/elbow';
 import { MAX_DURATION_S, MIN_PERIOD_S } from '../trajectory/bounds';
 import { PROFILES } from '../trajectory/types';
-import { FONTS } from '../writing/font';
-import { PROGRAM_VERSION, STEP_KINDS, type PagePose, type Program, type Step, type StepKind } from './types';
+import {
+  PROGRAM_FONTS,
+  PROGRAM_VERSION,
+  STEP_KINDS,
+  type PagePose,
+  type Program,
+  type Step,
+  type StepKind,
+} from './types';
 
 /** The largest program file (UTF-16 code units of JSON): a few thousand steps' worth. */
 export const MAX_PROGRAM_CHARS = 256_000;
@@ -176,12 +183,26 @@ function step(v: unknown): Step {
         ...(o.height !== undefined
           ? { height: num(o.height, 'letter height', MIN_LETTER_CM, MAX_LETTER_CM, 'cm') }
           : {}),
-        ...(o.font !== undefined
-          ? { font: oneOf(o.font, 'font', Object.keys(FONTS) as (keyof typeof FONTS)[]) }
-          : {}),
+        ...(o.font !== undefined ? { font: oneOf(o.font, 'font', PROGRAM_FONTS) } : {}),
       };
     case 'home':
       return { kind, ...timing(o) };
+  }
+}
+
+export type StepParse =
+  | { readonly ok: true; readonly step: Step }
+  | { readonly ok: false; readonly message: string; readonly field?: string };
+
+/**
+ * One step from parsed JSON (as a script hands it to `window.arm3r`), checked as a program's step
+ * is. Never throws: the message names the field ("x must be a number of cm from -1000 to 1000").
+ */
+export function parseStep(input: unknown): StepParse {
+  try {
+    return { ok: true, step: step(input) };
+  } catch (e) {
+    return failure(e);
   }
 }
 
