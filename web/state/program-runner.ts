@@ -20,7 +20,11 @@
 import type { JointVector } from '../../src/arm';
 import { createStore, type Store } from '../../src/app/store';
 import { fractionDone } from '../../src/app/job';
-import { checkProgram, type CompiledStep, type Program, type ProgramCheck } from '../../src/program';
+import type { CompiledStep, ProgramCheck } from '../../src/program/check';
+import type { Program } from '../../src/program/types';
+
+/** The checker plans writing too: it is loaded when a program is first checked, not with the page. */
+const loadChecker = () => import('../../src/program/check').then((m) => m.checkProgram);
 import type { App } from './app';
 
 export type ProgramRunMode = 'run' | 'loop' | 'step';
@@ -92,7 +96,8 @@ export class ProgramRunner {
   }
 
   /** Check the program from where the arm is now (or from step `from`); nothing moves. */
-  check(program: Program, from = 0): ProgramCheck {
+  async check(program: Program, from = 0): Promise<ProgramCheck> {
+    const checkProgram = await loadChecker();
     const s = this.app.state;
     const r = checkProgram(s.arm, program, { start: s.q, pen: s.link.pen, from });
     this.store.set({ refused: r.ok ? null : { step: r.step, message: r.message } });
@@ -100,15 +105,43 @@ export class ProgramRunner {
   }
 
   /** Run the whole program (again and again with `loop`, until stop()). */
-  async run(program: Program, options: { loop?: boolean } = {}): Promise<ProgramRunResult> {
+  run(program: Program, options: { loop?: boolean } = {}): Promise<ProgramRunResult> {
+    return this.exclusive(options.loop ? 'loop' : 'run', () =>
+      this.runPasses(program, options.loop ?? false),
+    );
+  }
+
+  /**
+   * Run the next step only (the first after the last one, or after the end of the program). The
+   * rest of the program is checked from where the arm is first, when the arm moved since.
+   */
+  step(program: Program): Promise<ProgramRunResult> {
+    return this.exclusive('step', () => this.runNext(program));
+  }
+
+  /** One run at a time: `running` from the check until the last step has ended. */
+  private async exclusive(
+    mode: ProgramRunMode,
+    body: () => Promise<ProgramRunResult>,
+  ): Promise<ProgramRunResult> {
     if (this.state.running) return this.busy();
-    const mode: ProgramRunMode = options.loop ? 'loop' : 'run';
-    this.stepped = null;
     this.stopping = false;
+    this.store.set({ running: true, mode, message: null, doneS: 0 });
+    try {
+      return await body();
+    } finally {
+      this.currentStep = null;
+      this.store.set({ running: false });
+    }
+  }
+
+  private async runPasses(program: Program, loop: boolean): Promise<ProgramRunResult> {
+    this.stepped = null;
     let passes = 0;
-    this.store.set({ mode, passes, next: 0, current: null, message: null, doneS: 0 });
+    this.store.set({ passes, next: 0, current: null });
     for (;;) {
-      const c = this.check(program);
+      const c = await this.check(program);
+      if (this.stopping) return this.stopped(null);
       if (!c.ok) {
         const message = passes > 0 ? `pass ${passes + 1} was not started: ${c.message}` : c.message;
         this.store.set({ message: passes > 0 ? message : null });
@@ -118,32 +151,27 @@ export class ProgramRunner {
       if (!end.ok) return end;
       passes++;
       this.store.set({ passes, next: 0 });
-      if (!options.loop) return { ok: true, passes };
+      if (!loop) return { ok: true, passes };
       if (this.stopping) return this.stopped(null);
     }
   }
 
-  /**
-   * Run the next step only (the first after the last one, or after the end of the program). The
-   * rest of the program is checked from where the arm is first, when the arm moved since.
-   */
-  async step(program: Program): Promise<ProgramRunResult> {
-    if (this.state.running) return this.busy();
-    this.stopping = false;
+  private async runNext(program: Program): Promise<ProgramRunResult> {
     let next = this.stepped?.program === program ? this.state.next : 0;
     if (next >= program.steps.length) next = 0;
     let steps = this.stepped?.program === program ? this.stepped.steps : null;
     const first = steps?.[0];
     if (!first || first.index !== next || !samePose(this.startOf(first), this.app.state.q)) {
-      const c = this.check(program, next);
+      const c = await this.check(program, next);
       if (!c.ok) {
         this.stepped = null;
         return { ok: false, step: c.step, message: c.message };
       }
       steps = c.steps;
     }
+    if (this.stopping) return this.stopped(next);
     const [one, ...rest] = steps!;
-    this.store.set({ mode: 'step', message: null, next, doneS: 0 });
+    this.store.set({ next });
     const end = await this.runSteps([one!], one!.durationS);
     if (!end.ok) {
       this.stepped = null;
@@ -177,31 +205,26 @@ export class ProgramRunner {
   }
 
   private async runSteps(steps: readonly CompiledStep[], totalS: number): Promise<ProgramRunResult> {
-    this.store.set({ running: true, totalS, doneS: 0 });
+    this.store.set({ totalS, doneS: 0 });
     let beforeS = 0;
-    try {
-      for (const s of steps) {
-        if (this.stopping) return this.stopped(s.index);
-        this.currentStep = { durationS: s.durationS, beforeS };
-        this.store.set({ current: s.index, next: s.index });
-        // A move's plan is shown (the plots, the planned path) and its time line followed.
-        if (s.move) this.app.setPlan(s.move);
-        const timing = s.move ? { fromT: 0, speed: 1, duration: s.move.duration } : undefined;
-        const r = await this.app.run(timing ? { ...s.job, timing } : s.job);
-        this.currentStep = null;
-        if (!r.ok) {
-          if (this.stopping) return this.stopped(s.index);
-          this.store.set({ message: r.message });
-          return { ok: false, step: s.index + 1, message: `step ${s.index + 1} (${s.label}): ${r.message}` };
-        }
-        beforeS += s.durationS;
-        this.store.set({ doneS: beforeS });
-      }
-      return { ok: true, passes: 1 };
-    } finally {
+    for (const s of steps) {
+      if (this.stopping) return this.stopped(s.index);
+      this.currentStep = { durationS: s.durationS, beforeS };
+      this.store.set({ current: s.index, next: s.index });
+      // A move's plan is shown (the plots, the planned path) and its time line followed.
+      if (s.move) this.app.setPlan(s.move);
+      const timing = s.move ? { fromT: 0, speed: 1, duration: s.move.duration } : undefined;
+      const r = await this.app.run(timing ? { ...s.job, timing } : s.job);
       this.currentStep = null;
-      this.store.set({ running: false });
+      if (!r.ok) {
+        if (this.stopping) return this.stopped(s.index);
+        this.store.set({ message: r.message });
+        return { ok: false, step: s.index + 1, message: `step ${s.index + 1} (${s.label}): ${r.message}` };
+      }
+      beforeS += s.durationS;
+      this.store.set({ doneS: beforeS });
     }
+    return { ok: true, passes: 1 };
   }
 
   private stopped(index: number | null): ProgramRunResult {
