@@ -43,6 +43,8 @@ import { mountSettingsPanel } from './panels/settings';
 import { mountExportPanel } from './panels/export';
 import { mountSerialPanels } from './panels/serial';
 import { mountVirtualArduinoPanel } from './panels/virtual-arduino';
+import { mountProgramPanel } from './panels/program';
+import { ProgramRunner } from './state/program-runner';
 import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
@@ -59,6 +61,8 @@ const $ = (id: string) => document.getElementById(id)!;
 
 const controls = $('controls');
 export const app = new App({ panelHost: controls, connections: CONNECTIONS });
+/** Runs the Program panel's programs (and a script's): one sequencer for the page. */
+export const programRunner = new ProgramRunner(app);
 
 // ---------------------------------------------------------------- errors shown in the page
 const errorsEl = $('errors');
@@ -204,6 +208,7 @@ const PANELS: readonly ((app: App) => void)[] = [
   mountExportPanel,
   mountSerialPanels,
   mountVirtualArduinoPanel,
+  (a) => mountProgramPanel(a, programRunner),
   (a) => writingPanel(a, inkOverlay),
 ];
 

@@ -101,7 +101,8 @@ export async function applySettings(app: App, st: Settings, driveToStart: boolea
   if (m.throughVias && m.vias.length > 0) app.planVias();
 }
 
-function download(name: string, text: string, type: string): void {
+/** Save text as a file the browser downloads. */
+export function download(name: string, text: string, type: string): void {
   const url = URL.createObjectURL(new Blob([text], { type }));
   const a = h('a', { href: url, download: name });
   document.body.append(a);

@@ -44,6 +44,8 @@ import {
 import { NO_INK, TraceRecorder, type Ink } from '../../src/app/job-trace';
 import { solve, type ElbowPreference } from '../../src/kinematics';
 import type { Connection, LinkStatus, PenState, RunProgress } from '../../src/connection/types';
+import { emptyProgram } from '../../src/program/validate';
+import type { Program } from '../../src/program/types';
 import { simulatedEntry, type ConnectionEntry } from './connections';
 import { runAction } from './job-runner';
 
@@ -77,6 +79,8 @@ export interface AppState {
   readonly settings: MoveSettings;
   /** Via points (pen poses) of a multi-segment move. */
   readonly vias: readonly Pose[];
+  /** The program in the Program panel (validated: src/program), saved with the settings. */
+  readonly program: Program;
   /** The planned move (preview or about to play), or null. */
   readonly plan: PlannedMove | null;
   /** Why the last planning failed (plain words), or null. */
@@ -175,6 +179,7 @@ export class App {
       targetCheck: this.check(arm, target, 'nearest', arm.home),
       settings: DEFAULT_SETTINGS,
       vias: [],
+      program: emptyProgram(),
       plan: null,
       planMessage: null,
       planFailure: null,
@@ -378,6 +383,11 @@ export class App {
 
   setVias(vias: readonly Pose[]): void {
     this.store.set({ vias });
+  }
+
+  /** Replace the program (already validated: parseProgram or the edits of src/program). */
+  setProgram(program: Program): void {
+    this.store.set({ program });
   }
 
   /** Plan from the current pose to the target (not played), unless a move is playing. */
