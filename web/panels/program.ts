@@ -379,7 +379,7 @@ export function mountProgramPanel(app: App, runner: ProgramRunner): void {
     id: 'program',
     title: 'Program',
     body: programPanel(app, runner),
-    order: 38,
+    order: 41,
     open: false,
   });
 }
