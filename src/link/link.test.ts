@@ -191,6 +191,23 @@ describe('moving and streaming', () => {
     link.stop();
   });
 
+  it('a stream right after a pen move waits out the busy board ($P is a setting: error:27 while the pen settles), then runs whole', async () => {
+    const { link, c } = await opened();
+    const pen = c.setPen('down');
+    await vi.advanceTimersByTimeAsync(20);
+    await pen;
+    const plan = sweep(50, 0.01);
+    const run = c.run(plan);
+    await vi.advanceTimersByTimeAsync(2000);
+    const r = await run;
+    expect(r).toMatchObject({ completed: true, reason: null });
+    // The pen's setpoint (250 ms), then every setpoint of the stream, in order.
+    expect(link.fw.stats.setpoints.slice(1)).toEqual(wireOf(plan));
+    const periods = link.writtenLines().filter((l) => / \$P 10\*/.test(l));
+    expect(periods.length).toBeGreaterThan(1); // refused while busy, asked again
+    link.stop();
+  });
+
   it('says moving for the whole run, even where the board reports Idle mid-move (its queue ran dry)', async () => {
     // A board simulated slower than real time, or a busy host, lets the queue run dry between
     // setpoints: reports 3 to 6 of the run say Idle (re-framed with a good CRC).

@@ -37,7 +37,7 @@
 import type { MotionPlan, RunOptions, RunResult } from '../connection/types';
 import type { LineReply, ProtocolSession } from './session';
 import { LinkError } from './session';
-import { commandBody, period, REALTIME, setpoint, type StatusReport } from '../protocol';
+import { commandBody, ERROR, period, REALTIME, setpoint, type StatusReport } from '../protocol';
 import { checkWireJoints, jointsToWire, type WireLimit } from './units';
 
 export interface StreamContext {
@@ -71,6 +71,10 @@ export interface StreamContext {
 }
 
 export const PERIOD_MS_RANGE = [5, 1000] as const;
+/** How long `$P` is asked again while the board is busy (a pen move: its settle time, at most 5 s), ms. */
+export const PERIOD_BUSY_MS = 6000;
+/** How often it is asked again when no status report comes first, ms. */
+const PERIOD_RETRY_MS = 50;
 
 /** The `$P` and `S` lines for a plan, or the reason it cannot be sent. */
 export function planLines(
@@ -208,15 +212,37 @@ export async function streamPlan(
     }
   };
 
+  /**
+   * `$P` is a setting, which the firmware takes only with its queue empty (`error:27 busy`). A pen
+   * move (`U`, `D`) is a queued setpoint lasting the pen's settle time (at most 5 s, `$C 4`), so a
+   * stream that follows a pen move at once finds the board busy: ask again, on each status report
+   * or every PERIOD_RETRY_MS, until it is idle, at most PERIOD_BUSY_MS.
+   */
+  const setPeriod = async (): Promise<void> => {
+    const t0 = session.clock.now();
+    for (;;) {
+      const p = await session.send(commandBody(period(periodMs)), owner).catch((e: unknown) => {
+        failed(e);
+        return null;
+      });
+      if (!p || p.ok || ended !== null) return;
+      const busy = p.reply.kind === 'error' && p.reply.code === ERROR.busy;
+      if (!busy || session.clock.now() - t0 >= PERIOD_BUSY_MS) {
+        end(`the board refused the stream period: ${errText(p)}`);
+        return;
+      }
+      const timer = session.clock.setTimeout(poke, PERIOD_RETRY_MS);
+      await waitChange();
+      session.clock.clearTimeout(timer);
+      if (ended !== null) return;
+    }
+  };
+
   // The silence watch (see the header): the session's, with this run's reason.
   const unwatch = ended === null ? session.watchRun(end) : () => undefined;
 
   try {
-    const p = await session.send(commandBody(period(periodMs)), owner).catch((e: unknown) => {
-      failed(e);
-      return null;
-    });
-    if (p && !p.ok) end(`the board refused the stream period: ${errText(p)}`);
+    await setPeriod();
     const onReply = (i: number) => (r: LineReply) => {
       if (r.ok) {
         acked++;

@@ -318,6 +318,8 @@ export function createFakeFirmware(
         }
         if (ints.length !== 1) return [22, 'wrong number of fields'];
         if (ints[0]! < 5 || ints[0]! > 1000) return [23, 'period ' + ints[0] + ' outside 5..1000'];
+        // A setting, as in the real firmware: only with the queue empty (a pen move is queued too).
+        if (state !== 'Idle') return [27, 'busy, wait until idle'];
         period = ints[0]!;
         return null;
       case '$E':
