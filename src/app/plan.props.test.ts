@@ -1,20 +1,25 @@
 /**
- * Property tests of the page's planner (issue 9, section 1): for random arms, start poses, targets,
- * profiles, spaces and durations (hostile ones included), every plan reported ok is within every
- * limit at every sample and holds only finite numbers, and every refused one says why.
+ * Property tests of the page's planner (issue 9, section 1): for random arms (link lengths, joint
+ * ranges, servo speeds and accelerations), start poses, targets, elbow choices, profiles, spaces,
+ * sample periods, boundary conditions, LSPB cruise speeds and durations (hostile ones included),
+ * every plan reported ok is within every limit at every sample and holds only finite numbers;
+ * every refused one names the field to change or the joint, and says what is allowed; and a
+ * refusal's shortest duration ("Stretch to fit") plans.
  *
  * The limits are checked here by a plain re-statement of the rules, not by checkTrajectory, so the
- * property does not rest on the code it tests.
+ * property does not rest on the code it tests. Each property runs a fixed number of cases from a
+ * fixed seed, so a run is reproducible: a failure prints its counterexample and the seed and path
+ * that replay it (pass them as `{ seed, path }` to fc.assert to debug it).
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { ArmModel, JointVector, Pose } from '../arm';
-import { forward } from '../kinematics';
+import { forward, type ElbowPreference } from '../kinematics';
 import type { TrajectoryN } from '../trajectory';
 import { DEFAULT_SETTINGS, planMove, type MoveSettings, type PlanResult } from './plan';
 import { planViaMove } from './via';
+import { armArb, between, fractions, within } from '../../test-support/random-arm';
 
-const D2R = Math.PI / 180;
 const REL = 1e-6;
 
 /** Why the trajectory breaks a limit of the arm, or null (every sample, every pair of samples). */
@@ -45,43 +50,27 @@ function breaks(arm: ArmModel, tr: TrajectoryN): string | null {
   return null;
 }
 
-/** A refusal must say why: a message, the field to change, and the joint when a limit broke. */
+/**
+ * What a refusal must carry: plain words that name the field to change (or the joint, or the via
+ * point) and say what is allowed: a limit, a range, a bound or the way out. A broken servo limit
+ * is named with the joint and the limit's value; a shortest duration is a duration.
+ */
+const ALLOWED =
+  /\bmin\b|\bmax\b|range|allowed|at most|the servo (does|gains)|past its limit|beyond reach|inner hole|leave V empty|shortest|no duration|from \S+ s .*to \S+ s/;
 function saysWhy(r: PlanResult & { ok: false }): void {
   expect(typeof r.message).toBe('string');
-  expect(r.message.length).toBeGreaterThan(0);
   expect(r.field ?? /θ\d|via point|list is empty/.exec(r.message)?.[0]).toBeTruthy();
-  if (r.violation?.joint !== null && r.violation?.joint !== undefined)
-    expect(r.message).toContain(r.violation.name);
-  if (r.shortest !== undefined) expect(r.shortest).toBeGreaterThan(0);
+  expect(r.message).toMatch(ALLOWED);
+  const v = r.violation;
+  if (v && v.joint !== null) {
+    expect(r.message).toContain(v.name);
+    expect(Number.isFinite(v.peak) && Number.isFinite(v.limit)).toBe(true);
+  }
+  if (r.shortest !== undefined) {
+    expect(r.shortest).toBeGreaterThan(0);
+    expect(r.shortest).toBeLessThanOrEqual(300);
+  }
 }
-
-const between = (lo: number, hi: number) => fc.double({ min: lo, max: hi, noNaN: true });
-
-/** A random arm: links 5-15 cm (pen 0.5-10), ranges 60-330° wide, servos 1-10 rad/s, 5-60 rad/s^2. */
-const armArb: fc.Arbitrary<ArmModel> = fc
-  .record({
-    links: fc.tuple(between(5, 15), between(5, 15), between(0.5, 10)),
-    lo: fc.tuple(between(-180, 0), between(-180, 0), between(-180, 0)),
-    width: fc.tuple(between(60, 330), between(60, 330), between(60, 330)),
-    speed: fc.tuple(between(1, 10), between(1, 10), between(1, 10)),
-    accel: fc.tuple(between(5, 60), between(5, 60), between(5, 60)),
-  })
-  .map(({ links, lo, width, speed, accel }) => {
-    const limits = [0, 1, 2].map((j) => [lo[j]! * D2R, (lo[j]! + width[j]!) * D2R] as const);
-    return {
-      name: 'random',
-      links,
-      limits: limits as unknown as ArmModel['limits'],
-      maxSpeed: speed,
-      maxAccel: accel,
-      home: limits.map(([a, b]) => (a + b) / 2) as unknown as JointVector,
-    };
-  });
-
-/** Joint angles within the arm's ranges, from three fractions. */
-const within = (arm: ArmModel, u: readonly number[]): JointVector =>
-  arm.limits.map(([a, b], j) => a + u[j]! * (b - a)) as unknown as JointVector;
-const fractions = fc.tuple(between(0, 1), between(0, 1), between(0, 1));
 
 const durationArb = fc.oneof(
   { weight: 3, arbitrary: fc.constant('auto' as const) },
@@ -92,47 +81,107 @@ const durationArb = fc.oneof(
   },
 );
 
+/** Boundary velocities (rad/s) or accelerations (rad/s^2): at rest mostly, sometimes not. */
+const boundaryArb = (max: number) =>
+  fc.oneof(
+    { weight: 4, arbitrary: fc.constant([0, 0, 0] as unknown as JointVector) },
+    {
+      weight: 1,
+      arbitrary: fc.tuple(
+        between(-max, max),
+        between(-max, max),
+        between(-max, max),
+      ) as unknown as fc.Arbitrary<JointVector>,
+    },
+  );
+
 const settingsArb: fc.Arbitrary<MoveSettings> = fc
   .record({
     profile: fc.constantFrom('cubic', 'quintic', 'lspb'),
     space: fc.constantFrom('joint', 'cartesian'),
     duration: durationArb,
+    periodS: fc.constantFrom(0.005, 0.01, 0.02, 0.02, 0.02, 0.05),
+    // rad/s of the farthest joint in joint space, cm/s along the line in Cartesian space.
+    lspbV: fc.oneof({ weight: 4, arbitrary: fc.constant(null) }, { weight: 1, arbitrary: between(0, 20) }),
+    qd0: boundaryArb(2),
+    qdf: boundaryArb(2),
+    qdd0: boundaryArb(10),
+    qddf: boundaryArb(10),
   })
   .map((p) => ({ ...DEFAULT_SETTINGS, ...p }) as MoveSettings);
 
+const elbowArb = fc.constantFrom<ElbowPreference>('nearest', 'nearest', 'up', 'down');
+
+/** How many cases of a property were planned and how many refused: both must happen. */
+function tally() {
+  const n = { ok: 0, refused: 0 };
+  return {
+    see: (r: PlanResult) => (r.ok ? n.ok++ : n.refused++),
+    expectBoth: (atLeast: number) => {
+      expect(n.ok).toBeGreaterThanOrEqual(atLeast);
+      expect(n.refused).toBeGreaterThanOrEqual(atLeast);
+    },
+  };
+}
+
 describe('planner properties', () => {
   it('every ok plan is within every limit at every sample; every refusal says why', () => {
+    const seen = tally();
     fc.assert(
-      fc.property(armArb, fractions, fractions, settingsArb, (arm, u0, u1, s) => {
+      fc.property(armArb, fractions, fractions, elbowArb, settingsArb, (arm, u0, u1, elbow, s) => {
         const from = within(arm, u0);
         const target: Pose = forward(arm, within(arm, u1));
-        const r = planMove(arm, from, target, 'nearest', s);
+        const r = planMove(arm, from, target, elbow, s);
+        seen.see(r);
         if (r.ok) {
           expect(breaks(arm, r.move.traj)).toBeNull();
           expect(r.move.traj.t.length).toBeLessThanOrEqual(60001);
           expect(Number.isFinite(r.move.duration)).toBe(true);
         } else saysWhy(r);
       }),
-      { numRuns: 150 },
+      { numRuns: 300, seed: 9001 },
     );
-  }, 120_000); // a guard, not a speed assertion: about 3 s on a quiet machine
+    seen.expectBoth(60);
+  }, 120_000); // a guard, not a speed assertion: about 2 s on a quiet machine
+
+  it('a refusal’s shortest duration plans (Stretch to fit)', () => {
+    let stretched = 0;
+    fc.assert(
+      fc.property(armArb, fractions, fractions, elbowArb, settingsArb, (arm, u0, u1, elbow, s) => {
+        const from = within(arm, u0);
+        const target: Pose = forward(arm, within(arm, u1));
+        const r = planMove(arm, from, target, elbow, s);
+        if (r.ok || r.shortest === undefined) return;
+        const again = planMove(arm, from, target, elbow, { ...s, duration: r.shortest });
+        expect(again.ok ? 'ok' : again.message).toBe('ok');
+        if (again.ok) expect(breaks(arm, again.move.traj)).toBeNull();
+        stretched++;
+      }),
+      { numRuns: 300, seed: 4242 },
+    );
+    expect(stretched).toBeGreaterThanOrEqual(10);
+  }, 120_000);
 
   it('via paths: the same, through one or two via points', () => {
+    const seen = tally();
     fc.assert(
       fc.property(
         armArb,
         fractions,
         fc.array(fractions, { minLength: 1, maxLength: 2 }),
+        elbowArb,
         settingsArb,
-        (arm, u0, us, s) => {
+        (arm, u0, us, elbow, s) => {
           const from = within(arm, u0);
           const vias = us.map((u) => forward(arm, within(arm, u)));
-          const r = planViaMove(arm, from, vias, 'nearest', s);
+          const r = planViaMove(arm, from, vias, elbow, s);
+          seen.see(r);
           if (r.ok) expect(breaks(arm, r.move.traj)).toBeNull();
           else saysWhy(r);
         },
       ),
-      { numRuns: 60 },
+      { numRuns: 100, seed: 77 },
     );
+    seen.expectBoth(15);
   }, 120_000);
 });
