@@ -5,6 +5,7 @@ import { PAPER, PAPER_PEN_HOLDER, deg, type Chain, type JointVector, type Pose }
 import {
   ELBOW_PREFERENCES,
   chooseSolution,
+  elbowOf,
   forward,
   inverse,
   pickElbow,
@@ -45,6 +46,19 @@ describe('pickElbow: one rule', () => {
     expect(pickElbow(facts({ upOk: false }))).toBe('down');
     expect(pickElbow(facts({ upOk: false, downOk: false }))).toBeNull();
     expect(pickElbow(facts({ upOk: false, downOk: false }), 'up')).toBeNull();
+  });
+
+  it('elbowOf reads the branch of theta2 in any turn (320° is -40°, elbow up)', () => {
+    expect([deg(-40), deg(320), deg(-400), deg(40), deg(-320), 0, Math.PI, -Math.PI].map(elbowOf)).toEqual([
+      'up',
+      'up',
+      'up',
+      'down',
+      'down',
+      'down',
+      'down',
+      'down',
+    ]);
   });
 
   it('refuses an unknown preference by name', () => {

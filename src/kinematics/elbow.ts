@@ -7,6 +7,7 @@
  * chooseSolution, the Cartesian follower) chooses with {@link pickElbow}.
  */
 import type { Chain } from '../arm/model';
+import { wrapAngle } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { LIMIT_TOL_RAD } from './ranges';
 
@@ -14,6 +15,14 @@ import { LIMIT_TOL_RAD } from './ranges';
 export const ELBOWS = ['up', 'down'] as const;
 /** An elbow branch of an IK solution. */
 export type Elbow = (typeof ELBOWS)[number];
+
+/**
+ * The elbow branch a theta2 (rad) is on, whatever turn it is written in: a joint whose range is
+ * wider than a turn may hold theta2 = 320 deg, which is -40 deg, elbow up.
+ */
+export function elbowOf(theta2: number): Elbow {
+  return wrapAngle(theta2) < 0 ? 'up' : 'down';
+}
 
 /** What a user can ask for: the branch nearest the current joints, or one elbow. */
 export const ELBOW_PREFERENCES = ['nearest', 'up', 'down'] as const;

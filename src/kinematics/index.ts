@@ -20,7 +20,7 @@ export type {
 } from './inverse';
 export { IkBranches, solveBranches } from './branches';
 export type { Reach, BranchOptions } from './branches';
-export { ELBOWS, ELBOW_PREFERENCES, pickElbow, elbowsInRange } from './elbow';
+export { ELBOWS, ELBOW_PREFERENCES, elbowOf, pickElbow, elbowsInRange } from './elbow';
 export type { Elbow, ElbowPreference, BranchFacts } from './elbow';
 export { jacobian, manipulability, isSingular } from './jacobian';
 export { sampleWorkspace } from './workspace';

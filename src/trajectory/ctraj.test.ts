@@ -143,7 +143,7 @@ describe('ctraj', () => {
     if (r.ok) return;
     expect(r.kind).toBe('jump');
     expect(r.reason).toMatch(
-      /would make the joints jump between samples 116 and 117 \(t = 1\.16 to 1\.17 s\), with the pen at \(-3\.6\d?, 8\) cm, phi 90 deg: theta2 from -134\.4 deg to 134\.4 deg and the elbow would switch from up to down \(elbow up: θ1 = -\d/,
+      /would make the joints jump between samples 116 and 117 \(t = 1\.16 to 1\.17 s\), with the pen at \(-3\.6\d?, 8\) cm, phi 90 deg: theta2 from -134\.4 deg to 134\.4 deg \(its range is -170 deg to 170 deg\) and the elbow would switch from up to down \(elbow up: θ1 = -\d/,
     );
   });
 

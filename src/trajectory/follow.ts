@@ -6,7 +6,7 @@ import type { Chain, JointVector, Pose } from '../arm/model';
 import { toDeg } from '../arm/units';
 import { describeViolation, inverse, type Elbow, type ElbowPreference, type IkSolution } from '../kinematics';
 import { IkBranches, branchesOf, SINGULAR_TOL } from '../kinematics/branches';
-import { checkPreference, pickElbow } from '../kinematics/elbow';
+import { checkPreference, elbowOf, pickElbow } from '../kinematics/elbow';
 import { chainParams } from '../kinematics/params';
 import { checkJoints } from '../kinematics/check';
 import type { TrajectoryN } from './types';
@@ -157,20 +157,22 @@ export function followCartesian(
     const when = `between samples ${k - 1} and ${k} (t = ${+t[k - 1]!.toFixed(4)} to ${+t[k]!.toFixed(4)} s), with the pen at ${where(pose)}`;
     if (br.kind === 'unreachable')
       return fail(k, br.kind, `leaves the workspace ${when}: ${inverse(arm, pose).reason}`);
-    const fromElbow: Elbow = br.from[1]! < 0 ? 'up' : 'down';
+    const fromElbow = elbowOf(br.from[1]!);
     if (br.kind === 'limit')
       return fail(k, br.kind, `breaks a joint limit ${when}: ${limitText(arm, pose, fromElbow)}`);
-    const toElbow: Elbow = br.to[1]! < 0 ? 'up' : 'down';
+    const toElbow = elbowOf(br.to[1]!);
     const j = br.joint;
     const branch =
       toElbow !== fromElbow
         ? ` and the elbow would switch from ${fromElbow} to ${toElbow} (${limitText(arm, pose, fromElbow)})`
         : '';
+    const range = arm.limits?.[j];
+    const allowed = range ? ` (its range is ${fmtDeg(range[0])} to ${fmtDeg(range[1])})` : '';
     return fail(
       k,
       'jump',
       `would make the joints jump ${when}: theta${j + 1} from ${fmtDeg(br.from[j]!)} to ${fmtDeg(br.to[j]!)}` +
-        `${branch}; the path passes a singularity or the edge of the limits`,
+        `${allowed}${branch}; the path passes a singularity or the edge of the limits`,
     );
   };
   const fail = (k: number, kind: FollowFailure, why: string): CartesianResult => ({
@@ -238,7 +240,7 @@ export function followCartesian(
         c0 = tr.q[0]!;
         c1 = tr.q[1]!;
         c2 = tr.q[2]!;
-        elbow = b.merged ? prevElbow : c1 < 0 ? 'up' : 'down';
+        elbow = b.merged ? prevElbow : elbowOf(c1);
       }
     }
     const cur = [c0, c1, c2];

@@ -1,8 +1,9 @@
 /** The Cartesian path and its IK follower as public API, and ctraj's path parameter s (the toolbox's s=). */
 import { describe, expect, it } from 'vitest';
-import { PAPER, deg, type Pose } from '../arm';
+import { PAPER, deg, type Chain, type JointVector, type Pose } from '../arm';
+import { forward } from '../kinematics';
 import fixture from '../../test-support/trajectory/rtb.json';
-import { ctraj, followPath, linePath, lspb, quintic, timeVector } from './index';
+import { ctraj, followPath, linePath, lspb, quintic, time, timeVector } from './index';
 
 const A: Pose = { x: 16, y: 10, phi: deg(45) };
 const B: Pose = { x: 10, y: 10, phi: deg(45) };
@@ -91,6 +92,29 @@ describe('linePath and followPath', () => {
     const nan = new Float64Array(303).fill(NaN);
     expect(() => followPath(PAPER, { ...bad, pose: nan, velocity: nan, acceleration: nan })).toThrow(
       /path.pose\[0\] must be a finite number, got NaN/,
+    );
+  });
+
+  it('a jump names the joint, its range and the elbow switch when theta2 is written past 180° (property-test find)', () => {
+    // theta2 in [0, 321.5°]: the start's theta2 = 320° is -40°, elbow up. Stretching out, theta2
+    // (elbow up) runs past the range's end, so the follower's only branch within the limits is
+    // elbow down at 38.5°: a jump. It was reported without the range and as no switch of elbow
+    // (theta2 > 0 was read as 'down' in whichever turn it was written).
+    const arm: Chain = {
+      links: [5, 5, 0.5],
+      limits: [
+        [deg(-90), deg(90)],
+        [0, deg(321.5)],
+        [deg(-90), deg(90)],
+      ],
+    };
+    const from: JointVector = [deg(30), deg(320), deg(30)];
+    const r = ctraj(arm, forward(arm, from), forward(arm, [0, 0, 0]), time(2, 0.02), { current: from });
+    expect(r.ok).toBe(false);
+    if (r.ok) return;
+    expect(r.kind).toBe('jump');
+    expect(r.reason).toMatch(
+      /theta2 from 321\.5 deg to 38\.5 deg \(its range is 0 deg to 321\.5 deg\) and the elbow would switch from up to down \(elbow up: /,
     );
   });
 });
