@@ -187,7 +187,8 @@ export function checkReach(
         vertex: p.vertex,
         x: p.x,
         y: p.y,
-        reason: r.reason ?? 'no solution within limits',
+        // The IK counts a joint within 1e-6 rad of a limit as within it; the margin does not.
+        reason: r.reason ?? 'on a joint limit, with no margin',
       });
     }
   }
