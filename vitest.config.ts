@@ -10,6 +10,8 @@ export default defineConfig({
       'scripts/**/*.test.ts',
     ],
     environment: 'node',
+    // Property tests from a fixed seed (fast-check), so every run checks the same cases.
+    setupFiles: ['test-support/fast-check-seed.ts'],
     // A backstop against hangs, not a speed check: on a busy two-core machine a test that takes
     // 1 s when quiet can take 10 s or more, and the default 5 s failed such tests.
     testTimeout: 60_000,

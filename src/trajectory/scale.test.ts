@@ -122,7 +122,9 @@ describe('scaledJtraj', () => {
           expect(tr.q.every((r) => r[1] === q0[1])).toBe(true);
           const tf = tr.t[tr.t.length - 1]!;
           const tmin = minDuration(q0, qf, o);
-          expect(tf).toBeGreaterThanOrEqual(tmin);
+          // Whole periods: tf is tmin rounded up, but a tmin within rounding of a whole number of
+          // periods may round down by an ulp or two (22.5 for 22.500000000000004).
+          expect(tf).toBeGreaterThanOrEqual(tmin * (1 - 1e-12));
           expect(tf).toBeLessThan(Math.max(tmin, 0) + dt * (1 + 1e-9));
           // Shortest: at tmin itself, some joint reaches a limit (sampled finely, within 0.1 %). The
           // profile is sampled at 1 s and scaled to tmin (speeds / tmin, accelerations / tmin^2), as
@@ -137,7 +139,7 @@ describe('scaledJtraj', () => {
           }
         },
       ),
-      { numRuns: 200 },
+      { numRuns: 200, seed: 1607690892 },
     );
   });
 
