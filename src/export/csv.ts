@@ -40,7 +40,8 @@ export function csvHeader(units: AngleUnit = 'deg'): string[] {
   return cols;
 }
 
-function formatter(digits: number): (x: number) => string {
+/** A number to `digits` significant digits, shortest form, never `-0`. @internal (setpoints.ts) */
+export function formatter(digits: number): (x: number) => string {
   return (x) => {
     if (x === 0) return '0'; // also -0
     const s = String(Number(x.toPrecision(digits)));

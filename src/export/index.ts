@@ -1,3 +1,4 @@
-/** Export of planned trajectories (CSV for MATLAB and spreadsheets). */
+/** Export of planned trajectories and motion plans (CSV for MATLAB and spreadsheets). */
 export { trajectoryCsv, csvHeader, csvFileName } from './csv';
 export type { CsvOptions, AngleUnit } from './csv';
+export { setpointsCsv, setpointsHeader } from './setpoints';
