@@ -68,4 +68,10 @@ export default tseslint.config(
       'no-restricted-imports': restrict(noNode, noTestSupport),
     },
   },
+  {
+    // cli/ is the product's command line (Node): no test runner, nothing from test-support/ or tools/.
+    files: ['cli/**/*.ts'],
+    ignores: ['cli/**/*.test.ts'],
+    rules: { 'no-restricted-imports': restrict(noTestSupport) },
+  },
 );

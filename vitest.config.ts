@@ -8,6 +8,7 @@ export default defineConfig({
       'test-support/**/*.test.ts',
       'firmware/**/*.test.ts',
       'scripts/**/*.test.ts',
+      'cli/**/*.test.ts',
     ],
     environment: 'node',
     // Property tests from a fixed seed (fast-check), so every run checks the same cases.

@@ -1,0 +1,140 @@
+/**
+ * `arm3r flash`: our firmware (or a student's own .hex) onto a Mega 2560 through its STK500v2
+ * bootloader with src/flash's flashImage, as the page's Install does: reset into the bootloader,
+ * check the chip, write every page, read it back, start the program. Progress on stderr.
+ * --virtual flashes a Virtual Arduino that has only the Mega's real bootloader (Debian's
+ * arduino-core-avr build), then checks that our firmware's banner comes up.
+ */
+import type { Command } from 'commander';
+import { realClock } from '../../src/clock';
+import { flashImage, type FlashFailure, type FlashProgress, type FlashReport } from '../../src/flash';
+import type { ByteTransport } from '../../src/link/transport';
+import { numberIn } from '../args';
+import { CliError, EXIT, linkFailure, usage } from '../exit-codes';
+import { bootloaderHex, shippedHex, SHIPPED_HEX } from '../firmware-files';
+import { readTextFile, type CliIo } from '../io';
+import { openSerialPort, pulseReset } from '../link/serial-transport';
+import { VirtualDesk } from '../link/virtual-desk';
+
+/** An Intel HEX file of the whole 256 kB flash is about 720 kB; more is not an image for this chip. */
+export const MAX_HEX_BYTES = 1_000_000;
+/** Board time a flash may take on the Virtual Arduino (avrdude needs about 6 s for 25 kB). */
+const VIRTUAL_FLASH_MS = 120_000;
+
+interface FlashCliOptions {
+  port?: string;
+  virtual?: boolean;
+  hex?: string;
+  baud: number;
+}
+
+/** Progress lines on stderr: each phase once, then every 10% of it. */
+function progressPrinter(io: CliIo): (p: FlashProgress) => void {
+  let last = '';
+  return (p) => {
+    const tenth = p.total > 0 ? Math.floor((10 * p.done) / p.total) : 0;
+    const key = `${p.phase} ${p.round} ${tenth}`;
+    if (key === last) return;
+    last = key;
+    const round = p.round > 1 ? ` (round ${p.round})` : '';
+    if (p.phase === 'write' || p.phase === 'verify')
+      io.stderr(`${p.phase}${round}: ${tenth * 10}% (${p.done} of ${p.total} bytes)\n`);
+    else io.stderr(`${p.phase}${round}\n`);
+  };
+}
+
+function failed(f: FlashFailure): CliError {
+  // An image that is not Intel HEX or does not fit is the user's file: bad usage.
+  return f.kind === 'image' ? usage(`--hex: ${f.message}`) : linkFailure(f.message);
+}
+
+function reportText(r: FlashReport, where: string): string {
+  return (
+    `Flashed ${r.bytes} bytes (${r.pages} pages) to ${where} through its bootloader ${r.bootloader} ` +
+    `and verified them: ${(r.ms.total / 1000).toFixed(2)} s (write ${(r.ms.write / 1000).toFixed(2)} s, ` +
+    `verify ${(r.ms.verify / 1000).toFixed(2)} s).\n`
+  );
+}
+
+/** Collects what the board sends after the flash, to find the started program's banner. */
+function bannerWatch(t: ByteTransport): () => string | null {
+  let text = '';
+  t.onData((b) => {
+    if (text.length < 4096) text += String.fromCharCode(...b);
+  });
+  // The whole line (the banner ends `*<crc>` and a line end), without its CRC.
+  return () => /(Arm3R [^\r\n*]*)(\*[0-9A-F]{4})?\r?\n/.exec(text)?.[1] ?? null;
+}
+
+async function flashVirtual(io: CliIo, hex: string): Promise<void> {
+  const desk = new VirtualDesk(null, { bootloader: await bootloaderHex(), stepMs: 0.25 });
+  const t = desk.openTransport();
+  const r = await desk.settle(
+    flashImage(t, hex, { onProgress: progressPrinter(io), reset: () => desk.reset(), clock: desk.clock }),
+    VIRTUAL_FLASH_MS,
+    'flashing the Virtual Arduino',
+  );
+  if (!r.ok) throw failed(r.failure);
+  const banner = bannerWatch(t);
+  const deadline = desk.now() + 3000;
+  while (banner() === null && desk.now() < deadline) await desk.run(10);
+  io.stdout(reportText(r.report, 'the Virtual Arduino'));
+  io.stdout(
+    banner() !== null
+      ? `The board started: ${banner()}\n`
+      : 'The board started a program that sent no Arm3R banner within 3 s (not our firmware?).\n',
+  );
+  await t.close();
+}
+
+async function flashPort(io: CliIo, hex: string, path: string, baud: number): Promise<void> {
+  const t = await openSerialPort(path, baud);
+  const sleep = (ms: number) => new Promise<void>((r) => setTimeout(r, ms));
+  try {
+    const r = await flashImage(t, hex, {
+      onProgress: progressPrinter(io),
+      reset: () => pulseReset(t, sleep),
+      clock: realClock,
+      baud,
+    });
+    if (!r.ok) throw failed(r.failure);
+    io.stdout(reportText(r.report, `the board on ${path}`));
+  } finally {
+    await t.close();
+  }
+}
+
+export async function runFlash(io: CliIo, o: FlashCliOptions): Promise<void> {
+  if (!o.virtual === !o.port)
+    throw usage(
+      'say which board: --port <path> (a Mega on a serial port) or --virtual (a Virtual Arduino), one of them',
+    );
+  const hex =
+    o.hex === undefined ? await shippedHex() : await readTextFile(io, o.hex, '--hex', MAX_HEX_BYTES);
+  io.stderr(`image: ${o.hex ?? SHIPPED_HEX}\n`);
+  if (o.port) await flashPort(io, hex, o.port, o.baud);
+  else await flashVirtual(io, hex);
+}
+
+export function flashCommand(program: Command, io: CliIo): void {
+  program
+    .command('flash')
+    .summary('install the Arm3R firmware (or your own .hex) on a Mega 2560')
+    .description(
+      'Write the Arm3R firmware (default: the image the page ships) or --hex FILE to an Arduino Mega 2560 through ' +
+        'its STK500v2 bootloader, as the page’s Install does: reset, check the chip, write, read back, start it. ' +
+        'Progress on stderr. --virtual flashes a Virtual Arduino that has only the Mega’s real bootloader.',
+    )
+    .option('--port <path>', 'the board’s serial port (e.g. /dev/ttyACM0, COM3)')
+    .option('--virtual', 'flash a Virtual Arduino (the Mega’s bootloader in avr8js) instead of a board')
+    .option(
+      '--hex <file>',
+      `an Intel HEX image (at most ${MAX_HEX_BYTES} bytes); default: web/public/firmware/arm3r.hex`,
+    )
+    .option('--baud <rate>', 'the bootloader’s serial speed', numberIn(1200, 2_000_000, 'baud'), 115200)
+    .addHelpText(
+      'after',
+      `\nExamples:\n  arm3r flash --port /dev/ttyACM0\n  arm3r flash --virtual --hex blink.hex\n\nExit codes: 0 flashed and verified, ${EXIT.usage} bad usage (or a file that is not Intel HEX for this chip),\n${EXIT.link} the board failed (no bootloader, another chip, unplugged, verify mismatch).`,
+    )
+    .action((o: FlashCliOptions) => runFlash(io, o));
+}

@@ -1,0 +1,120 @@
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { PAPER, deg } from '../src/arm';
+import { DEFAULT_SETTINGS, planMove } from '../src/app/plan';
+import { trajectoryCsv } from '../src/export';
+import { runCli, scratchDir } from '../test-support/cli/run-cli';
+
+const dir = scratchDir();
+
+describe('arm3r plan', () => {
+  it('writes the CSV of the page’s Export panel for the same move, byte for byte', async () => {
+    const r = await runCli(
+      [
+        'plan',
+        '--from',
+        '21.3,0,0',
+        '--to',
+        '12,10,90',
+        '--profile',
+        'quintic',
+        '--duration',
+        '2',
+        '--csv',
+        'out.csv',
+      ],
+      dir,
+    );
+    expect(r.err).toBe('');
+    expect(r.code).toBe(0);
+    expect(r.out).toMatch(
+      /^Planned a quintic joint move from \(21\.3 cm, 0 cm, 0°\) to \(12 cm, 10 cm, 90°\): 2 s, 101 samples/,
+    );
+    // What the page does: App.plan (planMove from the arm's joints, home) then trajectoryCsv.
+    const page = planMove(PAPER, PAPER.home, { x: 12, y: 10, phi: deg(90) }, 'nearest', DEFAULT_SETTINGS);
+    if (!page.ok) throw new Error(page.message);
+    expect(readFileSync(join(dir, 'out.csv'), 'utf8')).toBe(trajectoryCsv(PAPER, page.move.traj));
+  });
+
+  it('prints the CSV with --csv - (the summary on stderr), in radians with --units rad', async () => {
+    const r = await runCli(
+      ['plan', '--to', '16,10,45', '--profile', 'lspb', '--units', 'rad', '--csv', '-'],
+      dir,
+    );
+    expect(r.code).toBe(0);
+    expect(r.out.split('\n')[0]).toMatch(/^t_s,q1_rad,.*,phi_rad$/);
+    // At rest at home, LSPB's blend accelerating from t = 0.
+    expect(r.out.split('\n')[1]).toMatch(/^0,0,0,0,0,0,0,[\d.]+,-[\d.]+,[\d.]+,21\.3,0,0$/);
+    expect(r.err).toMatch(/^Planned a lspb joint move/);
+  });
+
+  it('refuses a move too fast for the servos with the planner’s reason and the shortest duration (exit 1)', async () => {
+    const r = await runCli(['plan', '--to', '12,10,90', '--duration', '0.2', '--csv', 'fast.csv'], dir);
+    expect(r.code).toBe(1);
+    expect(r.err).toMatch(
+      /^arm3r: the move cannot be planned: 0\.2 s is too fast for θ3: .* 0\.58 s is the shortest/,
+    );
+    expect(r.out).toBe('');
+  });
+
+  it('refuses a pose out of reach (exit 1), and plans the same move with --duration auto', async () => {
+    const far = await runCli(['plan', '--to', '40,0,0'], dir);
+    expect(far.code).toBe(1);
+    expect(far.err).toMatch(/beyond reach/);
+    const auto = await runCli(['plan', '--to', '12,10,90', '--duration', 'auto'], dir);
+    expect(auto.code).toBe(0);
+    // As fast as the servos allow: 0.58 s, nearly all of θ3's acceleration (whole 20 ms samples).
+    expect(auto.out).toMatch(
+      /: 0\.58 s, 30 samples every 20 ms; 99% of the servos' speed and acceleration used, nearest limit: θ3's acceleration/,
+    );
+  });
+
+  it.each([
+    [
+      ['plan', '--to', '12,10'],
+      /option '--to <x,y,phi>' argument '12,10' is invalid\. A pose is three numbers x,y,phi/,
+    ],
+    [['plan', '--to', '12,ten,90'], /Each of x,y,phi must be a number/],
+    [
+      ['plan', '--to', '12,10,90', '--profile', 'sine'],
+      /argument 'sine' is invalid\. Allowed choices are cubic, quintic, lspb/,
+    ],
+    [['plan', '--to', '12,10,90', '--duration', '0'], /above 0 and at most 300, or auto/],
+    [['plan', '--to', '12,10,90', '--duration', '1e400'], /above 0 and at most 300/],
+    [['plan', '--to', '5000,0,0'], /x and y must be from -1000 to 1000 cm/],
+    [['plan', '--to', '12,10,90', '--arm', 'big'], /Allowed choices are paper, paper-pen-holder/],
+    [['plan'], /required option '--to <x,y,phi>' not specified/],
+    [['plan', '--to', '12,10,90', '--frm', '1,2,3'], /unknown option '--frm'/],
+    [['plot'], /unknown command 'plot'[\s\S]*the commands are: plan, write, run, flash/],
+    [['plan', '--to', 'x'.repeat(300)], /at most 200 are allowed/],
+  ])('%j is bad usage (exit 2) and says what is allowed', async (argv, message) => {
+    const r = await runCli(argv, dir);
+    expect(r.code).toBe(2);
+    expect(r.err).toMatch(message);
+  });
+
+  it('--help describes the command, its options with their choices and defaults, and the exit codes', async () => {
+    const r = await runCli(['plan', '--help'], dir);
+    expect(r.code).toBe(0);
+    expect(r.out).toMatch(/^Usage: arm3r plan \[options\]/);
+    expect(r.out).toMatch(
+      /--profile <name>\s+time profile \(choices: "cubic", "quintic", "lspb",\s+default: "quintic"\)/,
+    );
+    expect(r.out).toMatch(/Exit codes: 0 planned, 1 refused/);
+  });
+});
+
+describe('arm3r', () => {
+  it('--help lists the commands and the exit codes; no arguments is bad usage with the help', async () => {
+    const r = await runCli(['--help'], dir);
+    expect(r.code).toBe(0);
+    for (const c of ['plan', 'write', 'run', 'flash']) expect(r.out).toMatch(new RegExp(`^  ${c} `, 'm'));
+    expect(r.out).toMatch(
+      /Exit codes: 0 ok, 1 refused \(the arm cannot do it\), 2 bad usage, 3 link or board failure/,
+    );
+    const none = await runCli([], dir);
+    expect(none.code).toBe(2);
+    expect(none.err).toMatch(/^Usage: arm3r/);
+  });
+});

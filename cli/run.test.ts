@@ -1,0 +1,139 @@
+/**
+ * `arm3r run` on the Virtual Arduino: our shipped firmware in avr8js, in Node, on simulated time.
+ * The shared example program ends where the scripting API's lesson test and the Program panel's
+ * test say it does.
+ */
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { PAPER, toDeg } from '../src/arm';
+import { checkProgram, parseProgram } from '../src/program';
+import { runCli, scratchDir } from '../test-support/cli/run-cli';
+import type { RunSummary } from './commands/run';
+
+const dir = scratchDir();
+const SQUARE = new URL('../examples/square.program.json', import.meta.url).pathname;
+/** Where the square program ends, as examples/lesson.spec.ts and the Program panel's test assert it (deg). */
+const SQUARE_END = [77.46, -84.78, 97.32];
+
+const file = (name: string, text: string) => {
+  writeFileSync(join(dir, name), text);
+  return name;
+};
+
+describe('arm3r run --virtual', { timeout: 600_000 }, () => {
+  it('runs examples/square.program.json on the real firmware: the LCD, the joints and the pose it ended at', async () => {
+    const r = await runCli(['run', SQUARE, '--virtual', '--json'], dir);
+    expect(r.err).toMatch(/^checked: 10 steps, 10\.06 s of motion; running\nstep 1\/10: Home\n/);
+    expect(r.code).toBe(0);
+    const s = JSON.parse(r.out) as RunSummary;
+    // The program's own plan says where it ends; the board was told exactly that (0.01° steps).
+    const text = (await import('node:fs')).readFileSync(SQUARE, 'utf8');
+    const p = parseProgram(text);
+    if (!p.ok) throw new Error(p.message);
+    const planned = checkProgram(PAPER, p.program, { start: PAPER.home });
+    if (!planned.ok) throw new Error(planned.message);
+    s.jointsDeg.forEach((v, j) => {
+      expect(Math.abs(v - SQUARE_END[j]!)).toBeLessThanOrEqual(0.02);
+      expect(Math.abs(v - toDeg(planned.endQ[j]!))).toBeLessThanOrEqual(0.01);
+    });
+    // Where the servos are, as the potentiometers read them.
+    s.measuredDeg!.forEach((v, j) => expect(Math.abs(v - SQUARE_END[j]!)).toBeLessThanOrEqual(3));
+    expect(Math.abs(s.pose.x - 12)).toBeLessThan(0.01);
+    expect(Math.abs(s.pose.y - 10)).toBeLessThan(0.01);
+    expect(Math.abs(s.pose.phi - 90)).toBeLessThan(0.01);
+    expect(s.pen).toBe('up');
+    expect(s.steps).toBe(10);
+    expect(s.firmware).toMatch(/^Arm3R \d+\.\d+\.\d+ \(protocol \d+\)$/);
+    // The firmware's LCD: its state, then the commanded angles in whole degrees and the pen.
+    expect(s.lcd).toHaveLength(2);
+    expect(s.lcd![0]).toMatch(/^Idle/);
+    expect(s.lcd![1]).toMatch(/^\s*77\s+-85\s+97 U$/);
+  });
+
+  it('prints it for people: the LCD rows, the joints in degrees and the pose in cm', async () => {
+    const prog = file(
+      'two.json',
+      JSON.stringify({
+        arm3r: 'program',
+        version: 1,
+        name: 'Two moves',
+        steps: [{ kind: 'home' }, { kind: 'move', pose: { x: 16, y: 10, phi: 45 }, duration: 1.5 }],
+      }),
+    );
+    const r = await runCli(['run', prog, '--virtual'], dir);
+    expect(r.code).toBe(0);
+    expect(r.out).toMatch(/^Ran “Two moves”: 2 steps, .* s planned, on the Virtual Arduino/);
+    expect(r.out).toMatch(/The LCD shows:\n {2}\|Idle.*\|\n {2}\|.*\|\n/);
+    expect(r.out).toMatch(/The arm ended at θ1 = [\d.-]+°, θ2 = [\d.-]+°, θ3 = [\d.-]+° \(commanded\)/);
+    expect(r.out).toMatch(/The pen is up at \(16 cm, 10 cm, 45°\)\.\n$/);
+  });
+
+  it('refuses a program that fails its check before anything moves (exit 1), with the step and why', async () => {
+    const prog = file(
+      'far.json',
+      JSON.stringify({
+        arm3r: 'program',
+        version: 1,
+        name: 'Too far',
+        steps: [{ kind: 'home' }, { kind: 'line', pose: { x: 30, y: 0, phi: 0 } }],
+      }),
+    );
+    const r = await runCli(['run', prog, '--virtual'], dir);
+    expect(r.code).toBe(1);
+    expect(r.err).toMatch(
+      /^arm3r: the program was refused, nothing moved: step 2 \(Line to \(30, 0, 0°\)\): beyond reach/m,
+    );
+    expect(r.err).not.toMatch(/step 1\/2/);
+  });
+});
+
+describe('arm3r run: bad files and arguments', () => {
+  it('refuses a file that is not a program (exit 1), with the field and why', async () => {
+    const notJson = await runCli(['run', file('bad.json', '{ steps: '), '--virtual'], dir);
+    expect(notJson.code).toBe(1);
+    expect(notJson.err).toMatch(
+      /bad\.json is not a program this version runs: this is not a program: it is not JSON/,
+    );
+    const badStep = await runCli(
+      [
+        'run',
+        file(
+          'bad2.json',
+          JSON.stringify({ arm3r: 'program', version: 1, name: 'x', steps: [{ kind: 'fly' }] }),
+        ),
+        '--virtual',
+      ],
+      dir,
+    );
+    expect(badStep.code).toBe(1);
+    expect(badStep.err).toMatch(/fly/);
+  });
+
+  it.each([
+    [['run', 'nowhere.json', '--virtual'], /PROGRAM: cannot read nowhere\.json \(ENOENT\)/],
+    [['run', SQUARE], /say where to run it: --virtual .* or --port <path>/],
+    [['run', SQUARE, '--virtual', '--port', '/dev/ttyACM0'], /say where to run it/],
+    [
+      ['run', SQUARE, '--port', '/dev/ttyACM0', '--baud', '12'],
+      /It must be a number from 1200 to 2000000 baud/,
+    ],
+    [['run'], /missing required argument 'program'/],
+  ])('%j is bad usage (exit 2)', async (argv, message) => {
+    const r = await runCli(argv, dir);
+    expect(r.code).toBe(2);
+    expect(r.err).toMatch(message);
+  });
+
+  it('refuses a file larger than any program before reading it (exit 2)', async () => {
+    const r = await runCli(['run', file('huge.json', ' '.repeat(1_100_000)), '--virtual'], dir);
+    expect(r.code).toBe(2);
+    expect(r.err).toMatch(/PROGRAM: huge\.json is 1100000 bytes; at most \d+ bytes are allowed/);
+  });
+
+  it('a port that does not exist is a link failure (exit 3) that says what to check', async () => {
+    const r = await runCli(['run', SQUARE, '--port', join(dir, 'ttyNONE')], dir);
+    expect(r.code).toBe(3);
+    expect(r.err).toMatch(/^arm3r: cannot open .*ttyNONE: .*(plugged in|serialport)/);
+  });
+});
