@@ -3,10 +3,14 @@
  * back from either. Reading never throws and never trusts the text: oversized input is refused
  * before parsing, the parsed value is checked by {@link readSettingsDocument}.
  */
+import { MAX_PROGRAM_CHARS } from '../program/validate';
 import { readSettingsDocument, toDocument, type Settings, type SettingsResult } from './schema';
 
-/** Largest settings text accepted (bytes of UTF-16 code units; a real file is about 1 kB). */
-export const MAX_SETTINGS_CHARS = 64 * 1024;
+/**
+ * Largest settings text accepted (UTF-16 code units): 64 Ki for the arm and the move (a real file
+ * is about 1 kB) and a program file's own limit for the program it may carry.
+ */
+export const MAX_SETTINGS_CHARS = 64 * 1024 + MAX_PROGRAM_CHARS;
 
 /** Settings as pretty-printed JSON (2-space indent, trailing newline). */
 export function settingsToJson(s: Settings): string {

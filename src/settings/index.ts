@@ -23,6 +23,12 @@ export type {
   ArmDocument,
 } from './schema';
 export { settingsToJson, settingsFromJson, MAX_SETTINGS_CHARS } from './file';
+export {
+  encodeShareProgram,
+  decodeShareProgram,
+  shareProgramChars,
+  MAX_SHARE_PROGRAM_CHARS,
+} from './share-program';
 export { encodeShareFragment, decodeShareFragment, isShareFragment, MAX_FRAGMENT_CHARS } from './share';
 export type { ShareResult } from './share';
 export { loadSettings, saveSettings, clearSettings, STORAGE_KEY } from './storage';

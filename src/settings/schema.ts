@@ -36,6 +36,8 @@ import { ELBOW_PREFERENCES, type ElbowPreference } from '../kinematics/elbow';
 import { PROFILES, type Profile } from '../trajectory/types';
 import type { ArmModel, JointVector, Pose, PresetId } from '../arm';
 import { MAX_DURATION_S } from '../trajectory/bounds';
+import { parseProgram } from '../program/validate';
+import type { Program } from '../program/types';
 import {
   Problems,
   checkChoice,
@@ -94,6 +96,11 @@ export interface Settings {
   readonly arm: ArmModel;
   /** The planned move, or null when none is planned. */
   readonly move: MovePlan | null;
+  /**
+   * The Program panel's program (src/program, validated), or null/absent: none. Settings written
+   * before programs existed have none, and read as they did.
+   */
+  readonly program?: Program | null;
 }
 
 /** The settings of a fresh page: the paper's arm, nothing planned. */
@@ -211,6 +218,8 @@ export interface SettingsDocument {
   version: typeof SETTINGS_VERSION;
   arm: ArmDocument;
   move: MoveDocument | null;
+  /** The program, in the program file's own versioned schema (src/program/types.ts); absent: none. */
+  program?: Program;
 }
 
 /**
@@ -262,7 +271,10 @@ export function toDocument(s: Settings): SettingsDocument {
           vias: m.vias.map(poseDoc),
           throughVias: m.throughVias,
         };
-  return { format: SETTINGS_FORMAT, version: SETTINGS_VERSION, arm, move };
+  const doc: SettingsDocument = { format: SETTINGS_FORMAT, version: SETTINGS_VERSION, arm, move };
+  // An empty program is left out, so settings without one read and compare as before programs.
+  if (s.program && s.program.steps.length > 0) doc.program = s.program;
+  return doc;
 }
 
 export type SettingsResult = { ok: true; settings: Settings } | { ok: false; errors: string[] };
@@ -276,7 +288,7 @@ export function readSettingsDocument(doc: unknown): SettingsResult {
   if (!isRecord(doc)) {
     return { ok: false, errors: [`settings must be a JSON object; got ${describe(doc)}`] };
   }
-  const get = ownFields(doc, 'settings', ['format', 'version', 'arm', 'move'], problems);
+  const get = ownFields(doc, 'settings', ['format', 'version', 'arm', 'move', 'program'], problems);
   if (get('format') !== SETTINGS_FORMAT) {
     problems.add(`settings.format must be "${SETTINGS_FORMAT}"; got ${describe(get('format'))}`);
   }
@@ -293,9 +305,20 @@ export function readSettingsDocument(doc: unknown): SettingsResult {
   const moveRaw = get('move');
   const move =
     moveRaw === null || moveRaw === undefined ? null : readMove(moveRaw, 'settings.move', problems);
-  if (!problems.ok || armPart === undefined || move === undefined)
+  const program = readProgram(get('program'), problems);
+  if (!problems.ok || armPart === undefined || move === undefined || program === undefined)
     return { ok: false, errors: problems.list };
-  return { ok: true, settings: { preset: armPart.preset, arm: armPart.arm, move } };
+  const settings: Settings = { preset: armPart.preset, arm: armPart.arm, move };
+  return { ok: true, settings: program ? { ...settings, program } : settings };
+}
+
+/** settings.program: absent or null (none), or a program as its own file holds it. */
+function readProgram(raw: unknown, problems: Problems): Program | null | undefined {
+  if (raw === undefined || raw === null) return null;
+  const r = parseProgram(raw);
+  if (r.ok) return r.program;
+  problems.add(`settings.program: ${r.message}`);
+  return undefined;
 }
 
 /** The fields of a custom arm, used by the share link too. */

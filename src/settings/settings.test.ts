@@ -288,7 +288,7 @@ describe('settings JSON', () => {
     [
       'oversized text',
       JSON.stringify({ ...base, pad: 'x'.repeat(MAX_SETTINGS_CHARS) }),
-      /at most 65536 are accepted/,
+      new RegExp(`at most ${MAX_SETTINGS_CHARS} are accepted`),
     ],
   ];
   it.each(refused)('refuses %s with a message saying what is allowed', (_, text, message) => {
@@ -467,7 +467,11 @@ describe('share link', () => {
       /"V" must be .* at most 1000 cm\/s; got 2000/,
     ],
     ['too many vias', '#v=1&to=1,1,0&via=' + Array(33).fill('1,1,0').join(';'), /at most 32 are allowed/],
-    ['an overlong link', '#v=1&name=' + 'a'.repeat(MAX_FRAGMENT_CHARS), /at most 4000 are accepted/],
+    [
+      'an overlong link',
+      '#v=1&name=' + 'a'.repeat(MAX_FRAGMENT_CHARS),
+      new RegExp(`at most ${MAX_FRAGMENT_CHARS} are accepted`),
+    ],
   ];
   it.each(hostile)('refuses %s with a message', (_, frag, message) => {
     const r = decodeShareFragment(frag);

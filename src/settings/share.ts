@@ -15,7 +15,9 @@
  *   `T` (seconds or `auto`), `V` (LSPB cruise speed: deg/s of the farthest joint in joint space,
  *   cm/s along the line in Cartesian space), `qd0`, `qdf` (3 deg/s),
  *   `qdd0`, `qddf` (3 deg/s^2), `via` (x,y,phi;x,y,phi;... up to 32), `path` (`vias`: the move
- *   runs through the via points, the last being the goal; default `direct`, to `to`).
+ *   runs through the via points, the last being the goal; default `direct`, to `to`);
+ * - `prog` the Program panel's program, its JSON in base64url (share-program.ts), at most 8000
+ *   characters; a longer program is left out of the link (export it as a file instead).
  *
  * Decoding is strict: unknown or repeated parameters, numbers that are not plain decimals, values
  * out of range and an overlong fragment are refused with messages that name the parameter and what
@@ -37,9 +39,14 @@ import {
   type MovePlan,
   type Settings,
 } from './schema';
+import { MAX_SHARE_PROGRAM_CHARS, decodeShareProgram, encodeShareProgram } from './share-program';
+import type { Program } from '../program/types';
 
-/** Longest fragment accepted, in characters (a full custom arm with 32 vias is under 1500). */
-export const MAX_FRAGMENT_CHARS = 4000;
+/**
+ * Longest fragment accepted, in characters: 4000 for the arm and the move (a full custom arm with
+ * 32 vias is under 1500) and the longest program the link carries.
+ */
+export const MAX_FRAGMENT_CHARS = 4000 + MAX_SHARE_PROGRAM_CHARS;
 
 const ARM_KEYS = ['name', 'links', 'limits', 'speed', 'accel', 'home'] as const;
 const MOVE_KEYS = [
@@ -57,7 +64,7 @@ const MOVE_KEYS = [
   'via',
   'path',
 ] as const;
-const ALL_KEYS: readonly string[] = ['v', 'arm', ...ARM_KEYS, ...MOVE_KEYS];
+const ALL_KEYS: readonly string[] = ['v', 'arm', ...ARM_KEYS, ...MOVE_KEYS, 'prog'];
 
 /** Shortest decimal that reads back to the same double; never exponent-free garbage like "1e+21". */
 function fmt(x: number): string {
@@ -96,6 +103,9 @@ export function encodeShareFragment(s: Settings): string {
     if (m.vias.length > 0) p.push(['via', m.vias.map(poseText).join(';')]);
     if (m.throughVias) p.push(['path', 'vias']);
   }
+  // A program too long for a link is left out (the Settings panel says so: export it as a file).
+  const prog = s.program && s.program.steps.length > 0 ? encodeShareProgram(s.program) : null;
+  if (prog !== null) p.push(['prog', prog]);
   // encodeURIComponent keeps the separators of lists (',' ';') out of the escaping it does.
   const enc = (v: string) => encodeURIComponent(v).replace(/%2C/g, ',').replace(/%3B/g, ';');
   return '#' + p.map(([k, v]) => `${k}=${enc(v)}`).join('&');
@@ -262,8 +272,15 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
         throughVias: path === 'vias',
       };
   }
+  let program: Program | null = null;
+  const progText = params.get('prog');
+  if (progText !== undefined) {
+    const r = decodeShareProgram(progText);
+    if (r.ok) program = r.program;
+    else problems.add(r.message);
+  }
   if (!problems.ok) return { kind: 'error', errors: problems.list };
-  return { kind: 'ok', settings: { preset, arm, move } };
+  return { kind: 'ok', settings: program ? { preset, arm, move, program } : { preset, arm, move } };
 }
 
 function safeDecode(s: string): string | null {

@@ -12,6 +12,7 @@ import { PRESET_IDS, type ArmModel, type JointVector, type PresetId } from '../.
 import { planJointMove } from '../../src/app/plan';
 import {
   MAX_SETTINGS_CHARS,
+  MAX_SHARE_PROGRAM_CHARS,
   PRESET_ID_LIST,
   decodeShareFragment,
   encodeShareFragment,
@@ -21,6 +22,7 @@ import {
   saveSettings,
   settingsFromJson,
   settingsToJson,
+  shareProgramChars,
   type KeyValueStore,
   type MovePlan,
   type Settings,
@@ -60,7 +62,7 @@ export function currentSettings(app: App): Settings {
     vias: s.vias,
     throughVias: s.plan?.space === 'via' && s.vias.length > 0,
   };
-  return { preset: presetIdOf(s.arm), arm: s.arm, move };
+  return { preset: presetIdOf(s.arm), arm: s.arm, move, program: s.program };
 }
 
 /**
@@ -69,6 +71,8 @@ export function currentSettings(app: App): Settings {
  */
 export async function applySettings(app: App, st: Settings, driveToStart: boolean): Promise<void> {
   if (app.state.arm !== st.arm) app.setArm(st.arm);
+  // Settings without a program (older files, links without one) leave the program as it is.
+  if (st.program) app.setProgram(st.program);
   const m = st.move;
   if (!m) return;
   if (app.state.elbow !== m.elbow) app.setElbow(m.elbow);
@@ -396,16 +400,22 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   });
 
   shareBtn.addEventListener('click', async () => {
-    const fragment = encodeShareFragment(currentSettings(app));
+    const settings = currentSettings(app);
+    const fragment = encodeShareFragment(settings);
     const url = location.href.split('#')[0] + fragment;
     history.replaceState(null, '', fragment);
     shareBox.value = url;
+    const program = settings.program;
+    const left =
+      program && program.steps.length > 0 && !fragment.includes('&prog=')
+        ? ` The program was left out: it would take ${shareProgramChars(program)} characters, a link carries at most ${MAX_SHARE_PROGRAM_CHARS}; share it with Export JSON in the Program panel.`
+        : '';
     try {
       await navigator.clipboard.writeText(url);
-      showStatus('Share link copied to the clipboard.');
+      showStatus(`Share link copied to the clipboard.${left}`);
     } catch {
       shareBox.select();
-      showStatus('Copy the share link from the box above (the browser did not allow copying).');
+      showStatus(`Copy the share link from the box above (the browser did not allow copying).${left}`);
     }
   });
 
@@ -429,7 +439,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
           void applySettings(app, s, true).catch((e: unknown) => app.reportError(e));
       });
     });
-    showStatus('Loaded the arm and the move from the share link.');
+    showStatus(`Loaded the arm and the move${s.program ? ' and the program' : ''} from the share link.`);
     return true;
   }
 
@@ -450,7 +460,8 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
       s.target !== prev.target ||
       s.elbow !== prev.elbow ||
       s.settings !== prev.settings ||
-      s.vias !== prev.vias
+      s.vias !== prev.vias ||
+      s.program !== prev.program
     ) {
       if (saveTimer) clearTimeout(saveTimer);
       saveTimer = setTimeout(() => {
