@@ -79,12 +79,17 @@ function stepOptions(s: Step): string {
   return parts.join(', ');
 }
 
-/** The result of a run in the panel's words. */
-function resultText(r: ProgramRunResult, what: string): { text: string; ok: boolean } {
+/**
+ * The result of a run in the panel's words: refused by the check (nothing moved), or ended on the
+ * way (E-STOP, the link, another move) with the step it was on.
+ */
+function resultText(r: ProgramRunResult, what: string, refused: boolean): { text: string; ok: boolean } {
   if (r.ok) return { text: `${what}: done.`, ok: true };
   if (r.message === 'the program was stopped') return { text: 'Stopped.', ok: true };
   const msg = r.message.replace(/\.$/, '');
-  return { text: `${what} refused or not finished: ${msg}.`, ok: false };
+  // A loop's later pass refused by its check ends the loop; the passes before it did move.
+  const how = !refused ? 'not finished' : /^pass \d+ /.test(r.message) ? 'ended' : 'refused, nothing moved';
+  return { text: `${what} ${how}: ${msg}.`, ok: false };
 }
 
 export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
@@ -313,7 +318,7 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
     say(`${what}: checking the program…`, true);
     const r = await go();
     starting = null;
-    const t = resultText(r, what);
+    const t = resultText(r, what, !r.ok && runner.state.refused !== null);
     say(t.text, t.ok);
   };
   check.addEventListener('click', async () => {

@@ -1,0 +1,230 @@
+/**
+ * The Program panel on the simulated arm: teach three poses and run them, loop then stop, a
+ * program with an impossible step refused before anything moves, the program through a JSON file
+ * and through the share link, and the paper's writing demo opened and checked. Runs are driven on
+ * the page's frozen clock (installClock) and asserted on what the page shows, never on how fast
+ * the machine is.
+ */
+import { readFile, writeFile } from 'node:fs/promises';
+import { expect, test, type Page } from '@playwright/test';
+import {
+  freezeTime,
+  installClock,
+  openApp,
+  runUntil,
+  runUntilIdle,
+  setPose,
+  state,
+  waitIdle,
+} from './fixtures/app';
+
+const POSES: readonly [number, number, number][] = [
+  [12, 10, 90],
+  [0, 17, 90],
+  [-8, 12, 120],
+];
+
+async function openProgram(page: Page): Promise<void> {
+  const details = page.locator('#panel-program');
+  if (!(await details.evaluate((d: HTMLDetailsElement) => d.open))) await details.locator('summary').click();
+}
+
+const steps = (page: Page) => page.locator('#program-steps > li');
+const labels = (page: Page) => page.locator('#program-steps .step-label').allInnerTexts();
+
+/** On real time: drive the arm to each pose with the Pose panel's Go and Teach it there. */
+async function teachPoses(page: Page): Promise<void> {
+  await openProgram(page);
+  for (const [x, y, phi] of POSES) {
+    await setPose(page, x, y, phi);
+    await page.locator('#pose-go').click();
+    await waitIdle(page);
+    await page.locator('#program-teach').click();
+  }
+  await expect(steps(page)).toHaveCount(3);
+  expect(await labels(page)).toEqual([
+    'Move to (12, 10, 90°)',
+    'Move to (0, 17, 90°)',
+    'Move to (-8, 12, 120°)',
+  ]);
+}
+
+/** The pen pose the arm is at, rounded to 0.01 cm and degree, from the page's joints. */
+async function joints(page: Page): Promise<number[]> {
+  return (await state(page)).qDeg.map((v) => +v.toFixed(2));
+}
+
+test('teach three poses, run them in order with the running step shown, loop, then stop', async ({
+  page,
+}) => {
+  await installClock(page);
+  const { problems } = await openApp(page);
+  await teachPoses(page);
+  const atLast = await joints(page);
+  // Home first, so the run has somewhere to go.
+  await page.locator('#joints-home').click();
+  await waitIdle(page);
+
+  await freezeTime(page);
+  await page.locator('#program-run').click();
+  // While step 2 runs it is highlighted (and only it), and the progress names it.
+  await runUntil(
+    page,
+    async () =>
+      (await page.locator('#program-steps > li.running').count()) > 0 &&
+      (await steps(page).nth(1).getAttribute('class'))!.includes('running'),
+    'step 2 running',
+  );
+  await expect(page.locator('#program-steps > li.running')).toHaveCount(1);
+  await expect(steps(page).nth(1)).toHaveAttribute('aria-current', 'step');
+  await expect(page.locator('#program-status')).toContainText('Step 2 of 3: Move to (0, 17, 90°)');
+  await expect(page.locator('#program-stop')).toBeEnabled();
+  await expect(page.locator('#program-run')).toBeDisabled();
+  await runUntil(
+    page,
+    async () => (await page.locator('#program-msg').innerText()) === 'Run: done.',
+    'the run done',
+  );
+  await runUntilIdle(page);
+  expect(await joints(page)).toEqual(atLast);
+  await expect(page.locator('#program-steps > li.running')).toHaveCount(0);
+
+  // Loop: a second pass starts from where the first ended; Stop ends it where the arm is.
+  await page.locator('#program-loop').click();
+  await runUntil(
+    page,
+    async () => (await page.locator('#program-status').innerText()).includes('pass 2'),
+    'pass 2',
+  );
+  await page.locator('#program-stop').click();
+  await runUntil(
+    page,
+    async () => (await page.locator('#program-msg').innerText()) === 'Stopped.',
+    'stopped',
+  );
+  const after = await runUntilIdle(page);
+  expect(after.job?.phase).not.toBe('running');
+  await expect(page.locator('#program-run')).toBeEnabled();
+  await expect(page.locator('#program-stop')).toBeDisabled();
+  expect(problems()).toEqual([]);
+});
+
+test('a program with an impossible step is refused before anything moves, the step marked and why', async ({
+  page,
+}) => {
+  const { problems } = await openApp(page);
+  await openProgram(page);
+  await page.locator('#program-teach').click();
+  await page.locator('#program-add-kind').selectOption('move');
+  await page.locator('#program-add').click();
+  // The step editor refuses what no step may be, naming the field and the range.
+  await page.locator('#program-edit-x').fill('5000');
+  await page.locator('.step-form button[type=submit]').click();
+  await expect(page.locator('#program-msg')).toHaveText(/Step 2 was not changed: x must be .*1000.*5000/);
+  await expect(page.locator('#program-edit-x')).toHaveAttribute('aria-invalid', 'true');
+  // 40 cm is a number a step may hold, but beyond the arm's reach.
+  await page.locator('#program-edit-x').fill('40');
+  await page.locator('.step-form button[type=submit]').click();
+  await expect(page.locator('#program-msg')).toHaveText('Step 2 saved.');
+
+  const before = await state(page);
+  await page.locator('#program-run').click();
+  await expect(page.locator('#program-msg')).toHaveText(
+    /^Run refused, nothing moved: step 2 \(Move to \(40, .*\)\): beyond reach/,
+  );
+  await expect(steps(page).nth(1)).toHaveClass(/failed/);
+  await expect(steps(page).nth(1).locator('.step-why')).toHaveText(/^beyond reach/);
+  await expect(steps(page).nth(0)).not.toHaveClass(/failed/);
+  const after = await state(page);
+  expect(after.qDeg).toEqual(before.qDeg);
+  expect(after.job).toEqual(before.job);
+  expect(after.playback.state).toBe('idle');
+  expect(problems()).toEqual([]);
+});
+
+test('a program round-trips through an exported JSON file; a bad file is refused with the step and field', async ({
+  page,
+}, info) => {
+  const { problems } = await openApp(page);
+  await teachPoses(page);
+  await page.locator('#program-name').fill('Three poses');
+  await page.locator('#program-name').blur();
+  const [download] = await Promise.all([
+    page.waitForEvent('download'),
+    page.locator('#program-export').click(),
+  ]);
+  expect(download.suggestedFilename()).toBe('arm3r-program.json');
+  const path = info.outputPath('arm3r-program.json');
+  await download.saveAs(path);
+  const doc = JSON.parse(await readFile(path, 'utf8'));
+  expect(doc).toMatchObject({ arm3r: 'program', version: 1, name: 'Three poses' });
+  expect(doc.steps.map((s: { pose: unknown }) => s.pose)).toEqual(
+    POSES.map(([x, y, phi]) => ({ x, y, phi })),
+  );
+
+  await page.locator('#program-clear').click();
+  await expect(steps(page)).toHaveCount(0);
+  await page.locator('#program-import').setInputFiles(path);
+  await expect(page.locator('#program-msg')).toHaveText('Loaded “Three poses”: 3 steps.');
+  expect(await labels(page)).toEqual([
+    'Move to (12, 10, 90°)',
+    'Move to (0, 17, 90°)',
+    'Move to (-8, 12, 120°)',
+  ]);
+
+  doc.steps[1].pose.phi = 'ninety';
+  const bad = info.outputPath('bad-program.json');
+  await writeFile(bad, JSON.stringify(doc));
+  await page.locator('#program-import').setInputFiles(bad);
+  await expect(page.locator('#program-msg')).toHaveText(
+    /^The file was not loaded; nothing was changed: step 2 \(move\): φ must be .*"ninety"/,
+  );
+  await expect(steps(page)).toHaveCount(3);
+  expect(problems()).toEqual([]);
+});
+
+test('the program travels in the share link, and is saved with the settings', async ({ page, browser }) => {
+  test.setTimeout(120_000); // two pages
+  const { problems } = await openApp(page);
+  await teachPoses(page);
+  await page.locator('#panel-settings summary').click();
+  await page.locator('#settings-share').click();
+  await expect(page.locator('#settings-status')).toHaveText(/^(Share link copied|Copy the share link)/);
+  const url = await page.locator('#settings-share-url').inputValue();
+  expect(url).toMatch(/&prog=[A-Za-z0-9_-]+$/);
+
+  const fresh = await browser.newContext();
+  const other = await fresh.newPage();
+  await other.goto(url);
+  await expect(other.locator('body')).toHaveAttribute('data-ready', 'true');
+  await expect(other.locator('#settings-status')).toHaveText(
+    'Loaded the arm and the move and the program from the share link.',
+  );
+  await openProgram(other);
+  expect(await labels(other)).toEqual(await labels(page));
+  await fresh.close();
+
+  // Saved with the settings: a reload brings the program back.
+  await expect
+    .poll(() => page.evaluate(() => localStorage.getItem('arm3r.settings.v1') ?? ''))
+    .toContain('"arm3r": "program"');
+  await page.goto('/');
+  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+  await openProgram(page);
+  await expect(steps(page)).toHaveCount(3);
+  expect(problems()).toEqual([]);
+});
+
+test('the paper’s writing demo opens as a program and passes the check', async ({ page }) => {
+  const { problems } = await openApp(page);
+  await openProgram(page);
+  await page.locator('#program-example').click();
+  await expect(page.locator('#program-msg')).toHaveText('Opened “The paper’s writing demo: write 42”.');
+  expect(await labels(page)).toEqual(['Home', 'Move to (12, 10, 90°)', 'Write “42”', 'Wait 1 s', 'Home']);
+  await page.locator('#program-check').click();
+  await expect(page.locator('#program-msg')).toHaveText(
+    /^Checked: 5 steps, \d+\.\d s; every step can be done from where the arm is\.$/,
+  );
+  await expect(page.locator('#program-steps > li.failed')).toHaveCount(0);
+  expect(problems()).toEqual([]);
+});
