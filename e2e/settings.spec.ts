@@ -208,7 +208,8 @@ const HOSTILE: [string, string, RegExp][] = [
     '#v=1&to=NaN,1e308,90',
     /"to x" must be a plain decimal number .*\n.*"to y" must be a position at least -1000 and at most 1000 cm; got 1e\+308/,
   ],
-  ['an overlong link', '#v=1&name=' + 'x'.repeat(5000), /at most 4000 are accepted/],
+  // 4000 characters for the arm and the move, 8000 for a program (prog).
+  ['an overlong link', '#v=1&name=' + 'x'.repeat(13_000), /at most 12000 are accepted/],
 ];
 
 async function expectRefused(page: Page, message: RegExp): Promise<void> {
