@@ -187,16 +187,23 @@ test('speed: the simulator is paced to real time while the page animates a move,
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 20_000 });
 });
 
-test('the board resets mid-stream (its reset button): the banner is seen, the stream aborted, the user told', async ({
+test('the board resets mid-stream (its reset button): its bootloader takes the stream, the page hears nothing, stops the move and says so; connecting again works', async ({
   page,
 }) => {
   await connectVirtual(page);
   await startStream(page);
-  const before = (await wire(page)).in.length;
   await page.locator('#va-reset').click();
-  await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 30_000 });
-  await expect(page.locator('#errors')).toContainText('reset', { timeout: 5000 });
-  expect((await wire(page)).in.slice(before)).toMatch(/Arm3R 0\.1\.0 proto:1/);
+  // The reset starts the Mega's real bootloader. A byte in its 0.83 s wait keeps it listening
+  // for STK500v2 messages until 5 s pass without one, and the page's stream and status polls
+  // (every 200 ms of board time) keep coming: the firmware does not start while the page sends,
+  // as on a real Mega. The page's silence rule ends the move and says what to do.
+  await expect(page.locator('#serial-msg')).toContainText('the board stopped answering', { timeout: 60_000 });
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
-  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
+  await expect(page.locator('#link-state')).toHaveText('disconnected');
+  // Connecting again resets the board (DTR): the bootloader waits, then the firmware's banner.
+  const before = (await wire(page)).in.length;
+  await page.locator('#va-connect').click();
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 60_000 });
+  expect((await wire(page)).in.slice(before)).toMatch(/Arm3R 0\.1\.0 proto:1/);
+  expect((await va(page, 'telemetry'))!.board.resets.external).toBeGreaterThanOrEqual(2);
 });

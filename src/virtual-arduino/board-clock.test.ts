@@ -51,4 +51,20 @@ describe('BoardClock', () => {
     wall.advance(10);
     expect(order).toEqual(['a', 'b']);
   });
+
+  it('with aheadMaxMs 0 it is the last report: a timeout fires only when the board has reached it', () => {
+    const wall = manualClock();
+    const c = new BoardClock(wall, 0);
+    c.restart();
+    c.sync(100, 0.2);
+    let fired = false;
+    c.setTimeout(() => (fired = true), 52); // the flasher's exchange timeout
+    wall.advance(1000); // the worker runs its next slice: no report yet
+    expect(c.now()).toBe(100);
+    expect(fired).toBe(false);
+    c.sync(150);
+    expect(fired).toBe(false);
+    c.sync(200);
+    expect(fired).toBe(true);
+  });
 });

@@ -9,6 +9,11 @@
  * on it, so on a machine too busy to simulate in real time the host slows down with the board
  * instead of timing out on it. (At load 20 on two cores, before the cap, the first second at an
  * assumed 1x made a board running at 0.16x look silent for 3 s while it booted.)
+ *
+ * With `aheadMaxMs` 0 it is the board's time as last reported, and nothing more: the flasher's
+ * clock. Its timeouts are tens of milliseconds, shorter than one of the worker's slices on a busy
+ * machine (up to 100 ms of board time, whose bytes are posted at its end), so any run-on makes an
+ * answer that is on its way look late; the caller feeds it a report's bytes before its time.
  */
 import { every, realClock, type Clock, type TimerHandle } from '../clock';
 
@@ -26,8 +31,14 @@ export class BoardClock implements Clock {
   private nextId = 1;
   private stopTicks: (() => void) | null = null;
 
-  /** @param wall the page's own clock, that board time is run on by between reports */
-  constructor(private readonly wall: Clock = realClock) {
+  /**
+   * @param wall the page's own clock, that board time is run on by between reports
+   * @param aheadMaxMs how far past the last report it may run on (ms of board time)
+   */
+  constructor(
+    private readonly wall: Clock = realClock,
+    private readonly aheadMaxMs = AHEAD_MAX_MS,
+  ) {
     this.wallAt = wall.now();
   }
 
@@ -48,7 +59,7 @@ export class BoardClock implements Clock {
   }
 
   now(): number {
-    const ahead = Math.min(AHEAD_MAX_MS, (this.wall.now() - this.wallAt) * this.rate);
+    const ahead = Math.min(this.aheadMaxMs, (this.wall.now() - this.wallAt) * this.rate);
     this.last = Math.max(this.last, this.simMs + ahead);
     return this.last;
   }

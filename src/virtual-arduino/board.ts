@@ -37,6 +37,10 @@ export interface BoardTelemetry {
   readonly uart: UartStats;
   /** Whether a host has the port open. */
   readonly open: boolean;
+  /** The "L" LED on pin 13 (the bootloader blinks it while it waits; a blink sketch does too). */
+  readonly led: boolean;
+  /** Page erases and writes by the bootloader since power-on (flashing). */
+  readonly pagesWritten: number;
 }
 
 /** What the firmware may send before the first open that still reaches the host (its banner). */
@@ -121,6 +125,8 @@ export class VirtualBoard {
       resets: { ...vm.resets },
       uart: vm.serial.stats,
       open: this.connected,
+      led: vm.pinHigh(13),
+      pagesWritten: vm.spm.writes,
     };
   }
 }

@@ -4,8 +4,9 @@
  * (web/connection/virtual-arduino.worker.ts) only calls `serveBoard(self)`; this module takes any
  * message port-like scope, so Node tests drive it with a fake one.
  *
- * Page -> worker (`ToBoard`): boot (the firmware's Intel HEX, optional EEPROM contents), open and
- * close (the host's port), write (host bytes), reset (the board's reset button).
+ * Page -> worker (`ToBoard`): boot (the firmware's Intel HEX, optional EEPROM contents and
+ * bootloader), open and close (the host's port), signals (DTR, as Web Serial's setSignals: asserting
+ * it resets the board into its bootloader), write (host bytes), reset (the board's reset button).
  * Worker -> page (`FromBoard`): booted (with the time construction took), data (firmware bytes,
  * after each slice, with the board's simulated time), telemetry (10 Hz: LCD, servos, pulses, speed), eeprom (after the firmware
  * wrote it, so the page can keep calibration across visits), fatal (the simulation failed).
@@ -15,8 +16,16 @@ import { RealTimePacer, runRealTime } from './pacer';
 import { realClock, type Clock } from '../clock';
 
 export type ToBoard =
-  | { readonly type: 'boot'; readonly hex: string; readonly eeprom?: Uint8Array }
+  | {
+      readonly type: 'boot';
+      /** The application's Intel HEX, or null for none (a board with only its bootloader). */
+      readonly hex: string | null;
+      readonly eeprom?: Uint8Array;
+      /** The bootloader's Intel HEX: the board then starts from it after every reset. */
+      readonly bootloader?: string;
+    }
   | { readonly type: 'open' }
+  | { readonly type: 'signals'; readonly dataTerminalReady: boolean }
   | { readonly type: 'close' }
   | { readonly type: 'write'; readonly bytes: Uint8Array }
   | { readonly type: 'reset' };
@@ -106,7 +115,10 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
         case 'boot': {
           stop?.();
           const t0 = now();
-          board = new VirtualBoard(m.hex, m.eeprom ? { eeprom: m.eeprom } : {});
+          board = new VirtualBoard(m.hex, {
+            ...(m.eeprom ? { eeprom: m.eeprom } : {}),
+            ...(m.bootloader ? { bootloader: m.bootloader } : {}),
+          });
           eepromSent = board.rig.vm.eeprom.slice();
           post({ type: 'booted', ms: now() - t0 });
           const b = board;
@@ -129,6 +141,9 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
           return;
         case 'close':
           board?.close();
+          return;
+        case 'signals':
+          board?.setSignals({ dataTerminalReady: m.dataTerminalReady });
           return;
         case 'write':
           board?.write(m.bytes);

@@ -10,6 +10,12 @@
  * open after power-on); Disconnect closes it; the board runs on (a stream cut off meets the
  * firmware's watchdog). The EEPROM (calibration) is kept in localStorage across visits.
  *
+ * The board has the Mega's real bootloader (firmware/bootloader/, GPL-2.0, shipped unmodified
+ * beside our MIT code): every reset starts it, it waits 0.83 s for a host, then starts the
+ * firmware; `pulseDtr()` resets it as Web Serial's setSignals does, and src/flash's flashImage
+ * installs a new program through it, as on a real board (web/flash/). What it writes lasts until
+ * the page closes.
+ *
  * Tests reach the board through `wrapTransport` (fault injection) and the e2e build's
  * `window.__arm3rVirtual` (web/test-hooks/virtual-arduino.ts); neither is in the production build.
  */
@@ -17,6 +23,7 @@ import type { ArmModel } from '../../src/arm';
 import { SerialLinkConnection } from '../../src/link/connection';
 import type { ConnectionEntry } from '../state/connections';
 import { BoardClock } from '../../src/virtual-arduino/board-clock';
+import { realClock } from '../../src/clock';
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import type { BoardTelemetry } from '../../src/virtual-arduino/board';
 import type { FromBoard, SpeedFigures, ToBoard } from '../../src/virtual-arduino/worker';
@@ -69,6 +76,11 @@ function saveEeprom(bytes: Uint8Array): void {
 export class VirtualArduino {
   /** The board's simulated clock, for the link's session and streamer. */
   readonly clock = new BoardClock();
+  /**
+   * The board's time as last reported, for the flasher: its timeouts are shorter than a worker
+   * slice on a busy machine, so it must not run on between reports (board-clock.ts).
+   */
+  readonly flashClock = new BoardClock(realClock, 0);
   private worker: Worker | null = null;
   private booting: Promise<Worker> | null = null;
   private events: TransportEvents | null = null;
@@ -84,8 +96,17 @@ export class VirtualArduino {
    * a fault-injecting transport here). Null in the page: the link talks to the worker directly.
    */
   wrapTransport: ((raw: ByteTransport) => ByteTransport) | null = null;
+  /** Whether the next power-up has an erased application (see eraseProgram). */
+  private erased = false;
 
-  constructor(private readonly hexUrl: string) {}
+  /**
+   * @param hexUrl the firmware the board has when it powers up
+   * @param bootloaderUrl the bootloader's Intel HEX, or null for a board without one
+   */
+  constructor(
+    private readonly hexUrl: string,
+    private readonly bootloaderUrl: string | null = null,
+  ) {}
 
   get telemetry(): VirtualTelemetry | null {
     return this.telemetry_;
@@ -114,17 +135,10 @@ export class VirtualArduino {
     if (this.booting) return this.booting;
     this.booting = (async () => {
       const t0 = performance.now();
-      let hex: string;
-      try {
-        const r = await fetch(this.hexUrl);
-        if (!r.ok) throw new Error(`HTTP ${r.status}`);
-        hex = await r.text();
-      } catch (e) {
-        throw new Error(
-          `The Virtual Arduino could not load the firmware image (${this.hexUrl}: ${e instanceof Error ? e.message : String(e)}). Reload the page; if it persists, rebuild with npm run build.`,
-          { cause: e },
-        );
-      }
+      const [hex, bootloader] = await Promise.all([
+        this.erased ? null : fetchImage(this.hexUrl, 'firmware image'),
+        this.bootloaderUrl === null ? null : fetchImage(this.bootloaderUrl, 'bootloader'),
+      ]);
       this.timings_.fetchMs = performance.now() - t0;
       const w = new Worker(new URL('./virtual-arduino.worker.ts', import.meta.url), {
         type: 'module',
@@ -139,7 +153,12 @@ export class VirtualArduino {
           this.died(msg);
         });
         const eeprom = loadEeprom();
-        w.postMessage({ type: 'boot', hex, ...(eeprom ? { eeprom } : {}) } satisfies ToBoard);
+        w.postMessage({
+          type: 'boot',
+          hex,
+          ...(eeprom ? { eeprom } : {}),
+          ...(bootloader !== null ? { bootloader } : {}),
+        } satisfies ToBoard);
       });
       this.worker = w;
       this.timings_.startMs = performance.now() - t0;
@@ -155,15 +174,19 @@ export class VirtualArduino {
     switch (m.type) {
       case 'booted':
         this.clock.restart();
+        this.flashClock.restart();
         this.timings_.bootMs = m.ms;
         booted();
         return;
       case 'data':
         this.clock.sync(m.simMs);
         this.events?.emitData(m.bytes);
+        // After the bytes: they came out by then, so a timeout due by then must not fire first.
+        this.flashClock.sync(m.simMs);
         return;
       case 'telemetry':
         this.clock.sync(m.t.timeS * 1000, m.speed.realTime);
+        this.flashClock.sync(m.t.timeS * 1000);
         this.telemetry_ = { board: m.t, speed: m.speed };
         for (const l of [...this.listeners]) l(this.telemetry_);
         return;
@@ -232,11 +255,54 @@ export class VirtualArduino {
   pressReset(): void {
     this.post({ type: 'reset' });
   }
+
+  /**
+   * Switches the board off and makes the next one a board with only its bootloader (as a Mega
+   * comes from the shop, or after a failed install): the next connect powers it up, and Install
+   * puts Arm3R firmware on it. The EEPROM (calibration) stays.
+   */
+  eraseProgram(): void {
+    this.erased = true;
+    this.kill('the Virtual Arduino was switched off to erase its program');
+  }
+
+  /** After a flash: Arm3R's firmware is on the board again (a later power-up has it too). */
+  rememberProgram(kind: 'arm3r' | 'other'): void {
+    if (kind === 'arm3r') this.erased = false;
+  }
+
+  /**
+   * DTR off and on, as Web Serial's `setSignals` does through a real Mega's reset capacitor: the
+   * board restarts into its bootloader (while the port is open). The flasher's `reset`.
+   */
+  async pulseDtr(): Promise<void> {
+    this.post({ type: 'signals', dataTerminalReady: false });
+    this.post({ type: 'signals', dataTerminalReady: true });
+  }
 }
 
+async function fetchImage(url: string, what: string): Promise<string> {
+  try {
+    const r = await fetch(url);
+    if (!r.ok) throw new Error(`HTTP ${r.status}`);
+    return await r.text();
+  } catch (e) {
+    throw new Error(
+      `The Virtual Arduino could not load its ${what} (${url}: ${e instanceof Error ? e.message : String(e)}). Reload the page; if it persists, rebuild with npm run build.`,
+      { cause: e },
+    );
+  }
+}
+
+const pageUrl = (path: string) =>
+  new URL(path, typeof document !== 'undefined' ? document.baseURI : 'http://localhost/').href;
+
+/** The page's Arm3R firmware image (what Install writes, and what the Virtual Arduino starts with). */
+export const ARM3R_HEX_URL = pageUrl('firmware/arm3r.hex');
+
 export const virtualArduino = new VirtualArduino(
-  new URL('firmware/arm3r.hex', typeof document !== 'undefined' ? document.baseURI : 'http://localhost/')
-    .href,
+  ARM3R_HEX_URL,
+  pageUrl('firmware/bootloader/stk500boot_v2_mega2560.hex'),
 );
 
 /** A Connection to the Virtual Arduino, through the same protocol session as Web Serial. */

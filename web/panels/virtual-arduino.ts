@@ -17,6 +17,7 @@ import {
   type VirtualTelemetry,
 } from '../connection/virtual-arduino';
 import { lcdView } from './lcd';
+import { virtualFlashSection } from '../flash/virtual-flash';
 import { fixed, h, R2D, setText } from './dom';
 
 export { VIRTUAL_ID };
@@ -50,6 +51,7 @@ function virtualPanel(app: App): HTMLElement {
     { type: 'button', id: 'va-unplug', title: 'Pull the USB cable out (the board keeps running)' },
     'Pull the cable',
   );
+  const led = h('p', { class: 'va-led', id: 'va-led' });
   root.append(
     hint,
     h('div', { class: 'row' }, use),
@@ -58,7 +60,9 @@ function virtualPanel(app: App): HTMLElement {
     start,
     slow,
     figures,
+    led,
     h('div', { class: 'row' }, reset, unplug),
+    virtualFlashSection(app, VIRTUAL_ID),
   );
 
   const why = virtualArduinoUnavailable();
@@ -87,6 +91,8 @@ function virtualPanel(app: App): HTMLElement {
     lcd.show(virtualArduino.running && t ? t.board.lcd : null, t?.board.backlight ?? false);
     lcdKey.hidden = !virtualArduino.running;
     if (!on) setText(start, '');
+    // Pin 13's LED: the bootloader blinks it while it waits, a blink sketch does too.
+    setText(led, virtualArduino.running && t ? `LED L (pin 13): ${t.board.led ? 'on' : 'off'}` : '');
     if (!virtualArduino.running || !t) {
       setText(figures, mine ? 'Starting the board…' : 'The board is off.');
       setText(slow, '');

@@ -1,0 +1,123 @@
+/**
+ * Flashing the Virtual Arduino from the page exactly as a real board: the Mega's real bootloader
+ * in the worker, reset by DTR, src/flash's flashImage over the worker's port, with a progress bar.
+ * A new board (only its bootloader) gets Arm3R firmware and the page connects to it; a student's
+ * own .hex (a blink program) runs after the warning, and Install puts Arm3R back. The bad cases:
+ * cancel mid-way (then installing again works), not Intel HEX, an image that does not fit.
+ *
+ * The board runs in real time (slower on a busy machine), so the waits are generous; what is
+ * asserted is what happened, never how long it took (the time is printed).
+ */
+import { expect, test, type Page } from '@playwright/test';
+import { buildFixture } from '../../test-support/virtual-arduino/avr-fixtures/build';
+import { openApp } from '../fixtures/app';
+import { va } from './va';
+
+test.describe.configure({ timeout: 300_000 });
+
+/** Clicks Install and waits for the flash to end; the final message. */
+async function installArm3r(page: Page): Promise<string> {
+  await page.locator('#va-install').click();
+  await expect(page.locator('#va-flash-progress')).toBeVisible();
+  await expect(page.locator('#va-flash-msg')).toHaveText(/Installing Arm3R firmware: (writing|checking)/, {
+    timeout: 60_000,
+  });
+  await expect(page.locator('#va-flash-msg')).toHaveText(
+    /^Installed Arm3R firmware: [\d,]+ bytes written and checked/,
+    {
+      timeout: 240_000,
+    },
+  );
+  await expect(page.locator('#va-flash-progress')).toBeHidden();
+  return (await page.locator('#va-flash-msg').textContent()) ?? '';
+}
+
+test('a new board with only its bootloader: Install, Cancel mid-way, Install again, then the page connects to it', async ({
+  page,
+}) => {
+  const { problems } = await openApp(page);
+  await page.locator('#va-erase').click();
+  // Cancel while writing: the message says where it stopped and that installing again works.
+  await page.locator('#va-install').click();
+  await expect(page.locator('#va-flash-msg')).toHaveText(/Installing Arm3R firmware: writing [1-9]/, {
+    timeout: 120_000,
+  });
+  await page.locator('#va-flash-cancel').click();
+  await expect(page.locator('#va-flash-msg')).toHaveText(
+    /^Cancelled while writing page \d+ of \d+: the program on the board is incomplete\. Its bootloader is intact .* installing again works\.$/,
+    { timeout: 60_000 },
+  );
+  await expect(page.locator('#va-flash-progress')).toBeHidden();
+  await expect(page.locator('#va-install')).toBeEnabled();
+  const msg = await installArm3r(page);
+  console.log(`Virtual Arduino install: ${msg}`);
+  expect(msg).toMatch(/^Installed Arm3R firmware: 25,[\d]{3} bytes written and checked in [\d.]+ s/);
+  // The page connects to what it installed, and the firmware's banner says what it is.
+  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)', { timeout: 60_000 });
+  await expect(page.locator('#link-state')).toHaveText('idle');
+  expect(problems()).toEqual([]);
+});
+
+test('a student’s own .hex: the warning, it runs (the LED blinks), and Install puts Arm3R back', async ({
+  page,
+}) => {
+  const { problems } = await openApp(page);
+  await page.locator('#va-hex-file').setInputFiles({
+    name: 'blink.hex',
+    mimeType: 'text/plain',
+    buffer: Buffer.from(buildFixture('blink')),
+  });
+  await expect(page.locator('#va-hex-ask')).toBeVisible();
+  await expect(page.locator('#va-hex-warning')).toContainText('replaces Arm3R’s firmware');
+  await page.locator('#va-hex-confirm').click();
+  await expect(page.locator('#va-flash-msg')).toHaveText(
+    /^Installed blink\.hex: [\d,]+ bytes written and checked .* It is running now/,
+    {
+      timeout: 240_000,
+    },
+  );
+  // Blink: the L LED goes on and off (the telemetry is 10 Hz, the blink 2 Hz).
+  for (const state of ['on', 'off', 'on']) {
+    await expect(page.locator('#va-led')).toHaveText(`LED L (pin 13): ${state}`, { timeout: 30_000 });
+  }
+  await installArm3r(page);
+  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)', { timeout: 60_000 });
+  expect(problems()).toEqual([]);
+});
+
+test('a file that is not Intel HEX, and one dropped that does not fit, are refused before the board is touched', async ({
+  page,
+}) => {
+  await openApp(page);
+  await page.locator('#va-hex-file').setInputFiles({
+    name: 'notes.hex',
+    mimeType: 'text/plain',
+    buffer: Buffer.from('hello\n'),
+  });
+  await page.locator('#va-hex-confirm').click();
+  await expect(page.locator('#va-flash-msg')).toHaveText(
+    /^This is not an image Arm3R can install: Intel HEX line 1: a record starts with ':', got 'hello'/,
+    { timeout: 60_000 },
+  );
+  // A sketch exported "with bootloader": data in the boot section, 0x3E000 (an extended linear
+  // address record 0x0003, then 16 bytes at 0xE000), dropped on the section.
+  const withBootloader = ':020000040003F7\n:10E000000C9400F00C9400F00C9400F00C9400F0D0\n:00000001FF\n';
+  await page.evaluate((text) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], 'sketch.with_bootloader.hex', { type: 'text/plain' }));
+    const target = document.getElementById('va-flash')!;
+    for (const type of ['dragover', 'drop']) {
+      target.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }
+  }, withBootloader);
+  await expect(page.locator('#va-hex-warning')).toContainText('replaces Arm3R’s firmware');
+  await expect(page.locator('#va-hex-confirm')).toHaveText('Install sketch.with_bootloader.hex');
+  await page.locator('#va-hex-confirm').click();
+  await expect(page.locator('#va-flash-msg')).toHaveText(
+    /^This is not an image Arm3R can install: Intel HEX line 2: data at 0x3E000\.\.0x3E00F runs past the ATmega2560's application section \(253,952 bytes\).* pick the \.hex without it\.$/,
+    { timeout: 60_000 },
+  );
+  // Nothing was written (the board may not even be powered up yet), and Install is offered.
+  expect((await va(page, 'telemetry'))?.board.pagesWritten ?? 0).toBe(0);
+  await expect(page.locator('#va-install')).toBeEnabled();
+});

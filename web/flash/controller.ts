@@ -1,0 +1,123 @@
+/**
+ * Installing a program on a board from the page: one flash at a time, over any board that gives a
+ * raw port and a reset (a FlashTarget: the Virtual Arduino now, a Web Serial port next), through
+ * src/flash's flashImage, with its state for a view to show. No DOM here (web/flash/panel.ts is
+ * the view), so the Web Serial panel can reuse it as is.
+ */
+import {
+  ATMEGA2560,
+  flashImage,
+  imageBytes,
+  type FlashFailure,
+  type FlashProgress,
+  type FlashReport,
+  type FlashResult,
+} from '../../src/flash';
+import type { Clock } from '../../src/clock';
+import type { ByteTransport } from '../../src/link/transport';
+
+/** A board the page can flash. */
+export interface FlashTarget {
+  /** The board in words for messages ("the Virtual Arduino", "the board on the USB cable"). */
+  readonly label: string;
+  /**
+   * Opens the board's port for the flasher alone (the page's own link must let go of it first).
+   * Opening a Mega's port resets it, as `reset` does.
+   */
+  open(): Promise<ByteTransport>;
+  /** Resets the board into its bootloader (a DTR pulse). */
+  reset(): Promise<void>;
+  /** The clock the flasher's timeouts run on (default: the wall clock). */
+  readonly clock?: Clock;
+  /** The latency allowance per exchange on that clock (default flashImage's 50 ms). */
+  readonly slackMs?: number;
+  /** After the flash, whatever its outcome (the transport is already closed). */
+  finish?(result: FlashResult, job: FlashJob): Promise<void>;
+}
+
+/** What is being installed, for messages: "Arm3R firmware 0.1.0", "blink.hex". */
+export interface FlashJob {
+  readonly name: string;
+  readonly image: string | Uint8Array;
+  /** Whether it is Arm3R's own firmware (the page connects to it afterwards). */
+  readonly arm3r: boolean;
+}
+
+export type FlashState =
+  | { readonly kind: 'idle' }
+  | { readonly kind: 'running'; readonly job: FlashJob; readonly progress: FlashProgress | null }
+  | { readonly kind: 'done'; readonly job: FlashJob; readonly report: FlashReport }
+  | { readonly kind: 'failed'; readonly job: FlashJob; readonly failure: FlashFailure };
+
+export class FlashController {
+  private state_: FlashState = { kind: 'idle' };
+  private readonly listeners = new Set<(s: FlashState) => void>();
+  private abort: AbortController | null = null;
+
+  get state(): FlashState {
+    return this.state_;
+  }
+
+  get busy(): boolean {
+    return this.state_.kind === 'running';
+  }
+
+  subscribe(fn: (s: FlashState) => void): () => void {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  private set(s: FlashState): void {
+    this.state_ = s;
+    for (const l of [...this.listeners]) l(s);
+  }
+
+  /** Flashes `job` onto `target`; resolves with the result (also the controller's state). */
+  async install(target: FlashTarget, job: FlashJob): Promise<FlashResult> {
+    if (this.busy) throw new Error('A flash is already running: wait for it or cancel it.');
+    // A file that is not an image is refused before the board is touched.
+    const bytes = imageBytes(job.image, ATMEGA2560);
+    if (!(bytes instanceof Uint8Array)) {
+      this.set({ kind: 'failed', job, failure: bytes });
+      return { ok: false, failure: bytes };
+    }
+    const abort = new AbortController();
+    this.abort = abort;
+    this.set({ kind: 'running', job, progress: null });
+    let result: FlashResult;
+    let transport: ByteTransport | null = null;
+    try {
+      transport = await target.open();
+      result = await flashImage(transport, bytes, {
+        signal: abort.signal,
+        reset: () => target.reset(),
+        ...(target.clock ? { clock: target.clock } : {}),
+        ...(target.slackMs !== undefined ? { slackMs: target.slackMs } : {}),
+        onProgress: (progress) => this.set({ kind: 'running', job, progress }),
+      });
+    } catch (e) {
+      result = {
+        ok: false,
+        failure: {
+          kind: 'unplugged',
+          message: `Could not use ${target.label}: ${e instanceof Error ? e.message : String(e)}`,
+        },
+      };
+    } finally {
+      this.abort = null;
+      await transport?.close().catch(() => undefined);
+    }
+    await target.finish?.(result, job).catch(() => undefined);
+    this.set(
+      result.ok
+        ? { kind: 'done', job, report: result.report }
+        : { kind: 'failed', job, failure: result.failure },
+    );
+    return result;
+  }
+
+  /** Stops the flash under way (it ends with a `cancelled` failure). */
+  cancel(): void {
+    this.abort?.abort();
+  }
+}
