@@ -70,6 +70,22 @@ describe('arm3r plan', () => {
     );
   });
 
+  it('takes the LSPB cruise speed in the page’s °/s, and refuses one out of its range with the range', async () => {
+    const ok = await runCli(
+      ['plan', '--to', '12,10,90', '--profile', 'lspb', '--duration', '3', '--speed', '60'],
+      dir,
+    );
+    expect(ok.code).toBe(0);
+    const slow = await runCli(
+      ['plan', '--to', '12,10,90', '--profile', 'lspb', '--duration', '3', '--speed', '20'],
+      dir,
+    );
+    expect(slow.code).toBe(1);
+    expect(slow.err).toMatch(
+      /cruise speed V = 20 °\/s is out of range for this move: allowed 32\.4 to 64\.9 °\/s/,
+    );
+  });
+
   it.each([
     [
       ['plan', '--to', '12,10'],

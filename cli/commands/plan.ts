@@ -51,7 +51,8 @@ export async function runPlan(io: CliIo, o: PlanOptions): Promise<void> {
     profile: o.profile,
     space: o.space,
     duration: o.duration,
-    lspbV: o.speed ?? null,
+    // The page's units: °/s of the farthest joint in joint space (the planner's rad/s), cm/s on a line.
+    lspbV: o.speed === undefined ? null : o.space === 'joint' ? deg(o.speed) : o.speed,
   };
   const from = startJoints(arm, o.from, o.elbow);
   const r = planMove(arm, from, { x: o.to.x, y: o.to.y, phi: deg(o.to.phi) }, o.elbow, settings);
@@ -103,7 +104,7 @@ export function planCommand(program: Command, io: CliIo): void {
     )
     .option(
       '--speed <V>',
-      'LSPB cruise speed: rad/s of the farthest joint (joint space) or cm/s (cartesian)',
+      'LSPB cruise speed: °/s of the joint that moves farthest (joint space), cm/s along the line (cartesian)',
       numberIn(0.0001, 1000, ''),
     )
     .addOption(new Option('--units <unit>', 'angle unit of the CSV').choices(['deg', 'rad']).default('deg'))
