@@ -76,6 +76,8 @@ export type ProgramCheck =
       /** The failing step, 1-based (0 for a program with no steps). */
       readonly step: number;
       readonly message: string;
+      /** Why, without the step: what the page says of the same move made on its own. */
+      readonly reason: string;
       /** The steps before it, which would pass. */
       readonly steps: readonly CompiledStep[];
     };
@@ -218,6 +220,7 @@ export function checkProgram(arm: ArmModel, program: Program, options: CheckOpti
       ok: false,
       step: 0,
       message: 'the program has no steps: add one (Teach adds the arm’s pose)',
+      reason: 'the program has no steps',
       steps: [],
     };
   if (from >= program.steps.length)
@@ -225,6 +228,7 @@ export function checkProgram(arm: ArmModel, program: Program, options: CheckOpti
       ok: false,
       step: 0,
       message: `the program has ${program.steps.length} steps; there is no step ${from + 1} to start from`,
+      reason: `there is no step ${from + 1}`,
       steps: [],
     };
   const base = options.settings ?? DEFAULT_SETTINGS;
@@ -241,7 +245,14 @@ export function checkProgram(arm: ArmModel, program: Program, options: CheckOpti
     } catch (e) {
       r = { ok: false, message: e instanceof Error ? e.message : String(e) };
     }
-    if (!r.ok) return { ok: false, step: i + 1, message: `step ${i + 1} (${label}): ${r.message}`, steps };
+    if (!r.ok)
+      return {
+        ok: false,
+        step: i + 1,
+        message: `step ${i + 1} (${label}): ${r.message}`,
+        reason: r.message,
+        steps,
+      };
     steps.push({ index: i, step: s, label, ...r.c });
     q = r.c.endQ;
     pen = r.c.endPen;

@@ -92,6 +92,7 @@ describe('ProgramRunner', () => {
     if (r.ok) return;
     expect(r.step).toBe(2);
     expect(r.message).toMatch(/^step 2 \(Move to \(40, 0, 0°\)\): /);
+    expect(r.message).toBe(`step 2 (Move to (40, 0, 0°)): ${r.reason}`);
     expect(runner.state.refused).toEqual({ step: 2, message: r.message });
     expect(app.state.job).toBeNull();
     expect(app.state.q).toEqual(q0);
@@ -105,7 +106,7 @@ describe('ProgramRunner', () => {
     const stopped = runner.stop();
     const r = await settle(app, clock, looping);
     await settle(app, clock, stopped);
-    expect(r).toEqual({ ok: false, step: 2, message: 'the program was stopped' });
+    expect(r).toMatchObject({ ok: false, step: 2, message: 'the program was stopped' });
     expect(runner.state).toMatchObject({ running: false, passes: 2, message: 'Stopped.' });
     expect(app.state.job?.phase).toBe('aborted');
   });
@@ -142,7 +143,7 @@ describe('ProgramRunner', () => {
     const { app, clock, runner } = await setup();
     const first = runner.run(THREE);
     const second = await runner.run(THREE);
-    expect(second).toEqual({ ok: false, step: null, message: 'a program is running: stop it first' });
+    expect(second).toMatchObject({ ok: false, step: null, message: 'a program is running: stop it first' });
     expect((await settle(app, clock, first)).ok).toBe(true);
   });
 });

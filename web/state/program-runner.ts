@@ -56,6 +56,8 @@ export type ProgramRunResult =
       /** The step (1-based) refused or not finished, or null when none had started. */
       readonly step: number | null;
       readonly message: string;
+      /** The same without the step: what the page says of that move made on its own. */
+      readonly reason: string;
     };
 
 const IDLE: ProgramRunState = {
@@ -145,7 +147,7 @@ export class ProgramRunner {
       if (!c.ok) {
         const message = passes > 0 ? `pass ${passes + 1} was not started: ${c.message}` : c.message;
         this.store.set({ message: passes > 0 ? message : null });
-        return { ok: false, step: c.step, message };
+        return { ok: false, step: c.step, message, reason: c.reason };
       }
       const end = await this.runSteps(c.steps, c.durationS);
       if (!end.ok) return end;
@@ -165,7 +167,7 @@ export class ProgramRunner {
       const c = await this.check(program, next);
       if (!c.ok) {
         this.stepped = null;
-        return { ok: false, step: c.step, message: c.message };
+        return { ok: false, step: c.step, message: c.message, reason: c.reason };
       }
       steps = c.steps;
     }
@@ -219,7 +221,8 @@ export class ProgramRunner {
       if (!r.ok) {
         if (this.stopping) return this.stopped(s.index);
         this.store.set({ message: r.message });
-        return { ok: false, step: s.index + 1, message: `step ${s.index + 1} (${s.label}): ${r.message}` };
+        const message = `step ${s.index + 1} (${s.label}): ${r.message}`;
+        return { ok: false, step: s.index + 1, message, reason: r.message };
       }
       beforeS += s.durationS;
       this.store.set({ doneS: beforeS });
@@ -230,10 +233,11 @@ export class ProgramRunner {
   private stopped(index: number | null): ProgramRunResult {
     const message = 'the program was stopped';
     this.store.set({ message: 'Stopped.' });
-    return { ok: false, step: index === null ? null : index + 1, message };
+    return { ok: false, step: index === null ? null : index + 1, message, reason: message };
   }
 
   private busy(): ProgramRunResult {
-    return { ok: false, step: null, message: 'a program is running: stop it first' };
+    const message = 'a program is running: stop it first';
+    return { ok: false, step: null, message, reason: message };
   }
 }
