@@ -1,7 +1,7 @@
 /**
  * Runs one job's action on a Connection and says how it ended: a stream through Connection.run
  * (with its progress), a slew through moveTo (ended when the link reports itself idle at the
- * target), or the pen. Only the App calls this (web/state/app.ts): it owns the job's state.
+ * target), or the pen (ended when the link reports it). Only the App calls this (web/state/app.ts): it owns the job's state.
  */
 import type { JointVector } from '../../src/arm';
 import type { JobAction } from '../../src/app/job';
@@ -31,10 +31,15 @@ export async function runAction(
       }
       case 'slew':
         await c.moveTo(action.q);
-        return await untilArrived(c, action.q, signal);
+        return await until(
+          c,
+          (s) => s.state === 'idle' && s.commanded !== null && near(s.commanded, action.q),
+          signal,
+        );
       case 'pen':
+        // Done when the link reports the pen there (a board says so in its next status report).
         await c.setPen(action.pen);
-        return { completed: true, reason: null };
+        return await until(c, (s) => s.pen === action.pen, signal);
     }
   } catch (e) {
     return { completed: false, reason: messageOf(e) };
@@ -57,8 +62,8 @@ function slewEnded(s: LinkStatus): string | null {
 
 const near = (a: JointVector, b: JointVector) => a.every((v, j) => Math.abs(v - b[j]!) <= ARRIVED_RAD);
 
-/** Resolves when the link is idle with its command at q, or says why it will not get there. */
-function untilArrived(c: Connection, q: JointVector, signal: AbortSignal): Promise<ActionEnd> {
+/** Resolves when the link's status is `there`, or says why it will not get there. */
+function until(c: Connection, there: (s: LinkStatus) => boolean, signal: AbortSignal): Promise<ActionEnd> {
   return new Promise((resolve) => {
     let unsubscribe = () => {};
     const finish = (end: ActionEnd) => {
@@ -69,8 +74,7 @@ function untilArrived(c: Connection, q: JointVector, signal: AbortSignal): Promi
     const check = (s: LinkStatus) => {
       const why = slewEnded(s);
       if (why) finish({ completed: false, reason: why });
-      else if (s.state === 'idle' && s.commanded && near(s.commanded, q))
-        finish({ completed: true, reason: null });
+      else if (there(s)) finish({ completed: true, reason: null });
     };
     const onAbort = () => finish({ completed: false, reason: 'cancelled' });
     if (signal.aborted) return onAbort();
