@@ -24,7 +24,8 @@
  * The panels are mounted in the order listed (each takes its place in the column by its `order`),
  * before the simulated arm connects, so the settings panel can app.setArm() a saved arm first.
  *
- * Test hooks (`window.__arm3r` and friends) exist only in the e2e build: see web/test-hooks/.
+ * Scripts drive the page through `window.arm3r` (web/api/, docs/api.md), in every build. Test hooks
+ * (`window.__arm3r` and friends) exist only in the e2e build: see web/test-hooks/.
  */
 import { sampleWorkspace } from '../src/kinematics';
 import { App } from './state/app';
@@ -53,6 +54,7 @@ import { sampleIndex } from '../src/app/plan';
 import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
 import { wireWritingView } from './views/writing-focus';
+import { installArm3r } from './api';
 
 /** The connection menu, in this order; the first is the one the page opens at load. */
 const CONNECTIONS: readonly ConnectionEntry[] = [simulatedEntry, webSerialEntry, virtualArduinoEntry];
@@ -261,7 +263,7 @@ let ready = false;
 // Vite replaces MODE by a constant, so the production build leaves the hooks out.
 if (import.meta.env.MODE === 'e2e') installTestHooks({ app, view2d, frames: frameLog, ready: () => ready });
 
-app
+const started = app
   .connect(CONNECTIONS[0]!.id)
   .then(() => {
     app.preview();
@@ -271,4 +273,6 @@ app
     setTimeout(() => void view3d.prewarm().catch(() => undefined), 50);
   })
   .catch((e: unknown) => app.reportError(e));
+// The scripting API (docs/api.md), in every build; its calls wait for the page's start.
+installArm3r(app, started);
 requestAnimationFrame(frame);

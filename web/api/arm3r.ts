@@ -1,0 +1,155 @@
+/**
+ * `window.arm3r`, the page's scripting API (types: web/public/arm3r-api.d.ts, documented in
+ * docs/api.md). A feature of the page, in the production build, unlike the e2e test hooks.
+ *
+ * No second code path: every call that moves the arm is a program of one step (src/program's
+ * step, validated as a program file is), run by the page's program sequencer
+ * (web/state/program-runner.ts, the Program panel's): planned and checked from where the arm is
+ * with the page's planners and servo checks, then App.run, as the page's own moves are. So a call
+ * rejects with the words the page uses, and the page shows what a script does (the plan, the
+ * job's progress, the trace, the E-STOP, a refusal in the alert bar).
+ *
+ * Scripts get their own ProgramRunner (the same class, another instance), so the Program panel's
+ * highlighted step is always a step of its own program. The App still runs one job at a time for
+ * both: a script's move started while the panel runs a program ends the panel's step ("replaced by
+ * a new move"), as the page's Go does.
+ *
+ * Calls run one after the other, in the order they are made (./queue.ts). estop() alone acts at
+ * once.
+ */
+import { describeValue } from '../../src/errors';
+import type { Program, Step } from '../../src/program/types';
+import { parseProgram } from '../../src/program/validate';
+import type { App } from '../state/app';
+import { ProgramRunner, type ProgramRunResult } from '../state/program-runner';
+import type * as Api from '../public/arm3r-api';
+import { ApiArgumentError, MOVE, options, step, TIMING, VIA, WRITE } from './args';
+import { ApiEvents } from './events';
+import { oneStepProgram, planOnApp, planRequest } from './plan';
+import { CallQueue } from './queue';
+import { apiState } from './state';
+import { untilCleared } from './clear';
+
+/** Semver of the API (web/public/arm3r-api.d.ts): the major changes only when a script would break. */
+export const API_VERSION = '1.0.0';
+
+/**
+ * The API on this App. `started` is the page's own start (its first connection): calls made
+ * before it has settled wait for it.
+ */
+export function createArm3r(app: App, started: Promise<unknown> = Promise.resolve()): Api.Arm3r {
+  const runner = new ProgramRunner(app);
+  const events = new ApiEvents(app);
+  const queue = new CallQueue(started);
+
+  /** Runs a checked program on the runner; a refusal rejects with `say` of it. */
+  async function runOnRunner(program: Program, say: (r: Extract<ProgramRunResult, { ok: false }>) => string) {
+    const r = await runner.run(program);
+    if (r.ok) return apiState(app);
+    const message = say(r);
+    // A program refused by its check never reached the App: show it as the page shows its own
+    // refusals. (The App shows a job that failed, or was refused at its start, itself.)
+    if (runner.state.refused) app.reportError(message);
+    throw new Error(message);
+  }
+
+  /** Checks the arguments now (a bad one rejects at once, nothing queued), then runs the step in turn. */
+  function move(call: string, build: () => Step): Promise<Api.State> {
+    let s: Step;
+    try {
+      s = build();
+    } catch (e) {
+      return Promise.reject(e);
+    }
+    // One step: the page's words for that move, without "step 1 (...)".
+    return queue.run(call, () => runOnRunner(oneStepProgram(call, s), (r) => r.reason));
+  }
+
+  function runProgram(input: unknown): Promise<Api.State> {
+    const p = parseProgram(input);
+    if (!p.ok) return Promise.reject(new ApiArgumentError(`runProgram: ${p.message}`));
+    return queue.run('runProgram', () => runOnRunner(p.program, (r) => r.message));
+  }
+
+  function plan(what: unknown, opts?: unknown): Promise<Api.Plan> {
+    try {
+      const req = planRequest(what, opts);
+      return queue.run('plan', () => planOnApp(app, req));
+    } catch (e) {
+      return Promise.reject(e);
+    }
+  }
+
+  function connect(kind: unknown): Promise<Api.State> {
+    const ids = app.connections.map((e) => e.id);
+    if (typeof kind !== 'string' || !ids.includes(kind))
+      return Promise.reject(
+        new ApiArgumentError(`connect: kind must be one of ${ids.join(', ')}, got ${describeValue(kind)}`),
+      );
+    return queue.run('connect', async () => {
+      const before = app.state.errors;
+      try {
+        await app.connect(kind);
+      } catch (e) {
+        // Unavailable here (no Web Serial in this browser): the page says why where it can.
+        app.reportError(e);
+        throw e;
+      }
+      const st = app.connection?.status();
+      if (!st || st.state === 'disconnected') {
+        // The App showed why the link did not open: reject with the same words.
+        const errs = app.state.errors;
+        const said = errs !== before ? errs[errs.length - 1] : undefined;
+        throw new Error(said ?? st?.message ?? `The connection “${kind}” did not open.`);
+      }
+      return apiState(app);
+    });
+  }
+
+  const api = {
+    version: API_VERSION,
+    get connections() {
+      return app.connections.map((e) => ({
+        kind: e.id as Api.ConnectionKind,
+        label: e.label,
+        unavailable: e.unavailable?.() ?? null,
+      }));
+    },
+    get state() {
+      return apiState(app);
+    },
+    connect,
+    disconnect: () =>
+      queue.run('disconnect', async () => {
+        await app.disconnect();
+        return apiState(app);
+      }),
+    on: (event, fn) => events.on(event, fn),
+    moveTo: (pose, o) =>
+      move('moveTo', () => step('moveTo', { kind: 'move', pose }, options('moveTo', o, MOVE))),
+    moveJoints: (q, o) =>
+      move('moveJoints', () => step('moveJoints', { kind: 'joints', q }, options('moveJoints', o, TIMING))),
+    line: (pose, o) => move('line', () => step('line', { kind: 'line', pose }, options('line', o, MOVE))),
+    via: (points, o) => move('via', () => step('via', { kind: 'via', points }, options('via', o, VIA))),
+    pen: (pen) => move('pen', () => step('pen', { kind: 'pen', pen })),
+    write: (text, o) =>
+      move('write', () => step('write', { kind: 'write', text }, options('write', o, WRITE))),
+    wait: (seconds) => move('wait', () => step('wait', { kind: 'wait', seconds })),
+    home: (o) => move('home', () => step('home', { kind: 'home' }, options('home', o, TIMING))),
+    estop: () => {
+      // At once, not queued: the call running rejects with the E-STOP's message, and the calls
+      // waiting are refused until clear().
+      app.stop();
+      return Promise.resolve(apiState(app));
+    },
+    clear: () =>
+      queue.run('clear', async () => {
+        await app.clearFault();
+        await untilCleared(app);
+        return apiState(app);
+      }),
+    plan,
+    runProgram,
+  } satisfies Api.Arm3r;
+  return Object.freeze(api);
+}
