@@ -1,7 +1,8 @@
 /**
- * A pen job ends when the link reports the pen there, not when the command was sent: a board
- * acknowledges the command first and reports the pen in its next status report, and a script's
- * `await arm3r.pen('down')` must find the pen down.
+ * A pen job ends when the link reports the pen there and itself idle, not when the command was
+ * acknowledged: a board runs the pen change as a setpoint of the pen's settle time and reports it
+ * in a later status report; a script's `await arm3r.pen('down')` must find the pen down, and the
+ * next stream must not be refused as "busy".
  */
 import { describe, expect, it } from 'vitest';
 import type { Connection, LinkStatus } from '../../src/connection/types';
@@ -37,7 +38,7 @@ function lagging(): { c: Connection; report: (s: Partial<LinkStatus>) => void } 
 const flushAsync = () => new Promise<void>((r) => setTimeout(r, 0));
 
 describe('runAction: pen', () => {
-  it('ends when the link reports the pen down', async () => {
+  it('ends when the link reports the pen down and the board idle again', async () => {
     const { c, report } = lagging();
     let ended: unknown = null;
     void runAction(c, { type: 'pen', pen: 'down' }, new AbortController().signal, () => {}).then(
@@ -45,7 +46,11 @@ describe('runAction: pen', () => {
     );
     await flushAsync();
     expect(ended).toBeNull();
-    report({ pen: 'down' });
+    // The board runs the pen's settle time as a setpoint: down, but not idle yet.
+    report({ pen: 'down', state: 'moving' });
+    await flushAsync();
+    expect(ended).toBeNull();
+    report({ state: 'idle' });
     await flushAsync();
     expect(ended).toEqual({ completed: true, reason: null });
   });

@@ -37,9 +37,11 @@ export async function runAction(
           signal,
         );
       case 'pen':
-        // Done when the link reports the pen there (a board says so in its next status report).
+        // Done when the link reports the pen there and itself idle: a board queues the pen change
+        // as a setpoint that lasts the pen's settle time (Run, then Idle in a later status report),
+        // and refuses a stream's period while it is not idle.
         await c.setPen(action.pen);
-        return await until(c, (s) => s.pen === action.pen, signal);
+        return await until(c, (s) => s.pen === action.pen && s.state === 'idle', signal);
     }
   } catch (e) {
     return { completed: false, reason: messageOf(e) };
