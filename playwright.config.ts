@@ -11,7 +11,9 @@ const executablePath = process.env.ARM3R_CHROMIUM ?? systemChromium;
 const port = Number(process.env.ARM3R_E2E_PORT ?? 4173);
 
 export default defineConfig({
-  testDir: 'e2e',
+  // e2e/ and examples/ (tests written as a teacher would, on window.arm3r only: examples/README.md).
+  testDir: '.',
+  testMatch: ['e2e/**/*.spec.ts', 'examples/**/*.spec.ts'],
   outputDir: 'test-results',
   fullyParallel: true,
   workers: process.env.CI ? 2 : undefined,
