@@ -7,8 +7,8 @@
  */
 import { ELBOW_PREFERENCES } from '../../src/kinematics/elbow';
 import { PROFILES } from '../../src/trajectory/types';
-import { FONTS } from '../../src/writing/font';
-import { parseStep, type Step } from '../../src/program';
+import { PROGRAM_FONTS, type Step } from '../../src/program/types';
+import { parseStep } from '../../src/program/validate';
 import { field, h, numberInput } from './dom';
 
 export interface StepForm {
@@ -28,6 +28,12 @@ function numberOf(text: string): number | string | undefined {
 
 const fmt = (v: number | undefined) => (v === undefined ? '' : String(v));
 
+/** The fonts as the Writing panel names them. */
+const FONT_NAMES: Record<(typeof PROGRAM_FONTS)[number], string> = {
+  arm3r: 'Arm3R (capitals, digits)',
+  hershey: 'Hershey Simplex (all ASCII)',
+};
+
 function select(id: string, options: readonly string[], value: string, labels: Record<string, string> = {}) {
   const s = h('select', { id });
   for (const o of options) s.append(h('option', { value: o }, labels[o] ?? o));
@@ -44,16 +50,18 @@ export function stepForm(step: Step, idPrefix: string): StepForm {
     name: string,
     label: string,
     input: HTMLInputElement | HTMLSelectElement | HTMLTextAreaElement,
+    hint?: string,
   ) => {
     inputs.set(name, input);
-    form.append(field(label, input));
+    form.append(field(label, input, hint));
     return input;
   };
-  const num = (name: string, label: string, value: number | undefined, attrs = {}) =>
+  const num = (name: string, label: string, value: number | undefined, attrs = {}, hint?: string) =>
     add(
       name,
       label,
       numberInput({ id: `${idPrefix}-${name.replace(/\W/g, '')}`, value: fmt(value), ...attrs }),
+      hint,
     );
   const read = (name: string) => numberOf(inputs.get(name)?.value ?? '');
 
@@ -94,11 +102,7 @@ export function stepForm(step: Step, idPrefix: string): StepForm {
       num('x', 'Centre x (cm)', step.x);
       num('y', 'Centre y (cm)', step.y);
       num('letter height', 'Letter height (cm)', step.height);
-      add(
-        'font',
-        'Font',
-        select(`${idPrefix}-font`, Object.keys(FONTS), step.font ?? Object.keys(FONTS)[0]!),
-      );
+      add('font', 'Font', select(`${idPrefix}-font`, PROGRAM_FONTS, step.font ?? 'arm3r', FONT_NAMES));
       break;
     }
     case 'home':
@@ -109,10 +113,13 @@ export function stepForm(step: Step, idPrefix: string): StepForm {
   if (timed) {
     add('profile', 'Profile', select(`${idPrefix}-profile`, PROFILES, step.profile ?? 'quintic'));
     const d = step.duration;
-    num('duration', 'Duration (s, empty: as fast as the servos allow)', d === 'auto' ? undefined : d, {
-      min: 0,
-      placeholder: 'auto',
-    });
+    num(
+      'duration',
+      'Duration (s)',
+      d === 'auto' ? undefined : d,
+      { min: 0, placeholder: 'auto' },
+      'Empty: as fast as the servos allow.',
+    );
   }
   const save = h('button', { type: 'submit', class: 'primary' }, 'Save step');
   const cancel = h('button', { type: 'button', class: 'step-cancel' }, 'Cancel');
