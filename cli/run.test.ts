@@ -44,7 +44,7 @@ describe('arm3r run --virtual', { timeout: 600_000 }, () => {
     expect(Math.abs(s.pose.phi - 90)).toBeLessThan(0.01);
     expect(s.pen).toBe('up');
     expect(s.steps).toBe(10);
-    expect(s.firmware).toMatch(/^Arm3R \d+\.\d+\.\d+ \(protocol \d+\)$/);
+    expect(s.firmware).toMatch(/^Arm3R \d+\.\d+\.\d+, protocol \d+$/);
     // The firmware's LCD: its state, then the commanded angles in whole degrees and the pen.
     expect(s.lcd).toHaveLength(2);
     expect(s.lcd![0]).toMatch(/^Idle/);

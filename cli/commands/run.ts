@@ -85,7 +85,7 @@ function summarise(
     steps: run.steps,
     plannedS: rd(run.durationS, 3),
     link,
-    firmware: fw ? `${fw.name} ${fw.version} (protocol ${fw.protocol})` : null,
+    firmware: fw ? `${fw.name} ${fw.version}, protocol ${fw.protocol}` : null,
     lcd,
     jointsDeg: toDegs(q),
     measuredDeg: status.measured ? toDegs(status.measured) : null,
@@ -100,7 +100,7 @@ function printSummary(io: CliIo, s: RunSummary, status: LinkStatus, arm: ArmMode
     return;
   }
   const lines = [
-    `Ran “${s.program}”: ${s.steps} steps, ${s.plannedS} s planned, on ${s.link}${s.firmware ? ` (${s.firmware})` : ''}.`,
+    `Ran “${s.program}”: ${s.steps} steps, ${s.plannedS} s planned, on ${s.link}${s.firmware ? `; firmware ${s.firmware}` : ''}.`,
   ];
   if (s.lcd) {
     lines.push('The LCD shows:', ...s.lcd.map((r) => `  |${r}|`));
