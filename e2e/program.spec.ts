@@ -17,6 +17,7 @@ import {
   state,
   waitIdle,
 } from './fixtures/app';
+import { installMockSerial, mockLog, mockMoveByHand, writtenLines } from './serial/mock-serial';
 
 const POSES: readonly [number, number, number][] = [
   [12, 10, 90],
@@ -227,4 +228,42 @@ test('the paper’s writing demo opens as a program and passes the check', async
   );
   await expect(page.locator('#program-steps > li.failed')).toHaveCount(0);
   expect(problems()).toEqual([]);
+});
+
+test('on a board with feedback, Relax servos lets a hand move the arm and Teach records where the pots say it is', async ({
+  page,
+}) => {
+  await installMockSerial(page);
+  const { problems } = await openApp(page);
+  await openProgram(page);
+  // The simulated arm has no hands to move it: the panel says what a board allows.
+  await expect(page.locator('#program-relax')).toBeHidden();
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
+  await expect(page.locator('#link-state')).toHaveText('idle');
+  await expect(page.locator('#program-relax')).toBeVisible();
+  // While the servos hold the arm, a hand cannot move it.
+  expect(await mockMoveByHand(page, [4500, -6000, 3000])).toBe(false);
+
+  await page.locator('#program-relax').click();
+  await expect(page.locator('#program-relax')).toHaveText('Servos on (hold here)');
+  expect(writtenLines(await mockLog(page)).filter((l) => l.includes('$E '))).toEqual([
+    expect.stringMatching(/\$E 0\b/),
+  ]);
+  expect(await mockMoveByHand(page, [4500, -6000, 3000])).toBe(true);
+  await expect.poll(async () => (await state(page)).qDeg.map((v) => +v.toFixed(2))).toEqual([45, -60, 30]);
+  await page.locator('#program-teach-as').selectOption('joints');
+  await page.locator('#program-teach').click();
+  expect(await labels(page)).toEqual(['Joints to (45°, -60°, 30°)']);
+
+  await page.locator('#program-relax').click();
+  await expect(page.locator('#program-relax')).toHaveText('Relax servos');
+  expect(writtenLines(await mockLog(page)).filter((l) => l.includes('$E '))).toEqual([
+    expect.stringMatching(/\$E 0\b/),
+    expect.stringMatching(/\$E 1\b/),
+  ]);
+  // The servos hold where the hand left the arm (the firmware's soft start).
+  await expect(page.locator('#serial-f1')).toHaveText('45.00');
+  expect((await state(page)).qDeg.map((v) => +v.toFixed(2))).toEqual([45, -60, 30]);
+  expect(problems().filter((p) => !p.includes('Applying inline style violates'))).toEqual([]);
 });

@@ -310,6 +310,10 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
     unplug() {
       latest().unplug();
     },
+    /** Move the board's arm by hand (its servos off): the pots read these joint angles, 0.01 deg. */
+    moveByHand(f: number[]): boolean {
+      return latest().fw?.moveByHand(f) ?? false;
+    },
     replug() {
       const old = latest();
       const back = new MockPort(old.board);
@@ -333,6 +337,7 @@ export type MockControl = {
   replug(): void;
   reset(): void;
   setBusy(b: boolean): void;
+  moveByHand(f: number[]): boolean;
 };
 
 /** Reads the mock's log in the page. */
@@ -342,6 +347,14 @@ export function mockLog(page: Page): Promise<MockLog> {
 
 export function mockDo(page: Page, what: 'unplug' | 'replug' | 'reset'): Promise<void> {
   return page.evaluate((w) => (window as unknown as { __serialMock: MockControl }).__serialMock[w](), what);
+}
+
+/** Moves the arm by hand (servos off) so its pots read `f` (joint angles, 0.01 deg); false if held. */
+export function mockMoveByHand(page: Page, f: readonly number[]): Promise<boolean> {
+  return page.evaluate(
+    (to) => (window as unknown as { __serialMock: MockControl }).__serialMock.moveByHand(to),
+    [...f],
+  );
 }
 
 /** The lines the page wrote (real-time bytes removed). */

@@ -63,6 +63,11 @@ export interface FakeFirmware {
   /** The board resets (DTR, brown-out): everything is lost, the banner comes again. */
   reset(nowMs: number): void;
   readonly stats: FakeFirmwareStats;
+  /**
+   * A hand moves the arm while its servos are off ($E 0): the potentiometers read these joint
+   * angles (0.01 deg). Returns false, moving nothing, while the servos are on (they hold the arm).
+   */
+  moveByHand(f: readonly number[]): boolean;
   /** The state word of the status report, and the commanded angles (0.01 deg). */
   state(): { state: string; c: number[]; queued: number; expected: number; rxUsed: number; cancels: number };
 }
@@ -325,6 +330,8 @@ export function createFakeFirmware(
       case '$E':
         if (ints.length !== 1) return [22, 'wrong number of fields'];
         if (ints[0] !== 0 && ints[0] !== 1) return [23, 'on ' + ints[0] + ' outside 0..1'];
+        // Servos on again start from where the pots are (the firmware's soft start).
+        if (ints[0] === 1 && !enabled) c = f.slice();
         enabled = ints[0]!;
         if (!enabled) {
           queue = [];
@@ -530,7 +537,8 @@ export function createFakeFirmware(
       }
       if (!seg && queue.length === 0) state = 'Idle';
     }
-    f = f.map((v, j) => (Math.abs(c[j]! - v) <= 1 ? c[j]! : Math.round(v + (c[j]! - v) * 0.35)));
+    // Limp servos follow nothing: the pots read wherever a hand left the arm.
+    if (enabled) f = f.map((v, j) => (Math.abs(c[j]! - v) <= 1 ? c[j]! : Math.round(v + (c[j]! - v) * 0.35)));
     if (streamActive() && now - lastByteAt > 1000 && state !== 'Stop' && state !== 'Alarm') {
       queue = [];
       seg = null;
@@ -602,6 +610,11 @@ export function createFakeFirmware(
     reset(t) {
       now = t;
       boot(t);
+    },
+    moveByHand(to) {
+      if (enabled) return false;
+      f = to.slice(0, 3).map((v) => Math.round(v));
+      return true;
     },
     state: () => ({
       state,
