@@ -7,7 +7,7 @@
  * kind of move.
  */
 import type { App } from '../state/app';
-import { boundsOf } from '../../src/writing';
+import { boundsOf } from '../../src/writing/geometry';
 import type { InkOverlay, WritingDraft } from './ink';
 import type { View2D, ZoomBox } from './view2d';
 
