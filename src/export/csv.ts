@@ -40,13 +40,31 @@ export function csvHeader(units: AngleUnit = 'deg'): string[] {
   return cols;
 }
 
-/** A number to `digits` significant digits, shortest form, never `-0`. @internal (setpoints.ts) */
-export function formatter(digits: number): (x: number) => string {
+function formatter(digits: number): (x: number) => string {
   return (x) => {
     if (x === 0) return '0'; // also -0
     const s = String(Number(x.toPrecision(digits)));
     return s === '-0' ? '0' : s;
   };
+}
+
+/**
+ * The options checked, as what writes the cells: the unit, a number to `digits` significant
+ * digits (shortest form, never `-0`) and an angle in the unit. @internal (setpoints.ts)
+ */
+export function csvCells(options: CsvOptions): {
+  units: AngleUnit;
+  num: (x: number) => string;
+  angle: (rad: number) => string;
+} {
+  const units = options.units ?? 'deg';
+  if (units !== 'deg' && units !== 'rad')
+    throw new InputError(`units must be 'deg' or 'rad', got ${String(units)}`, 'units');
+  const digits = options.digits ?? 10;
+  if (!Number.isInteger(digits) || digits < 1 || digits > 17)
+    throw new InputError(`digits must be a whole number from 1 to 17, got ${digits}`, 'digits');
+  const num = formatter(digits);
+  return { units, num, angle: units === 'deg' ? (r) => num(toDeg(r)) : num };
 }
 
 function checkRows(rows: unknown, name: string, n: number): void {
@@ -70,12 +88,7 @@ function checkRows(rows: unknown, name: string, n: number): void {
  *   finite numbers, or the options are out of range.
  */
 export function trajectoryCsv(arm: ArmModel, traj: TrajectoryN, options: CsvOptions = {}): string {
-  const units = options.units ?? 'deg';
-  if (units !== 'deg' && units !== 'rad')
-    throw new InputError(`units must be 'deg' or 'rad', got ${String(units)}`, 'units');
-  const digits = options.digits ?? 10;
-  if (!Number.isInteger(digits) || digits < 1 || digits > 17)
-    throw new InputError(`digits must be a whole number from 1 to 17, got ${digits}`, 'digits');
+  const { units, num: f, angle } = csvCells(options);
   const n = traj.t.length;
   if (n === 0) throw new InputError('the trajectory has no samples; plan a move first', 'traj.t');
   for (const v of traj.t)
@@ -83,15 +96,13 @@ export function trajectoryCsv(arm: ArmModel, traj: TrajectoryN, options: CsvOpti
   checkRows(traj.q, 'q', n);
   checkRows(traj.qd, 'qd', n);
   checkRows(traj.qdd, 'qdd', n);
-  const f = formatter(digits);
-  const a = units === 'deg' ? toDeg : (x: number) => x;
   const lines = [csvHeader(units).join(',')];
   for (let k = 0; k < n; k++) {
     const q = traj.q[k]!;
     const p = forward(arm, q as unknown as JointVector);
     const cells = [f(traj.t[k]!)];
-    for (const row of [q, traj.qd[k]!, traj.qdd[k]!]) for (let j = 0; j < 3; j++) cells.push(f(a(row[j]!)));
-    cells.push(f(p.x), f(p.y), f(a(q[0]! + q[1]! + q[2]!)));
+    for (const row of [q, traj.qd[k]!, traj.qdd[k]!]) for (let j = 0; j < 3; j++) cells.push(angle(row[j]!));
+    cells.push(f(p.x), f(p.y), angle(q[0]! + q[1]! + q[2]!));
     lines.push(cells.join(','));
   }
   return lines.join('\n') + '\n';

@@ -11,11 +11,10 @@
  * what is sent), so there are no qd or qdd columns.
  */
 import type { ArmModel } from '../arm';
-import { toDeg } from '../arm';
 import { InputError } from '../errors';
 import { forward } from '../kinematics';
 import type { MotionPlan } from '../connection/types';
-import { formatter, type CsvOptions } from './csv';
+import { csvCells, type CsvOptions } from './csv';
 
 export function setpointsHeader(units: 'deg' | 'rad' = 'deg'): string[] {
   return ['t_s', `q1_${units}`, `q2_${units}`, `q3_${units}`, 'pen', 'x_cm', 'y_cm', `phi_${units}`];
@@ -23,24 +22,17 @@ export function setpointsHeader(units: 'deg' | 'rad' = 'deg'): string[] {
 
 /** @throws InputError when the plan is empty, its period is not positive or a setpoint not finite. */
 export function setpointsCsv(arm: ArmModel, plan: MotionPlan, options: CsvOptions = {}): string {
-  const units = options.units ?? 'deg';
-  if (units !== 'deg' && units !== 'rad')
-    throw new InputError(`units must be 'deg' or 'rad', got ${String(units)}`, 'units');
-  const digits = options.digits ?? 10;
-  if (!Number.isInteger(digits) || digits < 1 || digits > 17)
-    throw new InputError(`digits must be a whole number from 1 to 17, got ${digits}`, 'digits');
+  const { units, num: f, angle } = csvCells(options);
   if (!(plan.periodS > 0) || !Number.isFinite(plan.periodS))
     throw new InputError(`plan.periodS must be a positive number of seconds, got ${plan.periodS}`, 'periodS');
   if (plan.setpoints.length === 0) throw new InputError('the plan has no setpoints', 'setpoints');
-  const f = formatter(digits);
-  const a = units === 'deg' ? toDeg : (x: number) => x;
   const lines = [setpointsHeader(units).join(',')];
   plan.setpoints.forEach((s, k) => {
     if (!s.q.every(Number.isFinite))
       throw new InputError(`setpoint ${k} must be finite joint angles`, 'setpoints');
     const p = forward(arm, s.q);
-    const q = s.q.map((v) => f(a(v)));
-    lines.push([f(k * plan.periodS), ...q, s.pen, f(p.x), f(p.y), f(a(s.q[0] + s.q[1] + s.q[2]))].join(','));
+    const q = s.q.map(angle);
+    lines.push([f(k * plan.periodS), ...q, s.pen, f(p.x), f(p.y), angle(s.q[0] + s.q[1] + s.q[2])].join(','));
   });
   return lines.join('\n') + '\n';
 }
