@@ -14,13 +14,22 @@ export interface CliIo {
   readonly stderr: (text: string) => void;
   /** Relative paths are resolved against it. */
   readonly cwd: string;
+  /** Aborted when the user interrupts (Ctrl-C): a run on a board stops the arm first. */
+  readonly interrupt?: AbortSignal;
 }
 
 export function nodeIo(): CliIo {
+  const interrupt = new AbortController();
+  // The first Ctrl-C asks the command to stop the arm and end; a second one ends the process.
+  process.once('SIGINT', () => {
+    interrupt.abort('interrupted (Ctrl-C)');
+    process.once('SIGINT', () => process.exit(130));
+  });
   return {
     stdout: (t) => void process.stdout.write(t),
     stderr: (t) => void process.stderr.write(t),
     cwd: process.cwd(),
+    interrupt: interrupt.signal,
   };
 }
 

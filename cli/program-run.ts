@@ -85,6 +85,10 @@ export async function runProgramOn(
   hooks.onChecked?.(n, check.durationS);
   for (let i = 0; i < n; i++) {
     const step = check.steps[i]!;
+    if (hooks.signal?.aborted)
+      throw linkFailure(
+        `stopped before step ${step.index + 1} (${step.label}): ${String(hooks.signal.reason)}`,
+      );
     hooks.onStep?.(step, i, n);
     let why: string | null;
     try {

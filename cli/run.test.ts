@@ -69,6 +69,20 @@ describe('arm3r run --virtual', { timeout: 600_000 }, () => {
     expect(r.out).toMatch(/The pen is up at \(16 cm, 10 cm, 45°\)\.\n$/);
   });
 
+  it('Ctrl-C mid-program cancels the step on the board and ends with exit 3, saying where it stopped', async () => {
+    const ctrlC = new AbortController();
+    const r = await runCli(['run', SQUARE, '--virtual'], dir, {
+      interrupt: ctrlC.signal,
+      onErr: (e) => {
+        if (e.includes('step 2/10')) ctrlC.abort('interrupted (Ctrl-C)');
+      },
+    });
+    expect(r.code).toBe(3);
+    expect(r.err).toMatch(/^arm3r: step 2 \(Move to \(10, 10, 90°\)\) did not finish: /m);
+    expect(r.err).not.toMatch(/step 3\/10/);
+    expect(r.out).toBe('');
+  });
+
   it('refuses a program that fails its check before anything moves (exit 1), with the step and why', async () => {
     const prog = file(
       'far.json',

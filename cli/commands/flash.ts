@@ -70,7 +70,12 @@ async function flashVirtual(io: CliIo, hex: string): Promise<void> {
   const desk = new VirtualDesk(null, { bootloader: await bootloaderHex(), stepMs: 0.25 });
   const t = desk.openTransport();
   const r = await desk.settle(
-    flashImage(t, hex, { onProgress: progressPrinter(io), reset: () => desk.reset(), clock: desk.clock }),
+    flashImage(t, hex, {
+      onProgress: progressPrinter(io),
+      reset: () => desk.reset(),
+      clock: desk.clock,
+      ...(io.interrupt ? { signal: io.interrupt } : {}),
+    }),
     VIRTUAL_FLASH_MS,
     'flashing the Virtual Arduino',
   );
@@ -96,6 +101,7 @@ async function flashPort(io: CliIo, hex: string, path: string, baud: number): Pr
       reset: () => pulseReset(t, sleep),
       clock: realClock,
       baud,
+      ...(io.interrupt ? { signal: io.interrupt } : {}),
     });
     if (!r.ok) throw failed(r.failure);
     io.stdout(reportText(r.report, `the board on ${path}`));

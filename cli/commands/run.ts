@@ -63,6 +63,7 @@ async function loadProgram(io: CliIo, file: string): Promise<Program> {
 
 function progressHooks(io: CliIo): ProgramRunHooks {
   return {
+    ...(io.interrupt ? { signal: io.interrupt } : {}),
     onChecked: (n, s) => io.stderr(`checked: ${n} steps, ${+s.toFixed(2)} s of motion; running\n`),
     onStep: (step, i, n) => io.stderr(`step ${i + 1}/${n}: ${step.label}\n`),
   };
@@ -170,12 +171,16 @@ async function runOnPort(
     await transport.close();
     throw linkFailure(`no Arm3R firmware answered on ${path}: ${e instanceof Error ? e.message : String(e)}`);
   }
+  // Ctrl-C: E-STOP first (the arm holds where it is, latched), then the run ends with exit 3.
+  const onInterrupt = () => c.stop();
+  io.interrupt?.addEventListener('abort', onInterrupt);
   try {
     const run = await runProgramOn(c, arm, program, progressHooks(io));
     await new Promise((r) => setTimeout(r, SETTLE_MS));
     const status = c.status();
     printSummary(io, summarise(arm, program, link, status, run, null), status, arm, json);
   } finally {
+    io.interrupt?.removeEventListener('abort', onInterrupt);
     await c.close();
   }
 }

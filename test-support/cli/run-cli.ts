@@ -14,10 +14,23 @@ export interface CliRun {
   readonly err: string;
 }
 
-export async function runCli(argv: readonly string[], cwd: string): Promise<CliRun> {
+/** @param onErr sees stderr as it grows (a test interrupts the run at a step, say) */
+export async function runCli(
+  argv: readonly string[],
+  cwd: string,
+  options: { interrupt?: AbortSignal; onErr?: (soFar: string) => void } = {},
+): Promise<CliRun> {
   let out = '';
   let err = '';
-  const code = await main(argv, { stdout: (t) => (out += t), stderr: (t) => (err += t), cwd });
+  const code = await main(argv, {
+    stdout: (t) => (out += t),
+    stderr: (t) => {
+      err += t;
+      options.onErr?.(err);
+    },
+    cwd,
+    ...(options.interrupt ? { interrupt: options.interrupt } : {}),
+  });
   return { code, out, err };
 }
 
