@@ -143,6 +143,33 @@ test('a program with an impossible step is refused before anything moves, the st
   expect(problems()).toEqual([]);
 });
 
+test('steps are edited, moved, copied and deleted from the list', async ({ page }) => {
+  const { problems } = await openApp(page);
+  await openProgram(page);
+  for (const seconds of ['1', '2', '3']) {
+    await page.locator('#program-add-kind').selectOption('wait');
+    await page.locator('#program-add').click();
+    await page.locator('#program-edit-seconds').fill(seconds);
+    await page.locator('.step-form button[type=submit]').click();
+  }
+  expect(await labels(page)).toEqual(['Wait 1 s', 'Wait 2 s', 'Wait 3 s']);
+  await page.getByRole('button', { name: 'Move step 3 up' }).click();
+  expect(await labels(page)).toEqual(['Wait 1 s', 'Wait 3 s', 'Wait 2 s']);
+  await page.getByRole('button', { name: 'Duplicate step 1' }).click();
+  expect(await labels(page)).toEqual(['Wait 1 s', 'Wait 1 s', 'Wait 3 s', 'Wait 2 s']);
+  await page.getByRole('button', { name: 'Delete step 3' }).click();
+  expect(await labels(page)).toEqual(['Wait 1 s', 'Wait 1 s', 'Wait 2 s']);
+  // The first step cannot move up, the last not down.
+  await expect(page.getByRole('button', { name: 'Move step 1 up' })).toBeDisabled();
+  await expect(page.getByRole('button', { name: 'Move step 3 down' })).toBeDisabled();
+  // Editing: a step's label opens its form; Cancel leaves it as it was.
+  await page.locator('#program-steps .step-label').nth(2).click();
+  await page.locator('#program-edit-seconds').fill('9');
+  await page.locator('.step-form .step-cancel').click();
+  expect(await labels(page)).toEqual(['Wait 1 s', 'Wait 1 s', 'Wait 2 s']);
+  expect(problems()).toEqual([]);
+});
+
 test('a program round-trips through an exported JSON file; a bad file is refused with the step and field', async ({
   page,
 }, info) => {
