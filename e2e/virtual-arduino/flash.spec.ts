@@ -49,8 +49,10 @@ test('a new board with only its bootloader: Install, Cancel mid-way, Install aga
   );
   await expect(page.locator('#va-flash-progress')).toBeHidden();
   await expect(page.locator('#va-install')).toBeEnabled();
+  const t0 = Date.now();
   const msg = await installArm3r(page);
-  console.log(`Virtual Arduino install: ${msg}`);
+  // A figure, not an assertion: the report's time is the board's; the wall's depends on the load.
+  console.log(`Virtual Arduino install: ${msg} (wall clock ${((Date.now() - t0) / 1000).toFixed(1)} s)`);
   expect(msg).toMatch(/^Installed Arm3R firmware: 25,[\d]{3} bytes written and checked in [\d.]+ s/);
   // The page connects to what it installed, and the firmware's banner says what it is.
   await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)', { timeout: 60_000 });

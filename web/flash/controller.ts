@@ -1,6 +1,6 @@
 /**
  * Installing a program on a board from the page: one flash at a time, over any board that gives a
- * raw port and a reset (a FlashTarget: the Virtual Arduino now, a Web Serial port next), through
+ * raw port and a reset (a FlashTarget: the Virtual Arduino, a Web Serial port), through
  * src/flash's flashImage, with its state for a view to show. No DOM here (web/flash/panel.ts is
  * the view), so the Web Serial panel can reuse it as is.
  */
@@ -31,8 +31,11 @@ export interface FlashTarget {
   readonly clock?: Clock;
   /** The latency allowance per exchange on that clock (default flashImage's 50 ms). */
   readonly slackMs?: number;
-  /** After the flash, whatever its outcome (the transport is already closed). */
-  finish?(result: FlashResult, job: FlashJob): Promise<void>;
+  /**
+   * After the flash, whatever its outcome (the transport is already closed): reconnect, say.
+   * What it resolves with is added to the result's message ("Connected: Arm3R 0.1.0 ...").
+   */
+  finish?(result: FlashResult, job: FlashJob): Promise<string | undefined>;
 }
 
 /** What is being installed, for messages: "Arm3R firmware 0.1.0", "blink.hex". */
@@ -46,7 +49,13 @@ export interface FlashJob {
 export type FlashState =
   | { readonly kind: 'idle' }
   | { readonly kind: 'running'; readonly job: FlashJob; readonly progress: FlashProgress | null }
-  | { readonly kind: 'done'; readonly job: FlashJob; readonly report: FlashReport }
+  | {
+      readonly kind: 'done';
+      readonly job: FlashJob;
+      readonly report: FlashReport;
+      /** What the target said after (the banner it connected to, or why it could not). */
+      readonly note?: string;
+    }
   | { readonly kind: 'failed'; readonly job: FlashJob; readonly failure: FlashFailure };
 
 export class FlashController {
@@ -107,10 +116,12 @@ export class FlashController {
       this.abort = null;
       await transport?.close().catch(() => undefined);
     }
-    await target.finish?.(result, job).catch(() => undefined);
+    const note = await target
+      .finish?.(result, job)
+      .catch((e: unknown) => (e instanceof Error ? e.message : String(e)));
     this.set(
       result.ok
-        ? { kind: 'done', job, report: result.report }
+        ? { kind: 'done', job, report: result.report, ...(note ? { note } : {}) }
         : { kind: 'failed', job, failure: result.failure },
     );
     return result;

@@ -21,7 +21,15 @@ export interface FlashSectionOptions {
 /** The largest .hex accepted from a file (the flasher's parser takes at most 4 MiB of text). */
 const MAX_FILE_BYTES = 4 * 1024 * 1024;
 
-export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): HTMLElement {
+export interface FlashSection {
+  readonly element: HTMLElement;
+  /** The row of the Install button, for a target's own buttons. */
+  readonly actions: HTMLElement;
+  /** "Install Arm3R firmware", or "Update Arm3R firmware" when the board's is older. */
+  setInstallLabel(text: string): void;
+}
+
+export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): FlashSection {
   const id = (s: string) => `${opts.idPrefix}-${s}`;
   const install = h(
     'button',
@@ -53,10 +61,11 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
   bar.style.flex = '1';
   const cancel = h('button', { type: 'button', id: id('flash-cancel'), hidden: true }, 'Cancel');
   const msg = h('p', { class: 'msg', id: id('flash-msg'), role: 'status' });
+  const actions = h('div', { class: 'row' }, install);
   const root = h(
     'div',
     { class: 'flash', id: id('flash') },
-    h('div', { class: 'row' }, install),
+    actions,
     field(
       'Or your own program (Intel HEX, from the Arduino IDE’s Export compiled binary; or drop it here)',
       file,
@@ -171,7 +180,8 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
         say(
           `Installed ${s.job.name}: ${r.bytes.toLocaleString('en')} bytes written and checked in ${(r.ms.total / 1000).toFixed(1)} s` +
             (r.resends ? ` (${r.resends} messages resent)` : '') +
-            (s.job.arm3r ? '.' : '. It is running now; install Arm3R firmware to drive the arm again.'),
+            (s.job.arm3r ? '.' : '. It is running now; install Arm3R firmware to drive the arm again.') +
+            (s.note ? ` ${s.note}` : ''),
           'ok',
         );
         return;
@@ -183,5 +193,11 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
   };
   render(ctrl.state);
   ctrl.subscribe(render);
-  return root;
+  return {
+    element: root,
+    actions,
+    setInstallLabel: (text) => {
+      if (install.textContent !== text) install.textContent = text;
+    },
+  };
 }

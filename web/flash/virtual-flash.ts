@@ -5,9 +5,11 @@
  * connects to it, as after plugging in a board.
  */
 import type { App } from '../state/app';
-import { ARM3R_HEX_URL, virtualArduino } from '../connection/virtual-arduino';
+import { virtualArduino } from '../connection/virtual-arduino';
+import { shippedFirmware } from '../connection/shipped-firmware';
 import { FlashController, type FlashTarget } from './controller';
 import { flashSection } from './panel';
+import { reconnectAfterFlash } from './reconnect';
 
 /**
  * The latency allowance per exchange, in board time. The worker runs the board in slices of up to
@@ -34,17 +36,13 @@ export function virtualFlashSection(app: App, connectionId: string): HTMLElement
     slackMs: VIRTUAL_SLACK_MS,
     finish: async (result, job) => {
       if (result.ok) virtualArduino.rememberProgram(job.arm3r ? 'arm3r' : 'other');
-      if (result.ok ? job.arm3r : wasConnected) await app.connect(connectionId);
+      return reconnectAfterFlash(app, connectionId, result, job, wasConnected);
     },
   });
   const section = flashSection(virtualFlash, {
     idPrefix: 'va',
     target,
-    arm3r: async () => {
-      const r = await fetch(ARM3R_HEX_URL);
-      if (!r.ok) throw new Error(`${ARM3R_HEX_URL}: HTTP ${r.status}`);
-      return { name: 'Arm3R firmware', hex: await r.text() };
-    },
+    arm3r: async () => ({ name: 'Arm3R firmware', hex: (await shippedFirmware()).hex }),
   });
   const erase = document.createElement('button');
   erase.type = 'button';
@@ -59,6 +57,6 @@ export function virtualFlashSection(app: App, connectionId: string): HTMLElement
       .catch((e: unknown) => app.reportError(e));
   });
   virtualFlash.subscribe((s) => (erase.disabled = s.kind === 'running'));
-  section.querySelector('.row')?.append(erase);
-  return section;
+  section.actions.append(erase);
+  return section.element;
 }

@@ -3,12 +3,18 @@
  * When a serial link opens, the board's banner is compared with the firmware image the page ships:
  * the same, nothing to say; older, said, with Update; newer, the page says it is older; no banner
  * (another sketch, an empty board), Install is offered.
+ *
+ * Below it, **Install Arm3R firmware** (**Update** when the board's is older) and a student's own
+ * .hex, for the board on the USB cable (web/flash/serial-flash.ts). With the Virtual Arduino
+ * chosen, its own panel has the same section, so this one is hidden.
  */
 import type { App } from '../state/app';
 import type { SerialLinkConnection } from '../../src/link/connection';
 import { describeHandshake, handshake, type Handshake } from '../../src/link/firmware-version';
 import { serialLink } from '../connection/webserial';
 import { shippedFirmware } from '../connection/shipped-firmware';
+import { serialFlashSection } from '../flash/serial-flash';
+import { VIRTUAL_ID } from '../connection/virtual-arduino';
 import { h, setText } from './dom';
 
 export interface FirmwareStatus {
@@ -39,7 +45,8 @@ function boardSaid(
 
 export function firmwareStatus(app: App, onHandshake: () => void = () => undefined): FirmwareStatus {
   const msg = h('p', { class: 'msg msg-note', id: 'serial-fw-msg', role: 'status' });
-  const element = h('div', { class: 'serial-firmware', id: 'serial-firmware' }, msg);
+  const install = serialFlashSection(app);
+  const element = h('div', { class: 'serial-firmware', id: 'serial-firmware' }, msg, install.element);
   let shownKey = '';
   let current: Handshake | null = null;
   let link: SerialLinkConnection | null = null;
@@ -50,10 +57,12 @@ export function firmwareStatus(app: App, onHandshake: () => void = () => undefin
     setText(msg, text ?? '');
     msg.hidden = !text;
     msg.dataset['handshake'] = hs?.kind ?? '';
+    install.setInstallLabel(hs?.kind === 'older' ? 'Update Arm3R firmware' : 'Install Arm3R firmware');
     onHandshake();
   };
 
   const render = () => {
+    install.element.hidden = app.state.connectionId === VIRTUAL_ID;
     const l = serialLink(app);
     if (l !== link) {
       link = l;

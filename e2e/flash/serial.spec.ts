@@ -1,0 +1,68 @@
+/**
+ * Install and Update over Web Serial (web/flash/serial-flash.ts), through the mocked
+ * navigator.serial (e2e/serial/mock-serial.ts). The mock's board is the fake firmware with a
+ * model of the bootloader's wait, not the real STK500v2 bootloader, so what is tested here is the
+ * page's path on Web Serial up to the bootloader: the handshake offers Install or Update, the
+ * page's link lets go of the port, the port is opened at 115200, the board is reset through
+ * setSignals (DTR and RTS off, then on), STK500v2 sign-on goes out, and a board whose bootloader
+ * does not answer gets its message, after which the page gives the board back to the link.
+ * Writing, verifying, the wrong chip and unplugging mid-flash are tested against the real
+ * bootloader in Node (src/flash/bootloader.test.ts, faults.test.ts) and through the Virtual
+ * Arduino in the page (e2e/virtual-arduino/flash.spec.ts), by the same FlashController.
+ */
+import { expect, test } from '@playwright/test';
+import { openApp } from '../fixtures/app';
+import { installMockSerial, mockLog } from '../serial/mock-serial';
+
+/** STK500v2 sign-on, as the flasher's first message after a reset (docs/flashing-vectors.txt). */
+const SIGN_ON = '\x1b\x01\x00\x01\x0e\x01\x14';
+const NO_BOOTLOADER = /^No bootloader answered on this port after 2 resets\. Is it an Arduino Mega 2560/;
+
+test('an empty board: the handshake offers Install; Install resets it through setSignals and says no bootloader answered', async ({
+  page,
+}) => {
+  await installMockSerial(page, { granted: true, firmware: { app: 'none', bootloaderWaitMs: 835 } });
+  const { problems } = await openApp(page);
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#serial-fw-msg')).toHaveAttribute('data-handshake', 'none', { timeout: 30_000 });
+  await expect(page.locator('#serial-fw-msg')).toContainText(
+    'Install Arm3R firmware puts the firmware on it',
+  );
+  await expect(page.locator('#serial-install')).toHaveText('Install Arm3R firmware');
+  const before = await mockLog(page);
+  await page.locator('#serial-install').click();
+  await expect(page.locator('#serial-flash-msg')).toHaveText(NO_BOOTLOADER, { timeout: 60_000 });
+  const log = await mockLog(page);
+  // The port was opened again for the flasher, at 115200, and the board reset twice by a pulse.
+  expect(log.opens.length).toBe(before.opens.length + 1);
+  expect(log.opens.at(-1)!.baudRate).toBe(115200);
+  expect(log.signals.slice(before.signals.length).map((s) => [s.dtr, s.rts])).toEqual([
+    [false, false],
+    [true, true],
+    [false, false],
+    [true, true],
+  ]);
+  expect(log.written.slice(before.written.length)).toContain(SIGN_ON);
+  // Nothing is left running: the section can be used again.
+  await expect(page.locator('#serial-flash-progress')).toBeHidden();
+  await expect(page.locator('#serial-install')).toBeEnabled();
+  expect(problems().filter((p) => !/did not announce itself/.test(p))).toEqual([]);
+});
+
+test('older firmware: the handshake offers Update; when the flash cannot start the page reconnects to the board as it was', async ({
+  page,
+}) => {
+  await installMockSerial(page, { granted: true, firmware: { firmwareVersion: '0.0.9' } });
+  await openApp(page);
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
+  await expect(page.locator('#serial-fw-msg')).toHaveAttribute('data-handshake', 'older');
+  await expect(page.locator('#serial-install')).toHaveText('Update Arm3R firmware');
+  const opens = (await mockLog(page)).opens.length;
+  await page.locator('#serial-install').click();
+  await expect(page.locator('#serial-flash-msg')).toHaveText(NO_BOOTLOADER, { timeout: 60_000 });
+  // Nothing was written, so the link is opened on the board again: its banner, still 0.0.9.
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
+  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.0.9 (protocol 1)');
+  expect((await mockLog(page)).opens.length).toBe(opens + 2);
+});
