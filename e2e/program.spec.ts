@@ -110,6 +110,32 @@ test('teach three poses, run them in order with the running step shown, loop, th
   expect(problems()).toEqual([]);
 });
 
+test('Step runs one step at a time, the next one named', async ({ page }) => {
+  await installClock(page);
+  const { problems } = await openApp(page);
+  await openProgram(page);
+  for (const seconds of ['1', '2']) {
+    await page.locator('#program-add-kind').selectOption('wait');
+    await page.locator('#program-add').click();
+    await page.locator('#program-edit-seconds').fill(seconds);
+    await page.locator('.step-form button[type=submit]').click();
+  }
+  await freezeTime(page);
+  const msg = async () => page.locator('#program-msg').innerText();
+  await page.locator('#program-step').click();
+  await runUntil(page, async () => (await msg()) === 'Step: done.', 'step 1 done');
+  await expect(page.locator('#program-status')).toHaveText(/^Step 1 of 2: Wait 1 s · 1\.0 of 1\.0 s · done$/);
+  await page.locator('#program-step').click();
+  await runUntil(
+    page,
+    async () => (await page.locator('#program-status').innerText()).startsWith('Step 2 of 2: Wait 2 s'),
+    'step 2 started',
+  );
+  await runUntil(page, async () => (await msg()) === 'Step: done.', 'step 2 done');
+  await expect(page.locator('#program-status')).toHaveText(/^Step 2 of 2: Wait 2 s · 2\.0 of 2\.0 s · done$/);
+  expect(problems()).toEqual([]);
+});
+
 test('a program with an impossible step is refused before anything moves, the step marked and why', async ({
   page,
 }) => {
