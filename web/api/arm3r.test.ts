@@ -13,6 +13,7 @@ import { deg } from '../../src/arm';
 import { ESTOP_MESSAGE, startRefusal } from '../../src/app/job';
 import { PAPER_WRITING_DEMO } from '../../src/program';
 import { App } from '../state/app';
+import { ProgramRunner } from '../state/program-runner';
 import { createArm3r } from './arm3r';
 import { CallQueue, MAX_WAITING_CALLS } from './queue';
 import { MAX_LISTENERS } from './events';
@@ -298,6 +299,19 @@ describe('window.arm3r', () => {
     expect(moved.length).toBe(n);
     for (let i = 0; i < MAX_LISTENERS; i++) api.on('estop', () => {});
     expect(() => api.on('estop', () => {})).toThrow(/^on: estop has 100 listeners already/);
+  });
+});
+
+describe('window.arm3r beside the Program panel', () => {
+  it('a script’s moves run on their own sequencer: the panel’s runner shows none of them', async () => {
+    const env = await setup();
+    const panel = new ProgramRunner(env.app);
+    const seen: (number | null)[] = [];
+    panel.store.subscribe((s) => seen.push(s.current));
+    await settle(env, env.api.moveTo(PAPER_GOAL));
+    await settle(env, env.api.runProgram(SQUARE));
+    expect(seen).toEqual([]);
+    expect(panel.state).toMatchObject({ running: false, current: null, mode: null });
   });
 });
 
