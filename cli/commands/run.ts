@@ -16,7 +16,8 @@ import { EXIT, linkFailure, refused, usage } from '../exit-codes';
 import { shippedHex } from '../firmware-files';
 import { jointsText, poseText } from '../format';
 import { readTextFile, type CliIo } from '../io';
-import { openSerialPort } from '../link/serial-transport';
+import { openSerialPort, type SerialTransport } from '../link/serial-transport';
+import { realClock, type Clock } from '../../src/clock';
 import { VirtualDesk } from '../link/virtual-desk';
 import { runProgramOn, type ProgramRunHooks } from '../program-run';
 
@@ -149,21 +150,32 @@ async function runVirtual(io: CliIo, arm: ArmModel, program: Program, json: bool
   printSummary(io, summary, status, arm, json);
 }
 
-async function runOnPort(
+/** A board on a serial port: the transport, and the clock the link's timers run on. */
+export interface PortBoard {
+  readonly transport: SerialTransport;
+  readonly path: string;
+  /** Default the wall clock (a real board); a test passes a simulated board's. */
+  readonly clock?: Clock;
+}
+
+/** Runs `program` on the Arm3R firmware at the other end of `board`'s transport. */
+export async function runOnBoard(
   io: CliIo,
   arm: ArmModel,
   program: Program,
-  path: string,
-  baud: number,
+  board: PortBoard,
   json: boolean,
 ) {
-  const transport = await openSerialPort(path, baud);
+  const { transport, path } = board;
+  const clock = board.clock ?? realClock;
   const link = `the board on ${path}`;
   const c = new SerialLinkConnection({
     kind: 'webserial',
     label: link,
     arm,
     openTransport: async () => transport,
+    session: { clock },
+    now: () => clock.now(),
   });
   try {
     await c.open();
@@ -176,7 +188,7 @@ async function runOnPort(
   io.interrupt?.addEventListener('abort', onInterrupt);
   try {
     const run = await runProgramOn(c, arm, program, progressHooks(io));
-    await new Promise((r) => setTimeout(r, SETTLE_MS));
+    await new Promise((r) => clock.setTimeout(() => r(undefined), SETTLE_MS));
     const status = c.status();
     printSummary(io, summarise(arm, program, link, status, run, null), status, arm, json);
   } finally {
@@ -192,7 +204,14 @@ export async function runRun(io: CliIo, file: string, o: RunOptions): Promise<vo
     );
   const arm = armOf(o.arm);
   const program = await loadProgram(io, file);
-  if (o.port) await runOnPort(io, arm, program, o.port, o.baud, o.json ?? false);
+  if (o.port)
+    await runOnBoard(
+      io,
+      arm,
+      program,
+      { transport: await openSerialPort(o.port, o.baud), path: o.port },
+      o.json ?? false,
+    );
   else await runVirtual(io, arm, program, o.json ?? false);
 }
 

@@ -19,6 +19,8 @@ export interface DeskOptions {
   readonly bootloader?: string;
   /** Board time per step, ms (default 1; the flasher's exchanges want finer steps). */
   readonly stepMs?: number;
+  /** Called after every step: a host that polls its side of the cable (a bridge to another port). */
+  readonly afterStep?: () => void;
 }
 
 export class VirtualDesk {
@@ -26,12 +28,14 @@ export class VirtualDesk {
   readonly clock: SimClock;
   private events: TransportEvents | null = null;
   private readonly stepMs: number;
+  private readonly afterStep: (() => void) | undefined;
 
   /** @param firmware the application's Intel HEX, or null for a board with only its bootloader */
   constructor(firmware: string | null, options: DeskOptions = {}) {
     this.board = new VirtualBoard(firmware, options.bootloader ? { bootloader: options.bootloader } : {});
     this.clock = new SimClock(() => this.now());
     this.stepMs = options.stepMs ?? 1;
+    this.afterStep = options.afterStep;
   }
 
   /** Board time since power-on, ms. */
@@ -74,6 +78,7 @@ export class VirtualDesk {
     const out = this.board.takeOutput();
     if (out.length && this.events && !this.events.isClosed) this.events.emitData(out);
     this.clock.fireDue();
+    this.afterStep?.();
   }
 
   /** Runs the board for `ms` of board time. */
