@@ -134,11 +134,12 @@ test('a lesson on the Virtual Arduino: move, line, pen, write 42, a program, a r
   await test.step('E-STOP stops a move; nothing moves until it is cleared', async () => {
     const why = await page.evaluate(async () => {
       const arm3r = window.arm3r;
-      const move = arm3r.moveTo({ x: 16, y: 10, phi: 45 }, { duration: 5 }).then(
+      const move = arm3r.moveTo({ x: 16, y: 10, phi: 45 }, { duration: 20 }).then(
         () => 'it finished',
         (e: Error) => e.message,
       );
-      // Once the board has executed a setpoint of the move, press E-STOP.
+      // Once the board has executed a setpoint of the move, press E-STOP. (The move is long, 20 s,
+      // so it is still under way however slowly the machine runs: E-STOP ends it anyway.)
       await new Promise<void>((resolve) => {
         const off = arm3r.on('progress', (job) => {
           if (job.done > 0) {
