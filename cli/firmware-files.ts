@@ -1,6 +1,6 @@
 /**
- * The images the command line loads from the repository and the machine: our firmware as the page
- * ships it, and the Mega's own bootloader for a Virtual Arduino that flashes as a real board does.
+ * The images the command line loads from the repository: our firmware and the Mega's own
+ * bootloader (for a Virtual Arduino that flashes as a real board does), as the page ships them.
  */
 import { fileURLToPath } from 'node:url';
 import { readFile } from 'node:fs/promises';
@@ -10,10 +10,15 @@ import { linkFailure } from './exit-codes';
 export const SHIPPED_HEX = fileURLToPath(new URL('../web/public/firmware/arm3r.hex', import.meta.url));
 
 /**
- * Where Debian's arduino-core-avr installs the stk500v2 bootloader every Mega 2560 ships (GPL-2.0,
- * read from the package, never copied into this repository).
+ * The stk500v2 bootloader every Mega 2560 ships (GPL-2.0), as the page ships it for its Virtual
+ * Arduino: unmodified, separate from our MIT code, with its licence and source beside it
+ * (web/public/firmware/bootloader/README.md).
  */
-export const BOOTLOADER_HEX =
+export const SHIPPED_BOOTLOADER_HEX = fileURLToPath(
+  new URL('../web/public/firmware/bootloader/stk500boot_v2_mega2560.hex', import.meta.url),
+);
+/** The same image where Debian's arduino-core-avr installs it, when the repository's is missing. */
+export const DEBIAN_BOOTLOADER_HEX =
   '/usr/share/arduino/hardware/arduino/avr/bootloaders/stk500v2/stk500boot_v2_mega2560.hex';
 
 export async function shippedHex(): Promise<string> {
@@ -25,11 +30,14 @@ export async function shippedHex(): Promise<string> {
 }
 
 export async function bootloaderHex(): Promise<string> {
-  try {
-    return await readFile(BOOTLOADER_HEX, 'utf8');
-  } catch {
-    throw linkFailure(
-      `the Mega's bootloader ${BOOTLOADER_HEX} is missing: install Debian's arduino-core-avr (bash scripts/setup.sh does)`,
-    );
+  for (const path of [SHIPPED_BOOTLOADER_HEX, DEBIAN_BOOTLOADER_HEX]) {
+    try {
+      return await readFile(path, 'utf8');
+    } catch {
+      // try the next place
+    }
   }
+  throw linkFailure(
+    `the Mega's bootloader is in neither ${SHIPPED_BOOTLOADER_HEX} nor ${DEBIAN_BOOTLOADER_HEX} (Debian's arduino-core-avr)`,
+  );
 }

@@ -1,6 +1,6 @@
 /**
  * `arm3r flash --virtual`: src/flash's flashImage through the command line onto a Virtual Arduino
- * that has only the Mega's real stk500v2 bootloader (Debian's arduino-core-avr build), on
+ * that has only the Mega's real stk500v2 bootloader (the image the page ships, or Debian's), on
  * simulated time; then our firmware's banner comes up.
  */
 import { writeFileSync } from 'node:fs';

@@ -2,8 +2,8 @@
  * `arm3r flash`: our firmware (or a student's own .hex) onto a Mega 2560 through its STK500v2
  * bootloader with src/flash's flashImage, as the page's Install does: reset into the bootloader,
  * check the chip, write every page, read it back, start the program. Progress on stderr.
- * --virtual flashes a Virtual Arduino that has only the Mega's real bootloader (Debian's
- * arduino-core-avr build), then checks that our firmware's banner comes up.
+ * --virtual flashes a Virtual Arduino that has only the Mega's real bootloader (the image the
+ * page ships for its Virtual Arduino), then checks that our firmware's banner comes up.
  */
 import type { Command } from 'commander';
 import { realClock } from '../../src/clock';
