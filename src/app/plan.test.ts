@@ -4,6 +4,7 @@ import { forward, solve } from '../kinematics';
 import {
   DEFAULT_SETTINGS,
   maxDeviationFromLine,
+  planJointMove,
   planMove,
   sampleAt,
   sampleIndex,
@@ -314,5 +315,13 @@ describe('planViaMove', () => {
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.message).toMatch(/^via point 2 \(40, 0 cm, 0 deg\): beyond reach/);
     expect(planViaMove(PAPER, home, [], 'nearest', settings()).ok).toBe(false);
+  });
+});
+
+describe('planJointMove', () => {
+  it('refuses a goal outside a joint’s range as the goal’s fault, naming the joint and its range', () => {
+    const r = planJointMove(PAPER, home, [0, deg(10), 0], settings());
+    expect(r).toEqual({ ok: false, field: 'target', message: 'θ2 = 10° is outside its range -120° to 0°' });
+    expect(planJointMove(PAPER, home, [deg(45), deg(-45), deg(45)], settings()).ok).toBe(true);
   });
 });

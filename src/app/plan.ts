@@ -243,6 +243,9 @@ export function planJointMove(
   try {
     const bad = timingProblem(s);
     if (bad) return bad;
+    // A goal outside a joint's range is the goal's fault, not the profile's: say so before planning.
+    const outside = targetOutsideLimits(arm, to);
+    if (outside) return fail(outside, 'target');
     let traj: TrajectoryN;
     let T: number;
     let speedRange: SpeedRange | null = null;
@@ -462,6 +465,17 @@ function firstLimitBreak(arm: ArmModel, q: readonly (readonly number[])[]): stri
 }
 
 const fmtDeg = (rad: number) => String(+((rad * 180) / Math.PI).toFixed(1));
+
+/** The first joint of a goal q (rad) outside its range, in the page's words, or null. */
+function targetOutsideLimits(arm: ArmModel, q: JointVector): string | null {
+  for (let j = 0; j < 3; j++) {
+    const [min, max] = arm.limits[j]!;
+    const v = q[j]!;
+    if (!(v >= min - 1e-9 && v <= max + 1e-9))
+      return `θ${j + 1} = ${fmtDeg(v)}° is outside its range ${fmtDeg(min)}° to ${fmtDeg(max)}°`;
+  }
+  return null;
+}
 
 /** Joint angles of a trajectory at time t (s), linearly interpolated, clamped to [0, duration]. */
 export function sampleAt(traj: TrajectoryN, t: number, out: number[] = [0, 0, 0]): JointVector {
