@@ -18,6 +18,8 @@ import {
   waitIdle,
 } from './fixtures/app';
 import { installMockSerial, mockLog, mockMoveByHand, writtenLines } from './serial/mock-serial';
+import { connectVirtual } from './virtual-arduino/va';
+import type { Program } from '../web/public/arm3r-api';
 
 const POSES: readonly [number, number, number][] = [
   [12, 10, 90],
@@ -318,5 +320,32 @@ test('on a board with feedback, Relax servos lets a hand move the arm and Teach 
   // The servos hold where the hand left the arm (the firmware's soft start).
   await expect(page.locator('#serial-f1')).toHaveText('45.00');
   expect((await state(page)).qDeg.map((v) => +v.toFixed(2))).toEqual([45, -60, 30]);
+  expect(problems().filter((p) => !p.includes('Applying inline style violates'))).toEqual([]);
+});
+
+test('the square program of examples/ runs from the Program panel on the Virtual Arduino and ends where the script and the command line end', async ({
+  page,
+}) => {
+  // The board runs in real time (slower on a busy machine): generous waits, nothing timed.
+  test.setTimeout(300_000);
+  const file = 'examples/square.program.json';
+  const program = JSON.parse(await readFile(file, 'utf8')) as Program;
+  const { problems } = await connectVirtual(page);
+  // Where it ends, as the scripting API plans it (plain data, nothing moves).
+  const plan = await page.evaluate((p) => window.arm3r.plan(p), program);
+  if (!plan.ok) throw new Error(plan.message);
+  await openProgram(page);
+  await page.locator('#program-import').setInputFiles(file);
+  await expect(page.locator('#program-msg')).toHaveText(`Loaded “${program.name}”: 10 steps.`);
+  await page.locator('#program-run').click();
+  await expect(page.locator('#program-msg')).toHaveText('Run: done.', { timeout: 240_000 });
+  const s = await waitIdle(page, 30_000);
+  const ended = s.commandedDeg!.map((v) => Math.round(v * 100) / 100);
+  const measured = s.qDeg.map((v) => Math.round(v * 100) / 100);
+  console.log(
+    `${file} from the Program panel ended at commanded ${JSON.stringify(ended)}, measured ${JSON.stringify(measured)} deg`,
+  );
+  s.commandedDeg!.forEach((v, j) => expect(v).toBeCloseTo(plan.endJoints[j]!, 2));
+  expect(s.pen).toBe('up');
   expect(problems().filter((p) => !p.includes('Applying inline style violates'))).toEqual([]);
 });
