@@ -91,9 +91,10 @@ export function pathSegments(d: string, stopAfter = Infinity): number {
   return segments;
 }
 
+const ok = (v: number) => Math.abs(v) <= SVG_MAX_ABS;
+
 /** Every number of the command within SVG_MAX_ABS (the parser accepts "1e400" as Infinity). */
 function checkNumbers(c: SVGCommand): void {
-  const ok = (v: number) => Math.abs(v) <= SVG_MAX_ABS;
   let fine: boolean;
   switch (c.type) {
     case SVGPathData.CLOSE_PATH:
