@@ -4,7 +4,7 @@
  */
 import { Bench } from 'tinybench';
 import { readdirSync } from 'node:fs';
-import { cpus } from 'node:os';
+import { cpus, loadavg } from 'node:os';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { dirname, join } from 'node:path';
 import type { BenchCase } from './case';
@@ -38,6 +38,9 @@ for (const f of files) {
   cases.push(...mod.cases.filter((c) => !filter || c.name.includes(filter)));
 }
 
+// The machine's load while the cases ran: on a shared machine it moves the figures more than the code does.
+const load = () => loadavg()[0]!.toFixed(1);
+const loadBefore = load();
 const bench = new Bench({ time: 500, warmup: true, warmupTime: 200 });
 let sink: unknown;
 for (const [k, c] of cases.entries()) {
@@ -56,7 +59,7 @@ const fmt = (ns: number) =>
       ? `${(ns / 1e3).toFixed(2)} µs`
       : `${ns.toFixed(0)} ns`;
 console.log(
-  `\n\`npm run bench\` — Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} (${cpus().length} cores)\n`,
+  `\n\`npm run bench\` — Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} (${cpus().length} cores), load average ${loadBefore} before, ${load()} after\n`,
 );
 // The verdict is on the median sample: on a shared VM a few samples are stretched by preemption
 // (p99 runs at 2-3x the median), which moves the mean by more than the code does.
