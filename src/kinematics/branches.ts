@@ -64,7 +64,10 @@ export class IkBranches implements BranchFacts {
   downOk = false;
   /** |sin theta2| at or below the singularity tolerance: the branches (nearly) coincide. */
   merged = false;
-  /** Squared joint travel (rad^2) from the current joints to each branch; NaN without current joints. */
+  /**
+   * Squared joint travel (rad^2) from the current joints to each branch, when both branches qualify
+   * (the rule compares travel only then); NaN otherwise and without current joints.
+   */
   travelUp = NaN;
   travelDown = NaN;
 }
@@ -124,36 +127,46 @@ function wristAndElbow(p: ChainParams, x: number, y: number, phi: number, out: I
 }
 
 /**
- * Fits the raw joint values (t1, t2, t3) of one branch into the ranges p[3..8], writing q and the
- * excess; returns whether every joint fits. A joint that no whole-turn shift brings within its
- * range keeps its principal value (theta2 keeps its atan2 sign, matching the elbow label) and its
- * distance to the nearer limit.
+ * Fits one branch into the ranges p[3..8], writing q and the excess; returns whether every joint
+ * fits. theta2 is fitted first, then theta1 = atan2(sy, sx) (eqs 20-22) and theta3 = phi - theta1
+ * - theta2 (eq 23). With `full`, every joint is fitted, and one that no whole-turn shift brings
+ * within its range keeps its principal value (theta2 keeps its atan2 sign, matching the elbow
+ * label) and its distance to the nearer limit: the report inverse() builds. Without, the branch is
+ * rejected at its first joint out of range, before the rest is computed (its q and excess are then
+ * incomplete): all the elbow rule needs.
  */
 function fitBranch(
-  t1: number,
   t2: number,
-  t3: number,
+  sy: number,
+  sx: number,
+  phi: number,
   p: ChainParams,
   q: Float64Array,
   excess: Float64Array,
+  full: boolean,
 ): boolean {
-  let ok = true;
-  for (let j = 0; j < 3; j++) {
-    const v = j === 0 ? t1 : j === 1 ? t2 : t3;
-    const lo = p[3 + 2 * j]!,
-      hi = p[4 + 2 * j]!;
-    const w = fitJoint(v, lo, hi, cIn[j]!);
-    if (!Number.isNaN(w)) {
-      q[j] = w;
-      excess[j] = 0;
-      continue;
-    }
-    ok = false;
-    const u = wrapAngle(v);
-    q[j] = u;
-    excess[j] = u > hi ? u - hi : u < lo ? u - lo : u >= (lo + hi) / 2 ? LIMIT_TOL_RAD : -LIMIT_TOL_RAD;
+  let ok = fitOne(t2, 1, p, q, excess);
+  if (!ok && !full) return false;
+  const t1 = Math.atan2(sy, sx);
+  ok = fitOne(t1, 0, p, q, excess) && ok;
+  if (!ok && !full) return false;
+  return fitOne(phi - t1 - t2, 2, p, q, excess) && ok;
+}
+
+/** Joint j's raw value v into its range: q[j] and excess[j]; whether it fits. */
+function fitOne(v: number, j: number, p: ChainParams, q: Float64Array, excess: Float64Array): boolean {
+  const lo = p[3 + 2 * j]!,
+    hi = p[4 + 2 * j]!;
+  const w = fitJoint(v, lo, hi, cIn[j]!);
+  if (!Number.isNaN(w)) {
+    q[j] = w;
+    excess[j] = 0;
+    return true;
   }
-  return ok;
+  const u = wrapAngle(v);
+  q[j] = u;
+  excess[j] = u > hi ? u - hi : u < lo ? u - lo : u >= (lo + hi) / 2 ? LIMIT_TOL_RAD : -LIMIT_TOL_RAD;
+  return false;
 }
 
 function travel2(q: Float64Array, current: ArrayLike<number>): number {
@@ -178,6 +191,8 @@ function travel2(q: Float64Array, current: ArrayLike<number>): number {
  * theta3 = phi - theta1 - theta2                                  (23)
  * ```
  * a1 + a2 c2 is formed from whichever of 1 -+ c2 is small, precise next to stretch and fold.
+ * With `full` false only what the elbow rule reads is exact (upOk, downOk, merged, travel and the
+ * branch that qualifies); a branch out of range is left at its first joint that does not fit.
  * @internal
  */
 export function branchesOf(
@@ -188,6 +203,7 @@ export function branchesOf(
   current: ArrayLike<number> | undefined,
   singularTol: number,
   out: IkBranches,
+  full = true,
 ): IkBranches {
   const phi = wrapAngle(phiRad);
   for (let j = 0; j < 3; j++) {
@@ -205,21 +221,20 @@ export function branchesOf(
   const k1 = c2 >= 0 ? a1 + a2 - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2);
   const k2 = a2 * s2;
   const t2 = Math.atan2(s2, c2);
-  const t1d = Math.atan2(k1 * wy - k2 * wx, k1 * wx + k2 * wy);
-  out.downOk = fitBranch(t1d, t2, phi - t1d - t2, p, out.down, out.downExcess);
+  out.downOk = fitBranch(t2, k1 * wy - k2 * wx, k1 * wx + k2 * wy, phi, p, out.down, out.downExcess, full);
   if (out.count === 1) {
     out.up.set(out.down);
     out.upExcess.set(out.downExcess);
     out.upOk = false;
     out.merged = true;
   } else {
-    const t1u = Math.atan2(k1 * wy + k2 * wx, k1 * wx - k2 * wy);
-    out.upOk = fitBranch(t1u, -t2, phi - t1u + t2, p, out.up, out.upExcess);
+    out.upOk = fitBranch(-t2, k1 * wy + k2 * wx, k1 * wx - k2 * wy, phi, p, out.up, out.upExcess, full);
     out.merged = s2 <= singularTol;
   }
-  if (current !== undefined) {
+  // The rule compares travel only between two branches that both qualify.
+  if (current !== undefined && out.upOk && out.downOk) {
     out.travelDown = travel2(out.down, current);
-    if (out.count === 2) out.travelUp = travel2(out.up, current);
+    out.travelUp = travel2(out.up, current);
   }
   return out;
 }

@@ -346,7 +346,7 @@ export function solveInto(
   const current = options?.current;
   if (current !== undefined) checkJoints(current, 'current');
   checkPreference(options?.prefer);
-  const b = branchesOf(p, pose.x, pose.y, pose.phi, current, tol, scratch);
+  const b = branchesOf(p, pose.x, pose.y, pose.phi, current, tol, scratch, false);
   const pick = pickElbow(b, options?.prefer, options?.strictElbow);
   if (pick !== null) {
     const q = pick === 'up' ? b.up : b.down;

@@ -62,7 +62,7 @@ export function sampleWorkspace(chain: Chain, phi: number, options: WorkspaceOpt
     const y = ys[j]!;
     const row = j * n;
     for (let i = 0; i < n; i++) {
-      branchesOf(p, xs[i]!, y, phi, undefined, SINGULAR_TOL, b);
+      branchesOf(p, xs[i]!, y, phi, undefined, SINGULAR_TOL, b, false);
       if (b.count === 0) continue;
       geometric[row + i] = 1;
       if (b.upOk || b.downOk) {

@@ -71,7 +71,7 @@ function track(
   ub: number,
   depth: number,
 ): Track {
-  const b = branchesOf(p, xb[0]!, xb[1]!, xb[2]!, qa, SINGULAR_TOL, scratch);
+  const b = branchesOf(p, xb[0]!, xb[1]!, xb[2]!, qa, SINGULAR_TOL, scratch, false);
   const pick = pickElbow(b);
   const src = pick === 'up' ? b.up : b.down;
   const qb = [src[0]!, src[1]!, src[2]!];

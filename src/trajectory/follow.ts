@@ -190,7 +190,7 @@ export function followCartesian(
   const b = scratch;
   if (options.current !== undefined) checkJoints(options.current, 'current');
   const start = options.current ?? arm.home;
-  branchesOf(p, X[0]!, X[1]!, X[2]!, start, SINGULAR_TOL, b);
+  branchesOf(p, X[0]!, X[1]!, X[2]!, start, SINGULAR_TOL, b, false);
   const first = pickElbow(b, options.elbow ?? 'nearest');
   if (first === null) {
     const r = inverse(arm, poses[0]!);
@@ -218,7 +218,7 @@ export function followCartesian(
       prev[0] = p0;
       prev[1] = p1;
       prev[2] = p2;
-      branchesOf(p, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, prev, SINGULAR_TOL, b);
+      branchesOf(p, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, prev, SINGULAR_TOL, b, false);
       if (b.count === 0)
         return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, poses[k]!).reason}`);
       const pick = pickElbow(b);
