@@ -98,21 +98,39 @@ export function profile(value: unknown, field = 'profile', fallback: Profile = '
 /**
  * Throws an InputError at the first non-finite value of a generator's output (inputs so large that
  * the arithmetic overflows, e.g. |qf - q0| near 1e308): no generator returns NaN or Infinity.
+ * x - x is 0 for every finite x and NaN for NaN and either infinity, so a row's sum of x - x is 0
+ * exactly when all its values are finite: one pass, no call per value.
  */
 export function finiteOutput(
   source: string,
   ...series: readonly (readonly (number | readonly number[])[])[]
 ): void {
   for (const s of series) {
-    for (let k = 0; k < s.length; k++) {
-      const row = s[k]!;
-      const bad = typeof row === 'number' ? !Number.isFinite(row) : !row.every(Number.isFinite);
-      if (bad) {
-        throw new InputError(
-          `${source} overflows at sample ${k}: the inputs are too large for finite results (keep positions and rates within about 1e150)`,
-          source,
-        );
-      }
-    }
+    const k =
+      typeof s[0] === 'number'
+        ? firstNonFinite(s as readonly number[])
+        : firstBadRow(s as readonly (readonly number[])[]);
+    if (k >= 0)
+      throw new InputError(
+        `${source} overflows at sample ${k}: the inputs are too large for finite results (keep positions and rates within about 1e150)`,
+        source,
+      );
   }
+}
+
+/** The index of the first non-finite value (x - x is NaN, not 0), or -1. */
+function firstNonFinite(xs: readonly number[]): number {
+  for (let k = 0; k < xs.length; k++) if (xs[k]! - xs[k]! !== 0) return k;
+  return -1;
+}
+
+/** The index of the first row holding a non-finite value, or -1. */
+function firstBadRow(rows: readonly (readonly number[])[]): number {
+  for (let k = 0; k < rows.length; k++) {
+    const row = rows[k]!;
+    let z = 0;
+    for (let j = 0; j < row.length; j++) z += row[j]! - row[j]!;
+    if (z !== 0) return k;
+  }
+  return -1;
 }
