@@ -6,6 +6,7 @@
  * the machine is.
  */
 import { readFile, writeFile } from 'node:fs/promises';
+import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page } from '@playwright/test';
 import {
   freezeTime,
@@ -282,6 +283,16 @@ test('the paper’s writing demo opens as a program and passes the check', async
     /^Checked: 5 steps, \d+\.\d s; every step can be done from where the arm is\.$/,
   );
   await expect(page.locator('#program-steps > li.failed')).toHaveCount(0);
+  // The panel as a student uses it: a refused step marked, a step's form open; axe finds nothing.
+  await page.locator('#program-add-kind').selectOption('move');
+  await page.locator('#program-add').click();
+  await page.locator('#program-edit-x').fill('40');
+  await page.locator('.step-form button[type=submit]').click();
+  await page.locator('#program-check').click();
+  await expect(page.locator('#program-steps > li.failed')).toHaveCount(1);
+  await page.locator('#program-steps .step-label').nth(2).click();
+  const axe = await new AxeBuilder({ page }).include('#panel-program').analyze();
+  expect(axe.violations.map((v) => `${v.id}: ${v.nodes.map((n) => n.target).join(' ')}`)).toEqual([]);
   expect(problems()).toEqual([]);
 });
 
