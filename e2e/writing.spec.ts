@@ -223,17 +223,19 @@ test('abort: the arm holds where it is, the pen is lifted, the ink stops, and Wr
 test('through the mocked serial port: the pen goes down only at a stroke start and up before every travel', async ({
   page,
 }) => {
-  test.setTimeout(90_000);
+  // The real firmware on a simulated board behind the mocked port (e2e/serial/mock-serial.ts):
+  // on a busy machine it runs slower than real time, and so does the writing.
+  test.setTimeout(240_000);
   await installMockSerial(page);
   await openApp(page);
   await page.locator('#serial-connect').click();
-  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 15_000 });
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
   await page.locator('#writing-text').fill('4');
   await expect.poll(() => page.evaluate(() => window.__arm3rWriting!.strokes().length)).toBe(1);
   await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
   const strokes = await page.evaluate(() => window.__arm3rWriting!.strokes());
   await page.locator('#writing-write').click();
-  await expect(page.locator('#writing-left')).toHaveText(/Written in/, { timeout: 60_000 });
+  await expect(page.locator('#writing-left')).toHaveText(/Written in/, { timeout: 200_000 });
   const S = /^N\d+ S (-?\d+) (-?\d+) (-?\d+) ([01])(?: \d+)?\*[0-9A-F]{4}$/;
   const setpoints = writtenLines(await mockLog(page))
     .map((l) => S.exec(l))

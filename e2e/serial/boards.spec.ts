@@ -1,18 +1,24 @@
 /**
  * The rules of real boards (issue 11, section 4) and the version handshake (section 2), in the
- * page against the mocked navigator.serial (mock-serial.ts) and the fake firmware: the chooser's
- * filters, several allowed ports (the user picks), two identical boards, a port left open by a
- * failed teardown, Reset board through the bootloader's wait, and the board's firmware version
- * against the page's. Every check is on what was written or shown, none on how long it took.
+ * page against the mocked navigator.serial (mock-serial.ts) with the real firmware behind it: the
+ * chooser's filters, several allowed ports (the user picks), two identical boards, a port left
+ * open by a failed teardown, Reset board (nothing written until the firmware's banner), and the
+ * board's firmware version against the page's. What the real firmware cannot be (another version
+ * in its banner, another sketch, an empty board) the mock scripts, and the tests say so. Every
+ * check is on what was written or shown, none on how long it took.
  */
-import { expect, test, type Page } from '@playwright/test';
+import { expect as baseExpect, test, type Page } from '@playwright/test';
 import { openApp } from '../fixtures/app';
 import { installMockSerial, mockDo, mockLog, writtenLines, type MockSerialOptions } from './mock-serial';
 
+// The board is the real firmware simulated in a worker on this machine: on a busy one it runs
+// slower than real time, and the page with it. Waits are for content (what was shown, written or
+// answered), never for how soon; they are given time enough for a starved board.
+const expect = baseExpect.configure({ timeout: 30_000 });
+test.describe.configure({ timeout: 180_000 });
+
 const MEGA = { usbVendorId: 0x2341, usbProductId: 0x0042 };
 const CH340 = { usbVendorId: 0x1a86, usbProductId: 0x7523 };
-/** A Mega as it is: its bootloader listens 835 ms after every reset before the firmware starts. */
-const BOOTLOADER = { bootloaderWaitMs: 835, bannerDelayMs: 5 };
 
 async function open(page: Page, options: MockSerialOptions = {}) {
   await installMockSerial(page, options);
@@ -111,10 +117,10 @@ test('a port left open by a failed teardown: Connect closes it and opens it agai
   await expect(page.locator('#serial-msg')).not.toContainText('disconnect first');
 });
 
-test('Reset board: a DTR pulse, nothing written until the banner (the bootloader would stay), then N0 $I', async ({
+test('Reset board: a DTR pulse, nothing written until the firmware’s banner, then N0 $I', async ({
   page,
 }) => {
-  await connected(page, { firmware: BOOTLOADER });
+  await connected(page);
   const before = (await mockLog(page)).written.length;
   await page.locator('#serial-reset').click();
   await expect(page.locator('#serial-msg')).toContainText('The board was reset and has started again');
@@ -124,7 +130,12 @@ test('Reset board: a DTR pulse, nothing written until the banner (the bootloader
     [false, false],
     [true, true],
   ]);
-  expect(log.bootloaderBytes).toEqual([0]);
+  // The firmware started again (its second banner), and the page wrote nothing from the reset
+  // (DTR on) until it had read that banner: a real Mega's bootloader would take a byte in its wait
+  // as a programmer's and stay in it.
+  expect(log.bannerAt).toHaveLength(2);
+  const resetAt = log.signals[1]!.at;
+  expect(log.writeAt.filter((t) => t > resetAt && t < log.bannerAt[1]!)).toEqual([]);
   const after = writtenLines({ ...log, written: log.written.slice(before) });
   expect(after[0]).toMatch(/^N0 \$I\*/);
   await expect(page.locator('#errors')).not.toContainText('reset');
@@ -132,29 +143,35 @@ test('Reset board: a DTR pulse, nothing written until the banner (the bootloader
 
 test.describe('the version handshake', () => {
   test('the same version as the page ships: nothing to say', async ({ page }) => {
-    await connected(page, { firmware: BOOTLOADER });
+    await connected(page);
     await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
     await expect(page.locator('#serial-fw-msg')).toHaveAttribute('data-handshake', 'same');
     await expect(page.locator('#serial-fw-msg')).toBeHidden();
   });
 
-  test('an older firmware: said, with what to do', async ({ page }) => {
-    await connected(page, { firmware: { firmwareVersion: '0.0.9' } });
+  test('an older firmware (scripted: the real one, its banner saying 0.0.9): said, with what to do', async ({
+    page,
+  }) => {
+    await connected(page, { board: { claims: { version: '0.0.9' } } });
     const msg = page.locator('#serial-fw-msg');
     await expect(msg).toHaveAttribute('data-handshake', 'older');
     await expect(msg).toContainText('Arm3R 0.0.9 (protocol 1), older than this page’s Arm3R 0.1.0');
     await expect(msg).toContainText('Update installs this page’s firmware');
   });
 
-  test('a newer firmware: the page says it is the older one', async ({ page }) => {
-    await connected(page, { firmware: { firmwareVersion: '0.2.0' } });
+  test('a newer firmware (scripted: its banner saying 0.2.0): the page says it is the older one', async ({
+    page,
+  }) => {
+    await connected(page, { board: { claims: { version: '0.2.0' } } });
     const msg = page.locator('#serial-fw-msg');
     await expect(msg).toHaveAttribute('data-handshake', 'newer');
     await expect(msg).toContainText('this page is older than the board’s firmware');
   });
 
-  test('a newer protocol: refused, and the page says it is the older one', async ({ page }) => {
-    await open(page, { firmware: { firmwareVersion: '1.0.0', protocol: 2 } });
+  test('a newer protocol (scripted: its banner saying protocol 2): refused, the page says it is the older one', async ({
+    page,
+  }) => {
+    await open(page, { board: { claims: { version: '1.0.0', protocol: 2 } } });
     await page.locator('#serial-connect').click();
     const msg = page.locator('#serial-fw-msg');
     await expect(msg).toHaveAttribute('data-handshake', 'newer');
@@ -162,23 +179,21 @@ test.describe('the version handshake', () => {
     await expect(page.locator('#link-state')).toHaveText('disconnected');
   });
 
-  test('another sketch (no banner within the bootloader’s wait and the firmware’s start): Install offered', async ({
-    page,
-  }) => {
-    await open(page, { firmware: { ...BOOTLOADER, app: 'other' } });
+  test('another sketch (scripted: no banner, a line every 500 ms): Install offered', async ({ page }) => {
+    await open(page, { board: { scripted: 'another-sketch' } });
     await page.locator('#serial-connect').click();
     const msg = page.locator('#serial-fw-msg');
-    await expect(msg).toHaveAttribute('data-handshake', 'none', { timeout: 10_000 });
+    await expect(msg).toHaveAttribute('data-handshake', 'none');
     await expect(msg).toContainText('it sent “Hello from my sketch”');
     await expect(msg).toContainText('Install Arm3R firmware');
     await expect(page.locator('#link-state')).toHaveText('disconnected');
   });
 
-  test('an empty board: nothing came, Install offered', async ({ page }) => {
-    await open(page, { firmware: { ...BOOTLOADER, app: 'none' } });
+  test('an empty board (scripted: silent): nothing came, Install offered', async ({ page }) => {
+    await open(page, { board: { scripted: 'empty-board' } });
     await page.locator('#serial-connect').click();
     const msg = page.locator('#serial-fw-msg');
-    await expect(msg).toHaveAttribute('data-handshake', 'none', { timeout: 10_000 });
+    await expect(msg).toHaveAttribute('data-handshake', 'none');
     await expect(msg).toContainText('nothing came from it (an empty board');
   });
 });

@@ -1,40 +1,57 @@
 /**
  * A mock of `navigator.serial` for the page, injected before any page script with
  * page.addInitScript. It behaves as Chrome's Web Serial does where the page could get it wrong
- * (field notes, section 4), with the fake Arm3R firmware (test-support/link/fake-firmware.ts) at the other
- * end of the cable:
+ * (field notes, section 4), with the real Arm3R firmware at the other end of each cable: the
+ * shipped image on a simulated Mega in a Web Worker, which the e2e build's hooks hand it
+ * (web/test-hooks/serial-board.ts), so the page talks to the firmware itself.
  *
  * - `requestPort()` needs a user gesture (SecurityError otherwise) and records its filters;
- *   `getPorts()` lists granted ports; several boards (`ports`), identical ones included;
+ *   `getPorts()` lists granted ports; several boards (`boards`), identical ones included;
  * - `readable`/`writable` are null until `open()`; `open()` on an open port is InvalidStateError
  *   (`leftOpen`: a port an earlier teardown left open, until close()), on a busy or unplugged one
  *   NetworkError; `close()` rejects while a stream is locked;
- * - opening resets the board (DTR): the banner comes a little after `open()`; `setSignals` with
- *   DTR going from off to on resets it too (the Mega's reset capacitor), and with the fake's
- *   bootloader model (`firmware.bootloaderWaitMs`) a byte in the bootloader's wait keeps it there;
+ * - opening resets the board (DTR), and so does `setSignals` with DTR going from off to on (the
+ *   Mega's reset capacitor): the banner comes when the firmware has started again;
  * - replies arrive split across reads (random chunks of 1..maxChunk bytes);
- * - the firmware's 128-byte receive buffer drops bytes on overflow;
+ * - what overflows the firmware's 128-byte receive ring is lost, as on the board (the firmware's
+ *   own behaviour: the mock passes every byte on at once, and the simulated UART at 115200 baud);
  * - unplug errors both streams and fires `disconnect`; replug is a new SerialPort with the same
  *   getInfo() and fires `connect`.
+ *
+ * What the real firmware cannot be is scripted here, and named so: a board whose banner claims
+ * another version or protocol (`claims`: the real firmware, its banner and $I rewritten on the
+ * way), another sketch and an empty board (`scripted`: no firmware at all).
  *
  * The test controls and inspects it through `window.__serialMock` (see MockControl).
  */
 import type { Page } from '@playwright/test';
-import { createFakeFirmware, type FakeFirmwareOptions } from '../../test-support/link/fake-firmware';
+import { crc16 } from '../../src/protocol';
+import type { SerialBoards, SimulatedBoard } from '../../web/test-hooks/serial-board';
 
-/** One board on the desk: its USB ids and its firmware (default an Arduino Mega with Arm3R). */
+/** One board on the desk: its USB ids and what it runs (default an Arduino Mega with Arm3R). */
 export interface MockBoard {
   readonly info?: { usbVendorId: number; usbProductId: number };
-  readonly firmware?: FakeFirmwareOptions;
   /** Granted at load (default: the `granted` option). */
   readonly granted?: boolean;
+  /**
+   * The real firmware, but its banner (and $I's copy of it) say this version and protocol: how
+   * the page meets a board with an older or newer Arm3R.
+   */
+  readonly claims?: { readonly version: string; readonly protocol?: number };
+  /**
+   * Scripted, no firmware: another sketch (prints "Hello from my sketch" every 500 ms from its
+   * start) or an empty board (silent).
+   */
+  readonly scripted?: 'another-sketch' | 'empty-board';
 }
 
 export interface MockSerialOptions {
   /** A port is already granted at load (getPorts() returns it). */
   readonly granted?: boolean;
-  /** Several boards (default one, from `firmware`); the chooser returns the first not yet granted. */
+  /** Several boards (default one: `board`); the chooser returns the first not yet granted. */
   readonly boards?: readonly MockBoard[];
+  /** The board when there is one (default: Arm3R's real firmware). */
+  readonly board?: MockBoard;
   /** The first board's port is open already, left so by a teardown that failed (InvalidStateError). */
   readonly leftOpen?: boolean;
   /** The user cancels the chooser (NotFoundError). */
@@ -43,14 +60,15 @@ export interface MockSerialOptions {
   readonly busy?: boolean;
   /** Largest chunk per read (default 9). */
   readonly maxChunk?: number;
-  readonly firmware?: FakeFirmwareOptions;
 }
 
-/** What the test reads back (window.__serialMock.log()). */
+/** What the test reads back (window.__serialMock.log()). Times are ms since page start. */
 export interface MockLog {
   /** Every byte the page wrote, as text. */
   written: string;
-  /** Each open(): options, time (ms since page start) and which board (index in `boards`). */
+  /** When each write() came (one per chunk the page wrote). */
+  writeAt: number[];
+  /** Each open(): options, time and which board (index in `boards`). */
   opens: { baudRate: number; bufferSize: number; at: number; board: number }[];
   /** open() calls refused because the port was open already. */
   invalidState: number;
@@ -59,51 +77,51 @@ export interface MockLog {
   signals: { board: number; dtr?: boolean; rts?: boolean; at: number }[];
   /** The filters of each requestPort() (null: none). */
   filters: (number[] | null)[];
-  /** Bytes each board's bootloader received (see FakeFirmwareOptions.bootloaderWaitMs). */
-  bootloaderBytes: number[];
-  /** When the banner was sent, per open. */
+  /** When a banner was passed to the page, per banner. */
   bannerAt: number[];
   /** When the first byte was written after each open. */
   firstWriteAt: number[];
   requestPortCalls: number;
-  /** Largest sum of unanswered line bytes (lines written minus replies), per the firmware's view. */
+  /** Largest sum of unanswered line bytes (lines written minus replies read). */
   maxUnanswered: number;
-  /** The firmware's stats of the current board. */
-  dropped: number;
-  setpoints: number[][];
+  /** Every line the boards sent (their CRC removed), in order. */
   received: string[];
+  /** The state in the last status report ('' before the first). */
   state: string;
 }
 
 export async function installMockSerial(page: Page, options: MockSerialOptions = {}): Promise<void> {
-  const content = `(${mockMain.toString()})(${createFakeFirmware.toString()}, ${JSON.stringify(options)});`;
+  const content = `(${mockMain.toString()})(${crc16.toString()}, ${JSON.stringify(options)});`;
   await page.addInitScript({ content });
 }
 
 /** Runs in the page. Self-contained: it may use only its arguments and browser globals. */
-function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions): void {
+function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
   const INFO = { usbVendorId: 0x2341, usbProductId: 0x0042 };
   const maxChunk = opts.maxChunk ?? 9;
   const log: MockLog = {
     written: '',
+    writeAt: [],
     opens: [],
     invalidState: 0,
     closes: 0,
     signals: [],
     filters: [],
-    bootloaderBytes: [],
     bannerAt: [],
     firstWriteAt: [],
     requestPortCalls: 0,
     maxUnanswered: 0,
-    dropped: 0,
-    setpoints: [],
     received: [],
     state: '',
   };
   let busy = !!opts.busy;
   const granted: MockPort[] = [];
   const serial = new EventTarget();
+  // The boards arrive when the page's e2e hooks install (after this script, before any click).
+  let hooks: SerialBoards | null = null;
+  const hookWaiters: ((b: SerialBoards) => void)[] = [];
+  const theHooks = (): Promise<SerialBoards> =>
+    hooks ? Promise.resolve(hooks) : new Promise((resolve) => hookWaiters.push(resolve));
 
   const fire = (type: string, port: MockPort) => {
     const ev = new Event(type);
@@ -112,20 +130,49 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
     serial.dispatchEvent(ev);
   };
 
-  const boards: MockBoard[] = opts.boards?.length ? [...opts.boards] : [{ firmware: opts.firmware ?? {} }];
+  const boards: MockBoard[] = opts.boards?.length ? [...opts.boards] : [opts.board ?? {}];
+
+  /** A line as the board sends it, with the version `claims` says (its CRC made again). */
+  const claimed = (line: string, c: NonNullable<MockBoard['claims']>): string => {
+    const m = /^(\[INFO:)?Arm3R \S+ proto:\d+(.*?)(\*[0-9A-F]{4})?(\r?)$/.exec(line);
+    if (!m) return line;
+    const text = `${m[1] ?? ''}Arm3R ${c.version} proto:${c.protocol ?? 1}${m[2]}`;
+    return m[3] ? `${text}*${crc(text).toString(16).toUpperCase().padStart(4, '0')}${m[4]}` : text + m[4];
+  };
+
+  /** A scripted board's cable (no firmware): another sketch's lines, or nothing. */
+  const scriptedCable = (kind: NonNullable<MockBoard['scripted']>) => {
+    let listener: ((b: Uint8Array) => void) | null = null;
+    const timer =
+      kind === 'another-sketch'
+        ? setInterval(() => listener?.(new TextEncoder().encode('Hello from my sketch\r\n')), 500)
+        : null;
+    return {
+      write: async () => undefined,
+      onData: (l: (b: Uint8Array) => void) => {
+        listener = l;
+        return () => (listener = null);
+      },
+      onClose: () => () => undefined,
+      close: async () => {
+        if (timer) clearInterval(timer);
+      },
+    };
+  };
 
   class MockPort extends EventTarget {
     readable: ReadableStream<Uint8Array> | null = null;
     writable: WritableStream<Uint8Array> | null = null;
     plugged = true;
-    fw: ReturnType<typeof createFakeFirmware> | null = null;
     /** Open, as far as open() is concerned (a port left open has no streams of ours). */
     isOpen = false;
     private dtr = false;
-    private timer: ReturnType<typeof setInterval> | null = null;
+    private sim: SimulatedBoard | null = null;
+    private cable: { close(): Promise<void> } | null = null;
     private ctrl: ReadableStreamDefaultController<Uint8Array> | null = null;
     private unanswered: number[] = [];
     private partial = 0;
+    private line = '';
 
     constructor(readonly board: number) {
       super();
@@ -144,8 +191,34 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
         at: performance.now(),
       });
       if (s.dataTerminalReady === undefined) return;
-      if (s.dataTerminalReady && !this.dtr) this.fw?.reset(performance.now());
+      if (s.dataTerminalReady && !this.dtr) this.sim?.dtrAsserted();
       this.dtr = s.dataTerminalReady;
+    }
+
+    /** Bytes from the board: logged line by line, passed on in random chunks. */
+    private fromBoard(bytes: Uint8Array, claims: MockBoard['claims']): void {
+      const out: number[] = claims ? [] : Array.from(bytes);
+      for (const b of bytes) {
+        if (b !== 10) {
+          this.line += String.fromCharCode(b);
+          continue;
+        }
+        const line = claims ? claimed(this.line, claims) : this.line;
+        this.line = '';
+        if (claims) for (const ch of line + '\n') out.push(ch.charCodeAt(0));
+        const text = line.replace(/\*[0-9A-F]{4}\r?$/, '').replace(/\r$/, '');
+        log.received.push(text);
+        if (text.startsWith('Arm3R ')) log.bannerAt.push(performance.now());
+        if (/^(ok|error:)/.test(text)) this.unanswered.shift();
+        const st = /^<(\w+)\|/.exec(text);
+        if (st) log.state = st[1]!;
+      }
+      let i = 0;
+      while (i < out.length && this.ctrl) {
+        const n = 1 + Math.floor(Math.random() * maxChunk);
+        this.ctrl.enqueue(Uint8Array.from(out.slice(i, i + n)));
+        i += n;
+      }
     }
 
     async open(o: { baudRate: number; bufferSize?: number }) {
@@ -160,27 +233,27 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
       if (!this.plugged || busy) throw new DOMException('Failed to open serial port.', 'NetworkError');
       this.isOpen = true;
       this.dtr = true;
-      const t0 = performance.now();
-      log.opens.push({ baudRate: o.baudRate, bufferSize: o.bufferSize ?? 255, at: t0, board: this.board });
-      const pending: number[] = [];
-      let bannerSeen = false;
-      const fw = createFw(
-        t0,
-        (bytes) => {
-          let text = '';
-          for (const b of bytes) text += String.fromCharCode(b);
-          if (!bannerSeen && text.startsWith('Arm3R ')) {
-            bannerSeen = true;
-            log.bannerAt.push(performance.now());
-          }
-          if (/^(ok|error:)/.test(text)) this.unanswered.shift();
-          for (const b of bytes) pending.push(b);
-        },
-        boards[this.board]!.firmware ?? {},
-      );
-      this.fw = fw;
+      log.opens.push({
+        baudRate: o.baudRate,
+        bufferSize: o.bufferSize ?? 255,
+        at: performance.now(),
+        board: this.board,
+      });
+      const desk = boards[this.board]!;
+      const h = await theHooks();
+      let t: Awaited<ReturnType<SimulatedBoard['open']>>;
+      if (desk.scripted) {
+        this.sim = null;
+        t = scriptedCable(desk.scripted);
+        h.scriptedOpened();
+      } else {
+        this.sim = h.board(this.board);
+        t = await this.sim.open();
+      }
+      this.cable = t;
       this.unanswered = [];
       this.partial = 0;
+      this.line = '';
       let firstWrite = true;
       this.readable = new ReadableStream<Uint8Array>({
         start: (c) => {
@@ -190,9 +263,13 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
           this.ctrl = null;
         },
       });
+      t.onData((bytes) => {
+        if (this.cable === t) this.fromBoard(bytes, desk.claims);
+      });
       this.writable = new WritableStream<Uint8Array>({
-        write: (chunk) => {
+        write: async (chunk) => {
           if (!this.plugged) throw new DOMException('The device has been lost.', 'NetworkError');
+          log.writeAt.push(performance.now());
           if (firstWrite) {
             firstWrite = false;
             log.firstWriteAt.push(performance.now());
@@ -201,7 +278,7 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
           for (const b of chunk) {
             log.written += String.fromCharCode(b);
             // Count line bytes the way the host must (real-time bytes at a line start excluded).
-            if (atStart && (b === 0x3f || b === 0x21 || b === 0x7e || b === 0x5e)) continue;
+            if (atStart && (b === 0x3f || b === 0x21 || b === 0x7e || b === 0x5e || b === 0x18)) continue;
             if (b === 10 && this.partial === 0) continue;
             this.partial++;
             atStart = false;
@@ -213,16 +290,9 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
               log.maxUnanswered = Math.max(log.maxUnanswered, sum);
             }
           }
-          fw.receive(chunk);
+          await t.write(chunk);
         },
       });
-      this.timer = setInterval(() => {
-        fw.advance(performance.now());
-        while (pending.length && this.ctrl) {
-          const n = 1 + Math.floor(Math.random() * maxChunk);
-          this.ctrl.enqueue(Uint8Array.from(pending.splice(0, n)));
-        }
-      }, 3);
     }
 
     async close() {
@@ -233,14 +303,19 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
       this.stop();
     }
 
-    stop() {
-      this.isOpen = false;
-      this.dtr = false;
-      if (this.timer) clearInterval(this.timer);
-      this.timer = null;
+    /** The cable's end at the board: the board runs on, its port closed (its watchdog will hold). */
+    private letGo(): void {
+      void this.cable?.close();
+      this.cable = null;
       this.readable = null;
       this.writable = null;
       this.ctrl = null;
+      this.isOpen = false;
+      this.dtr = false;
+    }
+
+    stop() {
+      this.letGo();
     }
 
     unplug() {
@@ -253,12 +328,12 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
       }
       const w = this.writable;
       if (w && !w.locked) void w.abort(err).catch(() => undefined);
-      if (this.timer) clearInterval(this.timer);
-      this.timer = null;
-      this.readable = null;
-      this.writable = null;
-      this.isOpen = false;
+      this.letGo();
       fire('disconnect', this);
+    }
+
+    pressReset() {
+      this.sim?.pressReset();
     }
   }
 
@@ -267,7 +342,7 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
     if (boards[i]!.granted ?? opts.granted) granted.push(p);
   });
   if (opts.leftOpen) ports[0]!.isOpen = true;
-  /** The board the tests act on (unplug, replug, reset, the log's firmware): the one opened last. */
+  /** The board the tests act on (unplug, replug, reset): the one opened last. */
   const latest = () => ports[log.opens.at(-1)?.board ?? 0]!;
 
   const api = Object.assign(serial, {
@@ -294,17 +369,15 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
 
   const control = {
     log(): MockLog {
-      const fw = latest().fw;
       return {
         ...log,
-        bootloaderBytes: ports.map((p) => (p.fw ? p.fw.stats.bootloaderBytes : 0)),
+        writeAt: log.writeAt.slice(),
         opens: log.opens.slice(),
         signals: log.signals.slice(),
         filters: log.filters.slice(),
-        dropped: fw ? fw.stats.dropped : 0,
-        setpoints: fw ? fw.stats.setpoints.map((s) => s.slice()) : [],
-        received: fw ? fw.stats.received.slice() : [],
-        state: fw ? fw.state().state : '',
+        bannerAt: log.bannerAt.slice(),
+        firstWriteAt: log.firstWriteAt.slice(),
+        received: log.received.slice(),
       };
     },
     unplug() {
@@ -322,10 +395,14 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
       fire('connect', back);
     },
     reset() {
-      latest().fw?.reset(performance.now());
+      latest().pressReset();
     },
     setBusy(b: boolean) {
       busy = b;
+    },
+    attachBoards(b: SerialBoards) {
+      hooks = b;
+      for (const w of hookWaiters.splice(0)) w(b);
     },
   };
   (window as unknown as { __serialMock: typeof control }).__serialMock = control;
@@ -333,6 +410,7 @@ function mockMain(createFw: typeof createFakeFirmware, opts: MockSerialOptions):
 
 export type MockControl = {
   log(): MockLog;
+  attachBoards(boards: SerialBoards): void;
   unplug(): void;
   replug(): void;
   reset(): void;
@@ -359,8 +437,11 @@ export function mockMoveByHand(page: Page, f: readonly number[]): Promise<boolea
 
 /** The lines the page wrote (real-time bytes removed). */
 export function writtenLines(log: MockLog): string[] {
-  return log.written
-    .split('\n')
-    .map((l) => l.replace(/^[?!~^]+/, ''))
-    .filter(Boolean);
+  return (
+    log.written
+      .split('\n')
+      // eslint-disable-next-line no-control-regex -- the cancel byte, 0x18
+      .map((l) => l.replace(/^[?!~^\x18]+/, ''))
+      .filter(Boolean)
+  );
 }

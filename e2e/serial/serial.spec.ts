@@ -1,13 +1,28 @@
 /**
- * The serial link in the page against a mocked navigator.serial (mock-serial.ts) with the fake
- * Arm3R firmware behind it: connect, move, stream a trajectory, e-stop, unplug and reconnect,
- * and the messages for a busy port and a browser without Web Serial. Each test asserts what was
- * written on the wire.
+ * The serial link in the page against a mocked navigator.serial (mock-serial.ts) with the real
+ * Arm3R firmware behind it (the shipped image on a simulated Mega, web/test-hooks/serial-board.ts):
+ * connect, move, stream a trajectory, e-stop, unplug and reconnect, and the messages for a busy
+ * port and a browser without Web Serial. Each test asserts what was written on the wire and what
+ * the firmware answered. The board keeps its own time (slower than real time on a busy machine),
+ * and the page's link runs on it; waits for the board are generous.
  */
-import { expect, test, type Page } from '@playwright/test';
+import { expect as baseExpect, test, type Page } from '@playwright/test';
 import { openApp, state } from '../fixtures/app';
-import { installMockSerial, mockDo, mockLog, writtenLines, type MockSerialOptions } from './mock-serial';
+import {
+  installMockSerial,
+  mockDo,
+  mockLog,
+  writtenLines,
+  type MockLog,
+  type MockSerialOptions,
+} from './mock-serial';
 import { crc16, hex4 } from '../../src/protocol';
+
+// The board is the real firmware simulated in a worker on this machine: on a busy one it runs
+// slower than real time, and the page with it. Waits are for content (what was shown, written or
+// answered), never for how soon; they are given time enough for a starved board.
+const expect = baseExpect.configure({ timeout: 30_000 });
+test.describe.configure({ timeout: 180_000 });
 
 const FRAMED = /^N(\d+) (.*)\*([0-9A-F]{4})$/;
 
@@ -21,12 +36,24 @@ function checkFraming(lines: string[]): { n: number; body: string }[] {
   });
 }
 
-/** Go to the paper's goal (12, 10) and wait until the board has queued a few setpoints. */
+/** The S lines (setpoints) the page wrote, framed. */
+const setpointLines = (log: MockLog) =>
+  checkFraming(writtenLines(log)).filter((l) => l.body.startsWith('S '));
+
+/** Whether the firmware answered line N<n> with ok. */
+const acked = (log: MockLog, n: number) => log.received.some((r) => r.startsWith(`ok N${n} `));
+
+/** Go to the paper's goal (12, 10) and wait until the board has accepted a few setpoints. */
 async function startStream(page: Page): Promise<void> {
   await page.locator('#pose-x').fill('12');
   await page.locator('#pose-y').fill('10');
   await page.locator('#pose-go').click();
-  await expect.poll(async () => (await mockLog(page)).setpoints.length).toBeGreaterThan(5);
+  await expect
+    .poll(async () => {
+      const log = await mockLog(page);
+      return setpointLines(log).filter((l) => acked(log, l.n)).length;
+    })
+    .toBeGreaterThan(5);
 }
 
 async function connect(page: Page, options: MockSerialOptions = {}) {
@@ -61,9 +88,10 @@ test('connect: opened at 115200 with a large buffer, nothing written before the 
   const p0 = await polls();
   await expect.poll(polls).toBeGreaterThanOrEqual(p0 + 3);
   expect((await polls()) - p0).toBeLessThanOrEqual(((Date.now() - t0) / 1000) * 5 + 2);
-  // Feedback angles from the status report: the firmware's start pose (90, -90, 90).
-  await expect(page.locator('#serial-f1')).toHaveText('90.00');
-  await expect(page.locator('#serial-f2')).toHaveText('-90.00');
+  // Feedback angles from the status report: the firmware reads the simulated pots at its start
+  // pose (90, -90, 90).
+  await expect(page.locator('#serial-f1')).toHaveText(/^(89|90)\.\d\d$/);
+  await expect(page.locator('#serial-f2')).toHaveText(/^-(89|90)\.\d\d$/);
   await expect(page.locator('#serial-queue')).toHaveText('0 queued, 32 free of 32');
   expect((await state(page)).qDeg.map((v) => Math.round(v))).toEqual([90, -90, 90]);
   // Inline-style CSP reports come from elsewhere in the page (not the serial panels); the page's
@@ -97,11 +125,15 @@ test('move: a joint typed in the page goes out as M in 0.01 degree, and the feed
   await connect(page);
   await page.locator('#joint-1').fill('120');
   await page.locator('#joint-1').press('Enter');
-  await expect
-    .poll(async () => writtenLines(await mockLog(page)).some((l) => /^N\d+ M 12000 -9000 9000 \d+\*/.test(l)))
-    .toBe(true);
-  await expect(page.locator('#serial-f1')).toHaveText('120.00', { timeout: 5000 });
-  expect((await mockLog(page)).setpoints.at(-1)).toEqual([12000, -9000, 9000, 0]);
+  // Joints 2 and 3 go out where the pots say they are (about -90 and 90): the real feedback.
+  const move = /^N(\d+) M 12000 (-?\d+) (-?\d+) \d+\*/;
+  await expect.poll(async () => writtenLines(await mockLog(page)).some((l) => move.test(l))).toBe(true);
+  const m = move.exec(writtenLines(await mockLog(page)).find((l) => move.test(l))!)!;
+  expect(Math.abs(Number(m[2]) + 9000)).toBeLessThan(50);
+  expect(Math.abs(Number(m[3]) - 9000)).toBeLessThan(50);
+  await expect.poll(async () => acked(await mockLog(page), Number(m[1]))).toBe(true);
+  // The simulated servo turns there and its pot reports it.
+  await expect(page.locator('#serial-f1')).toHaveText(/^1(19\.[5-9]|20\.[0-4])\d$/);
 });
 
 test('stream a trajectory: every setpoint on the wire in order, within 128 unanswered bytes, none dropped', async ({
@@ -113,7 +145,7 @@ test('stream a trajectory: every setpoint on the wire in order, within 128 unans
   await page.locator('#pose-phi').fill('90');
   await page.locator('#pose-go').click();
   await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
-  await expect.poll(async () => (await state(page)).playback.state, { timeout: 15_000 }).toBe('idle');
+  await expect.poll(async () => (await state(page)).playback.state, { timeout: 60_000 }).toBe('idle');
   const log = await mockLog(page);
   const lines = checkFraming(writtenLines(log));
   const period = lines.find((l) => l.body.startsWith('$P'));
@@ -122,9 +154,10 @@ test('stream a trajectory: every setpoint on the wire in order, within 128 unans
   expect(s.length).toBeGreaterThan(20);
   // Sequence numbers strictly increasing: nothing needed resending on this clean wire.
   lines.forEach((l, i) => expect(l.n).toBe(i));
-  // What the firmware queued is exactly what was sent, in order.
-  expect(log.setpoints.slice(-s.length)).toEqual(s.map((l) => l.body.split(' ').slice(1).map(Number)));
-  expect(log.dropped).toBe(0);
+  // The firmware took every setpoint (ok for each, no error at all: nothing lost to its 128-byte
+  // receive ring, nothing out of its limits).
+  s.forEach((l) => expect(acked(log, l.n), `ok for N${l.n}`).toBe(true));
+  expect(log.received.filter((r) => r.startsWith('error:'))).toEqual([]);
   expect(log.maxUnanswered).toBeLessThanOrEqual(128);
   expect(log.maxUnanswered).toBeGreaterThan(64);
   // The last setpoint is the IK of the goal; the feedback arrives there and the page says idle.
@@ -132,16 +165,15 @@ test('stream a trajectory: every setpoint on the wire in order, within 128 unans
   const goal = (await state(page)).targetQDeg!;
   last.forEach((v, j) => expect(Math.abs(v - goal[j]! * 100)).toBeLessThanOrEqual(1));
   await expect(page.locator('#link-state')).toHaveText('idle');
+  // The pots report the servos there (within what they resolve).
   await expect
-    .poll(async () => (await state(page)).qDeg.every((v, j) => Math.abs(v * 100 - last[j]!) < 2), {
-      timeout: 3000,
-    })
+    .poll(async () => (await state(page)).qDeg.every((v, j) => Math.abs(v * 100 - last[j]!) < 30), {})
     .toBe(true);
   // The feedback traced in the views: from the start pose (the pen at (9.8, 11.5)) to the goal,
   // however many 5 Hz status reports the machine's speed let in between.
   const trace = (await state(page)).trace;
   expect(Math.hypot(trace[0]!.x - 12, trace[0]!.y - 10)).toBeGreaterThan(2);
-  expect(Math.hypot(trace.at(-1)!.x - 12, trace.at(-1)!.y - 10)).toBeLessThan(0.1);
+  expect(Math.hypot(trace.at(-1)!.x - 12, trace.at(-1)!.y - 10)).toBeLessThan(0.5);
   await expect(page.locator('#serial-stats')).toContainText('rejected 0, resent 0');
 });
 
@@ -154,17 +186,25 @@ test('e-stop (Escape) mid-stream: \\n^ on the wire at once, the page and the boa
   await expect(page.locator('#link-state')).toHaveText('stopped');
   const log = await mockLog(page);
   expect(log.written).toContain('\n^');
-  expect(log.state).toBe('Stop');
+  // The firmware latched it: its own status report says Stop.
+  await expect.poll(async () => (await mockLog(page)).state).toBe('Stop');
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
-  // Nothing more was queued after the stop.
-  const queued = (await mockLog(page)).setpoints.length;
+  // Nothing more was sent after the stop: no setpoint line after the '^'.
+  const afterStop = async () => {
+    const w = (await mockLog(page)).written;
+    return w
+      .slice(w.indexOf('\n^'))
+      .split('\n')
+      .filter((l) => / S /.test(l) || /^S /.test(l));
+  };
+  expect(await afterStop()).toEqual([]);
   await page.waitForTimeout(300);
-  expect((await mockLog(page)).setpoints.length).toBe(queued);
+  expect(await afterStop()).toEqual([]);
   await expect(page.locator('#link-state')).toHaveText('stopped');
   await page.locator('#link-clear').click();
   await expect(page.locator('#link-state')).toHaveText('idle');
   expect(writtenLines(await mockLog(page)).some((l) => /^N\d+ \$X\*/.test(l))).toBe(true);
-  expect((await mockLog(page)).state).toBe('Idle');
+  await expect.poll(async () => (await mockLog(page)).state).toBe('Idle');
 });
 
 test('unplug mid-stream: shown at once, the move stops; replug reconnects from a safe state', async ({
@@ -181,7 +221,7 @@ test('unplug mid-stream: shown at once, the move stops; replug reconnects from a
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
   const before = (await mockLog(page)).written.length;
   await mockDo(page, 'replug');
-  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 5000 });
+  await expect(page.locator('#link-state')).toHaveText('idle');
   const log = await mockLog(page);
   expect(log.opens).toHaveLength(2);
   expect(log.requestPortCalls).toBe(1); // the replugged board is matched by getInfo(), no chooser
@@ -189,14 +229,13 @@ test('unplug mid-stream: shown at once, the move stops; replug reconnects from a
   const lines = checkFraming(after);
   expect(lines[0]).toEqual({ n: 0, body: '$I' });
   expect(lines.some((l) => l.body.startsWith('S '))).toBe(false); // the stream is not resumed
-  expect(log.setpoints).toEqual([]); // the new board session queued nothing
 });
 
 test('the board resets mid-stream: the stream is aborted and the user is told', async ({ page }) => {
   await connect(page);
   await startStream(page);
   await mockDo(page, 'reset');
-  await expect(page.locator('#serial-msg')).toContainText('The board reset by itself', { timeout: 5000 });
+  await expect(page.locator('#serial-msg')).toContainText('The board reset by itself');
   await expect(page.locator('#errors')).toContainText('board reset');
   // Numbering restarted at N0 after the banner; nothing of the old stream was sent again.
   const log = await mockLog(page);
@@ -249,16 +288,27 @@ test('console and calibration: raw lines and their replies; jog and store an off
   await page.locator('#panel-calibration > summary').click();
   await page.locator('#cal-read').click();
   await expect(page.locator('#cal-off-1')).toContainText('offset 9000, direction 1');
+  // Jog: 5 deg on from where joint 1 is commanded (its start pose, 90 deg); the pot reads the
+  // servo there, to within what it resolves.
   await page.getByRole('button', { name: 'Jog joint 1 by 5 deg' }).click();
-  await expect(page.locator('#cal-now-1')).toHaveText('95.00°', { timeout: 5000 });
+  await expect(page.locator('#cal-now-1')).toHaveText(/^9(4\.[6-9]|5\.[0-3])\d°$/);
+  // The arm is really at 93.5 deg: the offset moves down by the 1.1-1.8 deg the pot reads above it.
   await page.locator('#cal-ref-1').fill('93.5');
   await page.locator('#cal-set-1').click();
-  await expect(page.locator('#cal-msg')).toContainText('offset 8850');
+  await expect(page.locator('#cal-msg')).toContainText(/offset 88\d\d\b/);
+  const set = /offset (\d+)/.exec((await page.locator('#cal-msg').textContent())!)![1]!;
+  expect(Number(set)).toBeGreaterThanOrEqual(9000 - 180);
+  expect(Number(set)).toBeLessThanOrEqual(9000 - 110);
   await page.locator('#cal-save').click();
   await expect(page.locator('#cal-msg')).toContainText('Saved');
   const lines = checkFraming(writtenLines(await mockLog(page))).map((l) => l.body);
-  expect(lines).toContain('M 9500 -9000 9000 6000');
-  expect(lines).toContain('$C 1 8850 1 1000 1500');
+  // The jog: joint 1 5 deg on from where the firmware started it (the pots' reading of its start
+  // pose, about 90 deg), the others where they are, at 60 deg/s.
+  const jog = lines.find((l) => /^M \d+ -?\d+ \d+ 6000$/.test(l))!;
+  expect(Math.abs(Number(jog.split(' ')[1]) - 9500)).toBeLessThan(50);
+  expect(lines).toContain(`$C 1 ${set} 1 1000 1500`);
   expect(lines).toContain('$S');
-  expect(lines.indexOf('$S')).toBeGreaterThan(lines.indexOf('$C 1 8850 1 1000 1500'));
+  expect(lines.indexOf('$S')).toBeGreaterThan(lines.indexOf(`$C 1 ${set} 1 1000 1500`));
+  // The firmware took them: ok for each, and $S stored them (no error).
+  expect((await mockLog(page)).received.filter((r) => r.startsWith('error:'))).toHaveLength(1); // the M 30000
 });

@@ -18,6 +18,7 @@
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
 import type { ArmModel } from '../../src/arm';
 import { SerialLinkConnection } from '../../src/link/connection';
+import { realClock, type Clock } from '../../src/clock';
 import type { ConnectionEntry } from '../state/connections';
 import { describeOpenError, errName, webSerialUnavailable } from './webserial-errors';
 import { serialPorts, type SerialPorts } from './serial-ports';
@@ -194,16 +195,28 @@ export function serialLink(app: { readonly connection: unknown }): SerialLinkCon
   return app.connection instanceof SerialLinkConnection ? app.connection : null;
 }
 
+/**
+ * The clock a Web Serial link's session and streamer run on: the wall clock, as a real board keeps
+ * real time. A seam for the e2e build, whose mocked port has the real firmware on a simulated
+ * board behind it (web/test-hooks/serial-board.ts): there the link runs on that board's clock, as
+ * the Virtual Arduino's does, so a machine too busy to simulate in real time slows the host down
+ * with the board instead of timing out on it. Read when a connection is created.
+ */
+export const webSerialTiming: { clock: Clock } = { clock: realClock };
+
 /** A Connection to a real board over Web Serial. */
 export function createWebSerialConnection(
   ports: SerialPorts = serialPorts,
   arm?: ArmModel,
 ): SerialLinkConnection {
   let open: SerialPort | null = null;
+  const clock = webSerialTiming.clock;
   return new SerialLinkConnection({
     kind: 'webserial',
     label: WEBSERIAL_LABEL,
     ...(arm ? { arm } : {}),
+    session: { clock },
+    now: () => clock.now(),
     openTransport: async () => {
       const port = await ports.pick();
       const t = await openSerialTransport(port);

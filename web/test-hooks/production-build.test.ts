@@ -8,7 +8,7 @@ import { build, type Rolldown } from 'vite';
 import { describe, expect, it } from 'vitest';
 
 /** Strings only the test hooks and the fault-injecting transport contain. */
-const TEST_ONLY = ['__arm3r', 'setNoise', 'noiseStats', 'the fault rate must be'];
+const TEST_ONLY = ['__arm3r', '__serialMock', 'setNoise', 'noiseStats', 'the fault rate must be'];
 
 async function productionScripts(): Promise<{ name: string; code: string }[]> {
   const out = await build({

@@ -1,0 +1,73 @@
+/**
+ * The boards behind the e2e mock of `navigator.serial` (e2e/serial/mock-serial.ts): the real Arm3R
+ * firmware (the shipped image, as the Virtual Arduino runs it), one simulated Mega in its own Web
+ * Worker per mocked board, powered up when its port is first opened. So the serial tests talk to
+ * the firmware itself, not to a copy of its protocol. The mock models what Chrome's Web Serial
+ * does around it (the streams, their errors, split reads, unplugging, several ports); this hands
+ * it each board's cable, its DTR line and its reset button.
+ *
+ * The page's Web Serial link runs on the clock of the board it opened last (webSerialTiming), as
+ * the Virtual Arduino's link does, so a machine too busy to simulate in real time slows the host
+ * down with the board instead of timing out on it. A board the mock scripts itself (another
+ * sketch, an empty board: what the real firmware cannot be) runs on the wall clock.
+ *
+ * Installed only in the e2e build (./index.ts), and only when the mock is there.
+ */
+import { realClock } from '../../src/clock';
+import type { ByteTransport } from '../../src/link/transport';
+import { VirtualArduino } from '../connection/virtual-arduino';
+import { webSerialTiming } from '../connection/webserial';
+import { FollowingClock } from './following-clock';
+
+/** One simulated board, as the mock sees it. */
+export interface SimulatedBoard {
+  /** Plugs into the board's port (opening resets it, except on the first open after power-on). */
+  open(): Promise<ByteTransport>;
+  /** DTR went from off to on (Web Serial's setSignals): the Mega's capacitor resets the board. */
+  dtrAsserted(): void;
+  /** The reset button: the firmware restarts, the port stays open. */
+  pressReset(): void;
+}
+
+/** What the mock gets from the e2e build. */
+export interface SerialBoards {
+  /** The real firmware behind the mock's board `index`. */
+  board(index: number): SimulatedBoard;
+  /** A board the mock scripts itself is opened: the link's clock is the wall clock. */
+  scriptedOpened(): void;
+}
+
+declare global {
+  interface Window {
+    __serialMock?: { attachBoards(boards: SerialBoards): void };
+  }
+}
+
+export function installSerialBoardHook(): void {
+  const mock = window.__serialMock;
+  if (!mock) return;
+  const clock = new FollowingClock();
+  webSerialTiming.clock = clock;
+  const boards = new Map<number, SimulatedBoard>();
+  const create = (): SimulatedBoard => {
+    const va = new VirtualArduino(new URL('firmware/arm3r.hex', document.baseURI).href);
+    return {
+      open: async () => {
+        const t = await va.openTransport();
+        clock.follow(va.clock);
+        return t;
+      },
+      // This Virtual Arduino has no bootloader: the reset starts the firmware at once.
+      dtrAsserted: () => va.pressReset(),
+      pressReset: () => va.pressReset(),
+    };
+  };
+  mock.attachBoards({
+    board: (i) => {
+      let b = boards.get(i);
+      if (!b) boards.set(i, (b = create()));
+      return b;
+    },
+    scriptedOpened: () => clock.follow(realClock),
+  });
+}
