@@ -1,8 +1,15 @@
+/**
+ * The serial link (session, streamer, connection) against the real Arm3R firmware: the ATmega2560
+ * build of firmware/ in avr8js (test-support/link/firmware-link.ts), on the board's simulated
+ * clock, with the wire's damage, losses and silences made by hooks on the cable. A few tests of
+ * the session's own rules (no banner at all, a newer protocol, a stuck adapter, a stalled page)
+ * talk to a hand-made transport on vitest's fake timers instead: no firmware says those.
+ */
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import type { Clock } from '../clock';
 import type { MotionPlan } from '../connection/types';
-import { fakeLink, type FakeLink } from '../../test-support/link/fake-link';
-import { connection, D, opened, sweep, timerClock } from '../../test-support/link/fake-connection';
-import { createFakeFirmware } from '../../test-support/link/fake-firmware';
+import { firmwareLink, type FirmwareLink } from '../../test-support/link/firmware-link';
+import { connection, D, firmwareHex, opened, sweep } from '../../test-support/link/firmware-connection';
 import { SerialLinkConnection } from './connection';
 import { LinkError, ProtocolSession } from './session';
 import { manualClock } from '../../test-support/clock';
@@ -12,14 +19,28 @@ import { LineSplitter } from './lines';
 import { crc16, frameLine, hex4, parseReply } from '../protocol';
 import { centidegToRad, radToCentideg } from './units';
 
-const clock = timerClock;
+/** The session's clock on vitest's (faked) global timers, for the hand-made transports. */
+const clock: Clock = {
+  now: () => Date.now(),
+  setTimeout: (f: () => void, ms: number) => setTimeout(f, ms),
+  clearTimeout: (h: unknown) => clearTimeout(h as never),
+};
 
-beforeEach(() => {
-  vi.useFakeTimers({ now: 1_000_000 });
-});
-afterEach(() => {
-  vi.useRealTimers();
-});
+/** Hand-made transports run on fake timers; the firmware tests on the board's own clock. */
+function onFakeTimers() {
+  beforeEach(() => {
+    vi.useFakeTimers({ now: 1_000_000 });
+  });
+  afterEach(() => {
+    vi.useRealTimers();
+  });
+}
+
+/** The board's time is simulated: a test takes seconds of it, whatever the machine's load. */
+const FIRMWARE = { timeout: 300_000 };
+
+/** How many cancels the board acted on (each answered by [MSG:cancelled]). */
+const cancelled = (link: FirmwareLink) => link.board.said().filter((l) => l === '[MSG:cancelled]').length;
 
 const wireOf = (plan: MotionPlan) =>
   plan.setpoints.map((s) => [...s.q.map(radToCentideg), s.pen === 'down' ? 1 : 0]);
@@ -71,23 +92,36 @@ describe('wire codec (local adapter)', () => {
   });
 });
 
-describe('opening the session', () => {
+describe('opening the session', FIRMWARE, () => {
   it('waits for a delayed banner, then starts numbering with N0 $I and fetches the limits', async () => {
-    const link = fakeLink({ bannerDelayMs: 1500 });
+    // The board's bytes held on the wire until 1.5 s: its banner comes that late.
+    const link = firmwareLink(firmwareHex(), { holdUntilMs: 1500 });
     const c = connection(link);
     let done = false;
     const p = c.open().then(() => (done = true));
-    await vi.advanceTimersByTimeAsync(1400);
+    await link.run(1400);
+    expect(link.board.said()[0]).toMatch(/^Arm3R 0\.1\.0 proto:1 /); // sent, not yet delivered
     expect(done).toBe(false);
     expect(c.status().state).toBe('connecting');
     expect(link.written()).toBe(''); // nothing before the banner
-    await vi.advanceTimersByTimeAsync(300);
+    await link.run(300);
     await p;
     expect(c.status().state).toBe('idle');
     expect(c.status().firmware).toMatchObject({ name: 'Arm3R', version: '0.1.0', protocol: 1 });
     expect(link.writtenLines().slice(0, 2)).toEqual([frameLine(0, '$I'), frameLine(1, '$L')]);
     expect(c.limits[1]).toEqual({ min: -12000, max: 0, vmax: 20000 });
   });
+
+  it('takes a banner preceded by reset noise on its line', async () => {
+    const { c } = await opened({
+      toHost: (l, i) => (i === 0 ? Uint8Array.from([0xf0, 0x00, ...l]) : l),
+    });
+    expect(c.status().state).toBe('idle');
+  });
+});
+
+describe('opening the session on a hand-made transport', () => {
+  onFakeTimers();
 
   it('fails with a clear message when no banner comes, after asking once with $I', async () => {
     const events = new TransportEvents();
@@ -139,22 +173,13 @@ describe('opening the session', () => {
       /speaking protocol 2; this page speaks protocol 1\. This page is older than the board’s firmware/,
     );
   });
-
-  it('takes a banner preceded by reset noise on its line', async () => {
-    const { link, c } = await opened({
-      bannerDelayMs: 200,
-      toHost: (l, i) => (i === 0 ? Uint8Array.from([0xf0, 0x00, ...l]) : l),
-    });
-    expect(c.status().state).toBe('idle');
-    link.stop();
-  });
 });
 
-describe('moving and streaming', () => {
+describe('moving and streaming', FIRMWARE, () => {
   it('moveTo sends M in 0.01 degree with the speed; out-of-limit targets send nothing', async () => {
     const { link, c } = await opened();
     const p = c.moveTo([90 * D, -45 * D, 30 * D]);
-    await vi.advanceTimersByTimeAsync(20);
+    await link.run(20);
     await p;
     expect(link.writtenLines()).toContain(frameLine(2, 'M 9000 -4500 3000 6000'));
     const before = link.writtenLines().length;
@@ -163,49 +188,47 @@ describe('moving and streaming', () => {
     );
     await expect(c.moveTo([Number.NaN, 0, 0])).rejects.toThrow(/joint 1 must be a finite angle/);
     expect(link.writtenLines().length).toBe(before);
-    await vi.advanceTimersByTimeAsync(2000);
+    await link.run(2000);
     expect(c.status().commanded![1]).toBeCloseTo(-45 * D, 6);
-    link.stop();
   });
 
   it('streams a trajectory with replies split, within 128 unanswered bytes, every setpoint in order', async () => {
     const { link, c } = await opened({ chunk: 3 });
     const plan = sweep(400, 0.01);
     let maxUnanswered = 0;
-    const probe = setInterval(() => (maxUnanswered = Math.max(maxUnanswered, c.session!.unansweredBytes)), 1);
+    const probe = () => (maxUnanswered = Math.max(maxUnanswered, c.session!.unansweredBytes));
     const progress: number[] = [];
     const run = c.run(plan, { onProgress: (p) => progress.push(p.done) });
-    await vi.advanceTimersByTimeAsync(6500);
+    await link.run(6500, { each: probe });
     const r = await run;
-    clearInterval(probe);
     expect(r).toMatchObject({ completed: true, reason: null, stats: { rejected: 0, resent: 0 } });
     expect(r.stats.linesSent).toBe(401); // $P + 400 S
-    expect(link.fw.stats.dropped).toBe(0);
-    expect(link.fw.stats.setpoints).toEqual(wireOf(plan));
+    expect(link.board.said().filter((l) => l.startsWith('error:'))).toEqual([]); // none lost to overflow
+    expect(link.board.setpoints()).toEqual(wireOf(plan));
     expect(maxUnanswered).toBeGreaterThan(64);
     expect(maxUnanswered).toBeLessThanOrEqual(128);
     expect(link.writtenLines()).toContain(frameLine(2, '$P 10'));
     expect(progress[progress.length - 1]).toBe(400);
     expect(progress.some((d) => d > 0 && d < 400)).toBe(true);
-    expect(link.fw.state().state).toBe('Idle'); // polling kept the 1 s watchdog fed for 4 s
-    link.stop();
+    expect((await link.board.status()).state).toBe('Idle'); // polling kept the 1 s watchdog fed for 4 s
   });
 
   it('a stream right after a pen move waits out the busy board ($P is a setting: error:27 while the pen settles), then runs whole', async () => {
     const { link, c } = await opened();
     const pen = c.setPen('down');
-    await vi.advanceTimersByTimeAsync(20);
+    await link.run(20);
     await pen;
     const plan = sweep(50, 0.01);
     const run = c.run(plan);
-    await vi.advanceTimersByTimeAsync(2000);
+    await link.run(2000);
     const r = await run;
     expect(r).toMatchObject({ completed: true, reason: null });
-    // The pen's setpoint (250 ms), then every setpoint of the stream, in order.
-    expect(link.fw.stats.setpoints.slice(1)).toEqual(wireOf(plan));
+    // The pen's line (D), then every setpoint of the stream, in order.
+    expect(link.board.accepted().filter((l) => /^[DU]$/.test(l))).toEqual(['D']);
+    expect(link.board.setpoints()).toEqual(wireOf(plan));
+    expect(link.board.said().some((l) => /^error:27 N\d+ busy/.test(l))).toBe(true); // refused while busy
     const periods = link.writtenLines().filter((l) => / \$P 10\*/.test(l));
-    expect(periods.length).toBeGreaterThan(1); // refused while busy, asked again
-    link.stop();
+    expect(periods.length).toBeGreaterThan(1); // and asked again
   });
 
   it('says moving for the whole run, even where the board reports Idle mid-move (its queue ran dry)', async () => {
@@ -214,7 +237,7 @@ describe('moving and streaming', () => {
     let reports = 0;
     const { link, c } = await opened({
       toHost: (l) => {
-        const t = String.fromCharCode(...l).replace(/\*[0-9A-F]{4}\n$/, '');
+        const t = String.fromCharCode(...l).replace(/\*[0-9A-F]{4}\r?\n$/, '');
         if (!t.startsWith('<Run|')) return l;
         reports++;
         if (reports < 3 || reports > 6) return l;
@@ -224,30 +247,25 @@ describe('moving and streaming', () => {
     });
     const states = new Set<string>();
     let running = true;
-    const probe = setInterval(() => running && states.add(c.status().state), 5);
     const run = c.run(sweep(200, 0.01)).finally(() => (running = false));
-    await vi.advanceTimersByTimeAsync(6000);
+    await link.run(6000, { each: () => running && states.add(c.status().state) });
     const r = await run;
-    clearInterval(probe);
     expect(r).toMatchObject({ completed: true, reason: null });
     expect(reports).toBeGreaterThan(6);
     expect([...states]).toEqual(['moving']);
     expect(c.status().state).toBe('idle');
-    link.stop();
   });
 
-  it('a host that does not count bytes overruns the 128-byte buffer: the fake drops bytes and says error:5', async () => {
-    const sent: Uint8Array[] = [];
-    const fw = createFakeFirmware(0, (b) => sent.push(b), { bannerDelayMs: 0 });
-    fw.advance(1);
-    // Fill the queue so the next motion line waits in the receive buffer, then blast 600 bytes.
+  it('a host that does not count bytes overruns the 128-byte buffer: the firmware loses bytes and says error:5', async () => {
+    const link = firmwareLink(firmwareHex());
+    await link.run(3000, { until: () => link.board.said().some((l) => l.startsWith('Arm3R ')) });
+    // Fill the queue so the next motion line waits in the receive buffer, then blast 600 bytes
+    // more, with no regard for the replies.
     let text = '';
     for (let i = 0; i < 40; i++) text += `S 9000 -9000 9000 0 1000\n`;
-    fw.receive(asciiBytes(text));
-    fw.advance(200);
-    expect(fw.stats.dropped).toBeGreaterThan(0);
-    const replies = sent.map((b) => String.fromCharCode(...b)).join('');
-    expect(replies).toMatch(/error:5 receive buffer overflow/);
+    await link.transport.write(asciiBytes(text));
+    await link.run(300);
+    expect(link.board.said().some((l) => /^error:5 receive buffer overflow/.test(l))).toBe(true);
   });
 
   it('resends a line damaged on the wire, and the lines pipelined after it', async () => {
@@ -266,15 +284,15 @@ describe('moving and streaming', () => {
     });
     const plan = sweep(60);
     const run = c.run(plan);
-    await vi.advanceTimersByTimeAsync(3000);
+    await link.run(3000);
     const r = await run;
     expect(damaged).toBe(true);
     expect(r.completed).toBe(true);
     expect(r.stats.rejected).toBeGreaterThanOrEqual(1);
     expect(r.stats.resent).toBeGreaterThanOrEqual(1);
-    expect(link.fw.stats.setpoints).toEqual(wireOf(plan)); // none lost, none twice, in order
-    expect(link.fw.stats.received.some((l) => l.startsWith('N20 ') && l.includes('@'))).toBe(true);
-    link.stop();
+    expect(link.board.setpoints()).toEqual(wireOf(plan)); // none lost, none twice, in order
+    expect(link.board.heard().some((l) => l.startsWith('N20 ') && l.includes('@'))).toBe(true); // as damaged
+    expect(link.board.said()).toContain('error:1 N20 bad checksum');
   });
 
   it('survives a reply lost to noise (bad CRC): the next ok or a status settles it', async () => {
@@ -294,52 +312,50 @@ describe('moving and streaming', () => {
     });
     const plan = sweep(60);
     const run = c.run(plan);
-    await vi.advanceTimersByTimeAsync(5000);
+    await link.run(5000);
     const r = await run;
     expect(hit).toBe(2);
     expect(r.completed).toBe(true);
     expect(c.session!.stats.corrupt).toBeGreaterThanOrEqual(2);
-    expect(link.fw.stats.setpoints).toEqual(wireOf(plan));
-    link.stop();
+    expect(link.board.setpoints()).toEqual(wireOf(plan));
   });
 
   it('e-stop sends \\n^ at once, ends the stream and latches until $X', async () => {
     const { link, c } = await opened();
     const run = c.run(sweep(200));
-    await vi.advanceTimersByTimeAsync(500);
+    await link.run(500);
     c.stop();
     expect(c.status().state).toBe('stopped');
-    await vi.advanceTimersByTimeAsync(1);
+    await link.run(1);
     expect(link.written()).toContain('\n^');
-    await vi.advanceTimersByTimeAsync(300);
+    await link.run(300);
     const r = await run;
     expect(r).toMatchObject({ completed: false, reason: 'stopped (e-stop)' });
-    expect(link.fw.state().state).toBe('Stop');
-    expect(link.fw.stats.setpoints.length).toBeLessThan(200);
-    await vi.advanceTimersByTimeAsync(300);
+    expect((await link.board.status()).state).toBe('Stop');
+    expect(link.board.setpoints().length).toBeLessThan(200);
+    await link.run(300);
     expect(c.status().state).toBe('stopped');
     const refused = c.moveTo([90 * D, -90 * D, 90 * D]).catch((e: Error) => e.message);
-    await vi.advanceTimersByTimeAsync(30);
+    await link.run(30);
     expect(await refused).toMatch(/stopped, send \$X to clear \(error 25\)/);
     const clear = c.clearFault();
-    await vi.advanceTimersByTimeAsync(300);
+    await link.run(300);
     await clear;
     expect(c.status().state).toBe('idle');
-    link.stop();
   });
 
   it('the user abort sends the cancel byte (0x18) after the last line: the board drops its queue, stays Idle (no latch), and the next move needs no $X', async () => {
     const { link, c } = await opened();
     const ac = new AbortController();
     let settledAt = -1;
-    const run = c.run(sweep(300), { signal: ac.signal }).then((r) => ((settledAt = Date.now()), r));
-    await vi.advanceTimersByTimeAsync(500);
-    expect(link.fw.state().queued).toBeGreaterThan(20); // the board holds ~0.5 s of setpoints
-    const t0 = Date.now();
+    const run = c.run(sweep(300), { signal: ac.signal }).then((r) => ((settledAt = link.now()), r));
+    await link.run(500);
+    expect((await link.board.status()).queued).toBeGreaterThan(20); // the board holds ~0.5 s of setpoints
+    const t0 = link.now();
     ac.abort();
-    await vi.advanceTimersByTimeAsync(1);
+    await link.run(1);
     expect(settledAt).toBe(-1); // not before the board has confirmed
-    await vi.advanceTimersByTimeAsync(200);
+    await link.run(200);
     const r = await run;
     expect(r).toMatchObject({ completed: false, reason: 'cancelled' });
     expect(settledAt - t0).toBeLessThan(100);
@@ -349,34 +365,34 @@ describe('moving and streaming', () => {
     expect(w).not.toContain('^'); // never the e-stop
     // Nothing after the cancel byte but polls: no setpoint was written after it.
     expect(w.slice(w.indexOf('\x18') + 1).replace(/[?\n]/g, '')).toBe('');
-    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0, cancels: 1 });
-    const at = link.fw.state().c;
-    const n = link.fw.stats.setpoints.length;
-    await vi.advanceTimersByTimeAsync(500);
-    expect(link.fw.state().c).toEqual(at); // it stays where it was cancelled
-    expect(link.fw.stats.setpoints.length).toBe(n); // the lines in its buffer were refused (error:30)
+    expect(await link.board.status()).toMatchObject({ state: 'Idle', queued: 0 });
+    expect(cancelled(link)).toBe(1);
+    const at = (await link.board.status()).c;
+    const n = link.board.setpoints().length;
+    await link.run(500);
+    expect((await link.board.status()).c).toEqual(at); // it stays where it was cancelled
+    expect(link.board.setpoints().length).toBe(n); // the lines in its buffer were refused (error:30)
     expect(n).toBeLessThan(300);
     expect(c.status().state).toBe('idle');
     const m = c.moveTo([90 * D, -90 * D, 90 * D]);
-    await vi.advanceTimersByTimeAsync(2000);
+    await link.run(2000);
     await m;
-    expect(link.fw.state().c).toEqual([9000, -9000, 9000]);
-    link.stop();
+    expect((await link.board.status()).c).toEqual([9000, -9000, 9000]);
   });
 
   it('abort from a feed hold (the page’s Pause, then Abort) cancels it too: Idle, not Hold', async () => {
     const { link, c } = await opened();
     const ac = new AbortController();
     const run = c.run(sweep(300), { signal: ac.signal });
-    await vi.advanceTimersByTimeAsync(400);
+    await link.run(400);
     c.hold();
-    await vi.advanceTimersByTimeAsync(300);
-    expect(link.fw.state().state).toBe('Hold');
+    await link.run(300);
+    expect((await link.board.status()).state).toBe('Hold');
     ac.abort();
-    await vi.advanceTimersByTimeAsync(300);
+    await link.run(300);
     expect(await run).toMatchObject({ completed: false, reason: 'cancelled' });
-    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0, cancels: 1 });
-    link.stop();
+    expect(await link.board.status()).toMatchObject({ state: 'Idle', queued: 0 });
+    expect(cancelled(link)).toBe(1);
   });
 
   it('an abort before any setpoint was written, a run that finished, and an e-stop send no cancel byte', async () => {
@@ -384,21 +400,20 @@ describe('moving and streaming', () => {
     const ac = new AbortController();
     ac.abort();
     const early = c.run(sweep(50), { signal: ac.signal });
-    await vi.advanceTimersByTimeAsync(100);
+    await link.run(100);
     expect(await early).toMatchObject({ completed: false });
     const done = c.run(sweep(20));
-    await vi.advanceTimersByTimeAsync(2000);
+    await link.run(2000);
     expect(await done).toMatchObject({ completed: true });
     const ac2 = new AbortController();
     const run = c.run(sweep(300), { signal: ac2.signal });
-    await vi.advanceTimersByTimeAsync(500);
+    await link.run(500);
     c.stop(); // the page's E-STOP: '^', latched; the run's own signal may abort after it
     ac2.abort();
-    await vi.advanceTimersByTimeAsync(300);
+    await link.run(300);
     expect(await run).toMatchObject({ completed: false, reason: 'stopped (e-stop)' });
     expect(link.written()).not.toContain('\x18');
-    expect(link.fw.state().state).toBe('Stop');
-    link.stop();
+    expect((await link.board.status()).state).toBe('Stop');
   });
 
   it('a cancel byte lost on the wire is sent again when a later report still shows the board running', async () => {
@@ -414,13 +429,13 @@ describe('moving and streaming', () => {
     });
     const ac = new AbortController();
     const run = c.run(sweep(300), { signal: ac.signal });
-    await vi.advanceTimersByTimeAsync(500);
+    await link.run(500);
     ac.abort();
-    await vi.advanceTimersByTimeAsync(600);
+    await link.run(600);
     expect(await run).toMatchObject({ completed: false, reason: 'cancelled' });
     expect(link.written().split('\x18').length - 1).toBeGreaterThanOrEqual(2);
-    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0, cancels: 1 });
-    link.stop();
+    expect(await link.board.status()).toMatchObject({ state: 'Idle', queued: 0 });
+    expect(cancelled(link)).toBe(1);
   });
 
   it('a board that never confirms the cancel: the run still ends, within cancelWaitMs, saying so', async () => {
@@ -428,16 +443,15 @@ describe('moving and streaming', () => {
     const ac = new AbortController();
     let settledAt = -1;
     // 100 ms setpoints: the board's queue holds 3.2 s, so without the cancel it keeps running.
-    const run = c.run(sweep(300, 0.1), { signal: ac.signal }).then((r) => ((settledAt = Date.now()), r));
-    await vi.advanceTimersByTimeAsync(500);
-    const t0 = Date.now();
+    const run = c.run(sweep(300, 0.1), { signal: ac.signal }).then((r) => ((settledAt = link.now()), r));
+    await link.run(500);
+    const t0 = link.now();
     ac.abort();
-    await vi.advanceTimersByTimeAsync(1200);
+    await link.run(1200);
     const r = await run;
     expect(settledAt - t0).toBeGreaterThanOrEqual(1000);
     expect(settledAt - t0).toBeLessThan(1100);
     expect(r.reason).toMatch(/^cancelled, but the board did not report itself idle within 1\.0 s/);
-    link.stop();
   });
 
   it('lines of a cancelled run that come back for a resend (damaged on the wire) are never written again; numbering carries on', async () => {
@@ -459,25 +473,26 @@ describe('moving and streaming', () => {
       },
     });
     const run = c.run(sweep(300), { signal: ac.signal });
-    await vi.advanceTimersByTimeAsync(600);
+    await link.run(600);
     expect(await run).toMatchObject({ completed: false, reason: 'cancelled' });
     expect(damagedBody).not.toBe('');
     const lines = link.writtenLines();
     expect(lines.filter((l) => l.includes(damagedBody))).toHaveLength(1); // not resent
-    expect(link.fw.stats.received.some((l) => /^error/.test(l))).toBe(false);
-    expect(link.fw.state()).toMatchObject({ state: 'Idle', queued: 0 });
+    expect(await link.board.status()).toMatchObject({ state: 'Idle', queued: 0 });
     expect(c.session!.stats.resent).toBe(0);
     const m = c.moveTo([90 * D, -90 * D, 90 * D]); // numbered where the board expects: ok, not error:3
-    await vi.advanceTimersByTimeAsync(2000);
+    await link.run(2000);
     await m;
-    expect(link.fw.state().c).toEqual([9000, -9000, 9000]);
-    link.stop();
+    expect((await link.board.status()).c).toEqual([9000, -9000, 9000]);
+    // From the cancel on the board never found a line out of sequence (no error:3).
+    const said = link.board.said();
+    expect(said.slice(said.indexOf('[MSG:cancelled]')).filter((l) => l.startsWith('error:3'))).toEqual([]);
   });
 
   it('unplugging mid-stream ends the run and says so', async () => {
     const { link, c } = await opened();
     const run = c.run(sweep(200));
-    await vi.advanceTimersByTimeAsync(400);
+    await link.run(400);
     link.unplug('the USB cable was unplugged');
     const r = await run;
     expect(r.completed).toBe(false);
@@ -490,9 +505,9 @@ describe('moving and streaming', () => {
   it('a board reset mid-stream (banner again) aborts the stream, tells the user and resynchronises at N0', async () => {
     const { link, c } = await opened();
     const run = c.run(sweep(200));
-    await vi.advanceTimersByTimeAsync(500);
+    await link.run(500);
     link.reset();
-    await vi.advanceTimersByTimeAsync(600);
+    await link.run(600);
     const r = await run;
     expect(r.completed).toBe(false);
     expect(r.reason).toMatch(/board reset/);
@@ -500,10 +515,9 @@ describe('moving and streaming', () => {
     const after = link.writtenLines();
     expect(after).toContain(frameLine(0, '$I'));
     const move = c.moveTo([100 * D, -90 * D, 90 * D]);
-    await vi.advanceTimersByTimeAsync(50);
+    await link.run(50);
     await move;
     expect(link.writtenLines()).toContain(frameLine(2, 'M 10000 -9000 9000 6000'));
-    link.stop();
   });
 
   it('a plan with a setpoint outside the limits or a bad period sends nothing', async () => {
@@ -518,13 +532,12 @@ describe('moving and streaming', () => {
     const r2 = await c.run({ ...bad, periodS: 0.0125 });
     expect(r2.reason).toMatch(/whole number of milliseconds from 5 to 1000, got 12\.5 ms/);
     expect(link.writtenLines().length).toBe(before);
-    link.stop();
   });
 
   it('the console sends raw lines numbered and returns the reply lines; framing typed by hand is refused', async () => {
     const { link, c } = await opened();
     const p = c.raw('$L');
-    await vi.advanceTimersByTimeAsync(30);
+    await link.run(30);
     expect(await p).toEqual([
       '[LIM:1 0 18000 20000]',
       '[LIM:2 -12000 0 20000]',
@@ -532,68 +545,59 @@ describe('moving and streaming', () => {
       'ok Q32 R128',
     ]);
     const q = c.raw('M 30000 0 0');
-    await vi.advanceTimersByTimeAsync(30);
+    await link.run(30);
     expect(await q).toEqual(['error:24 joint 1 angle 30000 outside 0..18000']);
     await expect(c.raw('N5 $I*1234')).rejects.toThrow(/without a line number or checksum/);
     await expect(c.raw('   ')).rejects.toThrow(/Type a command first/);
-    link.stop();
   });
 });
 
-describe('more failure modes', () => {
-  beforeEach(() => {
-    vi.useFakeTimers({ now: 2_000_000 });
-  });
-
+describe('more failure modes', FIRMWARE, () => {
   it('a board reset whose banner is lost is recognised by error:3 expecting N0, and the session resynchronises', async () => {
     let dropBanner = false;
     const { link, c } = await opened({
       toHost: (l) => (dropBanner && String.fromCharCode(...l).startsWith('Arm3R ') ? new Uint8Array(0) : l),
     });
     const run = c.run(sweep(200));
-    await vi.advanceTimersByTimeAsync(400);
+    await link.run(400);
     dropBanner = true;
     link.reset();
-    await vi.advanceTimersByTimeAsync(1500);
+    await link.run(1500);
     const r = await run;
     expect(r.completed).toBe(false);
     expect(r.reason).toMatch(/board reset/);
-    expect(link.fw.state().expected).toBeGreaterThan(0); // N0 $I (and $L) went through again
-    link.stop();
+    expect((await link.board.status()).next).toBeGreaterThan(0); // N0 $I (and $L) went through again
   });
 
   it('a feed hold at the end of a stream does not time the run out; resume finishes it', async () => {
     const { link, c } = await opened();
     const run = c.run(sweep(40));
-    await vi.advanceTimersByTimeAsync(300);
+    await link.run(300);
     c.hold();
-    await vi.advanceTimersByTimeAsync(5000);
-    expect(link.fw.state().state).toBe('Hold');
+    await link.run(5000);
+    expect((await link.board.status()).state).toBe('Hold');
     let done = false;
     void run.then(() => (done = true));
-    await vi.advanceTimersByTimeAsync(10);
+    await link.run(10);
     expect(done).toBe(false);
     c.resume();
-    await vi.advanceTimersByTimeAsync(2000);
+    await link.run(2000);
     expect(await run).toMatchObject({ completed: true });
-    link.stop();
   });
 });
 
-describe('a board that stops answering (the port stays open)', () => {
-  beforeEach(() => {
-    vi.useFakeTimers({ now: 3_000_000 });
-  });
-
+describe('a board that stops answering (the port stays open)', FIRMWARE, () => {
   const text = (b: Uint8Array) => String.fromCharCode(...b);
   /** Where the host's writes stood when the link first showed disconnected. */
-  function markOnDisconnect(link: FakeLink, c: SerialLinkConnection) {
-    const at = { written: -1, time: -1, queued: -1 };
+  function markOnDisconnect(link: FirmwareLink, c: SerialLinkConnection) {
+    const at = { written: -1, time: -1, queued: -1, state: '' };
     c.subscribe((s) => {
       if (s.state === 'disconnected' && at.written < 0) {
         at.written = link.written().length;
-        at.time = Date.now();
-        at.queued = link.fw.state().queued;
+        at.time = link.now();
+        // The board's last report (to the host's polls, which it still answered, unheard).
+        at.queued = link.board.lastStatus()?.queued ?? -1;
+        at.state = link.board.lastStatus()?.state ?? '';
       }
     });
     return at;
@@ -605,15 +609,15 @@ describe('a board that stops answering (the port stays open)', () => {
     expect(c.session!.silenceMs).toBe(3000);
     const at = markOnDisconnect(link, c);
     let settledAt = -1;
-    const run = c.run(sweep(300)).then((r) => ((settledAt = Date.now()), r));
-    await vi.advanceTimersByTimeAsync(500);
-    expect(link.fw.state().state).toBe('Run');
+    const run = c.run(sweep(300)).then((r) => ((settledAt = link.now()), r));
+    await link.run(500);
+    expect((await link.board.status()).state).toBe('Run');
     silent = true; // the firmware runs on and hears the host, but not one byte comes back
-    const t0 = Date.now();
-    await vi.advanceTimersByTimeAsync(2800);
+    const t0 = link.now();
+    await link.run(2800);
     expect(settledAt).toBe(-1);
     expect(c.status().state).not.toBe('disconnected');
-    await vi.advanceTimersByTimeAsync(500);
+    await link.run(500);
     expect(settledAt).toBeGreaterThan(0);
     expect(settledAt - t0).toBeGreaterThanOrEqual(3000);
     expect(settledAt - t0).toBeLessThanOrEqual(3000 + 260);
@@ -630,13 +634,12 @@ describe('a board that stops answering (the port stays open)', () => {
     );
     expect(c.session).toBeNull();
     // From the moment it gave up the host wrote the stop and nothing else: no motion line, no poll.
-    await vi.advanceTimersByTimeAsync(2000);
+    await link.run(2000);
     expect(at.written).toBeGreaterThan(0);
     expect(link.written().slice(at.written)).toBe('\n^');
-    expect(link.fw.state().state).toBe('Stop'); // the half-alive board heard it and holds
-    expect(link.fw.stats.setpoints.length).toBeLessThan(300);
+    expect((await link.board.status()).state).toBe('Stop'); // the half-alive board heard it and holds
+    expect(link.board.setpoints().length).toBeLessThan(300);
     await expect(c.moveTo([90 * D, -90 * D, 90 * D])).rejects.toThrow(/not connected/);
-    link.stop();
   });
 
   it('silent while the queue drains (every line acknowledged, waiting for Idle): the run ends at the limit, not never', async () => {
@@ -658,16 +661,14 @@ describe('a board that stops answering (the port stays open)', () => {
     let silentAt = -1;
     const run = c
       .run(sweep(40, 0.1), { onProgress: (p) => sent.push(p.sent) })
-      .then((r) => ((settledAt = Date.now()), r));
-    for (let i = 0; i < 3000 && silentAt < 0; i++) {
-      await vi.advanceTimersByTimeAsync(1);
-      if (silent) silentAt = Date.now();
-    }
+      .then((r) => ((settledAt = link.now()), r));
+    await link.run(3000, { until: () => silent });
+    if (silent) silentAt = link.now();
     expect(silentAt).toBeGreaterThan(0);
-    await vi.advanceTimersByTimeAsync(10);
+    await link.run(10);
     expect(sent.at(-1)).toBe(40); // every setpoint acknowledged: the run is in its drain wait
-    expect(link.fw.state().queued).toBeGreaterThan(20);
-    await vi.advanceTimersByTimeAsync(2400);
+    expect((await link.board.status()).queued).toBeGreaterThan(20);
+    await link.run(2400);
     expect(settledAt).toBeGreaterThan(0);
     expect(settledAt - silentAt).toBeGreaterThanOrEqual(2000);
     expect(settledAt - silentAt).toBeLessThanOrEqual(2000 + 260);
@@ -678,11 +679,12 @@ describe('a board that stops answering (the port stays open)', () => {
     );
     expect(c.status().state).toBe('disconnected');
     expect(c.status().message).toMatch(/the board stopped answering/);
-    expect(at.queued).toBeGreaterThan(0); // it still had setpoints to run when the host gave up
-    await vi.advanceTimersByTimeAsync(500);
+    // The board did not wait for the host: its polls unanswered, the host asks again only after
+    // 1 s, and the firmware's 1 s stream watchdog held the arm first (Alarm, its queue dropped).
+    expect(at.state).toBe('Alarm');
+    await link.run(500);
     expect(link.written().slice(at.written)).toBe('\n^');
-    expect(link.fw.state().state).toBe('Stop'); // and the stop dropped them
-    link.stop();
+    expect((await link.board.status()).state).toBe('Stop'); // and the stop latched
   });
 
   it('a board that keeps talking but whose status reports are lost or garbled for 6 s keeps its run; the late Idle completes it', async () => {
@@ -704,27 +706,29 @@ describe('a board that stops answering (the port stays open)', () => {
     const corrupt0 = s.stats.corrupt;
     let settled = false;
     let maxGap = 0;
-    const gaps = setInterval(() => (maxGap = Math.max(maxGap, Date.now() - s.lastByteAt)), 1);
+    const gaps = () => (maxGap = Math.max(maxGap, link.now() - s.lastByteAt));
     damage = true;
     const run = c.run(sweep(40)).then((r) => ((settled = true), r)); // 0.8 s of setpoints
     // The old drain deadline (queue time + 2 s slack, about 2.7 s) passes, twice; the run must
     // still be waiting.
-    await vi.advanceTimersByTimeAsync(6000);
-    clearInterval(gaps);
+    await link.run(6000, { each: gaps });
     expect(settled).toBe(false);
-    expect(link.fw.state().state).toBe('Idle'); // the board is long done; only its reports are lost
+    expect((await link.board.status()).state).toBe('Idle'); // the board is long done; only its reports are lost
     expect(c.status().state).not.toBe('disconnected');
     expect(s.stats.corrupt - corrupt0).toBeGreaterThanOrEqual(2);
     expect(maxGap).toBeGreaterThan(1000); // far above the 200 ms poll period
     expect(maxGap).toBeLessThan(s.silenceMs);
     damage = false;
-    await vi.advanceTimersByTimeAsync(1500);
+    await link.run(1500);
     expect(settled).toBe(true);
     expect(await run).toMatchObject({ completed: true, reason: null });
     expect(c.status().state).toBe('idle');
     expect(s.isOpen).toBe(true);
-    link.stop();
   });
+});
+
+describe('the silence rules on a hand-made transport', () => {
+  onFakeTimers();
 
   it('abandon() with a stuck adapter (a write that never finishes): the session ends at once and the port is closed anyway', async () => {
     const events = new TransportEvents();
@@ -832,147 +836,142 @@ describe('a board that stops answering (the port stays open)', () => {
   });
 });
 
-describe('a command waiting for its reply when the board stops answering (no run, the port stays open)', () => {
-  beforeEach(() => {
-    vi.useFakeTimers({ now: 5_000_000 });
-  });
+describe(
+  'a command waiting for its reply when the board stops answering (no run, the port stays open)',
+  FIRMWARE,
+  () => {
+    /** A connection whose board hears the host but from `mute()` on sends not one byte back. */
+    async function muteable() {
+      let silent = false;
+      const { link, c } = await opened({ toHost: (l) => (silent ? new Uint8Array(0) : l) });
+      await link.run(500);
+      const at = { written: -1 };
+      c.subscribe((s) => {
+        if (s.state === 'disconnected' && at.written < 0) at.written = link.written().length;
+      });
+      return { link, c, at, mute: () => (silent = true) };
+    }
 
-  /** A connection whose board hears the host but from `mute()` on sends not one byte back. */
-  async function muteable() {
-    let silent = false;
-    const { link, c } = await opened({ toHost: (l) => (silent ? new Uint8Array(0) : l) });
-    await vi.advanceTimersByTimeAsync(500);
-    const at = { written: -1 };
-    c.subscribe((s) => {
-      if (s.state === 'disconnected' && at.written < 0) at.written = link.written().length;
-    });
-    return { link, c, at, mute: () => (silent = true) };
-  }
+    const home = [90 * D, -90 * D, 90 * D] as const;
+    it.each([
+      ['moveTo', 'M 9000 -9000 9000 6000', (c: SerialLinkConnection) => c.moveTo(home)],
+      ['setPen', 'D', (c: SerialLinkConnection) => c.setPen('down')],
+      ['clearFault', '$X', (c: SerialLinkConnection) => c.clearFault()],
+      ['a console line', '$L', (c: SerialLinkConnection) => c.raw('$L')],
+    ] as const)(
+      '%s is rejected at the silence limit, naming the line and what to do; the stop is written and nothing after it',
+      async (_name, body, command) => {
+        const { link, c, at, mute } = await muteable();
+        mute();
+        const t0 = link.now();
+        let failedAt = -1;
+        const p = command(c).then(
+          () => 'resolved',
+          (e: Error) => ((failedAt = link.now()), e),
+        );
+        await link.run(2500);
+        expect(failedAt).toBe(-1); // a board can be silent a while (a lost poll)
+        expect(c.status().state).not.toBe('disconnected');
+        await link.run(1000);
+        const e = await p;
+        expect(e).toBeInstanceOf(LinkError);
+        expect((e as LinkError).kind).toBe('timeout');
+        expect((e as LinkError).message).toMatch(
+          /^the board stopped answering: nothing was received from it for 3\.\d s /,
+        );
+        expect((e as LinkError).message.replace(/3\.\d s/, '3.x s')).toBe(
+          `the board stopped answering: nothing was received from it for 3.x s while waiting for the reply to \`${body}\`; ` +
+            'check the USB cable and the board’s power, then connect again (that resets the board)',
+        );
+        expect(failedAt - t0).toBeGreaterThanOrEqual(2700); // the last byte came up to a poll before
+        expect(failedAt - t0).toBeLessThanOrEqual(3000 + 260);
+        const st = c.status();
+        expect(st.state).toBe('disconnected');
+        expect(st.message).toMatch(
+          new RegExp(
+            `^Disconnected: the board stopped answering: nothing was received from it for 3\\.\\d s while waiting for the reply to \`${body.replace(/\$/g, '\\$')}\`\\. A stop was sent`,
+          ),
+        );
+        expect(link.board.heard().some((l) => l.includes(` ${body}*`))).toBe(true); // the board got it
+        await link.run(3000);
+        expect(at.written).toBeGreaterThan(0);
+        expect(link.written().slice(at.written)).toBe('\n^');
+        expect((await link.board.status()).state).toBe('Stop');
+      },
+    );
 
-  const home = [90 * D, -90 * D, 90 * D] as const;
-  it.each([
-    ['moveTo', 'M 9000 -9000 9000 6000', (c: SerialLinkConnection) => c.moveTo(home)],
-    ['setPen', 'D', (c: SerialLinkConnection) => c.setPen('down')],
-    ['clearFault', '$X', (c: SerialLinkConnection) => c.clearFault()],
-    ['a console line', '$L', (c: SerialLinkConnection) => c.raw('$L')],
-  ] as const)(
-    '%s is rejected at the silence limit, naming the line and what to do; the stop is written and nothing after it',
-    async (_name, body, command) => {
-      const { link, c, at, mute } = await muteable();
+    it('every command pending at the time fails, each naming its own line', async () => {
+      const { link, c, mute } = await muteable();
       mute();
-      const t0 = Date.now();
-      let failedAt = -1;
-      const p = command(c).then(
-        () => 'resolved',
-        (e: Error) => ((failedAt = Date.now()), e),
-      );
-      await vi.advanceTimersByTimeAsync(2500);
-      expect(failedAt).toBe(-1); // a board can be silent a while (a lost poll)
-      expect(c.status().state).not.toBe('disconnected');
-      await vi.advanceTimersByTimeAsync(1000);
-      const e = await p;
-      expect(e).toBeInstanceOf(LinkError);
-      expect((e as LinkError).kind).toBe('timeout');
-      expect((e as LinkError).message).toMatch(
-        /^the board stopped answering: nothing was received from it for 3\.\d s /,
-      );
-      expect((e as LinkError).message.replace(/3\.\d s/, '3.x s')).toBe(
-        `the board stopped answering: nothing was received from it for 3.x s while waiting for the reply to \`${body}\`; ` +
-          'check the USB cable and the board’s power, then connect again (that resets the board)',
-      );
-      expect(failedAt - t0).toBeGreaterThanOrEqual(2700); // the last byte came up to a poll before
-      expect(failedAt - t0).toBeLessThanOrEqual(3000 + 260);
-      const st = c.status();
-      expect(st.state).toBe('disconnected');
-      expect(st.message).toMatch(
-        new RegExp(
-          `^Disconnected: the board stopped answering: nothing was received from it for 3\\.\\d s while waiting for the reply to \`${body.replace(/\$/g, '\\$')}\`\\. A stop was sent`,
-        ),
-      );
-      expect(link.fw.stats.received.some((l) => l.includes(` ${body}*`))).toBe(true); // the board got it
-      await vi.advanceTimersByTimeAsync(3000);
-      expect(at.written).toBeGreaterThan(0);
-      expect(link.written().slice(at.written)).toBe('\n^');
-      expect(link.fw.state().state).toBe('Stop');
-      link.stop();
-    },
-  );
-
-  it('every command pending at the time fails, each naming its own line', async () => {
-    const { link, c, mute } = await muteable();
-    mute();
-    const a = c.moveTo(home).catch((e: Error) => e.message);
-    const b = c.raw('$I').catch((e: Error) => e.message);
-    await vi.advanceTimersByTimeAsync(3500);
-    expect(await a).toMatch(/while waiting for the reply to `M 9000 -9000 9000 6000`; check the USB cable/);
-    expect(await b).toMatch(/while waiting for the reply to `\$I`; check the USB cable/);
-    link.stop();
-  });
-
-  it('a slow but talking board is not failed: a line waiting 8 s behind a full queue (1 s setpoints) gets its ok', async () => {
-    const { link, c } = await opened();
-    const s = c.session!;
-    const period = s.send('$P 1000');
-    await vi.advanceTimersByTimeAsync(50);
-    expect((await period).ok).toBe(true);
-    const t0 = Date.now();
-    const answered: number[] = [];
-    const lines = Array.from({ length: 40 }, (_, i) =>
-      s.send(`S ${9000 + i * 10} -9000 9000 0`).then((r) => {
-        answered[i] = Date.now() - t0;
-        return r;
-      }),
-    );
-    await vi.advanceTimersByTimeAsync(9000);
-    const last = await lines[39]!;
-    expect(last.ok).toBe(true);
-    expect(answered[39]).toBeGreaterThan(2 * s.silenceMs); // unanswered far longer than the limit
-    expect(s.isOpen).toBe(true);
-    expect(c.status().state).not.toBe('disconnected');
-    expect(link.written()).not.toContain('^');
-    c.stop();
-    await c.close();
-    link.stop();
-  });
-
-  it('a board silent while idle (its status polls unanswered) is given up at the limit too, saying so', async () => {
-    const { link, c, at, mute } = await muteable();
-    expect(c.status().state).toBe('idle');
-    mute();
-    const t0 = Date.now();
-    let at2 = -1;
-    c.subscribe((st) => {
-      if (st.state === 'disconnected' && at2 < 0) at2 = Date.now();
+      const a = c.moveTo(home).catch((e: Error) => e.message);
+      const b = c.raw('$I').catch((e: Error) => e.message);
+      await link.run(3500);
+      expect(await a).toMatch(/while waiting for the reply to `M 9000 -9000 9000 6000`; check the USB cable/);
+      expect(await b).toMatch(/while waiting for the reply to `\$I`; check the USB cable/);
     });
-    await vi.advanceTimersByTimeAsync(2500);
-    expect(c.status().state).toBe('idle');
-    await vi.advanceTimersByTimeAsync(1000);
-    expect(at2 - t0).toBeLessThanOrEqual(3000 + 260);
-    expect(c.status().state).toBe('disconnected');
-    expect(c.status().message).toMatch(
-      /^Disconnected: the board stopped answering: nothing was received from it for 3\.\d s while idle \(a live board answers every status poll\)\. A stop was sent and the link closed; check the USB cable/,
-    );
-    await vi.advanceTimersByTimeAsync(1000);
-    expect(link.written().slice(at.written)).toBe('\n^');
-    link.stop();
-  });
 
-  it('without polling (pollMs 0) an idle board may be silent; a command counts from when it was sent', async () => {
-    let silent = false;
-    const { link, c } = await opened({ toHost: (l) => (silent ? new Uint8Array(0) : l) }, { pollMs: 0 });
-    silent = true;
-    await vi.advanceTimersByTimeAsync(10_000);
-    expect(c.status().state).toBe('idle');
-    const t0 = Date.now();
-    let failedAt = -1;
-    const p = c.setPen('down').catch((e: Error) => ((failedAt = Date.now()), e.message));
-    await vi.advanceTimersByTimeAsync(3500);
-    expect(await p).toMatch(/^the board stopped answering: .* while waiting for the reply to `D`/);
-    expect(failedAt - t0).toBeGreaterThanOrEqual(3000);
-    expect(failedAt - t0).toBeLessThanOrEqual(3000 + 260);
-    link.stop();
-  });
-});
+    it('a slow but talking board is not failed: a line waiting 8 s behind a full queue (1 s setpoints) gets its ok', async () => {
+      const { link, c } = await opened();
+      const s = c.session!;
+      const period = s.send('$P 1000');
+      await link.run(50);
+      expect((await period).ok).toBe(true);
+      const t0 = link.now();
+      const answered: number[] = [];
+      const lines = Array.from({ length: 40 }, (_, i) =>
+        s.send(`S ${9000 + i * 10} -9000 9000 0`).then((r) => {
+          answered[i] = link.now() - t0;
+          return r;
+        }),
+      );
+      await link.run(9000);
+      const last = await lines[39]!;
+      expect(last.ok).toBe(true);
+      expect(answered[39]).toBeGreaterThan(2 * s.silenceMs); // unanswered far longer than the limit
+      expect(s.isOpen).toBe(true);
+      expect(c.status().state).not.toBe('disconnected');
+      expect(link.written()).not.toContain('^');
+      c.stop();
+      await c.close();
+    });
+
+    it('a board silent while idle (its status polls unanswered) is given up at the limit too, saying so', async () => {
+      const { link, c, at, mute } = await muteable();
+      expect(c.status().state).toBe('idle');
+      mute();
+      const t0 = link.now();
+      let at2 = -1;
+      c.subscribe((st) => {
+        if (st.state === 'disconnected' && at2 < 0) at2 = link.now();
+      });
+      await link.run(2500);
+      expect(c.status().state).toBe('idle');
+      await link.run(1000);
+      expect(at2 - t0).toBeLessThanOrEqual(3000 + 260);
+      expect(c.status().state).toBe('disconnected');
+      expect(c.status().message).toMatch(
+        /^Disconnected: the board stopped answering: nothing was received from it for 3\.\d s while idle \(a live board answers every status poll\)\. A stop was sent and the link closed; check the USB cable/,
+      );
+      await link.run(1000);
+      expect(link.written().slice(at.written)).toBe('\n^');
+    });
+
+    it('without polling (pollMs 0) an idle board may be silent; a command counts from when it was sent', async () => {
+      let silent = false;
+      const { link, c } = await opened({ toHost: (l) => (silent ? new Uint8Array(0) : l) }, { pollMs: 0 });
+      silent = true;
+      await link.run(10_000);
+      expect(c.status().state).toBe('idle');
+      const t0 = link.now();
+      let failedAt = -1;
+      const p = c.setPen('down').catch((e: Error) => ((failedAt = link.now()), e.message));
+      await link.run(3500);
+      expect(await p).toMatch(/^the board stopped answering: .* while waiting for the reply to `D`/);
+      expect(failedAt - t0).toBeGreaterThanOrEqual(3000);
+      expect(failedAt - t0).toBeLessThanOrEqual(3000 + 260);
+    });
+  },
+);
 
 const stubLimits = [
   { min: 0, max: 18000, vmax: 20000 },

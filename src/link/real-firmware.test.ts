@@ -2,8 +2,8 @@
  * The link against the real Arm3R firmware: the ATmega2560 build of firmware/ running in avr8js
  * (src/virtual-arduino's ArmRig), its USART0 as the ByteTransport. Time is the simulation's: the
  * session's clock and the streamer's `now` read the simulated clock, and the test steps the CPU
- * 1 ms at a time, delivering the bytes and firing due timers in between. This checks that the
- * fake firmware the other tests use did not teach the link anything the real one does not do.
+ * 1 ms at a time, delivering the bytes and firing due timers in between. One whole session end
+ * to end, the pulse widths it ends on checked against docs/protocol.md's calibration formula.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
 import { buildFirmware } from '../../tools/firmware-image';

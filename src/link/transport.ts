@@ -1,6 +1,6 @@
 /**
  * A byte transport: what the protocol session needs from a link, whatever carries the bytes
- * (Web Serial, the Virtual Arduino's UART in a worker, a test's fake firmware).
+ * (Web Serial, the Virtual Arduino's UART in a worker, a test's simulated board).
  *
  * - `write(bytes)` resolves when the bytes are handed to the link; the session never has two
  *   writes outstanding (it queues them), but a transport must not rely on that.

@@ -1,25 +1,25 @@
 /**
- * A SerialLinkConnection on the fake firmware (fake-link.ts) under vitest's fake timers, and a
- * plan to stream, for the Node tests of src/link.
+ * A SerialLinkConnection on the real Arm3R firmware (firmware-link.ts), on the board's simulated
+ * clock, and a plan to stream, for the Node tests of src/link.
  */
-import type { Clock } from '../../src/clock';
-import { vi } from 'vitest';
 import type { MotionPlan } from '../../src/connection/types';
 import { SerialLinkConnection, type SerialLinkOptions } from '../../src/link/connection';
 import type { SessionOptions } from '../../src/link/session';
-import { fakeLink, type FakeLink, type FakeLinkOptions } from './fake-link';
-
-/** The session's clock on the (faked) global timers. */
-export const timerClock: Clock = {
-  now: () => Date.now(),
-  setTimeout: (f: () => void, ms: number) => setTimeout(f, ms),
-  clearTimeout: (h: unknown) => clearTimeout(h as never),
-};
+import { buildFirmware } from '../../tools/firmware-image';
+import { firmwareLink, type FirmwareLink, type FirmwareLinkOptions } from './firmware-link';
 
 export const D = Math.PI / 180;
 
+let hex: string | null = null;
+/** The firmware's image, built from firmware/ once per test file (make -C firmware). */
+export function firmwareHex(): string {
+  hex ??= buildFirmware();
+  return hex;
+}
+
+/** A connection to the board at the end of `link`, on its clock. */
 export function connection(
-  link: FakeLink,
+  link: FirmwareLink,
   session: Omit<SessionOptions, 'clock'> = {},
   more: Partial<SerialLinkOptions> = {},
 ): SerialLinkConnection {
@@ -27,27 +27,25 @@ export function connection(
     kind: 'webserial',
     label: 'Test board',
     openTransport: async () => link.transport,
-    session: { clock: timerClock, ...session },
-    now: () => Date.now(),
+    session: { clock: link.clock, ...session },
+    now: () => link.now(),
     ...more,
   });
 }
 
-/** A fake board and a connection to it, opened (the banner awaited on the fake timers). */
+/** A board with the real firmware and a connection to it, opened (its banner awaited on its clock). */
 export async function opened(
-  options: FakeLinkOptions = {},
+  options: FirmwareLinkOptions = {},
   session: Omit<SessionOptions, 'clock'> = {},
   more: Partial<SerialLinkOptions> = {},
 ) {
-  const link = fakeLink(options);
+  const link = firmwareLink(firmwareHex(), options);
   const c = connection(link, session, more);
-  const p = c.open();
-  await vi.advanceTimersByTimeAsync((options.bootloaderWaitMs ?? 0) + (options.bannerDelayMs ?? 300) + 100);
-  await p;
+  await link.settle(c.open(), 10_000);
   return { link, c };
 }
 
-/** A plan from home, sweeping every joint, at period ms. */
+/** A plan from the board's start pose (90, -90, 90) deg, sweeping every joint, at period s. */
 export function sweep(n: number, periodS = 0.02): MotionPlan {
   const setpoints = Array.from({ length: n }, (_, i) => {
     const u = Math.sin((Math.PI * i) / (n - 1)) ** 2;
