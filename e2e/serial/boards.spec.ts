@@ -2,10 +2,11 @@
  * The rules of real boards (issue 11, section 4) and the version handshake (section 2), in the
  * page against the mocked navigator.serial (mock-serial.ts) with the real firmware behind it: the
  * chooser's filters, several allowed ports (the user picks), two identical boards, a port left
- * open by a failed teardown, Reset board (nothing written until the firmware's banner), and the
- * board's firmware version against the page's. What the real firmware cannot be (another version
- * in its banner, another sketch, an empty board) the mock scripts, and the tests say so. Every
- * check is on what was written or shown, none on how long it took.
+ * open by a failed teardown, Reset board (nothing written until the firmware's banner, so the
+ * real bootloader starts it), and the board's firmware version against the page's, an empty board
+ * (only its bootloader) included. What the real firmware cannot be (another version in its
+ * banner, another sketch) the mock scripts, and the tests say so. Every check is on what was
+ * written or shown, none on how long it took.
  */
 import { expect as baseExpect, test, type Page } from '@playwright/test';
 import { openApp } from '../fixtures/app';
@@ -130,9 +131,9 @@ test('Reset board: a DTR pulse, nothing written until the firmware’s banner, t
     [false, false],
     [true, true],
   ]);
-  // The firmware started again (its second banner), and the page wrote nothing from the reset
-  // (DTR on) until it had read that banner: a real Mega's bootloader would take a byte in its wait
-  // as a programmer's and stay in it.
+  // The bootloader started the firmware again (its second banner): the page wrote nothing from
+  // the reset (DTR on) until it had read that banner (a byte in the bootloader's wait would have
+  // kept it there for 5 s, and the link would have given up).
   expect(log.bannerAt).toHaveLength(2);
   const resetAt = log.signals[1]!.at;
   expect(log.writeAt.filter((t) => t > resetAt && t < log.bannerAt[1]!)).toEqual([]);
@@ -189,8 +190,10 @@ test.describe('the version handshake', () => {
     await expect(page.locator('#link-state')).toHaveText('disconnected');
   });
 
-  test('an empty board (scripted: silent): nothing came, Install offered', async ({ page }) => {
-    await open(page, { board: { scripted: 'empty-board' } });
+  test('an empty board (only its bootloader, the real one): nothing came, Install offered', async ({
+    page,
+  }) => {
+    await open(page, { board: { program: 'none' } });
     await page.locator('#serial-connect').click();
     const msg = page.locator('#serial-fw-msg');
     await expect(msg).toHaveAttribute('data-handshake', 'none');

@@ -2,8 +2,9 @@
  * A mock of `navigator.serial` for the page, injected before any page script with
  * page.addInitScript. It behaves as Chrome's Web Serial does where the page could get it wrong
  * (field notes, section 4), with the real Arm3R firmware at the other end of each cable: the
- * shipped image on a simulated Mega in a Web Worker, which the e2e build's hooks hand it
- * (web/test-hooks/serial-board.ts), so the page talks to the firmware itself.
+ * shipped image after the Mega's real bootloader on a simulated Mega in a Web Worker, which the
+ * e2e build's hooks hand it (web/test-hooks/serial-board.ts), so the page talks to the firmware
+ * itself.
  *
  * - `requestPort()` needs a user gesture (SecurityError otherwise) and records its filters;
  *   `getPorts()` lists granted ports; several boards (`boards`), identical ones included;
@@ -11,16 +12,18 @@
  *   (`leftOpen`: a port an earlier teardown left open, until close()), on a busy or unplugged one
  *   NetworkError; `close()` rejects while a stream is locked;
  * - opening resets the board (DTR), and so does `setSignals` with DTR going from off to on (the
- *   Mega's reset capacitor): the banner comes when the firmware has started again;
+ *   Mega's reset capacitor): its bootloader waits 0.83 s (a byte in that time keeps it there for
+ *   5 s), then the firmware starts and sends its banner;
  * - replies arrive split across reads (random chunks of 1..maxChunk bytes);
  * - what overflows the firmware's 128-byte receive ring is lost, as on the board (the firmware's
  *   own behaviour: the mock passes every byte on at once, and the simulated UART at 115200 baud);
  * - unplug errors both streams and fires `disconnect`; replug is a new SerialPort with the same
  *   getInfo() and fires `connect`.
  *
- * What the real firmware cannot be is scripted here, and named so: a board whose banner claims
- * another version or protocol (`claims`: the real firmware, its banner and $I rewritten on the
- * way), another sketch and an empty board (`scripted`: no firmware at all).
+ * An empty board is real too (`program: 'none'`: only the bootloader). What the real firmware
+ * cannot be is scripted here, and named so: a board whose banner claims another version or
+ * protocol (`claims`: the real firmware, its banner and $I rewritten on the way), and another
+ * sketch (`scripted`: no simulated board at all).
  *
  * The test controls and inspects it through `window.__serialMock` (see MockControl).
  */
@@ -38,11 +41,10 @@ export interface MockBoard {
    * the page meets a board with an older or newer Arm3R.
    */
   readonly claims?: { readonly version: string; readonly protocol?: number };
-  /**
-   * Scripted, no firmware: another sketch (prints "Hello from my sketch" every 500 ms from its
-   * start) or an empty board (silent).
-   */
-  readonly scripted?: 'another-sketch' | 'empty-board';
+  /** A board with only its bootloader (the real one; its application erased): an empty board. */
+  readonly program?: 'none';
+  /** Scripted, no simulated board: another sketch (prints "Hello from my sketch" every 500 ms). */
+  readonly scripted?: 'another-sketch';
 }
 
 export interface MockSerialOptions {
@@ -140,13 +142,10 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
     return m[3] ? `${text}*${crc(text).toString(16).toUpperCase().padStart(4, '0')}${m[4]}` : text + m[4];
   };
 
-  /** A scripted board's cable (no firmware): another sketch's lines, or nothing. */
-  const scriptedCable = (kind: NonNullable<MockBoard['scripted']>) => {
+  /** A scripted board's cable (no simulated board): another sketch's lines. */
+  const scriptedCable = () => {
     let listener: ((b: Uint8Array) => void) | null = null;
-    const timer =
-      kind === 'another-sketch'
-        ? setInterval(() => listener?.(new TextEncoder().encode('Hello from my sketch\r\n')), 500)
-        : null;
+    const timer = setInterval(() => listener?.(new TextEncoder().encode('Hello from my sketch\r\n')), 500);
     return {
       write: async () => undefined,
       onData: (l: (b: Uint8Array) => void) => {
@@ -154,9 +153,7 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
         return () => (listener = null);
       },
       onClose: () => () => undefined,
-      close: async () => {
-        if (timer) clearInterval(timer);
-      },
+      close: async () => clearInterval(timer),
     };
   };
 
@@ -244,10 +241,10 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
       let t: Awaited<ReturnType<SimulatedBoard['open']>>;
       if (desk.scripted) {
         this.sim = null;
-        t = scriptedCable(desk.scripted);
+        t = scriptedCable();
         h.scriptedOpened();
       } else {
-        this.sim = h.board(this.board);
+        this.sim = h.board(this.board, desk.program === 'none' ? 'none' : 'arm3r');
         t = await this.sim.open();
       }
       this.cable = t;

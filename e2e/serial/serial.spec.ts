@@ -231,20 +231,30 @@ test('unplug mid-stream: shown at once, the move stops; replug reconnects from a
   expect(lines.some((l) => l.body.startsWith('S '))).toBe(false); // the stream is not resumed
 });
 
-test('the board resets mid-stream: the stream is aborted and the user is told', async ({ page }) => {
+test('the board resets mid-stream (its reset button): its bootloader takes the stream, the page stops the move and says so; connecting again starts at N0', async ({
+  page,
+}) => {
   await connect(page);
   await startStream(page);
   await mockDo(page, 'reset');
-  await expect(page.locator('#serial-msg')).toContainText('The board reset by itself');
-  await expect(page.locator('#errors')).toContainText('board reset');
-  // Numbering restarted at N0 after the banner; nothing of the old stream was sent again.
-  const log = await mockLog(page);
-  const tail = log.written.slice(log.written.lastIndexOf('N0 '));
-  expect(checkFraming(writtenLines({ ...log, written: tail })).some((l) => l.body.startsWith('S '))).toBe(
-    false,
-  );
+  // The reset starts the Mega's real bootloader. A byte in its 0.83 s wait keeps it listening
+  // for a programmer until 5 s pass without one, and the stream and the status polls keep
+  // coming: the firmware does not start while the page sends, as on a real Mega. The page's
+  // silence rule ends the move and says what to do.
+  await expect(page.locator('#serial-msg')).toContainText('the board stopped answering', { timeout: 60_000 });
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
-  await expect(page.locator('#link-state')).toHaveText('idle');
+  await expect(page.locator('#link-state')).toHaveText('disconnected');
+  expect((await mockLog(page)).bannerAt).toHaveLength(1);
+  // Connecting again resets it (DTR): the bootloader waits, the firmware's banner, N0 $I, and
+  // nothing of the old stream is sent again.
+  const before = (await mockLog(page)).written.length;
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 60_000 });
+  const log = await mockLog(page);
+  expect(log.bannerAt).toHaveLength(2);
+  const after = checkFraming(writtenLines({ ...log, written: log.written.slice(before) }));
+  expect(after[0]).toEqual({ n: 0, body: '$I' });
+  expect(after.some((l) => l.body.startsWith('S '))).toBe(false);
 });
 
 test('a port busy in another tab or program: a message that says what to do, including dialout', async ({

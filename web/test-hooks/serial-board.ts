@@ -1,8 +1,9 @@
 /**
  * The boards behind the e2e mock of `navigator.serial` (e2e/serial/mock-serial.ts): the real Arm3R
- * firmware (the shipped image, as the Virtual Arduino runs it), one simulated Mega in its own Web
- * Worker per mocked board, powered up when its port is first opened. So the serial tests talk to
- * the firmware itself, not to a copy of its protocol. The mock models what Chrome's Web Serial
+ * firmware (the shipped image) after the Mega's real bootloader, as the Virtual Arduino runs them,
+ * one simulated Mega in its own Web Worker per mocked board, powered up when its port is first
+ * opened; or a board with only its bootloader (its application erased). So the serial tests talk
+ * to the firmware itself, not to a copy of its protocol. The mock models what Chrome's Web Serial
  * does around it (the streams, their errors, split reads, unplugging, several ports); this hands
  * it each board's cable, its DTR line and its reset button.
  *
@@ -15,7 +16,7 @@
  */
 import { realClock } from '../../src/clock';
 import type { ByteTransport } from '../../src/link/transport';
-import { VirtualArduino } from '../connection/virtual-arduino';
+import { ARM3R_HEX_URL, VirtualArduino } from '../connection/virtual-arduino';
 import { webSerialTiming } from '../connection/webserial';
 import { FollowingClock } from './following-clock';
 
@@ -23,7 +24,7 @@ import { FollowingClock } from './following-clock';
 export interface SimulatedBoard {
   /** Plugs into the board's port (opening resets it, except on the first open after power-on). */
   open(): Promise<ByteTransport>;
-  /** DTR went from off to on (Web Serial's setSignals): the Mega's capacitor resets the board. */
+  /** DTR went from off to on (Web Serial's setSignals): the Mega's capacitor resets the board into its bootloader. */
   dtrAsserted(): void;
   /** The reset button: the firmware restarts, the port stays open. */
   pressReset(): void;
@@ -31,8 +32,8 @@ export interface SimulatedBoard {
 
 /** What the mock gets from the e2e build. */
 export interface SerialBoards {
-  /** The real firmware behind the mock's board `index`. */
-  board(index: number): SimulatedBoard;
+  /** The board behind the mock's board `index`: Arm3R, or only its bootloader (`program` 'none'). */
+  board(index: number, program?: 'arm3r' | 'none'): SimulatedBoard;
   /** A board the mock scripts itself is opened: the link's clock is the wall clock. */
   scriptedOpened(): void;
 }
@@ -49,23 +50,24 @@ export function installSerialBoardHook(): void {
   const clock = new FollowingClock();
   webSerialTiming.clock = clock;
   const boards = new Map<number, SimulatedBoard>();
-  const create = (): SimulatedBoard => {
-    const va = new VirtualArduino(new URL('firmware/arm3r.hex', document.baseURI).href);
+  const bootloader = new URL('firmware/bootloader/stk500boot_v2_mega2560.hex', document.baseURI).href;
+  const create = (program: 'arm3r' | 'none'): SimulatedBoard => {
+    const va = new VirtualArduino(ARM3R_HEX_URL, bootloader);
+    if (program === 'none') va.eraseProgram(); // before its first power-up: it starts erased
     return {
       open: async () => {
         const t = await va.openTransport();
         clock.follow(va.clock);
         return t;
       },
-      // This Virtual Arduino has no bootloader: the reset starts the firmware at once.
-      dtrAsserted: () => va.pressReset(),
+      dtrAsserted: () => void va.pulseDtr(),
       pressReset: () => va.pressReset(),
     };
   };
   mock.attachBoards({
-    board: (i) => {
+    board: (i, program = 'arm3r') => {
       let b = boards.get(i);
-      if (!b) boards.set(i, (b = create()));
+      if (!b) boards.set(i, (b = create(program)));
       return b;
     },
     scriptedOpened: () => clock.follow(realClock),
