@@ -304,9 +304,10 @@ test('on a board with feedback, Relax servos lets a hand move the arm and Teach 
   await openProgram(page);
   // The simulated arm has no hands to move it: the panel says what a board allows.
   await expect(page.locator('#program-relax')).toBeHidden();
+  // The mock's board is the real firmware on a simulated Mega (slower than real time when busy).
   await page.locator('#serial-connect').click();
-  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
-  await expect(page.locator('#link-state')).toHaveText('idle');
+  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)', { timeout: 30_000 });
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
   await expect(page.locator('#program-relax')).toBeVisible();
   // While the servos hold the arm, a hand cannot move it.
   expect(await mockMoveByHand(page, [4500, -6000, 3000])).toBe(false);
@@ -317,20 +318,27 @@ test('on a board with feedback, Relax servos lets a hand move the arm and Teach 
     expect.stringMatching(/\$E 0\b/),
   ]);
   expect(await mockMoveByHand(page, [4500, -6000, 3000])).toBe(true);
-  await expect.poll(async () => (await state(page)).qDeg.map((v) => +v.toFixed(2))).toEqual([45, -60, 30]);
+  // The pots read the arm to within what they resolve (a 10-bit ADC: about 0.22° a count).
+  const HAND = [45, -60, 30];
+  const nearHand = (q: readonly number[]) => q.every((v, j) => Math.abs(v - HAND[j]!) < 0.3);
+  await expect.poll(async () => nearHand((await state(page)).qDeg), { timeout: 30_000 }).toBe(true);
   await page.locator('#program-teach-as').selectOption('joints');
   await page.locator('#program-teach').click();
-  expect(await labels(page)).toEqual(['Joints to (45°, -60°, 30°)']);
+  const taught = await labels(page);
+  expect(taught).toHaveLength(1);
+  expect(taught[0]).toMatch(/^Joints to \(-?[\d.]+°, -?[\d.]+°, -?[\d.]+°\)$/);
+  expect(nearHand(taught[0]!.match(/-?[\d.]+/g)!.map(Number))).toBe(true);
 
   await page.locator('#program-relax').click();
-  await expect(page.locator('#program-relax')).toHaveText('Relax servos');
+  await expect(page.locator('#program-relax')).toHaveText('Relax servos', { timeout: 30_000 });
   expect(writtenLines(await mockLog(page)).filter((l) => l.includes('$E '))).toEqual([
     expect.stringMatching(/\$E 0\b/),
     expect.stringMatching(/\$E 1\b/),
   ]);
-  // The servos hold where the hand left the arm (the firmware's soft start).
-  await expect(page.locator('#serial-f1')).toHaveText('45.00');
-  expect((await state(page)).qDeg.map((v) => +v.toFixed(2))).toEqual([45, -60, 30]);
+  // The servos hold where the hand left the arm (the firmware's soft start: commanded from the pots).
+  await expect(page.locator('#serial-f1')).toHaveText(/^4[45]\.\d\d$/);
+  await expect(page.locator('#serial-c1')).toHaveText(/^4[45]\.\d\d$/, { timeout: 30_000 });
+  expect(nearHand((await state(page)).qDeg)).toBe(true);
   expect(problems().filter((p) => !p.includes('Applying inline style violates'))).toEqual([]);
 });
 

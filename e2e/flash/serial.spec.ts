@@ -1,11 +1,12 @@
 /**
  * Install and Update over Web Serial (web/flash/serial-flash.ts), through the mocked
- * navigator.serial (e2e/serial/mock-serial.ts). The mock's board is the fake firmware with a
- * model of the bootloader's wait, not the real STK500v2 bootloader, so what is tested here is the
- * page's path on Web Serial up to the bootloader: the handshake offers Install or Update, the
- * page's link lets go of the port, the port is opened at 115200, the board is reset through
- * setSignals (DTR and RTS off, then on), STK500v2 sign-on goes out, and a board whose bootloader
- * does not answer gets its message, after which the page gives the board back to the link.
+ * navigator.serial (e2e/serial/mock-serial.ts), whose boards are simulated Megas with the real
+ * firmware. Here they have no bootloader (programmed over ISP: `bootloader: false`), so what is
+ * tested is the page's path on Web Serial up to the bootloader: the handshake offers Install or
+ * Update, the page's link lets go of the port, the port is opened at 115200, the board is reset
+ * through setSignals (DTR and RTS off, then on), STK500v2 sign-on goes out, and a board whose
+ * bootloader does not answer gets its message, after which the page gives the board back to the
+ * link.
  * Writing, verifying, the wrong chip and unplugging mid-flash are tested against the real
  * bootloader in Node (src/flash/bootloader.test.ts, faults.test.ts) and through the Virtual
  * Arduino in the page (e2e/virtual-arduino/flash.spec.ts), by the same FlashController.
@@ -18,10 +19,11 @@ import { installMockSerial, mockLog } from '../serial/mock-serial';
 const SIGN_ON = '\x1b\x01\x00\x01\x0e\x01\x14';
 const NO_BOOTLOADER = /^No bootloader answered on this port after 2 resets\. Is it an Arduino Mega 2560/;
 
-test('an empty board: the handshake offers Install; Install resets it through setSignals and says no bootloader answered', async ({
+test('an empty board without a bootloader: the handshake offers Install; Install resets it through setSignals and says no bootloader answered', async ({
   page,
 }) => {
-  await installMockSerial(page, { granted: true, firmware: { app: 'none', bootloaderWaitMs: 835 } });
+  // Erased, and no bootloader either: nothing on it answers.
+  await installMockSerial(page, { granted: true, board: { program: 'none', bootloader: false } });
   const { problems } = await openApp(page);
   await page.locator('#serial-connect').click();
   await expect(page.locator('#serial-fw-msg')).toHaveAttribute('data-handshake', 'none', { timeout: 30_000 });
@@ -52,7 +54,11 @@ test('an empty board: the handshake offers Install; Install resets it through se
 test('older firmware: the handshake offers Update; when the flash cannot start the page reconnects to the board as it was', async ({
   page,
 }) => {
-  await installMockSerial(page, { granted: true, firmware: { firmwareVersion: '0.0.9' } });
+  // The real firmware (its banner saying 0.0.9, scripted), and no bootloader.
+  await installMockSerial(page, {
+    granted: true,
+    board: { claims: { version: '0.0.9' }, bootloader: false },
+  });
   await openApp(page);
   await page.locator('#serial-connect').click();
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });

@@ -94,7 +94,8 @@ test('two identical boards: numbered, Identify resets the one picked; a replug i
     [1, false],
     [1, true],
   ]);
-  expect(log.closes).toBe(1);
+  // Identify closes the port 50 ms after the pulse (pulseReset's wait): poll for it too.
+  await expect.poll(async () => (await mockLog(page)).closes).toBe(1);
   // Connected to the second, unplugged, plugged back: it could be either, so the page asks.
   await page.locator('#serial-connect').click();
   await expect(page.locator('#link-state')).toHaveText('idle');

@@ -43,6 +43,8 @@ export interface MockBoard {
   readonly claims?: { readonly version: string; readonly protocol?: number };
   /** A board with only its bootloader (the real one; its application erased): an empty board. */
   readonly program?: 'none';
+  /** False: a board without the bootloader (programmed over ISP): a reset starts its program at once. */
+  readonly bootloader?: false;
   /** Scripted, no simulated board: another sketch (prints "Hello from my sketch" every 500 ms). */
   readonly scripted?: 'another-sketch';
 }
@@ -244,7 +246,10 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
         t = scriptedCable();
         h.scriptedOpened();
       } else {
-        this.sim = h.board(this.board, desk.program === 'none' ? 'none' : 'arm3r');
+        this.sim = h.board(this.board, {
+          ...(desk.program ? { program: desk.program } : {}),
+          ...(desk.bootloader === false ? { bootloader: false } : {}),
+        });
         t = await this.sim.open();
       }
       this.cable = t;
@@ -332,6 +337,10 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
     pressReset() {
       this.sim?.pressReset();
     }
+
+    moveByHand(f: number[]): Promise<boolean> {
+      return this.sim ? this.sim.moveByHand(f) : Promise.resolve(false);
+    }
   }
 
   const ports = boards.map((_, i) => new MockPort(i));
@@ -381,8 +390,8 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
       latest().unplug();
     },
     /** Move the board's arm by hand (its servos off): the pots read these joint angles, 0.01 deg. */
-    moveByHand(f: number[]): boolean {
-      return latest().fw?.moveByHand(f) ?? false;
+    moveByHand(f: number[]): Promise<boolean> {
+      return latest().moveByHand(f);
     },
     replug() {
       const old = latest();
@@ -412,7 +421,7 @@ export type MockControl = {
   replug(): void;
   reset(): void;
   setBusy(b: boolean): void;
-  moveByHand(f: number[]): boolean;
+  moveByHand(f: number[]): Promise<boolean>;
 };
 
 /** Reads the mock's log in the page. */

@@ -64,6 +64,22 @@ export class ArmRig {
     );
   }
 
+  /**
+   * A hand moves the arm: joints 1..3 to these servo angles (degrees from centre), where their
+   * pots then read them. Only while the servos are limp (no pulse current on any joint's output,
+   * as after `$E 0`); false, moving nothing, while they hold the arm.
+   */
+  moveByHand(servoDeg: readonly number[]): boolean {
+    if (
+      this.widthsUs()
+        .slice(0, 3)
+        .some((w) => w !== null)
+    )
+      return false;
+    for (let j = 0; j < 3; j++) this.servos[j]!.moveByHand(servoDeg[j]!, this.vm.timeS);
+    return true;
+  }
+
   /** The last pulse width on each of the four outputs (joint 1..3, pen), null where none is current. */
   widthsUs(): (number | null)[] {
     return this.pins.map((pin) => this.pulses.current(pin)?.widthUs ?? null);

@@ -20,4 +20,14 @@ describe('Servo', () => {
     s.pulse(2500, 0);
     expect(s.targetDeg).toBe(90);
   });
+
+  it('moved by hand while limp, it stays where it is put (within its travel) until a pulse comes', () => {
+    const s = new Servo(MG995, 0, 0);
+    s.moveByHand(-45, 1);
+    expect(s.angleAt(2)).toBe(-45);
+    s.moveByHand(120, 2);
+    expect(s.angleAt(3)).toBe(90);
+    s.pulse(1500, 3); // driven again: back toward the centre at its speed
+    expect(s.angleAt(3.1)).toBeCloseTo(60, 9);
+  });
 });

@@ -54,6 +54,12 @@ export class Servo {
     return this.angle;
   }
 
+  /** A hand turns the horn to `deg` at time `atS`: a limp servo stays where it is put. */
+  moveByHand(deg: number, atS: number): void {
+    this.advance(atS);
+    this.angle = this.target = Math.max(-this.spec.rangeDeg, Math.min(this.spec.rangeDeg, deg));
+  }
+
   get targetDeg(): number {
     return this.target;
   }

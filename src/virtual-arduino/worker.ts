@@ -6,7 +6,8 @@
  *
  * Page -> worker (`ToBoard`): boot (the firmware's Intel HEX, optional EEPROM contents and
  * bootloader), open and close (the host's port), signals (DTR, as Web Serial's setSignals: asserting
- * it resets the board into its bootloader), write (host bytes), reset (the board's reset button).
+ * it resets the board into its bootloader), write (host bytes), reset (the board's reset button),
+ * hand (the arm moved by hand while its servos are off; answered by hand, whether it moved).
  * Worker -> page (`FromBoard`): booted (with the time construction took), data (firmware bytes,
  * after each slice, with the board's simulated time), telemetry (10 Hz: LCD, servos, pulses, speed), eeprom (after the firmware
  * wrote it, so the page can keep calibration across visits), fatal (the simulation failed).
@@ -28,7 +29,9 @@ export type ToBoard =
   | { readonly type: 'signals'; readonly dataTerminalReady: boolean }
   | { readonly type: 'close' }
   | { readonly type: 'write'; readonly bytes: Uint8Array }
-  | { readonly type: 'reset' };
+  | { readonly type: 'reset' }
+  /** A hand moves the arm (joints 1..3 to these servo angles, deg from centre): answered by 'hand'. */
+  | { readonly type: 'hand'; readonly servoDeg: readonly number[] };
 
 export interface SpeedFigures {
   /** Simulated MHz while running (cycles per busy wall-clock microsecond): the headroom. */
@@ -46,7 +49,9 @@ export type FromBoard =
   | { readonly type: 'data'; readonly bytes: Uint8Array; readonly simMs: number }
   | { readonly type: 'telemetry'; readonly t: BoardTelemetry; readonly speed: SpeedFigures }
   | { readonly type: 'eeprom'; readonly bytes: Uint8Array }
-  | { readonly type: 'fatal'; readonly message: string };
+  | { readonly type: 'fatal'; readonly message: string }
+  /** Whether the hand could move the arm (not while the servos hold it). */
+  | { readonly type: 'hand'; readonly moved: boolean };
 
 /** What serveBoard needs of a worker's global scope. */
 export interface BoardScope {
@@ -150,6 +155,9 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
           return;
         case 'reset':
           board?.pressReset();
+          return;
+        case 'hand':
+          post({ type: 'hand', moved: board?.rig.moveByHand(m.servoDeg) ?? false });
           return;
       }
     } catch (e) {

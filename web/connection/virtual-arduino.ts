@@ -98,6 +98,8 @@ export class VirtualArduino {
   wrapTransport: ((raw: ByteTransport) => ByteTransport) | null = null;
   /** Whether the next power-up has an erased application (see eraseProgram). */
   private erased = false;
+  /** moveByHand's callers waiting for the worker's answer, in order. */
+  private readonly handReplies: ((moved: boolean) => void)[] = [];
 
   /**
    * @param hexUrl the firmware the board has when it powers up
@@ -190,6 +192,9 @@ export class VirtualArduino {
         this.telemetry_ = { board: m.t, speed: m.speed };
         for (const l of [...this.listeners]) l(this.telemetry_);
         return;
+      case 'hand':
+        this.handReplies.shift()?.(m.moved);
+        return;
       case 'eeprom':
         saveEeprom(m.bytes);
         return;
@@ -275,6 +280,18 @@ export class VirtualArduino {
    * DTR off and on, as Web Serial's `setSignals` does through a real Mega's reset capacitor: the
    * board restarts into its bootloader (while the port is open). The flasher's `reset`.
    */
+  /**
+   * A hand moves the arm (joints 1..3 to these servo angles, degrees from centre) while its
+   * servos are off: resolves whether it moved (not while they hold it). For tests.
+   */
+  moveByHand(servoDeg: readonly number[]): Promise<boolean> {
+    if (!this.worker) return Promise.resolve(false);
+    return new Promise((resolve) => {
+      this.handReplies.push(resolve);
+      this.post({ type: 'hand', servoDeg: [...servoDeg] });
+    });
+  }
+
   async pulseDtr(): Promise<void> {
     this.post({ type: 'signals', dataTerminalReady: false });
     this.post({ type: 'signals', dataTerminalReady: true });

@@ -28,12 +28,33 @@ export interface SimulatedBoard {
   dtrAsserted(): void;
   /** The reset button: the firmware restarts, the port stays open. */
   pressReset(): void;
+  /**
+   * A hand moves the arm while its servos are off: its pots then read these joint angles (0.01
+   * deg, with the firmware's default calibration). Resolves false, moving nothing, while the
+   * servos hold the arm.
+   */
+  moveByHand(jointCentideg: readonly number[]): Promise<boolean>;
 }
+
+/** What is on a board: its application and whether it has the Mega's bootloader. */
+export interface BoardMaking {
+  /** Arm3R's firmware (default), or none: an erased application. */
+  readonly program?: 'arm3r' | 'none';
+  /** False: no bootloader (programmed over ISP): every reset starts the application at once. */
+  readonly bootloader?: boolean;
+}
+
+/**
+ * docs/protocol.md 5.4's default calibration (what a new board's EEPROM gives): joint angle =
+ * offset + dir x servo angle, offsets 90, -90, 90 deg, directions 1, -1, 1.
+ */
+const DEFAULT_OFFSET_DEG = [90, -90, 90];
+const DEFAULT_DIR = [1, -1, 1];
 
 /** What the mock gets from the e2e build. */
 export interface SerialBoards {
   /** The board behind the mock's board `index`: Arm3R, or only its bootloader (`program` 'none'). */
-  board(index: number, program?: 'arm3r' | 'none'): SimulatedBoard;
+  board(index: number, making?: BoardMaking): SimulatedBoard;
   /** A board the mock scripts itself is opened: the link's clock is the wall clock. */
   scriptedOpened(): void;
 }
@@ -51,9 +72,9 @@ export function installSerialBoardHook(): void {
   webSerialTiming.clock = clock;
   const boards = new Map<number, SimulatedBoard>();
   const bootloader = new URL('firmware/bootloader/stk500boot_v2_mega2560.hex', document.baseURI).href;
-  const create = (program: 'arm3r' | 'none'): SimulatedBoard => {
-    const va = new VirtualArduino(ARM3R_HEX_URL, bootloader);
-    if (program === 'none') va.eraseProgram(); // before its first power-up: it starts erased
+  const create = (making: BoardMaking): SimulatedBoard => {
+    const va = new VirtualArduino(ARM3R_HEX_URL, making.bootloader === false ? null : bootloader);
+    if (making.program === 'none') va.eraseProgram(); // before its first power-up: it starts erased
     return {
       open: async () => {
         const t = await va.openTransport();
@@ -62,12 +83,13 @@ export function installSerialBoardHook(): void {
       },
       dtrAsserted: () => void va.pulseDtr(),
       pressReset: () => va.pressReset(),
+      moveByHand: (f) => va.moveByHand(f.map((v, j) => DEFAULT_DIR[j]! * (v / 100 - DEFAULT_OFFSET_DEG[j]!))),
     };
   };
   mock.attachBoards({
-    board: (i, program = 'arm3r') => {
+    board: (i, making = {}) => {
       let b = boards.get(i);
-      if (!b) boards.set(i, (b = create(program)));
+      if (!b) boards.set(i, (b = create(making)));
       return b;
     },
     scriptedOpened: () => clock.follow(realClock),
