@@ -38,13 +38,10 @@ import { trajectoryPanel } from './panels/trajectory';
 import { viasPanel } from './panels/vias';
 import { linkBar } from './panels/link';
 import { writingPanel } from './panels/writing';
-import { mountExamplesPanel } from './panels/examples';
-import { mountExplainPanel } from './panels/explain';
 import { mountSettingsPanel } from './panels/settings';
 import { mountExportPanel } from './panels/export';
 import { mountSerialPanels } from './panels/serial';
 import { mountVirtualArduinoPanel } from './panels/virtual-arduino';
-import { mountProgramPanel } from './panels/program';
 import { ProgramRunner } from './state/program-runner';
 import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
@@ -204,13 +201,41 @@ const PANELS: readonly ((app: App) => void)[] = [
   (a) => a.mountPanel({ id: 'joints', title: 'Joints', body: jointsPanel(a), order: 20 }),
   (a) => a.mountPanel({ id: 'trajectory', title: 'Trajectory', body: trajectoryPanel(a), order: 30 }),
   (a) => a.mountPanel({ id: 'vias', title: 'Via points', body: viasPanel(a), order: 35, open: false }),
-  mountExamplesPanel,
-  mountExplainPanel,
+  // Folded at start, so their code is fetched when they are first opened (PanelSpec.body).
+  (a) =>
+    a.mountPanel({
+      id: 'examples',
+      title: 'Paper examples',
+      order: 40,
+      open: false,
+      body: {
+        load: () => import('./panels/examples').then((m) => m.examplesPanel(a)),
+      },
+    }),
+  (a) =>
+    a.mountPanel({
+      id: 'explain',
+      title: 'How it was computed',
+      order: 45,
+      open: false,
+      body: {
+        load: (d) => import('./panels/explain').then((m) => m.explainBody(a, d)),
+      },
+    }),
   mountSettingsPanel,
   mountExportPanel,
   mountSerialPanels,
   mountVirtualArduinoPanel,
-  (a) => mountProgramPanel(a, programRunner),
+  (a) =>
+    a.mountPanel({
+      id: 'program',
+      title: 'Program',
+      order: 41,
+      open: false,
+      body: {
+        load: () => import('./panels/program').then((m) => m.programPanel(a, programRunner)),
+      },
+    }),
   (a) => writingPanel(a, inkOverlay),
 ];
 

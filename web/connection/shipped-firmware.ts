@@ -3,7 +3,6 @@
  * fetched once: what Install and Update write, and, read from its own banner string, the version
  * the board's banner is compared with on connect (src/link/firmware-version.ts).
  */
-import { ATMEGA2560, parseIntelHex } from '../../src/flash';
 import { imageFirmware, type FirmwareId } from '../../src/link/firmware-version';
 
 export interface ShippedFirmware {
@@ -33,6 +32,8 @@ export function shippedFirmware(): Promise<ShippedFirmware> {
         { cause: e },
       );
     }
+    // The Intel HEX reader comes with the flasher, fetched only when an image is needed.
+    const { ATMEGA2560, parseIntelHex } = await import('../../src/flash');
     const img = parseIntelHex(hex, { limit: ATMEGA2560.appBytes });
     return { hex, id: imageFirmware(img.bytes.subarray(0, img.end)) };
   })();

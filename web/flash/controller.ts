@@ -4,15 +4,7 @@
  * src/flash's flashImage, with its state for a view to show. No DOM here (web/flash/panel.ts is
  * the view), so the Web Serial panel can reuse it as is.
  */
-import {
-  ATMEGA2560,
-  flashImage,
-  imageBytes,
-  type FlashFailure,
-  type FlashProgress,
-  type FlashReport,
-  type FlashResult,
-} from '../../src/flash';
+import type { FlashFailure, FlashProgress, FlashReport, FlashResult } from '../../src/flash';
 import type { Clock } from '../../src/clock';
 import type { ByteTransport } from '../../src/link/transport';
 
@@ -83,6 +75,9 @@ export class FlashController {
 
   /** Flashes `job` onto `target`; resolves with the result (also the controller's state). */
   async install(target: FlashTarget, job: FlashJob): Promise<FlashResult> {
+    // The flasher is fetched with the first install: most visits never flash, so it stays out of
+    // the page's first load.
+    const { ATMEGA2560, flashImage, imageBytes } = await import('../../src/flash');
     if (this.busy) throw new Error('A flash is already running: wait for it or cancel it.');
     // A file that is not an image is refused before the board is touched.
     const bytes = imageBytes(job.image, ATMEGA2560);

@@ -174,7 +174,8 @@ export function armDifference(from: ArmModel, to: ArmModel): string {
   return parts.length ? parts.join(', ') : 'the same links and limits';
 }
 
-function examplesPanel(app: App): HTMLElement {
+/** The panel's body, built when the panel is first opened (web/main.ts mounts it lazily). */
+export function examplesPanel(app: App): HTMLElement {
   const root = h('div', { class: 'examples' });
   root.append(
     h('p', { class: 'msg msg-note' }, 'One click reproduces a figure of the paper, to compare with it.'),
@@ -321,14 +322,4 @@ function examplesPanel(app: App): HTMLElement {
   }
 
   return root;
-}
-
-export function mountExamplesPanel(app: App): void {
-  app.mountPanel({
-    id: 'examples',
-    title: 'Paper examples',
-    body: examplesPanel(app),
-    order: 40,
-    open: false,
-  });
 }

@@ -170,16 +170,12 @@ function explainPanel(app: App): { body: HTMLElement; redraw: () => void } {
   return { body, redraw };
 }
 
-export function mountExplainPanel(app: App): void {
+/** The panel's body, built when the panel is first opened (web/main.ts mounts it lazily). */
+export function explainBody(app: App, details: HTMLDetailsElement): HTMLElement {
   const { body, redraw } = explainPanel(app);
-  const details = app.mountPanel({
-    id: 'explain',
-    title: 'How it was computed',
-    body,
-    order: 45,
-    open: false,
-  });
   details.addEventListener('toggle', () => {
     if (details.open) redraw();
   });
+  queueMicrotask(redraw);
+  return body;
 }

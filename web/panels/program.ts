@@ -378,13 +378,3 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
   showProgress();
   return root;
 }
-
-export function mountProgramPanel(app: App, runner: ProgramRunner): void {
-  app.mountPanel({
-    id: 'program',
-    title: 'Program',
-    body: programPanel(app, runner),
-    order: 41,
-    open: false,
-  });
-}

@@ -102,11 +102,55 @@ export interface PanelSpec {
   /** Unique id; the panel's element gets id `panel-${id}`. */
   readonly id: string;
   readonly title: string;
-  readonly body: HTMLElement;
+  /**
+   * The panel's content, or how to get it: a panel folded at start can leave its code out of the
+   * page's first load (a dynamic import), fetched the first time it is opened.
+   */
+  readonly body: HTMLElement | LazyPanelBody;
   /** Open at start (default true). */
   readonly open?: boolean;
   /** Position among the panels, ascending (pose 10, joints 20, trajectory 30, via 35). */
   readonly order?: number;
+}
+
+/** A panel body built when its panel is first opened; it gets the panel's element. */
+export interface LazyPanelBody {
+  readonly load: (details: HTMLDetailsElement) => Promise<HTMLElement>;
+}
+
+/**
+ * The body element of a panel: the given one, or for a lazy body a placeholder replaced by the
+ * loaded one when the panel is first opened (at once if it starts open). A failed load says so in
+ * the panel and is tried again at the next opening.
+ */
+function panelBody(details: HTMLDetailsElement, body: HTMLElement | LazyPanelBody): HTMLElement {
+  if (body instanceof HTMLElement) {
+    body.classList.add('panel-body');
+    return body;
+  }
+  const holder = document.createElement('div');
+  holder.className = 'panel-body';
+  holder.setAttribute('aria-busy', 'true');
+  holder.textContent = 'Loading…';
+  let loading = false;
+  const load = (): void => {
+    if (!details.open || loading || !holder.isConnected) return;
+    loading = true;
+    body.load(details).then(
+      (el) => {
+        el.classList.add('panel-body');
+        holder.replaceWith(el);
+        details.removeEventListener('toggle', load);
+      },
+      (e: unknown) => {
+        loading = false;
+        holder.textContent = `This panel could not be loaded (${e instanceof Error ? e.message : String(e)}). Close and open it to try again, or reload the page.`;
+      },
+    );
+  };
+  details.addEventListener('toggle', load);
+  queueMicrotask(load);
+  return holder;
 }
 
 const DISCONNECTED: LinkStatus = {
@@ -214,8 +258,7 @@ export class App {
     const h = document.createElement('h2');
     h.textContent = spec.title;
     summary.appendChild(h);
-    spec.body.classList.add('panel-body');
-    details.append(summary, spec.body);
+    details.append(summary, panelBody(details, spec.body));
     const host = this.panelHost;
     if (host) {
       const after = [...host.querySelectorAll<HTMLElement>(':scope > .panel')].find(
