@@ -196,6 +196,19 @@ test('steps are edited, moved, copied and deleted from the list', async ({ page 
   await page.locator('#program-edit-seconds').fill('9');
   await page.locator('.step-form .step-cancel').click();
   expect(await labels(page)).toEqual(['Wait 1 s', 'Wait 1 s', 'Wait 2 s']);
+
+  // Teach after a slider moves the arm records the joints; Add starts a move at the target.
+  await page.locator('#joint-1').fill('120');
+  await page.locator('#joint-1').press('Enter');
+  await waitIdle(page);
+  await page.locator('#program-teach-as').selectOption('joints');
+  await page.locator('#program-teach').click();
+  await setPose(page, 10, 12, 60);
+  await expect.poll(async () => (await state(page)).target.y).toBe(12);
+  await page.locator('#program-add-kind').selectOption('move');
+  await page.locator('#program-add').click();
+  await page.locator('.step-form button[type=submit]').click();
+  expect((await labels(page)).slice(3)).toEqual(['Joints to (120°, 0°, 0°)', 'Move to (10, 12, 60°)']);
   expect(problems()).toEqual([]);
 });
 

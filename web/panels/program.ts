@@ -105,7 +105,7 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
   const empty = h(
     'p',
     { class: 'msg msg-note', id: 'program-empty' },
-    'No steps yet. Move the arm (drag the target, the joint sliders), then Teach.',
+    'No steps yet. Move the arm (the joint sliders, or Go to a target), then Teach.',
   );
 
   const teachAs = h('select', { id: 'program-teach-as', 'aria-label': 'Teach as' });
@@ -143,6 +143,11 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
     list,
     empty,
     h('div', { class: 'row program-teach' }, teach, h('label', { for: 'program-teach-as' }, 'as'), teachAs),
+    h(
+      'p',
+      { class: 'msg msg-note', id: 'program-teach-note' },
+      'Teach records where the arm is; Add starts a move at the target (a drag in the top view, the Pose fields).',
+    ),
     relax.element,
     h('div', { class: 'row' }, addKind, add),
     h('div', { class: 'row program-run' }, check, run, step, loop, stop),
