@@ -52,12 +52,16 @@ export class VirtualBoard {
   private opened = false;
   private out: number[] = [];
   private dtr = false;
+  private sentCount = 0;
 
   /** @param firmware the application (Intel HEX, an image, or null for none: see VirtualMega) */
   constructor(firmware: string | FlashImage | null, options: RigOptions = {}) {
     this.rig = new ArmRig(firmware, options);
     this.rig.vm.serial.onByte((b) => {
-      if (this.connected || (!this.opened && this.out.length < BOOT_OUTPUT_MAX)) this.out.push(b);
+      if (this.connected || (!this.opened && this.out.length < BOOT_OUTPUT_MAX)) {
+        this.out.push(b);
+        this.sentCount++;
+      }
     });
   }
 
@@ -104,6 +108,39 @@ export class VirtualBoard {
 
   run(cycles: number): void {
     this.rig.vm.runCycles(cycles);
+  }
+
+  /** Bytes the board has sent to the host since power-on (while the port was open or before the first open). */
+  get sent(): number {
+    return this.sentCount;
+  }
+
+  /**
+   * Whether the board has answered a host that waits for it: bytes for the host are ready and
+   * every byte the host sent is on the board's wire (see runAnswering).
+   */
+  get answered(): boolean {
+    return this.connected && this.out.length > 0 && this.rig.vm.serial.pending === 0;
+  }
+
+  /**
+   * Runs up to `cycles` in steps of `stepCycles`, and stops after a step in which the board sent
+   * nothing once it has answered (`answered`): the worker then posts the answer at once and takes
+   * the host's next bytes in before the board runs on, instead of at the end of a slice of up to
+   * 100 ms of board time. A host that asks and waits (the flasher, 2 x 99 exchanges for the
+   * firmware; the link's status polls) so pays the wire time plus one step, not up to two
+   * slices. Returns the cycles run; the pacer owes the rest (pacer.ts).
+   */
+  runAnswering(cycles: number, stepCycles = 16_000): number {
+    let ran = 0;
+    while (ran < cycles) {
+      const before = this.sentCount;
+      const n = Math.min(stepCycles, cycles - ran);
+      this.run(n);
+      ran += n;
+      if (this.sentCount === before && this.answered) break;
+    }
+    return ran;
   }
 
   /** The bytes the firmware sent to the host since the last call (empty while closed). */

@@ -36,11 +36,28 @@ describe('runRealTime', () => {
   it('runs the cycles the wall clock owes, slice by slice, until stopped', () => {
     const clock = manualClock();
     const runs: number[] = [];
-    const stop = runRealTime({ runCycles: (c) => runs.push(c) }, { clock });
+    const stop = runRealTime({ runCycles: (c) => void runs.push(c) }, { clock });
     clock.advance(30);
     expect(runs).toEqual([160_000, 160_000, 160_000]);
     stop();
     clock.advance(100);
     expect(runs).toHaveLength(3);
+  });
+
+  it('owes again what a slice did not run when the board stopped early', () => {
+    const clock = manualClock();
+    const asked: number[] = [];
+    const stop = runRealTime(
+      {
+        runCycles: (c) => {
+          asked.push(c);
+          return asked.length === 1 ? 16_000 : c; // the first slice stops after 1 ms
+        },
+      },
+      { clock },
+    );
+    clock.advance(20);
+    expect(asked).toEqual([160_000, 144_000 + 160_000]);
+    stop();
   });
 });

@@ -41,6 +41,11 @@ export class RealTimePacer {
     return run;
   }
 
+  /** Cycles handed out by `due` that were not run (a slice ended early): owed again. */
+  refund(cycles: number): void {
+    if (cycles > 0) this.owed += cycles;
+  }
+
   /** Call when the simulation was paused (tab hidden, user pause): forget the time in between. */
   resume(nowMs: number): void {
     this.last = nowMs;
@@ -58,9 +63,13 @@ export function simulatedSpeed(
   return { mhz, realTime: (mhz * 1e6) / freqHz };
 }
 
-/** What the runner drives: anything that can run a number of CPU cycles (VirtualMega can). */
+/**
+ * What the runner drives: anything that can run a number of CPU cycles (VirtualMega can). It may
+ * stop early and return the cycles it ran; the rest stay owed and run in the next slice.
+ */
 export interface CycleRunner {
-  runCycles(cycles: number): void;
+  /** Returns the cycles it ran when it stopped early (anything else: all of them). */
+  runCycles(cycles: number): unknown;
 }
 
 export interface RealTimeLoopOptions {
@@ -86,7 +95,9 @@ export function runRealTime(board: CycleRunner, options: RealTimeLoopOptions = {
   return every(clock, sliceMs, () => {
     const t0 = now();
     const cycles = pacer.due(t0);
-    if (cycles > 0) board.runCycles(cycles);
-    options.onSlice?.(cycles, now() - t0);
+    const r = cycles > 0 ? board.runCycles(cycles) : 0;
+    const ran = typeof r === 'number' && r >= 0 && r < cycles ? r : cycles;
+    pacer.refund(cycles - ran);
+    options.onSlice?.(ran, now() - t0);
   });
 }

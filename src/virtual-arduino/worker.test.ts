@@ -53,8 +53,11 @@ it(
     // is, so wait for one that shows the LCD drawn rather than counting them.
     const tele = () =>
       w.got.filter((m): m is Extract<FromBoard, { type: 'telemetry' }> => m.type === 'telemetry');
-    expect(await w.until(() => tele().some((m) => /\S/.test(m.t.lcd.join(''))), 8000)).toBe(true);
-    const last = tele().at(-1)!.t;
+    // The servos' pulses start a little after the LCD is first drawn: wait for both in one report.
+    const ready = (m: ReturnType<typeof tele>[number]) =>
+      /\S/.test(m.t.lcd.join('')) && m.t.pulseUs.slice(0, 3).every((us) => us !== null);
+    expect(await w.until(() => tele().some(ready), 8000)).toBe(true);
+    const last = tele().find(ready)!.t;
     expect(last.lcd.join('')).toMatch(/\S/);
     expect(last.pulseUs.slice(0, 3).every((us) => us !== null && Math.abs(us - 1500) < 5)).toBe(true);
     // Real time: simulated time tracks the wall clock (never ahead of it).

@@ -1,6 +1,8 @@
 /**
  * The Virtual Arduino's Web Worker: a VirtualBoard (board.ts) run in real time (pacer.ts) in
- * 10 ms slices, talking to the page by messages. The worker file itself
+ * 10 ms slices, talking to the page by messages; a slice ends early once the board has answered
+ * the host (VirtualBoard.runAnswering), so a host that asks and waits is not kept waiting for the
+ * rest of a slice. The worker file itself
  * (web/connection/virtual-arduino.worker.ts) only calls `serveBoard(self)`; this module takes any
  * message port-like scope, so Node tests drive it with a fake one.
  *
@@ -131,9 +133,10 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
             {
               runCycles: (c) => {
                 try {
-                  b.run(c);
+                  return b.runAnswering(c);
                 } catch (e) {
                   fail(e);
+                  return c;
                 }
               },
             },
