@@ -60,10 +60,24 @@ test('a new board with only its bootloader: Install, Cancel mid-way, Install aga
   expect(problems()).toEqual([]);
 });
 
-test('a student’s own .hex: the warning, it runs (the LED blinks), and Install puts Arm3R back', async ({
+test('a student’s own .hex: the warning, it runs (the LED blinks), Install puts Arm3R back, and the calibration in the EEPROM survives both', async ({
   page,
 }) => {
   const { problems } = await openApp(page);
+  // A calibration saved in the board's EEPROM first: joint 1 is really 2° more than commanded.
+  await page.locator('#link-select').selectOption('virtual-arduino');
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 60_000 });
+  await page.locator('#panel-calibration > summary').click();
+  await page.locator('#cal-read').click();
+  await expect(page.locator('#cal-off-1')).toHaveText(/^offset -?\d+,/);
+  const now = Number.parseFloat((await page.locator('#cal-now-1').textContent()) ?? '');
+  await page.locator('#cal-ref-1').fill(String(now + 2));
+  await page.locator('#cal-set-1').click();
+  await expect(page.locator('#cal-msg')).toContainText('Joint 1: offset');
+  await page.locator('#cal-save').click();
+  await expect(page.locator('#cal-msg')).toHaveText(/^Saved in the board’s EEPROM/);
+  const saved = (await page.locator('#cal-off-1').textContent()) ?? '';
+  expect(saved).toMatch(/^offset -?\d+,/);
   await page.locator('#va-hex-file').setInputFiles({
     name: 'blink.hex',
     mimeType: 'text/plain',
@@ -84,6 +98,11 @@ test('a student’s own .hex: the warning, it runs (the LED blinks), and Install
   }
   await installArm3r(page);
   await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)', { timeout: 60_000 });
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 60_000 });
+  // Two programs written over it, and the calibration is what was saved (read back with $C).
+  await page.locator('#cal-read').click();
+  await expect(page.locator('#cal-msg')).toHaveText('Read the calibration from the board.');
+  await expect(page.locator('#cal-off-1')).toHaveText(saved);
   expect(problems()).toEqual([]);
 });
 
