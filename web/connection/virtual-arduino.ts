@@ -10,7 +10,7 @@
  * open after power-on); Disconnect closes it; the board runs on (a stream cut off meets the
  * firmware's watchdog). The EEPROM (calibration) is kept in localStorage across visits.
  *
- * The board has the Mega's real bootloader (firmware/bootloader/, GPL-2.0, shipped unmodified
+ * The board has the Mega's real bootloader (web/public/firmware/bootloader/, GPL-2.0, unmodified
  * beside our MIT code): every reset starts it, it waits 0.83 s for a host, then starts the
  * firmware; `pulseDtr()` resets it as Web Serial's setSignals does, and src/flash's flashImage
  * installs a new program through it, as on a real board (web/flash/). What it writes lasts until
