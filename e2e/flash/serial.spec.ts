@@ -7,13 +7,15 @@
  * through setSignals (DTR and RTS off, then on), STK500v2 sign-on goes out, and a board whose
  * bootloader does not answer gets its message, after which the page gives the board back to the
  * link.
- * Writing, verifying, the wrong chip and unplugging mid-flash are tested against the real
- * bootloader in Node (src/flash/bootloader.test.ts, faults.test.ts) and through the Virtual
- * Arduino in the page (e2e/virtual-arduino/flash.spec.ts), by the same FlashController.
+ * With the real bootloader (`program: 'none'`, a board with only its bootloader): Install writes
+ * and checks Arm3R's firmware over Web Serial and the page connects to it; unplugged mid-flash,
+ * the message says the bootloader is intact, and replugged, Install again works. The wrong chip
+ * cannot be mocked (the simulated chip is an ATmega2560): it is tested against the real
+ * bootloader in Node (src/flash/faults.test.ts), by the same flashImage.
  */
 import { expect, test } from '@playwright/test';
 import { openApp } from '../fixtures/app';
-import { installMockSerial, mockLog } from '../serial/mock-serial';
+import { installMockSerial, mockDo, mockLog } from '../serial/mock-serial';
 
 /** STK500v2 sign-on, as the flasher's first message after a reset (docs/flashing-vectors.txt). */
 const SIGN_ON = '\x1b\x01\x00\x01\x0e\x01\x14';
@@ -71,4 +73,58 @@ test('older firmware: the handshake offers Update; when the flash cannot start t
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 30_000 });
   await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.0.9 (protocol 1)');
   expect((await mockLog(page)).opens.length).toBe(opens + 2);
+});
+
+const INSTALLED =
+  /^Installed Arm3R firmware: 25,\d{3} bytes written and checked in [\d.]+ s\. Connected: the board says Arm3R 0\.1\.0 \(protocol 1\)\.$/;
+
+test('a board with only its real bootloader: Install over Web Serial writes and checks Arm3R, then the page connects to it', async ({
+  page,
+}) => {
+  test.slow();
+  await installMockSerial(page, { granted: true, board: { program: 'none' } });
+  const { problems } = await openApp(page);
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#serial-fw-msg')).toHaveAttribute('data-handshake', 'none', { timeout: 60_000 });
+  const before = await mockLog(page);
+  await page.locator('#serial-install').click();
+  await expect(page.locator('#serial-flash-msg')).toHaveText(
+    /^Installing Arm3R firmware: (writing|checking)/,
+    {
+      timeout: 120_000,
+    },
+  );
+  await expect(page.locator('#serial-flash-msg')).toHaveText(INSTALLED, { timeout: 400_000 });
+  console.log(`Web Serial install: ${await page.locator('#serial-flash-msg').textContent()}`);
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 60_000 });
+  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
+  await expect(page.locator('#serial-fw-msg')).toBeHidden();
+  // The board was reset into its bootloader through setSignals (a DTR pulse), as the IDE does.
+  const pulses = (await mockLog(page)).signals.slice(before.signals.length).map((s) => s.dtr);
+  expect(pulses.slice(0, 2)).toEqual([false, true]);
+  expect(problems().filter((p) => !/did not announce itself/.test(p))).toEqual([]);
+});
+
+test('unplugged mid-flash: the message says the bootloader is intact; plugged back in, Install again works', async ({
+  page,
+}) => {
+  test.slow();
+  await installMockSerial(page, { granted: true, board: { program: 'none' } });
+  await openApp(page);
+  await page.locator('#serial-connect').click();
+  await expect(page.locator('#serial-fw-msg')).toHaveAttribute('data-handshake', 'none', { timeout: 60_000 });
+  await page.locator('#serial-install').click();
+  await expect(page.locator('#serial-flash-msg')).toHaveText(/^Installing Arm3R firmware: writing [1-9]/, {
+    timeout: 120_000,
+  });
+  await mockDo(page, 'unplug');
+  await expect(page.locator('#serial-flash-msg')).toHaveText(
+    /^The port closed \(.*\) while writing page \d+ of 99: the program on the board is incomplete\. Its bootloader is intact .* installing again works/,
+    { timeout: 60_000 },
+  );
+  await expect(page.locator('#serial-install')).toBeEnabled();
+  await mockDo(page, 'replug');
+  await page.locator('#serial-install').click();
+  await expect(page.locator('#serial-flash-msg')).toHaveText(INSTALLED, { timeout: 400_000 });
+  await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 60_000 });
 });

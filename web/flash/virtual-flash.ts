@@ -17,7 +17,7 @@ import { reconnectAfterFlash } from './reconnect';
  * that arrives mid-slice is delivered at its end, so an answer can reach the page two slices
  * after its request, plus the page's own 50 ms.
  */
-const VIRTUAL_SLACK_MS = 250;
+export const VIRTUAL_SLACK_MS = 250;
 
 /** The Virtual Arduino's flashes (one board, one controller). */
 export const virtualFlash = new FlashController();
