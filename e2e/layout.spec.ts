@@ -7,7 +7,7 @@
  */
 import AxeBuilder from '@axe-core/playwright';
 import { expect, test, type Page, type TestInfo } from '@playwright/test';
-import { openApp } from './fixtures/app';
+import { openApp, waitIdle } from './fixtures/app';
 
 const SIZES = [
   { width: 1280, height: 720 },
@@ -181,7 +181,7 @@ test('on a phone one view at a time: the switch shows the 3D view in the top vie
   page,
 }, info) => {
   await page.setViewportSize({ width: 390, height: 844 });
-  await openApp(page);
+  const app = await openApp(page);
   await expect(page.locator('#view2d-canvas')).toBeVisible();
   await expect(page.locator('#view3d canvas')).toBeHidden();
   const top = (await page.locator('#view2d-canvas').boundingBox())!;
@@ -192,4 +192,12 @@ test('on a phone one view at a time: the switch shows the 3D view in the top vie
   expect(three.width).toBeGreaterThan(300);
   expect(Math.abs(three.y - top.y)).toBeLessThan(60);
   await keepPage(page, 'phone-3d.png', info);
+  // A move while the top view is hidden (its canvas is 0x0) is drawn there when it is shown again,
+  // with nothing in the error bar (drawing a 0x0 canvas threw, and the page showed the exception).
+  await page.locator('#pose-go').click();
+  await waitIdle(page);
+  await page.locator('#show-top').click();
+  await expect(page.locator('#view2d-canvas')).toBeVisible();
+  await expect(page.locator('#errors')).toBeEmpty();
+  expect(app.problems()).toEqual([]);
 });

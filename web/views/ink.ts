@@ -176,7 +176,9 @@ class InkPainter {
     scale = 1,
   ): void {
     const ctx = target.getContext('2d');
-    if (!ctx) return;
+    // A hidden view (the phone's other tab) has a 0x0 canvas: nothing to paint, and drawImage of
+    // the 0x0 cache would throw. The cache is rebuilt when the view is shown (its key changes).
+    if (!ctx || target.width === 0 || target.height === 0) return;
     const inked = ink.commanded.length > 0 || ink.measured.length > 0;
     const full = `${key}|${inked}`;
     if (full !== this.key || this.draftOf !== draft) {

@@ -309,6 +309,9 @@ export class View2D {
   }
 
   private draw(): void {
+    // Hidden (the phone shows one view at a time): a 0x0 canvas has nothing to draw, and drawImage
+    // of its 0x0 background would throw. It is drawn again when shown, as a resize.
+    if (this.canvas.width === 0 || this.canvas.height === 0) return;
     if (this.bgDirty || !this.bg) this.drawBackground();
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
