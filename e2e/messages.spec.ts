@@ -107,6 +107,11 @@ test('a paper figure that switches the arm says so, offers the way back, and the
     'This figure uses the arm “Paper, 10 cm pen holder”: a3 = 10 cm (was 1), θ2 in [-165, 0]° (was [-120, 0]°).',
   );
   await expect(page.locator('#example-arm-note')).toContainText('keeps it in this browser');
+  // Saving is debounced (and flushed when the page goes): wait until it is written, however late
+  // a busy machine runs the timer.
+  await expect
+    .poll(() => page.evaluate(() => localStorage.getItem('arm3r.settings.v1') ?? ''))
+    .toContain('paper-pen-holder');
   // After a reload the pose panel says which arm (12, 10, 90°) is solved for, and that it is not the default.
   await page.reload();
   await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');

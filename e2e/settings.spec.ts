@@ -5,7 +5,7 @@
  */
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { keepScreenshot, setPose, state, waitIdle } from './fixtures/app';
+import { freezeTime, installClock, keepScreenshot, setPose, state, waitIdle } from './fixtures/app';
 
 /** Open the page at a URL (maybe with a share link) and wait until the simulated arm is ready. */
 async function open(page: Page, url = '/'): Promise<{ problems: string[] }> {
@@ -158,6 +158,24 @@ test('settings round-trip through the share link, start pose included', async ({
   s.plan!.toDeg!.forEach((v, j) => expect(v).toBeCloseTo(here.plan!.toDeg![j]!, 6));
   await fresh.close();
   expect(problems).toEqual([]);
+});
+
+test('a change made just before the page is left is saved (the debounced save is flushed on pagehide)', async ({
+  page,
+}) => {
+  // The page's time frozen: the 300 ms debounce never runs, so only the flush can save it.
+  await installClock(page);
+  await open(page);
+  await freezeTime(page);
+  await openSettings(page);
+  await page.locator('#settings-arm').selectOption('paper-pen-holder');
+  await expect.poll(async () => (await state(page)).arm).toBe('Paper, 10 cm pen holder');
+  expect(await page.evaluate(() => localStorage.getItem('arm3r.settings.v1') ?? '')).not.toContain(
+    'paper-pen-holder',
+  );
+  await page.reload();
+  await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+  expect((await state(page)).arm).toBe('Paper, 10 cm pen holder');
 });
 
 test('saved settings come back after a reload; tampered ones are ignored with a message', async ({

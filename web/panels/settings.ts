@@ -453,6 +453,16 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   });
 
   let saveTimer: ReturnType<typeof setTimeout> | null = null;
+  const save = (): void => {
+    if (saveTimer) clearTimeout(saveTimer);
+    saveTimer = null;
+    const why = saveSettings(storage, currentSettings(app));
+    if (why) showErrors('Settings were not saved:', [why]);
+  };
+  // A change saved within the debounce is not lost to a reload or a closed tab.
+  window.addEventListener('pagehide', () => {
+    if (saveTimer) save();
+  });
   app.store.subscribe((s, prev) => {
     if (s.arm !== prev.arm) syncArm();
     if (
@@ -464,11 +474,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
       s.program !== prev.program
     ) {
       if (saveTimer) clearTimeout(saveTimer);
-      saveTimer = setTimeout(() => {
-        saveTimer = null;
-        const why = saveSettings(storage, currentSettings(app));
-        if (why) showErrors('Settings were not saved:', [why]);
-      }, 300);
+      saveTimer = setTimeout(save, 300);
     }
   });
   syncArm();
