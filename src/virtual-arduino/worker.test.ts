@@ -72,3 +72,37 @@ it(
     expect(w.got.at(-1)).toMatchObject({ type: 'fatal' });
   },
 );
+
+it(
+  'numbers each open of the port and says on every byte which open it came out on',
+  { timeout: 30_000 },
+  async () => {
+    const w = fakeScope();
+    w.send({ type: 'boot', hex });
+    w.send({ type: 'open', port: 7 });
+    const data = () => w.got.filter((m): m is Extract<FromBoard, { type: 'data' }> => m.type === 'data');
+    const banners = (port: number) =>
+      data()
+        .filter((m) => m.port === port)
+        .map((m) => String.fromCharCode(...m.bytes))
+        .join('')
+        .match(/Arm3R 0\.1\.0 proto:1/g)?.length ?? 0;
+    expect(await w.until(() => banners(7) === 1, 8000), 'the banner on open 7').toBe(true);
+    // Opening again resets the board (DTR): its next banner is the new open's, and nothing from
+    // before the reopen is numbered with it.
+    const before = data().length;
+    w.send({ type: 'open' });
+    expect(await w.until(() => banners(8) === 1, 8000), 'the banner on open 8').toBe(true);
+    expect(
+      data()
+        .slice(0, before)
+        .every((m) => m.port === 7),
+    ).toBe(true);
+    expect(
+      data()
+        .slice(before)
+        .every((m) => m.port === 8),
+    ).toBe(true);
+    w.send({ type: 'boot', hex: ':00000001FF\ngarbage' }); // ends the loop
+  },
+);

@@ -7,11 +7,11 @@
  * message port-like scope, so Node tests drive it with a fake one.
  *
  * Page -> worker (`ToBoard`): boot (the firmware's Intel HEX, optional EEPROM contents and
- * bootloader), open and close (the host's port), signals (DTR, as Web Serial's setSignals: asserting
+ * bootloader), open (the host's port, numbered) and close, signals (DTR, as Web Serial's setSignals: asserting
  * it resets the board into its bootloader), write (host bytes), reset (the board's reset button),
  * hand (the arm moved by hand while its servos are off; answered by hand, whether it moved).
  * Worker -> page (`FromBoard`): booted (with the time construction took), data (firmware bytes,
- * after each slice, with the board's simulated time), telemetry (10 Hz: LCD, servos, pulses, speed), eeprom (after the firmware
+ * after each slice, with the board's simulated time and the number of the open they came out on), telemetry (10 Hz: LCD, servos, pulses, speed), eeprom (after the firmware
  * wrote it, so the page can keep calibration across visits), fatal (the simulation failed).
  */
 import { VirtualBoard, type BoardTelemetry } from './board';
@@ -27,7 +27,13 @@ export type ToBoard =
       /** The bootloader's Intel HEX: the board then starts from it after every reset. */
       readonly bootloader?: string;
     }
-  | { readonly type: 'open' }
+  /**
+   * The host opens the port. `port` numbers the opens (default: the last one plus 1): the bytes
+   * of each 'data' say which open they came out on, because a slice's bytes posted before the
+   * worker saw this open may still be queued for the page when it arrives, and they are not the
+   * new port's (on a real port, what the board sent before the open is gone).
+   */
+  | { readonly type: 'open'; readonly port?: number }
   | { readonly type: 'signals'; readonly dataTerminalReady: boolean }
   | { readonly type: 'close' }
   | { readonly type: 'write'; readonly bytes: Uint8Array }
@@ -48,7 +54,7 @@ export interface SpeedFigures {
 
 export type FromBoard =
   | { readonly type: 'booted'; readonly ms: number }
-  | { readonly type: 'data'; readonly bytes: Uint8Array; readonly simMs: number }
+  | { readonly type: 'data'; readonly bytes: Uint8Array; readonly simMs: number; readonly port: number }
   | { readonly type: 'telemetry'; readonly t: BoardTelemetry; readonly speed: SpeedFigures }
   | { readonly type: 'eeprom'; readonly bytes: Uint8Array }
   | { readonly type: 'fatal'; readonly message: string }
@@ -79,6 +85,8 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
   let speed: SpeedFigures = { mhz: 0, realTime: 0, load: 0, droppedMs: 0 };
   let lastTelemetry = 0;
   let eepromSent: Uint8Array | null = null;
+  /** The number of the port's last open (0: never opened). */
+  let port = 0;
 
   const post = (m: FromBoard, transfer?: Transferable[]) => scope.postMessage(m, transfer);
   const fail = (e: unknown) => {
@@ -90,7 +98,7 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
   const afterSlice = (cycles: number, tookMs: number) => {
     if (!board) return;
     const out = board.takeOutput();
-    if (out.length) post({ type: 'data', bytes: out, simMs: board.rig.vm.timeS * 1000 }, [out.buffer]);
+    if (out.length) post({ type: 'data', bytes: out, simMs: board.rig.vm.timeS * 1000, port }, [out.buffer]);
     win.cycles += cycles;
     win.busy += tookMs;
     const t = now();
@@ -145,6 +153,7 @@ export function serveBoard(scope: BoardScope, options: ServeOptions = {}): void 
           return;
         }
         case 'open':
+          port = m.port ?? port + 1;
           board?.open();
           return;
         case 'close':

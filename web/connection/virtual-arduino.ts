@@ -98,6 +98,9 @@ export class VirtualArduino {
   wrapTransport: ((raw: ByteTransport) => ByteTransport) | null = null;
   /** Whether the next power-up has an erased application (see eraseProgram). */
   private erased = false;
+  /** The number of the port's last open (the worker tags its bytes with it), and how many there were. */
+  private port = 0;
+  private opens = 0;
   /** moveByHand's callers waiting for the worker's answer, in order. */
   private readonly handReplies: ((moved: boolean) => void)[] = [];
 
@@ -182,7 +185,10 @@ export class VirtualArduino {
         return;
       case 'data':
         this.clock.sync(m.simMs);
-        this.events?.emitData(m.bytes);
+        // Bytes sent before the port's last open (still queued when it came) are not this
+        // port's: a real port starts empty, and a banner from before would be taken as this
+        // open's, answered while the board resets into its bootloader, and hold it there.
+        if (m.port === this.port) this.events?.emitData(m.bytes);
         // After the bytes: they came out by then, so a timeout due by then must not fire first.
         this.flashClock.sync(m.simMs);
         return;
@@ -222,7 +228,8 @@ export class VirtualArduino {
     this.events?.emitClose('another connection opened the Virtual Arduino');
     const events = new TransportEvents();
     this.events = events;
-    this.post({ type: 'open' });
+    this.port = ++this.opens;
+    this.post({ type: 'open', port: this.port });
     const raw: ByteTransport = {
       write: async (bytes) => {
         if (events.isClosed || !this.worker) throw new Error('the Virtual Arduino is not connected');
