@@ -202,7 +202,15 @@ export function serialLink(app: { readonly connection: unknown }): SerialLinkCon
  * the Virtual Arduino's does, so a machine too busy to simulate in real time slows the host down
  * with the board instead of timing out on it. Read when a connection is created.
  */
-export const webSerialTiming: { clock: Clock } = { clock: realClock };
+export const webSerialTiming: {
+  clock: Clock;
+  /**
+   * The flasher's clock (web/flash/serial-flash.ts): the wall clock too; in the e2e build the
+   * simulated board's time as last reported, never run on, whose answers come at its slices' ends
+   * (src/virtual-arduino/board-clock.ts says why a flasher's clock must not run on).
+   */
+  flashClock: Clock;
+} = { clock: realClock, flashClock: realClock };
 
 /** A Connection to a real board over Web Serial. */
 export function createWebSerialConnection(

@@ -3,7 +3,7 @@
  * Virtual Arduino (web/flash/virtual-flash.ts): the page's link lets go of the port, the port is
  * opened raw at 115200 baud (opening resets a Mega: DTR), the flasher resets the board into its
  * bootloader with a DTR/RTS pulse through `SerialPort.setSignals` when it needs to, writes and
- * verifies on the link's clock (webSerialTiming); then the page connects and checks the banner
+ * verifies on the wall clock (webSerialTiming.flashClock); then the page connects and checks the banner
  * (web/flash/reconnect.ts).
  */
 import type { App } from '../state/app';
@@ -24,10 +24,10 @@ export const serialFlash = new FlashController();
 export function serialFlashTarget(app: App): FlashTarget {
   let wasConnected = false;
   let port: SerialPort | null = null;
-  // The link's clock: the wall clock, except in the e2e build, where the mocked port has a board
-  // simulated in a worker behind it (web/test-hooks/serial-board.ts) and the link runs on its time;
+  // The wall clock, except in the e2e build, where the mocked port has a board simulated in a
+  // worker behind it (web/test-hooks/serial-board.ts) and the flasher runs on its reported time;
   // that board answers at its slices' ends, as the Virtual Arduino does, so it gets the same allowance.
-  const clock = webSerialTiming.clock;
+  const clock = webSerialTiming.flashClock;
   return {
     label: 'the board on the USB cable',
     clock,

@@ -8,7 +8,8 @@
  * it each board's cable, its DTR line and its reset button.
  *
  * The page's Web Serial link runs on the clock of the board it opened last (webSerialTiming), as
- * the Virtual Arduino's link does, so a machine too busy to simulate in real time slows the host
+ * the Virtual Arduino's link does (and its flasher on that board's reported time, as the Virtual
+ * Arduino's flasher does), so a machine too busy to simulate in real time slows the host
  * down with the board instead of timing out on it. A board the mock scripts itself (another
  * sketch, an empty board: what the real firmware cannot be) runs on the wall clock.
  *
@@ -69,7 +70,9 @@ export function installSerialBoardHook(): void {
   const mock = window.__serialMock;
   if (!mock) return;
   const clock = new FollowingClock();
+  const flashClock = new FollowingClock();
   webSerialTiming.clock = clock;
+  webSerialTiming.flashClock = flashClock;
   const boards = new Map<number, SimulatedBoard>();
   const bootloader = new URL('firmware/bootloader/stk500boot_v2_mega2560.hex', document.baseURI).href;
   const create = (making: BoardMaking): SimulatedBoard => {
@@ -79,6 +82,7 @@ export function installSerialBoardHook(): void {
       open: async () => {
         const t = await va.openTransport();
         clock.follow(va.clock);
+        flashClock.follow(va.flashClock);
         return t;
       },
       dtrAsserted: () => void va.pulseDtr(),
@@ -92,6 +96,9 @@ export function installSerialBoardHook(): void {
       if (!b) boards.set(i, (b = create(making)));
       return b;
     },
-    scriptedOpened: () => clock.follow(realClock),
+    scriptedOpened: () => {
+      clock.follow(realClock);
+      flashClock.follow(realClock);
+    },
   });
 }
