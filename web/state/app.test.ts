@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { PAPER, PAPER_PEN_HOLDER, deg } from '../../src/arm';
+import { SimulatedArm } from '../../src/connection/simulated';
 import { App } from './app';
 
 const R2D = 180 / Math.PI;
@@ -89,5 +90,46 @@ describe('App (page state and actions, simulated arm)', () => {
     await app.moveJoints([deg(10), 0, 0]);
     expect(app.connection!.status().commanded![0]).toBeCloseTo(deg(10), 12);
     await app.disconnect();
+  });
+
+  it('disconnect: a status the link reported just before is not applied at the next frame', async () => {
+    const app = await connectedApp();
+    // The link reports (pen down); the page applies reports once per frame, and the user
+    // disconnects before the next one.
+    await app.connection!.setPen('down');
+    await app.disconnect();
+    app.tick();
+    expect(app.state.link.state).toBe('disconnected');
+    expect(app.connection).toBeNull();
+  });
+
+  it('disconnect while the link opens: the page stays disconnected when the open completes', async () => {
+    let letOpen = () => {};
+    const gate = new Promise<void>((r) => (letOpen = r));
+    const app = new App({
+      connections: [
+        {
+          id: 'slow',
+          label: 'A board that takes its time to start',
+          create: ({ arm }) => {
+            const c = new SimulatedArm({ arm });
+            const open = c.open.bind(c);
+            c.open = async () => {
+              await gate;
+              await open();
+            };
+            return c;
+          },
+        },
+      ],
+    });
+    const connecting = app.connect('slow');
+    await app.disconnect();
+    letOpen();
+    await connecting;
+    app.tick();
+    expect(app.state.link.state).toBe('disconnected');
+    expect(app.connection).toBeNull();
+    expect(app.state.errors).toEqual([]);
   });
 });

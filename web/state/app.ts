@@ -191,6 +191,8 @@ export class App {
   private connection_: Connection | null = null;
   private unsubscribeLink: (() => void) | null = null;
   private pendingStatus: LinkStatus | null = null;
+  /** Counts connect and disconnect requests, so a connect overtaken by a later request gives up. */
+  private linkRequests = 0;
   private readonly recorder: TraceRecorder;
   private active: ActiveJob | null = null;
   /** Id of the last job started (or refused). */
@@ -288,7 +290,10 @@ export class App {
     if (!entry) throw new Error(`no connection called “${id}”`);
     const why = entry.unavailable?.() ?? null;
     if (why) throw new Error(why);
-    await this.disconnect();
+    const asked = ++this.linkRequests;
+    await this.closeLink();
+    // Disconnect (or another connect) was asked for meanwhile: it wins.
+    if (asked !== this.linkRequests) return;
     const c = entry.create({ arm: this.state.arm });
     this.connection_ = c;
     this.unsubscribeLink = c.subscribe((s) => this.onStatus(s));
@@ -296,19 +301,30 @@ export class App {
     try {
       await c.open();
     } catch (e) {
-      this.reportError(e);
+      // Disconnected (or another link chosen) while opening: the open's failure is not news.
+      if (this.connection_ === c) this.reportError(e);
     }
+    // The user may have disconnected while it opened: its status is no longer the page's.
+    if (this.connection_ !== c) return;
     this.onStatus(c.status());
     this.flush();
   }
 
   async disconnect(): Promise<void> {
+    this.linkRequests++;
+    await this.closeLink();
+  }
+
+  private async closeLink(): Promise<void> {
     const c = this.connection_;
     if (!c) return;
     const running = this.abortJob('the link was closed');
     this.unsubscribeLink?.();
     this.unsubscribeLink = null;
     this.connection_ = null;
+    // A status the link reported before it was let go is not applied at the next frame: it
+    // would show the closed link as idle again.
+    this.pendingStatus = null;
     await c.close();
     await running;
     this.store.set((s) => ({
