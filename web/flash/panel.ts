@@ -179,7 +179,7 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
         const r = s.report;
         say(
           `Installed ${s.job.name}: ${r.bytes.toLocaleString('en')} bytes written and checked in ${(r.ms.total / 1000).toFixed(1)} s` +
-            (r.resends ? ` (${r.resends} messages resent)` : '') +
+            (r.resends ? ` (${r.resends} ${r.resends === 1 ? 'message' : 'messages'} resent)` : '') +
             (s.job.arm3r ? '.' : '. It is running now; install Arm3R firmware to drive the arm again.') +
             (s.note ? ` ${s.note}` : ''),
           'ok',
