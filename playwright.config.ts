@@ -16,7 +16,10 @@ export default defineConfig({
   testMatch: ['e2e/**/*.spec.ts', 'examples/**/*.spec.ts'],
   outputDir: 'test-results',
   fullyParallel: true,
-  workers: process.env.CI ? 2 : undefined,
+  // One worker per core, on CI and off it alike (Playwright's default off CI is half the cores:
+  // one on two). Every test holds on a busy machine (Playwright's clock, the simulated boards'
+  // own time, assertions on content), so two browsers on two cores are safe, and twice as fast.
+  workers: '100%',
   forbidOnly: true,
   retries: 0,
   timeout: 60_000,
