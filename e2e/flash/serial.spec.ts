@@ -9,13 +9,15 @@
  * link.
  * With the real bootloader (`program: 'none'`, a board with only its bootloader): Install writes
  * and checks Arm3R's firmware over Web Serial and the page connects to it; unplugged mid-flash,
- * the message says the bootloader is intact, and replugged, Install again works. The wrong chip
- * cannot be mocked (the simulated chip is an ATmega2560): it is tested against the real
- * bootloader in Node (src/flash/faults.test.ts), by the same flashImage.
+ * the message says the bootloader is intact, and replugged, Install again works. Another chip
+ * (the real bootloader, the signature in its answers scripted by the mock: `signature`) is
+ * refused in the page's words before anything is written, and the board is left as it was.
  */
 import { expect, test } from '@playwright/test';
+import * as stk from '../../src/flash/commands';
+import { FrameDecoder } from '../../src/flash/frame';
 import { openApp } from '../fixtures/app';
-import { installMockSerial, mockDo, mockLog } from '../serial/mock-serial';
+import { installMockSerial, mockDo, mockLog, type MockLog } from '../serial/mock-serial';
 
 /** STK500v2 sign-on, as the flasher's first message after a reset (docs/flashing-vectors.txt). */
 const SIGN_ON = '\x1b\x01\x00\x01\x0e\x01\x14';
@@ -130,3 +132,100 @@ test('unplugged mid-flash: the message says the bootloader is intact; plugged ba
   await expect(page.locator('#serial-flash-msg')).toHaveText(INSTALLED, { timeout: 400_000 });
   await expect(page.locator('#link-state')).toHaveText('idle', { timeout: 60_000 });
 });
+
+/**
+ * What the flasher sends to identify a board, as hex: sign-on, its version, programming mode, the
+ * three signature bytes.
+ */
+const IDENTIFY = [
+  stk.signOn(),
+  stk.getParameter(stk.PARAM.SW_MAJOR),
+  stk.getParameter(stk.PARAM.SW_MINOR),
+  stk.enterProgmode(),
+  stk.readSignature(0),
+  stk.readSignature(1),
+  stk.readSignature(2),
+].map(hex);
+
+function hex(body: Uint8Array): string {
+  return Array.from(body, (b) => b.toString(16).padStart(2, '0')).join(' ');
+}
+
+/**
+ * The STK500v2 messages the page sent since `from` bytes of the log (their bodies, as hex), a
+ * message sent again at once counted once: sign-on is repeated until the bootloader listens, and
+ * on a busy machine an answer can come late and its command be resent.
+ */
+function messagesSent(log: MockLog, from: number): string[] {
+  const bytes = Uint8Array.from(log.written.slice(from), (c) => c.charCodeAt(0));
+  const bodies = new FrameDecoder()
+    .push(bytes)
+    .flatMap((e) => (e.kind === 'frame' ? [hex(e.frame.body)] : []));
+  return bodies.filter((b, i) => b !== bodies[i - 1]);
+}
+
+/**
+ * Boards whose bootloader says another chip: an empty one (the page's link finds no banner) and,
+ * to see the link given back, one with Arm3R's firmware (the page's link is open on it).
+ */
+const WRONG_CHIPS = [
+  {
+    board: 'an empty ATmega328P',
+    signature: [0x1e, 0x95, 0x0f],
+    program: 'none',
+    says: 'This board is an ATmega328P (an Uno or a Nano?): Arm3R needs a Mega 2560 (ATmega2560). Nothing was written.',
+  },
+  {
+    // An ATtiny85's signature: a real chip, but none the page knows by name.
+    board: 'a chip the page does not know, running Arm3R',
+    signature: [0x1e, 0x93, 0x0b],
+    says: 'This board is an unknown chip (signature 1E 93 0B): Arm3R needs a Mega 2560 (ATmega2560). Nothing was written.',
+  },
+] as const;
+
+for (const chip of WRONG_CHIPS) {
+  test(`a bootloader on ${chip.board}: Install refuses it in plain words, writes nothing, and leaves the board and the section as they were`, async ({
+    page,
+  }) => {
+    test.slow();
+    // The real bootloader, its signature answers scripted as another chip's.
+    const empty = 'program' in chip;
+    await installMockSerial(page, {
+      granted: true,
+      board: { signature: chip.signature, ...(empty ? { program: 'none' } : {}) },
+    });
+    const { problems } = await openApp(page);
+    await page.locator('#serial-connect').click();
+    const fwMsg = page.locator('#serial-fw-msg');
+    if (empty) await expect(fwMsg).toHaveAttribute('data-handshake', 'none', { timeout: 60_000 });
+    else await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)', { timeout: 60_000 });
+    const linkState = page.locator('#link-state');
+    await expect(linkState).toHaveText(empty ? 'disconnected' : 'idle');
+    const shown = { handshake: await fwMsg.getAttribute('data-handshake'), fw: await fwMsg.textContent() };
+    const before = await mockLog(page);
+
+    for (let attempt = 1; attempt <= 2; attempt++) {
+      await page.locator('#serial-install').click();
+      // The flasher got as far as the signature (all three bytes) and no further: no address
+      // loaded, no page written, not even a chip erase.
+      await expect
+        .poll(async () => messagesSent(await mockLog(page), before.written.length), { timeout: 60_000 })
+        .toEqual(Array.from({ length: attempt }, () => IDENTIFY).flat());
+      await expect(page.locator('#serial-flash-msg')).toHaveText(chip.says, { timeout: 60_000 });
+      // The section can be used again (the loop's second Install is refused the same way).
+      await expect(page.locator('#serial-flash-progress')).toBeHidden();
+      await expect(page.locator('#serial-install')).toBeEnabled();
+      await expect(page.locator('#serial-hex-file')).toBeEnabled();
+      // The board is given back as it was: a link that was open is open again on its firmware.
+      await expect(linkState).toHaveText(empty ? 'disconnected' : 'idle');
+      if (!empty) await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
+      await expect(fwMsg).toHaveAttribute('data-handshake', shown.handshake!);
+      await expect(fwMsg).toHaveText(shown.fw!);
+    }
+    // Nothing went to the bootloader after the refusals either.
+    expect(messagesSent(await mockLog(page), before.written.length)).toEqual([...IDENTIFY, ...IDENTIFY]);
+    // Each Install opened the port for the flasher; on the connected board the link opened it again.
+    expect((await mockLog(page)).opens.length - before.opens.length).toBe(empty ? 2 : 4);
+    expect(problems().filter((p) => !/did not announce itself/.test(p))).toEqual([]);
+  });
+}

@@ -22,8 +22,9 @@
  *
  * An empty board is real too (`program: 'none'`: only the bootloader). What the real firmware
  * cannot be is scripted here, and named so: a board whose banner claims another version or
- * protocol (`claims`: the real firmware, its banner and $I rewritten on the way), and another
- * sketch (`scripted`: no simulated board at all).
+ * protocol (`claims`: the real firmware, its banner and $I rewritten on the way), another chip
+ * (`signature`: the real bootloader, the signature in its answers rewritten on the way), and
+ * another sketch (`scripted`: no simulated board at all).
  *
  * The test controls and inspects it through `window.__serialMock` (see MockControl).
  */
@@ -47,6 +48,13 @@ export interface MockBoard {
   readonly bootloader?: false;
   /** Scripted, no simulated board: another sketch (prints "Hello from my sketch" every 500 ms). */
   readonly scripted?: 'another-sketch';
+  /**
+   * Another chip (scripted: the simulated one is an ATmega2560): its bootloader answers the
+   * STK500v2 signature reads with these three bytes, as a board with another AVR would. The mock
+   * rewrites the signature byte of each READ_SIGNATURE answer on its way to the page (and the
+   * message's checksum with it); everything else is the real bootloader's.
+   */
+  readonly signature?: readonly [number, number, number];
 }
 
 export interface MockSerialOptions {
@@ -144,6 +152,42 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
     return m[3] ? `${text}*${crc(text).toString(16).toUpperCase().padStart(4, '0')}${m[4]}` : text + m[4];
   };
 
+  /** A byte's place in an STK500v2 message: its index in the body (-1 in the header, `size` the checksum). */
+  interface StkPlace {
+    readonly at: number;
+    /** The body's first byte (the command; -1 before it). */
+    readonly cmd: number;
+    readonly size: number;
+  }
+  const READ_SIGNATURE = 0x1b;
+  /**
+   * Follows one direction's STK500v2 messages byte by byte, as src/flash/frame.ts frames them
+   * (1B, sequence, size high and low, 0E, body, XOR checksum): where each byte falls. Between
+   * messages every byte is outside one until a start byte.
+   */
+  const stkReader = () => {
+    let i = -1; // the byte's index from the start byte; -1 between messages
+    let size = 0;
+    let cmd = -1;
+    return (b: number): StkPlace | null => {
+      if (i < 0) {
+        if (b !== 0x1b) return null;
+        i = 0;
+        cmd = -1;
+        return { at: -1, cmd, size: 0 };
+      }
+      i++;
+      if (i === 2) size = b << 8;
+      if (i === 3) size |= b;
+      if ((i === 3 && (size < 1 || size > 285)) || (i === 4 && b !== 0x0e)) i = -1;
+      if (i < 5) return { at: -1, cmd, size };
+      const at = i - 5;
+      if (at === 0) cmd = b;
+      if (at === size) i = -1;
+      return { at, cmd, size };
+    };
+  };
+
   /** A scripted board's cable (no simulated board): another sketch's lines. */
   const scriptedCable = () => {
     let listener: ((b: Uint8Array) => void) | null = null;
@@ -172,6 +216,11 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
     private unanswered: number[] = [];
     private partial = 0;
     private line = '';
+    /** STK500v2 messages each way, for `signature`: which byte the page asked for, and the answer. */
+    private toBoardStk = stkReader();
+    private toPageStk = stkReader();
+    private sigIndex = 0;
+    private sigChange = 0;
 
     constructor(readonly board: number) {
       super();
@@ -192,6 +241,33 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
       if (s.dataTerminalReady === undefined) return;
       if (s.dataTerminalReady && !this.dtr) this.sim?.dtrAsserted();
       this.dtr = s.dataTerminalReady;
+    }
+
+    /** The page asks the bootloader for signature byte `sigIndex` (READ_SIGNATURE: 1B 04 30 00 index 00). */
+    private fromPage(b: number): void {
+      const p = this.toBoardStk(b);
+      if (p && p.cmd === READ_SIGNATURE && p.size === 6 && p.at === 4) this.sigIndex = b;
+    }
+
+    /**
+     * The bootloader's answers as another chip's (`signature`): a READ_SIGNATURE answer is 1B 00
+     * sig 00; its signature byte is replaced by the one asked for (as the bootloader does, byte 2
+     * for any index above 1) and the checksum, an XOR of every byte, changed by as much.
+     */
+    private asChip(bytes: Uint8Array, sig: readonly number[]): Uint8Array {
+      const out = Uint8Array.from(bytes);
+      out.forEach((b, k) => {
+        const p = this.toPageStk(b);
+        if (!p || p.cmd !== READ_SIGNATURE || p.size !== 4) return;
+        if (p.at === 2) {
+          const says = sig[Math.min(this.sigIndex, 2)]!;
+          this.sigChange = b ^ says;
+          out[k] = says;
+        } else if (p.at === 4) {
+          out[k] = b ^ this.sigChange;
+        }
+      });
+      return out;
     }
 
     /** Bytes from the board: logged line by line, passed on in random chunks. */
@@ -256,6 +332,8 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
       this.unanswered = [];
       this.partial = 0;
       this.line = '';
+      this.toBoardStk = stkReader();
+      this.toPageStk = stkReader();
       let firstWrite = true;
       this.readable = new ReadableStream<Uint8Array>({
         start: (c) => {
@@ -266,7 +344,8 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
         },
       });
       t.onData((bytes) => {
-        if (this.cable === t) this.fromBoard(bytes, desk.claims);
+        if (this.cable !== t) return;
+        this.fromBoard(desk.signature ? this.asChip(bytes, desk.signature) : bytes, desk.claims);
       });
       this.writable = new WritableStream<Uint8Array>({
         write: async (chunk) => {
@@ -279,6 +358,7 @@ function mockMain(crc: typeof crc16, opts: MockSerialOptions): void {
           let atStart = this.partial === 0;
           for (const b of chunk) {
             log.written += String.fromCharCode(b);
+            if (desk.signature) this.fromPage(b);
             // Count line bytes the way the host must (real-time bytes at a line start excluded).
             if (atStart && (b === 0x3f || b === 0x21 || b === 0x7e || b === 0x5e || b === 0x18)) continue;
             if (b === 10 && this.partial === 0) continue;
