@@ -47,8 +47,36 @@ describe('arm3r run --virtual', { timeout: 600_000 }, () => {
     expect(s.firmware).toMatch(/^Arm3R \d+\.\d+\.\d+, protocol \d+$/);
     // The firmware's LCD: its state, then the commanded angles in whole degrees and the pen.
     expect(s.lcd).toHaveLength(2);
-    expect(s.lcd![0]).toMatch(/^Idle/);
+    // No error on the board: the firmware keeps its last error on the LCD (`E27`) until it restarts.
+    expect(s.lcd![0]).toBe('Idle  Q32       ');
     expect(s.lcd![1]).toMatch(/^\s*77\s+-85\s+97 U$/);
+  });
+
+  it('a writing program with pen moves between its streams leaves no error on the board (its LCD shows none)', async () => {
+    const prog = file(
+      'write.json',
+      JSON.stringify({
+        arm3r: 'program',
+        version: 1,
+        name: 'Pen then text',
+        steps: [
+          { kind: 'home' },
+          { kind: 'move', pose: { x: 12, y: 10, phi: 90 }, duration: 1 },
+          { kind: 'pen', pen: 'down' },
+          { kind: 'write', text: 'Hi', height: 1, font: 'hershey' },
+          { kind: 'pen', pen: 'down' },
+          { kind: 'wait', seconds: 0.2 },
+          { kind: 'pen', pen: 'up' },
+          { kind: 'wait', seconds: 0.2 },
+        ],
+      }),
+    );
+    const r = await runCli(['run', prog, '--virtual', '--json'], dir);
+    expect(r.err).not.toMatch(/did not finish/);
+    expect(r.code).toBe(0);
+    const s = JSON.parse(r.out) as RunSummary;
+    expect(s.lcd![0]).toBe('Idle  Q32       ');
+    expect(s.pen).toBe('up');
   });
 
   it('prints it for people: the LCD rows, the joints in degrees and the pose in cm', async () => {

@@ -148,8 +148,8 @@ test('stream a trajectory: every setpoint on the wire in order, within 128 unans
   await expect.poll(async () => (await state(page)).playback.state, { timeout: 60_000 }).toBe('idle');
   const log = await mockLog(page);
   const lines = checkFraming(writtenLines(log));
-  const period = lines.find((l) => l.body.startsWith('$P'));
-  expect(period?.body).toBe('$P 20');
+  // The period is asked, and not set: the board's is already the plan's 20 ms.
+  expect(lines.filter((l) => l.body.startsWith('$P')).map((l) => l.body)).toEqual(['$P']);
   const s = lines.filter((l) => l.body.startsWith('S '));
   expect(s.length).toBeGreaterThan(20);
   // Sequence numbers strictly increasing: nothing needed resending on this clean wire.

@@ -83,7 +83,8 @@ test('stream a trajectory: every setpoint in order, nothing rejected, the servos
     return { n: Number(m[1]), body: m[2]! };
   });
   lines.forEach((l, i) => expect(l.n).toBe(i)); // in sequence, nothing resent
-  expect(lines.find((l) => l.body.startsWith('$P'))?.body).toBe('$P 20');
+  // The period is asked, and not set: the board's is already the plan's 20 ms.
+  expect(lines.filter((l) => l.body.startsWith('$P')).map((l) => l.body)).toEqual(['$P']);
   const s = lines.filter((l) => l.body.startsWith('S '));
   expect(s.length).toBeGreaterThan(20);
   const last = s.at(-1)!.body.split(' ').slice(1, 4).map(Number);

@@ -13,7 +13,7 @@ import { connection, D, firmwareHex, opened, sweep } from '../../test-support/li
 import { SerialLinkConnection } from './connection';
 import { LinkError, ProtocolSession } from './session';
 import { manualClock } from '../../test-support/clock';
-import { streamPlan } from './streamer';
+import { PERIOD_BUSY_MS, streamPlan } from './streamer';
 import { TransportEvents, asciiBytes } from './transport';
 import { LineSplitter } from './lines';
 import { crc16, frameLine, hex4, parseReply } from '../protocol';
@@ -202,33 +202,66 @@ describe('moving and streaming', FIRMWARE, () => {
     await link.run(6500, { each: probe });
     const r = await run;
     expect(r).toMatchObject({ completed: true, reason: null, stats: { rejected: 0, resent: 0 } });
-    expect(r.stats.linesSent).toBe(401); // $P + 400 S
+    expect(r.stats.linesSent).toBe(402); // $P asked, $P 10 set, 400 S
     expect(link.board.said().filter((l) => l.startsWith('error:'))).toEqual([]); // none lost to overflow
     expect(link.board.setpoints()).toEqual(wireOf(plan));
     expect(maxUnanswered).toBeGreaterThan(64);
     expect(maxUnanswered).toBeLessThanOrEqual(128);
-    expect(link.writtenLines()).toContain(frameLine(2, '$P 10'));
+    expect(link.writtenLines()).toContain(frameLine(3, '$P 10'));
     expect(progress[progress.length - 1]).toBe(400);
     expect(progress.some((d) => d > 0 && d < 400)).toBe(true);
     expect((await link.board.status()).state).toBe('Idle'); // polling kept the 1 s watchdog fed for 4 s
   });
 
-  it('a stream right after a pen move waits out the busy board ($P is a setting: error:27 while the pen settles), then runs whole', async () => {
+  it('a stream right after a pen move sets its period only once the board is idle: no error on the board, none on its LCD', async () => {
     const { link, c } = await opened();
-    const pen = c.setPen('down');
-    await link.run(20);
-    await pen;
-    const plan = sweep(50, 0.01);
-    const run = c.run(plan);
-    await link.run(2000);
-    const r = await run;
-    expect(r).toMatchObject({ completed: true, reason: null });
-    // The pen's line (D), then every setpoint of the stream, in order.
+    const lcd = () => link.board.rig.vm.lcd!.text();
+    const errors = () => link.board.said().filter((l) => l.startsWith('error:'));
+    const penThenStream = async (pen: 'up' | 'down', periodS: number) => {
+      const p = c.setPen(pen);
+      await link.run(20);
+      await p;
+      const plan = sweep(50, periodS);
+      const run = c.run(plan);
+      await link.run(2500);
+      expect(await run).toMatchObject({ completed: true, reason: null, stats: { rejected: 0 } });
+      return plan;
+    };
+    // A new period (10 ms; the board starts at 20): asked, then set once the pen has settled.
+    const plan = await penThenStream('down', 0.01);
     expect(link.board.accepted().filter((l) => /^[DU]$/.test(l))).toEqual(['D']);
     expect(link.board.setpoints()).toEqual(wireOf(plan));
-    expect(link.board.said().some((l) => /^error:27 N\d+ busy/.test(l))).toBe(true); // refused while busy
-    const periods = link.writtenLines().filter((l) => / \$P 10\*/.test(l));
-    expect(periods.length).toBeGreaterThan(1); // and asked again
+    expect(link.board.accepted().filter((l) => l.startsWith('$P'))).toEqual(['$P', '$P 10']);
+    // The same period again: asked, not set (the board is busy with the pen, which would refuse it).
+    await penThenStream('up', 0.01);
+    expect(link.board.accepted().filter((l) => l.startsWith('$P'))).toEqual(['$P', '$P 10', '$P']);
+    expect(errors()).toEqual([]);
+    await link.run(500); // the LCD is redrawn a few times a second
+    expect(lcd()[0]).toBe('Idle  Q32       ');
+    expect(lcd().join('\n')).not.toMatch(/E\s*\d/);
+  });
+
+  it('a new period waits for an idle board at most PERIOD_BUSY_MS, then gives up without sending it', async () => {
+    // A board whose status reports always say Run (re-framed with a good CRC): never idle.
+    const { link, c } = await opened({
+      toHost: (l) => {
+        const t = String.fromCharCode(...l).replace(/\*[0-9A-F]{4}\r?\n$/, '');
+        if (!t.startsWith('<Idle|')) return l;
+        const body = '<Run|' + t.slice(6);
+        return asciiBytes(`${body}*${hex4(crc16(body))}\n`);
+      },
+    });
+    const t0 = link.now();
+    const run = c.run(sweep(20, 0.01));
+    const r = await link.settle(run, 10_000);
+    expect(r.completed).toBe(false);
+    expect(r.reason).toMatch(
+      /^the board was still busy \(Run, 0 setpoints queued\) after 6 s, so the stream period could not be set$/,
+    );
+    expect(link.now() - t0).toBeGreaterThanOrEqual(PERIOD_BUSY_MS);
+    expect(link.board.accepted()).not.toContain('$P 10');
+    expect(link.board.setpoints()).toEqual([]);
+    expect(link.board.said().filter((l) => l.startsWith('error:'))).toEqual([]);
   });
 
   it('says moving for the whole run, even where the board reports Idle mid-move (its queue ran dry)', async () => {
@@ -644,12 +677,13 @@ describe('a board that stops answering (the port stays open)', FIRMWARE, () => {
 
   it('silent while the queue drains (every line acknowledged, waiting for Idle): the run ends at the limit, not never', async () => {
     let silent = false;
-    // 40 setpoints of 100 ms: when the last is acknowledged (ok N42) the queue holds 3.2 s more.
+    // 40 setpoints of 100 ms (N4..N43, after $P asked and $P 100 set): when the last is
+    // acknowledged (ok N43) the queue holds 3.2 s more.
     const { link, c } = await opened(
       {
         toHost: (l) => {
           if (silent) return new Uint8Array(0);
-          if (/^ok N42 /.test(text(l))) silent = true; // this ok still gets through, then nothing
+          if (/^ok N43 /.test(text(l))) silent = true; // this ok still gets through, then nothing
           return l;
         },
       },
@@ -785,7 +819,13 @@ describe('the silence rules on a hand-made transport', () => {
         write: async (b) => {
           const w = String.fromCharCode(...b);
           const m = /^N(\d+) /.exec(w);
-          if (m) queueMicrotask(() => events.emitData(line(`ok N${m[1]} Q31 R128`)));
+          // The stream first asks the period ($P alone): the board's is the plan's (20 ms).
+          const data = /^N\d+ \$P\*/.test(w) ? '[PERIOD:20]' : null;
+          if (m)
+            queueMicrotask(() => {
+              if (data) events.emitData(line(data));
+              events.emitData(line(`ok N${m[1]} Q31 R128`));
+            });
         },
         onData: (l) => events.onData(l),
         onClose: (l) => events.onClose(l),

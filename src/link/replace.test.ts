@@ -71,7 +71,7 @@ describe('a new move replacing a streamed run', { timeout: 300_000 }, () => {
   });
 
   it('a new run: the old one is cancelled on the board before the new one’s first line', async () => {
-    const spy = queueWhenWritten(/^N\d+ \$P /);
+    const spy = queueWhenWritten(/^N\d+ \$P\*/); // a run's first line: it asks for the period
     const { link, c } = await opened({ toBoard: spy.toBoard });
     spy.bind(link);
     const first = c.run(sweep(300));
@@ -81,7 +81,7 @@ describe('a new move replacing a streamed run', { timeout: 300_000 }, () => {
     expect(await first).toMatchObject({ completed: false, reason: 'replaced by a new move' });
     await link.run(3000);
     expect(await second).toMatchObject({ completed: true });
-    expect(spy.seen).toEqual([0, 0]); // both $P lines found an empty queue
+    expect(spy.seen).toEqual([0, 0]); // both runs' first lines found an empty queue
     expect(cancelled(link)).toBe(1);
   });
 

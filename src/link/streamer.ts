@@ -1,7 +1,8 @@
 /**
  * The streamer: sends a MotionPlan to the firmware as timed setpoints (docs/protocol.md 5.1-5.2).
  *
- *   $P <period ms>                       once: the duration of every following S line
+ *   $P                                   asks the board's stream period (a query: taken at any time)
+ *   $P <period ms>                       only when it differs, once the board is idle (setPeriod)
  *   S <a1> <a2> <a3> <pen>               one per setpoint, angles in 0.01 degree
  *
  * The firmware's 32-slot queue does the timing: it executes one setpoint per period, and a line
@@ -37,7 +38,15 @@
 import type { MotionPlan, RunOptions, RunResult } from '../connection/types';
 import type { LineReply, ProtocolSession } from './session';
 import { LinkError } from './session';
-import { commandBody, ERROR, period, REALTIME, setpoint, type StatusReport } from '../protocol';
+import {
+  commandBody,
+  parsePeriodData,
+  period,
+  PERIOD_MS,
+  REALTIME,
+  setpoint,
+  type StatusReport,
+} from '../protocol';
 import { checkWireJoints, jointsToWire, type WireLimit } from './units';
 
 export interface StreamContext {
@@ -70,10 +79,13 @@ export interface StreamContext {
   readonly now?: () => number;
 }
 
-export const PERIOD_MS_RANGE = [5, 1000] as const;
-/** How long `$P` is asked again while the board is busy (a pen move: its settle time, at most 5 s), ms. */
+export const PERIOD_MS_RANGE = PERIOD_MS;
+/**
+ * How long a stream that must change the period waits for the board to be idle (after a pen move:
+ * its settle time, at most 5 s), ms.
+ */
 export const PERIOD_BUSY_MS = 6000;
-/** How often it is asked again when no status report comes first, ms. */
+/** How often it asks for a status report meanwhile (the session sends one `?` at a time), ms. */
 const PERIOD_RETRY_MS = 50;
 
 /** The `$P` and `S` lines for a plan, or the reason it cannot be sent. */
@@ -213,29 +225,57 @@ export async function streamPlan(
   };
 
   /**
-   * `$P` is a setting, which the firmware takes only with its queue empty (`error:27 busy`). A pen
-   * move (`U`, `D`) is a queued setpoint lasting the pen's settle time (at most 5 s, `$C 4`), so a
-   * stream that follows a pen move at once finds the board busy: ask again, on each status report
-   * or every PERIOD_RETRY_MS, until it is idle, at most PERIOD_BUSY_MS.
+   * `$P` is a setting, which the firmware takes only when idle: its queue empty and the arm at its
+   * target. Refused (`error:27 busy`), it would stay on the board as its last error, shown on its
+   * LCD (`E27`) until the board restarts, so the period is never set blind (see setPeriod).
+   * Waits until a status report taken after now shows the board Idle with its queue empty, asking
+   * for one at once and every PERIOD_RETRY_MS (the session sends a `?` only when none is
+   * outstanding), at most PERIOD_BUSY_MS. Null when it is idle or the run ended, else why not.
+   */
+  const waitIdle = async (): Promise<string | null> => {
+    const t0 = session.clock.now();
+    seen.status = null;
+    session.poll();
+    for (;;) {
+      if (ended !== null) return null;
+      const s = latest();
+      if (s && s.state === 'Idle' && s.q >= ctx.queueSize) return null;
+      if (session.clock.now() - t0 >= PERIOD_BUSY_MS)
+        return (
+          `the board was still busy (${s ? `${s.state}, ${ctx.queueSize - s.q} setpoints queued` : 'no status report'}) ` +
+          `after ${PERIOD_BUSY_MS / 1000} s, so the stream period could not be set`
+        );
+      const timer = session.clock.setTimeout(() => {
+        session.poll();
+        poke();
+      }, PERIOD_RETRY_MS);
+      await waitChange();
+      session.clock.clearTimeout(timer);
+    }
+  };
+
+  /**
+   * Sets the stream period without ever provoking an error on the board: first asks it (`$P`
+   * alone is a query, answered at any time); when it is already the plan's (every run of a page
+   * uses one period), nothing is set. Otherwise waits until the board is idle (waitIdle: a pen
+   * move just before is a queued setpoint lasting the pen's settle time, at most 5 s, `$C 4`),
+   * then sets it.
    */
   const setPeriod = async (): Promise<void> => {
-    const t0 = session.clock.now();
-    for (;;) {
-      const p = await session.send(commandBody(period(periodMs)), owner).catch((e: unknown) => {
+    const line = async (body: string): Promise<LineReply | null> => {
+      const r = await session.send(body, owner).catch((e: unknown) => {
         failed(e);
         return null;
       });
-      if (!p || p.ok || ended !== null) return;
-      const busy = p.reply.kind === 'error' && p.reply.code === ERROR.busy;
-      if (!busy || session.clock.now() - t0 >= PERIOD_BUSY_MS) {
-        end(`the board refused the stream period: ${errText(p)}`);
-        return;
-      }
-      const timer = session.clock.setTimeout(poke, PERIOD_RETRY_MS);
-      await waitChange();
-      session.clock.clearTimeout(timer);
-      if (ended !== null) return;
-    }
+      if (r && !r.ok && ended === null) end(`the board refused “${body}”: ${errText(r)}`);
+      return r?.ok && ended === null ? r : null;
+    };
+    const asked = await line(commandBody(period()));
+    if (!asked) return;
+    if (asked.data.some((d) => parsePeriodData(d) === periodMs)) return;
+    const busy = await waitIdle();
+    if (busy !== null) return end(busy);
+    if (ended === null) await line(commandBody(period(periodMs)));
   };
 
   // The silence watch (see the header): the session's, with this run's reason.

@@ -13,6 +13,7 @@ import {
   capSize,
   parseBanner,
   parseLimitData,
+  parsePeriodData,
   parseReply,
   radToCentideg,
   setpoint,
@@ -198,6 +199,13 @@ describe('replies', () => {
     expect(parseLimitData('[LIM:2 -12000 0 65536]')).toBeNull();
     expect(parseLimitData('[LIM:4 0 1 1]')).toBeNull();
     expect(parseLimitData('[LIM:1 10 -10 1]')).toBeNull();
+    expect(parsePeriodData('[PERIOD:20]')).toBe(20);
+    expect(parsePeriodData('[PERIOD:1000]')).toBe(1000);
+    expect(parsePeriodData('[PERIOD:4]')).toBeNull(); // below the 5 ms $P takes
+    expect(parsePeriodData('[PERIOD:1001]')).toBeNull();
+    expect(parsePeriodData('[PERIOD:99999999999999999999]')).toBeNull();
+    expect(parsePeriodData('[PERIOD:-20]')).toBeNull();
+    expect(parsePeriodData('[LIM:1 0 18000 20000]')).toBeNull();
   });
 
   it('ignores a trailing CR', () => {

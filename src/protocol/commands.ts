@@ -6,7 +6,7 @@
  * Units on the wire: angles in 0.01 degree (integers), speeds in 0.01 degree/s, times in ms,
  * pulses in microseconds.
  */
-import { ERROR, LINE_MAX, LINE_NUMBER_MAX } from './constants';
+import { ERROR, LINE_MAX, LINE_NUMBER_MAX, PERIOD_MS } from './constants';
 import { crc16, hex4 } from './crc';
 
 export type CommandWord =
@@ -73,7 +73,7 @@ export const help = (): WireCommand => ({ word: '$', args: [] });
 /** `$P ms` sets the stream period; `$P` alone asks for it. */
 export const period = (ms?: number): WireCommand => ({
   word: '$P',
-  args: ms === undefined ? [] : [checkInt('period (ms)', ms, 5, 1000)],
+  args: ms === undefined ? [] : [checkInt('period (ms)', ms, PERIOD_MS[0], PERIOD_MS[1])],
 });
 export const enable = (on: boolean): WireCommand => ({ word: '$E', args: [on ? 1 : 0] });
 export const clearFault = (): WireCommand => ({ word: '$X', args: [] });

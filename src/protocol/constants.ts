@@ -14,6 +14,8 @@ export const LINE_MAX = 80;
 export const QUEUE_SLOTS = 32;
 /** Servo frame (interpolation step), ms. */
 export const FRAME_MS = 20;
+/** The stream period `$P` takes and reports (docs/protocol.md 5.2), ms. */
+export const PERIOD_MS: readonly [number, number] = [5, 1000];
 /** Host silence during a stream that latches ALARM:1, ms. */
 export const WATCHDOG_MS = 1000;
 /** Largest line number. */

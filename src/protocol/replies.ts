@@ -9,7 +9,7 @@
  * number outside its field's range is no line the firmware sends: it is `unknown`, never a reply
  * carrying 1e23 or Infinity.
  */
-import { FIRMWARE_NAME, LINE_NUMBER_MAX, isResendCode } from './constants';
+import { FIRMWARE_NAME, LINE_NUMBER_MAX, PERIOD_MS, isResendCode } from './constants';
 import { crc16, hex4 } from './crc';
 
 /** The ranges of the numbers in replies: the C types of firmware/arm3r/report.h. */
@@ -193,6 +193,12 @@ export function parseLimitData(line: string): JointLimitData | null {
     vmax = wireInt(m[4], WIRE_RANGE.u16);
   if (joint === null || min === null || max === null || vmax === null || min > max) return null;
   return { joint, min, max, vmax };
+}
+
+/** The data line `[PERIOD:ms]` (the answer to `$P` alone): the stream period in ms, or null. */
+export function parsePeriodData(line: string): number | null {
+  const m = /^\[PERIOD:([0-9]+)\]$/.exec(line);
+  return m ? wireInt(m[1], PERIOD_MS) : null;
 }
 
 /** Splits `text*XXXX`; null when the CRC is missing or wrong. */
