@@ -49,6 +49,21 @@ export function parsePose(raw: string): { x: number; y: number; phi: number } {
   return { x, y, phi };
 }
 
+/** Joint angles `q1,q2,q3` in degrees, as the page's joint boxes show them; the arm's ranges are checked later (start.ts). */
+export function parseJointsDeg(raw: string): [number, number, number] {
+  const parts = bounded(raw).split(',');
+  if (parts.length !== 3)
+    throw new InvalidArgumentError('Joint angles are three numbers q1,q2,q3 in degrees, e.g. 90,-90,90.');
+  const q = parts.map((p) => numberOf(p.trim()));
+  if (q.some((v) => v === null))
+    throw new InvalidArgumentError('Each of q1,q2,q3 must be a number of degrees, e.g. 90,-90,90.');
+  if (q.some((v) => Math.abs(v!) > MAX_ABS_DEG))
+    throw new InvalidArgumentError(
+      `Each joint angle must be from -${MAX_ABS_DEG} to ${MAX_ABS_DEG} degrees.`,
+    );
+  return q as [number, number, number];
+}
+
 /** A number within [min, max] (inclusive), in `unit`. */
 export function numberIn(min: number, max: number, unit: string): (raw: string) => number {
   return (raw) => {

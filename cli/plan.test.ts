@@ -86,6 +86,58 @@ describe('arm3r plan', () => {
     );
   });
 
+  it('starts from --start-joints (degrees) as the page does once its arm stands there: the same CSV', async () => {
+    const r = await runCli(
+      ['plan', '--start-joints', '120,-30,40', '--to', '12,10,90', '--csv', 'start.csv'],
+      dir,
+    );
+    expect(r.err).toBe('');
+    expect(r.code).toBe(0);
+    expect(r.out).toMatch(
+      /^Planned a quintic joint move from \(-5\.89 cm, 19\.66 cm, 130°\) to \(12 cm, 10 cm, 90°\)/,
+    );
+    const from = [deg(120), deg(-30), deg(40)] as const;
+    const page = planMove(PAPER, from, { x: 12, y: 10, phi: deg(90) }, 'nearest', DEFAULT_SETTINGS);
+    if (!page.ok) throw new Error(page.message);
+    const csv = readFileSync(join(dir, 'start.csv'), 'utf8');
+    expect(csv).toBe(trajectoryCsv(PAPER, page.move.traj));
+    expect(csv.split('\n')[1]).toMatch(/^0,120,-30,40,0,0,0,/);
+    // On a limit is within it; the default stays home.
+    const edge = await runCli(['plan', '--start-joints', '180,-120,150', '--to', '12,10,90'], dir);
+    expect(edge.code).toBe(0);
+    const home = await runCli(['plan', '--to', '12,10,90'], dir);
+    expect(home.out).toMatch(/^Planned a quintic joint move from \(21\.3 cm, 0 cm, 0°\)/);
+  });
+
+  it.each([
+    [
+      ['120,-130,40'],
+      /--start-joints: θ2 = -130° is outside its range on the arm “Paper \(Table 1\)”: allowed -120° to 0°/,
+    ],
+    [['180.5,-30,40'], /--start-joints: θ1 = 180\.5° is outside its range .*: allowed 0° to 180°/],
+    [['90,-30,-1'], /--start-joints: θ3 = -1° is outside its range .*: allowed 0° to 150°/],
+    [
+      ['90,-170,40', '--arm', 'paper-pen-holder'],
+      /θ2 = -170° is outside .*“Paper, 10 cm pen holder”: allowed -165° to 0°/,
+    ],
+    [['90,-30'], /argument '90,-30' is invalid\. Joint angles are three numbers q1,q2,q3 in degrees/],
+    [['90,x,40'], /Each of q1,q2,q3 must be a number of degrees/],
+    [['90,1e400,40'], /Each of q1,q2,q3 must be a number of degrees/],
+    [['90,-30,800'], /Each joint angle must be from -720 to 720 degrees/],
+    [
+      ['90,-30,40', '--from', '21.3,0,0'],
+      /give the start as a pose \(--from\) or as joints \(--start-joints\), not both/,
+    ],
+  ])(
+    '--start-joints %j is bad usage (exit 2), naming the joint, the value and the range',
+    async (args, message) => {
+      const r = await runCli(['plan', '--to', '12,10,90', '--start-joints', ...args], dir);
+      expect(r.err).toMatch(message);
+      expect(r.code).toBe(2);
+      expect(r.out).toBe('');
+    },
+  );
+
   it.each([
     [
       ['plan', '--to', '12,10'],
@@ -118,6 +170,9 @@ describe('arm3r plan', () => {
       /--profile <name>\s+time profile \(choices: "cubic", "quintic", "lspb",\s+default: "quintic"\)/,
     );
     expect(r.out).toMatch(/Exit codes: 0 planned, 1 refused/);
+    expect(r.out).toMatch(
+      /--start-joints <q1,q2,q3>\s+start from these joints instead \(degrees, within\s+the arm’s ranges\)/,
+    );
   });
 });
 

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { PAPER } from '../src/arm';
+import { PAPER, deg } from '../src/arm';
 import { setpointsCsv } from '../src/export';
 import { toSvg } from '../src/writing';
 import { buildWriting } from '../src/writing/job';
@@ -31,6 +31,32 @@ describe('arm3r write', () => {
     expect(rows[0]).toBe('t_s,q1_deg,q2_deg,q3_deg,pen,x_cm,y_cm,phi_deg');
     expect(rows).toHaveLength(b.plan.plan.setpoints.length + 1);
     expect(rows.some((l) => l.includes(',down,'))).toBe(true);
+  });
+
+  it('starts from --start-joints: the setpoints begin there, as the panel plans from where the arm stands', async () => {
+    const r = await runCli(['write', 'HI', '--start-joints', '90,-90,90', '--csv', 'start.csv'], dir);
+    expect(r.err).toBe('');
+    expect(r.code).toBe(0);
+    const b = buildWriting(PAPER, {
+      source: { kind: 'text', text: 'HI', font: 'arm3r' },
+      area: { x: 0, y: 17, angle: 0, letterHeight: 2 },
+      phi: 'auto',
+      corners: 'blend',
+      start: [deg(90), deg(-90), deg(90)],
+    });
+    if (!b.ok) throw new Error(b.message);
+    const csv = readFileSync(join(dir, 'start.csv'), 'utf8');
+    expect(csv).toBe(setpointsCsv(PAPER, b.plan.plan));
+    expect(csv.split('\n')[1]).toMatch(/^0,90,-90,90,up,/);
+    const bad = await runCli(['write', 'HI', '--start-joints', '90,10,90'], dir);
+    expect(bad.code).toBe(2);
+    expect(bad.err).toMatch(
+      /--start-joints: θ2 = 10° is outside its range on the arm .*: allowed -120° to 0°/,
+    );
+    const help = await runCli(['write', '--help'], dir);
+    expect(help.out).toMatch(
+      /--start-joints <q1,q2,q3>\s+where the arm starts \(degrees, within the arm’s\s+ranges; default: its home\)/,
+    );
   });
 
   it('writes lower case in Hershey Simplex, 1 cm letters, the SVG on stdout', async () => {

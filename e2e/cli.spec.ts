@@ -6,7 +6,7 @@ import { execFile } from 'node:child_process';
 import { readFile } from 'node:fs/promises';
 import { promisify } from 'node:util';
 import { expect, test, type Page } from '@playwright/test';
-import { openApp, state } from './fixtures/app';
+import { openApp, state, waitIdle } from './fixtures/app';
 
 const run = promisify(execFile);
 
@@ -76,6 +76,36 @@ test('the same bytes for an LSPB straight line over 5 s, angles in radians', asy
     'rad',
   ]);
   expect(fromPage.split('\n')[0]).toMatch(/^t_s,q1_rad,/);
+  expect(fromCli).toBe(fromPage);
+  expect(problems()).toEqual([]);
+});
+
+test('the same bytes from where the arm stands: the page after a joint move, arm3r plan --start-joints', async ({
+  page,
+}, info) => {
+  const { problems } = await openApp(page);
+  for (const [j, v] of ['120', '-30', '40'].entries()) {
+    await page.locator(`#joint-${j + 1}`).fill(v);
+    await page.locator(`#joint-${j + 1}`).press('Enter');
+    await waitIdle(page);
+  }
+  const s = await waitIdle(page);
+  expect(s.qDeg.map((v) => +v.toFixed(9))).toEqual([120, -30, 40]);
+  await page.locator('#traj-plan').click();
+  await expect(page.locator('#traj-msg')).toHaveText('');
+  const fromPage = await pageCsv(page, info.outputPath('page.csv'));
+  const fromCli = await cliCsv([
+    'plan',
+    '--start-joints',
+    '120,-30,40',
+    '--to',
+    '12,10,90',
+    '--profile',
+    'quintic',
+    '--duration',
+    '2',
+  ]);
+  expect(fromPage.split('\n')[1]).toMatch(/^0,120,-30,40,/);
   expect(fromCli).toBe(fromPage);
   expect(problems()).toEqual([]);
 });

@@ -10,13 +10,15 @@ import { DEFAULT_SETTINGS, planMove, type MoveSettings } from '../../src/app/pla
 import { trajectoryCsv, type AngleUnit } from '../../src/export';
 import { forward, solve, ELBOW_PREFERENCES, type ElbowPreference } from '../../src/kinematics';
 import { PROFILES, type Profile } from '../../src/trajectory';
-import { ARM_IDS, armOf, numberIn, parseDuration, parsePose } from '../args';
-import { refused } from '../exit-codes';
+import { ARM_IDS, armOf, numberIn, parseDuration, parseJointsDeg, parsePose } from '../args';
+import { refused, usage } from '../exit-codes';
 import { pct, poseText } from '../format';
 import { writeTextFile, type CliIo } from '../io';
+import { startJoints } from '../start';
 
 interface PlanOptions {
   from?: { x: number; y: number; phi: number };
+  startJoints?: [number, number, number];
   to: { x: number; y: number; phi: number };
   profile: Profile;
   duration: number | 'auto';
@@ -28,9 +30,12 @@ interface PlanOptions {
   csv?: string;
 }
 
-/** Where the arm starts: the joints of `from` (IK nearest home), or home itself. */
-function startJoints(arm: ArmModel, from: PlanOptions['from'], elbow: ElbowPreference): JointVector {
-  if (!from) return arm.home;
+/** Where the arm starts: the joints of `from` (IK nearest home), or --start-joints, or home. */
+function startOf(arm: ArmModel, o: PlanOptions): JointVector {
+  const { from, elbow } = o;
+  if (from && o.startJoints)
+    throw usage('give the start as a pose (--from) or as joints (--start-joints), not both');
+  if (!from) return startJoints(arm, o.startJoints);
   const ik = solve(
     arm,
     { x: from.x, y: from.y, phi: deg(from.phi) },
@@ -54,7 +59,7 @@ export async function runPlan(io: CliIo, o: PlanOptions): Promise<void> {
     // The page's units: °/s of the farthest joint in joint space (the planner's rad/s), cm/s on a line.
     lspbV: o.speed === undefined ? null : o.space === 'joint' ? deg(o.speed) : o.speed,
   };
-  const from = startJoints(arm, o.from, o.elbow);
+  const from = startOf(arm, o);
   const r = planMove(arm, from, { x: o.to.x, y: o.to.y, phi: deg(o.to.phi) }, o.elbow, settings);
   if (!r.ok) throw refused(`the move cannot be planned: ${r.message}`);
   const m = r.move;
@@ -84,12 +89,17 @@ export function planCommand(program: Command, io: CliIo): void {
     .command('plan')
     .summary('plan a move and check it against the servos; --csv writes the page’s CSV')
     .description(
-      'Plan a move of the pen from --from (default: home) to --to, as the page’s Trajectory panel does, and check it ' +
+      'Plan a move of the pen from --from or --start-joints (default: home) to --to, as the page’s Trajectory panel does, and check it ' +
         'against the joints’ ranges and the servos’ speed and acceleration. A move the servos cannot follow is refused ' +
         'with the reason and the shortest duration that would do (exit 1).',
     )
     .requiredOption('--to <x,y,phi>', 'the goal pose: x and y in cm, phi in degrees', parsePose)
     .option('--from <x,y,phi>', 'the start pose (default: the arm’s home, all joints 0)', parsePose)
+    .option(
+      '--start-joints <q1,q2,q3>',
+      'start from these joints instead (degrees, within the arm’s ranges): where the page’s arm stands',
+      parseJointsDeg,
+    )
     .addOption(
       new Option('--profile <name>', 'time profile').choices(PROFILES).default(DEFAULT_SETTINGS.profile),
     )
@@ -115,7 +125,7 @@ export function planCommand(program: Command, io: CliIo): void {
     )
     .addHelpText(
       'after',
-      '\nExamples:\n  arm3r plan --from 21.3,0,0 --to 12,10,90 --profile quintic --duration 2 --csv out.csv\n  arm3r plan --to 16,10,45 --duration auto\n\nExit codes: 0 planned, 1 refused (unreachable, out of range, too fast), 2 bad usage.',
+      '\nExamples:\n  arm3r plan --from 21.3,0,0 --to 12,10,90 --profile quintic --duration 2 --csv out.csv\n  arm3r plan --to 16,10,45 --duration auto\n  arm3r plan --start-joints 90,-90,90 --to 12,10,90\n\nExit codes: 0 planned, 1 refused (unreachable, out of range, too fast), 2 bad usage.',
     )
     .action((o: PlanOptions) => runPlan(io, o));
 }

@@ -1,8 +1,9 @@
 /**
  * `arm3r write TEXT`: text planned as the page's Writing panel plans it (src/writing's
  * buildWriting: the font, the writing area, the reach and servo checks, pen lifts), from the arm's
- * home; --svg writes the strokes as the panel's Export SVG does (toSvg), --csv the setpoints the
- * arm would be streamed (setpointsCsv). Text the arm cannot write is refused (exit 1).
+ * home or --start-joints (start.ts); --svg writes the strokes as the panel's Export SVG does
+ * (toSvg), --csv the setpoints the arm would be streamed (setpointsCsv). Text the arm cannot write
+ * is refused (exit 1).
  */
 import { Option, type Command } from 'commander';
 import { deg } from '../../src/arm';
@@ -10,9 +11,10 @@ import { setpointsCsv, type AngleUnit } from '../../src/export';
 import { MAX_LETTER_CM, MAX_TEXT_CHARS, MIN_LETTER_CM } from '../../src/program/validate';
 import { DEFAULT_AREA, FONTS, toSvg, type FontId } from '../../src/writing';
 import { buildWriting } from '../../src/writing/job';
-import { ARM_IDS, MAX_ABS_CM, armOf, numberIn } from '../args';
+import { ARM_IDS, MAX_ABS_CM, armOf, numberIn, parseJointsDeg } from '../args';
 import { refused, usage } from '../exit-codes';
 import { writeTextFile, type CliIo } from '../io';
+import { startJoints } from '../start';
 
 interface WriteOptions {
   font: FontId;
@@ -22,6 +24,7 @@ interface WriteOptions {
   angle: number;
   corners: 'blend' | 'stop';
   arm: string;
+  startJoints?: [number, number, number];
   units: AngleUnit;
   svg?: string;
   csv?: string;
@@ -36,7 +39,7 @@ export async function runWrite(io: CliIo, text: string, o: WriteOptions): Promis
     area: { x: o.x, y: o.y, angle: deg(o.angle), letterHeight: o.height },
     phi: 'auto',
     corners: o.corners,
-    start: arm.home,
+    start: startJoints(arm, o.startJoints),
   });
   if (!b.ok) throw refused(`cannot write ${JSON.stringify(text)}: ${b.message}`);
   const p = b.plan;
@@ -60,7 +63,7 @@ export function writeCommand(program: Command, io: CliIo): void {
     .command('write')
     .summary('plan text as the pen writes it; --svg and --csv write what would be drawn')
     .description(
-      'Plan TEXT as the page’s Writing panel does, from the arm’s home: the strokes of the font placed in the ' +
+      'Plan TEXT as the page’s Writing panel does, from the arm’s home (or --start-joints): the strokes of the font placed in the ' +
         'writing area, checked against the arm’s reach and the servos. Text the arm cannot write is refused (exit 1).',
     )
     .argument('<text>', `what to write (at most ${MAX_TEXT_CHARS} characters; quote it)`)
@@ -82,12 +85,17 @@ export function writeCommand(program: Command, io: CliIo): void {
         .default('blend'),
     )
     .addOption(new Option('--arm <preset>', 'arm model').choices(ARM_IDS).default('paper'))
+    .option(
+      '--start-joints <q1,q2,q3>',
+      'where the arm starts (degrees, within the arm’s ranges; default: its home)',
+      parseJointsDeg,
+    )
     .addOption(new Option('--units <unit>', 'angle unit of the CSV').choices(['deg', 'rad']).default('deg'))
     .option('--svg <file>', 'write the strokes as SVG in cm (- for stdout)')
     .option('--csv <file>', 'write the setpoints (t, joints, pen, pen position) as CSV (- for stdout)')
     .addHelpText(
       'after',
-      '\nExamples:\n  arm3r write "HELLO 42" --svg out.svg\n  arm3r write "hello" --font hershey --height 1 --csv hello.csv\n\nExit codes: 0 planned, 1 refused (a character the font lacks, out of reach), 2 bad usage.',
+      '\nExamples:\n  arm3r write "HELLO 42" --svg out.svg\n  arm3r write "hello" --font hershey --height 1 --csv hello.csv\n  arm3r write "HI" --start-joints 90,-90,90 --csv hi.csv\n\nExit codes: 0 planned, 1 refused (a character the font lacks, out of reach), 2 bad usage.',
     )
     .action((text: string, o: WriteOptions) => runWrite(io, text, o));
 }
