@@ -1,10 +1,5 @@
 import { defineConfig, devices } from '@playwright/test';
-import { existsSync } from 'node:fs';
-
-// Playwright cannot download its own browser on machines without internet access, so use the
-// system Chromium when it is there (Debian's /usr/bin/chromium) and Playwright's own otherwise.
-const systemChromium = ['/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p));
-const executablePath = process.env.ARM3R_CHROMIUM ?? systemChromium;
+import { chromiumLaunchOptions } from './test-support/chromium';
 
 // ARM3R_E2E_PORT lets two checkouts run their e2e suites at once without one reusing the
 // other's preview server.
@@ -36,19 +31,8 @@ export default defineConfig({
       use: {
         ...devices['Desktop Chrome'],
         viewport: { width: 1280, height: 720 },
-        launchOptions: {
-          ...(executablePath ? { executablePath } : {}),
-          // A machine without a usable GPU, as Chrome runs on one: WebGL on SwiftShader (the 3D
-          // view), the page composited in software. Headless Chromium's default here composites
-          // through SwiftShader as well, which cost 60-100 ms of SwapBuffers per frame on two cores
-          // and capped every animation at 10-16 fps whatever the page drew.
-          args: [
-            '--disable-quic',
-            '--enable-unsafe-swiftshader',
-            '--use-angle=swiftshader',
-            '--disable-gpu-compositing',
-          ],
-        },
+        // The system Chromium where there is one, with the flags the benchmarks use too.
+        launchOptions: chromiumLaunchOptions,
       },
     },
   ],

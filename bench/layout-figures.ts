@@ -6,11 +6,11 @@
  *   npx vite build --mode e2e --outDir ../dist-e2e && npx vite preview --outDir ../dist-e2e --port <port> &
  *   npx tsx bench/layout-figures.ts http://127.0.0.1:<port>/
  *
- * Needs the e2e build (window.__arm3r.toScreen) and a Chromium (the system's /usr/bin/chromium
- * when present, as playwright.config.ts).
+ * Needs the e2e build (window.__arm3r.toScreen) and a Chromium: the one the e2e tests launch,
+ * with their flags (test-support/chromium.ts).
  */
-import { existsSync } from 'node:fs';
 import { chromium } from '@playwright/test';
+import { chromiumLaunchOptions } from '../test-support/chromium';
 
 const url = process.argv[2] ?? 'http://127.0.0.1:4207/';
 const SIZES = [
@@ -19,16 +19,7 @@ const SIZES = [
   [768, 1024],
   [390, 844],
 ] as const;
-const executablePath = ['/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p));
-const browser = await chromium.launch({
-  ...(executablePath ? { executablePath } : {}),
-  args: [
-    '--disable-quic',
-    '--enable-unsafe-swiftshader',
-    '--use-angle=swiftshader',
-    '--disable-gpu-compositing',
-  ],
-});
+const browser = await chromium.launch(chromiumLaunchOptions);
 
 console.log(
   '| window | header px | Go top px | top view (x, y, w x h) px | page height px | E-STOP on screen at the end | px per cm | 2 cm letters px (whole / writing) |',
