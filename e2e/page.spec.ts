@@ -10,8 +10,8 @@ import {
   installClock,
   keepScreenshot,
   openApp,
+  playToEnd,
   runTime,
-  runUntilIdle,
   setPose,
   state,
   waitIdle,
@@ -33,12 +33,7 @@ test('the paper goal (12, 10, 90 deg): the arm moves there and the joint read-ou
   expect(ik.map((v) => +v.toFixed(1))).toEqual([77.5, -84.8, 97.3]);
   // The move plays on frozen page time (fixtures/app.ts), so its trace does not depend on how
   // busy the machine is: the simulated arm reports every 10 ms of page time.
-  await freezeTime(page);
-  await page.locator('#pose-go').click();
-  await runTime(page, 16);
-  expect((await state(page)).playback.state).toBe('playing');
-  const s = await runUntilIdle(page);
-  await page.clock.resume();
+  const s = await playToEnd(page, '#pose-go');
   s.qDeg.forEach((v, j) => expect(Math.abs(v - ik[j]!)).toBeLessThan(0.05));
   for (let j = 0; j < 3; j++) {
     await expect(page.locator(`#joint-${j + 1}`)).toHaveValue(ik[j]!.toFixed(1));

@@ -12,6 +12,7 @@ import {
   freezeTime,
   installClock,
   openApp,
+  playToEnd,
   runTime,
   runUntilIdle,
   setPose,
@@ -52,17 +53,6 @@ async function planAndCheckPlots(page: Page, profile: string) {
   return s;
 }
 
-/** Plays the plan on frozen page time until the arm is idle; the page's time runs on after. */
-async function playToEnd(page: Page) {
-  await freezeTime(page);
-  await page.locator('#traj-play').click();
-  await runTime(page, 16);
-  expect((await state(page)).playback.state).toBe('playing');
-  const done = await runUntilIdle(page);
-  await page.clock.resume();
-  return done;
-}
-
 for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
   test(`${profile}: joint space and a Cartesian line plan, plot and play to the target`, async ({ page }) => {
     await installClock(page);
@@ -75,7 +65,7 @@ for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
     expect(planned.plan!.profile).toBe(profile.toLowerCase());
     expect(planned.plan!.duration).toBe(1);
     await expect(page.locator('#traj-info')).toContainText(`${profile} · joint space · 1.00 s`);
-    let done = await playToEnd(page);
+    let done = await playToEnd(page, '#traj-play');
     done.qDeg.forEach((v, j) => expect(Math.abs(v - planned.plan!.toDeg![j]!)).toBeLessThan(0.05));
     await expect(page.locator('#pen-readout')).toHaveText('Pen: x = 16.00 cm, y = 10.00 cm, φ = 45.0°');
     expect(done.playback.t).toBe(1);
@@ -86,7 +76,7 @@ for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
     const line = await planAndCheckPlots(page, profile);
     expect(line.plan!.space).toBe('cartesian');
     expect(deviationFromChord(line.plan!.pen)).toBeLessThan(1e-6);
-    done = await playToEnd(page);
+    done = await playToEnd(page, '#traj-play');
     await expect(page.locator('#pen-readout')).toHaveText('Pen: x = 10.00 cm, y = 10.00 cm, φ = 45.0°');
     // The followed trace: from the start to the goal, straight to within the servos' lag (the
     // chord is y = 10). On page time the simulated arm reports every 10 ms: a 1 s line leaves
@@ -213,12 +203,7 @@ test('via points: add, edit, reorder, remove, run', async ({ page }) => {
   expect((await state(page)).qDeg).toEqual([0, 0, 0]);
   await page.getByRole('button', { name: 'Remove via 1' }).click();
   await expect(rows).toHaveCount(2);
-  await freezeTime(page);
-  await page.locator('#vias-run').click();
-  await runTime(page, 16);
-  expect((await state(page)).playback.state).toBe('playing');
-  const s = await runUntilIdle(page);
-  await page.clock.resume();
+  const s = await playToEnd(page, '#vias-run');
   expect(s.plan!.space).toBe('via');
   await expect(page.locator('#pen-readout')).toHaveText('Pen: x = 10.00 cm, y = 10.00 cm, φ = 45.0°');
   // The path went near the first via point (12, 11).
