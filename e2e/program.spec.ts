@@ -21,6 +21,7 @@ import {
 import { installMockSerial, mockLog, mockMoveByHand, writtenLines } from './serial/mock-serial';
 import { connectVirtual } from './virtual-arduino/va';
 import type { Program } from '../web/public/arm3r-api';
+import { MAX_PROGRAM_CHARS } from '../src/program/validate';
 
 const POSES: readonly [number, number, number][] = [
   [12, 10, 90],
@@ -248,6 +249,16 @@ test('a program round-trips through an exported JSON file; a bad file is refused
   await page.locator('#program-import').setInputFiles(bad);
   await expect(page.locator('#program-msg')).toHaveText(
     /^The file was not loaded; nothing was changed: step 2 \(move\): φ must be .*"ninety"/,
+  );
+  await expect(steps(page)).toHaveCount(3);
+  // A file over the size a program may have is refused before it is read.
+  await page.locator('#program-import').setInputFiles({
+    name: 'huge.json',
+    mimeType: 'application/json',
+    buffer: Buffer.alloc(MAX_PROGRAM_CHARS + 1, ' '),
+  });
+  await expect(page.locator('#program-msg')).toHaveText(
+    `The file was not loaded: it is ${MAX_PROGRAM_CHARS + 1} bytes; a program is at most ${MAX_PROGRAM_CHARS}.`,
   );
   await expect(steps(page)).toHaveCount(3);
   expect(problems()).toEqual([]);

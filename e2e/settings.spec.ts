@@ -5,6 +5,7 @@
  */
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
+import { MAX_SETTINGS_CHARS } from '../src/settings/file';
 import { freezeTime, installClock, keepScreenshot, setPose, state, waitIdle } from './fixtures/app';
 
 /** Open the page at a URL (maybe with a share link) and wait until the simulated arm is ready. */
@@ -298,4 +299,15 @@ test('a hostile settings file is refused and changes nothing', async ({ page }, 
   await expect(page.locator('#settings-errors b')).toHaveCount(0);
   expect((await state(page)).arm).toBe('Paper (Table 1)');
   expect(await page.evaluate(() => (Object.prototype as Record<string, unknown>).polluted)).toBeUndefined();
+  // A file over the size a settings file may have is refused before it is read.
+  await page.locator('#settings-import').setInputFiles({
+    name: 'huge.json',
+    mimeType: 'application/json',
+    buffer: Buffer.alloc(MAX_SETTINGS_CHARS + 1, ' '),
+  });
+  await expect(page.locator('#settings-errors li')).toHaveText([
+    'The file was not loaded:',
+    `it is ${MAX_SETTINGS_CHARS + 1} bytes; a settings file is at most ${MAX_SETTINGS_CHARS} bytes`,
+  ]);
+  expect((await state(page)).arm).toBe('Paper (Table 1)');
 });

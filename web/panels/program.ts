@@ -18,6 +18,7 @@ import { MAX_PROGRAM_CHARS, parseProgram, programToJson } from '../../src/progra
 import type { App } from '../state/app';
 import type { ProgramRunner, ProgramRunResult } from '../state/program-runner';
 import { field, fixed, h, setDisabled, setText } from './dom';
+import { jsonImport } from './json-import';
 import { stepForm, type StepForm } from './program-step-form';
 import { download } from './settings';
 import { relaxControl } from './program-relax';
@@ -126,15 +127,7 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
 
   const example = h('button', { type: 'button', id: 'program-example' }, 'Open the paper’s writing demo');
   const exportBtn = h('button', { type: 'button', id: 'program-export' }, 'Export JSON');
-  const importInput = h('input', {
-    type: 'file',
-    id: 'program-import',
-    accept: 'application/json,.json',
-    class: 'visually-hidden',
-    tabindex: -1,
-    'aria-label': 'Program file to import',
-  });
-  const importBtn = h('button', { type: 'button', id: 'program-import-button' }, 'Import JSON…');
+  const importer = jsonImport('program-import', 'Program file to import', MAX_PROGRAM_CHARS);
   const clear = h('button', { type: 'button', id: 'program-clear' }, 'Clear');
   const relax = relaxControl(app);
 
@@ -155,7 +148,7 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
     progress,
     msg,
     h('div', { class: 'row' }, example),
-    h('div', { class: 'row' }, exportBtn, importBtn, importInput, clear),
+    h('div', { class: 'row' }, exportBtn, importer.button, importer.input, clear),
     h(
       'p',
       { class: 'msg msg-note' },
@@ -350,20 +343,15 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
     download('arm3r-program.json', programToJson(program()), 'application/json');
     say('Exported arm3r-program.json.', true);
   });
-  importBtn.addEventListener('click', () => importInput.click());
-  importInput.addEventListener('change', async () => {
-    const file = importInput.files?.[0];
-    importInput.value = '';
-    if (!file) return;
-    if (file.size > MAX_PROGRAM_CHARS)
-      return say(
-        `The file was not loaded: it is ${file.size} bytes; a program is at most ${MAX_PROGRAM_CHARS}.`,
-        false,
-      );
-    const r = parseProgram(await file.text());
-    if (!r.ok) return say(`The file was not loaded; nothing was changed: ${r.message}.`, false);
-    setProgram(r.program);
-    say(`Loaded “${r.program.name || file.name}”: ${r.program.steps.length} steps.`, true);
+  importer.onFile({
+    tooLarge: (bytes) =>
+      say(`The file was not loaded: it is ${bytes} bytes; a program is at most ${MAX_PROGRAM_CHARS}.`, false),
+    load: (text, fileName) => {
+      const r = parseProgram(text);
+      if (!r.ok) return say(`The file was not loaded; nothing was changed: ${r.message}.`, false);
+      setProgram(r.program);
+      say(`Loaded “${r.program.name || fileName}”: ${r.program.steps.length} steps.`, true);
+    },
   });
 
   app.store.subscribe((s, prev) => {

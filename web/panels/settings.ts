@@ -30,6 +30,7 @@ import {
 import type { App } from '../state/app';
 import { parseField, type FieldSpec } from '../../src/app/fields';
 import { R2D, field, fixed, h, numberInput } from './dom';
+import { jsonImport } from './json-import';
 
 const ZERO: JointVector = [0, 0, 0];
 const isZero = (v: JointVector) => v.every((x) => x === 0);
@@ -239,16 +240,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
 
   // ------------------------------------------------------------ file and link
   const exportBtn = h('button', { type: 'button', id: 'settings-export' }, 'Export JSON');
-  const importInput = h('input', {
-    type: 'file',
-    id: 'settings-import',
-    accept: 'application/json,.json',
-    class: 'visually-hidden',
-    tabindex: -1,
-    'aria-label': 'Settings file to import',
-  });
-  const importBtn = h('button', { type: 'button', id: 'settings-import-button' }, 'Import JSON…');
-  importBtn.addEventListener('click', () => importInput.click());
+  const importer = jsonImport('settings-import', 'Settings file to import', MAX_SETTINGS_CHARS);
   const shareBtn = h('button', { type: 'button', id: 'settings-share' }, 'Copy share link');
   const shareBox = h('input', {
     type: 'text',
@@ -261,7 +253,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   root.append(
     h('div', { class: 'row' }, field('Arm', select)),
     custom,
-    h('div', { class: 'row' }, exportBtn, importBtn, importInput),
+    h('div', { class: 'row' }, exportBtn, importer.button, importer.input),
     h('div', { class: 'row' }, shareBtn),
     shareBox,
     errors,
@@ -380,23 +372,20 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     showStatus('Exported arm3r-settings.json.');
   });
 
-  importInput.addEventListener('change', async () => {
-    const file = importInput.files?.[0];
-    importInput.value = '';
-    if (!file) return;
-    if (file.size > MAX_SETTINGS_CHARS) {
+  importer.onFile({
+    tooLarge: (bytes) =>
       showErrors('The file was not loaded:', [
-        `it is ${file.size} bytes; a settings file is at most ${MAX_SETTINGS_CHARS} bytes`,
-      ]);
-      return;
-    }
-    const r = settingsFromJson(await file.text());
-    if (!r.ok) {
-      showErrors('The file was not loaded; nothing was changed:', r.errors);
-      return;
-    }
-    await applySettings(app, r.settings, false);
-    showStatus('Settings loaded from the file.');
+        `it is ${bytes} bytes; a settings file is at most ${MAX_SETTINGS_CHARS} bytes`,
+      ]),
+    load: async (text) => {
+      const r = settingsFromJson(text);
+      if (!r.ok) {
+        showErrors('The file was not loaded; nothing was changed:', r.errors);
+        return;
+      }
+      await applySettings(app, r.settings, false);
+      showStatus('Settings loaded from the file.');
+    },
   });
 
   shareBtn.addEventListener('click', async () => {
