@@ -135,6 +135,32 @@ test('the Hershey font previews lower case: its own strokes, not the capitals', 
   expect(problems()).toEqual([]);
 });
 
+test('the font is saved with the settings: a reload keeps Hershey, and plans with it', async ({ page }) => {
+  const { problems } = await openApp(page);
+  const strokes = () => page.evaluate(() => window.__arm3rWriting!.strokes());
+  /** Chooses the font, waits until it is saved (debounced, however late the timer runs), reloads. */
+  const chooseAndReload = async (font: 'arm3r' | 'hershey') => {
+    await page.locator('#writing-font').selectOption(font);
+    const saved = () =>
+      page.evaluate(() => JSON.parse(localStorage.getItem('arm3r.settings.v1') ?? '{}').writing);
+    await expect.poll(saved).toEqual({ font });
+    await page.reload();
+    await expect(page.locator('body')).toHaveAttribute('data-ready', 'true');
+    await expect(page.locator('#writing-font')).toHaveValue(font);
+  };
+  await chooseAndReload('hershey');
+  await expect(page.locator('#writing-text')).toHaveCSS('text-transform', 'none');
+  await page.locator('#writing-height').fill('1');
+  await page.locator('#writing-text').fill('Hello, world! 42');
+  // Hershey's lower case, as in the test above (the digits' plan may show first: wait for this one).
+  await expect.poll(async () => (await strokes()).length).toBe(23);
+  await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
+  // Back to ours: saved too.
+  await chooseAndReload('arm3r');
+  await expect(page.locator('#writing-text')).toHaveCSS('text-transform', 'uppercase');
+  expect(problems()).toEqual([]);
+});
+
 test('text out of reach or not in the font is refused with the reason, and Write stays off', async ({
   page,
 }) => {

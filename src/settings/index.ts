@@ -7,6 +7,7 @@ export {
   SETTINGS_FORMAT,
   SETTINGS_VERSION,
   PRESET_ID_LIST,
+  DEFAULT_WRITING_FONT,
   defaultMove,
   presetIdOf,
   readSettingsDocument,
@@ -21,6 +22,7 @@ export type {
   SettingsResult,
   MoveDocument,
   ArmDocument,
+  WritingSettings,
 } from './schema';
 export { settingsToJson, settingsFromJson, MAX_SETTINGS_CHARS } from './file';
 export {

@@ -21,6 +21,8 @@
  *   }
  * }
  * ```
+ * The Writing panel's font is kept too: `"writing": { "font": "hershey" }` (or "arm3r", ours);
+ * settings without it leave the panel's font as it is.
  * A custom arm is written in full instead of `{ "preset": ... }`:
  * `{ "name", "linksCm": [3], "limitsDeg": [[min, max] x 3], "maxSpeedDegPerS": [3],
  * "maxAccelDegPerS2": [3], "homeDeg": [3] }`. An LSPB cruise speed is written with its unit, which
@@ -37,7 +39,8 @@ import { PROFILES, type Profile } from '../trajectory/types';
 import type { ArmModel, JointVector, Pose, PresetId } from '../arm';
 import { MAX_DURATION_S } from '../trajectory/bounds';
 import { parseProgram } from '../program/validate';
-import type { Program } from '../program/types';
+import { PROGRAM_FONTS, type Program } from '../program/types';
+import type { FontId } from '../writing/font';
 import {
   Problems,
   checkChoice,
@@ -101,7 +104,18 @@ export interface Settings {
    * before programs existed have none, and read as they did.
    */
   readonly program?: Program | null;
+  /** The Writing panel's choices, or null/absent: none given (older settings). */
+  readonly writing?: WritingSettings | null;
 }
+
+/** What the Writing panel keeps with the settings. */
+export interface WritingSettings {
+  /** The font: ours ('arm3r', the default) or Hershey Simplex ('hershey'). */
+  readonly font: FontId;
+}
+
+/** The Writing panel's font when the settings name none. */
+export const DEFAULT_WRITING_FONT: FontId = 'arm3r';
 
 /** The settings of a fresh page: the paper's arm, nothing planned. */
 export const DEFAULT_SETTINGS: Settings = Object.freeze({
@@ -220,6 +234,8 @@ export interface SettingsDocument {
   move: MoveDocument | null;
   /** The program, in the program file's own versioned schema (src/program/types.ts); absent: none. */
   program?: Program;
+  /** The Writing panel's font; absent: as it is (settings written before it was kept). */
+  writing?: { font: FontId };
 }
 
 /**
@@ -274,6 +290,9 @@ export function toDocument(s: Settings): SettingsDocument {
   const doc: SettingsDocument = { format: SETTINGS_FORMAT, version: SETTINGS_VERSION, arm, move };
   // An empty program is left out, so settings without one read and compare as before programs.
   if (s.program && s.program.steps.length > 0) doc.program = s.program;
+  // The font whenever the settings carry it (the page's always do), the default too: a file
+  // exported with ours sets it back to ours. Settings without it (older ones) read as before.
+  if (s.writing) doc.writing = { font: s.writing.font };
   return doc;
 }
 
@@ -288,7 +307,12 @@ export function readSettingsDocument(doc: unknown): SettingsResult {
   if (!isRecord(doc)) {
     return { ok: false, errors: [`settings must be a JSON object; got ${describe(doc)}`] };
   }
-  const get = ownFields(doc, 'settings', ['format', 'version', 'arm', 'move', 'program'], problems);
+  const get = ownFields(
+    doc,
+    'settings',
+    ['format', 'version', 'arm', 'move', 'program', 'writing'],
+    problems,
+  );
   if (get('format') !== SETTINGS_FORMAT) {
     problems.add(`settings.format must be "${SETTINGS_FORMAT}"; got ${describe(get('format'))}`);
   }
@@ -306,10 +330,38 @@ export function readSettingsDocument(doc: unknown): SettingsResult {
   const move =
     moveRaw === null || moveRaw === undefined ? null : readMove(moveRaw, 'settings.move', problems);
   const program = readProgram(get('program'), problems);
-  if (!problems.ok || armPart === undefined || move === undefined || program === undefined)
+  const writing = readWriting(get('writing'), problems);
+  if (
+    !problems.ok ||
+    armPart === undefined ||
+    move === undefined ||
+    program === undefined ||
+    writing === undefined
+  )
     return { ok: false, errors: problems.list };
-  const settings: Settings = { preset: armPart.preset, arm: armPart.arm, move };
-  return { ok: true, settings: program ? { ...settings, program } : settings };
+  const settings: Settings = {
+    preset: armPart.preset,
+    arm: armPart.arm,
+    move,
+    ...(program ? { program } : {}),
+    ...(writing ? { writing } : {}),
+  };
+  return { ok: true, settings };
+}
+
+/** settings.writing: absent or null (the panel's defaults), or `{ "font": one of the fonts }`. */
+function readWriting(raw: unknown, problems: Problems): WritingSettings | null | undefined {
+  if (raw === undefined || raw === null) return null;
+  const path = 'settings.writing';
+  if (!isRecord(raw)) {
+    problems.add(
+      `${path} must be an object { "font": one of ${PROGRAM_FONTS.join(', ')} }, or null; got ${describe(raw)}`,
+    );
+    return undefined;
+  }
+  const get = ownFields(raw, path, ['font'], problems);
+  const font = checkChoice(get('font'), `${path}.font`, PROGRAM_FONTS, problems);
+  return font === undefined ? undefined : { font };
 }
 
 /** settings.program: absent or null (none), or a program as its own file holds it. */

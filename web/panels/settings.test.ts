@@ -39,6 +39,22 @@ describe('the settings panel’s mapping between the page state and settings', (
     await app.disconnect();
   });
 
+  it('carries the Writing panel’s font: saved from the App, set back on another page by the file', async () => {
+    const a = new App();
+    expect(currentSettings(a).writing).toEqual({ font: 'arm3r' });
+    a.setWritingFont('hershey');
+    const r = settingsFromJson(settingsToJson(currentSettings(a)));
+    if (!r.ok) throw new Error(r.errors.join('; '));
+    const b = new App();
+    await applySettings(b, r.settings, false);
+    expect(b.state.writingFont).toBe('hershey');
+    // Settings that name no font (older files, the share link) leave it as it is.
+    const old = settingsFromJson(settingsToJson({ ...r.settings, writing: null }));
+    if (!old.ok) throw new Error(old.errors.join('; '));
+    await applySettings(b, old.settings, false);
+    expect(b.state.writingFont).toBe('hershey');
+  });
+
   it('a second page given the share link or the file plans the same move from the same start', async () => {
     const a = await connectedApp();
     a.setSettings({ profile: 'cubic', duration: 0.7 });

@@ -63,7 +63,13 @@ export function currentSettings(app: App): Settings {
     vias: s.vias,
     throughVias: s.plan?.space === 'via' && s.vias.length > 0,
   };
-  return { preset: presetIdOf(s.arm), arm: s.arm, move, program: s.program };
+  return {
+    preset: presetIdOf(s.arm),
+    arm: s.arm,
+    move,
+    program: s.program,
+    writing: { font: s.writingFont },
+  };
 }
 
 /**
@@ -74,6 +80,8 @@ export async function applySettings(app: App, st: Settings, driveToStart: boolea
   if (app.state.arm !== st.arm) app.setArm(st.arm);
   // Settings without a program (older files, links without one) leave the program as it is.
   if (st.program) app.setProgram(st.program);
+  // Likewise the Writing panel's font: settings that name none (older ones) leave it as it is.
+  if (st.writing) app.setWritingFont(st.writing.font);
   const m = st.move;
   if (!m) return;
   if (app.state.elbow !== m.elbow) app.setElbow(m.elbow);
@@ -460,7 +468,8 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
       s.elbow !== prev.elbow ||
       s.settings !== prev.settings ||
       s.vias !== prev.vias ||
-      s.program !== prev.program
+      s.program !== prev.program ||
+      s.writingFont !== prev.writingFont
     ) {
       if (saveTimer) clearTimeout(saveTimer);
       saveTimer = setTimeout(save, 300);

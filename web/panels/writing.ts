@@ -317,10 +317,13 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   for (const i of Object.values(f.inputs)) i.addEventListener('input', soon);
   f.phi.addEventListener('input', soon);
   f.corners.addEventListener('change', () => void replan());
-  f.font.addEventListener('change', () => {
-    f.text.style.textTransform = fontId(f) === 'arm3r' ? 'uppercase' : 'none';
-    void replan();
-  });
+  /** Shows the App's font (saved with the settings: a reload or Import JSON brings it back). */
+  const showFont = (font: FontId) => {
+    f.font.value = font;
+    f.text.style.textTransform = font === 'arm3r' ? 'uppercase' : 'none';
+  };
+  showFont(app.state.writingFont);
+  f.font.addEventListener('change', () => app.setWritingFont(fontId(f)));
   f.useText.addEventListener('click', () => {
     backToText();
     void replan();
@@ -371,7 +374,8 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   f.abort.addEventListener('click', () => void app.abort());
 
   app.store.subscribe((s, prev) => {
-    if (s.arm !== prev.arm && started) void replan();
+    if (s.writingFont !== prev.writingFont) showFont(s.writingFont);
+    if ((s.arm !== prev.arm || s.writingFont !== prev.writingFont) && started) void replan();
     if (s.job !== prev.job) renderJob();
     if (s.ink !== prev.ink) {
       preview.paint(draft(), s.ink);

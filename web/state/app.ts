@@ -46,6 +46,7 @@ import { solve, type ElbowPreference } from '../../src/kinematics';
 import type { Connection, LinkStatus, PenState, RunProgress } from '../../src/connection/types';
 import { emptyProgram } from '../../src/program/validate';
 import type { Program } from '../../src/program/types';
+import type { FontId } from '../../src/writing/font';
 import { simulatedEntry, type ConnectionEntry } from './connections';
 import { runAction } from './job-runner';
 
@@ -81,6 +82,8 @@ export interface AppState {
   readonly vias: readonly Pose[];
   /** The program in the Program panel (validated: src/program), saved with the settings. */
   readonly program: Program;
+  /** The Writing panel's font, saved with the settings. */
+  readonly writingFont: FontId;
   /** The planned move (preview or about to play), or null. */
   readonly plan: PlannedMove | null;
   /** Why the last planning failed (plain words), or null. */
@@ -226,6 +229,7 @@ export class App {
       settings: DEFAULT_SETTINGS,
       vias: [],
       program: emptyProgram(),
+      writingFont: 'arm3r',
       plan: null,
       planMessage: null,
       planFailure: null,
@@ -447,6 +451,11 @@ export class App {
   /** Replace the program (already validated: parseProgram or the edits of src/program). */
   setProgram(program: Program): void {
     this.store.set({ program });
+  }
+
+  /** The Writing panel's font (the panel shows it; the settings keep it). */
+  setWritingFont(writingFont: FontId): void {
+    if (writingFont !== this.state.writingFont) this.store.set({ writingFont });
   }
 
   /** Plan from the current pose to the target (not played), unless a move is playing. */
