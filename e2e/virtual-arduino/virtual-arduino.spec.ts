@@ -149,8 +149,14 @@ test('unplug mid-stream: shown at once, the move stops, the firmware holds; reco
   expect(after[0]).toMatch(/^N0 \$I\*/);
   expect(after.some((l) => / S /.test(l))).toBe(false); // the stream is not resumed
   // Reconnecting reset the board (DTR): it starts where the arm is, not where the stream was going.
+  // A reset in mid-pulse cuts every servo's pulse short, and each twitches toward it for one
+  // frame (at most 300 deg/s x 25 ms = 7.5 deg: servo-model.ts) before the bootloader's quiet;
+  // the firmware then soft-starts from the pots, where the arm is.
   const c = await servoJointsDeg(page);
-  c.forEach((v, j) => expect(Math.abs(v - b[j]!)).toBeLessThan(1));
+  c.forEach((v, j) => expect(Math.abs(v - b[j]!)).toBeLessThan(8));
+  await expect.poll(async () => (await state(page)).commandedDeg).not.toBeNull();
+  const commanded = (await state(page)).commandedDeg!;
+  commanded.forEach((v, j) => expect(Math.abs(v - c[j]!)).toBeLessThan(1));
   const t = await va(page, 'telemetry');
   expect(t!.board.resets.external).toBe(1);
   console.log(
