@@ -14,6 +14,8 @@
  */
 import { resolve } from 'node:path';
 import { loadavg } from 'node:os';
+import { formatNs } from './format';
+import { VIAS } from './inputs';
 
 const root = resolve(process.argv[2] ?? '.');
 const label = process.argv[3] ?? root;
@@ -48,12 +50,7 @@ function perCall(fn: () => unknown, n: number): number {
   }
   return xs.sort((a, b) => a - b)[3]!;
 }
-const fmt = (ns: number) =>
-  ns >= 1e6
-    ? `${(ns / 1e6).toFixed(2)} ms`
-    : ns >= 1e3
-      ? `${(ns / 1e3).toFixed(1)} µs`
-      : `${ns.toFixed(0)} ns`;
+const fmt = (ns: number) => formatNs(ns, 1);
 
 let k = 0;
 let phi = 0;
@@ -72,13 +69,6 @@ const rows: [string, () => unknown, number][] = [
   ['ctraj 1000 samples, IK per sample', () => traj.ctraj(PAPER, a, b, t1000), 200],
 ];
 if (shared) {
-  const vias = [
-    [0, 0, 0],
-    [1, -0.5, 0.5],
-    [1.5, -1, 1],
-    [0.5, -1.5, 0.2],
-    [0, 0, 0],
-  ];
   rows.push(
     ['forward (FK)', () => kin.forward(PAPER, qs[k++ & MASK]!), 1_000_000],
     ['jacobian', () => kin.jacobian(PAPER, qs[k++ & MASK]!), 1_000_000],
@@ -87,7 +77,7 @@ if (shared) {
     ['jtraj 3 joints x 1000 samples', () => traj.jtraj([0, -0.5, 1], [1.2, -1.5, 0.3], t1000), 1000],
     [
       'viaPath 3 joints, 5 vias, 20 ms, tacc 0.1',
-      () => traj.viaPath(vias, { qdmax: PAPER.maxSpeed, qddmax: PAPER.maxAccel, tacc: 0.1 }),
+      () => traj.viaPath(VIAS, { qdmax: PAPER.maxSpeed, qddmax: PAPER.maxAccel, tacc: 0.1 }),
       1000,
     ],
   );

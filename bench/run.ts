@@ -8,6 +8,7 @@ import { cpus, loadavg } from 'node:os';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { dirname, join } from 'node:path';
 import type { BenchCase } from './case';
+import { formatNs } from './format';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const filter = process.argv[2];
@@ -52,12 +53,7 @@ for (const [k, c] of cases.entries()) {
 await bench.run();
 await bench.run();
 
-const fmt = (ns: number) =>
-  ns >= 1e6
-    ? `${(ns / 1e6).toFixed(3)} ms`
-    : ns >= 1e3
-      ? `${(ns / 1e3).toFixed(2)} µs`
-      : `${ns.toFixed(0)} ns`;
+const fmt = (ns: number) => formatNs(ns, 2);
 console.log(
   `\n\`npm run bench\` — Node ${process.version}, ${cpus()[0]?.model ?? 'unknown CPU'} (${cpus().length} cores), load average ${loadBefore} before, ${load()} after\n`,
 );

@@ -7,6 +7,7 @@
  * shortest duration confirmed by planning again). `npx tsx bench/run.ts traj` and `plan:`.
  */
 import type { BenchCase } from './case';
+import { VIAS } from './inputs';
 import { PAPER, deg } from '../src/arm';
 import {
   checkSetpoints,
@@ -67,16 +68,7 @@ export const cases: BenchCase[] = [
   {
     name: 'traj: viaPath 3 joints, 5 vias, 20 ms',
     targetNs: null,
-    setup: () => {
-      const vias = [
-        [0, 0, 0],
-        [1, -0.5, 0.5],
-        [1.5, -1, 1],
-        [0.5, -1.5, 0.2],
-        [0, 0, 0],
-      ];
-      return () => viaPath(vias, { qdmax: PAPER.maxSpeed, qddmax: PAPER.maxAccel, tacc: 0.1 });
-    },
+    setup: () => () => viaPath(VIAS, { qdmax: PAPER.maxSpeed, qddmax: PAPER.maxAccel, tacc: 0.1 }),
   },
   // Issue 9 section 1: the cost of checking a plan, and of planning with the check.
   {

@@ -79,7 +79,6 @@ export interface StreamContext {
   readonly now?: () => number;
 }
 
-export const PERIOD_MS_RANGE = PERIOD_MS;
 /**
  * How long a stream that must change the period waits for the board to be idle (after a pen move:
  * its settle time, at most 5 s), ms.
@@ -98,10 +97,10 @@ export function planLines(
   if (
     !Number.isFinite(ms) ||
     Math.abs(ms - periodMs) > 1e-6 ||
-    periodMs < PERIOD_MS_RANGE[0] ||
-    periodMs > PERIOD_MS_RANGE[1]
+    periodMs < PERIOD_MS[0] ||
+    periodMs > PERIOD_MS[1]
   )
-    return `the plan's period must be a whole number of milliseconds from ${PERIOD_MS_RANGE[0]} to ${PERIOD_MS_RANGE[1]}, got ${ms} ms`;
+    return `the plan's period must be a whole number of milliseconds from ${PERIOD_MS[0]} to ${PERIOD_MS[1]}, got ${ms} ms`;
   if (plan.setpoints.length === 0) return 'the plan has no setpoints';
   const lines: string[] = [];
   for (const [i, sp] of plan.setpoints.entries()) {
