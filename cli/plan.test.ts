@@ -4,28 +4,14 @@ import { describe, expect, it } from 'vitest';
 import { PAPER, deg } from '../src/arm';
 import { DEFAULT_SETTINGS, planMove } from '../src/app/plan';
 import { trajectoryCsv } from '../src/export';
+import { PAGE_DEFAULT_MOVE } from '../test-support/cli/page-moves';
 import { runCli, scratchDir } from '../test-support/cli/run-cli';
 
 const dir = scratchDir();
 
 describe('arm3r plan', () => {
   it('writes the CSV of the page’s Export panel for the same move, byte for byte', async () => {
-    const r = await runCli(
-      [
-        'plan',
-        '--from',
-        '21.3,0,0',
-        '--to',
-        '12,10,90',
-        '--profile',
-        'quintic',
-        '--duration',
-        '2',
-        '--csv',
-        'out.csv',
-      ],
-      dir,
-    );
+    const r = await runCli(['plan', '--from', '21.3,0,0', ...PAGE_DEFAULT_MOVE, '--csv', 'out.csv'], dir);
     expect(r.err).toBe('');
     expect(r.code).toBe(0);
     expect(r.out).toMatch(

@@ -6,6 +6,7 @@ import { execFile } from 'node:child_process';
 import { readFile } from 'node:fs/promises';
 import { promisify } from 'node:util';
 import { expect, test, type Page } from '@playwright/test';
+import { PAGE_DEFAULT_MOVE } from '../test-support/cli/page-moves';
 import { openApp, state, waitIdle } from './fixtures/app';
 
 const run = promisify(execFile);
@@ -34,17 +35,7 @@ test('arm3r plan --csv and the page’s Download CSV are the same bytes (the pag
   const s = await state(page);
   expect(s.plan).not.toBeNull();
   const fromPage = await pageCsv(page, info.outputPath('page.csv'));
-  const fromCli = await cliCsv([
-    'plan',
-    '--from',
-    '21.3,0,0',
-    '--to',
-    '12,10,90',
-    '--profile',
-    'quintic',
-    '--duration',
-    '2',
-  ]);
+  const fromCli = await cliCsv(['plan', '--from', '21.3,0,0', ...PAGE_DEFAULT_MOVE]);
   expect(fromPage.split('\n')).toHaveLength(103); // the header, 101 samples, the final line end
   expect(fromCli).toBe(fromPage);
   expect(problems()).toEqual([]);
@@ -94,17 +85,7 @@ test('the same bytes from where the arm stands: the page after a joint move, arm
   await page.locator('#traj-plan').click();
   await expect(page.locator('#traj-msg')).toHaveText('');
   const fromPage = await pageCsv(page, info.outputPath('page.csv'));
-  const fromCli = await cliCsv([
-    'plan',
-    '--start-joints',
-    '120,-30,40',
-    '--to',
-    '12,10,90',
-    '--profile',
-    'quintic',
-    '--duration',
-    '2',
-  ]);
+  const fromCli = await cliCsv(['plan', '--start-joints', '120,-30,40', ...PAGE_DEFAULT_MOVE]);
   expect(fromPage.split('\n')[1]).toMatch(/^0,120,-30,40,/);
   expect(fromCli).toBe(fromPage);
   expect(problems()).toEqual([]);
