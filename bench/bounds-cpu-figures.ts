@@ -8,6 +8,7 @@
  * simplification, reach, tool path). The load average is printed before and after.
  */
 import { loadavg } from 'node:os';
+import { cpuNs } from './cpu-clock';
 import { PAPER } from '../src/arm';
 import { DEFAULT_AREA, fitStrokes, parseSvg, planWriting } from '../src/writing';
 import { densePathSvg, hostileSvgs } from '../test-support/writing/hostile';
@@ -15,10 +16,7 @@ import { densePathSvg, hostileSvgs } from '../test-support/writing/hostile';
 const RUNS = 25;
 const WARMUP = 5;
 
-const cpuMs = () => {
-  const u = process.cpuUsage();
-  return (u.user + u.system) / 1000;
-};
+const cpuMs = () => cpuNs() / 1e6;
 const median = (xs: number[]) => {
   const s = xs.slice(WARMUP).sort((a, b) => a - b);
   return s[s.length >> 1]!;

@@ -14,6 +14,7 @@
  */
 import { resolve } from 'node:path';
 import { loadavg } from 'node:os';
+import { cpuNs } from './cpu-clock';
 import { formatNs } from './format';
 import { VIAS } from './inputs';
 
@@ -36,10 +37,6 @@ const opts = qs.map((current) => ({ current }));
 const out = new Float64Array(3);
 const t1000 = traj.timeVector(2, 1000);
 
-const cpuNs = () => {
-  const u = process.cpuUsage();
-  return (u.user + u.system) * 1000;
-};
 /** Median over 7 repeats of the CPU time per call, ns. */
 function perCall(fn: () => unknown, n: number): number {
   const xs: number[] = [];
