@@ -205,6 +205,12 @@ uint8_t Protocol::exec_motion(const Command &c, Error *e, bool before_cancel) {
   return EXEC_OK;
 }
 
+// error:24 for joint j (1..3) at `angle` outside min..max, or no error.
+static Error within_limits(uint8_t j, int32_t angle, int32_t min, int32_t max) {
+  if (angle < min || angle > max) return make_error(ERR_LIMIT, j, angle, min, max);
+  return make_error(ERR_NONE);
+}
+
 uint8_t Protocol::exec_setting(const Command &c, Error *e) {
   // Queries first: they need no idle arm.
   if (c.op == OP_PERIOD && c.nargs == 0) {
@@ -267,6 +273,10 @@ uint8_t Protocol::exec_setting(const Command &c, Error *e) {
     case OP_LIMITS:
       *e = validate_limits(a[1], a[2], a[3]);
       if (e->code) return EXEC_ERROR;
+      // The arm stays inside its limits whatever they become: limits that would leave the
+      // joint's commanded angle outside are refused (move it inside them first).
+      *e = within_limits((uint8_t)a[0], m_.commanded()[a[0] - 1], a[1], a[2]);
+      if (e->code) return EXEC_ERROR;
       jc->min = (int16_t)a[1];
       jc->max = (int16_t)a[2];
       jc->vmax = (uint16_t)a[3];
@@ -281,10 +291,18 @@ uint8_t Protocol::exec_setting(const Command &c, Error *e) {
       report_msg(w_, MSG_SETTINGS_SAVED);
       return EXEC_OK;
     }
-    case OP_RESTORE:
-      settings_defaults(&s_);
+    case OP_RESTORE: {
+      // As for $L: the defaults' limits must hold the arm where it is.
+      Settings d;
+      settings_defaults(&d);
+      for (uint8_t j = 0; j < ARM3R_JOINTS; j++) {
+        *e = within_limits(j + 1, m_.commanded()[j], d.joint[j].min, d.joint[j].max);
+        if (e->code) return EXEC_ERROR;
+      }
+      s_ = d;
       report_msg(w_, MSG_DEFAULTS_RESTORED);
       return EXEC_OK;
+    }
     default:
       *e = make_error(ERR_UNKNOWN);
       return EXEC_ERROR;

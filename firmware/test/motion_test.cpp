@@ -311,6 +311,46 @@ TEST(Protocol, SaveWritesSettingsAndPose) {
   EXPECT_EQ(out[0].substr(0, out[0].find('*')), "error:29 EEPROM write failed");
 }
 
+TEST(Protocol, LimitsThatWouldLeaveTheArmOutsideAreRefused) {
+  Rig rig;  // joint 2 is commanded at -90 deg
+  rig.take_output();
+  rig.send("$L 2 1 102 8921");
+  auto out = rig.take_output();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].substr(0, out[0].find('*')), "error:24 joint 2 angle -9000 outside 1..102");
+  EXPECT_EQ(rig.settings.joint[1].min, -12000);
+  EXPECT_EQ(rig.settings.joint[1].max, 0);
+  // Limits that hold the arm are taken.
+  rig.send("$L 2 -12000 9000 20000");
+  out = rig.take_output();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].substr(0, 2), "ok");
+  EXPECT_EQ(rig.settings.joint[1].max, 9000);
+}
+
+TEST(Protocol, RestoringDefaultsThatWouldLeaveTheArmOutsideIsRefused) {
+  Rig rig;
+  rig.send("$L 2 -12000 9000 20000");
+  rig.send("M 9000 5000 9000 6000");
+  rig.frames(200);
+  ASSERT_EQ(rig.motion.commanded()[1], 5000);
+  rig.take_output();
+  rig.send("$R");
+  auto out = rig.take_output();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].substr(0, out[0].find('*')), "error:24 joint 2 angle 5000 outside -12000..0");
+  EXPECT_EQ(rig.settings.joint[1].max, 9000);  // nothing restored
+  // Back inside the defaults' limits, $R restores them.
+  rig.send("M 9000 -1000 9000 6000");
+  rig.frames(200);
+  rig.take_output();
+  rig.send("$R");
+  out = rig.take_output();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].substr(0, out[0].find('*')), "[MSG:defaults restored (not saved)]");
+  EXPECT_EQ(rig.settings.joint[1].max, 0);
+}
+
 TEST(Protocol, MoveDurationFollowsTheSlowestJointDistance) {
   Rig rig;
   rig.send("M 9000 -6000 12000 2000");  // 30 deg at 20 deg/s: 1.5 s = 75 frames
