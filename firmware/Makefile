@@ -105,15 +105,22 @@ $(BUILD)/host/tests: $(addprefix $(BUILD)/host/,$(PURE_SRC:.cpp=.o) $(TEST_SRC:.
 host-test: $(BUILD)/host/tests
 	$(BUILD)/host/tests --gtest_brief=1
 
-# The IDE check runs when arduino-builder is installed, the fuzz smoke run (5 s) when clang is;
+# The IDE check runs when arduino-builder is installed, the fuzz smoke run when clang is;
 # scripts/setup.sh installs both.
 test: all host-test $(if $(shell command -v arduino-builder),ide-check) $(if $(shell command -v clang++),fuzz-smoke)
 
+# The smoke run in `make test` is the same run every time: a fixed seed, a fixed number of inputs,
+# from the seeds alone (its new inputs go to a folder emptied first), as the unit tests' property
+# checks run from a fixed seed. A busy machine only makes it slower, and a failure replays.
+# `make fuzz` explores: a random seed, for FUZZ_SECONDS, growing build/fuzz/corpus.
+FUZZ_SMOKE_RUNS ?= 30000
+FUZZ_SMOKE_SEED ?= 1
+
 fuzz-smoke: $(BUILD)/fuzz/protocol_fuzz
-	@mkdir -p $(BUILD)/fuzz/corpus
-	@echo "  FUZZ 5 s over the receive path"
-	@$(BUILD)/fuzz/protocol_fuzz -max_total_time=5 -max_len=512 -print_final_stats=1 \
-	  $(BUILD)/fuzz/corpus test/fuzz-seeds >$(BUILD)/fuzz.log 2>&1; status=$$?; \
+	@rm -rf $(BUILD)/fuzz/smoke && mkdir -p $(BUILD)/fuzz/smoke
+	@echo "  FUZZ $(FUZZ_SMOKE_RUNS) inputs over the receive path (seed $(FUZZ_SMOKE_SEED))"
+	@$(BUILD)/fuzz/protocol_fuzz -seed=$(FUZZ_SMOKE_SEED) -runs=$(FUZZ_SMOKE_RUNS) -max_len=512 \
+	  -print_final_stats=1 $(BUILD)/fuzz/smoke test/fuzz-seeds >$(BUILD)/fuzz.log 2>&1; status=$$?; \
 	  grep -E 'stat::(number_of_executed_units|average_exec_per_sec)|ERROR|SUMMARY|crash-' $(BUILD)/fuzz.log; \
 	  exit $$status
 
