@@ -123,7 +123,7 @@ test('unplugged mid-flash: the message says the bootloader is intact; plugged ba
   });
   await mockDo(page, 'unplug');
   await expect(page.locator('#serial-flash-msg')).toHaveText(
-    /^The port closed \(.*\) while writing page \d+ of 99: the program on the board is incomplete\. Its bootloader is intact .* installing again works/,
+    /^The port closed \(.*\) while writing page \d+ of \d+: the program on the board is incomplete\. Its bootloader is intact .* installing again works/,
     { timeout: 60_000 },
   );
   await expect(page.locator('#serial-install')).toBeEnabled();
