@@ -53,6 +53,7 @@ class BoardHal : public Hal {
     servo_enable(on);
   }
   bool servos_enabled() override { return servo_enabled(); }
+  void servos_settle() override { servo_settle(); }
   bool save_settings(const Settings &s) override { return storage_save_settings(s); }
   bool save_pose(const int16_t pose[ARM3R_JOINTS]) override { return storage_save_pose(pose); }
   void loop_stats(uint16_t *avg_us, uint16_t *max_us, uint16_t *load_permille) override {

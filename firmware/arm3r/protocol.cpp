@@ -370,6 +370,11 @@ void Protocol::tick(uint32_t now_ms, bool rx_seen) {
     return;
   }
   if ((uint32_t)(now_ms - last_rx_ms_) >= ARM3R_WATCHDOG_MS && m_.alarm_code() == ALARM_NONE) {
+    // The frame computed last may not be on the pins yet (it loads when its pulse begins, up to
+    // 3 ms from now): were the alarm latched and reported first, that pulse would still change
+    // after the ALARM line. So the pulse is let begin, then the command freezes where it is, and
+    // only then is the alarm reported: from its first byte on, no servo pulse changes.
+    hal_.servos_settle();
     m_.alarm(ALARM_HOST_SILENT);
     report_alarm(w_, ALARM_HOST_SILENT);
   }

@@ -17,6 +17,13 @@ class Hal {
   virtual void measured(int32_t out[ARM3R_JOINTS]) = 0;
   virtual void servos_enable(bool on) = 0;
   virtual bool servos_enabled() = 0;
+  // Returns once every command written to the servo outputs is on the pins. The board computes
+  // each servo frame in the 3 ms before the pulse it is for and writes it to double-buffered
+  // compare registers, which load when that pulse begins; until then the pins still give the
+  // previous frame's pulse. So this waits (at most those 3 ms) for a written frame's pulse to
+  // begin. A fault that freezes the arm calls it first: what the servos get when it is
+  // reported is what they keep.
+  virtual void servos_settle() = 0;
   // Store to EEPROM; false when it did not read back equal.
   virtual bool save_settings(const Settings &s) = 0;
   virtual bool save_pose(const int16_t pose[ARM3R_JOINTS]) = 0;

@@ -92,21 +92,41 @@ bool servo_enabled() { return enabled; }
 #define SERVO_WINDOW 6000u  // 3 ms
 static uint8_t computed;     // frames handed out (wraps with frames)
 
-uint8_t servo_take_frames() {
+// Frames begun (TOPs passed), counting one whose interrupt has not run yet; and the count then.
+static uint8_t frames_begun(uint16_t *tcnt) {
   uint8_t total;
-  uint16_t t;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     total = frames;
-    t = TCNT1;
+    *tcnt = TCNT1;
     if (TIFR1 & _BV(TOV1)) {  // TOP passed, its interrupt not yet run
       total++;
-      t = 0;
+      *tcnt = 0;
     }
   }
+  return total;
+}
+
+uint8_t servo_take_frames() {
+  uint16_t t;
+  uint8_t total = frames_begun(&t);
   uint8_t target = (uint8_t)(total + (t >= SERVO_TOP + 1 - SERVO_WINDOW ? 1 : 0));
   uint8_t due = (uint8_t)(target - computed);
   if (due > 0x80) due = 0;  // never negative
   computed = (uint8_t)(computed + due);
   return due;
+}
+
+// A frame handed out in the window before TOP is for the pulse that begins at the BOTTOM after
+// it: until that TOP, `computed` is one ahead of the frames begun. Wait for it (the counters
+// wrap together; a difference above 0x80 is not ahead). The BOTTOM that loads the compare
+// registers is one timer count (8 cycles) after TOP, so once TOP has passed, the pulse has begun
+// before anything the caller does next reaches a pin or the UART. The bound (10,000 polls of a
+// few dozen cycles each, well over the 3 ms) only guards against a stopped timer.
+void servo_settle() {
+  for (uint16_t i = 0; i < 10000; i++) {
+    uint16_t t;
+    uint8_t ahead = (uint8_t)(computed - frames_begun(&t));
+    if (ahead == 0 || ahead > 0x80) return;
+  }
 }
 #endif

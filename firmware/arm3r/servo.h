@@ -21,5 +21,8 @@ bool servo_enabled();
 // Servo frames to compute now: one per 20 ms, due in the last 3 ms before the period ends (the
 // compare registers written then drive the next pulse), more if the loop was late.
 uint8_t servo_take_frames();
+// Returns once the pulse of the last frame handed out by servo_take_frames has begun (its compare
+// values loaded at BOTTOM), at once if it has: at most the 3 ms a frame is computed ahead.
+void servo_settle();
 
 #endif

@@ -13,6 +13,18 @@ struct FakeHal : Hal {
   Settings saved{};
   int16_t saved_pose[ARM3R_JOINTS] = {0, 0, 0};
   uint8_t last = 0;
+  // The servo outputs as the board has them: `written` is what the firmware wrote to the
+  // double-buffered compare registers, `pins` what the servos get (loaded at each pulse's start:
+  // bottom()). servos_settle() waits for that start.
+  int32_t written[ARM3R_JOINTS] = {0, 0, 0};
+  int32_t pins[ARM3R_JOINTS] = {0, 0, 0};
+  int settles = 0;
+  void write(const int32_t *cmd) {
+    for (int j = 0; j < ARM3R_JOINTS; j++) written[j] = cmd[j];
+  }
+  void bottom() {
+    for (int j = 0; j < ARM3R_JOINTS; j++) pins[j] = written[j];
+  }
 
   uint8_t rx_free() override { return rx; }
   void measured(int32_t out[ARM3R_JOINTS]) override {
@@ -20,6 +32,10 @@ struct FakeHal : Hal {
   }
   void servos_enable(bool on) override { enabled = on; }
   bool servos_enabled() override { return enabled; }
+  void servos_settle() override {
+    settles++;
+    bottom();
+  }
   bool save_settings(const Settings &s) override {
     settings_saves++;
     saved = s;

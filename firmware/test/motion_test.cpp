@@ -282,6 +282,44 @@ TEST(Protocol, WatchdogIsArmedByStreamsOnly) {
   EXPECT_EQ(rig.motion.free_slots(), ARM3R_QUEUE);
 }
 
+TEST(Protocol, WatchdogAlarmChangesNoPulseAfterItsLine) {
+  // docs/protocol.md 3.5: after ALARM:1 the arm holds. The board's main loop computes a servo
+  // frame in the 3 ms before its pulse, writes it to the double-buffered compare registers (they
+  // load when the pulse begins: bottom()), and checks the watchdog in the same pass. An alarm
+  // reported between the write and the pulse let that pulse change after the ALARM line.
+  Rig rig;
+  rig.send("S 12000 -9000 9000 0 3000");  // 10 deg/s: joint 1 moves 0.2 deg every frame
+  rig.take_output();
+  bool alarmed = false;
+  int32_t at_alarm[ARM3R_JOINTS] = {0, 0, 0};
+  int32_t first_pin = 0;
+  for (int i = 0; i < 80 && !alarmed; i++) {
+    rig.now += ARM3R_FRAME_MS;
+    rig.motion.frame(ARM3R_FRAME_MS, rig.settings);
+    rig.hal.write(rig.motion.commanded());
+    rig.protocol.tick(rig.now, false);  // the same pass of the loop, before the pulse begins
+    for (const std::string &l : rig.take_output())
+      if (l.rfind("ALARM:1 ", 0) == 0) {
+        alarmed = true;
+        for (int j = 0; j < ARM3R_JOINTS; j++) at_alarm[j] = rig.hal.pins[j];  // as the line is written
+      }
+    rig.hal.bottom();
+    if (i == 0) first_pin = rig.hal.pins[0];
+  }
+  ASSERT_TRUE(alarmed);
+  EXPECT_GT(at_alarm[0], first_pin + 900);  // it was moving until then
+  for (int i = 0; i < 10; i++) {
+    rig.now += ARM3R_FRAME_MS;
+    rig.motion.frame(ARM3R_FRAME_MS, rig.settings);
+    rig.hal.write(rig.motion.commanded());
+    rig.protocol.tick(rig.now, false);
+    rig.hal.bottom();
+    for (int j = 0; j < ARM3R_JOINTS; j++) EXPECT_EQ(rig.hal.pins[j], at_alarm[j]) << "joint " << j + 1;
+  }
+  // What the status reports is what the servos get.
+  for (int j = 0; j < ARM3R_JOINTS; j++) EXPECT_EQ(rig.motion.commanded()[j], at_alarm[j]);
+}
+
 TEST(Protocol, WatchdogStaysArmedInFeedHold) {
   // docs/protocol.md 7: a held stream still has setpoints queued, so a host keeps polling.
   Rig rig;

@@ -53,6 +53,53 @@ describe('Arm3R firmware in avr8js: the link', { timeout: 120_000 }, () => {
     expect(Math.abs(widths(b)[0]! - held)).toBeLessThanOrEqual(0.5);
   });
 
+  it('changes no servo pulse from the first byte of the ALARM line on (issue 16)', () => {
+    // The watchdog expires in the last 3 ms before a pulse, after that pulse's frame was written
+    // to the (double-buffered) compare registers: the firmware once reported the alarm there and
+    // the pulse still changed, by a whole frame's step, after the ALARM line had begun.
+    const b = boot();
+    settle(b, [1500, 1500, 1500, 1200], 500);
+    const vm = b.rig.vm;
+    b.host.ok('S 9000 -9000 9000 0 20');
+    b.host.ok('S 12000 -9000 9000 0 3000'); // 10 deg/s: joint 1's pulse grows 2 us a frame
+    vm.runMs(100);
+    const frame = 20 * 16_000;
+    const rise0 = b.rig.pulses.last(11)!.riseCycle; // a pulse begins: the frame grid
+    const charCycles = (10 * 16e6) / vm.serial.firmwareBaud;
+    // The host's last byte (an empty line, ignored) arrives 19 ms into a frame, so the 1000 ms
+    // of silence (50 frames) end 19 ms into one too: in the 3 ms before the next pulse.
+    vm.runCycles(rise0 + 5 * frame + 19 * 16_000 - charCycles - vm.cycles);
+    b.host.raw('\n');
+    const silentFrom = vm.cycles + (10 * 16e6) / 115200;
+    let text = '';
+    let first = 0;
+    let alarmAt: number | null = null;
+    const off = vm.serial.onByte((byte, cycle) => {
+      if (text === '') first = cycle - charCycles; // its start bit: the byte is on the wire
+      if (byte !== 10) text += String.fromCharCode(byte);
+      else {
+        if (text.startsWith('ALARM:1 ') && alarmAt === null) alarmAt = first;
+        text = '';
+      }
+    });
+    vm.runUntil(() => alarmAt !== null, 1100);
+    vm.runMs(250);
+    off();
+    expect(alarmAt).not.toBeNull();
+    const expiry = silentFrom + 1000 * 16_000;
+    expect((((expiry - rise0) % frame) + frame) % frame).toBeGreaterThanOrEqual(17 * 16_000);
+    for (const pin of b.rig.pins) {
+      const h = b.rig.pulses.history(pin);
+      const on = h.filter((p) => p.riseCycle <= alarmAt!).at(-1)!; // the pulse given at the line
+      const after = h.filter((p) => p.riseCycle > alarmAt!);
+      expect(after.length).toBeGreaterThanOrEqual(10);
+      for (const p of after) expect(Math.abs(p.widthUs - on.widthUs), `pin ${pin}`).toBeLessThanOrEqual(0.5);
+    }
+    // Joint 1 was moving until then (2 us a frame), so a frame's step would have shown.
+    const j1 = b.rig.pulses.history(11).filter((p) => p.riseCycle <= alarmAt!);
+    expect(j1.at(-1)!.widthUs - j1.at(-3)!.widthUs).toBeGreaterThanOrEqual(3);
+  });
+
   it('keeps streaming while the host polls status, and stops within one frame on ^', () => {
     const b = boot();
     settle(b, [1500, 1500, 1500, 1200], 500);
