@@ -24,8 +24,7 @@ import { streamPlan } from './streamer';
 import { checkWireJoints, jointsFromWire, jointsToWire, type WireLimit } from './units';
 import {
   QUEUE_SLOTS,
-  WIRE_RANGE,
-  capSize,
+  RX_BUFFER_BYTES,
   clearFault,
   commandBody,
   getLimits,
@@ -308,10 +307,16 @@ export class SerialLinkConnection implements Connection {
       return null;
     });
     if (!r?.ok) return;
+    const got = new Set<number>();
     for (const d of r.data) {
       const l = parseLimitData(d);
-      if (l) this.limits_[l.joint - 1] = { min: l.min, max: l.max, vmax: l.vmax };
+      if (l) {
+        this.limits_[l.joint - 1] = { min: l.min, max: l.max, vmax: l.vmax };
+        got.add(l.joint);
+      }
     }
+    // The board's status reports are checked against its own limits once it has given all three.
+    if (got.size === 3 && this.session_ === s) s.setJointLimits(this.limits_);
   }
 
   async close(): Promise<void> {
@@ -376,17 +381,22 @@ export class SerialLinkConnection implements Connection {
     r.replace.abort(reason);
     await r.done;
     const rep = this.report;
-    if (this.session_ && rep && (rep.state === 'Run' || rep.state === 'Hold') && rep.q < this.queueSize()) {
-      const msg = `The new move was not sent: the board did not confirm that the previous move was cancelled (${rep.state}, ${this.queueSize() - rep.q} setpoints queued). Press E-STOP if the arm still moves.`;
+    if (this.session_ && rep && (rep.state === 'Run' || rep.state === 'Hold') && rep.q < this.queueSize) {
+      const msg = `The new move was not sent: the board did not confirm that the previous move was cancelled (${rep.state}, ${this.queueSize - rep.q} setpoints queued). Press E-STOP if the arm still moves.`;
       this.message = msg;
       this.emit();
       throw new Error(msg);
     }
   }
 
-  /** The board's setpoint queue size (`queue=` in the banner, bounded). */
-  private queueSize(): number {
-    return capSize(this.session_?.banner ?? null, 'queue', 1, WIRE_RANGE.u8[1]) ?? QUEUE_SLOTS;
+  /** The board's setpoint queue size (`queue=` in the banner, bounded; QUEUE_SLOTS without one). */
+  get queueSize(): number {
+    return this.session_?.queueSize ?? QUEUE_SLOTS;
+  }
+
+  /** The board's receive buffer size (`rx=` in the banner, bounded; 128 without one). */
+  get rxBytes(): number {
+    return this.session_?.rxBytes ?? RX_BUFFER_BYTES;
   }
 
   async run(plan: MotionPlan, options: RunOptions = {}): Promise<RunResult> {
@@ -426,7 +436,7 @@ export class SerialLinkConnection implements Connection {
     const ctx = {
       session,
       limits: this.limits_,
-      queueSize: this.queueSize(),
+      queueSize: this.queueSize,
       onStatus: (l: (s: StatusReport) => void) => {
         this.statusListeners.add(l);
         return () => this.statusListeners.delete(l);
@@ -490,7 +500,15 @@ export class SerialLinkConnection implements Connection {
         `That line is ${text.length} characters; the board takes at most 64 before the link’s N/CRC framing.`,
       );
     if (/[^\x20-\x7e]/.test(text)) throw new Error('Only printable ASCII characters can be sent.');
-    const r = await this.requireSession().send(text);
+    const session = this.requireSession();
+    // `$L <j> ...` and `$R` change the board's limits: its reports are not checked against the old
+    // ones meanwhile, and the new ones are asked for after it (queued behind it, so before any
+    // move typed next).
+    const limitsChange = /^\$(l\s|r$)/i.test(text);
+    if (limitsChange) session.setJointLimits(null);
+    const sent = session.send(text);
+    if (limitsChange) void this.fetchLimits().catch(() => undefined);
+    const r = await sent;
     const reply =
       r.reply.kind === 'ok' ? `ok Q${r.reply.q} R${r.reply.r}` : `error:${r.reply.code} ${r.reply.text}`;
     if (text.toUpperCase() === '$X' && r.ok) {

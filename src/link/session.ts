@@ -25,6 +25,14 @@
  *   are unanswered). When nothing has come for `silenceMs`, the run ends, every pending line
  *   rejects with a LinkError('timeout') naming it, and the session is abandoned (`abandon()`:
  *   the stop byte, nothing after it, the link closed with the reason).
+ * - **Impossible reports**: a line whose CRC is right and whose numbers fit their C types can
+ *   still be one the board cannot send: a status commanding a joint outside its limits (`$L`,
+ *   once known; else the range `$L` takes), free queue slots or receive bytes above the sizes its
+ *   banner gave, more data lines before a reply than any command prints (DATA_LINES_MAX,
+ *   DATA_BYTES_MAX). What such a board says about the arm cannot be trusted, so nothing of it is
+ *   shown or acted on: the session is abandoned as for silence (the stop byte, nothing after it,
+ *   the link closed), every pending line fails with a LinkError('bad-report') and the reason
+ *   names the field, the value and what is allowed (see `fault`).
  * - **Reset**: a banner in mid-session (or `error:3` expecting N0 after higher numbers) means the
  *   board reset: every queued and unanswered line fails with a LinkError('reset') and numbering
  *   restarts with `N0 $I`.
@@ -38,8 +46,13 @@ import type { ByteTransport } from './transport';
 import { asciiBytes } from './transport';
 import { LineSplitter } from './lines';
 import {
+  DATA_BYTES_MAX,
+  DATA_LINES_MAX,
+  QUEUE_SLOTS,
   WIRE_RANGE,
   capSize,
+  okFault,
+  statusFault,
   frameLine,
   parseBanner,
   PROTOCOL_VERSION,
@@ -98,12 +111,14 @@ export interface SessionOptions {
   readonly silenceMs?: number;
 }
 
-export type LinkErrorKind = 'closed' | 'reset' | 'timeout' | 'cancelled' | 'protocol' | 'no-banner';
+export type LinkErrorKind =
+  'closed' | 'reset' | 'timeout' | 'cancelled' | 'protocol' | 'no-banner' | 'bad-report';
 
 /**
  * A line that could not be answered (the link closed, the board reset, ...), or a session that
  * could not start: 'no-banner' (nothing announced itself as the Arm3R firmware: another sketch,
  * an empty board; `heard` holds what came instead) or 'protocol' (`banner` is the board's).
+ * 'bad-report': the board sent a line it cannot have sent (ProtocolSession, "Impossible reports").
  */
 export class LinkError extends Error {
   constructor(
@@ -162,6 +177,8 @@ interface Entry {
   framed: string;
   bytes: number;
   data: string[];
+  /** Bytes of `data` (the cap: DATA_BYTES_MAX). */
+  dataBytes: number;
   sent: boolean;
   /** Who sent it (the streamer), so its unsent lines can be cancelled and others kept. */
   owner: object | undefined;
@@ -185,6 +202,9 @@ export class ProtocolSession {
   private phase: Phase = 'new';
   private banner_: Banner | null = null;
   private rxSize = 128;
+  private queueSize_ = QUEUE_SLOTS;
+  /** The board's joint limits (`$L`), once the connection has them (setJointLimits). */
+  private jointLimits: readonly { readonly min: number; readonly max: number }[] | null = null;
   private nextN = 0;
   private waiting: Entry[] = [];
   private inflight: Entry[] = [];
@@ -264,6 +284,25 @@ export class ProtocolSession {
     return this.phase !== 'closed';
   }
 
+  /** The board's setpoint queue size: the banner's `queue=` (1..255), else QUEUE_SLOTS. */
+  get queueSize(): number {
+    return this.queueSize_;
+  }
+
+  /** The board's receive buffer size: the banner's `rx=` (32..255), else 128. */
+  get rxBytes(): number {
+    return this.rxSize;
+  }
+
+  /**
+   * The board's joint limits as its `$L` reported them (0.01 degree), which its status reports'
+   * commanded angles are then checked against; null while they are not known (before `$L` has
+   * answered, while a `$L` or `$R` that may change them is under way, after a reset).
+   */
+  setJointLimits(limits: readonly { readonly min: number; readonly max: number }[] | null): void {
+    this.jointLimits = limits ? limits.map((l) => ({ min: l.min, max: l.max })) : null;
+  }
+
   /** Bytes of sent lines not yet answered (for tests and the status panel). */
   get unansweredBytes(): number {
     return this.inflightBytes;
@@ -335,6 +374,7 @@ export class ProtocolSession {
         framed,
         bytes: framed.length + 1,
         data: [],
+        dataBytes: 0,
         sent: false,
         owner,
         resolve,
@@ -438,6 +478,7 @@ export class ProtocolSession {
   expectReset(reason = 'the board was reset'): Promise<void> {
     if (this.phase !== 'ready' || this.resetWait) return this.writeChain.catch(() => undefined);
     this.failAll(new LinkError('reset', reason));
+    this.jointLimits = null;
     this.nextN = 0;
     this.statusOutstandingSince = null;
     const wait = { timer: null as unknown, probed: false };
@@ -500,7 +541,9 @@ export class ProtocolSession {
     this.banner_ = banner;
     // The firmware reports free receive bytes as a uint8, so its buffer is at most 255 bytes.
     const rx = capSize(banner, 'rx', 32, WIRE_RANGE.u8[1]);
-    if (rx !== null) this.rxSize = rx;
+    this.rxSize = rx ?? 128;
+    // Free slots are a uint8 too.
+    this.queueSize_ = capSize(banner, 'queue', 1, WIRE_RANGE.u8[1]) ?? QUEUE_SLOTS;
   }
 
   private waitBanner(ms: number): Promise<Banner | null> {
@@ -611,6 +654,13 @@ export class ProtocolSession {
       }
     }
     if (this.resetWait && r.kind !== 'banner') return; // the old firmware's last words
+    const bounds = () => ({ queue: this.queueSize_, rx: this.rxSize, limits: this.jointLimits });
+    const bad =
+      r.kind === 'status' ? statusFault(r, bounds()) : r.kind === 'ok' ? okFault(r, bounds()) : null;
+    if (bad) {
+      this.fault(bad);
+      return;
+    }
     switch (r.kind) {
       case 'banner':
         this.boardReset(r);
@@ -633,13 +683,34 @@ export class ProtocolSession {
       case 'alarm':
         this.events.alarm?.(r.code, r.text);
         return;
-      case 'message':
-        this.inflight[0]?.data.push(`[MSG:${r.text}]`);
+      case 'message': {
+        // Messages are pushed (hold, resume, ...), as many as the host's real-time bytes ask
+        // for: kept with the reply up to the caps, not counted as the command's data.
+        const e = this.inflight[0];
+        const line = `[MSG:${r.text}]`;
+        if (e && e.data.length < DATA_LINES_MAX && e.dataBytes + line.length <= DATA_BYTES_MAX) {
+          e.data.push(line);
+          e.dataBytes += line.length;
+        }
         this.events.message?.(r.text);
         return;
-      case 'data':
-        this.inflight[0]?.data.push(`[${r.tag}:${r.text}]`);
+      }
+      case 'data': {
+        const e = this.inflight[0];
+        if (!e) return;
+        const line = `[${r.tag}:${r.text}]`;
+        const count = e.data.filter((d) => !d.startsWith('[MSG:')).length + 1;
+        if (count > DATA_LINES_MAX || e.dataBytes + line.length > DATA_BYTES_MAX) {
+          this.fault(
+            `${count > DATA_LINES_MAX ? `${count} data lines` : `${e.dataBytes + line.length} bytes of data lines`} ` +
+              `before the reply to \`${e.body}\` (allowed: at most ${DATA_LINES_MAX} lines and ${DATA_BYTES_MAX} bytes; no command prints more than 10)`,
+          );
+          return;
+        }
+        e.data.push(line);
+        e.dataBytes += line.length;
         return;
+      }
       case 'ok':
         this.onOk(r);
         return;
@@ -743,6 +814,8 @@ export class ProtocolSession {
     if (this.resetWait) this.clock.clearTimeout(this.resetWait.timer);
     this.resetWait = null;
     if (banner) this.adopt(banner);
+    // Settings not saved are gone with the reset: its limits are asked again (the connection).
+    this.jointLimits = null;
     this.failAll(new LinkError('reset', 'the board reset'));
     this.nextN = 0;
     this.statusOutstandingSince = null;
@@ -821,6 +894,25 @@ export class ProtocolSession {
       : pending.length
         ? `${waitingFor(pending[0]!)}. A stop was sent and the link closed; ${tail}`
         : `${head} while idle (a live board answers every status poll). A stop was sent and the link closed; ${tail}`;
+    this.giveUp(reason, (e) => new LinkError('timeout', `${waitingFor(e)}; ${tail}`));
+  }
+
+  /**
+   * The board sent a line it cannot have sent (see the header, "Impossible reports"): `what`
+   * names the field, the value and what is allowed. Nothing it says can be trusted any more, so
+   * nothing more is sent but the stop byte, and the link closes (abandon), with a reason that
+   * says so; connecting again resets the board.
+   */
+  private fault(what: string): void {
+    const reason =
+      `the board sent a report it cannot have sent (${what}), so its word about the arm cannot be trusted. ` +
+      'A stop was sent, nothing more, and the link closed; connect again (that resets the board), and if it happens again, install the firmware again';
+    this.giveUp(reason, () => new LinkError('bad-report', reason));
+  }
+
+  /** Ends the runs and fails every pending line (each with its error), then abandons the link. */
+  private giveUp(reason: string, lineError: (e: Entry) => Error): void {
+    const pending = [...this.inflight, ...this.retry, ...this.waiting].sort((a, b) => a.n - b.n);
     for (const r of [...this.runs]) r(reason);
     this.runs.clear();
     this.inflight = [];
@@ -828,7 +920,7 @@ export class ProtocolSession {
     this.waiting = [];
     this.inflightBytes = 0;
     this.resending = false;
-    for (const e of pending) e.reject(new LinkError('timeout', `${waitingFor(e)}; ${tail}`));
+    for (const e of pending) e.reject(lineError(e));
     this.abandon(reason);
   }
 

@@ -2,7 +2,11 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   DEFAULT_CALIBRATION,
+  FEEDBACK_MAX,
   centidegToRad,
+  feedbackAngle,
+  okFault,
+  statusFault,
   pulseUs,
   crc16,
   encodeLine,
@@ -246,6 +250,53 @@ describe('calibration', () => {
         expect(pulseUs(j1!, theta + 1)).toBeGreaterThanOrEqual(pulseUs(j1!, theta));
         expect(pulseUs(j2!, theta + 1)).toBeLessThanOrEqual(pulseUs(j2!, theta));
       }),
+    );
+  });
+});
+
+describe('impossible reports (docs/protocol.md 3.8)', () => {
+  const status = (c: string, f: string, q = 32, r = 128) => {
+    const body = `<Idle|C:${c}|F:${f}|P:0|Q:${q}|R:${r}|N:5|E:1|A:0>`;
+    const rep = parseReply(withCrc(body));
+    if (rep.kind !== 'status') throw new Error(`not a status: ${body}`);
+    return rep;
+  };
+  const bounds = { queue: 32, rx: 128, limits: null };
+  const limits = [
+    { min: 0, max: 18000 },
+    { min: -12000, max: 0 },
+    { min: 0, max: 15000 },
+  ];
+
+  it('bounds the measured angle by what the feedback formula can give, at its extremes', () => {
+    // The widest the firmware computes: offset +-180 deg, a pot span of one count, the far end.
+    const c = { ...DEFAULT_CALIBRATION[0]!, offset: 18000, fbLo: 0, fbHi: 1 };
+    expect(feedbackAngle(c, 1023 * 16)).toBe(FEEDBACK_MAX);
+    expect(feedbackAngle({ ...c, offset: -18000, fbLo: 1, fbHi: 0 }, 1023 * 16)).toBe(-FEEDBACK_MAX);
+    expect(feedbackAngle({ ...c, dir: -1, fbLo: 1, fbHi: 0 }, 1023 * 16)).toBe(FEEDBACK_MAX);
+    expect(statusFault(status('9000,-9000,9000', `${FEEDBACK_MAX},0,0`), bounds)).toBeNull();
+    expect(statusFault(status('9000,-9000,9000', `0,${-FEEDBACK_MAX - 1},0`), bounds)).toMatch(
+      /^status F: joint 2 measured at -18423001 /,
+    );
+  });
+
+  it('bounds the commanded angle by the limits (10 degrees more for the soft start), the counts by the sizes', () => {
+    expect(statusFault(status('19000,-19000,-19000', '0,0,0'), bounds)).toBeNull();
+    expect(statusFault(status('19001,0,0', '0,0,0'), bounds)).toMatch(
+      /^status C: joint 1 commanded at 19001 /,
+    );
+    const known = { ...bounds, limits };
+    expect(statusFault(status('-1000,1000,16000', '0,0,0'), known)).toBeNull();
+    expect(statusFault(status('0,0,16001', '0,0,0'), known)).toMatch(
+      /^status C: joint 3 commanded at 16001 \(160\.01°\), outside the board’s own limits \(\$L\) 0\.00°\.\.150\.00° \(allowed -1000\.\.16000/,
+    );
+    expect(statusFault(status('0,0,0', '0,0,0', 33), bounds)).toMatch(/^status Q:33: 33 free setpoint slots/);
+    expect(statusFault(status('0,0,0', '0,0,0', 32, 129), bounds)).toMatch(
+      /^status R:129: 129 free receive-buffer/,
+    );
+    expect(okFault({ kind: 'ok', n: 1, q: 32, r: 128 }, bounds)).toBeNull();
+    expect(okFault({ kind: 'ok', n: 1, q: 0, r: 200 }, { ...bounds, rx: 64 })).toMatch(
+      /^ok R200: .* has 64 \(allowed 0\.\.64\)/,
     );
   });
 });

@@ -10,8 +10,23 @@ export const FIRMWARE_NAME = 'Arm3R';
 export const RX_BUFFER_BYTES = 128;
 /** Longest line the firmware accepts, without its line end. */
 export const LINE_MAX = 80;
-/** Setpoint queue slots. */
+/** Setpoint queue slots (the default when the banner has no `queue=`). */
 export const QUEUE_SLOTS = 32;
+/** What `$L` takes for a joint's min and max, 0.01 degree (docs/protocol.md 5.4). */
+export const JOINT_LIMIT_RANGE: readonly [number, number] = [-18000, 18000];
+/**
+ * How far outside its limits a joint's commanded angle may start, 0.01 degree (config.h
+ * ARM3R_START_MARGIN): the soft start (boot, `$E 1`) begins at a measured angle within the limits
+ * +- this and ramps in, so only then is a command outside the limits, and never by more.
+ */
+export const START_MARGIN = 1000;
+/**
+ * The most data lines (`[TAG:...]`, messages not counted) the firmware writes before one reply
+ * (`$C` writes 10), with room to spare, and the most bytes of them: past either, what comes is
+ * not the firmware speaking (docs/protocol.md 3.7).
+ */
+export const DATA_LINES_MAX = 32;
+export const DATA_BYTES_MAX = 4096;
 /** Servo frame (interpolation step), ms. */
 export const FRAME_MS = 20;
 /** The stream period `$P` takes and reports (docs/protocol.md 5.2), ms. */

@@ -9,7 +9,14 @@
  * number outside its field's range is no line the firmware sends: it is `unknown`, never a reply
  * carrying 1e23 or Infinity.
  */
-import { FIRMWARE_NAME, LINE_NUMBER_MAX, PERIOD_MS, isResendCode } from './constants';
+import {
+  FIRMWARE_NAME,
+  JOINT_LIMIT_RANGE,
+  LINE_NUMBER_MAX,
+  PERIOD_MS,
+  START_MARGIN,
+  isResendCode,
+} from './constants';
 import { crc16, hex4 } from './crc';
 
 /** The ranges of the numbers in replies: the C types of firmware/arm3r/report.h. */
@@ -245,4 +252,65 @@ export function parseReply(line: string): Reply {
   m = /^\[([A-Z]+):(.*)\]$/.exec(body);
   if (m) return { kind: 'data', tag: m[1]!, text: m[2]! };
   return unknown;
+}
+
+/**
+ * What the board announced and reported of itself, against which its replies are checked: its
+ * queue and receive buffer sizes (the banner's `queue=` and `rx=`, or the defaults), and its joint
+ * limits once `$L` has answered (null before: only the range `$L` takes then bounds a command).
+ */
+export interface BoardBounds {
+  readonly queue: number;
+  readonly rx: number;
+  readonly limits: readonly { readonly min: number; readonly max: number }[] | null;
+}
+
+/**
+ * The largest measured angle (status `F:`, 0.01 degree, either sign) the firmware's feedback
+ * formula (calibration.cpp cal_feedback_angle) can give: theta = offset + dir * u with |offset| at
+ * most 18000 and u = 18000 * (adc - lo) / (hi - lo) - 9000, where adc (the filtered reading),
+ * lo and hi are ADC counts 0..1023 (each scaled by 16) and hi != lo. The ratio then lies in
+ * -1022..1023, so |u| <= 18000 * 1023 - 9000 = 18,405,000 and |theta| <= 18,423,000.
+ */
+export const FEEDBACK_MAX = 18000 + 18000 * 1023 - 9000;
+
+const deg = (cd: number) => `${(cd / 100).toFixed(2)}°`;
+
+/** A free count (`Q`, `R`) above its size: the message naming it, else null. */
+function freeFault(field: string, v: number, size: number, what: 'queue' | 'rx'): string | null {
+  if (v <= size) return null;
+  const [free, has] =
+    what === 'queue' ? ['setpoint slots', 'queue has'] : ['receive-buffer bytes', 'receive buffer has'];
+  return `${field}${v}: ${v} free ${free}, but the board’s ${has} ${size} (allowed 0..${size})`;
+}
+
+/**
+ * Why a status report (CRC-valid, each number within its C type) cannot have come from the board
+ * as it announced itself, naming the field, the value and what is allowed; null when it can. The
+ * commanded angle (`C:`) is clamped by the firmware to the joint's limits every servo frame, and
+ * starts at most START_MARGIN outside them (the soft start); the free counts are at most the sizes
+ * the banner gave; the measured angle (`F:`) at most what the feedback formula can give.
+ */
+export function statusFault(s: StatusReport, b: BoardBounds): string | null {
+  const free = freeFault('status Q:', s.q, b.queue, 'queue') ?? freeFault('status R:', s.r, b.rx, 'rx');
+  if (free) return free;
+  for (let j = 0; j < 3; j++) {
+    const lim = b.limits?.[j];
+    const [lo, hi] = lim ? [lim.min, lim.max] : JOINT_LIMIT_RANGE;
+    const c = s.c[j]!;
+    if (c < lo - START_MARGIN || c > hi + START_MARGIN)
+      return (
+        `status C: joint ${j + 1} commanded at ${c} (${deg(c)}), outside ${lim ? 'the board’s own limits ($L)' : 'any limits the board can have'} ` +
+        `${deg(lo)}..${deg(hi)} (allowed ${lo - START_MARGIN}..${hi + START_MARGIN}: ${deg(START_MARGIN)} more while it starts)`
+      );
+    const f = s.f[j]!;
+    if (Math.abs(f) > FEEDBACK_MAX)
+      return `status F: joint ${j + 1} measured at ${f} (${deg(f)}), more than the feedback can give (allowed ${-FEEDBACK_MAX}..${FEEDBACK_MAX})`;
+  }
+  return null;
+}
+
+/** Why an `ok` reply cannot have come from the board (its free counts above the sizes), or null. */
+export function okFault(r: OkReply, b: BoardBounds): string | null {
+  return freeFault('ok Q', r.q, b.queue, 'queue') ?? freeFault('ok R', r.r, b.rx, 'rx');
 }

@@ -51,8 +51,10 @@ function serialPanel(app: App): HTMLElement {
     const texts = [
       fw ? `${fw.name} ${fw.version} (protocol ${fw.protocol})` : '–',
       on ? s.state : 'not connected',
-      s.queueFree !== null && on ? `${32 - s.queueFree} queued, ${s.queueFree} free of 32` : '–',
-      report ? `${report.r} of ${link!.banner?.caps['rx'] ?? 128} bytes free` : '–',
+      s.queueFree !== null && on
+        ? `${link!.queueSize - s.queueFree} queued, ${s.queueFree} free of ${link!.queueSize}`
+        : '–',
+      report ? `${report.r} of ${link!.rxBytes} bytes free` : '–',
     ] as const;
     const c = on ? s.commanded : null;
     const m = on ? s.measured : null;
