@@ -29,6 +29,40 @@ describe('parseIntelHex (bounded)', () => {
     ]);
   });
 
+  it('accepts lines ended by a lone CR (old Mac tools) and by a mix, counting lines the same', () => {
+    const records = [rec(2, 0x0100, 0, [0xab, 0xcd]), rec(1, 0x0010, 0, [7]), EOF];
+    for (const text of [
+      records.join('\r'),
+      records.join('\r') + '\r',
+      `${records[0]}\r${records[1]}\n${records[2]}\r\n`,
+    ]) {
+      const img = parseIntelHex(text, { limit: 0x200 });
+      expect([img.start, img.end, img.bytes[0x10], img.bytes[0x101]]).toEqual([0x10, 0x102, 7, 0xcd]);
+    }
+    // Line numbers count CR, LF and CRLF each as one line end (and a CRLF not as two).
+    const bad = [rec(1, 0, 0, [1]), '', ':0100000G42BD', EOF];
+    expect(() => parseIntelHex(bad.join('\r'), app)).toThrow(/^Intel HEX line 3: '0G' is not a hex byte$/);
+    expect(() => parseIntelHex(bad.join('\r\n'), app)).toThrow(/^Intel HEX line 3: /);
+  });
+
+  it('skips a UTF-8 byte-order mark at the start (as text, or as its three bytes read as Latin-1)', () => {
+    const text = [rec(1, 0x0003, 0, [9]), EOF].join('\r\n');
+    expect(parseIntelHex('\ufeff' + text, app).bytes[3]).toBe(9);
+    expect(parseIntelHex('\u00ef\u00bb\u00bf' + text, app).bytes[3]).toBe(9);
+    // Only at the start: inside the file it is not a record.
+    expect(() => parseIntelHex(`${rec(1, 0, 0, [1])}\n\ufeff${EOF}`, app)).toThrow(
+      /line 2: a record starts with ':'/,
+    );
+  });
+
+  it('stays linear on a file of CRs and on one long line (no rescanning per line)', () => {
+    // 4 MiB of lone CRs: 4 million empty lines, one pass.
+    expect(() => parseIntelHex('\r'.repeat(4 * 1024 * 1024 - 20) + EOF)).toThrow(/holds no data records/);
+    expect(() => parseIntelHex(':' + '0'.repeat(4 * 1024 * 1024 - 2))).toThrow(
+      /the record is 4194303 characters/,
+    );
+  });
+
   it('refuses data in the boot section, naming the line and the section', () => {
     const text = [rec(2, 0, 2, [0x30, 0x00]), rec(4, 0xe000, 0, [1, 2, 3, 4]), EOF].join('\n');
     expect(() => parseIntelHex(text, app)).toThrow(

@@ -10,7 +10,9 @@
  * Limits, each refused with a message naming the line: the text's length (`maxChars`), the
  * number of records, a line's length (a record holds at most 255 data bytes), every address
  * inside [0, `limit`) (for flashing, the Mega 2560's application section), no byte written twice.
- * One pass over the text, so the cost is linear in its length.
+ * Lines end in LF, CRLF or a lone CR (old Mac tools, some editors), and a UTF-8 byte-order
+ * mark at the start is skipped. One pass over the text (each character is looked at a bounded
+ * number of times), so the cost is linear in its length.
  */
 
 export class HexFormatError extends Error {
@@ -57,8 +59,12 @@ function nibble(c: number): number {
   return -1;
 }
 
-/** A whitespace character allowed around a record (space, tab, CR). */
-const isBlank = (c: number) => c === 32 || c === 9 || c === 13;
+/** A whitespace character allowed around a record (space, tab). */
+const isBlank = (c: number) => c === 32 || c === 9;
+
+/** U+FEFF, the byte-order mark a UTF-8 file may start with (read as UTF-8 or as Latin-1). */
+const BOM = '\ufeff';
+const BOM_LATIN1 = '\u00ef\u00bb\u00bf';
 
 export function parseIntelHex(text: string, limits: HexLimits = {}): FlashImage {
   const limit = limits.limit ?? 0x40000;
@@ -80,15 +86,20 @@ export function parseIntelHex(text: string, limits: HexLimits = {}): FlashImage 
   let records = 0;
   let sawEof = false;
   let line = 0;
-  let pos = 0;
+  let pos = text.startsWith(BOM) ? BOM.length : text.startsWith(BOM_LATIN1) ? BOM_LATIN1.length : 0;
   while (pos <= text.length) {
-    let nl = text.indexOf('\n', pos);
-    if (nl < 0) nl = text.length;
+    // The line runs to the next CR or LF (a CR directly followed by LF ends it as one).
+    let nl = pos;
+    while (nl < text.length) {
+      const c = text.charCodeAt(nl);
+      if (c === 10 || c === 13) break;
+      nl++;
+    }
     line++;
     // Trim blanks at both ends without copying the line.
     let a = pos;
     let b = nl;
-    pos = nl + 1;
+    pos = nl + (text.charCodeAt(nl) === 13 && text.charCodeAt(nl + 1) === 10 ? 2 : 1);
     while (a < b && isBlank(text.charCodeAt(a))) a++;
     while (b > a && isBlank(text.charCodeAt(b - 1))) b--;
     if (a === b) continue;
