@@ -43,3 +43,27 @@ export function every(clock: Clock, ms: number, fn: () => void): () => void {
     clock.clearTimeout(handle);
   };
 }
+
+/** What `within` resolves with when its time ran out first. */
+export const TIMED_OUT: unique symbol = Symbol('timed out');
+
+/**
+ * `p`, or TIMED_OUT if it has not settled `ms` from now on `clock`; a rejection is passed on.
+ * For waits on things that may never finish (a write to a wedged port): the wait ends, `p` is
+ * left to settle (or not) on its own.
+ */
+export function within<T>(clock: Clock, ms: number, p: Promise<T>): Promise<T | typeof TIMED_OUT> {
+  return new Promise<T | typeof TIMED_OUT>((resolve, reject) => {
+    const timer = clock.setTimeout(() => resolve(TIMED_OUT), Math.max(0, ms));
+    p.then(
+      (v) => {
+        clock.clearTimeout(timer);
+        resolve(v);
+      },
+      (e: unknown) => {
+        clock.clearTimeout(timer);
+        reject(e instanceof Error ? e : new Error(String(e)));
+      },
+    );
+  });
+}

@@ -6,14 +6,14 @@
  * page ships for its Virtual Arduino), then checks that our firmware's banner comes up.
  */
 import type { Command } from 'commander';
-import { realClock } from '../../src/clock';
+import { realClock, within, type Clock } from '../../src/clock';
 import { flashImage, type FlashFailure, type FlashProgress, type FlashReport } from '../../src/flash';
 import type { ByteTransport } from '../../src/link/transport';
 import { numberIn } from '../args';
 import { CliError, EXIT, linkFailure, usage } from '../exit-codes';
 import { bootloaderHex, shippedHex, SHIPPED_HEX } from '../firmware-files';
 import { readTextFile, type CliIo } from '../io';
-import { openSerialPort, pulseReset } from '../link/serial-transport';
+import { openSerialPort, pulseReset, type SerialTransport } from '../link/serial-transport';
 import { VirtualDesk } from '../link/virtual-desk';
 
 /** An Intel HEX file of the whole 256 kB flash is about 720 kB; more is not an image for this chip. */
@@ -92,21 +92,40 @@ async function flashVirtual(io: CliIo, hex: string): Promise<void> {
   await t.close();
 }
 
-async function flashPort(io: CliIo, hex: string, path: string, baud: number): Promise<void> {
-  const t = await openSerialPort(path, baud);
-  const sleep = (ms: number) => new Promise<void>((r) => setTimeout(r, ms));
+/** A board on a serial port, opened: what flashOnPort needs (tests give a mock port and a clock). */
+export interface FlashPort {
+  readonly transport: SerialTransport;
+  readonly path: string;
+  readonly baud: number;
+  /** Timers (default: the wall clock). */
+  readonly clock?: Clock;
+}
+
+/** How long closing the port may take after a flash (a wedged port may never close). */
+const CLOSE_MS = 2000;
+
+/**
+ * Flashes `hex` to the board on an open port, then closes it. A port that cannot pulse DTR/RTS
+ * does not stop it: opening the port has reset a Mega already, so the flasher carries on without
+ * resets (as avrdude does) and says so on stderr.
+ */
+export async function flashOnPort(io: CliIo, hex: string, port: FlashPort): Promise<void> {
+  const { transport: t, path, baud } = port;
+  const clock = port.clock ?? realClock;
+  const sleep = (ms: number) => new Promise<void>((r) => clock.setTimeout(r, ms));
   try {
     const r = await flashImage(t, hex, {
       onProgress: progressPrinter(io),
+      onNotice: (m) => io.stderr(`note: ${m}\n`),
       reset: () => pulseReset(t, sleep),
-      clock: realClock,
+      clock,
       baud,
       ...(io.interrupt ? { signal: io.interrupt } : {}),
     });
     if (!r.ok) throw failed(r.failure);
     io.stdout(reportText(r.report, `the board on ${path}`));
   } finally {
-    await t.close();
+    await within(clock, CLOSE_MS, t.close()).catch(() => undefined);
   }
 }
 
@@ -118,7 +137,12 @@ export async function runFlash(io: CliIo, o: FlashCliOptions): Promise<void> {
   const hex =
     o.hex === undefined ? await shippedHex() : await readTextFile(io, o.hex, '--hex', MAX_HEX_BYTES);
   io.stderr(`image: ${o.hex ?? SHIPPED_HEX}\n`);
-  if (o.port) await flashPort(io, hex, o.port, o.baud);
+  if (o.port)
+    await flashOnPort(io, hex, {
+      transport: await openSerialPort(o.port, o.baud),
+      path: o.port,
+      baud: o.baud,
+    });
   else await flashVirtual(io, hex);
 }
 

@@ -14,14 +14,26 @@
  *   bootloader's address) is retried as a pair by the caller.
  *
  * Timers run on the given clock, so tests drive it on the simulated board's time. The transport
- * closing (unplugged) or the signal aborting ends the wait at once with a ClientError.
+ * closing (unplugged) or the signal aborting ends the wait at once with a ClientError; so does a
+ * write the port has not finished `WRITE_GRACE_MS` after its bytes should have left ('stalled'):
+ * every wait here has a bound.
  */
-import type { Clock } from '../clock';
+import { TIMED_OUT, within, type Clock } from '../clock';
 import type { ByteTransport } from '../link/transport';
 import { answerSize } from './commands';
 import { encodeFrame, FRAME_OVERHEAD, FrameDecoder } from './frame';
+import { monitorPadding } from './monitor';
 
-export type ClientErrorKind = 'closed' | 'aborted' | 'no-answer';
+export type ClientErrorKind = 'closed' | 'aborted' | 'no-answer' | 'stalled';
+
+/**
+ * How long past its wire time a write may take before the port counts as stuck (ms). A write
+ * resolves when the port has taken the bytes (Web Serial) or sent them (Node's drain). A host
+ * that stalls for a few seconds (a busy machine) recovers: the bootloader gives up after 5 s and
+ * the flasher resets it (faults.test.ts, "a slow host"); a port that takes nothing for 10 s (a
+ * wedged USB adapter or driver) will not recover by waiting.
+ */
+export const WRITE_GRACE_MS = 10_000;
 
 export class ClientError extends Error {
   constructor(
@@ -67,6 +79,8 @@ export interface ClientStats {
   strays: number;
   /** Zero bytes sent to end a message the bootloader may be stuck in (see command()). */
   filler: number;
+  /** Zero bytes sent before a message to keep it clear of the bootloader's `!!!` check (monitor.ts). */
+  monitorPadding: number;
 }
 
 interface Waiting {
@@ -81,7 +95,15 @@ interface Waiting {
 }
 
 export class Stk500Client {
-  readonly stats: ClientStats = { sent: 0, resends: 0, damaged: 0, timeouts: 0, strays: 0, filler: 0 };
+  readonly stats: ClientStats = {
+    sent: 0,
+    resends: 0,
+    damaged: 0,
+    timeouts: 0,
+    strays: 0,
+    filler: 0,
+    monitorPadding: 0,
+  };
   private readonly clock: Clock;
   private readonly msPerByte: number;
   private readonly slackMs: number;
@@ -90,7 +112,18 @@ export class Stk500Client {
   /** When the bytes written so far will have left on the wire (clock ms), at the line's rate. */
   private wireFreeAt = 0;
   private waiting: Waiting | null = null;
+  /** Bytes written since the board's last reset (or since we began, without one): monitor.ts. */
+  private sinceReset = 0;
+  /** Where the message the bootloader first answered began (bytes since the reset), once known. */
+  private answeredFrom: number | null = null;
+  /** Bytes that may still have been on the wire when the board was reset. */
+  private earlyBytes = 0;
+  /** Where the last message began (bytes since the reset). */
+  private lastFrameAt = 0;
   private ended: ClientError | null = null;
+  /** Resolves when the client ends (for waits that must not outlive it). */
+  private readonly endedWait: Promise<void>;
+  private resolveEnded: () => void = () => undefined;
   private readonly unsubscribe: (() => void)[] = [];
 
   constructor(
@@ -98,6 +131,7 @@ export class Stk500Client {
     options: ClientOptions,
   ) {
     this.clock = options.clock;
+    this.endedWait = new Promise<void>((r) => (this.resolveEnded = r));
     this.msPerByte = 10_000 / (options.baud ?? 115200);
     this.slackMs = options.slackMs ?? 50;
     this.unsubscribe.push(transport.onData((b) => this.onData(b)));
@@ -120,6 +154,29 @@ export class Stk500Client {
     return bytes * this.msPerByte;
   }
 
+  /**
+   * The board has just been reset: the bootloader's byte counter starts again from 0. Bytes we
+   * wrote that may not have left yet may still reach it and be counted.
+   */
+  boardReset(): void {
+    this.earlyBytes = Math.ceil(Math.max(0, this.wireFreeAt - this.clock.now()) / this.msPerByte);
+    this.sinceReset = 0;
+    this.answeredFrom = null;
+  }
+
+  /**
+   * The last message was answered by a freshly started bootloader (its sign-on): every byte before
+   * that message may have been lost on its way up, none after.
+   */
+  synced(): void {
+    this.answeredFrom = this.lastFrameAt;
+  }
+
+  /** Throws the reason the client ended (unplugged, cancelled, stalled), if it has. */
+  throwIfEnded(): void {
+    if (this.ended) throw this.ended;
+  }
+
   /** Stops listening to the transport (it stays open: the caller owns it). */
   dispose(): void {
     for (const u of this.unsubscribe.splice(0)) u();
@@ -132,7 +189,7 @@ export class Stk500Client {
     if (this.waiting) throw new Error('Stk500Client: one command at a time');
     this.seq = (this.seq + 1) & 0xff;
     const seq = this.seq;
-    const frame = encodeFrame(seq, body);
+    const frame = this.guarded(encodeFrame(seq, body));
     // The answer can start once the message is out, behind anything written before it.
     const sent = this.queue(frame.length);
     const deadline =
@@ -143,11 +200,7 @@ export class Stk500Client {
     });
     this.arm(deadline);
     this.stats.sent++;
-    try {
-      await this.transport.write(frame);
-    } catch (e) {
-      this.end(new ClientError('closed', e instanceof Error ? e.message : String(e)));
-    }
+    await this.put(frame, sent);
     const r = await result;
     if (r instanceof ClientError) throw r;
     if (r.kind === 'damaged') this.stats.damaged++;
@@ -161,12 +214,29 @@ export class Stk500Client {
    */
   async sendRaw(bytes: Uint8Array): Promise<void> {
     if (this.ended) throw this.ended;
-    this.queue(bytes.length);
+    await this.put(bytes, this.queue(bytes.length));
+    if (this.ended) throw this.ended;
+  }
+
+  /**
+   * Writes `bytes` (whose last byte leaves the wire at `out`, clock ms); a write that fails ends
+   * the client ('closed'), one still pending WRITE_GRACE_MS after `out` ends it too ('stalled').
+   */
+  private async put(bytes: Uint8Array, out: number): Promise<void> {
+    const bound = out - this.clock.now() + WRITE_GRACE_MS;
     try {
-      await this.transport.write(bytes);
+      // The client ending meanwhile (unplugged, cancelled) ends this wait too.
+      const r = await within(this.clock, bound, Promise.race([this.transport.write(bytes), this.endedWait]));
+      if (r === TIMED_OUT) {
+        this.end(
+          new ClientError(
+            'stalled',
+            `a write to the port did not finish within ${(bound / 1000).toFixed(1)} s`,
+          ),
+        );
+      }
     } catch (e) {
       this.end(new ClientError('closed', e instanceof Error ? e.message : String(e)));
-      throw this.ended;
     }
   }
 
@@ -198,8 +268,27 @@ export class Stk500Client {
     );
   }
 
+  /** The frame behind the zeros that keep it clear of the bootloader's monitor check, if any. */
+  private guarded(frame: Uint8Array): Uint8Array {
+    const pad = monitorPadding(
+      {
+        sent: this.sinceReset,
+        unsure: this.answeredFrom ?? this.sinceReset,
+        early: this.earlyBytes,
+      },
+      frame.length,
+    );
+    this.lastFrameAt = this.sinceReset + pad;
+    if (pad === 0) return frame;
+    this.stats.monitorPadding += pad;
+    const out = new Uint8Array(pad + frame.length);
+    out.set(frame, pad);
+    return out;
+  }
+
   /** Counts `bytes` onto the wire; when they will have left (clock ms). */
   private queue(bytes: number): number {
+    this.sinceReset += bytes;
     this.wireFreeAt = Math.max(this.clock.now(), this.wireFreeAt) + this.wireMs(bytes);
     return this.wireFreeAt;
   }
@@ -223,6 +312,7 @@ export class Stk500Client {
 
   private end(e: ClientError): void {
     this.ended ??= e;
+    this.resolveEnded();
     this.settle(this.ended);
   }
 

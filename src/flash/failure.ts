@@ -15,6 +15,8 @@ export type FailureKind =
   | 'wrong-chip'
   /** The port closed mid-way (the cable came out). */
   | 'unplugged'
+  /** The port stopped taking bytes: a write did not finish in its time (a wedged adapter or driver). */
+  | 'stalled'
   /** The bootloader answered, then stopped answering (after retries and resets). */
   | 'no-answer'
   /** The bootloader refused a command (a status other than OK). */

@@ -239,4 +239,50 @@ describe('flashImage: bad cases on the real bootloader', { timeout: 600_000 }, (
     expect(s.report.recoveries).toBe(1);
     await expectFlashedAndRunning(bench);
   });
+  it('a write the port never finishes (a wedged adapter): stopped as stalled within its bound, nothing hangs', async () => {
+    const bench = flashBench({ app: arm3rHex() });
+    const inner = bench.transport();
+    let writes = 0;
+    const wedged: ByteTransport = {
+      // From the 12th message on (page 3 or so), the port takes nothing and never says so.
+      write: (b) => (++writes >= 12 ? new Promise<void>(() => undefined) : inner.write(b)),
+      onData: (l) => inner.onData(l),
+      onClose: (l) => inner.onClose(l),
+      close: () => inner.close(),
+    };
+    const t0 = bench.now();
+    const r = await bench.settle(
+      flashImage(wedged, image, { clock: bench.clock, reset: () => bench.reset() }),
+      15_000,
+    );
+    expect(r).toEqual({
+      ok: false,
+      failure: {
+        kind: 'stalled',
+        message: expect.stringMatching(
+          /^The port stopped taking bytes \(a write to the port did not finish within 10\.\d s\) while writing page \d of 6: .*unplug the board, plug it back in and install again\.$/,
+        ),
+      },
+    });
+    // Its wire time plus 10 s, on the board's clock: not the 300 s and more it used to wait.
+    expect(bench.now() - t0).toBeLessThan(11_000);
+  });
+
+  it('a reset that fails or never finishes: says so, carries on without resets, and flashes', async () => {
+    for (const reset of [
+      () => Promise.reject(new Error('Inappropriate ioctl for device')),
+      () => new Promise<void>(() => undefined),
+    ]) {
+      const bench = flashBench({ app: arm3rHex() });
+      await bench.reset(); // opening the port reset it
+      const notices: string[] = [];
+      const r = await flash(bench, { reset, onNotice: (m) => notices.push(m) });
+      expect(r.ok).toBe(true);
+      expect(notices).toHaveLength(1);
+      expect(notices[0]).toMatch(
+        /^The port cannot reset the board \((Inappropriate ioctl for device|it did not finish within 0.5 s)\); carrying on without resets/,
+      );
+      await expectFlashedAndRunning(bench);
+    }
+  });
 });

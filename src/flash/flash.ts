@@ -24,7 +24,7 @@
  * its 5 s) is met by resetting the board and starting again from step 1, at most `resets`
  * times. Everything is bounded: attempts per command, per page, resets, rounds.
  */
-import { realClock, type Clock } from '../clock';
+import { realClock, TIMED_OUT, within, type Clock } from '../clock';
 import type { ByteTransport } from '../link/transport';
 import { ClientError, Stk500Client, type Outcome } from './client';
 import * as cmd from './commands';
@@ -52,6 +52,11 @@ export interface FlashOptions {
    * flasher cannot recover by resetting.
    */
   readonly reset?: () => Promise<void>;
+  /**
+   * Told things the user should know that do not stop the flash (a port that cannot reset the
+   * board, so the flasher carries on without resets), in plain words.
+   */
+  readonly onNotice?: (message: string) => void;
   /** Timers (default: the wall clock); tests pass the simulated board's. */
   readonly clock?: Clock;
   readonly baud?: number;
@@ -107,6 +112,12 @@ const ROUNDS = 3;
 const RESTARTS = 4;
 /** Reads of a page that differs, to tell a damaged read from a wrong page. */
 const CONFIRM_READS = 3;
+/**
+ * The caller's reset may take this long (a DTR pulse and its settling are 100 ms); longer, and it
+ * counts as failed. Short enough that the bootloader started by opening the port (it listens for
+ * about 0.83 s) is still listening when the flasher carries on without the reset.
+ */
+const RESET_MS = 500;
 
 function firstDifference(a: Uint8Array, b: Uint8Array): number {
   for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return i;
@@ -181,6 +192,8 @@ class FlashRun {
   private recoveries = 0;
   private bootloader = '';
   private signature: number[] = [];
+  /** Why the caller's reset failed, once it has: no reset is tried after that. */
+  private resetFailed: string | null = null;
 
   constructor(
     transport: ByteTransport,
@@ -274,7 +287,37 @@ class FlashRun {
   }
 
   private canRecover(): boolean {
-    return this.opts.reset !== undefined && this.recoveries < (this.opts.resets ?? 3);
+    return this.canReset() && this.recoveries < (this.opts.resets ?? 3);
+  }
+
+  private canReset(): boolean {
+    return this.opts.reset !== undefined && this.resetFailed === null;
+  }
+
+  /**
+   * The caller's reset, bounded. A port that cannot set DTR/RTS (a pty, some adapters:
+   * "Inappropriate ioctl for device") is not the end: opening it has already reset a Mega, so the
+   * flasher says so once and carries on without resets, as avrdude does; the bootloader is asked
+   * before anything is given up. Only a reset that worked restarts the bootloader's byte count
+   * (monitor.ts).
+   */
+  private async resetBoard(): Promise<void> {
+    let why: string | null = null;
+    try {
+      if ((await within(this.clock, RESET_MS, this.opts.reset!())) === TIMED_OUT)
+        why = `it did not finish within ${RESET_MS / 1000} s`;
+    } catch (e) {
+      why = e instanceof Error ? e.message : String(e);
+    }
+    this.client.throwIfEnded();
+    if (why === null) {
+      this.client.boardReset();
+      return;
+    }
+    this.resetFailed = why;
+    this.opts.onNotice?.(
+      `The port cannot reset the board (${why}); carrying on without resets, since opening the port resets a Mega.`,
+    );
   }
 
   private progress(phase: FlashPhase, done: number): void {
@@ -284,20 +327,29 @@ class FlashRun {
   /** Reset (when possible), sync, identify. */
   private async connect(first: boolean): Promise<void> {
     this.progress('sync', 0);
-    const resetsHere = this.opts.reset ? 2 : 1;
+    let resets = 0;
     let name: string | null = null;
-    for (let i = 0; i < resetsHere && name === null; i++) {
-      if (this.opts.reset) await this.opts.reset();
+    for (let i = 0; i < 2 && name === null; i++) {
+      if (i > 0 && !this.canReset()) break;
+      if (this.canReset()) {
+        await this.resetBoard();
+        if (this.resetFailed === null) resets++;
+      }
       name = await this.sync();
     }
     if (name === null) {
       if (first) {
-        const tries = this.opts.reset ? ` after ${resetsHere} resets` : '';
+        const tries = resets ? ` after ${resets} reset${resets > 1 ? 's' : ''}` : '';
+        const noReset =
+          this.resetFailed !== null
+            ? ` The port could not reset the board (${this.resetFailed}): press the board's reset button and install again straight away (the bootloader listens for about a second after a reset).`
+            : '';
         throw new Fail({
           kind: 'no-bootloader',
           message:
             `No bootloader answered on this port${tries}. Is it an Arduino Mega 2560 (or a clone), and the right port? ` +
-            'A board whose bootloader was replaced or erased (programmed with an ISP programmer) cannot be flashed from the page.',
+            'A board whose bootloader was replaced or erased (programmed with an ISP programmer) cannot be flashed from the page.' +
+            noReset,
         });
       }
       throw new ClientError('no-answer', 'the bootloader did not answer after a reset');
@@ -315,6 +367,7 @@ class FlashRun {
       // An answer is a status and a name: anything shorter is not a bootloader's sign-on.
       const name = r.kind === 'answer' ? cmd.signOnName(r.body) : null;
       if (name !== null) {
+        this.client.synced();
         this.heard();
         return name;
       }
@@ -467,6 +520,11 @@ class FlashRun {
             this.step === 'start'
               ? 'Cancelled before anything was written: the board is unchanged.'
               : `Cancelled ${where}. ${BOOTLOADER_INTACT}.`,
+        };
+      case 'stalled':
+        return {
+          kind: 'stalled',
+          message: `The port stopped taking bytes (${e.message}) ${where}. ${BOOTLOADER_INTACT}: unplug the board, plug it back in and install again.`,
         };
       case 'no-answer':
         return {
