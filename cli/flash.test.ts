@@ -7,6 +7,7 @@ import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { runCli, scratchDir } from '../test-support/cli/run-cli';
+import { buildFixture } from '../test-support/virtual-arduino/avr-fixtures/build';
 
 const dir = scratchDir();
 
@@ -23,6 +24,17 @@ describe('arm3r flash --virtual', { timeout: 600_000 }, () => {
     expect(r.err).toMatch(/^write: 50% \(\d+ of \d+ bytes\)$/m);
     expect(r.err).toMatch(/^verify: 100% \(\d+ of \d+ bytes\)$/m);
     expect(r.err).toMatch(/^done$/m);
+  });
+
+  it('--hex with a student’s own program: prints what it prints on its serial port', async () => {
+    writeFileSync(join(dir, 'echo.hex'), buildFixture('uart_echo'));
+    const r = await runCli(['flash', '--virtual', '--hex', 'echo.hex'], dir);
+    expect(r.code).toBe(0);
+    expect(r.out).toMatch(/^Flashed \d+ bytes \(\d+ pages\) to the Virtual Arduino/);
+    expect(r.out).toMatch(
+      /\nThe board started its program; what it printed on its serial port in its first 3 s:\nready\n$/,
+    );
+    expect(r.out).not.toMatch(/Arm3R banner/);
   });
 
   it('refuses a file that is not Intel HEX as bad usage (exit 2), before touching a board', async () => {

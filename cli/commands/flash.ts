@@ -8,6 +8,7 @@
 import type { Command } from 'commander';
 import { realClock, within, type Clock } from '../../src/clock';
 import { flashImage, type FlashFailure, type FlashProgress, type FlashReport } from '../../src/flash';
+import { ProgramOutput } from '../../src/flash/program-output';
 import type { ByteTransport } from '../../src/link/transport';
 import { numberIn } from '../args';
 import { CliError, EXIT, linkFailure, usage } from '../exit-codes';
@@ -56,14 +57,19 @@ function reportText(r: FlashReport, where: string): string {
   );
 }
 
-/** Collects what the board sends after the flash, to find the started program's banner. */
-function bannerWatch(t: ByteTransport): () => string | null {
+/** The program's output is shown for this long after it starts (board time). */
+const OUTPUT_MS = 3000;
+
+/** Collects what the board sends after the flash: the banner of our firmware, or a program's output. */
+function outputWatch(t: ByteTransport): { banner(): string | null; output: ProgramOutput } {
   let text = '';
+  const output = new ProgramOutput();
   t.onData((b) => {
+    output.push(b);
     if (text.length < 4096) text += String.fromCharCode(...b);
   });
   // The whole line (the banner ends `*<crc>` and a line end), without its CRC.
-  return () => /(Arm3R [^\r\n*]*)(\*[0-9A-F]{4})?\r?\n/.exec(text)?.[1] ?? null;
+  return { banner: () => /(Arm3R [^\r\n*]*)(\*[0-9A-F]{4})?\r?\n/.exec(text)?.[1] ?? null, output };
 }
 
 async function flashVirtual(io: CliIo, hex: string): Promise<void> {
@@ -80,15 +86,23 @@ async function flashVirtual(io: CliIo, hex: string): Promise<void> {
     'flashing the Virtual Arduino',
   );
   if (!r.ok) throw failed(r.failure);
-  const banner = bannerWatch(t);
-  const deadline = desk.now() + 3000;
-  while (banner() === null && desk.now() < deadline) await desk.run(10);
+  const watch = outputWatch(t);
+  const deadline = desk.now() + OUTPUT_MS;
+  while (watch.banner() === null && desk.now() < deadline) await desk.run(10);
   io.stdout(reportText(r.report, 'the Virtual Arduino'));
-  io.stdout(
-    banner() !== null
-      ? `The board started: ${banner()}\n`
-      : 'The board started a program that sent no Arm3R banner within 3 s (not our firmware?).\n',
-  );
+  const banner = watch.banner();
+  if (banner !== null) io.stdout(`The board started: ${banner}\n`);
+  else {
+    // A student's own program: what it printed is the only way to see it ran.
+    const o = watch.output;
+    const seconds = OUTPUT_MS / 1000;
+    io.stdout(
+      o.empty
+        ? `The board started its program, which printed nothing on its serial port in its first ${seconds} s.\n`
+        : `The board started its program; what it printed on its serial port in its first ${seconds} s` +
+            `${o.dropped ? ` (the last ${o.text().split('\n').length} lines)` : ''}:\n${o.text()}\n`,
+    );
+  }
   await t.close();
 }
 

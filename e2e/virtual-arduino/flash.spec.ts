@@ -106,6 +106,30 @@ test('a student’s own .hex: the warning, it runs (the LED blinks), Install put
   expect(problems()).toEqual([]);
 });
 
+test('a student’s own .hex that prints: the panel shows what it prints on its serial port, until the page connects', async ({
+  page,
+}) => {
+  const { problems } = await openApp(page);
+  await page.locator('#va-hex-file').setInputFiles({
+    name: 'echo.hex',
+    mimeType: 'text/plain',
+    buffer: Buffer.from(buildFixture('uart_echo')),
+  });
+  await page.locator('#va-hex-confirm').click();
+  await expect(page.locator('#va-flash-msg')).toHaveText(/^Installed echo\.hex: /, { timeout: 240_000 });
+  // uart_echo prints "ready" when it starts: shown as text, not in a connection's error.
+  await expect(page.locator('#va-output-view')).toBeVisible();
+  await expect(page.locator('#va-output-note')).toContainText('What echo.hex prints on its serial port');
+  await expect(page.locator('#va-output')).toHaveText('ready', { timeout: 60_000 });
+  // The page's link takes the port: the view says it stopped, and keeps what was printed.
+  await page.locator('#va-connect').click();
+  await expect(page.locator('#va-output-note')).toContainText('until the port was used for something else', {
+    timeout: 60_000,
+  });
+  await expect(page.locator('#va-output')).toHaveText('ready');
+  expect(problems()).toEqual([]);
+});
+
 test('a file that is not Intel HEX, and one dropped that does not fit, are refused before the board is touched', async ({
   page,
 }) => {

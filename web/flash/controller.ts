@@ -5,7 +5,7 @@
  * the view), so the Web Serial panel can reuse it as is.
  */
 import type { FlashFailure, FlashProgress, FlashReport, FlashResult } from '../../src/flash';
-import type { Clock } from '../../src/clock';
+import { realClock, within, type Clock } from '../../src/clock';
 import type { ByteTransport } from '../../src/link/transport';
 
 /** A board the page can flash. */
@@ -49,6 +49,9 @@ export type FlashState =
       readonly note?: string;
     }
   | { readonly kind: 'failed'; readonly job: FlashJob; readonly failure: FlashFailure };
+
+/** How long closing the port after a flash may take (wall clock). */
+const CLOSE_MS = 2000;
 
 export class FlashController {
   private state_: FlashState = { kind: 'idle' };
@@ -109,7 +112,8 @@ export class FlashController {
       };
     } finally {
       this.abort = null;
-      await transport?.close().catch(() => undefined);
+      // Bounded: a wedged port (a write that never finished) may never close either.
+      if (transport) await within(realClock, CLOSE_MS, transport.close()).catch(() => undefined);
     }
     const note = await target
       .finish?.(result, job)

@@ -9,6 +9,7 @@ import { virtualArduino } from '../connection/virtual-arduino';
 import { shippedFirmware } from '../connection/shipped-firmware';
 import { FlashController, type FlashTarget } from './controller';
 import { flashSection } from './panel';
+import { programOutputView } from './program-output-view';
 import { reconnectAfterFlash } from './reconnect';
 
 /**
@@ -24,9 +25,11 @@ export const virtualFlash = new FlashController();
 
 export function virtualFlashSection(app: App, connectionId: string): HTMLElement {
   let wasConnected = false;
+  const output = programOutputView('va');
   const target = (): FlashTarget => ({
     label: 'the Virtual Arduino',
     open: async () => {
+      output.clear();
       wasConnected = app.state.connectionId === connectionId && app.state.link.state !== 'disconnected';
       if (wasConnected) await app.disconnect();
       return virtualArduino.openTransport();
@@ -36,6 +39,9 @@ export function virtualFlashSection(app: App, connectionId: string): HTMLElement
     slackMs: VIRTUAL_SLACK_MS,
     finish: async (result, job) => {
       if (result.ok) virtualArduino.rememberProgram(job.arm3r ? 'arm3r' : 'other');
+      // A student's own program: show what it prints (nothing else would, until a connection's
+      // error quoted it).
+      if (result.ok && !job.arm3r) output.watch(job.name, await virtualArduino.openTransport());
       return reconnectAfterFlash(app, connectionId, result, job, wasConnected);
     },
   });
@@ -58,5 +64,6 @@ export function virtualFlashSection(app: App, connectionId: string): HTMLElement
   });
   virtualFlash.subscribe((s) => (erase.disabled = s.kind === 'running'));
   section.actions.append(erase);
+  section.element.append(output.element);
   return section.element;
 }
