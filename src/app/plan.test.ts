@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { PAPER, deg, type JointVector } from '../arm';
+import { MAX_JOINT_LIMIT_RAD, PAPER, assertArm, deg, type JointVector } from '../arm';
 import { forward, solve } from '../kinematics';
 import {
   DEFAULT_SETTINGS,
@@ -323,5 +323,43 @@ describe('planJointMove', () => {
     const r = planJointMove(PAPER, home, [0, deg(10), 0], settings());
     expect(r).toEqual({ ok: false, field: 'target', message: 'θ2 = 10° is outside its range -120° to 0°' });
     expect(planJointMove(PAPER, home, [deg(45), deg(-45), deg(45)], settings()).ok).toBe(true);
+  });
+});
+
+describe('joints at the widest limits (10 turns either way)', () => {
+  // Past about 1e9 rad rounding put plan ends 1.4 cm off and accelerations 5x over; the limits are
+  // now at most 20 pi, and there a plan is as exact as at home.
+  const turns = MAX_JOINT_LIMIT_RAD;
+  const wide = assertArm({
+    ...PAPER,
+    name: 'ten turns',
+    limits: [
+      [-turns, turns],
+      [-turns, turns],
+      [-turns, turns],
+    ],
+  });
+  const from: JointVector = [turns - 4, -turns + 4, turns - 4];
+
+  it('every profile and space ends on the goal and keeps the servo limits by finite differences', () => {
+    for (const space of ['joint', 'cartesian'] as const)
+      for (const profile of ['cubic', 'quintic', 'lspb'] as const)
+        for (const duration of [2, 'auto'] as const) {
+          const r = planMove(wide, from, goal, 'nearest', settings({ space, profile, duration }));
+          if (!r.ok) throw new Error(`${space} ${profile} ${duration}: ${r.message}`);
+          const { t, q } = r.move.traj;
+          const end = forward(wide, q.at(-1)! as unknown as JointVector);
+          expect(Math.hypot(end.x - goal.x, end.y - goal.y)).toBeLessThan(1e-9);
+          expect(q[0]).toEqual(from);
+          // Second differences of the positions: the acceleration the servos really see.
+          for (let k = 1; k + 1 < t.length; k++) {
+            const h = t[k]! - t[k - 1]!;
+            if (Math.abs(t[k + 1]! - t[k]! - h) > 1e-9) continue;
+            for (let j = 0; j < 3; j++) {
+              const a = (q[k + 1]![j]! - 2 * q[k]![j]! + q[k - 1]![j]!) / (h * h);
+              expect(Math.abs(a)).toBeLessThanOrEqual(wide.maxAccel[j]! * 1.05);
+            }
+          }
+        }
   });
 });

@@ -11,7 +11,9 @@ import {
   ensureArm,
   toDeg,
   validateArm,
+  validateChain,
   wrapAngle,
+  MAX_JOINT_LIMIT_RAD,
 } from './index';
 import { InputError } from '../errors';
 import type { ArmModel } from './model';
@@ -138,6 +140,28 @@ describe('validateArm: properties', () => {
     );
     const r = validateArm({ ...PAPER, limits: [[0, NaN], PAPER.limits[1], PAPER.limits[2]] });
     expect(r.ok ? [] : r.errors).toEqual(['limits[0][1] (max) must be a finite angle in radians, got NaN']);
+  });
+  it('a limit more than 10 turns from zero is refused, naming the field, the value and the range', () => {
+    // 1e308 and 1e9 rad were accepted; past about 1e9 rad rounding put plans' ends centimetres off.
+    const range = 'must be from -62.8319 to 62.8319 rad (10 turns either way, ±3600 deg), got';
+    for (const [lo, hi, errors] of [
+      [-1e308, 1e308, [`limits[0][0] (min) ${range} -1e+308 rad`, `limits[0][1] (max) ${range} 1e+308 rad`]],
+      [0, 1e9, [`limits[0][1] (max) ${range} 1000000000 rad`]],
+      [-20 * Math.PI - 1e-9, 0, [`limits[0][0] (min) ${range} -62.8319 rad`]],
+      [0, 63, [`limits[0][1] (max) ${range} 63 rad`]],
+    ] as const) {
+      const limits = [[lo, hi], PAPER.limits[1], PAPER.limits[2]];
+      const r = validateArm({ ...PAPER, limits });
+      expect(r.ok ? [] : r.errors).toEqual(errors);
+      const c = validateChain({ links: PAPER.links, limits });
+      expect(c.ok ? [] : c.errors).toEqual(errors);
+    }
+    const wide = validateArm({
+      ...PAPER,
+      limits: [[-MAX_JOINT_LIMIT_RAD, MAX_JOINT_LIMIT_RAD], ...PAPER.limits.slice(1)],
+    });
+    expect(wide.ok).toBe(true);
+    expect(MAX_JOINT_LIMIT_RAD).toBe(20 * Math.PI);
   });
   it('wrong array lengths and types are reported', () => {
     const r = validateArm({

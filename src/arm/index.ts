@@ -10,7 +10,14 @@ export {
   MG995_ACCEL_RAD_S2,
 } from './presets';
 export type { PresetId } from './presets';
-export { validateArm, assertArm, ensureArm, validateChain, ensureChain } from './validate';
+export {
+  validateArm,
+  assertArm,
+  ensureArm,
+  validateChain,
+  ensureChain,
+  MAX_JOINT_LIMIT_RAD,
+} from './validate';
 export type { ChainValidation } from './validate';
 export type { ArmValidation } from './validate';
 export { deg, toDeg, wrapAngle, angleDiff, TWO_PI } from './units';

@@ -34,7 +34,10 @@ export type JointRanges = readonly [JointRange, JointRange, JointRange];
 export interface Chain {
   /** Link lengths [a1, a2, a3] in cm (> 0); a3 is the pen holder. */
   readonly links: Vec3;
-  /** Joint limits [[min, max] x 3] in radians, min < max; a range may be wider than a turn. */
+  /**
+   * Joint limits [[min, max] x 3] in radians, min < max; a range may be wider than a turn, up to
+   * 10 turns either way of zero (MAX_JOINT_LIMIT_RAD, arm/validate.ts).
+   */
   readonly limits?: JointRanges;
 }
 
@@ -42,7 +45,7 @@ export interface Chain {
 export interface ArmModel extends Chain {
   /** Short human-readable name ("Paper (Table 1)"). */
   readonly name: string;
-  /** Joint limits [[min, max] x 3] in radians (required for an arm that drives servos). */
+  /** Joint limits [[min, max] x 3] in radians, within 10 turns of zero (required for an arm that drives servos). */
   readonly limits: JointRanges;
   /** Largest joint speed of each servo in rad/s (MG995: about 60 deg in 0.17 s at 4.8 V). */
   readonly maxSpeed: Vec3;

@@ -17,6 +17,17 @@ const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Num
 
 const fmtRad = (rad: number) => `${+rad.toPrecision(6)} rad (${+toDeg(rad).toFixed(2)} deg)`;
 
+/**
+ * The widest joint limit, rad: 10 turns either way of zero (20 pi, 3600 deg). A joint of this arm is
+ * a servo: a hobby servo turns half a turn, a sail-winch servo up to about 6 turns, and a 10-turn
+ * potentiometer is the widest position feedback a servo or winch commonly has. The bound also keeps
+ * the arithmetic exact: a double's spacing at 20 pi is 7e-15 rad, so poses and plans there are as
+ * exact as at 0 (at 1e9 rad it is 1.2e-7 rad, enough to put a plan's end centimetres off and break
+ * its acceleration check several times over).
+ */
+export const MAX_JOINT_LIMIT_RAD = 20 * Math.PI;
+const LIMIT_RANGE = `from -${+MAX_JOINT_LIMIT_RAD.toFixed(4)} to ${+MAX_JOINT_LIMIT_RAD.toFixed(4)} rad (10 turns either way, ±3600 deg)`;
+
 function checkVec3(
   errors: string[],
   value: unknown,
@@ -46,7 +57,10 @@ function checkVec3(
   return ok ? ([arr[0], arr[1], arr[2]] as unknown as Vec3) : null;
 }
 
-/** Checks `value` as 3 [min, max] pairs of finite radians with min < max; null (and errors) if not. */
+/**
+ * Checks `value` as 3 [min, max] pairs of finite radians within +-MAX_JOINT_LIMIT_RAD, min < max;
+ * null (and errors) if not.
+ */
 function checkLimits(errors: string[], value: unknown): JointRanges | null {
   if (!Array.isArray(value)) {
     errors.push(`limits must be an array of 3 [min, max] pairs in radians, got ${describeValue(value)}`);
@@ -65,13 +79,19 @@ function checkLimits(errors: string[], value: unknown): JointRanges | null {
     }
     const [lo, hi] = r as unknown[];
     let pairOk = true;
-    if (!isFiniteNumber(lo)) {
-      errors.push(`limits[${i}][0] (min) must be a finite angle in radians, got ${describeValue(lo)}`);
-      pairOk = false;
-    }
-    if (!isFiniteNumber(hi)) {
-      errors.push(`limits[${i}][1] (max) must be a finite angle in radians, got ${describeValue(hi)}`);
-      pairOk = false;
+    for (const [k, v, what] of [
+      [0, lo, 'min'],
+      [1, hi, 'max'],
+    ] as const) {
+      if (!isFiniteNumber(v)) {
+        errors.push(
+          `limits[${i}][${k}] (${what}) must be a finite angle in radians, got ${describeValue(v)}`,
+        );
+        pairOk = false;
+      } else if (Math.abs(v) > MAX_JOINT_LIMIT_RAD) {
+        errors.push(`limits[${i}][${k}] (${what}) must be ${LIMIT_RANGE}, got ${+v.toPrecision(6)} rad`);
+        pairOk = false;
+      }
     }
     if (pairOk && !((lo as number) < (hi as number))) {
       errors.push(
@@ -88,7 +108,8 @@ export type ChainValidation = { ok: true; chain: Chain } | { ok: false; errors: 
 
 /**
  * Checks that `value` is a usable {@link Chain}: links three positive finite lengths (cm) and, when
- * given, limits three [min, max] pairs of finite radians with min < max. Other fields are ignored.
+ * given, limits three [min, max] pairs of finite radians with min < max, each within
+ * +-{@link MAX_JOINT_LIMIT_RAD} (10 turns). Other fields are ignored.
  * Returns a frozen copy of the links and limits, or every problem found.
  */
 export function validateChain(value: unknown): ChainValidation {
@@ -114,7 +135,8 @@ export function validateChain(value: unknown): ChainValidation {
 
 /**
  * Checks that `model` is a usable {@link ArmModel}: a non-empty name; links, maxSpeed and maxAccel
- * three positive finite numbers; limits three [min, max] pairs of finite radians with min < max;
+ * three positive finite numbers; limits three [min, max] pairs of finite radians with min < max,
+ * each within +-{@link MAX_JOINT_LIMIT_RAD} (10 turns);
  * home three finite radians within the limits. Returns a frozen copy, or every problem found.
  */
 export function validateArm(model: unknown): ArmValidation {
