@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
 import { MAX_JOINT_LIMIT_RAD, PAPER, assertArm, deg, type JointVector } from '../arm';
 import { forward, solve } from '../kinematics';
 import {
@@ -213,7 +214,7 @@ describe('planMove: a plan the servos cannot follow is never ok', () => {
     expect(r.ok).toBe(false);
     if (!r.ok)
       expect(r.message).toMatch(
-        /too fast for θ1: its speed jumps by 300 °\/s in 20 ms.*no duration up to 300 s fits/,
+        /too fast for θ1: its speed jumps by 300 °\/s in 20 ms.*; no longer duration was found that fits$/,
       );
   });
 
@@ -361,5 +362,151 @@ describe('joints at the widest limits (10 turns either way)', () => {
             }
           }
         }
+  });
+});
+
+describe('durations: the page bounds a move to 300 s, and its refusals say true things about it', () => {
+  // An arm whose servos are so slow that the move from home to the goal needs more than 300 s.
+  const slow = assertArm({ ...PAPER, name: 'slow', maxSpeed: [0.005, 0.005, 0.005] });
+
+  it('a fixed duration that no duration up to 300 s fits says 300 s is the longest a move may last', () => {
+    for (const space of ['joint', 'cartesian'] as const) {
+      const r = planMove(slow, home, goal, 'nearest', settings({ space, duration: 2 }));
+      expect(r.ok).toBe(false);
+      if (r.ok) continue;
+      expect(r.shortest).toBeUndefined();
+      expect(r.message).toMatch(
+        /^2 s is too fast for θ\d: .*; not even 300 s fits \(the longest a move may last\)$/,
+      );
+    }
+  });
+
+  it('as fast as the servos allow, a move longer than 300 s is refused in the page’s words', () => {
+    const r = planMove(slow, home, goal, 'nearest', settings({ duration: 'auto' }));
+    expect(r).toMatchObject({ ok: false, field: 'duration' });
+    if (!r.ok)
+      expect(r.message).toMatch(
+        /^as fast as the servos allow, this move takes \d+(\.\d+)? s, and a move may last at most 300 s \(5 minutes\): choose a nearer target$/,
+      );
+    const v = planViaMove(
+      slow,
+      home,
+      [{ x: 16, y: 10, phi: deg(45) }, goal],
+      'nearest',
+      settings({ duration: 'auto' }),
+    );
+    expect(v).toMatchObject({ ok: false, field: 'duration' });
+    if (!v.ok) {
+      expect(v.message).toMatch(
+        /^the path through the via points would last \d+(\.\d+)? s, and a move may last at most 300 s \(5 minutes\): use fewer or nearer via points$/,
+      );
+      expect(v.message).not.toMatch(/qdmax|tsegment/);
+    }
+  });
+
+  it('a via path at 5 ms that the library would sample past its bound is refused in the page’s words', () => {
+    const v = planViaMove(PAPER, home, [{ x: 16, y: 10, phi: deg(45) }, goal], 'nearest', {
+      ...settings({ duration: 300 }),
+      periodS: 0.005,
+    });
+    expect(v.ok).toBe(false);
+    if (!v.ok) {
+      expect(v.message).toBe(
+        'the path through the via points would last more than 300 s, and a move may last at most 300 s (5 minutes): choose a shorter duration',
+      );
+      expect(v.message).not.toMatch(/qdmax|tsegment/);
+    }
+  });
+
+  it('an LSPB line at a fixed cruise speed that no longer duration can keep says so, and what to change', () => {
+    // The line from home is 8.8 cm: at V = 20 cm/s it can last at most 2 L / V = 0.88 s; the
+    // message said "no duration up to 300 s fits" though 4.66 s with the default V does.
+    const line = (lspbV: number | null) =>
+      planMove(PAPER, home, { x: 12.5, y: -1, phi: 0 }, 'nearest', {
+        ...settings({ space: 'cartesian', profile: 'lspb', duration: 0.5 }),
+        lspbV,
+      });
+    const r = line(20);
+    expect(r.ok).toBe(false);
+    if (!r.ok) {
+      expect(r.message).toMatch(
+        /^0.5 s is too fast for θ2: .*; not even 0.88 s fits \(the longest V = 20 cm\/s allows: lower V or leave it empty\)$/,
+      );
+      expect(r.message).not.toMatch(/300 s/);
+    }
+    const free = line(null);
+    expect(free.ok).toBe(false);
+    if (!free.ok) {
+      expect(free.message).toMatch(/; 4.66 s is the shortest$/);
+      expect(line(null).ok).toBe(false);
+    }
+    const joint = planMove(
+      PAPER,
+      home,
+      goal,
+      'nearest',
+      settings({ profile: 'lspb', duration: 0.3, lspbV: deg(500) }),
+    );
+    expect(joint.ok).toBe(false);
+    if (!joint.ok)
+      expect(joint.message).toMatch(
+        /; not even 0.38 s fits \(the longest V = 500 °\/s allows: lower V or leave it empty\)$/,
+      );
+  });
+});
+
+describe('planViaMove never throws: bad arguments get planMove’s failure shape', () => {
+  const good = [{ x: 16, y: 10, phi: deg(45) }, goal];
+  const badVias: unknown[] = [
+    null,
+    undefined,
+    5,
+    'abc',
+    {},
+    [null],
+    [{ x: 1 }],
+    [{ x: NaN, y: 1, phi: 0 }],
+    [{}],
+    [[1, 2, 3]],
+    new Array(3),
+  ];
+  const badFrom: unknown[] = [null, undefined, [], [0, 0], [NaN, 0, 0], 'x', [Infinity, 0, 0]];
+  const badSettings: unknown[] = [
+    null,
+    undefined,
+    {},
+    { ...DEFAULT_SETTINGS, periodS: 0 },
+    { ...DEFAULT_SETTINGS, duration: -1 },
+    { ...DEFAULT_SETTINGS, duration: 'x' },
+    { ...DEFAULT_SETTINGS, space: 'sideways' },
+  ];
+
+  it('returns { ok: false, message } for every bad input, as planMove does', () => {
+    const cases: [unknown, unknown, unknown][] = [
+      ...badVias.map((v) => [home, v, DEFAULT_SETTINGS] as [unknown, unknown, unknown]),
+      ...badFrom.map((f) => [f, good, DEFAULT_SETTINGS] as [unknown, unknown, unknown]),
+      ...badSettings.map((s) => [home, good, s] as [unknown, unknown, unknown]),
+    ];
+    for (const [from, vias, s] of cases) {
+      let r: ReturnType<typeof planViaMove> | undefined;
+      expect(() => {
+        r = planViaMove(PAPER, from as JointVector, vias as never, 'nearest', s as MoveSettings);
+      }).not.toThrow();
+      expect(r).toMatchObject({ ok: false, message: expect.any(String) });
+      expect(
+        Object.keys(r!).every((k) => ['ok', 'message', 'field', 'violation', 'shortest'].includes(k)),
+      ).toBe(true);
+      expect(r!.ok === false && r!.message.length).toBeGreaterThan(0);
+    }
+  });
+
+  it('fuzzed arguments never throw and never plan anything that is not ok', () => {
+    fc.assert(
+      fc.property(fc.anything(), fc.anything(), fc.anything(), (from, vias, s) => {
+        const r = planViaMove(PAPER, from as JointVector, vias as never, 'nearest', s as MoveSettings);
+        return r.ok === false ? typeof r.message === 'string' : r.move.check.ok;
+      }),
+      { numRuns: 300 },
+    );
   });
 });

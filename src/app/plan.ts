@@ -9,7 +9,9 @@
  * of speed between samples, from and to rest) and holds only finite numbers; a plan that breaks a
  * limit is refused with the check's message and, when a longer duration fits, that duration
  * (`shortest`, found by planning again: stretch to fit). Durations run from one sample period to
- * MAX_DURATION_S (300 s); anything outside is refused with the range.
+ * MAX_DURATION_S (300 s): the page's bound on one move (the trajectory library bounds only samples).
+ * A duration outside is refused with the range, a move that would need longer (as fast as the
+ * servos allow, or stretched to fit) is refused saying so, and no refusal offers a longer one.
  *
  * Units: radians, cm, seconds (the panels convert to degrees).
  */
@@ -17,6 +19,7 @@ import type { ArmModel, JointVector, Pose } from '../arm';
 import { InputError } from '../errors';
 import { forward, forwardInto, solve, type Elbow, type ElbowPreference } from '../kinematics';
 import {
+  MAX_DURATION_S,
   checkPeriod,
   checkTrajectory,
   ctraj,
@@ -24,6 +27,7 @@ import {
   jtraj,
   lspb,
   lspbSpeedRange,
+  minDuration,
   scaledCtraj,
   scaledJtraj,
   stretchToFit,
@@ -131,17 +135,41 @@ const fail = (message: string, field?: string): PlanFailure => ({
   ...(field ? { field } : {}),
 });
 
+/** The longest duration a refusal may offer, and what sets it (for violationMessage). */
+export interface Longest {
+  readonly duration: number;
+  readonly why: string;
+}
+
+/** The page's bound on one move: 300 s. @internal (plan.ts and via.ts) */
+export const PAGE_LONGEST: Longest = { duration: MAX_DURATION_S, why: 'the longest a move may last' };
+
+/**
+ * The longest duration an LSPB move of `distance` at the fixed cruise speed `V` can last: V lies in
+ * [distance / T, 2 distance / T], and V <= 2 distance / T (the triangle; any faster and the blends
+ * overlap) is T <= 2 distance / V. Null without a fixed V, or when that is past the page's bound.
+ */
+function lspbLongest(distance: number, V: number | null, dt: number, words: string): Longest | null {
+  if (V === null || !(V > 0) || !(Math.abs(distance) > 0)) return null;
+  // Whole periods, as every duration tried is (stretchToFit rounds its bound down the same way).
+  const T = Math.max(1, Math.floor((2 * Math.abs(distance)) / V / dt + 1e-9)) * dt;
+  if (!(T < MAX_DURATION_S)) return null;
+  return { duration: T, why: `the longest V = ${words} allows: lower V or leave it empty` };
+}
+
 /**
  * A planned trajectory checked against the arm: the check when it fits, else the refusal. With a
  * fixed duration, `replan(T)` plans the same move at another duration, and the refusal carries the
- * shortest one that fits (stretchToFit); with 'auto' the time scaling already chose the shortest,
- * so a failure there is reported as it is.
+ * shortest one that fits (stretchToFit), never longer than `longest` (the page's 300 s, or less
+ * where a fixed LSPB cruise speed allows no longer); when even that fails the message says so.
+ * With 'auto' the time scaling already chose the shortest, so a failure there is reported as it is.
  */
 function refuse(
   arm: ArmModel,
   traj: TrajectoryN,
   s: MoveSettings,
   replan: ((T: number) => TrajectoryN | string) | null,
+  longest: Longest = PAGE_LONGEST,
 ): PlanFailure | Feasible {
   const c = checkTrajectory(arm, traj);
   if (c.ok) return c;
@@ -153,14 +181,26 @@ function refuse(
     },
     arm,
     c.shortest,
-    { dt: s.periodS },
+    { dt: s.periodS, maxDuration: longest.duration },
   );
   const shortest = stretched.ok ? +stretched.duration.toFixed(6) : null;
   return {
-    ...fail(violationMessage(c, shortest), 'duration'),
+    ...fail(
+      violationMessage(c, shortest, stretched.ok || stretched.atLongest ? longest : undefined),
+      'duration',
+    ),
     violation: c,
     ...(shortest !== null ? { shortest } : {}),
   };
+}
+
+/** The refusal of a move that, as fast as the servos allow, lasts longer than the page allows. */
+export function tooLong(T: number, what: string, advice: string): PlanFailure {
+  return fail(
+    `as fast as the servos allow, ${what} takes ${+T.toFixed(2)} s, and a move may last at most ` +
+      `${MAX_DURATION_S} s (5 minutes): ${advice}`,
+    'duration',
+  );
 }
 
 /** Why the panel's duration cannot be planned at its period, or null. @internal (plan.ts and via.ts) */
@@ -250,6 +290,13 @@ export function planJointMove(
     let T: number;
     let speedRange: SpeedRange | null = null;
     if (s.duration === 'auto') {
+      // The page's bound, before anything is sampled: minDuration is closed-form.
+      const tmin = minDuration(from, to, {
+        maxSpeed: arm.maxSpeed,
+        maxAccel: arm.maxAccel,
+        profile: s.profile,
+      });
+      if (tmin > MAX_DURATION_S) return tooLong(tmin, 'this move', 'choose a nearer target');
       traj = scaledJtraj(from, to, {
         maxSpeed: arm.maxSpeed,
         maxAccel: arm.maxAccel,
@@ -270,6 +317,7 @@ export function planJointMove(
     }
     const outOfLimits = firstLimitBreak(arm, traj.q);
     if (outOfLimits) return fail(outOfLimits, 'boundary');
+    const k = farthestJoint(from, to);
     const check = refuse(
       arm,
       traj,
@@ -280,6 +328,10 @@ export function planJointMove(
             const r = jointTraj(from, to, s, T2);
             return 'ok' in r ? r.message : r.traj;
           },
+      (s.profile === 'lspb' &&
+        s.duration !== 'auto' &&
+        lspbLongest(to[k]! - from[k]!, s.lspbV, s.periodS, `${fmtDeg(s.lspbV ?? 0)} °/s`)) ||
+        PAGE_LONGEST,
     );
     if (!check.ok) return check;
     return {
@@ -366,7 +418,12 @@ export function planCartesianMove(
     let r: CartesianResult | PlanFailure;
     let alongPath = false;
     if (s.duration === 'auto') {
-      const sr = scaledCtraj(arm, p0, target, { ...follow, profile: s.profile, dt: s.periodS });
+      const sr = scaledCtraj(arm, p0, target, {
+        ...follow,
+        profile: s.profile,
+        dt: s.periodS,
+        maxDuration: MAX_DURATION_S,
+      });
       alongPath = sr.ok && sr.alongPath === true;
       r = sr;
     } else {
@@ -376,6 +433,7 @@ export function planCartesianMove(
     if (!r.ok) return fail(`the straight line cannot be followed: ${r.reason}`, 'target');
     const traj = r.traj;
     const T = traj.t[traj.t.length - 1]!;
+    const L = Math.hypot(target.x - p0.x, target.y - p0.y);
     const check = refuse(
       arm,
       traj,
@@ -386,9 +444,12 @@ export function planCartesianMove(
             const c = cartesianLine(arm, p0, target, follow, s, T2);
             return 'message' in c ? c.message : c.ok ? c.traj : c.reason;
           },
+      (s.profile === 'lspb' &&
+        s.duration !== 'auto' &&
+        lspbLongest(L, s.lspbV, s.periodS, `${+(s.lspbV ?? 0).toFixed(2)} cm/s`)) ||
+        PAGE_LONGEST,
     );
     if (!check.ok) return check;
-    const L = Math.hypot(target.x - p0.x, target.y - p0.y);
     const usedV = s.duration !== 'auto' && s.lspbV !== null ? s.lspbV : (1.5 * L) / T;
     const speedRange: SpeedRange | null =
       s.profile === 'lspb' && !alongPath ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;

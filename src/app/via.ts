@@ -19,6 +19,7 @@
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { forward, solve, type ElbowPreference } from '../kinematics';
 import {
+  MAX_DURATION_S,
   checkTrajectory,
   scaledCtraj,
   stretchToFit,
@@ -28,8 +29,15 @@ import {
   type Feasible,
   type TrajectoryN,
 } from '../trajectory';
-import { InputError } from '../errors';
-import { timingProblem, type MoveSettings, type PathPoint, type PlanResult } from './plan';
+import { InputError, describeValue } from '../errors';
+import {
+  PAGE_LONGEST,
+  timingProblem,
+  type MoveSettings,
+  type PathPoint,
+  type PlanFailure,
+  type PlanResult,
+} from './plan';
 
 const fmt = (v: number) => String(+v.toFixed(1));
 /** Blend time at each via point for Cartesian paths, s. */
@@ -153,7 +161,46 @@ function cartesianShape(
   return { T0: s.duration, generate: (T) => plan(shareDuration(T, lengths, dt), CARTESIAN_BLEND_S) };
 }
 
-/** Plan from `from` through the via points (the last is the goal), in the panel's space. */
+/**
+ * A plan generator that keeps to the page's bound on one move. A fixed duration is at most
+ * MAX_DURATION_S already (the duration field's range, and stretchToFit's maxDuration; the path
+ * lasts its end blends longer); an 'auto' path (T is then a slow-down factor, not seconds) longer
+ * than MAX_DURATION_S is refused in the page's words. So is a path the library refuses for too
+ * many samples: its words name viaPath's options (qdmax, tsegment), which the page does not show.
+ */
+function withinPage(generate: ViaShape['generate'], auto: boolean): ViaShape['generate'] {
+  const advice = auto ? 'use fewer or nearer via points' : 'choose a shorter duration';
+  const words = (T: number | null) =>
+    `the path through the via points would last ${T === null ? `more than ${MAX_DURATION_S}` : +T.toFixed(2)} s, ` +
+    `and a move may last at most ${MAX_DURATION_S} s (5 minutes): ${advice}`;
+  return (T) => {
+    let plan: ViaPlan | string;
+    try {
+      plan = generate(T);
+    } catch (e) {
+      // viaPath's sample bound (MAX_SAMPLES): "the via path would have N samples (...)".
+      if (e instanceof InputError && /^the via path would have \S+ samples/.test(e.message))
+        return words(null);
+      throw e;
+    }
+    if (typeof plan === 'string' || !auto) return plan;
+    const tf = plan.traj.t[plan.traj.t.length - 1]!;
+    return tf > MAX_DURATION_S + 1e-9 ? words(tf) : plan;
+  };
+}
+
+/** A refusal of bad arguments: the same shape as planMove's, never a throw. */
+function refusal(e: unknown): PlanFailure {
+  if (e instanceof InputError)
+    return { ok: false, message: e.message, ...(e.field ? { field: e.field } : {}) };
+  return { ok: false, message: e instanceof Error ? e.message : String(e) };
+}
+
+/**
+ * Plan from `from` through the via points (the last is the goal), in the panel's space.
+ * Never throws: bad arguments (a list that is not an array of poses, bad joints or settings) are
+ * refused as planMove refuses them, `{ ok: false, message, field? }`.
+ */
 export function planViaMove(
   arm: ArmModel,
   from: JointVector,
@@ -161,33 +208,48 @@ export function planViaMove(
   elbow: ElbowPreference,
   s: MoveSettings,
 ): PlanResult {
-  if (vias.length === 0) return { ok: false, message: 'the via-point list is empty: add at least one point' };
-  const solved = solveVias(arm, from, vias, elbow);
-  if (!solved.ok) return solved;
   try {
+    if (!Array.isArray(vias))
+      return {
+        ok: false,
+        message: `the via points must be a list of poses {x, y (cm), phi (rad)}, got ${describeValue(vias)}`,
+        field: 'vias',
+      };
+    if (vias.length === 0)
+      return { ok: false, message: 'the via-point list is empty: add at least one point', field: 'vias' };
     const bad = timingProblem(s);
     if (bad) return bad;
-    const shape =
+    const solved = solveVias(arm, from, vias, elbow);
+    if (!solved.ok) return { ...solved, field: 'target' };
+    const raw =
       s.space === 'joint'
         ? jointShape(arm, [from, ...solved.qs], s)
         : cartesianShape(arm, from, vias, elbow, s);
-    if ('ok' in shape) return shape;
+    if ('ok' in raw) return raw;
+    const shape: ViaShape = { T0: raw.T0, generate: withinPage(raw.generate, s.duration === 'auto') };
     let plan = shape.generate(shape.T0);
-    if (typeof plan === 'string') return { ok: false, message: plan };
+    if (typeof plan === 'string') return { ok: false, message: plan, field: 'duration' };
     const c = checkTrajectory(arm, plan.traj);
     let check: Feasible;
     if (c.ok) check = c;
     else {
       if (c.shortest === null) return { ok: false, message: c.message, field: 'duration', violation: c };
       const k = c.shortest / c.duration;
-      const stretched = stretchToFit(shape.generate, arm, shape.T0 * k, { dt: s.periodS });
+      const stretched = stretchToFit(shape.generate, arm, shape.T0 * k, {
+        dt: s.periodS,
+        maxDuration: MAX_DURATION_S,
+      });
       if (s.duration !== 'auto' || !stretched.ok) {
         const shortest = stretched.ok && s.duration !== 'auto' ? +stretched.duration.toFixed(6) : null;
         // The duration the user typed (the path lasts a blend longer).
         const asked = s.duration === 'auto' ? c.duration : s.duration;
         return {
           ok: false,
-          message: violationMessage({ ...c, duration: asked }, shortest),
+          message: violationMessage(
+            { ...c, duration: asked },
+            shortest,
+            stretched.ok || stretched.atLongest ? PAGE_LONGEST : undefined,
+          ),
           field: 'duration',
           violation: c,
           ...(shortest !== null ? { shortest } : {}),
@@ -216,6 +278,6 @@ export function planViaMove(
       },
     };
   } catch (e) {
-    return { ok: false, message: e instanceof InputError || e instanceof Error ? e.message : String(e) };
+    return refusal(e);
   }
 }

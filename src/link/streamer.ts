@@ -87,6 +87,14 @@ export const PERIOD_BUSY_MS = 6000;
 /** How often it asks for a status report meanwhile (the session sends one `?` at a time), ms. */
 const PERIOD_RETRY_MS = 50;
 
+/**
+ * The longest stream, s: one hour, a lesson. The page's longest single stream is a writing job
+ * (30 minutes, src/writing/limits.ts); a single move is at most 300 s. The lines are built before
+ * the first byte is sent, so this also bounds their memory: at the shortest period (5 ms) an hour
+ * is 720,001 lines of about 30 bytes.
+ */
+export const MAX_STREAM_S = 3600;
+
 /** The `$P` and `S` lines for a plan, or the reason it cannot be sent. */
 export function planLines(
   plan: MotionPlan,
@@ -102,6 +110,10 @@ export function planLines(
   )
     return `the plan's period must be a whole number of milliseconds from ${PERIOD_MS[0]} to ${PERIOD_MS[1]}, got ${ms} ms`;
   if (plan.setpoints.length === 0) return 'the plan has no setpoints';
+  // Setpoint k runs at k periods: checked before any line is built.
+  const lasts = (plan.setpoints.length - 1) * periodMs;
+  if (lasts > MAX_STREAM_S * 1000)
+    return `the plan would stream for ${+(lasts / 1000).toFixed(2)} s (${plan.setpoints.length} setpoints at ${periodMs} ms); a stream may last at most ${MAX_STREAM_S} s (one hour)`;
   const lines: string[] = [];
   for (const [i, sp] of plan.setpoints.entries()) {
     const a = jointsToWire(sp.q);

@@ -153,15 +153,12 @@ describe('checkTrajectory: each rule', () => {
     }
   });
 
-  it('time: a broken or overlong time vector, or missing rows, is refused', () => {
+  it('time: a broken time vector, one of too many samples, or missing rows, is refused; a long one is checked', () => {
     const z = [0, 0];
     expect(checkTrajectory(ONE, traj1([0, 0], z, z, z))).toMatchObject({ ok: false, kind: 'time' });
     expect(checkTrajectory(ONE, traj1([1, 2], z, z, z))).toMatchObject({ ok: false, kind: 'time' });
-    expect(checkTrajectory(ONE, traj1([0, 301], z, z, z))).toMatchObject({
-      ok: false,
-      kind: 'time',
-      message: 'the plan lasts 301 s; at most 300 s (5 minutes) is allowed',
-    });
+    // The check bounds samples, not durations (the page's 300 s per move is the plan layer's).
+    expect(checkTrajectory(ONE, traj1([0, 1000], z, z, z))).toMatchObject({ ok: true, duration: 1000 });
     const long = { t: new Array<number>(MAX_SAMPLES + 1), q: [], qd: [], qdd: [] };
     expect(checkTrajectory(ONE, long)).toMatchObject({ ok: false, kind: 'time' });
     expect(checkTrajectory(ONE, { t: [0, 1], q: [[0], [0]], qd: [[0]], qdd: [[0], [0]] }).ok).toBe(false);
@@ -207,10 +204,12 @@ describe('bounds: every generator refuses durations and sample counts outside th
     ['ctraj', (t) => ctraj(PAPER, GOAL, { x: 14, y: 8, phi: deg(90) }, t)],
   ];
   for (const [name, g] of gens) {
-    it(`${name}: T = 1e-300, 0.001, 301 s and NaN are refused with the range`, () => {
-      for (const T of [1e-300, 0.001, 301]) {
-        expect(() => g([0, T])).toThrow(/must last from 0.005 s \(the shortest stream period\) to 300 s/);
+    it(`${name}: T = 1e-300 and 0.001 s and NaN are refused with the bound; 1000 s on 3 samples is planned`, () => {
+      for (const T of [1e-300, 0.001]) {
+        expect(() => g([0, T])).toThrow(/must last at least 0.005 s \(the shortest stream period\), got /);
       }
+      // The library bounds samples, not durations: the page's 300 s is the plan layer's bound.
+      expect(() => g([0, 500, 1000])).not.toThrow();
       expect(() => g([0, NaN])).toThrow(/must be a finite time in seconds, got NaN/);
       expect(() => g([0, Infinity])).toThrow(/must be a finite time in seconds, got Infinity/);
     });
@@ -234,9 +233,21 @@ describe('bounds: every generator refuses durations and sample counts outside th
     expect(() => scaledJtraj(q0, q1, { ...lim, dt: NaN })).toThrow(/got NaN/);
     expect(() => viaPath([q0, q1], { qdmax: 1, dt: 5 })).toThrow(/dt must be a sample period/);
   });
-  it('a via path longer than 300 s is refused before it is sampled', () => {
-    expect(() => viaPath([q0, q1], { tsegment: [1e6] })).toThrow(/would last 1000000 s; at most 300 s/);
-    expect(() => viaPath([q0, q1], { qdmax: 1e-9 })).toThrow(/at most 300 s/);
+  it('a via path of more than MAX_SAMPLES samples is refused before it is sampled; a 1000 s one is planned', () => {
+    expect(() => viaPath([q0, q1], { tsegment: [1e6] })).toThrow(
+      /^the via path would have 50000001 samples \(1000000 s at 20 ms\); at most 60001 are allowed \(1200 s at 20 ms\)$/,
+    );
+    expect(() => viaPath([q0, q1], { qdmax: 1e-9 })).toThrow(/at most 60001 are allowed/);
+    expect(viaPath([q0, q1], { tsegment: [1000], dt: 0.5 }).t.at(-1)).toBe(1000);
+    // More via points than samples can never be planned (each segment lasts a period at least).
+    expect(() => viaPath(new Array<number[]>(MAX_SAMPLES + 1).fill(q0), { qdmax: 1 })).toThrow(
+      /^vias must be at most 60001 points/,
+    );
+  });
+  it("quintic(1, 2, [0, 500, 1000]): a 1000 s quintic on three samples is planned (the issue's case)", () => {
+    const r = quintic(1, 2, [0, 500, 1000]);
+    expect(r.q).toEqual([1, 1.5, 2]);
+    expect(r.qd[1]).toBeCloseTo(15 / 8 / 1000, 15);
   });
   it('inputs so large that the arithmetic overflows are refused, never returned as NaN or Infinity', () => {
     expect(() => quintic(-1e308, 1e308, [0, 0.5, 1])).toThrow(/quintic overflows/);
@@ -272,7 +283,52 @@ describe('stretchToFit', () => {
     const out = stretchToFit((T) => ({ traj: jtraj([0, 0, 0], [0, 0, 4], time(T, 0.02)) }), PAPER, 1);
     expect(out).toMatchObject({ ok: false, violation: { kind: 'range' } });
     const refused = stretchToFit(() => 'cannot plan', PAPER, 1);
-    expect(refused).toEqual({ ok: false, reason: 'cannot plan' });
+    expect(refused).toEqual({ ok: false, reason: 'cannot plan', atLongest: false });
+  });
+  it('never tries past maxDuration (whole periods), and says when that longest duration failed', () => {
+    const tried: number[] = [];
+    const slow = stretchToFit(
+      (T) => {
+        tried.push(T);
+        return { traj: jtraj([0, 0, 0], [0, 0, 2], time(T, 0.02)) };
+      },
+      {
+        ...PAPER,
+        limits: [
+          [-9, 9],
+          [-9, 9],
+          [-9, 9],
+        ],
+        maxSpeed: [1e-3, 1e-3, 1e-3],
+      },
+      1,
+      { maxDuration: 300.011, maxTries: 64 },
+    );
+    expect(slow).toMatchObject({ ok: false, atLongest: true, violation: { kind: 'speed' } });
+    expect(Math.max(...tried)).toBeCloseTo(300, 9);
+    // Without maxDuration the longest is what the period samples: 60,000 periods (1200 s at 20 ms).
+    tried.length = 0;
+    stretchToFit(
+      (T) => {
+        tried.push(T);
+        return { traj: jtraj([0, 0, 0], [0, 0, 2], time(T, 0.02)) };
+      },
+      {
+        ...PAPER,
+        limits: [
+          [-9, 9],
+          [-9, 9],
+          [-9, 9],
+        ],
+        maxSpeed: [1e-4, 1e-4, 1e-4],
+      },
+      1,
+      { maxTries: 64 },
+    );
+    expect(Math.max(...tried)).toBeCloseTo(1200, 9);
+    expect(() => stretchToFit(() => 'x', PAPER, 1, { maxDuration: NaN })).toThrow(
+      /maxDuration must be a positive/,
+    );
   });
   it('a Cartesian line from the singular home pose: the step from rest shrinks as 1 / T, and still fits', () => {
     const r = stretchToFit(

@@ -25,7 +25,7 @@
  * it by planning again.
  */
 import { InputError } from '../errors';
-import { MAX_DURATION_S, MAX_SAMPLES } from './bounds';
+import { MAX_SAMPLES } from './bounds';
 import type { TrajectoryN } from './types';
 
 /** The limits a plan is checked against: an ArmModel has them all. Radians, rad/s, rad/s^2. */
@@ -169,9 +169,6 @@ function timeProblem(t: readonly number[]): string | null {
   for (let k = 1; k < t.length; k++) {
     if (!(t[k]! > t[k - 1]!) || !Number.isFinite(t[k])) return `the plan's times must increase (sample ${k})`;
   }
-  const tf = t[t.length - 1]!;
-  if (tf > MAX_DURATION_S)
-    return `the plan lasts ${+tf.toFixed(2)} s; at most ${MAX_DURATION_S} s (5 minutes) is allowed`;
   return null;
 }
 
@@ -319,7 +316,7 @@ function timeViolation(message: string, t: readonly number[] | unknown): Violati
     sample: 0,
     t: 0,
     peak: tf,
-    limit: MAX_DURATION_S,
+    limit: 0,
     duration: tf,
     shortest: null,
     message,
@@ -371,19 +368,23 @@ export const ceilCentis = (s: number) => Math.ceil(s * 100 - 1e-6) / 100;
  * The message of a violation in the page's words, with θ and ° (under 140 characters), e.g.
  * "0.2 s is too fast for θ3: it needs 14015 °/s², the servo does 1719 °/s²; 0.58 s is the shortest".
  * `shortest` overrides the violation's (a planner that confirmed it by planning again); null says
- * that no duration fixes it.
+ * that no duration was found that fits. `longest`, when given, is the longest duration the caller
+ * allows and searched up to (the page: 300 s per move), and `why` what sets it: the message then
+ * says the truth about that bound ("not even 300 s fits (the longest a move may last)") instead of
+ * naming a shortest duration past it. Without `longest` a null shortest says no duration was found.
  */
 export function violationMessage(
   v: Omit<Violation, 'message'>,
   shortest: number | null = v.shortest,
+  longest?: { readonly duration: number; readonly why: string },
 ): string {
   const tail =
-    shortest === null
-      ? v.kind === 'range' || v.kind === 'nonfinite' || v.kind === 'time'
-        ? ''
-        : `; no duration up to ${MAX_DURATION_S} s fits`
-      : shortest > MAX_DURATION_S
-        ? `; not even ${MAX_DURATION_S} s is slow enough`
+    v.kind === 'range' || v.kind === 'nonfinite' || v.kind === 'time'
+      ? ''
+      : shortest === null || (longest && shortest > longest.duration * (1 + 1e-9))
+        ? longest
+          ? `; not even ${sec(longest.duration)} s fits (${longest.why})`
+          : '; no longer duration was found that fits'
         : `; ${sec(ceilCentis(shortest))} s is the shortest`;
   const fast = `${sec(v.duration)} s is too fast for ${v.name}`;
   const ms = `${+((v.interval ?? 0) * 1000).toFixed(1)} ms`;

@@ -35,6 +35,7 @@ export {
   MAX_PERIOD_S,
   MAX_DURATION_S,
   MAX_SAMPLES,
+  longestSampled,
   durationProblem,
   checkDuration,
   checkPeriod,

@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { InputError } from '../errors';
 import fixture from '../../test-support/trajectory/rtb.json';
-import { MAX_DURATION_S, MIN_PERIOD_S, jtraj, lspb, quintic } from './index';
+import { MIN_PERIOD_S, jtraj, lspb, quintic } from './index';
 
 /** Asserted agreement with the toolbox, absolute (values are O(1) rad or rad/s here). */
 const TOL = 1e-12;
@@ -44,11 +44,12 @@ describe('Robotics Toolbox fixture', () => {
   describe('quintic', () => {
     for (const c of fixture.quintic as Scalar[]) {
       const tf = c.t[c.t.length - 1]!;
-      if (tf < MIN_PERIOD_S || tf > MAX_DURATION_S) {
-        // A documented difference: Arm3R bounds every duration (src/trajectory/bounds.ts), so the
-        // toolbox's 1 ms and 1000 s cases are refused with the range instead of computed.
-        it(`${c.name}: refused with the allowed range (${MIN_PERIOD_S} s to ${MAX_DURATION_S} s)`, () => {
-          expect(() => quintic(c.q0, c.qf, c.t)).toThrow(/t must last from 0.005 s .* to 300 s/);
+      if (tf < MIN_PERIOD_S) {
+        // A documented difference: Arm3R plans nothing shorter than the firmware's shortest stream
+        // period (src/trajectory/bounds.ts), so the toolbox's 1 ms case is refused with the bound.
+        // Its 1000 s case is computed: the library bounds samples, not durations.
+        it(`${c.name}: refused with the shortest duration (${MIN_PERIOD_S} s)`, () => {
+          expect(() => quintic(c.q0, c.qf, c.t)).toThrow(/t must last at least 0.005 s/);
         });
         continue;
       }

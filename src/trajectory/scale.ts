@@ -11,7 +11,7 @@ import { followPath, type CartesianResult, type FollowOptions } from './follow';
 import { sampleTiming, timeAlongLine } from './path-timing';
 import { jtraj } from './jtraj';
 import { negligibleMove } from './lspb';
-import { MAX_DURATION_S, checkPeriod } from './bounds';
+import { checkPeriod, longestSampled } from './bounds';
 import {
   checkTrajectory,
   type Feasibility,
@@ -186,6 +186,12 @@ export interface StretchOptions extends FeasibilityOptions {
   readonly dt?: number;
   /** Most plans generated (default 16). */
   readonly maxTries?: number;
+  /**
+   * The longest duration to try, s (default and at most the longest the period samples,
+   * MAX_SAMPLES - 1 periods: 1200 s at 20 ms); rounded down to whole periods. The page passes its
+   * 300 s per move, or less where a fixed cruise speed allows no longer.
+   */
+  readonly maxDuration?: number;
 }
 
 /** What {@link stretchToFit} returns: the shortest plan found that fits, or why none does. */
@@ -196,7 +202,17 @@ export type Stretched<P> =
       readonly duration: number;
       readonly check: Feasibility & { ok: true };
     }
-  | { readonly ok: false; readonly reason: string; readonly violation?: Violation };
+  | {
+      readonly ok: false;
+      readonly reason: string;
+      readonly violation?: Violation;
+      /**
+       * Whether the longest duration allowed (`maxDuration`) was planned and failed: then no
+       * duration up to it fits. False when the search stopped earlier (a plan that cannot be made
+       * at a longer duration, a problem no duration fixes, or `maxTries` used up).
+       */
+      readonly atLongest: boolean;
+    };
 
 /**
  * Stretch to fit: the shortest duration, a whole number of periods dt, at which the plan made by
@@ -208,7 +224,7 @@ export type Stretched<P> =
  * speed shrinks only as 1 / T at a fixed period) needs less than predicted: the excess is modelled
  * as e(T) ~ T^-p, p fitted from the last two tries (1 for uniform scaling, at least 1/4), and T
  * grows to where e = 1. A plan that fits with room to spare is shortened the same way, never below
- * a duration that failed. At most `maxTries` plans; never longer than MAX_DURATION_S.
+ * a duration that failed. At most `maxTries` plans; never longer than `maxDuration`.
  *
  * `generate` returns the plan ({ traj } at least) or a string saying why it cannot be planned at T.
  */
@@ -220,7 +236,14 @@ export function stretchToFit<P extends { readonly traj: Pick<TrajectoryN, 't' | 
 ): Stretched<P> {
   const dt = options.dt === undefined ? 0.02 : checkPeriod(options.dt, 'dt');
   const tries = options.maxTries ?? 16;
-  const round = (T: number) => Math.min(fixedRateDuration(Math.max(T, dt), dt), MAX_DURATION_S);
+  const sampled = longestSampled(dt);
+  const cap =
+    options.maxDuration === undefined
+      ? sampled
+      : Math.min(sampled, positive(options.maxDuration, 'maxDuration', 's'));
+  // The longest whole number of periods within the cap (at least one period).
+  const longest = Math.max(1, Math.floor(cap / dt + 1e-9)) * dt;
+  const round = (T: number) => Math.min(fixedRateDuration(Math.max(T, dt), dt), longest);
   let T = round(T0);
   let best: { plan: P; T: number; check: Feasibility & { ok: true } } | null = null;
   let failT = 0; // the longest duration known to fail
@@ -228,9 +251,9 @@ export function stretchToFit<P extends { readonly traj: Pick<TrajectoryN, 't' | 
   let prev: { T: number; e: number } | null = null;
   for (let i = 0; i < tries; i++) {
     const plan = generate(T);
-    if (typeof plan === 'string') return { ok: false, reason: plan };
+    if (typeof plan === 'string') return { ok: false, reason: plan, atLongest: false };
     const c = checkTrajectory(bounds, plan.traj, options);
-    if (!c.ok && c.shortest === null) return { ok: false, reason: c.message, violation: c };
+    if (!c.ok && c.shortest === null) return { ok: false, reason: c.message, violation: c, atLongest: false };
     const e = c.ok ? c.usage : c.shortest! / T;
     if (c.ok) {
       if (!best || T < best.T) best = { plan, T, check: c };
@@ -250,7 +273,7 @@ export function stretchToFit<P extends { readonly traj: Pick<TrajectoryN, 't' | 
     if (!c.ok && next <= T) next = round(T + dt);
     if (c.ok && (next >= T || next <= failT)) break; // no shorter duration left to try
     if (best && next >= best.T) break;
-    if (!c.ok && T >= MAX_DURATION_S) break;
+    if (!c.ok && T >= longest) break;
     T = next;
   }
   if (best) return { ok: true, plan: best.plan, duration: best.T, check: best.check };
@@ -258,6 +281,7 @@ export function stretchToFit<P extends { readonly traj: Pick<TrajectoryN, 't' | 
     ok: false,
     reason: last ? last.message : 'no duration up to the maximum fits',
     ...(last ? { violation: last } : {}),
+    atLongest: failT >= longest,
   };
 }
 
@@ -268,6 +292,8 @@ export interface ScaledCtrajOptions extends CtrajOptions {
   readonly maxSpeed?: readonly number[];
   /** Joint acceleration limits, rad/s^2 (default arm.maxAccel). */
   readonly maxAccel?: readonly number[];
+  /** The longest duration to plan, s (default: MAX_SAMPLES - 1 periods, 1200 s at 20 ms). */
+  readonly maxDuration?: number;
 }
 
 /** |sin θ2| below which a line's first or last pose counts as near a singular pose (θ2 within 5.7° of 0 or 180°). */
@@ -296,7 +322,7 @@ export const NEAR_SINGULAR_SIN = 0.1;
  * parameter follows no named profile.
  *
  * Returns ctraj's result plus `tf`; a line that cannot be followed is returned as ctraj returns it;
- * one that no duration up to MAX_DURATION_S fits is refused (kind 'limit') with the reason.
+ * one that no duration up to `maxDuration` fits is refused (kind 'limit') with the reason.
  */
 export function scaledCtraj(
   arm: ArmModel,
@@ -328,13 +354,14 @@ export function scaledCtraj(
     },
     bounds,
     guess,
-    { dt },
+    { dt, ...(options.maxDuration !== undefined ? { maxDuration: options.maxDuration } : {}) },
   );
   const q = probe.q;
   const nearSingular = [q[0]!, q[q.length - 1]!].some(
     (row) => Math.abs(Math.sin(row[1]!)) < NEAR_SINGULAR_SIN,
   );
-  const path = nearSingular ? alongPath(arm, pose0, pose1, bounds, dt, options) : null;
+  const maxDuration = Math.min(longestSampled(dt), options.maxDuration ?? Infinity);
+  const path = nearSingular ? alongPath(arm, pose0, pose1, bounds, dt, maxDuration, options) : null;
   if (path && (!r.ok || path.duration < r.duration))
     return { ...path.plan, tf: path.duration, alongPath: true };
   if (r.ok) return { ...r.plan, tf: r.duration };
@@ -357,10 +384,11 @@ function alongPath(
   pose1: Pose,
   bounds: JointBounds,
   dt: number,
+  maxDuration: number,
   options: FollowOptions,
 ): { plan: CartesianResult & { ok: true }; duration: number } | null {
   const timing = timeAlongLine(arm, pose0, pose1, bounds.maxSpeed, bounds.maxAccel, options);
-  if ('ok' in timing || !(timing.duration > 0 && timing.duration <= MAX_DURATION_S)) return null;
+  if ('ok' in timing || !(timing.duration > 0 && timing.duration <= maxDuration)) return null;
   const r = stretchToFit(
     (T) => {
       const p = sampleTiming(timing, T, dt);
@@ -369,7 +397,7 @@ function alongPath(
     },
     bounds,
     timing.duration,
-    { dt },
+    { dt, maxDuration },
   );
   return r.ok ? { plan: r.plan, duration: r.duration } : null;
 }

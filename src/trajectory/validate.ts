@@ -1,6 +1,6 @@
 /** Input checks shared by the trajectory generators; each throws an InputError that says what is allowed. */
 import { InputError, describeValue } from '../errors';
-import { MAX_DURATION_S, MIN_PERIOD_S, checkSampleCount } from './bounds';
+import { MIN_PERIOD_S, checkSampleCount } from './bounds';
 import { PROFILES, type Profile } from './types';
 
 export function finite(value: unknown, field: string, what = 'a finite number'): number {
@@ -43,8 +43,8 @@ export function vector(value: unknown, field: string, length?: number): number[]
 
 /**
  * A time vector: at least two and at most MAX_SAMPLES samples (checked before anything is read),
- * finite, starting at exactly 0, strictly increasing, lasting from MIN_PERIOD_S to MAX_DURATION_S
- * (see bounds.ts). Returns the duration tf = t[t.length - 1].
+ * finite, starting at exactly 0, strictly increasing, lasting at least MIN_PERIOD_S (see bounds.ts:
+ * its cost is its samples, so any finite duration is allowed). Returns the duration tf = t[t.length - 1].
  */
 export function timeVector(t: unknown, field = 't'): number {
   if (!Array.isArray(t) && !ArrayBuffer.isView(t)) {
@@ -75,9 +75,9 @@ export function timeVector(t: unknown, field = 't'): number {
     }
     prev = x;
   }
-  if (prev < MIN_PERIOD_S * (1 - 1e-9) || prev > MAX_DURATION_S) {
+  if (prev < MIN_PERIOD_S * (1 - 1e-9)) {
     throw new InputError(
-      `${field} must last from ${MIN_PERIOD_S} s (the shortest stream period) to ${MAX_DURATION_S} s (5 minutes), got ${prev} s`,
+      `${field} must last at least ${MIN_PERIOD_S} s (the shortest stream period), got ${prev} s`,
       field,
     );
   }

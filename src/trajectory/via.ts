@@ -4,7 +4,7 @@ import { InputError, describeValue } from '../errors';
 import { checkPose } from '../kinematics/check';
 import { followCartesian, type CartesianResult, type FollowChain, type FollowOptions } from './follow';
 import type { Phase, TrajectoryN } from './types';
-import { MAX_DURATION_S, checkPeriod } from './bounds';
+import { MAX_SAMPLES, checkPeriod } from './bounds';
 import { finite, finiteOutput, positive, vector } from './validate';
 
 export interface ViaOptions {
@@ -118,6 +118,14 @@ export function viaPath(vias: readonly (readonly number[])[], options: ViaOption
       'vias',
     );
   }
+  // Every segment lasts at least one period, so a path of more points than MAX_SAMPLES can never
+  // be sampled: refused before any point is read.
+  if (vias.length > MAX_SAMPLES) {
+    throw new InputError(
+      `vias must be at most ${MAX_SAMPLES} points (each segment lasts at least one sample period), got ${vias.length}`,
+      'vias',
+    );
+  }
   const P = vias.map((row, i) => vector(row, `vias[${i}]`, i === 0 ? undefined : vias[0]!.length));
   const m = P.length;
   const nj = P[0]!.length;
@@ -179,9 +187,11 @@ export function viaPath(vias: readonly (readonly number[])[], options: ViaOption
   for (let i = 0; i < m - 1; i++) arrive.push(arrive[i]! + T[i]!);
   const N = Math.round((arrive[m - 1]! + half[m - 1]!) / dt);
   const tf = N * dt;
-  if (!(tf <= MAX_DURATION_S)) {
+  if (!(N + 1 <= MAX_SAMPLES)) {
+    const ms = `${+(dt * 1000).toFixed(3)} ms`;
     throw new InputError(
-      `the via path would last ${+tf.toFixed(2)} s; at most ${MAX_DURATION_S} s (5 minutes) is allowed: raise qdmax or shorten tsegment`,
+      `the via path would have ${Number.isFinite(N) ? N + 1 : N} samples (${+tf.toFixed(2)} s at ${ms}); ` +
+        `at most ${MAX_SAMPLES} are allowed (${+((MAX_SAMPLES - 1) * dt).toFixed(2)} s at ${ms})`,
       options.qdmax === undefined ? 'tsegment' : 'qdmax',
     );
   }
