@@ -10,6 +10,19 @@ import { runCli, scratchDir } from '../test-support/cli/run-cli';
 const dir = scratchDir();
 
 describe('arm3r write', () => {
+  it('empty text is bad usage (exit 2), as text too long is; a character the font lacks is refused (exit 1)', async () => {
+    for (const text of ['', '   ']) {
+      const r = await runCli(['write', text], dir);
+      expect(r).toEqual({
+        code: 2,
+        out: '',
+        err: 'arm3r: TEXT is empty: give the text to write, 1 to 200 characters (quote it)\n',
+      });
+    }
+    expect((await runCli(['write', 'x'.repeat(201)], dir)).code).toBe(2);
+    expect((await runCli(['write', 'A~'], dir)).code).toBe(1);
+  });
+
   it('writes the SVG the Writing panel exports and the setpoints as CSV, for the same plan', async () => {
     const r = await runCli(['write', 'HELLO 42', '--svg', 'out.svg', '--csv', 'out.csv'], dir);
     expect(r.err).toBe('');

@@ -31,6 +31,9 @@ interface WriteOptions {
 }
 
 export async function runWrite(io: CliIo, text: string, o: WriteOptions): Promise<void> {
+  // Empty text is a bad argument, as text too long is (exit 2), not a job the arm cannot do.
+  if (/^\s*$/.test(text))
+    throw usage(`TEXT is empty: give the text to write, 1 to ${MAX_TEXT_CHARS} characters (quote it)`);
   if (text.length > MAX_TEXT_CHARS)
     throw usage(`TEXT is ${text.length} characters long; at most ${MAX_TEXT_CHARS} are allowed`);
   const arm = armOf(o.arm);
@@ -95,7 +98,7 @@ export function writeCommand(program: Command, io: CliIo): void {
     .option('--csv <file>', 'write the setpoints (t, joints, pen, pen position) as CSV (- for stdout)')
     .addHelpText(
       'after',
-      '\nExamples:\n  arm3r write "HELLO 42" --svg out.svg\n  arm3r write "hello" --font hershey --height 1 --csv hello.csv\n  arm3r write "HI" --start-joints 90,-90,90 --csv hi.csv\n\nExit codes: 0 planned, 1 refused (a character the font lacks, out of reach), 2 bad usage.',
+      '\nExamples:\n  arm3r write "HELLO 42" --svg out.svg\n  arm3r write "hello" --font hershey --height 1 --csv hello.csv\n  arm3r write "HI" --start-joints 90,-90,90 --csv hi.csv\n\nExit codes: 0 planned, 1 refused (a character the font lacks, out of reach), 2 bad usage (an empty or too long TEXT, an option out of range).',
     )
     .action((text: string, o: WriteOptions) => runWrite(io, text, o));
 }
