@@ -9,7 +9,11 @@ export default defineConfig({
     outDir: '../dist',
     emptyOutDir: true,
     target: 'es2022',
-    sourcemap: true,
+    // No source maps in dist/: it is what a school copies to its web server or a USB stick, and the
+    // maps (5.6 MB, 4.3 MB of it for the main chunk) would more than double what every student's
+    // browser may fetch, for no reader (the source is this repository; `npm run dev` has maps).
+    // A debugging build: `npx vite build --sourcemap`. Checked by scripts/build-config.test.ts.
+    sourcemap: false,
   },
   server: { host: '127.0.0.1', port: 5173, strictPort: false },
   preview: { host: '127.0.0.1', port: 4173, strictPort: true },
