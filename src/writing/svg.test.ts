@@ -329,6 +329,32 @@ describe('SVG import: hostile input is refused at the first item past a limit, w
   }, 60_000);
 });
 
+describe("SVG import follows SVG's rules for a shape's size", () => {
+  const svg = (shape: string) => `<svg viewBox="0 0 100 100"><line x2="10"/>${shape}</svg>`;
+  it('refuses a <rect> with a negative width or height (an error in SVG: browsers draw nothing)', () => {
+    expect(() => parseSvg(svg('<rect x="50" width="-10" height="5"/>'))).toThrow(
+      'SVG import: <rect> width must not be negative, got -10 (SVG draws nothing for it)',
+    );
+    expect(() => parseSvg(svg('<rect width="10" height="-0.5"/>'))).toThrow(
+      'SVG import: <rect> height must not be negative, got -0.5 (SVG draws nothing for it)',
+    );
+  });
+
+  it('draws nothing for a <rect> of zero width or height, nor an ellipse or circle of zero radius', () => {
+    for (const zero of [
+      '<rect width="0" height="5"/>',
+      '<rect width="5" height="0"/>',
+      '<circle cx="5" r="0"/>',
+      '<ellipse rx="0" ry="4"/>',
+      '<ellipse rx="4" ry="0"/>',
+    ]) {
+      expect(parseSvg(svg(zero)), zero).toHaveLength(1); // the line only
+      expect(() => parseSvg(`<svg>${zero}</svg>`), zero).toThrow(/nothing to draw/);
+    }
+    expect(parseSvg(svg('<rect width="5" height="5"/>'))).toHaveLength(2);
+  });
+});
+
 describe('SVG import: the benchmark inputs (1 MB each)', () => {
   it.each(hostileSvgs().map((c) => [c.name, c] as const))(
     '%s',

@@ -8,7 +8,9 @@
  * skips <title>, <desc>, <metadata>, <defs>, <style>, comments and processing instructions.
  * Curves are flattened to straight segments within `toleranceCm`. Anything else that draws (text,
  * images, <use>) or could be hostile (DOCTYPE / entities, scripts, event handlers, CDATA, external
- * references) is refused with a message saying what was found and what is allowed.
+ * references) is refused with a message saying what was found and what is allowed. Sizes follow
+ * SVG's rules: a <rect> of negative width or height is an error (refused, as a negative radius
+ * is), and a zero width, height or radius disables rendering of the element (nothing is drawn).
  *
  * Bounds (each refused with a message naming the limit): at most SVG_MAX_BYTES characters,
  * SVG_MAX_ELEMENTS elements, nesting 64 deep, SVG_MAX_POINTS points after flattening, numbers of
@@ -144,6 +146,14 @@ function shape(name: string, a: ReadonlyMap<string, string>, m: Matrix, tol: num
       w = attrNum(a, 'width', name),
       h = attrNum(a, 'height', name);
     if (a.has('rx') || a.has('ry')) svgFail('<rect> with rounded corners (rx, ry) is not supported');
+    // SVG's rule: a negative width or height is an error (browsers draw nothing), so the file is
+    // refused saying so; zero disables rendering of the element, so it draws nothing here either.
+    for (const [k, v] of [
+      ['width', w],
+      ['height', h],
+    ] as const)
+      if (v < 0) svgFail(`<rect> ${k} must not be negative, got ${v} (SVG draws nothing for it)`);
+    if (w === 0 || h === 0) return;
     poly([
       [x, y],
       [x + w, y],
@@ -157,6 +167,8 @@ function shape(name: string, a: ReadonlyMap<string, string>, m: Matrix, tol: num
     const rx = name === 'circle' ? attrNum(a, 'r', name) : attrNum(a, 'rx', name);
     const ry = name === 'circle' ? rx : attrNum(a, 'ry', name);
     if (!(rx >= 0 && ry >= 0)) svgFail(`<${name}> radii must not be negative, got ${rx}, ${ry}`);
+    // A zero radius disables rendering of the element (SVG), as a zero-sized rect does.
+    if (rx === 0 || ry === 0) return;
     ink.begin();
     addEllipseArc(ink, m, { cx, cy, rx, ry, rot: 0, t0: 0, t1: 2 * Math.PI }, tol, true, where);
   } else {
