@@ -46,13 +46,14 @@ describe('the single-stroke font', () => {
   });
 
   it('names the characters it does not have, with code points and what it has', () => {
-    expect(missingChars('Größe 1ä')).toEqual(['ö', 'ß', 'ä']);
-    const msg = missingMessage(['ä']);
-    expect(msg).toMatch(/^no glyph for 'ä' \(U\+00E4\); the font has 0-9, A-Z, /);
+    expect(missingChars('Größe 1€ä')).toEqual(['ß', '€']);
+    const msg = missingMessage(['ß']);
+    expect(msg).toMatch(/^no glyph for 'ß' \(U\+00DF\); the font has 0-9, A-Z, /);
     expect(msg).toContain('lower-case letters are written as capitals');
-    expect(() => layoutText('12ä3', DEFAULT_AREA, DEFAULT_STYLE)).toThrow(InputError);
-    expect(() => layoutText('12ä3€', DEFAULT_AREA, DEFAULT_STYLE)).toThrow(
-      /no glyph for 'ä' \(U\+00E4\), '€' \(U\+20AC\); the font has 0-9, A-Z/,
+    expect(msg).toContain('letters with accents');
+    expect(() => layoutText('12ß3', DEFAULT_AREA, DEFAULT_STYLE)).toThrow(InputError);
+    expect(() => layoutText('12ß3€', DEFAULT_AREA, DEFAULT_STYLE)).toThrow(
+      /no glyph for 'ß' \(U\+00DF\), '€' \(U\+20AC\); the font has 0-9, A-Z/,
     );
     expect(describeCharset()).toContain('space');
   });
@@ -142,9 +143,11 @@ describe('the Hershey Simplex font', () => {
     const upper = layoutText('HELLO', DEFAULT_AREA, DEFAULT_STYLE, F).strokes.map((s) => s.points);
     expect(lower).not.toEqual(upper);
     expect(lower).toHaveLength(6); // h 2, e 1, l 1, l 1, o 1
-    expect(describeCharset(F)).toBe('every printable ASCII character (space to ~)');
-    expect(() => layoutText('Größe', DEFAULT_AREA, DEFAULT_STYLE, F)).toThrow(
-      "no glyph for 'ö' (U+00F6), 'ß' (U+00DF); the font has every printable ASCII character (space to ~)",
+    expect(describeCharset(F)).toMatch(
+      /^every printable ASCII character \(space to ~\), and letters with accents/,
+    );
+    expect(() => layoutText('Größe €', DEFAULT_AREA, DEFAULT_STYLE, F)).toThrow(
+      /^no glyph for 'ß' \(U\+00DF\), '€' \(U\+20AC\); the font has every printable ASCII character \(space to ~\)/,
     );
   });
 
@@ -170,5 +173,25 @@ describe('parseFont with file units', () => {
     expect(() => parseFont({ name: 'u', unitsPerEm: 0, capHeight: 1, glyphs: {} })).toThrow(
       /unitsPerEm must be a number from 1 to 10000, got 0/,
     );
+  });
+});
+
+describe('missing characters: found in one pass, a few named', () => {
+  it('names at most five missing characters and counts the rest', () => {
+    // 150 distinct CJK characters: none is in either font.
+    const text = Array.from({ length: 150 }, (_, i) => String.fromCodePoint(0x4e00 + i)).join('');
+    for (const font of [DEFAULT_FONT, HERSHEY_SIMPLEX]) {
+      const missing = missingChars(text, font);
+      expect(missing).toHaveLength(150);
+      expect(new Set(missing).size).toBe(150);
+      const msg = missingMessage(missing, font);
+      expect(msg).toMatch(/^no glyph for '一' \(U\+4E00\), '丁' \(U\+4E01\), .* and 145 more; the font has /);
+      expect(msg.match(/U\+/g)).toHaveLength(5);
+      expect(msg.length).toBeLessThan(300);
+    }
+  });
+
+  it('a text of many repeats of a few missing characters names each once', () => {
+    expect(missingChars('€ß'.repeat(100))).toEqual(['€', 'ß']);
   });
 });

@@ -20,8 +20,10 @@ export {
   FONTS,
   parseFont,
   glyphFor,
+  characters,
   missingChars,
   missingMessage,
+  MISSING_NAMED,
   describeCharset,
 } from './font';
 export type { WritingArea, TextStyle, TextLayout } from './layout';
@@ -33,6 +35,8 @@ export { planWriting, strokeSections } from './toolpath';
 export type { DrawingCheck, JobTiming } from './limits';
 export {
   checkDrawing,
+  textTooLong,
+  WRITING_MAX_TEXT_CHARS,
   WRITING_MAX_STROKES,
   WRITING_MAX_POINTS,
   WRITING_MAX_INK_CM,

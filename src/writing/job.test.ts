@@ -45,9 +45,9 @@ describe('buildWriting: a request in, the strokes, area and plan out (plain data
       ok: false,
       message: 'Nothing to write: type some text.',
     });
-    expect(buildWriting(PAPER, request({ source: { kind: 'text', text: '1ä' } }))).toMatchObject({
+    expect(buildWriting(PAPER, request({ source: { kind: 'text', text: '1€' } }))).toMatchObject({
       ok: false,
-      message: expect.stringMatching(/no glyph for 'ä'/),
+      message: expect.stringMatching(/no glyph for '€'/),
     });
     const far = buildWriting(
       PAPER,
@@ -68,6 +68,24 @@ describe('buildWriting: a request in, the strokes, area and plan out (plain data
     );
     expect(bad).toMatchObject({ ok: false, message: expect.stringMatching(/^SVG import: /) });
     expect(buildWriting(PAPER, request({ phi: Number.NaN }))).toMatchObject({ ok: false });
+  });
+
+  it('never throws: an unknown source kind, a missing request or source, 10^6 newlines', () => {
+    const odd = buildWriting(
+      PAPER,
+      request({ source: { kind: 'png' } as unknown as WritingRequest['source'] }),
+    );
+    expect(odd).toMatchObject({
+      ok: false,
+      message: 'the source must be text, an SVG drawing or strokes, got kind "png"',
+    });
+    for (const req of [null, undefined, 42, {}, { ...request(), source: null }, { ...request(), area: null }])
+      expect(buildWriting(PAPER, req as unknown as WritingRequest)).toMatchObject({ ok: false });
+    const lines = buildWriting(PAPER, request({ source: { kind: 'text', text: '\n'.repeat(1_000_000) } }));
+    expect(lines).toMatchObject({
+      ok: false,
+      message: 'the text is 1000000 characters long; at most 200 can be written',
+    });
   });
 
   it('the area is two letter heights across (at least 1 cm) and 18 cm along by default', () => {

@@ -11,6 +11,7 @@
  * across it; an SVG drawing is fitted into it keeping its aspect ratio.
  */
 import type { ArmModel, JointVector } from '../arm/model';
+import { InputError, describeValue } from '../errors';
 import { FONTS, type FontId } from './font';
 import type { Stroke } from './geometry';
 import { layoutText, type WritingArea } from './layout';
@@ -79,10 +80,25 @@ export function writingArea(a: WritingRequest['area']): WritingArea {
 /** The strokes of the source placed in the area (cm). @throws InputError on a bad source. */
 export function placeStrokes(source: WritingSource, area: WritingArea, letterHeight: number): Stroke[] {
   const fit = { ...area, height: letterHeight * 2 };
+  // A request from a script or from another thread is not checked by the compiler.
+  const kind: unknown = source !== null && typeof source === 'object' ? source.kind : undefined;
+  if (kind !== 'text' && kind !== 'svg' && kind !== 'strokes')
+    throw new InputError(
+      `the source must be text, an SVG drawing or strokes, got ${
+        kind === undefined ? describeValue(source) : `kind ${describeValue(kind)}`
+      }`,
+      'source',
+    );
   switch (source.kind) {
-    case 'text':
-      return layoutText(source.text, fit, { charHeight: letterHeight }, FONTS[source.font ?? 'arm3r'])
-        .strokes;
+    case 'text': {
+      const font = source.font ?? 'arm3r';
+      if (!Object.hasOwn(FONTS, font))
+        throw new InputError(
+          `font must be one of ${Object.keys(FONTS).join(', ')}, got ${describeValue(font)}`,
+          'font',
+        );
+      return layoutText(source.text, fit, { charHeight: letterHeight }, FONTS[font]).strokes;
+    }
     case 'svg':
       return fitStrokes(parseSvg(source.svg), fit);
     case 'strokes':
@@ -102,6 +118,11 @@ export function buildWriting(
   let area: WritingArea | null = null;
   let strokes: Stroke[] = [];
   try {
+    if (req === null || typeof req !== 'object' || req.area === null || typeof req.area !== 'object')
+      throw new InputError(
+        `a writing request must be {source, area: {x, y, angle, letterHeight}, phi, corners, start}, got ${describeValue(req)}`,
+        'request',
+      );
     area = writingArea(req.area);
     strokes = placeStrokes(req.source, area, req.area.letterHeight);
   } catch (e) {

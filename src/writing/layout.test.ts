@@ -2,6 +2,8 @@ import { describe, expect, it } from 'vitest';
 import { boundsOf } from './geometry';
 import { HERSHEY_SIMPLEX } from './font';
 import { layoutText } from './layout';
+import { WRITING_MAX_TEXT_CHARS } from './limits';
+import { InputError } from '../errors';
 
 const area = { x: 2, y: 15, angle: 0, width: 20, height: 5 };
 
@@ -56,5 +58,30 @@ describe('layoutText', () => {
     expect(() => layoutText('1', { ...area, x: Infinity }, { charHeight: 1 })).toThrow(
       /area.x must be a finite position in cm/,
     );
+  });
+});
+
+describe('the text is capped before layout (WRITING_MAX_TEXT_CHARS)', () => {
+  it('lays out the largest text accepted and refuses one character more, naming the field and the cap', () => {
+    expect(WRITING_MAX_TEXT_CHARS).toBe(200);
+    const most = '1'.repeat(WRITING_MAX_TEXT_CHARS);
+    expect(layoutText(most, area, { charHeight: 0.1 }).strokes.length).toBeGreaterThan(0);
+    const e = (() => {
+      try {
+        layoutText(most + '1', area, { charHeight: 1 });
+      } catch (err) {
+        return err;
+      }
+    })();
+    expect(e).toBeInstanceOf(InputError);
+    expect((e as InputError).field).toBe('text');
+    expect((e as InputError).message).toBe('the text is 201 characters long; at most 200 can be written');
+  });
+
+  it('refuses 300,000 digits and 10^6 newlines by their length, without laying them out', () => {
+    expect(() => layoutText('7'.repeat(300_000), area, { charHeight: 1 })).toThrow(
+      'the text is 300000 characters long; at most 200 can be written',
+    );
+    expect(() => layoutText('\n'.repeat(1_000_000), area, { charHeight: 1 })).toThrow(InputError);
   });
 });

@@ -6,7 +6,16 @@
  * The text block (lines of glyphs at `charHeight` cm cap height) is centred in the area.
  */
 import { InputError, describeValue } from '../errors';
-import { DEFAULT_FONT, glyphFor, missingChars, missingMessage, type Font, type Glyph } from './font';
+import {
+  DEFAULT_FONT,
+  characters,
+  glyphFor,
+  missingChars,
+  missingMessage,
+  type Font,
+  type Glyph,
+} from './font';
+import { textTooLong } from './limits';
 import type { Point, Stroke } from './geometry';
 
 export interface WritingArea {
@@ -92,8 +101,11 @@ function checkStyle(style: TextStyle): Required<TextStyle> {
  * from its origin to its advance). Glyphs may have side bearings (the Hershey font's left bound is
  * left of its ink), so the line is centred on what is drawn, not on the pen origins.
  */
-function lineExtentEm(line: string, font: Font, letterSpacing: number): { start: number; end: number } {
-  const chars = [...line];
+function lineExtentEm(
+  chars: readonly string[],
+  font: Font,
+  letterSpacing: number,
+): { start: number; end: number } {
   if (chars.length === 0) return { start: 0, end: 0 };
   let u = 0;
   for (let i = 0; i < chars.length - 1; i++) u += glyphFor(font, chars[i]!)!.advance + letterSpacing;
@@ -116,8 +128,11 @@ function inkRange(g: Glyph): { min: number; max: number } {
 /**
  * Lays `text` out in the area: lines split at '\n', each line centred, the block centred in the
  * area (cap height to cap height of the top and bottom lines). Spaces advance without ink.
- * Lower-case letters are written as capitals in a font without them (the default font).
- * @throws InputError naming every character the font does not have, or a bad area / style.
+ * Lower-case letters are written as capitals in a font without them (the default font); a letter
+ * with accents is one character (font.ts `characters`), composed from its base letter and marks.
+ * The text is refused by its length before anything else is looked at (WRITING_MAX_TEXT_CHARS).
+ * @throws InputError: a text over the cap, the characters the font does not have (a few named),
+ * or a bad area / style.
  */
 export function layoutText(
   text: string,
@@ -127,15 +142,23 @@ export function layoutText(
 ): TextLayout {
   if (typeof text !== 'string')
     throw new InputError(`text must be a string, got ${describeValue(text)}`, 'text');
+  const tooLong = textTooLong(text);
+  if (tooLong) throw new InputError(tooLong, 'text');
   checkArea(area);
   const st = checkStyle(style);
   const missing = missingChars(text, font);
   if (missing.length) throw new InputError(missingMessage(missing, font), 'text');
   const h = st.charHeight / font.capHeight;
-  const lines = text.replace(/\r\n?/g, '\n').split('\n');
+  const lines = text
+    .replace(/\r\n?/g, '\n')
+    .split('\n')
+    .map((l) => characters(l));
   const extents = lines.map((l) => lineExtentEm(l, font, st.letterSpacing));
   const widths = extents.map((e) => (e.end - e.start) * h);
-  const blockWidth = Math.max(0, ...widths);
+  // A loop, not Math.max(...widths): spreading one argument per line overflows the stack for a
+  // long list (the cap keeps lines few, but the measure should not depend on it).
+  let blockWidth = 0;
+  for (const w of widths) if (w > blockWidth) blockWidth = w;
   const blockHeight = st.charHeight + (lines.length - 1) * st.lineSpacing * h;
   const c = Math.cos(area.angle),
     s = Math.sin(area.angle);
@@ -148,10 +171,11 @@ export function layoutText(
     let u = -widths[li]! / 2 - extents[li]!.start * h;
     for (const ch of line) {
       const g = glyphFor(font, ch)!;
+      const shown = ch.normalize('NFC');
       for (const poly of g.strokes) {
         strokes.push({
           points: poly.map(([gx, gy]) => place(u + gx * h, baseV + gy * h)),
-          char: { index, text: ch },
+          char: { index, text: shown },
         });
       }
       u += (g.advance + st.letterSpacing) * h;

@@ -4,6 +4,7 @@
  *
  * | bound | value | why |
  * |---|---|---|
+ * | {@link WRITING_MAX_TEXT_CHARS} | 200 characters (UTF-16 code units, as a text box's maxlength counts them) | a name, a date or a short sentence; checked before layout, so a pasted 300,000-character text costs one length comparison. The page's text box, the library, `window.arm3r.write` and `arm3r write` all use this one cap |
  * | {@link WRITING_MAX_STROKES} | 20,000 strokes | every stroke costs a lift, a travel, a dwell and a drop (about 0.7 s): 20,000 is already past the duration cap |
  * | {@link WRITING_MAX_POINTS} | 100,000 vertices | the SVG importer's cap; planning is linear in it after simplification |
  * | {@link WRITING_MAX_INK_CM} | 2,000 cm (20 m) of ink | at the default pen speed of 4 cm/s that alone is 500 s; a page of 2 cm capitals is about 300 cm |
@@ -15,10 +16,21 @@
  */
 import type { Stroke } from './geometry';
 
+export const WRITING_MAX_TEXT_CHARS = 200;
 export const WRITING_MAX_STROKES = 20_000;
 export const WRITING_MAX_POINTS = 100_000;
 export const WRITING_MAX_INK_CM = 2_000;
 export const WRITING_MAX_DURATION_S = 1_800;
+
+/**
+ * Null when the text is within {@link WRITING_MAX_TEXT_CHARS}, else the refusal, in the page's
+ * words. O(1): only the length is read.
+ */
+export function textTooLong(text: string): string | null {
+  return text.length > WRITING_MAX_TEXT_CHARS
+    ? `the text is ${text.length} characters long; at most ${WRITING_MAX_TEXT_CHARS} can be written`
+    : null;
+}
 
 /** What the duration lower bound needs from the tool path options. */
 export interface JobTiming {
