@@ -8,8 +8,8 @@
 import { Option, type Command } from 'commander';
 import { deg } from '../../src/arm';
 import { setpointsCsv, type AngleUnit } from '../../src/export';
-import { MAX_LETTER_CM, MAX_TEXT_CHARS, MIN_LETTER_CM } from '../../src/program/validate';
-import { DEFAULT_AREA, FONTS, toSvg, type FontId } from '../../src/writing';
+import { MAX_LETTER_CM, MIN_LETTER_CM } from '../../src/program/validate';
+import { DEFAULT_AREA, FONTS, WRITING_MAX_TEXT_CHARS, toSvg, type FontId } from '../../src/writing';
 import { buildWriting } from '../../src/writing/job';
 import { ARM_IDS, MAX_ABS_CM, armOf, numberIn, parseJointsDeg } from '../args';
 import { refused, usage } from '../exit-codes';
@@ -31,8 +31,8 @@ interface WriteOptions {
 }
 
 export async function runWrite(io: CliIo, text: string, o: WriteOptions): Promise<void> {
-  if (text.length > MAX_TEXT_CHARS)
-    throw usage(`TEXT is ${text.length} characters long; at most ${MAX_TEXT_CHARS} are allowed`);
+  if (text.length > WRITING_MAX_TEXT_CHARS)
+    throw usage(`TEXT is ${text.length} characters long; at most ${WRITING_MAX_TEXT_CHARS} are allowed`);
   const arm = armOf(o.arm);
   const b = buildWriting(arm, {
     source: { kind: 'text', text, font: o.font },
@@ -66,7 +66,7 @@ export function writeCommand(program: Command, io: CliIo): void {
       'Plan TEXT as the page’s Writing panel does, from the arm’s home (or --start-joints): the strokes of the font placed in the ' +
         'writing area, checked against the arm’s reach and the servos. Text the arm cannot write is refused (exit 1).',
     )
-    .argument('<text>', `what to write (at most ${MAX_TEXT_CHARS} characters; quote it)`)
+    .argument('<text>', `what to write (at most ${WRITING_MAX_TEXT_CHARS} characters; quote it)`)
     .addOption(
       new Option(
         '--font <font>',

@@ -58,7 +58,9 @@ describe('buildWriting: a request in, the strokes, area and plan out (plain data
     );
     expect(far.ok).toBe(false);
     if (!far.ok) {
-      expect(far.message).toMatch(/fall outside the arm's reach or joint limits/);
+      expect(far.message).toMatch(
+        /^the arm cannot reach '0', '1', '8' and '9' \(4 of the 10 characters\) where they are; /,
+      );
       expect(far.reach?.badStrokes.length).toBeGreaterThan(0);
       expect(far.strokes.length).toBeGreaterThan(10); // still shown, in red where out
     }

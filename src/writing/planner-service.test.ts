@@ -84,7 +84,7 @@ describe('the planning worker’s service', () => {
       type: 'writing',
       id: 9,
       arm: PAPER,
-      request: request({ kind: 'text', text: 'ä' }),
+      request: request({ kind: 'text', text: '€' }),
     });
     expect(r.build).toMatchObject({
       ok: false,

@@ -3,6 +3,7 @@ import { PAPER, PAPER_PEN_HOLDER, deg } from '../arm';
 import { IkBranches } from '../kinematics';
 import { densify } from './geometry';
 import { layoutText } from './layout';
+import { reachSentence } from './messages';
 import { bestPhi, checkReach, minMargin } from './reach';
 import { DEFAULT_AREA, DEFAULT_MARGIN_RAD, DEFAULT_STYLE } from './index';
 
@@ -35,16 +36,21 @@ describe('reach', () => {
     expect(r.badStrokes.length).toBeGreaterThan(0);
     expect(r.badStrokes.length).toBeLessThan(L.strokes.length);
     for (const p of r.problems) expect(r.badStrokes).toContain(p.stroke);
-    expect(r.message).toMatch(/fall outside the arm's reach or joint limits with the pen at phi = /);
-    expect(r.message).toMatch(/characters '\d' \(position \d+\)/);
-    expect(r.message).toMatch(/beyond reach|outside the joint limits/);
+    expect(r.message).toBe(
+      "the arm cannot reach '0', '1', '8' and '9' (4 of the 10 characters) where they are; move the text or make the letters smaller",
+    );
+    expect(r.chars.map((c) => c.text).join('')).toBe('0189');
+    expect(r.problems[0]!.reason).toMatch(/beyond reach|outside the joint limits/);
   });
 
   it('with a fixed phi reports the joint that leaves its limits', () => {
     const L = layoutText('1', DEFAULT_AREA, DEFAULT_STYLE);
     const r = checkReach(PAPER, L.strokes, { phi: deg(-90) });
     expect(r.ok).toBe(false);
-    expect(r.message).toMatch(/outside the joint limits: .*θ\d = -?[\d.]+° \((min|max) -?[\d.]+°\)/);
+    expect(r.message).toBe("the arm cannot reach '1' where it is; move the text or make the letters smaller");
+    expect(r.problems[0]!.reason).toMatch(
+      /outside the joint limits: .*θ\d = -?[\d.]+° \((min|max) -?[\d.]+°\)/,
+    );
     expect(checkReach(PAPER_PEN_HOLDER, L.strokes).phi).toBeTypeOf('number');
   });
 
@@ -57,10 +63,45 @@ describe('reach', () => {
 
 describe('reach messages', () => {
   it('names each character once, however many of its strokes are out', () => {
-    const L = layoutText('HH', { ...DEFAULT_AREA, x: -8, y: 19 }, DEFAULT_STYLE);
+    const L = layoutText('HHHHHH', { ...DEFAULT_AREA, x: -6, y: 19 }, DEFAULT_STYLE);
     const r = checkReach(PAPER, L.strokes);
     expect(r.ok).toBe(false);
     expect(r.badStrokes.length).toBeGreaterThan(2);
-    expect(r.message!.match(/'H' \(position 1\)/g)).toHaveLength(1);
+    expect(r.message!.match(/'H'/g)).toHaveLength(1);
+  });
+
+  it("says it in one sentence of the page's words: no pen angle, stroke numbers, wrist or link lengths", () => {
+    const long = 'JOHANNES SEBASTIAN BACH';
+    const L = layoutText(long, DEFAULT_AREA, DEFAULT_STYLE);
+    const r = checkReach(PAPER, L.strokes);
+    expect(r.ok).toBe(false);
+    const m = r.message!;
+    expect(m).toMatch(
+      /^the arm cannot reach 'J', 'O', 'H', 'A', 'N' and \d+ more \(\d+ of the 21 characters\) where they are; /,
+    );
+    expect(m).not.toMatch(/phi|φ|stroke|wrist|a1|a2|θ|theta|deg|position|[.;:].*[.;:].*[.;:]/);
+    expect(m.length).toBeLessThan(160);
+    // The page names its own controls.
+    expect(
+      reachSentence(r, 'move it with Area centre x and y, or make it smaller with Letter height'),
+    ).toMatch(/where they are; move it with Area centre x and y, or make it smaller with Letter height$/);
+    // A drawing (strokes without characters): how many of its lines.
+    const lines = checkReach(PAPER, [
+      {
+        points: [
+          [0, 15],
+          [1, 15],
+        ],
+      },
+      {
+        points: [
+          [0, 40],
+          [1, 40],
+        ],
+      },
+    ]);
+    expect(lines.message).toBe(
+      "the arm cannot reach 1 of the drawing's 2 lines where they are; move the text or make the letters smaller",
+    );
   });
 });

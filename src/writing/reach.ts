@@ -5,10 +5,10 @@
  */
 import type { ArmModel } from '../arm/model';
 import { ensureArm } from '../arm/validate';
-import { toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { IkBranches, inverse, solveBranches } from '../kinematics';
 import { densify, type Stroke } from './geometry';
+import { reachSentence } from './messages';
 
 /** Margin given to a point that is out of reach, minus its distance past the reach (so search still ranks it). */
 const UNREACHABLE = -100;
@@ -132,7 +132,15 @@ export interface ReachReport {
   readonly problems: ReachProblem[];
   /** Indices of the strokes with at least one problem. */
   readonly badStrokes: number[];
-  /** Null when ok, else one message naming the strokes and the first problem. */
+  /** The characters (position in the text, 0-based, and the character) with a stroke out, in order. */
+  readonly chars: readonly { readonly index: number; readonly text: string }[];
+  /** How many characters (with ink) and strokes were checked. */
+  readonly charCount: number;
+  readonly strokeCount: number;
+  /**
+   * Null when ok, else one sentence in plain words ({@link reachSentence}) naming a few of the
+   * characters (or how many lines of a drawing) that are out; `problems` has each point's reason.
+   */
   readonly message: string | null;
 }
 
@@ -142,8 +150,6 @@ export interface ReachOptions {
   /** Points are checked at most this far apart along each segment, cm (default 0.1). */
   readonly stepCm?: number;
 }
-
-const f2 = (v: number) => (+v.toFixed(2)).toString();
 
 /**
  * Checks every stroke before anything moves: each vertex and points along each segment at most
@@ -165,7 +171,17 @@ export function checkReach(
   checkStrokes(strokes);
   const pts = densify(strokes, step);
   if (pts.length === 0)
-    return { ok: true, phi: 0, marginRad: Infinity, problems: [], badStrokes: [], message: null };
+    return {
+      ok: true,
+      phi: 0,
+      marginRad: Infinity,
+      problems: [],
+      badStrokes: [],
+      chars: [],
+      charCount: 0,
+      strokeCount: strokes.length,
+      message: null,
+    };
   let phi: number;
   if (options.phi === undefined || options.phi === 'auto') phi = bestPhi(arm, densify(strokes, 0.5)).phi;
   else if (typeof options.phi === 'number' && Number.isFinite(options.phi)) phi = options.phi;
@@ -193,28 +209,24 @@ export function checkReach(
     }
   }
   const badStrokes = [...new Set(problems.map((p) => p.stroke))];
-  let message: string | null = null;
-  if (problems.length) {
-    const byIndex = new Map<number, { index: number; text: string }>();
-    for (const i of badStrokes) {
-      const c = strokes[i]!.char;
-      if (c && !byIndex.has(c.index)) byIndex.set(c.index, c);
-    }
-    const chars = [...byIndex.values()];
-    const first = problems[0]!;
-    message =
-      `${problems.length} of ${pts.length} checked points fall outside the arm's reach or joint limits with the pen at ` +
-      `phi = ${f2(toDeg(phi))} deg: ${badStrokes.length} stroke${badStrokes.length === 1 ? '' : 's'} ` +
-      `(${badStrokes.slice(0, 8).join(', ')}${badStrokes.length > 8 ? ', ...' : ''})` +
-      (chars.length
-        ? `, characters ${chars
-            .slice(0, 8)
-            .map((c) => `'${c!.text}' (position ${c!.index + 1})`)
-            .join(', ')}`
-        : '') +
-      `; the first at (${f2(first.x)}, ${f2(first.y)}) cm is ${first.reason}. Move or shrink the writing area.`;
+  const byIndex = new Map<number, { index: number; text: string }>();
+  for (const i of badStrokes) {
+    const c = strokes[i]!.char;
+    if (c && !byIndex.has(c.index)) byIndex.set(c.index, { index: c.index, text: c.text });
   }
-  return { ok: problems.length === 0, phi, marginRad: margin, problems, badStrokes, message };
+  const chars = [...byIndex.values()].sort((a, b) => a.index - b.index);
+  const charCount = new Set(strokes.flatMap((st) => (st.char ? [st.char.index] : []))).size;
+  const report = {
+    ok: problems.length === 0,
+    phi,
+    marginRad: margin,
+    problems,
+    badStrokes,
+    chars,
+    charCount,
+    strokeCount: strokes.length,
+  };
+  return { ...report, message: report.ok ? null : reachSentence(report) };
 }
 
 /** @throws InputError unless every stroke is a non-empty list of finite [x, y] points (cm). */

@@ -201,7 +201,9 @@ describe('planWriting: the tool path of "0123456789" at the default area', () =>
     const r = planWriting(PAPER, far);
     expect(r.ok).toBe(false);
     if (r.ok) return;
-    expect(r.message).toMatch(/fall outside the arm's reach or joint limits/);
+    expect(r.message).toMatch(
+      /^the arm cannot reach '0', '1', '8' and '9' \(4 of the 10 characters\) where they are; /,
+    );
     expect(r.reach?.badStrokes.length).toBeGreaterThan(0);
     expect(planWriting(PAPER, []).ok).toBe(false);
     expect(() => planWriting(PAPER, digits, { settleS: -1 })).toThrow(
