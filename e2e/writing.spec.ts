@@ -5,7 +5,7 @@
  * lies within 0.5 mm of the strokes; a text out of reach or with a missing character says why and
  * writes nothing; during an E-STOP, Write and Go say to clear it first.
  */
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { freezeTime, installClock, keepScreenshot, openApp, runTime, runUntil, state } from './fixtures/app';
 import { installMockSerial, mockLog, writtenLines } from './serial/mock-serial';
 import { connectVirtual } from './virtual-arduino/va';
@@ -17,6 +17,7 @@ declare global {
       measuredInk(): number[][][];
       strokes(): number[][][];
       plan(): { durationS: number; setpoints: number } | null;
+      planning(): boolean;
     };
   }
 }
@@ -128,9 +129,9 @@ test('the Hershey font previews lower case: its own strokes, not the capitals', 
   await expect(page.locator('#writing-text')).toHaveCSS('text-transform', 'none');
   await keepScreenshot(page, '#writing-preview', 'writing-hershey-preview.png', testInfo);
   // Beyond ASCII it says what the font has.
-  await page.locator('#writing-text').fill('Größe');
+  await page.locator('#writing-text').fill('Größe €');
   await expect(page.locator('#writing-msg')).toHaveText(
-    /no glyph for 'ö' \(U\+00F6\), 'ß' \(U\+00DF\); the font has every printable ASCII character/,
+    /no glyph for 'ß' \(U\+00DF\), '€' \(U\+20AC\); the font has every printable ASCII character/,
   );
   expect(problems()).toEqual([]);
 });
@@ -165,14 +166,17 @@ test('text out of reach or not in the font is refused with the reason, and Write
   page,
 }) => {
   await openApp(page);
-  await page.locator('#writing-text').fill('12ä');
+  await page.locator('#writing-text').fill('12€');
   await expect(page.locator('#writing-msg')).toHaveText(
-    /no glyph for 'ä' \(U\+00E4\); the font has 0-9, A-Z/,
+    /no glyph for '€' \(U\+20AC\); the font has 0-9, A-Z/,
   );
   await expect(page.locator('#writing-write')).toBeDisabled();
   await page.locator('#writing-text').fill('0123456789');
   await page.locator('#writing-y').fill('19.5');
-  await expect(page.locator('#writing-msg')).toHaveText(/fall outside the arm's reach or joint limits/);
+  await expect(page.locator('#writing-msg')).toHaveText(
+    "Cannot write this: the arm cannot reach '0', '1', '8' and '9' (4 of the 10 characters) where they are; " +
+      'move it with Area centre x and y, or make it smaller with Letter height.',
+  );
   await expect(page.locator('#writing-write')).toBeDisabled();
   await page.locator('#writing-y').fill('17');
   await expect(page.locator('#writing-msg')).toHaveText('');
@@ -198,7 +202,9 @@ test('the pen angle: empty picks it, a fixed one is used; out of range or out of
   await expect(page.locator('#writing-write')).toBeDisabled();
   // Pointing the pen back at the base: the joints cannot reach the area that way.
   await page.locator('#writing-phi').fill('-150');
-  await expect(page.locator('#writing-msg')).toHaveText(/fall outside the arm's reach or joint limits/);
+  await expect(page.locator('#writing-msg')).toHaveText(
+    /^Cannot write this: the arm cannot reach .* where (it is|they are); move it with Area centre x and y, or make it smaller with Letter height, or empty Pen angle φ to let the arm choose it\.$/,
+  );
   await expect(page.locator('#writing-write')).toBeDisabled();
   await page.locator('#writing-phi').fill('');
   await expect(page.locator('#writing-info')).toHaveText(
@@ -338,4 +344,111 @@ test('the Virtual Arduino writes a smooth 0: the ink is the executed setpoints, 
   expect(worstDistance(ink[0]!, strokes)).toBeLessThanOrEqual(0.02);
   expect(measured.flat().length).toBeGreaterThan(0);
   expect((await state(page)).job).toMatchObject({ kind: 'writing', phase: 'done', done: plan.setpoints });
+});
+
+/** The strokes the panel shows now, as text (to see a replan land). */
+const strokesNow = (page: Page) => page.evaluate(() => JSON.stringify(window.__arm3rWriting!.strokes()));
+
+/** Fills the text box and waits for the plan of that text (the strokes change, planning ends). */
+async function fillAndPlan(page: Page, text: string): Promise<void> {
+  const before = await strokesNow(page);
+  await page.locator('#writing-text').fill(text);
+  await expect.poll(() => strokesNow(page)).not.toBe(before);
+  await expect.poll(() => page.evaluate(() => window.__arm3rWriting!.planning())).toBe(false);
+}
+
+/** The first press of Write on a fresh page: a writing job of the default text starts and inks. */
+async function firstPressWrites(page: Page, press: () => Promise<void>): Promise<void> {
+  const { problems } = await openApp(page);
+  await expect(page.locator('#writing-info')).toHaveText(/Click or type here to plan the writing/);
+  await press();
+  await expect
+    .poll(async () => (await state(page)).job, { timeout: 20_000 })
+    .toMatchObject({ kind: 'writing', label: 'Writing “0123456789”' });
+  await expect
+    .poll(() => page.evaluate(() => window.__arm3rWriting!.ink().flat().length), { timeout: 20_000 })
+    .toBeGreaterThan(0);
+  await page.locator('#writing-abort').click();
+  await expect(page.locator('#writing-left')).toHaveText(/Aborted at/);
+  expect(problems()).toEqual([]);
+}
+
+test('the first click on Write on a fresh page writes', async ({ page }) => {
+  await firstPressWrites(page, () => page.locator('#writing-write').click());
+});
+
+test.describe('on a touch screen (390x844)', () => {
+  test.use({ hasTouch: true, viewport: { width: 390, height: 844 } });
+  test('the first tap on Write on a fresh page writes', async ({ page }) => {
+    await firstPressWrites(page, () => page.locator('#writing-write').tap());
+  });
+});
+
+test('the text box takes at most 200 characters: a longer paste or script value is refused, and says so', async ({
+  page,
+}) => {
+  const { problems } = await openApp(page);
+  const box = page.locator('#writing-text');
+  const msg = page.locator('#writing-msg');
+  await expect(box).toHaveAttribute('maxlength', '200');
+  await fillAndPlan(page, '42');
+  await expect(page.locator('#writing-write')).toBeEnabled();
+  // 300,000 digits inserted over the selection (as a paste is): refused whole, the box unchanged,
+  // and the plan of '42' still there to write.
+  await box.selectText();
+  await page.keyboard.insertText('7'.repeat(300_000));
+  await expect(msg).toHaveText(
+    'Not added: the text would be 300000 characters long; at most 200 can be written.',
+  );
+  await expect(box).toHaveValue('42');
+  await expect(page.locator('#writing-write')).toBeEnabled();
+  // 200 is accepted; one more typed is not.
+  await fillAndPlan(page, '1'.repeat(200));
+  await expect(msg).not.toHaveText(/Not added/);
+  await box.press('End');
+  await box.press('1');
+  await expect(msg).toHaveText(
+    'Not added: the text would be 201 characters long; at most 200 can be written.',
+  );
+  await expect(box).toHaveValue('1'.repeat(200));
+  // A script can set the value past maxlength: refused before planning, with the reason.
+  await box.evaluate((el: HTMLTextAreaElement) => {
+    el.value = '8'.repeat(300_000);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await expect(msg).toHaveText(
+    'Cannot write this: the text is 300000 characters long; at most 200 can be written: shorten it.',
+  );
+  await expect(page.locator('#writing-write')).toBeDisabled();
+  expect(problems()).toEqual([]);
+});
+
+test('names with accents are written in both fonts', async ({ page }) => {
+  const { problems } = await openApp(page);
+  for (const font of ['arm3r', 'hershey']) {
+    await page.locator('#writing-font').selectOption(font);
+    for (const name of ['Müller', 'José', 'Peña', 'Zoë', 'Ångström', 'François']) {
+      await fillAndPlan(page, name);
+      await expect(page.locator('#writing-msg'), `${font} ${name}`).toHaveText('');
+      await expect(page.locator('#writing-info')).toHaveText(/Estimated writing time/);
+      await expect(page.locator('#writing-write')).toBeEnabled();
+    }
+  }
+  expect(problems()).toEqual([]);
+});
+
+test('a name too long for the reach is refused in one sentence that names the fields to change', async ({
+  page,
+}) => {
+  await openApp(page);
+  await fillAndPlan(page, 'JOHANNES SEBASTIAN BACH');
+  await expect(page.locator('#writing-msg')).toHaveText(
+    /^Cannot write this: the arm cannot reach 'J', 'O', 'H', 'A', 'N' and \d+ more \(\d+ of the 21 characters\) where they are; move it with Area centre x and y, or make it smaller with Letter height\.$/,
+  );
+  await expect(page.locator('#writing-write')).toBeDisabled();
+  // The fields it names are the page's: smaller letters write it.
+  await page.getByLabel('Letter height (cm)').fill('1');
+  await expect(page.locator('#writing-msg')).toHaveText('');
+  await expect(page.locator('#writing-write')).toBeEnabled();
+  await expect(page.getByLabel('Area centre x (cm)')).toBeVisible();
 });

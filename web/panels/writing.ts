@@ -14,6 +14,8 @@ import { DEFAULT_AREA, DEFAULT_STYLE } from '../../src/writing/defaults';
 import type { FontId } from '../../src/writing/font';
 import type { WritingBuild, WritingRequest } from '../../src/writing/job';
 import { writingJob } from '../../src/writing/job-spec';
+import { WRITING_MAX_TEXT_CHARS, textTooLong } from '../../src/writing/limits';
+import { reachSentence } from '../../src/writing/messages';
 import type { PlannerRequest } from '../../src/writing/planner-service';
 import type { App } from '../state/app';
 import { WritingPlanner } from '../state/planner';
@@ -38,6 +40,9 @@ function writingForm() {
     id: 'writing-text',
     rows: 2,
     spellcheck: false,
+    // The library's cap (src/writing/limits.ts): the box takes no more, and a paste that would
+    // go past it is refused with a message (see the beforeinput listener).
+    maxlength: WRITING_MAX_TEXT_CHARS,
     'aria-label': 'Text to write',
   });
   css(text, { width: '100%', font: 'inherit', textTransform: 'uppercase' });
@@ -97,7 +102,10 @@ function writingForm() {
   const body = h(
     'div',
     {},
-    field('Text (capitals, digits, . , - + : / ? ! ( ) \' " =; or any ASCII in Hershey)', text),
+    field(
+      `Text (capitals, digits, . , - + : / ? ! ( ) ' " = and accented letters; any ASCII in Hershey; at most ${WRITING_MAX_TEXT_CHARS} characters)`,
+      text,
+    ),
     field('Font', font),
     h(
       'div',
@@ -214,6 +222,9 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   const startQ = (): JointVector => app.state.link.commanded ?? app.state.q;
 
   function request(): PlannerRequest | string {
+    // (A script can set the box's value past its maxlength: refused here, before the planner.)
+    const tooLong = svg === null ? textTooLong(f.text.value) : null;
+    if (tooLong) return `${tooLong}: shorten it.`;
     const area = readArea(f);
     if (typeof area === 'string') return area;
     const phi = readPhi(f.phi);
@@ -264,9 +275,23 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
     };
   }
 
+  /** What to do about text out of reach, naming this panel's fields. */
+  function reachRemedy(): string {
+    const phiFixed = f.phi.value.trim() !== '';
+    return (
+      'move it with Area centre x and y, or make it smaller with Letter height' +
+      (phiFixed ? ', or empty Pen angle φ to let the arm choose it' : '')
+    );
+  }
+
   function show(): void {
-    const why = formMessage ?? (build && !build.ok ? build.message : null);
-    f.msg.textContent = why ? `Cannot write this: ${why}` : '';
+    const refused = build && !build.ok ? build : null;
+    const why =
+      formMessage ??
+      (refused?.reach && !refused.reach.ok
+        ? `${reachSentence(refused.reach, reachRemedy())}.`
+        : (refused?.message ?? null));
+    f.msg.textContent = pasteNote ?? (why ? `Cannot write this: ${why}` : '');
     const p = build?.ok ? build.plan : null;
     f.info.textContent = p
       ? `Estimated writing time ${fixed(p.durationS, 1)} s (${fixed(p.drawS, 1)} s drawing), ` +
@@ -298,6 +323,8 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
     }
   }
 
+  /** Why the last paste or typing into the text box was refused, until the next change. */
+  let pasteNote: string | null = null;
   let timer: ReturnType<typeof setTimeout> | null = null;
   const soon = () => {
     if (timer) clearTimeout(timer);
@@ -310,7 +337,21 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
     svg = null;
     f.useText.hidden = true;
   };
+  // The box's maxlength stops typing at the cap, but a paste would be cut short without a word:
+  // refuse an insertion that would take the text past the cap, and say so.
+  f.text.addEventListener('beforeinput', (ev) => {
+    if (!ev.inputType.startsWith('insert')) return;
+    const added = ev.data ?? ev.dataTransfer?.getData('text/plain') ?? '';
+    const kept = f.text.value.length - Math.abs(f.text.selectionEnd - f.text.selectionStart);
+    if (kept + added.length <= WRITING_MAX_TEXT_CHARS) return;
+    ev.preventDefault();
+    pasteNote =
+      `Not added: the text would be ${kept + added.length} characters long; ` +
+      `at most ${WRITING_MAX_TEXT_CHARS} can be written.`;
+    show();
+  });
   f.text.addEventListener('input', () => {
+    pasteNote = null;
     backToText();
     soon();
   });
@@ -358,11 +399,16 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   });
 
   f.write.addEventListener('click', async () => {
-    // A plan made from elsewhere (the arm moved since) is made again from where the arm is.
+    // A plan made from elsewhere (the arm moved since) is made again from where the arm is, and
+    // so is one that a change still waiting for its replan has made stale.
     let b = build;
     const from = builtFrom;
     const q = startQ();
-    if (!b?.ok || !from || from.some((v, j) => Math.abs(v - q[j]!) > START_TOLERANCE_RAD)) b = await replan();
+    const pending = timer !== null;
+    if (timer) clearTimeout(timer);
+    timer = null;
+    if (pending || !b?.ok || !from || from.some((v, j) => Math.abs(v - q[j]!) > START_TOLERANCE_RAD))
+      b = await replan();
     if (!b?.ok) return;
     const label = svg !== null ? 'Drawing the SVG' : `Writing “${f.text.value}”`;
     await app.run(writingJob(b.plan, label));
@@ -400,8 +446,11 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   // The planner (a worker with the font data, the SVG parser and the planner: about 30 kB) is
   // loaded when the panel is first used, not with the page: until then nothing is planned or
   // drawn over the top view.
-  const start = () => {
-    if (started) return;
+  // Not on the Write button itself: its pointerdown (or the focus it brings) would start
+  // planning, which disables the button before the click lands, and the first press would write
+  // nothing. The click plans and writes (see above).
+  const start = (ev: Event) => {
+    if (started || (ev.target instanceof Node && f.write.contains(ev.target))) return;
     started = true;
     void replan();
   };
