@@ -29,7 +29,7 @@ export type Profile = 'cubic' | 'quintic' | 'lspb';
 /** Which elbow solution of the inverse kinematics: the one nearest the arm's pose, or a branch. */
 export type Elbow = 'nearest' | 'up' | 'down';
 
-/** 'arm3r' (capitals, digits, some punctuation) or 'hershey' (Hershey Simplex: all printable ASCII). */
+/** 'arm3r' (capitals, digits, some punctuation) or 'hershey' (Hershey Simplex: all printable ASCII); accented letters (é, ü, ñ, å, ç, ...) in both. */
 export type Font = 'arm3r' | 'hershey';
 
 export type PenState = 'up' | 'down';
