@@ -45,9 +45,9 @@ describe('buildWriting: a request in, the strokes, area and plan out (plain data
       ok: false,
       message: 'Nothing to write: type some text.',
     });
-    expect(buildWriting(PAPER, request({ source: { kind: 'text', text: '1ä' } }))).toMatchObject({
+    expect(buildWriting(PAPER, request({ source: { kind: 'text', text: '1€' } }))).toMatchObject({
       ok: false,
-      message: expect.stringMatching(/no glyph for 'ä'/),
+      message: expect.stringMatching(/no glyph for '€'/),
     });
     const far = buildWriting(
       PAPER,
@@ -58,7 +58,9 @@ describe('buildWriting: a request in, the strokes, area and plan out (plain data
     );
     expect(far.ok).toBe(false);
     if (!far.ok) {
-      expect(far.message).toMatch(/fall outside the arm's reach or joint limits/);
+      expect(far.message).toMatch(
+        /^the arm cannot reach '0', '1', '8' and '9' \(4 of the 10 characters\) where they are; /,
+      );
       expect(far.reach?.badStrokes.length).toBeGreaterThan(0);
       expect(far.strokes.length).toBeGreaterThan(10); // still shown, in red where out
     }
@@ -68,6 +70,24 @@ describe('buildWriting: a request in, the strokes, area and plan out (plain data
     );
     expect(bad).toMatchObject({ ok: false, message: expect.stringMatching(/^SVG import: /) });
     expect(buildWriting(PAPER, request({ phi: Number.NaN }))).toMatchObject({ ok: false });
+  });
+
+  it('never throws: an unknown source kind, a missing request or source, 10^6 newlines', () => {
+    const odd = buildWriting(
+      PAPER,
+      request({ source: { kind: 'png' } as unknown as WritingRequest['source'] }),
+    );
+    expect(odd).toMatchObject({
+      ok: false,
+      message: 'the source must be text, an SVG drawing or strokes, got kind "png"',
+    });
+    for (const req of [null, undefined, 42, {}, { ...request(), source: null }, { ...request(), area: null }])
+      expect(buildWriting(PAPER, req as unknown as WritingRequest)).toMatchObject({ ok: false });
+    const lines = buildWriting(PAPER, request({ source: { kind: 'text', text: '\n'.repeat(1_000_000) } }));
+    expect(lines).toMatchObject({
+      ok: false,
+      message: 'the text is 1000000 characters long; at most 200 can be written',
+    });
   });
 
   it('the area is two letter heights across (at least 1 cm) and 18 cm along by default', () => {
