@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { parseField, parseFields } from './fields';
+import { numberIn, parseField, parseFields, readNumber } from './fields';
 
 const x = { label: 'x', unit: 'cm', what: 'a position' };
 
@@ -12,7 +12,11 @@ describe('parseField', () => {
 
   it('says what is wrong with empty, non-numeric and infinite input', () => {
     expect(parseField('', x)).toEqual({ ok: false, message: 'x is empty: enter a position in cm' });
-    expect(parseField('abc', x)).toEqual({ ok: false, message: 'x must be a position in cm, got “abc”' });
+    expect(parseField('abc', x)).toEqual({
+      ok: false,
+      message:
+        'x must be a position in cm, got “abc”: write digits with one decimal point or comma (like 12.5 or 12,5)',
+    });
     expect(parseField('Infinity', x).ok).toBe(false);
     expect(parseField('NaN', x).ok).toBe(false);
   });
@@ -29,6 +33,35 @@ describe('parseField', () => {
       ok: false,
       message: 'V = -1 deg/s is out of range: allowed at least 0 deg/s',
     });
+  });
+});
+
+describe('readNumber: the one reading of every number field', () => {
+  it('reads a decimal comma where it can only be one: one comma, no point', () => {
+    expect(readNumber('12,5')).toEqual({ ok: true, value: 12.5 });
+    expect(readNumber('-0,25')).toEqual({ ok: true, value: -0.25 });
+    expect(readNumber(',5')).toEqual({ ok: true, value: 0.5 });
+    expect(numberIn('12,5')).toBe(12.5);
+  });
+
+  it('refuses, saying why, what could be thousands or decimals', () => {
+    for (const t of ['1,234.5', '1.234,5', '1,2,3', '12,,5']) {
+      const r = readNumber(t);
+      expect(r.ok, t).toBe(false);
+      if (!r.ok) expect(r.why).toMatch(/one decimal point or one decimal comma, no thousands separators/);
+    }
+    expect(parseField('1,234.5', x)).toEqual({
+      ok: false,
+      message:
+        'x must be a position in cm, got “1,234.5”: write one decimal point or one decimal comma, no thousands separators (like 12.5 or 12,5)',
+    });
+  });
+
+  it('reads only plain decimals: no hex, no spaces inside, nothing overlong or infinite', () => {
+    for (const t of ['0x10', '1 2', '12.5.1', '1e', 'Infinity', '1e999', '', '+', '1'.repeat(33)])
+      expect(readNumber(t).ok, t).toBe(false);
+    expect(numberIn('0x10')).toBeNaN();
+    expect(readNumber(' 1e3 ')).toEqual({ ok: true, value: 1000 });
   });
 });
 

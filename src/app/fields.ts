@@ -20,19 +20,57 @@ export interface FieldSpec {
 
 const fmt = (v: number) => String(+v.toFixed(3));
 
-/** Parse one field. Accepts a decimal comma ("12,5") as students type it on some keyboards. */
+/** Longest text read as a number: a field holds a number, not a paragraph. */
+const MAX_NUMBER_CHARS = 32;
+
+/** A plain decimal, with an optional exponent: no hex ("0x10"), no "Infinity", no spaces inside. */
+const PLAIN_DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d{1,3})?$/;
+
+/**
+ * Text to a number, the one reading of every number field in the page. A decimal comma is read as
+ * a decimal point where that is unambiguous: one comma and no point ("12,5" is 12.5, as students
+ * type it on French, German or Spanish keyboards). Anything else that is not a plain decimal is
+ * refused with why: "1,234.5" and "1,2,3" could be thousands or decimals, so they are not guessed.
+ */
+export function readNumber(
+  text: string,
+): { readonly ok: true; readonly value: number } | { readonly ok: false; readonly why: string } {
+  const t = text.trim();
+  if (t.length > MAX_NUMBER_CHARS) return { ok: false, why: `at most ${MAX_NUMBER_CHARS} characters` };
+  const commas = t.split(',').length - 1;
+  if (commas > 0 && (commas > 1 || t.includes('.')))
+    return {
+      ok: false,
+      why: 'write one decimal point or one decimal comma, no thousands separators (like 12.5 or 12,5)',
+    };
+  const s = commas === 1 ? t.replace(',', '.') : t;
+  if (!PLAIN_DECIMAL.test(s))
+    return { ok: false, why: 'write digits with one decimal point or comma (like 12.5 or 12,5)' };
+  const v = Number(s);
+  if (!Number.isFinite(v)) return { ok: false, why: 'the number is too large' };
+  return { ok: true, value: v };
+}
+
+/** The number in a field's text, or NaN: for comparing a field with a value it should show. */
+export function numberIn(text: string): number {
+  const r = readNumber(text);
+  return r.ok ? r.value : NaN;
+}
+
+/** Parse one field: readNumber, then the field's range, with messages that name the field. */
 export function parseField(text: string, spec: FieldSpec): FieldResult {
-  const s = text.trim().replace(',', '.');
   // "190°", "5 cm": a degree sign is written against its number.
   const unit = spec.unit.startsWith('°') ? spec.unit : ` ${spec.unit}`;
   const what = spec.what ?? 'a number';
-  if (s === '') return { ok: false, message: `${spec.label} is empty: enter ${what} in ${spec.unit}` };
-  const v = Number(s);
-  if (!Number.isFinite(v))
+  if (text.trim() === '')
+    return { ok: false, message: `${spec.label} is empty: enter ${what} in ${spec.unit}` };
+  const r = readNumber(text);
+  if (!r.ok)
     return {
       ok: false,
-      message: `${spec.label} must be ${what} in ${spec.unit}, got “${text.trim().slice(0, 20)}”`,
+      message: `${spec.label} must be ${what} in ${spec.unit}, got “${text.trim().slice(0, 20)}”: ${r.why}`,
     };
+  const v = r.value;
   const { min, max } = spec;
   const low = min !== undefined && (spec.minExclusive ? v <= min : v < min);
   const high = max !== undefined && v > max;

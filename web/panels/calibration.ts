@@ -15,7 +15,8 @@
 import type { JointVector } from '../../src/arm';
 import type { App } from '../state/app';
 import { serialLink } from '../connection/webserial';
-import { fixed, h, R2D, D2R, setDisabled, setText } from './dom';
+import { parseField } from '../../src/app/fields';
+import { fixed, h, numberInput, R2D, D2R, setDisabled, setText } from './dom';
 
 interface Cal {
   offset: number;
@@ -90,11 +91,15 @@ export function calibrationPanel(app: App): HTMLElement {
   const setHere = async (j: number) => {
     const c = commanded();
     const cal = cals[j];
-    const ref = Number(rows[j]!.ref.value);
     if (!c) return say('Connect to a board first (Serial link panel).', true);
     if (!cal) return say('Read the calibration first (Read from board).', true);
-    if (rows[j]!.ref.value.trim() === '' || !Number.isFinite(ref))
-      return say(`Type the angle joint ${j + 1} really has now, in degrees (for example 90).`, true);
+    const read = parseField(rows[j]!.ref.value, {
+      label: `The true angle of joint ${j + 1}`,
+      unit: 'deg',
+      what: 'the angle it really has now (for example 90)',
+    });
+    if (!read.ok) return say(`${read.message}.`, true);
+    const ref = read.value;
     const delta = ref - c[j]! * R2D;
     if (Math.abs(delta) > 30)
       return say(
@@ -117,8 +122,7 @@ export function calibrationPanel(app: App): HTMLElement {
   for (let j = 0; j < 3; j++) {
     const now = h('span', { class: 'cal-now', id: `cal-now-${j + 1}` });
     const off = h('span', { class: 'cal-off', id: `cal-off-${j + 1}` });
-    const ref = h('input', {
-      type: 'number',
+    const ref = numberInput({
       step: '0.1',
       id: `cal-ref-${j + 1}`,
       'aria-label': `True angle of joint ${j + 1} (deg)`,

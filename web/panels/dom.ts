@@ -1,4 +1,5 @@
 /** Small DOM helpers for the panels: elements with text and attributes, never HTML strings. */
+import { numberIn } from '../../src/app/fields';
 
 type Attrs = Record<string, string | number | boolean | undefined>;
 
@@ -42,9 +43,44 @@ export function field(label: string, input: HTMLElement, hint?: string): HTMLDiv
   );
 }
 
-/** A number input with a step; value shown as text so partial typing is never fought. */
+/**
+ * A number field: a text input (class "num") read by src/app/fields.ts, the page's one reading of
+ * numbers. Not <input type=number>: there the browser reads the text in its own locale and hands
+ * the page only its result, so "12,5" typed in an English-locale Chrome arrived as 125, silently;
+ * as text, the page sees what was typed and reads a decimal comma or says why it cannot.
+ * inputmode="decimal" keeps the numeric keyboard on phones and tablets, and the arrow keys step
+ * the value by `step` within `min`..`max` as a number input's do.
+ */
 export function numberInput(attrs: Attrs = {}): HTMLInputElement {
-  return h('input', { type: 'number', inputmode: 'decimal', step: 'any', ...attrs });
+  const { step, min, max, class: cls, ...rest } = attrs;
+  const input = h('input', {
+    type: 'text',
+    inputmode: 'decimal',
+    autocomplete: 'off',
+    spellcheck: 'false',
+    class: cls ? `num ${String(cls)}` : 'num',
+    ...rest,
+  });
+  // Kept as data attributes: a text input has no step, min or max of its own.
+  if (step !== undefined && step !== 'any') input.dataset.step = String(step);
+  if (min !== undefined) input.dataset.min = String(min);
+  if (max !== undefined) input.dataset.max = String(max);
+  input.addEventListener('keydown', (e) => {
+    if ((e.key !== 'ArrowUp' && e.key !== 'ArrowDown') || e.altKey || e.ctrlKey || e.metaKey) return;
+    const v = numberIn(input.value);
+    if (!Number.isFinite(v)) return;
+    e.preventDefault();
+    const by = Number(input.dataset.step ?? 1);
+    const lo = Number(input.dataset.min ?? -Infinity);
+    const hi = Number(input.dataset.max ?? Infinity);
+    // Round to the step's decimals: 0.1 + 0.2 shows 0.3, not 0.30000000000000004.
+    const decimals = (String(by).split('.')[1] ?? '').length;
+    const next = Math.min(hi, Math.max(lo, v + (e.key === 'ArrowUp' ? by : -by)));
+    input.value = String(+next.toFixed(decimals));
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+    input.dispatchEvent(new Event('change', { bubbles: true }));
+  });
+  return input;
 }
 
 /** A radio group shown as a segmented control, inside a fieldset with a legend. */

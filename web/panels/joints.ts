@@ -8,7 +8,7 @@ import type { JointVector } from '../../src/arm';
 import { parseField } from '../../src/app/fields';
 import { forward } from '../../src/kinematics';
 import type { App } from '../state/app';
-import { D2R, fixed, h, R2D } from './dom';
+import { D2R, fixed, h, numberInput, R2D } from './dom';
 
 export function jointsPanel(app: App): HTMLElement {
   const root = h('div', { role: 'group', 'aria-label': 'Joint angles' });
@@ -25,13 +25,7 @@ export function jointsPanel(app: App): HTMLElement {
       step: '0.1',
       'aria-label': `θ${j + 1} slider (deg)`,
     });
-    const box = h('input', {
-      type: 'number',
-      id: `joint-${j + 1}`,
-      step: '0.1',
-      inputmode: 'decimal',
-      'aria-describedby': 'joints-msg',
-    });
+    const box = numberInput({ id: `joint-${j + 1}`, step: '0.1', 'aria-describedby': 'joints-msg' });
     const lo = h('span', {});
     const hi = h('span', {});
     limitTexts.push([lo, hi]);
@@ -107,8 +101,8 @@ export function jointsPanel(app: App): HTMLElement {
     app.state.arm.limits.forEach(([min, max], j) => {
       sliders[j]!.min = String(+(min * R2D).toFixed(1));
       sliders[j]!.max = String(+(max * R2D).toFixed(1));
-      boxes[j]!.min = sliders[j]!.min;
-      boxes[j]!.max = sliders[j]!.max;
+      boxes[j]!.dataset.min = sliders[j]!.min;
+      boxes[j]!.dataset.max = sliders[j]!.max;
       limitTexts[j]![0]!.textContent = `${sliders[j]!.min}°`;
       limitTexts[j]![1]!.textContent = `${sliders[j]!.max}°`;
     });

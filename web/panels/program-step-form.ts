@@ -9,6 +9,7 @@ import { ELBOW_PREFERENCES } from '../../src/kinematics/elbow';
 import { PROFILES } from '../../src/trajectory/types';
 import { PROGRAM_FONTS, type Step } from '../../src/program/types';
 import { parseStep } from '../../src/program/validate';
+import { readNumber } from '../../src/app/fields';
 import { field, h, numberInput } from './dom';
 
 export interface StepForm {
@@ -17,13 +18,11 @@ export interface StepForm {
   read(): { ok: true; step: Step } | { ok: false; message: string };
 }
 
-const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d{1,3})?$/;
-
-/** A typed number as a number; anything else as typed (the validator says what is wrong). */
+/** A typed number as a number (the page's one reading, fields.ts); anything else as typed (the validator says what is wrong). */
 function numberOf(text: string): number | string | undefined {
-  const t = text.trim().replace(',', '.');
-  if (t === '') return undefined;
-  return DECIMAL.test(t) ? Number(t) : text;
+  if (text.trim() === '') return undefined;
+  const r = readNumber(text);
+  return r.ok ? r.value : text;
 }
 
 const fmt = (v: number | undefined) => (v === undefined ? '' : String(v));

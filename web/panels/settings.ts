@@ -28,7 +28,7 @@ import {
   type Settings,
 } from '../../src/settings';
 import type { App } from '../state/app';
-import { parseField, type FieldSpec } from '../../src/app/fields';
+import { numberIn, parseField, type FieldSpec } from '../../src/app/fields';
 import { R2D, field, fixed, h, numberInput } from './dom';
 import { jsonImport } from './json-import';
 
@@ -351,7 +351,8 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
       custom.querySelector<HTMLElement>('[aria-invalid="true"]')?.focus();
       return;
     }
-    const num = (i: HTMLInputElement) => (i.value.trim() === '' ? NaN : Number(i.value.replace(',', '.')));
+    // The fields were checked above (checkCustomFields): each reads as a number.
+    const num = (i: HTMLInputElement) => numberIn(i.value);
     const lim = limits.map(([lo, hi]) => [num(lo!), num(hi!)]);
     const doc = {
       name: name.value,
