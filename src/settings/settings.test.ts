@@ -10,6 +10,7 @@ import {
   decodeShareFragment,
   defaultMove,
   encodeShareFragment,
+  isShareFragment,
   loadSettings,
   saveSettings,
   settingsFromJson,
@@ -386,6 +387,37 @@ describe('share link', () => {
     const url = new URL('http://127.0.0.1:4173/' + encodeShareFragment(s));
     const r = decodeShareFragment(url.hash);
     expect(r.kind === 'ok' && r.settings.arm.name).toBe("Ana's arm (v2)");
+  });
+
+  it('reads a link whose = and & a chat app percent-encoded', () => {
+    const s: Settings = { preset: null, arm: { ...PAPER, name: "Ana's arm (v2)" }, move: sample.move };
+    const frag = encodeShareFragment(s);
+    // What a chat app sends on: every character outside [A-Za-z0-9-_.!~*'()] escaped, once.
+    const mangled = '#' + encodeURIComponent(frag.slice(1));
+    expect(mangled).toMatch(/^#v%3D1%26arm%3Dcustom%26name%3DAna'(s|%2527s)%2520arm/);
+    const r = decodeShareFragment(mangled);
+    if (r.kind !== 'ok') expect.fail(r.kind === 'error' ? r.errors.join('\n') : 'ignored');
+    expect(r.settings.arm.name).toBe("Ana's arm (v2)");
+    expect(r).toEqual(decodeShareFragment(frag));
+    // Only '=' and '&' encoded (the commas kept), in upper or lower case.
+    const some = '#v%3d1%26to%3D14,6,30%26T%3D3';
+    const r2 = decodeShareFragment(some);
+    expect(r2.kind === 'ok' && r2.settings.move?.target.x).toBe(14);
+    expect(isShareFragment(some)).toBe(true);
+  });
+
+  it('refuses any other mangled link, saying what was wrong', () => {
+    const refused = (f: string): string => {
+      const r = decodeShareFragment(f);
+      expect(r.kind, f).toBe('error');
+      return r.kind === 'error' ? r.errors.join('\n') : '';
+    };
+    expect(refused('#v%253D1%2526to%253D14,6,30')).toMatch(/escaped twice .*"%253D"/);
+    expect(refused('#v=1&amp;to=14,6,30')).toMatch(/'&' arrived as "&amp;"/);
+    expect(refused('#v1&arm')).toMatch(/not a share link: it has no parameters .*#v=1&arm=paper/);
+    expect(refused('#%zz')).toMatch(/not a share link/);
+    expect(refused('#v=1&to=14,6')).toMatch(/"to" must be x,y,phi \(cm, cm, deg\); got 2 values/);
+    expect(refused('#v=1&to=14,6,30&T=%3')).toMatch(/badly escaped part/);
   });
 
   it('ignores an empty fragment or a plain #anchor', () => {

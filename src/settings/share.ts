@@ -112,14 +112,32 @@ export function encodeShareFragment(s: Settings): string {
 }
 
 export type ShareResult =
-  | { kind: 'none' } // no share link in this fragment (empty, or a plain #anchor)
+  | { kind: 'none' } // no share link in this fragment (empty, or a plain #anchor such as #explain)
   | { kind: 'ok'; settings: Settings }
   | { kind: 'error'; errors: string[] };
 
-/** True when a fragment looks like a share link (and so must decode or be refused). */
+/** A plain anchor (#explain): a letter, then letters, digits, '-' or '_'. Not a share link. */
+const PLAIN_ANCHOR = /^[A-Za-z][A-Za-z0-9_-]*$/;
+
+/**
+ * True when a fragment must decode as a share link or be refused with why: anything but an empty
+ * fragment or a plain #anchor. A link some app mangled (its '=' and '&' percent-encoded, cut
+ * short, escaped twice) is thus answered with what is wrong, never ignored without a word.
+ */
 export function isShareFragment(fragment: string): boolean {
   const f = fragment.startsWith('#') ? fragment.slice(1) : fragment;
-  return f.includes('=');
+  return f !== '' && !PLAIN_ANCHOR.test(f);
+}
+
+/**
+ * The fragment's parameters as written: a link whose '=' and '&' a chat or mail app
+ * percent-encoded ("v%3D1%26arm%3Dpaper", every separator encoded, none left as it is) is read
+ * as the link it was, decoded once. A link with a literal '&' is never decoded so: there an
+ * encoded '=' or '&' belongs to a value (a custom arm's name).
+ */
+function unmangle(body: string): string {
+  if (body.includes('&') || body.includes('=') || !/%3D/i.test(body)) return body;
+  return safeDecode(body) ?? body;
 }
 
 const PLAIN_NUMBER = /^[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d{1,3})?$/;
@@ -137,7 +155,27 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
     };
   }
   const problems = new Problems();
-  const body = fragment.startsWith('#') ? fragment.slice(1) : fragment;
+  const body = unmangle(fragment.startsWith('#') ? fragment.slice(1) : fragment);
+  if (!body.includes('=')) {
+    // Nothing to read: say what a share link looks like, and what this one lacks.
+    const twice = /%253D/i.test(body);
+    return {
+      kind: 'error',
+      errors: [
+        twice
+          ? `the share link was escaped twice on its way here (its '=' arrived as "%253D"); copy the link again from Settings, Copy share link`
+          : `the part of the address after '#' is not a share link: it has no parameters (a share link reads like #v=${SETTINGS_VERSION}&arm=paper&to=12,10,90)`,
+      ],
+    };
+  }
+  if (/&amp;[A-Za-z]/.test(body))
+    // An app wrote the link into HTML and left its '&' escaped as "&amp;".
+    return {
+      kind: 'error',
+      errors: [
+        `the share link's '&' arrived as "&amp;" (an app escaped it on the way); copy the link again from Settings, Copy share link`,
+      ],
+    };
   const params = new Map<string, string>();
   for (const part of body.split('&')) {
     if (part === '') continue;
