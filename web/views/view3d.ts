@@ -32,9 +32,10 @@ import {
   WebGLRenderer,
   type Material,
 } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { ArmModel, JointVector, Pose } from '../../src/arm';
 import { forwardFrames } from '../../src/kinematics';
+import { homeView, orbitControls } from './orbit';
 
 /** Height of the arm's links above the paper, cm. */
 const LINK_Z = 3;
@@ -72,6 +73,7 @@ export class View3D {
   private userMoved = false;
   private readonly tmp = new Matrix4();
   private readonly resizeObserver: ResizeObserver;
+  private readonly resetButton: HTMLButtonElement;
 
   constructor(private readonly host: HTMLElement) {
     // On a software rasteriser (no GPU: SwiftShader, llvmpipe) multisampling and high-DPI pixels
@@ -87,12 +89,18 @@ export class View3D {
     this.canvas.setAttribute('role', 'img');
     this.canvas.tabIndex = 0;
     host.appendChild(this.canvas);
+    // The way back from any orbit, pan or zoom (and the only one on a touch screen).
+    this.resetButton = document.createElement('button');
+    this.resetButton.type = 'button';
+    this.resetButton.id = 'view3d-reset';
+    this.resetButton.className = 'view-reset';
+    this.resetButton.textContent = 'Reset view';
+    this.resetButton.addEventListener('click', () => this.resetView());
+    host.appendChild(this.resetButton);
 
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(10, -24, 21);
-    this.controls = new OrbitControls(this.camera, this.canvas);
-    this.controls.target.set(4, 7, 0);
-    this.controls.enableDamping = false;
+    this.controls = orbitControls(this.camera, this.canvas);
     this.controls.listenToKeyEvents(this.canvas);
     this.controls.addEventListener('change', () => this.invalidate());
     this.controls.addEventListener('start', () => (this.userMoved = true));
@@ -186,6 +194,13 @@ export class View3D {
     }
   }
 
+  /** Back to the view the page starts with: the arm's reach framed from the front, above. */
+  resetView(): void {
+    this.userMoved = false;
+    this.frame();
+    this.invalidate();
+  }
+
   invalidate(): void {
     this.dirty = true;
   }
@@ -237,12 +252,7 @@ export class View3D {
     const vfov = (this.camera.fov * Math.PI) / 180;
     const hfov = 2 * Math.atan(Math.tan(vfov / 2) * this.camera.aspect);
     const dist = radius / Math.sin(Math.min(vfov, hfov) / 2);
-    const dir = { x: 0.25, y: -0.72, z: 0.65 };
-    const n = Math.hypot(dir.x, dir.y, dir.z);
-    const t = this.controls.target;
-    this.camera.position.set(t.x + (dir.x / n) * dist, t.y + (dir.y / n) * dist, t.z + (dir.z / n) * dist);
-    this.camera.lookAt(t);
-    this.controls.update();
+    homeView(this.camera, this.controls, dist);
   }
 
   private buildArm(arm: ArmModel, ghost: boolean): ArmMeshes {
