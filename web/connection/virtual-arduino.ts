@@ -249,8 +249,11 @@ export class VirtualArduino {
     return this.wrapTransport ? this.wrapTransport(raw) : raw;
   }
 
-  /** Pulls the cable out: the page's link closes; the board runs on (its watchdog will hold). */
-  unplug(reason = 'the Virtual Arduino’s cable was unplugged'): void {
+  /**
+   * Pulls the cable out: the page's link closes; the board runs on (its watchdog will hold). The
+   * reason is the whole message the page shows (once, in the alert bar: the panel reports it).
+   */
+  unplug(reason = UNPLUGGED): void {
     const ev = this.events;
     if (!ev) return;
     this.post({ type: 'close' });
@@ -343,6 +346,10 @@ export function createVirtualArduinoConnection(
     now: () => board.clock.now(),
   });
 }
+
+/** Why the link closed when the Virtual Arduino's cable is pulled, and what to do. */
+export const UNPLUGGED =
+  'the Virtual Arduino’s cable was unplugged (any move stops; the board runs on): press Connect to plug it back in';
 
 export const VIRTUAL_ID = 'virtual-arduino';
 

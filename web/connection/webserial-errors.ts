@@ -14,6 +14,12 @@ export function webSerialUnavailable(): string | null {
   return 'This browser has no Web Serial API (Firefox and Safari do not ship it), so it cannot talk to the Arduino over USB. Use Chrome or Edge on a desktop computer for the real arm; the simulated arm works here.';
 }
 
+/**
+ * The Serial link panel's checkbox that lists every port (web/panels/serial-port.ts), as it reads:
+ * the no-port message names it by these words, so the two cannot drift apart.
+ */
+export const SHOW_ALL_PORTS_LABEL = 'List every serial port (not only Arduinos and USB-serial adapters)';
+
 export const errName = (e: unknown): string =>
   e instanceof Error || e instanceof DOMException ? e.name : '';
 
@@ -28,9 +34,7 @@ export function describeOpenError(e: unknown, showAll = true): string {
     case 'NotFoundError':
       return (
         'No port was chosen. Click Connect and pick the Arduino in the list (it may be called “Arduino Mega 2560”, “USB Serial” or “USB2.0-Serial”); if it is not listed, check the cable (some USB cables only charge)' +
-        (showAll
-          ? '.'
-          : ', or tick “Show all serial ports” (the list shows Arduinos and the usual USB-serial chips only).')
+        (showAll ? '.' : `, or tick “${SHOW_ALL_PORTS_LABEL}” under Connect and click Connect again.`)
       );
     case 'SecurityError':
       return 'The browser refused to show the port list: it only does so right after a click on Connect, and not inside an embedded frame. Click Connect again.';

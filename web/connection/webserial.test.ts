@@ -6,6 +6,7 @@
  */
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { describeOpenError, identifyPort, openSerialTransport, pulseReset, BUFFER_SIZE } from './webserial';
+import { SHOW_ALL_PORTS_LABEL } from './webserial-errors';
 
 class FakePort {
   readable: ReadableStream<Uint8Array> | null = null;
@@ -136,7 +137,7 @@ describe('openSerialTransport', () => {
       /still open from an earlier connection .* Unplug the board’s USB cable, plug it back in/,
     );
     expect(describeOpenError(new DOMException('none', 'NotFoundError'), false)).toMatch(
-      /tick “Show all serial ports”/,
+      new RegExp(`tick “${SHOW_ALL_PORTS_LABEL.replace(/[()]/g, '\\$&')}” under Connect`),
     );
     expect(describeOpenError(new Error('weird'))).toMatch(/could not be opened \(weird\)/);
   });

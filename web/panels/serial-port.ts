@@ -1,14 +1,14 @@
 /**
  * The port part of the Serial link panel: which board (a list when the page may use several,
  * identical ones numbered), Connect/Disconnect, Choose another port… (the browser's list, with
- * "Show all serial ports" to drop its Arduino/USB-serial filter), Identify (resets the board
+ * "List every serial port" to drop its Arduino/USB-serial filter), Identify (resets the board
  * picked, so its LED blinks: which of two alike is which) and Reset board (a DTR pulse for a hung
  * board). The rules are in web/connection/serial-ports.ts.
  */
 import type { App } from '../state/app';
 import { identifyPort, serialLink, WEBSERIAL_ID } from '../connection/webserial';
 import { portName, serialPorts } from '../connection/serial-ports';
-import { webSerialUnavailable } from '../connection/webserial-errors';
+import { SHOW_ALL_PORTS_LABEL, webSerialUnavailable } from '../connection/webserial-errors';
 import { h, setDisabled, setText } from './dom';
 
 export interface PortControls {
@@ -38,12 +38,7 @@ export function portControls(app: App, unplugged: () => boolean): PortControls {
     'Reset board',
   );
   const showAll = h('input', { type: 'checkbox', id: 'serial-show-all' });
-  const showAllRow = h(
-    'label',
-    { class: 'serial-show-all' },
-    showAll,
-    ' List every serial port (not only Arduinos and USB-serial adapters)',
-  );
+  const showAllRow = h('label', { class: 'serial-show-all' }, showAll, ` ${SHOW_ALL_PORTS_LABEL}`);
   const element = h(
     'div',
     { class: 'serial-ports' },

@@ -75,7 +75,9 @@ function serialPanel(app: App): HTMLElement {
         ? `Lines sent ${st.linesSent}, rejected ${st.rejected}, resent ${st.resent}; replies dropped (bad CRC) ${st.corrupt}; unanswered ${link!.session?.unansweredBytes ?? 0} bytes`
         : '',
     );
-    if (!unavailable) setText(msg, link && s.message ? s.message : '');
+    // A message the alert bar already carries (a pulled cable) is not repeated here.
+    if (!unavailable)
+      setText(msg, link && s.message && !app.state.errors.includes(s.message) ? s.message : '');
   };
   let shownKey = '';
   const renderJoints = (c: readonly number[] | null, m: readonly number[] | null) => {
@@ -107,9 +109,10 @@ function serialPanel(app: App): HTMLElement {
   let last = 0;
   let trailing: ReturnType<typeof setTimeout> | null = null;
   app.store.subscribe((s, prev) => {
-    if (s.link === prev.link && s.connectionId === prev.connectionId) return;
+    if (s.link === prev.link && s.connectionId === prev.connectionId && s.errors === prev.errors) return;
     const now = performance.now();
     const urgent =
+      s.errors !== prev.errors ||
       s.link.state !== prev.link.state ||
       s.link.message !== prev.link.message ||
       s.connectionId !== prev.connectionId;

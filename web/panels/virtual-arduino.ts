@@ -11,6 +11,7 @@
  */
 import type { App } from '../state/app';
 import {
+  UNPLUGGED,
   VIRTUAL_ID,
   virtualArduino,
   virtualArduinoUnavailable,
@@ -131,6 +132,15 @@ function virtualPanel(app: App): HTMLElement {
   app.store.subscribe((s, prev) => {
     if (s.connectionId !== prev.connectionId || s.link.state !== prev.link.state)
       render(virtualArduino.telemetry);
+    // A pulled cable is said once, in full, in the alert bar (the connection bar and the Serial
+    // link panel leave out what the alert bar says; the move it ended is not reported again).
+    if (
+      s.connectionId === VIRTUAL_ID &&
+      s.link.state === 'disconnected' &&
+      prev.link.state !== 'disconnected' &&
+      s.link.message?.includes(UNPLUGGED)
+    )
+      app.reportError(s.link.message);
     if (s.connectionId === VIRTUAL_ID && s.link.state === 'connecting') awaitingStart = true;
     if (awaitingStart && s.connectionId === VIRTUAL_ID && s.link.state !== 'connecting' && s.link.measured) {
       awaitingStart = false;

@@ -577,7 +577,12 @@ export class App {
           }
         : {}),
     }));
-    if (status.phase === 'failed' && status.message) this.reportError(status.message);
+    // A move ended by a lost link whose loss the alert bar already says (a pulled cable) is not
+    // reported a second time: one event, one message.
+    const lost = c.status();
+    const said =
+      lost.state === 'disconnected' && lost.message !== null && this.state.errors.includes(lost.message);
+    if (status.phase === 'failed' && status.message && !said) this.reportError(status.message);
     const result: JobResult =
       status.phase === 'done'
         ? { ok: true, job: status }
