@@ -12,6 +12,7 @@ import { parseFields, type FieldSpec } from '../../src/app/fields';
 import { ELBOW_PREFERENCES, elbowsInRange, type ElbowPreference } from '../../src/kinematics';
 import { PAPER } from '../../src/arm';
 import { presetIdOf } from '../../src/settings';
+import type { PlanFailure } from '../../src/app/plan';
 import type { App } from '../state/app';
 import { D2R, fixed, h, numberInput, R2D, field } from './dom';
 
@@ -42,7 +43,17 @@ export function posePanel(app: App): HTMLElement {
     ...ELBOW_PREFERENCES.map((value) => elbowOptions[value]),
   );
   const elbowNote = h('p', { class: 'msg msg-note', id: 'pose-elbow-note' });
-  const go = h('button', { type: 'submit', class: 'primary', id: 'pose-go' }, 'Go');
+  const go = h(
+    'button',
+    { type: 'submit', class: 'primary', id: 'pose-go', 'aria-describedby': 'pose-msg' },
+    'Go',
+  );
+  // The trajectory panel's Stretch to fit, offered where Go is pressed (App.stretchToFit).
+  const stretch = h(
+    'button',
+    { type: 'button', id: 'pose-stretch', hidden: true, 'aria-describedby': 'pose-msg' },
+    'Stretch to fit',
+  );
   const msg = h('p', { class: 'msg', id: 'pose-msg', role: 'status', 'aria-live': 'polite' });
   const ik = h('p', { class: 'readout', id: 'pose-ik', 'aria-live': 'off' });
   // The arm the pose is solved for: a saved or example arm solves the same pose differently.
@@ -57,7 +68,7 @@ export function posePanel(app: App): HTMLElement {
       field('y (cm)', inputs.y),
       field('φ (deg)', inputs.phi),
     ),
-    h('div', { class: 'row' }, field('Elbow', elbow), go),
+    h('div', { class: 'row' }, field('Elbow', elbow), go, stretch),
     elbowNote,
     msg,
     ik,
@@ -100,11 +111,19 @@ export function posePanel(app: App): HTMLElement {
     if (!r.ok) return; // field messages stay until fixed
     showFieldErrors({});
     const chosen = s.elbow;
+    // A reachable pose whose move cannot be planned (a duration or profile the servos cannot
+    // follow, a cruise speed out of range, a line that cannot be followed): Go would do nothing,
+    // so it says why here, next to Go, not only at the trajectory panel's field below.
+    const failure = s.targetCheck.ok ? s.planFailure : null;
+    stretch.hidden = failure?.shortest === undefined;
     if (s.targetCheck.ok) {
       const q = s.targetCheck.q;
       const branch = q[1] < 0 ? 'up' : 'down';
-      msg.className = 'msg msg-ok';
-      msg.textContent = chosen === 'nearest' ? 'Reachable.' : `Reachable elbow ${branch}, as chosen.`;
+      const reachable = chosen === 'nearest' ? 'Reachable' : `Reachable elbow ${branch}, as chosen`;
+      msg.className = failure ? 'msg msg-bad' : 'msg msg-ok';
+      msg.textContent = failure
+        ? `${reachable}, but Go cannot move there: ${goWhy(failure)}`
+        : `${reachable}.`;
       ik.textContent = `IK: θ = (${q.map((v) => fixed(v * R2D, 1)).join(', ')})° · elbow ${branch}`;
       ik.hidden = false;
       elbow.setAttribute('aria-invalid', 'false');
@@ -145,6 +164,11 @@ export function posePanel(app: App): HTMLElement {
   for (const i of Object.values(inputs)) i.addEventListener('input', onInput);
   elbow.addEventListener('change', () => app.setElbow(elbow.value as ElbowPreference));
 
+  stretch.addEventListener('click', () => {
+    app.stretchToFit();
+    go.focus();
+  });
+
   form.addEventListener('submit', (e) => {
     e.preventDefault();
     const r = read();
@@ -169,7 +193,8 @@ export function posePanel(app: App): HTMLElement {
   render();
   app.store.subscribe((s, prev) => {
     if (s.target !== prev.target) fill();
-    if (s.target !== prev.target || s.targetCheck !== prev.targetCheck) render();
+    if (s.target !== prev.target || s.targetCheck !== prev.targetCheck || s.planFailure !== prev.planFailure)
+      render();
     if (s.elbow !== prev.elbow) elbow.value = s.elbow;
     if (s.arm !== prev.arm) {
       renderElbows();
@@ -178,4 +203,22 @@ export function posePanel(app: App): HTMLElement {
     if (s.elbow !== prev.elbow || s.arm !== prev.arm) render();
   });
   return form;
+}
+
+/** Where each plan failure is changed: the trajectory panel's fields, by their labels. */
+const FIELD_NAMES: Record<string, string> = {
+  duration: 'the Trajectory panel’s Duration',
+  V: 'the Trajectory panel’s Cruise speed V',
+};
+
+/** Why Go cannot move, with the control that changes it (and what Stretch to fit would set). */
+function goWhy(f: PlanFailure): string {
+  const where = f.field ? FIELD_NAMES[f.field] : undefined;
+  const fix =
+    f.shortest !== undefined
+      ? ` Stretch to fit sets ${FIELD_NAMES.duration} to ${+f.shortest.toFixed(2)} s.`
+      : where
+        ? ` Change ${where}.`
+        : '';
+  return `${f.message}.${fix}`;
 }

@@ -14,7 +14,7 @@
  * through the connection in use, and says which.
  */
 import type { JointVector } from '../../src/arm';
-import { parseField } from '../../src/app/fields';
+import { numberIn, parseField } from '../../src/app/fields';
 import type { MoveSettings, PlannedMove, Space } from '../../src/app/plan';
 import { MAX_DURATION_S, PROFILES, type Profile, type ViolationKind } from '../../src/trajectory';
 import type { App } from '../state/app';
@@ -190,14 +190,8 @@ export function trajectoryPanel(app: App): HTMLElement {
     stretchBtn.hidden = local !== undefined || f?.shortest === undefined;
   }
 
-  stretchBtn.addEventListener('click', () => {
-    const T = app.state.planFailure?.shortest;
-    if (T === undefined) return;
-    durInput.value = String(T);
-    localErrors.delete('duration');
-    apply({ duration: T });
-    showLocal();
-  });
+  // The same action as the pose panel's, next to Go (App.stretchToFit); the field follows the settings.
+  stretchBtn.addEventListener('click', () => app.stretchToFit());
 
   function apply(patch: Partial<MoveSettings>) {
     app.setSettings(patch);
@@ -301,7 +295,11 @@ export function trajectoryPanel(app: App): HTMLElement {
     // Settings applied from elsewhere (a share link, a file, Stretch to fit) show in the fields.
     timing.set(auto ? 'auto' : 'fixed');
     durInput.disabled = auto;
-    if (!auto && Number(durInput.value) !== s.duration) durInput.value = String(s.duration);
+    if (!auto && numberIn(durInput.value) !== s.duration) {
+      // A duration applied from elsewhere replaces what was typed, and the typing error with it.
+      durInput.value = String(s.duration);
+      localErrors.delete('duration');
+    }
     vLabel.textContent = `Cruise speed V (${cart ? 'cm/s along the line' : 'deg/s, farthest joint'})`;
     vInput.disabled = auto;
     vNote.textContent = auto
@@ -342,14 +340,21 @@ export function trajectoryPanel(app: App): HTMLElement {
       scrub.max = '1';
       scrub.disabled = true;
     }
+    // The unit V is typed in now: deg/s of the farthest joint, or cm/s along a Cartesian line.
+    const vUnit = s.settings.space === 'cartesian' ? 'cm/s' : 'deg/s';
     if (p?.speedRange) {
       const r = p.speedRange;
       const k = r.unit === 'rad/s' ? R2D : 1;
       const unit = r.unit === 'rad/s' ? 'deg/s' : 'cm/s';
       vRange.textContent = `allowed ${fixed(r.min * k, 1)} to ${fixed(r.max * k, 1)} ${unit} for this move (used: ${fixed(r.used * k, 1)})`;
+      vRange.dataset.unit = unit;
       vInput.placeholder = fixed(r.used * k, 1);
-    } else if (!p) {
-      vRange.textContent = vRange.textContent || 'plan a move to see the allowed range';
+    } else if (!p && (vRange.textContent === '' || vRange.dataset.unit !== vUnit)) {
+      // A refused plan keeps the last range while V is typed in the same unit; a range in the
+      // other unit (a joint move's deg/s under a line's cm/s label) is never left standing.
+      vRange.textContent = `plan a move to see the allowed range (${vUnit})`;
+      vRange.dataset.unit = vUnit;
+      vInput.placeholder = 'default';
     }
     showLocal();
   }

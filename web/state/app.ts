@@ -444,6 +444,17 @@ export class App {
     if (this.state.playback.state === 'idle') this.preview();
   }
 
+  /**
+   * Stretch to fit: apply the shortest duration at which the refused move fits (the planner found
+   * it by planning again, `planFailure.shortest`). False when there is none to apply.
+   */
+  stretchToFit(): boolean {
+    const T = this.state.planFailure?.shortest;
+    if (T === undefined) return false;
+    this.setSettings({ duration: T });
+    return true;
+  }
+
   setVias(vias: readonly Pose[]): void {
     this.store.set({ vias });
   }
