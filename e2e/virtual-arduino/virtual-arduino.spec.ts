@@ -133,7 +133,8 @@ test('unplug mid-stream: shown at once, the move stops, the firmware holds; reco
   // is a figure; how long depends on the machine.
   await expect(page.locator('#link-state')).toHaveText('disconnected');
   const shownMs = Date.now() - t0;
-  await expect(page.locator('#link-msg')).toContainText('unplugged');
+  // Said once, in full, in the alert bar (e2e/go-explains.spec.ts checks it is said only there).
+  await expect(page.locator('#errors')).toContainText('unplugged');
   await expect.poll(async () => (await state(page)).playback.state).toBe('idle');
   // The board runs on; its watchdog (1 s of its time without a byte) drops the queue and holds.
   await waitBoardMs(page, 1600);
