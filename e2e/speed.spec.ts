@@ -10,7 +10,9 @@ import { keepScreenshot, openApp, setPose, state } from './fixtures/app';
 
 const duration = (page: Page) => page.locator('#traj-duration');
 const durationMsg = (page: Page) => page.locator('#traj-duration-msg');
-const stretch = (page: Page) => page.getByRole('button', { name: 'Stretch to fit' });
+// The trajectory panel's (the pose panel offers the same next to Go: e2e/go-explains.spec.ts).
+const stretch = (page: Page) =>
+  page.locator('#panel-trajectory').getByRole('button', { name: 'Stretch to fit' });
 
 async function planWith(page: Page, profile: string, space: string, seconds: string): Promise<void> {
   await page.getByRole('radio', { name: profile, exact: true }).check();

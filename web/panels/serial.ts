@@ -15,6 +15,7 @@
 import type { App } from '../state/app';
 import { serialLink, WEBSERIAL_ID } from '../connection/webserial';
 import { serialPorts } from '../connection/serial-ports';
+import { VIRTUAL_ID } from '../connection/virtual-arduino';
 import { webSerialUnavailable } from '../connection/webserial-errors';
 import { portControls } from './serial-port';
 import { firmwareStatus } from './serial-firmware';
@@ -75,9 +76,11 @@ function serialPanel(app: App): HTMLElement {
         ? `Lines sent ${st.linesSent}, rejected ${st.rejected}, resent ${st.resent}; replies dropped (bad CRC) ${st.corrupt}; unanswered ${link!.session?.unansweredBytes ?? 0} bytes`
         : '',
     );
-    // A message the alert bar already carries (a pulled cable) is not repeated here.
-    if (!unavailable)
-      setText(msg, link && s.message && !app.state.errors.includes(s.message) ? s.message : '');
+    // The Virtual Arduino's pulled cable is said in the alert bar (its panel reports it), not
+    // again here; a real board's messages stay here, next to its Connect.
+    const said =
+      app.state.connectionId === VIRTUAL_ID && s.message !== null && app.state.errors.includes(s.message);
+    if (!unavailable) setText(msg, link && s.message && !said ? s.message : '');
   };
   let shownKey = '';
   const renderJoints = (c: readonly number[] | null, m: readonly number[] | null) => {
