@@ -38,6 +38,7 @@ const CASES = [
 const DEVICES = [
   { name: '1280x720', viewport: { width: 1280, height: 720 }, touch: false },
   { name: '768x1024 touch', viewport: { width: 768, height: 1024 }, touch: true },
+  { name: '390x844 touch', viewport: { width: 390, height: 844 }, touch: true },
 ] as const;
 
 for (const d of DEVICES) {
@@ -148,31 +149,39 @@ test('a share link whose = and & a chat app percent-encoded is read; a mangled o
   }
 });
 
-test('Reset view brings the 3D view back after an orbit', async ({ page }) => {
-  await openApp(page);
-  const canvas = page.locator('#view3d-canvas');
-  const pixels = () => canvas.evaluate((c: HTMLCanvasElement) => c.toDataURL());
-  // The start view, once it is drawn and stays so.
-  let start = '';
-  await expect
-    .poll(async () => {
-      const a = await pixels();
-      const same = a === start;
-      start = a;
-      return same;
-    })
-    .toBe(true);
-  const box = (await canvas.boundingBox())!;
-  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
-  await page.mouse.down();
-  await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 - 80, { steps: 8 });
-  await page.mouse.up();
-  await expect.poll(pixels).not.toBe(start);
-  const reset = page.locator('#view3d-reset');
-  await expect(reset).toBeInViewport({ ratio: 1 });
-  await reset.click();
-  await expect.poll(pixels).toBe(start);
-});
+for (const d of [DEVICES[0], DEVICES[2]]) {
+  test.describe(`at ${d.name}`, () => {
+    test.use({ viewport: d.viewport, hasTouch: d.touch, isMobile: d.touch });
+
+    test('Reset view brings the 3D view back after an orbit', async ({ page }) => {
+      await openApp(page);
+      // A phone shows one view at a time: the 3D one is a tab.
+      if (d.viewport.width < 600) await press(page.locator('#show-3d'), d.touch);
+      const canvas = page.locator('#view3d-canvas');
+      const pixels = () => canvas.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+      // The start view, once it is drawn and stays so.
+      let start = '';
+      await expect
+        .poll(async () => {
+          const a = await pixels();
+          const same = a === start;
+          start = a;
+          return same;
+        })
+        .toBe(true);
+      const box = (await canvas.boundingBox())!;
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 - 80, { steps: 8 });
+      await page.mouse.up();
+      await expect.poll(pixels).not.toBe(start);
+      const reset = page.locator('#view3d-reset');
+      await expect(reset).toBeInViewport({ ratio: 1 });
+      await press(reset, d.touch);
+      await expect.poll(pixels).toBe(start);
+    });
+  });
+}
 
 test('a pulled Virtual Arduino cable is said once, in full, saying to press Connect', async ({ page }) => {
   await connectVirtual(page);
