@@ -15,6 +15,7 @@
 import type { App } from '../state/app';
 import { serialLink, WEBSERIAL_ID } from '../connection/webserial';
 import { serialPorts } from '../connection/serial-ports';
+import { VIRTUAL_ID } from '../connection/virtual-arduino';
 import { webSerialUnavailable } from '../connection/webserial-errors';
 import { portControls } from './serial-port';
 import { firmwareStatus } from './serial-firmware';
@@ -77,7 +78,11 @@ function serialPanel(app: App): HTMLElement {
         ? `Lines sent ${st.linesSent}, rejected ${st.rejected}, resent ${st.resent}; replies dropped (bad CRC) ${st.corrupt}; unanswered ${link!.session?.unansweredBytes ?? 0} bytes`
         : '',
     );
-    if (!unavailable) setText(msg, link && s.message ? s.message : '');
+    // The Virtual Arduino's pulled cable is said in the alert bar (its panel reports it), not
+    // again here; a real board's messages stay here, next to its Connect.
+    const said =
+      app.state.connectionId === VIRTUAL_ID && s.message !== null && app.state.errors.includes(s.message);
+    if (!unavailable) setText(msg, link && s.message && !said ? s.message : '');
   };
   let shownKey = '';
   const renderJoints = (c: readonly number[] | null, m: readonly number[] | null) => {
@@ -109,9 +114,10 @@ function serialPanel(app: App): HTMLElement {
   let last = 0;
   let trailing: ReturnType<typeof setTimeout> | null = null;
   app.store.subscribe((s, prev) => {
-    if (s.link === prev.link && s.connectionId === prev.connectionId) return;
+    if (s.link === prev.link && s.connectionId === prev.connectionId && s.errors === prev.errors) return;
     const now = performance.now();
     const urgent =
+      s.errors !== prev.errors ||
       s.link.state !== prev.link.state ||
       s.link.message !== prev.link.message ||
       s.connectionId !== prev.connectionId;

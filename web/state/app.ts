@@ -444,6 +444,17 @@ export class App {
     if (this.state.playback.state === 'idle') this.preview();
   }
 
+  /**
+   * Stretch to fit: apply the shortest duration at which the refused move fits (the planner found
+   * it by planning again, `planFailure.shortest`). False when there is none to apply.
+   */
+  stretchToFit(): boolean {
+    const T = this.state.planFailure?.shortest;
+    if (T === undefined) return false;
+    this.setSettings({ duration: T });
+    return true;
+  }
+
   setVias(vias: readonly Pose[]): void {
     this.store.set({ vias });
   }
@@ -577,7 +588,12 @@ export class App {
           }
         : {}),
     }));
-    if (status.phase === 'failed' && status.message) this.reportError(status.message);
+    // A move ended by a lost link whose loss the alert bar already says (a pulled cable) is not
+    // reported a second time: one event, one message.
+    const lost = c.status();
+    const said =
+      lost.state === 'disconnected' && lost.message !== null && this.state.errors.includes(lost.message);
+    if (status.phase === 'failed' && status.message && !said) this.reportError(status.message);
     const result: JobResult =
       status.phase === 'done'
         ? { ok: true, job: status }
