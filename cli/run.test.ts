@@ -152,6 +152,15 @@ describe('arm3r run: bad files and arguments', () => {
     expect(badStep.err).toMatch(/fly/);
   });
 
+  it('refuses 100,000 nested lists (exit 1) in the page’s words, not a stack overflow', async () => {
+    const nested = `{"arm3r":"program","version":1,"steps":[${'['.repeat(100_000)}${']'.repeat(100_000)}]}`;
+    const r = await runCli(['run', file('nested.json', nested), '--virtual'], dir);
+    expect(r.code).toBe(1);
+    expect(r.err).toBe(
+      'arm3r: nested.json is not a program this version runs: step 1: the step must be an object with a kind (move, joints, line, via, pen, wait, write, home), got a list of 1\n',
+    );
+  });
+
   it.each([
     [['run', 'nowhere.json', '--virtual'], /PROGRAM: cannot read nowhere\.json \(ENOENT\)/],
     [['run', SQUARE], /say where to run it: --virtual .* or --port <path>/],

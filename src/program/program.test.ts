@@ -9,6 +9,7 @@ import {
   MAX_STEPS,
   PAPER_WRITING_DEMO,
   parseProgram,
+  parseStep,
   programToJson,
   type Program,
   type Step,
@@ -52,7 +53,7 @@ describe('parseProgram', () => {
     );
     expect(refused(prog([], { version: '1' })).message).toMatch(/version must be 1, got "1"/);
     expect(refused(prog([], { colour: 'red' })).message).toMatch(
-      /unknown field “colour”; allowed: arm3r, version, name, steps/,
+      /unknown field "colour"; allowed: arm3r, version, name, steps/,
     );
   });
 
@@ -64,7 +65,7 @@ describe('parseProgram', () => {
     r = refused(move({ x: 12, y: 10, phi: NaN }));
     expect(r.message).toMatch(/^step 2 \(move\): φ must be a number of ° from -720 to 720, got NaN/);
     r = refused(move({ x: 12, y: 10 }));
-    expect(r.message).toMatch(/φ must be .* got undefined/);
+    expect(r.message).toMatch(/φ must be .* got nothing/);
     r = refused(prog([{ kind: 'joints', q: [0, -200000, 0] }]));
     expect(r.message).toMatch(/^step 1 \(joints\): θ2 must be a number of ° from -720 to 720, got -200000/);
     r = refused(prog([{ kind: 'move', pose: { x: 1, y: 1, phi: 0 }, duration: 1e-300 }]));
@@ -82,7 +83,7 @@ describe('parseProgram', () => {
     r = refused(prog([{ kind: 'write', text: '4'.repeat(201) }]));
     expect(r.message).toMatch(/text is 201 characters long; at most 200/);
     r = refused(prog([{ kind: 'home', speed: 3 }]));
-    expect(r.message).toMatch(/a home step has an unknown field “speed”; allowed: kind, profile, duration/);
+    expect(r.message).toMatch(/a home step has an unknown field "speed"; allowed: kind, profile, duration/);
   });
 
   it('is bounded: size, steps and via points are refused past their limits, in linear time', () => {
@@ -91,7 +92,7 @@ describe('parseProgram', () => {
     expect(refused(prog(many)).message).toMatch(/501 steps; at most 500/);
     const pts = Array.from({ length: 51 }, () => ({ x: 1, y: 1, phi: 0 }));
     expect(refused(prog([{ kind: 'via', points: pts }])).message).toMatch(
-      /points must be a list of 1 to 50 poses, got "51 points"/,
+      /points must be a list of 1 to 50 poses, got a list of 51/,
     );
     // A deeply nested value where a number belongs is refused at the first level it is read.
     let deep: unknown = 1;
@@ -99,6 +100,108 @@ describe('parseProgram', () => {
     expect(refused(prog([{ kind: 'move', pose: { x: deep, y: 0, phi: 0 } }])).message).toMatch(
       /x must be a number/,
     );
+  });
+});
+
+describe('parseProgram on hostile input', () => {
+  const markup = '<img src=x onerror=alert(1)>';
+  /** No refusal may carry markup or a long piece of the input. */
+  const safe = (message: string) => {
+    expect(message).not.toMatch(/[<>&`\\]/);
+    expect(message).not.toMatch(/onerror|\[object Object\]|call stack/i);
+  };
+
+  it('a step kind, a field name or a value of markup is described, never quoted', () => {
+    for (const input of [
+      prog([{ kind: markup }]),
+      prog([{ kind: 'home', [markup]: 1 }]),
+      prog([{ kind: 'pen', pen: markup }]),
+      prog([{ kind: 'move', pose: { x: markup, y: 0, phi: 0 } }]),
+      prog([], { version: markup }),
+      prog([], { [markup]: 1 }),
+    ]) {
+      const r = refused(input);
+      safe(r.message);
+      if (r.field !== undefined) safe(r.field);
+    }
+    expect(refused(prog([{ kind: markup }])).message).toBe(
+      'step 1: kind must be one of move, joints, line, via, pen, wait, write, home, got a string containing U+003C (less-than sign)',
+    );
+    expect(refused(prog([{ kind: markup.repeat(2) }])).message).toMatch(
+      /^step 1: kind must be .*, got a 56-character string$/,
+    );
+  });
+
+  it('100,000 nested lists, as text or as an object, are refused in the page’s words', () => {
+    const text = `{"arm3r":"program","version":1,"steps":[${'['.repeat(100_000)}${']'.repeat(100_000)}]}`;
+    for (const input of [text, JSON.parse(text) as unknown]) {
+      const r = refused(input);
+      safe(r.message);
+      expect(r.message).toMatch(/^step 1: the step must be an object with a kind .*, got a list of 1$/);
+    }
+    let deep: unknown[] = [];
+    for (let i = 0; i < 100_000; i++) deep = [deep];
+    const r = refused(prog([{ kind: 'joints', q: deep }]));
+    expect(r.message).toBe(
+      'step 1 (joints): q must be three joint angles [θ1, θ2, θ3] in degrees, got a list of 1',
+    );
+  });
+
+  it('a deep or cyclic object is named as an object, not “[object Object]”', () => {
+    const cyclic: Record<string, unknown> = { x: 1 };
+    cyclic.self = cyclic;
+    let deep: unknown = 1;
+    for (let i = 0; i < 100_000; i++) deep = { x: deep };
+    for (const v of [cyclic, deep]) {
+      const r = refused(prog([{ kind: 'move', pose: { x: v, y: 0, phi: 0 } }]));
+      safe(r.message);
+      expect(r.message).toBe('step 1 (move): x must be a number of cm from -1000 to 1000, got an object');
+    }
+    const r = refused(prog([cyclic]));
+    expect(r.message).toMatch(/^step 1: kind must be one of .*, got nothing$/);
+  });
+
+  it('never throws on getters that throw, Proxies and revoked Proxies: they are refused as not plain data', () => {
+    const boom = () => {
+      throw new Error(markup);
+    };
+    const getter = (key: string, base: Record<string, unknown>) =>
+      Object.defineProperty({ ...base }, key, { get: boom, enumerable: true });
+    const trapAll = new Proxy({}, { get: boom, ownKeys: boom, getOwnPropertyDescriptor: boom, has: boom });
+    const revoked = Proxy.revocable({}, {});
+    revoked.revoke();
+    const inputs: unknown[] = [
+      getter('version', { arm3r: 'program' }),
+      getter('steps', { arm3r: 'program', version: 1 }),
+      prog([getter('kind', {})]),
+      prog([getter('pose', { kind: 'move' })]),
+      prog([{ kind: 'joints', q: new Proxy([1, 2, 3], { get: boom }) }]),
+      prog([trapAll]),
+      trapAll,
+      revoked.proxy,
+      prog([revoked.proxy]),
+      prog([{ kind: 'move', pose: revoked.proxy }]),
+      {
+        arm3r: 'program',
+        version: 1,
+        steps: new Proxy([], { get: (_t, k) => (k === 'length' ? 1e9 : undefined) }),
+      },
+    ];
+    for (const input of inputs) {
+      let r: ReturnType<typeof parseProgram> | undefined;
+      expect(() => (r = parseProgram(input))).not.toThrow();
+      expect(r!.ok).toBe(false);
+      if (r!.ok) continue;
+      safe(r!.message);
+    }
+    expect(refused(prog([getter('kind', {})])).message).toBe(
+      'step 1: a field of it cannot be read (a getter or a Proxy that throws); a program is plain data, as a JSON file holds it',
+    );
+    expect(refused(trapAll).message).toMatch(/^this is not a program: a field of it cannot be read/);
+    expect(parseStep(revoked.proxy)).toMatchObject({
+      ok: false,
+      message: expect.stringMatching(/cannot be read/),
+    });
   });
 });
 

@@ -4,11 +4,17 @@
  * refused with the step number, the field as the page names it, the value and what is allowed
  * ("step 3 (move): x must be a number of cm from -1000 to 1000, got \"12cm\"").
  *
- * The validator only checks the format. Whether the arm can do it (reach, limits, speeds) is
- * checked by checkProgram, which plans every step.
+ * The validator only checks the format, and what the format alone tells of the program's length:
+ * its waits and stated durations may add up to at most MAX_PROGRAM_S. Whether the arm can do it
+ * (reach, limits, speeds) and how long it really takes is checked by checkProgram, which plans
+ * every step (and bounds the planned total the same way).
+ *
+ * Reading never throws and never recurses into the input: values are described for messages by
+ * src/quote.ts (short, harmless text only: "got a list of 1", never the list), and an input whose
+ * fields cannot be read (a getter that throws, a Proxy) is refused as not being plain data.
  */
-import { describeValue } from '../errors';
 import { ELBOW_PREFERENCES } from '../kinematics/elbow';
+import { describe, isQuotable } from '../quote';
 import { MAX_DURATION_S, MIN_PERIOD_S } from '../trajectory/bounds';
 import { PROFILES } from '../trajectory/types';
 import {
@@ -32,6 +38,19 @@ export const MAX_ABS_CM = 1000;
 export const MAX_ABS_DEG = 720;
 /** The longest wait, s. */
 export const MAX_WAIT_S = MAX_DURATION_S;
+/**
+ * The longest a whole program may last, s: one hour. A lesson is under an hour, and an hour is
+ * what a class watches; a program that stated (or, planned, needs) more is refused before anything
+ * moves, rather than starting a run of 41 hours.
+ */
+export const MAX_PROGRAM_S = 3600;
+/**
+ * The most setpoints a whole program may stream (moves at the page's 20 ms, waits at 100 ms): an
+ * hour at 20 ms is 180,000, and each of the 500 steps adds its sample at t = 0. Planning costs in
+ * proportion to the samples, so this bounds the check's time too; at the firmware's fastest
+ * period (5 ms) it allows about 1000 s.
+ */
+export const MAX_PROGRAM_SAMPLES = 200_000;
 /** Letter heights, cm. */
 export const MIN_LETTER_CM = 0.2;
 export const MAX_LETTER_CM = 20;
@@ -48,6 +67,8 @@ export type ProgramParse =
     };
 
 class ProgramError extends Error {
+  /** The step's kind, once it was read and is one of ours (for "step 3 (move): ..."). */
+  kind?: StepKind;
   constructor(
     message: string,
     readonly field?: string,
@@ -57,8 +78,12 @@ class ProgramError extends Error {
 }
 
 const bad = (field: string, what: string, got: unknown): never => {
-  throw new ProgramError(`${field} must be ${what}, got ${describeValue(got)}`, field);
+  throw new ProgramError(`${field} must be ${what}, got ${describe(got)}`, field);
 };
+
+/** Why an input that is not plain data was refused (its fields throw when read: getters, Proxies). */
+const UNREADABLE =
+  'a field of it cannot be read (a getter or a Proxy that throws); a program is plain data, as a JSON file holds it';
 
 function isRecord(v: unknown): v is Record<string, unknown> {
   return typeof v === 'object' && v !== null && !Array.isArray(v);
@@ -68,8 +93,8 @@ function onlyKeys(o: Record<string, unknown>, allowed: readonly string[], where:
   for (const k of Object.keys(o))
     if (!allowed.includes(k))
       throw new ProgramError(
-        `${where} has an unknown field “${k.slice(0, 40)}”; allowed: ${allowed.join(', ')}`,
-        k.slice(0, 40),
+        `${where} has an unknown field ${describe(k)}; allowed: ${allowed.join(', ')}`,
+        isQuotable(k) ? k : undefined,
       );
 }
 
@@ -142,26 +167,38 @@ function step(v: unknown): Step {
   if (!isRecord(v)) bad('the step', `an object with a kind (${STEP_KINDS.join(', ')})`, v);
   const o = v as Record<string, unknown>;
   const kind = oneOf(o.kind, 'kind', STEP_KINDS);
+  try {
+    return stepOf(kind, o);
+  } catch (e) {
+    if (e instanceof ProgramError) e.kind = kind;
+    throw e;
+  }
+}
+
+/**
+ * The fields of a step of this kind. Each field is read once (a getter could answer differently
+ * the second time) and a list's items by index within the bound just checked.
+ */
+function stepOf(kind: StepKind, o: Record<string, unknown>): Step {
   onlyKeys(o, STEP_KEYS[kind], `a ${kind} step`);
   switch (kind) {
     case 'move':
     case 'line':
       return { kind, pose: pose(o.pose), ...elbow(o), ...timing(o) };
     case 'joints': {
-      if (!Array.isArray(o.q) || o.q.length !== 3)
-        bad('q', 'three joint angles [θ1, θ2, θ3] in degrees', o.q);
-      const q = o.q as unknown[];
-      const qs = q.map((a, j) => num(a, `θ${j + 1}`, -MAX_ABS_DEG, MAX_ABS_DEG, '°'));
-      return { kind, q: [qs[0]!, qs[1]!, qs[2]!], ...timing(o) };
+      const q = o.q;
+      if (!Array.isArray(q) || q.length !== 3) bad('q', 'three joint angles [θ1, θ2, θ3] in degrees', q);
+      const a = q as unknown[];
+      const angle = (j: number) => num(a[j], `θ${j + 1}`, -MAX_ABS_DEG, MAX_ABS_DEG, '°');
+      return { kind, q: [angle(0), angle(1), angle(2)], ...timing(o) };
     }
     case 'via': {
-      if (!Array.isArray(o.points) || o.points.length === 0 || o.points.length > MAX_VIA_POINTS)
-        bad(
-          'points',
-          `a list of 1 to ${MAX_VIA_POINTS} poses`,
-          Array.isArray(o.points) ? `${o.points.length} points` : o.points,
-        );
-      const points = (o.points as unknown[]).map((p, i) => pose(p, `point ${i + 1}`));
+      const list = o.points;
+      const n: unknown = Array.isArray(list) ? list.length : undefined;
+      if (typeof n !== 'number' || n < 1 || n > MAX_VIA_POINTS)
+        bad('points', `a list of 1 to ${MAX_VIA_POINTS} poses`, list);
+      const points: PagePose[] = [];
+      for (let i = 0; i < (n as number); i++) points.push(pose((list as unknown[])[i], `point ${i + 1}`));
       return {
         kind,
         points,
@@ -202,7 +239,7 @@ export function parseStep(input: unknown): StepParse {
   try {
     return { ok: true, step: step(input) };
   } catch (e) {
-    return failure(e);
+    return failure(e).result;
   }
 }
 
@@ -211,6 +248,15 @@ export function parseStep(input: unknown): StepParse {
  * the message, and the step and field where it is.
  */
 export function parseProgram(input: unknown): ProgramParse {
+  try {
+    return readProgram(input);
+  } catch {
+    // Only a hostile object gets here (readProgram's own refusals are returned, not thrown).
+    return { ok: false, message: `this is not a program: ${UNREADABLE}` };
+  }
+}
+
+function readProgram(input: unknown): ProgramParse {
   let v = input;
   if (typeof input === 'string') {
     if (input.length > MAX_PROGRAM_CHARS)
@@ -226,41 +272,61 @@ export function parseProgram(input: unknown): ProgramParse {
   }
   if (!isRecord(v) || v.arm3r !== 'program')
     return { ok: false, message: 'this is not an Arm3R program: it has no "arm3r": "program" field' };
-  if (v.version !== PROGRAM_VERSION) {
-    const newer = typeof v.version === 'number' && v.version > PROGRAM_VERSION;
+  const version = v.version;
+  if (version !== PROGRAM_VERSION) {
+    const newer = typeof version === 'number' && version > PROGRAM_VERSION;
     return {
       ok: false,
       field: 'version',
       message: newer
-        ? `this program is version ${v.version}, saved by a newer Arm3R; this page reads version ${PROGRAM_VERSION}`
-        : `version must be ${PROGRAM_VERSION}, got ${describeValue(v.version)}`,
+        ? `this program is version ${describe(version)}, saved by a newer Arm3R; this page reads version ${PROGRAM_VERSION}`
+        : `version must be ${PROGRAM_VERSION}, got ${describe(version)}`,
     };
   }
   let name = '';
+  let list: unknown[];
   try {
     onlyKeys(v, ['arm3r', 'version', 'name', 'steps'], 'the program');
-    if (v.name !== undefined) name = text(v.name, 'name', MAX_NAME_CHARS, true);
-    if (!Array.isArray(v.steps)) bad('steps', 'a list of steps', v.steps);
+    const n = v.name;
+    if (n !== undefined) name = text(n, 'name', MAX_NAME_CHARS, true);
+    const s = v.steps;
+    if (!Array.isArray(s)) bad('steps', 'a list of steps', s);
+    list = s as unknown[];
   } catch (e) {
-    return failure(e);
+    return failure(e).result;
   }
-  const list = v.steps as unknown[];
-  if (list.length > MAX_STEPS)
+  const count: unknown = list.length;
+  if (typeof count !== 'number' || count > MAX_STEPS)
     return {
       ok: false,
       field: 'steps',
-      message: `the program has ${list.length} steps; at most ${MAX_STEPS}`,
+      message: `the program has ${describe(count)} steps; at most ${MAX_STEPS}`,
     };
   const steps: Step[] = [];
-  for (let i = 0; i < list.length; i++) {
+  let statedS = 0;
+  for (let i = 0; i < count; i++) {
+    let s: Step;
     try {
-      steps.push(step(list[i]));
+      s = step(list[i]);
     } catch (e) {
       const f = failure(e);
-      const item = list[i];
-      const kind = isRecord(item) && typeof item.kind === 'string' ? ` (${item.kind.slice(0, 20)})` : '';
-      return { ...f, step: i + 1, message: `step ${i + 1}${kind}: ${f.message}` };
+      // The kind is named only when it is one of ours: a refusal never quotes what it refuses.
+      const k = f.kind ?? '';
+      return { ...f.result, step: i + 1, message: `step ${i + 1}${k ? ` (${k})` : ''}: ${f.result.message}` };
     }
+    steps.push(s);
+    // What the file states of the program's length: a guard before any planning, so 500 waits of
+    // 300 s are refused as they are read. Moves without a duration and writing add more once
+    // planned (checkProgram bounds that total too).
+    statedS +=
+      s.kind === 'wait' ? s.seconds : 'duration' in s && typeof s.duration === 'number' ? s.duration : 0;
+    if (statedS > MAX_PROGRAM_S)
+      return {
+        ok: false,
+        step: i + 1,
+        field: 'steps',
+        message: `step ${i + 1} (${s.kind}): the program's waits and durations add up to ${Math.round(statedS)} s by this step; ${programTooLong}`,
+      };
   }
   return {
     ok: true,
@@ -273,10 +339,23 @@ export function parseProgram(input: unknown): ProgramParse {
   };
 }
 
-function failure(e: unknown): { ok: false; message: string; field?: string } {
+/** What a program's length may be, for the refusals of the validator and the checker. */
+export const programTooLong = `a whole program lasts at most ${MAX_PROGRAM_S} s (one hour: a lesson is under an hour); split it into shorter programs or shorten its waits and moves`;
+
+/**
+ * A refusal from what step() threw. A ProgramError is ours; anything else came from reading a
+ * hostile object (a getter, a Proxy trap), whose message is never shown.
+ */
+function failure(e: unknown): {
+  readonly result: { ok: false; message: string; field?: string };
+  readonly kind?: StepKind;
+} {
   if (e instanceof ProgramError)
-    return { ok: false, message: e.message, ...(e.field ? { field: e.field } : {}) };
-  return { ok: false, message: e instanceof Error ? e.message : String(e) };
+    return {
+      result: { ok: false, message: e.message, ...(e.field ? { field: e.field } : {}) },
+      ...(e.kind ? { kind: e.kind } : {}),
+    };
+  return { result: { ok: false, message: UNREADABLE } };
 }
 
 /** A new, empty program. */

@@ -2,10 +2,14 @@
  * Small checking helpers shared by the settings file reader and the share-link decoder.
  *
  * Everything that arrives from outside the page (localStorage, a JSON file, a URL) is untrusted.
- * These helpers never echo an arbitrary string back into a message: a string is quoted only when it
- * is short and made of harmless characters, otherwise it is described ("a 300-character string",
- * "a string containing '<' (U+003C)"). Messages say which field, what it was and what is allowed.
+ * These helpers never echo an arbitrary string back into a message: values are quoted by
+ * src/quote.ts's describe (the one quoting helper of settings and programs), which quotes a string
+ * only when it is short and made of harmless characters. Messages say which field, what it was and
+ * what is allowed.
  */
+import { charName, describe, firstDisallowedChar } from '../quote';
+
+export { describe, charName, firstDisallowedChar };
 
 /** Collected problems of one validation pass, each "field: what was wrong, what is allowed". */
 export class Problems {
@@ -21,59 +25,6 @@ export class Problems {
 }
 
 export const MAX_PROBLEMS = 12;
-
-const SAFE_ECHO = /^[A-Za-z0-9 .,_+\-:/()]{0,32}$/;
-
-/** Describes an untrusted value for a message without ever quoting markup or a long string. */
-export function describe(value: unknown): string {
-  if (value === null) return 'null';
-  if (value === undefined) return 'nothing';
-  if (typeof value === 'number') {
-    if (Number.isNaN(value)) return 'NaN';
-    if (!Number.isFinite(value)) return value > 0 ? 'Infinity' : '-Infinity';
-    return Object.is(value, -0) ? '0' : String(value);
-  }
-  if (typeof value === 'boolean') return String(value);
-  if (typeof value === 'string') {
-    if (value === '') return 'an empty string';
-    if (SAFE_ECHO.test(value)) return `"${value}"`;
-    const bad = firstDisallowedChar(value, SAFE_ECHO_CHAR);
-    if (value.length > 32) return `a ${value.length}-character string`;
-    return bad ? `a string containing ${charName(bad)}` : 'a string';
-  }
-  if (Array.isArray(value)) return `a list of ${value.length}`;
-  if (typeof value === 'object') return 'an object';
-  return `a ${typeof value}`;
-}
-
-const SAFE_ECHO_CHAR = /[A-Za-z0-9 .,_+\-:/()]/;
-
-/** The first character of `s` that does not match `allowed` (a one-character regexp), or null. */
-export function firstDisallowedChar(s: string, allowed: RegExp): string | null {
-  for (const ch of s) if (!allowed.test(ch)) return ch;
-  return null;
-}
-
-/** Markup characters are named, never written, so no message can carry a tag. */
-const MARKUP_NAMES: Record<string, string> = {
-  '<': 'less-than sign',
-  '>': 'greater-than sign',
-  '&': 'ampersand',
-  '"': 'quotation mark',
-  "'": 'apostrophe',
-  '`': 'grave accent',
-  '\\': 'backslash',
-};
-
-/** "'#' (U+0023)", "U+003C (less-than sign)", or just "U+000A" for invisible characters. */
-export function charName(ch: string): string {
-  const code = ch.codePointAt(0) ?? 0;
-  const hex = 'U+' + code.toString(16).toUpperCase().padStart(4, '0');
-  const named = Object.prototype.hasOwnProperty.call(MARKUP_NAMES, ch) ? MARKUP_NAMES[ch] : undefined;
-  if (named) return `${hex} (${named})`;
-  const visible = code > 0x20 && code !== 0x7f && !(code >= 0x80 && code < 0xa0) && !/\p{M}|\p{Cf}/u.test(ch);
-  return visible ? `'${ch}' (${hex})` : hex;
-}
 
 /** Keys that must never be used to build objects from untrusted input. */
 const POISON_KEYS = new Set(['__proto__', 'constructor', 'prototype']);

@@ -98,7 +98,7 @@ describe('a program in the share link', () => {
     [
       'an unknown step kind',
       b64url(JSON.stringify({ ...PAPER_WRITING_DEMO, steps: [{ kind: 'fly' }] })),
-      /step 1 \(fly\): .*kind/,
+      /step 1: kind must be one of .*, got "fly"/,
     ],
   ];
   it.each(hostile)('refuses a program %s, saying why', (_, text, message) => {
@@ -107,5 +107,49 @@ describe('a program in the share link', () => {
     expect(!r.ok && r.message).toMatch(message);
     const f = decodeShareFragment(`#v=1&prog=${text.replace(/\+/g, '%2B').replace(/\//g, '%2F')}`);
     expect(f.kind === 'error' && f.errors.join('\n')).toMatch(message);
+  });
+});
+
+describe('a refused program in a share link or a settings file quotes only short, harmless text', () => {
+  const markup = '<img src=x onerror=alert(1)>';
+  const hostile: unknown[] = [
+    [{ kind: markup }],
+    [{ kind: 'home', [markup]: 1 }],
+    [{ kind: 'move', pose: { x: markup, y: 1, phi: 0 } }],
+    [{ kind: 'via', points: [{ x: 1, y: 1, phi: 0, [`"${markup}`]: 2 }] }],
+    [{ kind: 'write', text: 'HI', font: markup }],
+    [{ kind: 'move', pose: { x: 12, y: 10, phi: 0 }, elbow: `${markup}${'x'.repeat(100)}` }],
+  ];
+  const noMarkup = (text: string) => {
+    expect(text).not.toMatch(/[<>]|onerror/);
+    expect(text.length).toBeLessThan(400);
+  };
+
+  it('in the share link', () => {
+    for (const steps of hostile) {
+      const json = JSON.stringify({ arm3r: 'program', version: 1, name: 'x', steps });
+      const r = decodeShareFragment(`#v=1&prog=${b64url(json)}`);
+      expect(r.kind).toBe('error');
+      if (r.kind === 'error') r.errors.forEach(noMarkup);
+    }
+    const r = decodeShareFragment(
+      `#v=1&prog=${b64url(JSON.stringify({ arm3r: 'program', version: 1, steps: hostile[0] }))}`,
+    );
+    expect(r).toEqual({
+      kind: 'error',
+      errors: [
+        '"prog" (the program) was refused: step 1: kind must be one of move, joints, line, via, pen, wait, write, home, got a string containing U+003C (less-than sign)',
+      ],
+    });
+  });
+
+  it('in a settings file', () => {
+    for (const steps of hostile) {
+      const doc = JSON.parse(settingsToJson(withProgram(PAPER_WRITING_DEMO)));
+      doc.program.steps = steps;
+      const r = settingsFromJson(JSON.stringify(doc));
+      expect(r.ok).toBe(false);
+      if (!r.ok) r.errors.forEach(noMarkup);
+    }
   });
 });
