@@ -40,11 +40,8 @@ const c = checkProgram(PAPER, PAPER_WRITING_DEMO, { start: PAPER.home, pen: 'up'
 if (!c.ok) throw new Error(c.message);
 console.log('| step | planned (s) | setpoints |');
 console.log('|---|---|---|');
-for (const s of c.steps) {
-  const a = s.job.action;
-  const n = a.type === 'stream' ? a.plan.setpoints.length : 0;
-  console.log(`| ${s.index + 1}. ${s.label} | ${s.durationS.toFixed(2)} | ${n} |`);
-}
+for (const s of c.steps)
+  console.log(`| ${s.index + 1}. ${s.label} | ${s.durationS.toFixed(2)} | ${s.samples} |`);
 console.log(`| all | ${c.durationS.toFixed(2)} | |`);
 
 const times: number[] = [];

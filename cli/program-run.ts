@@ -1,14 +1,16 @@
 /**
  * Running a program on a Connection from the command line: checked as a whole from where the arm
  * is (src/program's checkProgram: every step within reach, the joints' ranges and the servos'
- * speeds) before anything moves, then each step's job in order, as the page's Program panel runs
- * them (a stream through Connection.run, the pen through setPen). A step that does not finish
- * ends the run with its number and the link's reason.
+ * speeds, the whole within an hour and 200,000 setpoints) before anything moves, then each step
+ * compiled (compileStep: planned again from where the check planned it) and its job run in order,
+ * as the page's Program panel runs them (a stream through Connection.run, the pen through setPen).
+ * Only the running step's setpoints are in memory. A step that does not finish ends the run with
+ * its number and the link's reason.
  */
 import type { ArmModel, JointVector } from '../src/arm';
 import type { JobAction } from '../src/app/job';
 import type { Connection, LinkStatus, RunProgress } from '../src/connection/types';
-import { checkProgram, type CompiledStep, type Program } from '../src/program';
+import { checkProgram, compileStep, type CompiledStep, type Program } from '../src/program';
 import { linkFailure, refused } from './exit-codes';
 
 export interface ProgramRunHooks {
@@ -84,7 +86,11 @@ export async function runProgramOn(
   const n = check.steps.length;
   hooks.onChecked?.(n, check.durationS);
   for (let i = 0; i < n; i++) {
-    const step = check.steps[i]!;
+    const checked = check.steps[i]!;
+    const compiled = compileStep(arm, checked);
+    if (!compiled.ok)
+      throw refused(`the program was refused at step ${checked.index + 1}: ${compiled.message}`);
+    const step = compiled.step;
     if (hooks.signal?.aborted)
       throw linkFailure(
         `stopped before step ${step.index + 1} (${step.label}): ${String(hooks.signal.reason)}`,

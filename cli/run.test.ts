@@ -161,6 +161,43 @@ describe('arm3r run: bad files and arguments', () => {
     );
   });
 
+  it('refuses a program longer than an hour (exit 1) before anything moves: 500 moves or waits of 300 s', async () => {
+    for (const [name, step] of [
+      ['joints300.json', { kind: 'joints', q: [30, -30, 30], duration: 300 }],
+      ['waits300.json', { kind: 'wait', seconds: 300 }],
+    ] as const) {
+      const steps = Array.from({ length: 500 }, () => step);
+      const r = await runCli(
+        ['run', file(name, JSON.stringify({ arm3r: 'program', version: 1, steps })), '--virtual'],
+        dir,
+      );
+      expect(r.code).toBe(1);
+      expect(r.err).toBe(
+        `arm3r: ${name} is not a program this version runs: step 13 (${step.kind}): the program's waits and durations add up to 3900 s by this step; ` +
+          'a whole program lasts at most 3600 s (one hour: a lesson is under an hour); split it into shorter programs or shorten its waits and moves\n',
+      );
+    }
+  });
+
+  it(
+    'refuses a program whose planned time passes an hour (exit 1), by the page’s checker',
+    { timeout: 120_000 },
+    async () => {
+      const steps = [
+        ...Array.from({ length: 12 }, () => ({ kind: 'wait', seconds: 300 })),
+        { kind: 'move', pose: { x: 12, y: 10, phi: 90 } },
+      ];
+      const r = await runCli(
+        ['run', file('hour.json', JSON.stringify({ arm3r: 'program', version: 1, steps })), '--virtual'],
+        dir,
+      );
+      expect(r.code).toBe(1);
+      expect(r.err).toMatch(
+        /^arm3r: the program was refused, nothing moved: step 13 \(Move to \(12, 10, 90°\)\): the program lasts 360\d s by the end of this step; a whole program lasts at most 3600 s/m,
+      );
+    },
+  );
+
   it.each([
     [['run', 'nowhere.json', '--virtual'], /PROGRAM: cannot read nowhere\.json \(ENOENT\)/],
     [['run', SQUARE], /say where to run it: --virtual .* or --port <path>/],

@@ -31,9 +31,11 @@ export {
   MAX_TEXT_CHARS,
   MAX_NAME_CHARS,
   MAX_WAIT_S,
+  MAX_PROGRAM_S,
+  MAX_PROGRAM_SAMPLES,
 } from './validate';
-export type { CheckOptions, CompiledStep, ProgramCheck } from './check';
-export { checkProgram, stepLabel, WAIT_PERIOD_S, DEFAULT_LETTER_CM } from './check';
+export type { CheckOptions, CheckedStep, CompiledStep, ProgramCheck, StepCompile } from './check';
+export { checkProgram, compileStep, stepLabel, WAIT_PERIOD_S, DEFAULT_LETTER_CM } from './check';
 export { PAPER_WRITING_DEMO, EXAMPLE_PROGRAMS } from './examples';
 export type { EditResult } from './edit';
 export { insertStep, replaceStep, moveStep, duplicateStep, deleteStep } from './edit';

@@ -15,6 +15,8 @@ import {
   type Step,
 } from './index';
 import { PROGRAM_FONTS } from './types';
+import { compileStep, type CheckedStep, type CompiledStep } from './check';
+import { DEFAULT_SETTINGS } from '../app/plan';
 
 const prog = (steps: unknown[], extra: Record<string, unknown> = {}) => ({
   arm3r: 'program',
@@ -207,11 +209,20 @@ describe('parseProgram on hostile input', () => {
 
 const demoFromHome = () => checkProgram(PAPER, PAPER_WRITING_DEMO, { start: PAPER.home });
 
+/** The jobs of checked steps, as a run makes them (compileStep). */
+const jobs = (steps: readonly CheckedStep[]): CompiledStep[] =>
+  steps.map((s) => {
+    const c = compileStep(PAPER, s);
+    if (!c.ok) throw new Error(c.message);
+    return c.step;
+  });
+
 describe('checkProgram', () => {
   it('plans the paper’s writing demo from home: every step a job, ending home', () => {
     const r = demoFromHome();
     if (!r.ok) throw new Error(r.message);
-    expect(r.steps.map((s) => s.job.kind)).toEqual(['home', 'move', 'writing', 'wait', 'home']);
+    const compiled = jobs(r.steps);
+    expect(compiled.map((s) => s.job.kind)).toEqual(['home', 'move', 'writing', 'wait', 'home']);
     expect(r.steps.map((s) => s.label)).toEqual([
       'Home',
       'Move to (12, 10, 90°)',
@@ -225,8 +236,9 @@ describe('checkProgram', () => {
     expect(p.y).toBeCloseTo(10, 6);
     expect(move.durationS).toBe(2);
     // The wait holds where the writing ended, for a second.
-    const wait = r.steps[3]!;
+    const wait = compiled[3]!;
     expect(wait.endQ).toEqual(r.steps[2]!.endQ);
+    expect(wait.samples).toBe(11);
     if (wait.job.action.type !== 'stream') throw new Error('a wait streams a held pose');
     expect((wait.job.action.plan.setpoints.length - 1) * wait.job.action.plan.periodS).toBeCloseTo(1, 9);
     expect(r.endQ.every((v, j) => Math.abs(v - PAPER.home[j]!) < 1e-9)).toBe(true);
@@ -272,7 +284,7 @@ describe('checkProgram', () => {
       { kind: 'home' },
     ]);
     if (!r.ok) throw new Error(r.message);
-    const pens = r.steps.map((s) =>
+    const pens = jobs(r.steps).map((s) =>
       s.job.action.type === 'stream'
         ? [...new Set(s.job.action.plan.setpoints.map((p) => p.pen))].join()
         : s.job.action.type,
@@ -301,7 +313,7 @@ describe('checkProgram', () => {
           expect(r.message).toMatch(/^step \d+ \(.+\): \S/);
           return;
         }
-        for (const s of r.steps) {
+        for (const s of jobs(r.steps)) {
           if (s.job.action.type !== 'stream') continue;
           for (const sp of s.job.action.plan.setpoints)
             sp.q.forEach((v, j) => {
@@ -329,7 +341,7 @@ describe('checkProgram', () => {
     expect(r.step).toBe(3);
     expect(r.message).toMatch(/^step 3 \(Line to \(40, 0, 0°\)\): /);
     expect(r.steps.map((s) => s.index)).toEqual([1]);
-    const first = r.steps[0]!.job.action;
+    const first = jobs(r.steps)[0]!.job.action;
     if (first.type !== 'stream') throw new Error('a move streams');
     expect(first.plan.setpoints[0]!.q).toEqual(start);
     const past = checkProgram(PAPER, p, { start, from: 3 });
@@ -339,7 +351,7 @@ describe('checkProgram', () => {
   it('a write step places the text where it says and lifts the pen at the end', () => {
     const r = check([{ kind: 'write', text: '7', x: 0, y: 17, height: 2 }]);
     if (!r.ok) throw new Error(r.message);
-    const w = r.steps[0]!;
+    const w = jobs(r.steps)[0]!;
     expect(w.endPen).toBe('up');
     if (w.job.action.type !== 'stream') throw new Error('writing streams');
     const sps = w.job.action.plan.setpoints;
@@ -350,5 +362,74 @@ describe('checkProgram', () => {
       expect(Math.abs(p.x)).toBeLessThan(2);
       expect(Math.abs(p.y - 17)).toBeLessThan(2);
     }
+  });
+
+  describe('a whole program is bounded: an hour, 200,000 setpoints', () => {
+    const joints300 = (i: number): Step => ({
+      kind: 'joints',
+      q: i % 2 ? [0, 0, 0] : [30, -30, 30],
+      duration: 300,
+    });
+
+    it('500 joint moves or 500 waits of 300 s are refused as they are read, at the 13th', () => {
+      for (const make of [joints300, (): Step => ({ kind: 'wait', seconds: 300 })]) {
+        const steps = Array.from({ length: 500 }, (_, i) => make(i));
+        const r = refused(prog(steps));
+        expect(r).toMatchObject({ step: 13, field: 'steps' });
+        expect(r.message).toBe(
+          `step 13 (${steps[0]!.kind}): the program's waits and durations add up to 3900 s by this step; ` +
+            'a whole program lasts at most 3600 s (one hour: a lesson is under an hour); split it into shorter programs or shorten its waits and moves',
+        );
+      }
+      // An hour exactly is a lesson.
+      expect(parseProgram(prog(Array.from({ length: 12 }, () => ({ kind: 'wait', seconds: 300 })))).ok).toBe(
+        true,
+      );
+    });
+
+    it('the checker bounds the planned total too (moves without a duration, writing), one step at a time', () => {
+      const start = [0.5, -1, 1] as const;
+      const waits: Step[] = Array.from({ length: 12 }, () => ({ kind: 'wait', seconds: 300 }));
+      const r = checkProgram(PAPER, { ...emptyProgram('t'), steps: [...waits, { kind: 'home' }] }, { start });
+      expect(r).toMatchObject({ ok: false, step: 13 });
+      if (r.ok) return;
+      expect(r.message).toMatch(
+        /^step 13 \(Home\): the program lasts 360\d s by the end of this step; a whole program lasts at most 3600 s \(one hour/,
+      );
+      expect(r.steps).toHaveLength(12);
+      // Unvalidated, a 13th long wait is refused before it is planned.
+      const more = checkProgram(PAPER, { ...emptyProgram('t'), steps: [...waits, ...waits] }, { start });
+      expect(more).toMatchObject({ ok: false, step: 13, reason: expect.stringMatching(/lasts 3900 s/) });
+    });
+
+    it('and the setpoints streamed: at the firmware’s fastest period, 1000 s', { timeout: 60_000 }, () => {
+      const steps = Array.from({ length: 4 }, (_, i) => ({ ...joints300(i), duration: 250 }));
+      const r = checkProgram(PAPER, { ...emptyProgram('t'), steps } as Program, {
+        start: PAPER.home,
+        settings: { ...DEFAULT_SETTINGS, periodS: 0.005 },
+      });
+      expect(r).toMatchObject({ ok: false, step: 4 });
+      if (!r.ok)
+        expect(r.reason).toBe(
+          "the program streams 200004 setpoints by the end of this step; a whole program streams at most 200000 (an hour at the page's 20 ms period)",
+        );
+    });
+
+    it('keeps no plan: a check of three 5-minute moves is a few numbers per step', () => {
+      const steps = [joints300(0), joints300(1), joints300(2)];
+      const r = checkProgram(PAPER, { ...emptyProgram('t'), steps } as Program, { start: PAPER.home });
+      if (!r.ok) throw new Error(r.message);
+      expect(r.samples).toBe(3 * 15_001);
+      expect(r.durationS).toBe(900);
+      // Each step's start, end, duration and count; 45,003 setpoints would be megabytes of JSON.
+      expect(JSON.stringify(r).length).toBeLessThan(2000);
+      // Compiling a checked step plans it again from the same start: the same job the check measured.
+      const c = compileStep(PAPER, r.steps[1]!);
+      if (!c.ok) throw new Error(c.message);
+      if (c.step.job.action.type !== 'stream') throw new Error('a move streams');
+      expect(c.step.job.action.plan.setpoints).toHaveLength(15_001);
+      expect(c.step.job.action.plan.setpoints[0]!.q).toEqual(r.steps[0]!.endQ);
+      expect(c.step.move?.duration).toBe(300);
+    });
   });
 });

@@ -74,7 +74,7 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
   function plan(what: unknown, opts?: unknown): Promise<Api.Plan> {
     try {
       const req = planRequest(what, opts);
-      return queue.run('plan', () => planOnApp(app, req));
+      return queue.run('plan', () => planOnApp(app, req, runner.planner));
     } catch (e) {
       return Promise.reject(e);
     }

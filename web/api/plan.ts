@@ -5,14 +5,16 @@
  * sent to the arm. The answer is plain data in the page's units (cm, degrees, s), so a script can
  * JSON it, compare it or hand it back out of page.evaluate.
  *
- * The checker plans writing, so it is loaded on the first plan() (as the runner loads it), not
- * with the page.
+ * The check is made in the program planner's worker (web/state/program-planner.ts), as the
+ * runner's is, so a long program does not block the page; with `trajectory`, each step is
+ * compiled there in turn and its trajectory handed over.
  */
 import { describeValue } from '../../src/errors';
 import { deg, type JointVector } from '../../src/arm';
 import { PROGRAM_VERSION, type Program } from '../../src/program/types';
 import { parseProgram } from '../../src/program/validate';
 import type { App } from '../state/app';
+import type { ProgramPlanner } from '../state/program-planner';
 import type * as Api from '../public/arm3r-api';
 import { ApiArgumentError, isRecord, options, step } from './args';
 import { toJoints, toPose } from './state';
@@ -61,18 +63,20 @@ export function planRequest(what: unknown, opts: unknown): PlanRequest {
 }
 
 /** Plans the request from where the App's arm is (or `from`); nothing moves. */
-export async function planOnApp(app: App, req: PlanRequest): Promise<Api.Plan> {
-  const { checkProgram } = await import('../../src/program/check');
+export async function planOnApp(app: App, req: PlanRequest, planner: ProgramPlanner): Promise<Api.Plan> {
   const s = app.state;
-  const c = checkProgram(s.arm, req.program, { start: req.from ?? s.q, pen: s.link.pen });
-  if (!c.ok) return { ok: false, step: c.step, message: req.single ? c.reason : c.message };
   const arm = s.arm;
-  return {
-    ok: true,
-    durationS: c.durationS,
-    endJoints: toJoints(c.endQ),
-    endPose: toPose(arm, c.endQ),
-    steps: c.steps.map((cs) => ({
+  const c = await planner.check(arm, req.program, { start: req.from ?? s.q, pen: s.link.pen });
+  if (!c.ok) return { ok: false, step: c.step, message: req.single ? c.reason : c.message };
+  const steps: Api.PlannedStep[] = [];
+  for (const cs of c.steps) {
+    let trajectory: Api.PlannedStep['trajectory'];
+    if (req.trajectory && cs.step.kind !== 'pen' && cs.step.kind !== 'wait' && cs.step.kind !== 'write') {
+      const m = await planner.compile(arm, cs);
+      if (!m.ok) return { ok: false, step: cs.index + 1, message: m.message };
+      if (m.step.move) trajectory = { t: m.step.move.traj.t, joints: m.step.move.traj.q.map(toJoints) };
+    }
+    steps.push({
       index: cs.index,
       label: cs.label,
       kind: cs.step.kind,
@@ -80,9 +84,14 @@ export async function planOnApp(app: App, req: PlanRequest): Promise<Api.Plan> {
       endJoints: toJoints(cs.endQ),
       endPose: toPose(arm, cs.endQ),
       endPen: cs.endPen,
-      ...(req.trajectory && cs.move
-        ? { trajectory: { t: [...cs.move.traj.t], joints: cs.move.traj.q.map(toJoints) } }
-        : {}),
-    })),
+      ...(trajectory ? { trajectory } : {}),
+    });
+  }
+  return {
+    ok: true,
+    durationS: c.durationS,
+    endJoints: toJoints(c.endQ),
+    endPose: toPose(arm, c.endQ),
+    steps,
   };
 }

@@ -294,7 +294,7 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
     setDisabled(run, r.running || n === 0);
     setDisabled(step, r.running || n === 0);
     setDisabled(loop, r.running || n === 0);
-    setDisabled(check, r.running || n === 0);
+    setDisabled(check, r.running || r.checking !== null || n === 0);
     setDisabled(stop, !r.running);
     const total = r.totalS;
     bar.value = total > 0 ? Math.min(1, r.doneS / total) : 0;
@@ -310,17 +310,26 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
 
   /** What is running now ("Loop"), while the runner checks and runs it. */
   let starting: string | null = null;
+  /** What asked for the check being made ("Check", "Run"), for its progress. */
+  let checking: string | null = null;
   const start = async (what: string, go: () => Promise<ProgramRunResult>) => {
     editing = null;
     starting = what;
+    checking = what;
     say(`${what}: checking the program…`, true);
     const r = await go();
     starting = null;
+    checking = null;
     const t = resultText(r, what, !r.ok && runner.state.refused !== null);
     say(t.text, t.ok);
   };
   check.addEventListener('click', async () => {
+    checking = 'Check';
+    say('Check: checking the program…', true);
+    setDisabled(check, true);
     const r = await runner.check(program());
+    checking = null;
+    showProgress();
     if (r.ok)
       say(
         `Checked: ${r.steps.length} steps, ${fixed(r.durationS, 1)} s; every step can be done from where the arm is.`,
@@ -360,6 +369,12 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
   });
   runner.store.subscribe((s, prev) => {
     if (s.current !== prev.current || s.running !== prev.running || s.refused !== prev.refused) mark();
+    // A long program is checked in the planner's worker, step by step: say how far it is.
+    if (checking && s.checking && s.checking !== prev.checking && s.checking.done > 0)
+      say(
+        `${checking}: checking step ${Math.min(s.checking.done + 1, s.checking.total)} of ${s.checking.total}…`,
+        true,
+      );
     // The check passed once the first step starts: say so, and how to end it.
     if (starting && s.running && s.current !== null && s.current !== prev.current) {
       say(`${starting}: every step checked; running (Stop ends it).`, true);

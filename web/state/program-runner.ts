@@ -4,8 +4,11 @@
  * a script.
  *
  * A program is checked as a whole from where the arm is (checkProgram: every step planned from the
- * pose the previous one ends at, within reach, limits and the servos' speeds) before anything
- * moves; a program that fails anywhere is refused with the step number and why. Then:
+ * pose the previous one ends at, within reach, limits and the servos' speeds, the whole within an
+ * hour) before anything moves; a program that fails anywhere is refused with the step number and
+ * why. The check, and each step's job, are planned in the program planner's worker
+ * (program-planner.ts), so the page keeps serving the link and the user meanwhile; the next step
+ * is compiled while one runs. Then:
  *
  * - run(program): every step in order; with `loop`, again from where it ended (each pass checked
  *   before it starts: a pass that would fail is refused before it moves) until stop().
@@ -20,12 +23,10 @@
 import type { JointVector } from '../../src/arm';
 import { createStore, type Store } from '../../src/app/store';
 import { fractionDone } from '../../src/app/job';
-import type { CompiledStep, ProgramCheck } from '../../src/program/check';
+import type { CheckedStep, ProgramCheck, StepCompile } from '../../src/program/check';
 import type { Program } from '../../src/program/types';
-
-/** The checker plans writing too: it is loaded when a program is first checked, not with the page. */
-const loadChecker = () => import('../../src/program/check').then((m) => m.checkProgram);
 import type { App } from './app';
+import { ProgramPlanner, type CheckProgress } from './program-planner';
 
 export type ProgramRunMode = 'run' | 'loop' | 'step';
 
@@ -43,6 +44,8 @@ export interface ProgramRunState {
   /** Planned time of this pass done so far and in all, s. */
   readonly doneS: number;
   readonly totalS: number;
+  /** The check being made: steps checked of how many, or null. */
+  readonly checking: CheckProgress | null;
   /** The step the last check refused (1-based) and why, or null. */
   readonly refused: { readonly step: number; readonly message: string } | null;
   /** How the last run ended when it did not finish (stopped, E-STOP, replaced), or null. */
@@ -68,6 +71,7 @@ const IDLE: ProgramRunState = {
   passes: 0,
   doneS: 0,
   totalS: 0,
+  checking: null,
   refused: null,
   message: null,
 };
@@ -81,7 +85,9 @@ export class ProgramRunner {
   /** Set by stop(): the run ends after the step running now. */
   private stopping = false;
   /** The compiled rest of the program stepped through, and the program it was compiled from. */
-  private stepped: { program: Program; steps: readonly CompiledStep[] } | null = null;
+  private stepped: { program: Program; steps: readonly CheckedStep[] } | null = null;
+  /** Checks and compiles programs off the main thread (the scripting API's plan() uses it too). */
+  readonly planner = new ProgramPlanner();
   /** The step job running now: its planned duration and where the pass stood before it, s. */
   private currentStep: { durationS: number; beforeS: number } | null = null;
 
@@ -99,10 +105,12 @@ export class ProgramRunner {
 
   /** Check the program from where the arm is now (or from step `from`); nothing moves. */
   async check(program: Program, from = 0): Promise<ProgramCheck> {
-    const checkProgram = await loadChecker();
     const s = this.app.state;
-    const r = checkProgram(s.arm, program, { start: s.q, pen: s.link.pen, from });
-    this.store.set({ refused: r.ok ? null : { step: r.step, message: r.message } });
+    this.store.set({ checking: { done: 0, total: program.steps.length - from } });
+    const r = await this.planner.check(s.arm, program, { start: s.q, pen: s.link.pen, from }, (p) =>
+      this.store.set({ checking: p }),
+    );
+    this.store.set({ checking: null, refused: r.ok ? null : { step: r.step, message: r.message } });
     return r;
   }
 
@@ -198,19 +206,31 @@ export class ProgramRunner {
     await this.app.abort();
   }
 
-  /** Where the arm must be for the first of these compiled steps: the step before it ended there. */
-  private startOf(step: CompiledStep): JointVector {
-    // A compiled step's stream starts at the pose it was planned from (its first setpoint); a pen
-    // step does not move, so it starts wherever the arm is.
-    const action = step.job.action;
-    return action.type === 'stream' ? action.plan.setpoints[0]!.q : this.app.state.q;
+  /** Where the arm must be for the first of these checked steps: the step before it ended there. */
+  private startOf(step: CheckedStep): JointVector {
+    // A step starts at the pose it was checked from; a pen step does not move, so it starts
+    // wherever the arm is.
+    return step.step.kind === 'pen' ? this.app.state.q : step.startQ;
   }
 
-  private async runSteps(steps: readonly CompiledStep[], totalS: number): Promise<ProgramRunResult> {
+  private compile(step: CheckedStep): Promise<StepCompile> {
+    return this.planner.compile(this.app.state.arm, step);
+  }
+
+  private async runSteps(steps: readonly CheckedStep[], totalS: number): Promise<ProgramRunResult> {
     this.store.set({ totalS, doneS: 0 });
     let beforeS = 0;
-    for (const s of steps) {
-      if (this.stopping) return this.stopped(s.index);
+    // The next step is compiled in the worker while this one runs.
+    let next: Promise<StepCompile> | null = steps[0] ? this.compile(steps[0]) : null;
+    for (let i = 0; i < steps.length; i++) {
+      const c = await next!;
+      next = i + 1 < steps.length ? this.compile(steps[i + 1]!) : null;
+      if (this.stopping) return this.stopped(steps[i]!.index);
+      if (!c.ok) {
+        this.store.set({ message: c.message });
+        return { ok: false, step: steps[i]!.index + 1, message: c.message, reason: c.message };
+      }
+      const s = c.step;
       this.currentStep = { durationS: s.durationS, beforeS };
       this.store.set({ current: s.index, next: s.index });
       // A move's plan is shown (the plots, the planned path) and its time line followed.
