@@ -392,3 +392,53 @@ test('the square program of examples/ runs from the Program panel on the Virtual
   expect(s.pen).toBe('up');
   expect(problems().filter((p) => !p.includes('Applying inline style violates'))).toEqual([]);
 });
+
+/** A program file of `steps`, as setInputFiles takes it. */
+const programFile = (name: string, steps: unknown[]) => ({
+  name: `${name}.json`,
+  mimeType: 'application/json',
+  buffer: Buffer.from(JSON.stringify({ arm3r: 'program', version: 1, name, steps })),
+});
+
+test('the largest program the import takes (500 write steps of 60 characters) is checked in the planner’s worker: the page keeps the Virtual Arduino and says how far the check is', async ({
+  page,
+}) => {
+  // The board runs in real time and the check plans about an hour of writing: generous waits.
+  test.setTimeout(300_000);
+  const workers: string[] = [];
+  page.on('worker', (w) => workers.push(w.url()));
+  const { problems } = await connectVirtual(page);
+  await openProgram(page);
+  const text = '0123456789'.repeat(6);
+  const writes = Array.from({ length: 500 }, () => ({ kind: 'write', text, height: 0.2 }));
+  await page.locator('#program-import').setInputFiles(programFile('500 writes', writes));
+  await expect(page.locator('#program-msg')).toHaveText('Loaded “500 writes”: 500 steps.');
+  await page.locator('#program-check').click();
+  // The page answers while the worker plans: the panel counts the steps as they are checked.
+  await expect(page.locator('#program-msg')).toHaveText(/^Check: checking step \d+ of 500…$/);
+  // Each of these writings lasts over a minute: the whole passes the hour before step 60.
+  await expect(page.locator('#program-msg')).toHaveText(
+    /^Check: step [1-5]\d \(Write “0123456789.*”\): the program lasts 36\d\d s by the end of this step; a whole program lasts at most 3600 s \(one hour: a lesson is under an hour\)/,
+    { timeout: 240_000 },
+  );
+  expect(workers.some((u) => /program\.worker/.test(u))).toBe(true);
+  // The link was served all along: still connected, idle, the firmware named.
+  await expect(page.locator('#link-state')).toHaveText('idle');
+  await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)');
+  expect(problems().filter((p) => !p.includes('Applying inline style violates'))).toEqual([]);
+});
+
+test('a program longer than an hour is refused as it is imported, saying what and the limit', async ({
+  page,
+}) => {
+  const { problems } = await openApp(page);
+  await openProgram(page);
+  const waits = Array.from({ length: 500 }, () => ({ kind: 'wait', seconds: 300 }));
+  await page.locator('#program-import').setInputFiles(programFile('500 waits', waits));
+  await expect(page.locator('#program-msg')).toHaveText(
+    "The file was not loaded; nothing was changed: step 13 (wait): the program's waits and durations add up to 3900 s by this step; " +
+      'a whole program lasts at most 3600 s (one hour: a lesson is under an hour); split it into shorter programs or shorten its waits and moves.',
+  );
+  await expect(steps(page)).toHaveCount(0);
+  expect(problems()).toEqual([]);
+});
