@@ -17,6 +17,7 @@ import { ELBOW_PREFERENCES } from '../kinematics/elbow';
 import { describe, isQuotable } from '../quote';
 import { MAX_DURATION_S, MIN_PERIOD_S } from '../trajectory/bounds';
 import { PROFILES } from '../trajectory/types';
+import { WRITING_MAX_TEXT_CHARS } from '../writing/limits';
 import {
   PROGRAM_FONTS,
   PROGRAM_VERSION,
@@ -31,7 +32,8 @@ import {
 export const MAX_PROGRAM_CHARS = 256_000;
 export const MAX_STEPS = 500;
 export const MAX_VIA_POINTS = 50;
-export const MAX_TEXT_CHARS = 200;
+/** A write step's text: the writing library's one cap. */
+export const MAX_TEXT_CHARS = WRITING_MAX_TEXT_CHARS;
 export const MAX_NAME_CHARS = 80;
 /** Positions (cm) and angles (°) a step may name; the arm's reach is checked later. */
 export const MAX_ABS_CM = 1000;
