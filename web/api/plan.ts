@@ -64,7 +64,8 @@ export function planRequest(what: unknown, opts: unknown): PlanRequest {
 export async function planOnApp(app: App, req: PlanRequest): Promise<Api.Plan> {
   const { checkProgram } = await import('../../src/program/check');
   const s = app.state;
-  const c = checkProgram(s.arm, req.program, { start: req.from ?? s.q, pen: s.link.pen });
+  // From where a run would start (App.planStart: the commanded joints), so plan and run agree.
+  const c = checkProgram(s.arm, req.program, { start: req.from ?? app.planStart(), pen: s.link.pen });
   if (!c.ok) return { ok: false, step: c.step, message: req.single ? c.reason : c.message };
   const arm = s.arm;
   return {

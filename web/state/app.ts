@@ -391,6 +391,17 @@ export class App {
     this.store.set(patch);
   }
 
+  /**
+   * Where the next job starts from: where the arm is told to be (the link's commanded joints, as
+   * fresh as its last report), or where it is measured when the link does not say. A servo goes to
+   * its command, so a plan from there continues it without a step; a plan from the measured joints
+   * (potentiometers read to a count of their ADC, 0.26° on the Virtual Arduino) would re-command
+   * the reading's error with each wait or pen step, and an arm that should hold still creeps.
+   */
+  planStart(): JointVector {
+    return this.connection_?.status().commanded ?? this.state.q;
+  }
+
   // ---------------------------------------------------------------- arm and target
 
   setArm(arm: ArmModel): void {

@@ -101,7 +101,7 @@ export class ProgramRunner {
   async check(program: Program, from = 0): Promise<ProgramCheck> {
     const checkProgram = await loadChecker();
     const s = this.app.state;
-    const r = checkProgram(s.arm, program, { start: s.q, pen: s.link.pen, from });
+    const r = checkProgram(s.arm, program, { start: this.app.planStart(), pen: s.link.pen, from });
     this.store.set({ refused: r.ok ? null : { step: r.step, message: r.message } });
     return r;
   }
@@ -163,7 +163,7 @@ export class ProgramRunner {
     if (next >= program.steps.length) next = 0;
     let steps = this.stepped?.program === program ? this.stepped.steps : null;
     const first = steps?.[0];
-    if (!first || first.index !== next || !samePose(this.startOf(first), this.app.state.q)) {
+    if (!first || first.index !== next || !samePose(this.startOf(first), this.app.planStart())) {
       const c = await this.check(program, next);
       if (!c.ok) {
         this.stepped = null;
@@ -203,7 +203,7 @@ export class ProgramRunner {
     // A compiled step's stream starts at the pose it was planned from (its first setpoint); a pen
     // step does not move, so it starts wherever the arm is.
     const action = step.job.action;
-    return action.type === 'stream' ? action.plan.setpoints[0]!.q : this.app.state.q;
+    return action.type === 'stream' ? action.plan.setpoints[0]!.q : this.app.planStart();
   }
 
   private async runSteps(steps: readonly CompiledStep[], totalS: number): Promise<ProgramRunResult> {
