@@ -73,7 +73,7 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
 
   function plan(what: unknown, opts?: unknown): Promise<Api.Plan> {
     try {
-      const req = planRequest(what, opts);
+      const req = planRequest(app.state.arm, what, opts);
       return queue.run('plan', () => planOnApp(app, req));
     } catch (e) {
       return Promise.reject(e);

@@ -9,7 +9,8 @@
  * with the page.
  */
 import { describeValue } from '../../src/errors';
-import { deg, type JointVector } from '../../src/arm';
+import { deg, type ArmModel, type JointVector } from '../../src/arm';
+import { startOutsideRanges } from '../../src/arm/start';
 import { PROGRAM_VERSION, type Program } from '../../src/program/types';
 import { parseProgram } from '../../src/program/validate';
 import type { App } from '../state/app';
@@ -34,8 +35,11 @@ export const oneStepProgram = (name: string, s: Program['steps'][number]): Progr
   steps: [s],
 });
 
-/** Reads plan()'s arguments. @throws ApiArgumentError naming the bad one. */
-export function planRequest(what: unknown, opts: unknown): PlanRequest {
+/**
+ * Reads plan()'s arguments for this arm: `from` must be within its joint ranges (the command
+ * line's --start-joints check, in its words). @throws ApiArgumentError naming the bad one.
+ */
+export function planRequest(arm: ArmModel, what: unknown, opts: unknown): PlanRequest {
   let program: Program;
   let single = false;
   if (isRecord(what) && what.arm3r === 'program') {
@@ -53,7 +57,11 @@ export function planRequest(what: unknown, opts: unknown): PlanRequest {
   let from: JointVector | null = null;
   if (o.from !== undefined) {
     const s = step('plan: from', { kind: 'joints', q: o.from });
-    if (s.kind === 'joints') from = [deg(s.q[0]), deg(s.q[1]), deg(s.q[2])];
+    if (s.kind === 'joints') {
+      const bad = startOutsideRanges(arm, s.q, 'from');
+      if (bad) throw new ApiArgumentError(`plan: ${bad}`);
+      from = [deg(s.q[0]), deg(s.q[1]), deg(s.q[2])];
+    }
   }
   if (o.trajectory !== undefined && typeof o.trajectory !== 'boolean')
     throw new ApiArgumentError(`plan: trajectory must be true or false, got ${describeValue(o.trajectory)}`);

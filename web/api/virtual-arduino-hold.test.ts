@@ -57,7 +57,7 @@ describe('window.arm3r on the Virtual Arduino', { timeout: 180_000 }, () => {
     const held = there.commanded!;
     // The reading is off the command (else this test would prove nothing).
     expect(Math.max(...there.joints.map((v, j) => Math.abs(v - held[j]!)))).toBeGreaterThan(0.01);
-    const seen: number[][] = [];
+    const seen: (readonly number[])[] = [];
     for (let i = 0; i < 4; i++) {
       seen.push((await settle(env, api.wait(0.2))).commanded!);
       seen.push((await settle(env, api.pen(i % 2 === 0 ? 'down' : 'up'))).commanded!);

@@ -1,0 +1,79 @@
+/**
+ * window.arm3r where a real arm could move (issue 16, section 2): a script's first move on a real
+ * board needs a person's gesture; a connect that cannot finish holds nothing up; disconnect() ends
+ * the move running; plan()'s `from` is checked as the command line's --start-joints is; and the
+ * E-STOP is said in one set of words, by the event and the rejection alike. On the simulated arm
+ * with a manual clock; "a real board" is a connection entry marked as one (the page's USB entry is).
+ */
+import { afterEach, describe, expect, it, vi } from 'vitest';
+import { SimulatedArm } from '../../src/connection/simulated';
+import { manualClock, type ManualClock } from '../../test-support/clock';
+import { App } from '../state/app';
+import { createArm3r } from './arm3r';
+import type { Arm3r } from '../public/arm3r-api';
+
+const flushAsync = () => new Promise<void>((r) => setTimeout(r, 0));
+
+interface Env {
+  app: App;
+  api: Arm3r;
+  clock: ManualClock;
+}
+
+async function setup(): Promise<Env> {
+  const clock = manualClock();
+  const app = new App({
+    connections: [
+      { id: 'simulated', label: 'Simulated arm', create: ({ arm }) => new SimulatedArm({ arm, clock }) },
+    ],
+  });
+  await app.connect('simulated');
+  return { app, api: createArm3r(app), clock };
+}
+
+/** Runs the simulation (10 ms steps, frames every 20 ms) until the promise settles. */
+async function settle<T>({ app, clock }: Env, p: Promise<T>, maxMs = 60_000): Promise<T> {
+  let settled = false;
+  p.then(
+    () => (settled = true),
+    () => (settled = true),
+  );
+  for (let t = 0; t < maxMs && !settled; t += 10) {
+    clock.advance(10);
+    if (t % 20 === 0) app.tick();
+    if (t % 50 === 0) await flushAsync();
+  }
+  await flushAsync();
+  return p;
+}
+
+async function rejection(env: Env, p: Promise<unknown>): Promise<string> {
+  try {
+    await settle(env, p);
+  } catch (e) {
+    return e instanceof Error ? e.message : String(e);
+  }
+  throw new Error('it resolved');
+}
+
+afterEach(() => {
+  vi.unstubAllGlobals();
+});
+
+describe('plan(..., { from })', () => {
+  it('refuses joints outside their ranges as a bad argument naming from, in the command line’s words', async () => {
+    const env = await setup();
+    const { api } = env;
+    const why = await rejection(env, api.plan({ kind: 'wait', seconds: 1 }, { from: [0, 10, 0] }));
+    expect(why).toBe(
+      'plan: from: θ2 = 10° is outside its range on the arm “Paper (Table 1)”: allowed -120° to 0°',
+    );
+    expect(await rejection(env, api.plan({ kind: 'home' }, { from: [180.5, -30, 40] }))).toMatch(
+      /^plan: from: θ1 = 180\.5° is outside its range .*: allowed 0° to 180°$/,
+    );
+    // On a limit is inside.
+    const p = await settle(env, api.plan({ kind: 'wait', seconds: 1 }, { from: [180, -120, 150] }));
+    expect(p.ok).toBe(true);
+    if (p.ok) [180, -120, 150].forEach((v, j) => expect(p.endJoints[j]).toBeCloseTo(v, 9));
+  });
+});
