@@ -14,7 +14,7 @@
  * done, aborted, failed and stopped are final: later events change nothing.
  */
 import type { JointVector } from '../arm/model';
-import type { LinkState, MotionPlan, PenState } from '../connection/types';
+import { ESTOP_MESSAGE, type LinkState, type MotionPlan, type PenState } from '../connection/types';
 
 export type JobKind = 'move' | 'via' | 'writing' | 'example' | 'joints' | 'home' | 'pen' | 'wait';
 
@@ -128,8 +128,8 @@ export function abortMessage(kind: JobKind, reason: string | null): string {
   return `${NOUN[kind]} was aborted${reason ? `: ${reason.replace(/\.$/, '')}` : ''}.`;
 }
 
-/** The message shown while an e-stop stops a job. */
-export const ESTOP_MESSAGE = 'E-STOP: the arm holds still until the e-stop is cleared.';
+/** The message shown while an e-stop stops a job: the links' own (src/connection/types.ts). */
+export { ESTOP_MESSAGE };
 
 /**
  * Why a job cannot start on a link in this state, in the page's words (null when it can). A link

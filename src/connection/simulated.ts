@@ -26,6 +26,7 @@ import type {
   RunOptions,
   RunResult,
 } from './types';
+import { ESTOP_MESSAGE } from './types';
 
 export interface SimulatedArmOptions {
   arm: ArmModel;
@@ -181,7 +182,7 @@ export class SimulatedArm implements Connection {
     this.velocity = [0, 0, 0];
     this.finishRun(false, 'stopped (e-stop)');
     this.state = 'stopped';
-    this.message = 'E-stop: the arm holds still until the fault is cleared.';
+    this.message = ESTOP_MESSAGE;
     this.emit();
   }
 

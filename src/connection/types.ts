@@ -34,6 +34,14 @@ export type LinkState =
   | 'stopped' // e-stop latched: nothing moves until clearFault()
   | 'fault'; // a latched fault (watchdog, limit, reset): see message
 
+/**
+ * What every link says while its E-STOP is latched (LinkStatus.message in state 'stopped'), and
+ * what a job the E-STOP ended says (src/app/job.ts): one sentence, so the page's alert bar, the
+ * scripting API's estop event and the rejection of the call it stopped use the same words. The
+ * button that clears it is the page's “Clear e-stop”.
+ */
+export const ESTOP_MESSAGE = 'E-STOP: the arm holds still until the e-stop is cleared.';
+
 export interface FirmwareInfo {
   readonly name: string;
   readonly version: string;

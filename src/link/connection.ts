@@ -18,6 +18,7 @@ import type {
   RunOptions,
   RunResult,
 } from '../connection/types';
+import { ESTOP_MESSAGE } from '../connection/types';
 import type { ByteTransport } from './transport';
 import { LinkError, ProtocolSession, type SessionOptions, type SessionStats } from './session';
 import { streamPlan } from './streamer';
@@ -458,7 +459,7 @@ export class SerialLinkConnection implements Connection {
     s.realtime('^');
     this.runStop?.abort('stopped (e-stop)');
     this.localState = 'stopped';
-    this.message = 'E-stop: the arm holds still until the fault is cleared.';
+    this.message = ESTOP_MESSAGE;
     this.emit();
   }
 

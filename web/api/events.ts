@@ -11,6 +11,7 @@ import type { App, AppState } from '../state/app';
 import type * as Api from '../public/arm3r-api';
 import { connectionState, jobState, toJoints, toPose } from './state';
 import { ApiArgumentError } from './args';
+import { ESTOP_MESSAGE } from '../../src/connection/types';
 
 export const EVENT_NAMES: readonly Api.EventName[] = Object.freeze([
   'connection',
@@ -41,7 +42,8 @@ const EMIT: { [E in Api.EventName]: (app: App, s: AppState, prev: AppState) => A
   progress: (_app, s, prev) => (s.job && s.job !== prev.job ? jobState(s.job) : null),
   estop: (_app, s, prev) => {
     const on = s.link.state === 'stopped';
-    return on !== (prev.link.state === 'stopped') ? { on, message: on ? s.link.message : null } : null;
+    // The E-STOP's words (the same the call it stopped rejects with), whatever the link said last.
+    return on !== (prev.link.state === 'stopped') ? { on, message: on ? ESTOP_MESSAGE : null } : null;
   },
 };
 

@@ -77,3 +77,23 @@ describe('plan(..., { from })', () => {
     if (p.ok) [180, -120, 150].forEach((v, j) => expect(p.endJoints[j]).toBeCloseTo(v, 9));
   });
 });
+
+describe('the E-STOP’s words', () => {
+  it('are the same in the estop event, the rejection of the call running and the page’s alert bar', async () => {
+    const env = await setup();
+    const { api, app } = env;
+    const said: (string | null)[] = [];
+    api.on('estop', (e) => said.push(e.message));
+    const moving = api.moveTo({ x: 12, y: 10, phi: 90 }, { duration: 3 });
+    const off = api.on('progress', (j) => {
+      if (j.fraction > 0.2) {
+        off();
+        void api.estop();
+      }
+    });
+    const why = await rejection(env, moving);
+    app.tick();
+    expect(said).toEqual([why]);
+    expect(app.state.errors).toContain(why);
+  });
+});
