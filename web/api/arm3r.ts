@@ -14,8 +14,15 @@
  * both: a script's move started while the panel runs a program ends the panel's step ("replaced by
  * a new move"), as the page's Go does.
  *
- * Calls run one after the other, in the order they are made (./queue.ts). estop() alone acts at
- * once.
+ * Calls run one after the other, in the order they are made (./queue.ts). estop() and disconnect()
+ * act at once: estop() latches the E-STOP, disconnect() ends the move running (the App aborts its
+ * job, which cancels what is queued on the board, then closes the link) and drops the calls made
+ * before it that have not started. A connect still waiting for its link (the browser's port
+ * chooser, bounded in web/connection/serial-ports.ts) gives way to a later connect(), disconnect()
+ * or estop(), so nothing waits behind a connect that cannot finish.
+ *
+ * On a real board (the USB cable) a script's connect, and its first move on a link it did not
+ * open itself, need a person's gesture (./gesture.ts).
  */
 import { describeValue } from '../../src/errors';
 import type { Program, Step } from '../../src/program/types';
@@ -29,6 +36,8 @@ import { oneStepProgram, planOnApp, planRequest } from './plan';
 import { CallQueue } from './queue';
 import { apiState } from './state';
 import { untilCleared } from './clear';
+import { personActed, realArmRefusal } from './gesture';
+import type { Connection } from '../../src/connection/types';
 
 /** Semver of the API (web/public/arm3r-api.d.ts): the major changes only when a script would break. */
 export const API_VERSION = '1.0.0';
@@ -41,6 +50,28 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
   const runner = new ProgramRunner(app);
   const events = new ApiEvents(app);
   const queue = new CallQueue(started);
+  /** Real-arm links a person asked a script to drive (./gesture.ts): by a gesture at a call. */
+  const asked = new WeakSet<Connection>();
+  /** The connect running now, while its link opens: end(why) makes it give up and reject. */
+  let opening: { readonly end: (why: string) => void } | null = null;
+
+  const entryOf = (id: string) => app.connections.find((e) => e.id === id);
+
+  /**
+   * Before a move runs: on a real arm's link not yet asked for, the call must have come with a
+   * person's gesture (`gesture`, read when the call was made). @throws the refusal, shown in the page.
+   */
+  function mayMove(call: string, gesture: boolean): void {
+    const c = app.connection;
+    const entry = entryOf(app.state.connectionId);
+    if (!c || !entry?.realArm || asked.has(c)) return;
+    if (!gesture) {
+      const message = realArmRefusal(call, entry.label);
+      app.reportError(message);
+      throw new Error(message);
+    }
+    asked.add(c);
+  }
 
   /** Runs a checked program on the runner; a refusal rejects with `say` of it. */
   async function runOnRunner(program: Program, say: (r: Extract<ProgramRunResult, { ok: false }>) => string) {
@@ -61,14 +92,22 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
     } catch (e) {
       return Promise.reject(e);
     }
+    const gesture = personActed();
     // One step: the page's words for that move, without "step 1 (...)".
-    return queue.run(call, () => runOnRunner(oneStepProgram(call, s), (r) => r.reason));
+    return queue.run(call, () => {
+      mayMove(call, gesture);
+      return runOnRunner(oneStepProgram(call, s), (r) => r.reason);
+    });
   }
 
   function runProgram(input: unknown): Promise<Api.State> {
     const p = parseProgram(input);
     if (!p.ok) return Promise.reject(new ApiArgumentError(`runProgram: ${p.message}`));
-    return queue.run('runProgram', () => runOnRunner(p.program, (r) => r.message));
+    const gesture = personActed();
+    return queue.run('runProgram', () => {
+      mayMove('runProgram', gesture);
+      return runOnRunner(p.program, (r) => r.message);
+    });
   }
 
   function plan(what: unknown, opts?: unknown): Promise<Api.Plan> {
@@ -86,16 +125,45 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
       return Promise.reject(
         new ApiArgumentError(`connect: kind must be one of ${ids.join(', ')}, got ${describeValue(kind)}`),
       );
+    const entry = entryOf(kind)!;
+    const gesture = personActed();
+    if (entry.realArm && !gesture && !entry.unavailable?.()) {
+      const message = realArmRefusal('connect', entry.label);
+      app.reportError(message);
+      return Promise.reject(new Error(message));
+    }
+    // A connect still waiting for its link gives way to this one: the last request wins, as the
+    // page's own connect does (App.connect).
+    opening?.end(`replaced by connect('${kind}') before the link opened`);
     return queue.run('connect', async () => {
       const before = app.state.errors;
+      let endedBy: string | null = null;
+      const ended = new Promise<void>((resolve) => {
+        opening = {
+          end: (why) => {
+            endedBy ??= why;
+            resolve();
+          },
+        };
+      });
       try {
-        await app.connect(kind);
+        await Promise.race([app.connect(kind), ended]);
       } catch (e) {
         // Unavailable here (no Web Serial in this browser): the page says why where it can.
         app.reportError(e);
         throw e;
+      } finally {
+        opening = null;
       }
-      const st = app.connection?.status();
+      if (endedBy !== null) {
+        // The link being opened is let go (App.disconnect ends its open: SerialLinkConnection),
+        // so the next call finds nothing half-open.
+        await app.disconnect();
+        throw new Error(`connect: ${endedBy as string}`);
+      }
+      const c = app.connection;
+      if (c && entry.realArm && gesture) asked.add(c);
+      const st = c?.status();
       if (!st || st.state === 'disconnected') {
         // The App showed why the link did not open: reject with the same words.
         const errs = app.state.errors;
@@ -119,11 +187,19 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
       return apiState(app);
     },
     connect,
-    disconnect: () =>
-      queue.run('disconnect', async () => {
-        await app.disconnect();
+    disconnect: () => {
+      // At once, not after the call running: its move ends (App.disconnect aborts the job, which
+      // cancels the setpoints queued on the board so the arm stops where it is, a writing job
+      // lifts the pen, and only then closes the link); a connect still opening gives up; the calls
+      // made before this one that have not started are refused; the calls after it run after it.
+      opening?.end('ended by disconnect() before the link opened');
+      queue.dropWaiting('not run: disconnect() was called before it started');
+      const closing = app.disconnect();
+      return queue.run('disconnect', async () => {
+        await closing;
         return apiState(app);
-      }),
+      });
+    },
     on: (event, fn) => events.on(event, fn),
     moveTo: (pose, o) =>
       move('moveTo', () => step('moveTo', { kind: 'move', pose }, options('moveTo', o, MOVE))),
@@ -140,6 +216,8 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
       // At once, not queued: the call running rejects with the E-STOP's message, and the calls
       // waiting are refused until clear().
       app.stop();
+      // A connect still waiting for its link (a port chooser no one answers) ends too.
+      opening?.end('ended by estop() before the link opened');
       return Promise.resolve(apiState(app));
     },
     clear: () =>

@@ -97,3 +97,30 @@ describe('the E-STOP’s words', () => {
     expect(app.state.errors).toContain(why);
   });
 });
+
+describe('disconnect()', () => {
+  it('ends the move running at once; calls made before it that have not started are refused, calls after it run after it', async () => {
+    const env = await setup();
+    const { api } = env;
+    const goal = { x: 12, y: 10, phi: 90 };
+    const moving = api.moveTo(goal, { duration: 3 });
+    const waiting = api.home();
+    let closed: Promise<unknown> | null = null;
+    let after: Promise<unknown> | null = null;
+    const off = api.on('progress', (j) => {
+      if (j.fraction > 0.2 && !closed) {
+        off();
+        closed = api.disconnect();
+        after = api.connect('simulated');
+      }
+    });
+    expect(await rejection(env, moving)).toBe('The move was aborted: the link was closed.');
+    expect(await rejection(env, waiting)).toBe('home: not run: disconnect() was called before it started');
+    const s = (await settle(env, closed!)) as Awaited<ReturnType<Arm3r['disconnect']>>;
+    expect(s.connection.state).toBe('disconnected');
+    // The move ended where it was, well short of the goal (3 s at 20 %, not 3 s).
+    expect(env.clock.now()).toBeLessThan(2500);
+    const again = (await settle(env, after!)) as Awaited<ReturnType<Arm3r['connect']>>;
+    expect(again.connection).toMatchObject({ kind: 'simulated', state: 'idle' });
+  });
+});

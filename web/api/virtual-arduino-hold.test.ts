@@ -9,6 +9,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { buildFirmware } from '../../tools/firmware-image';
 import { harness, type Harness } from '../../test-support/virtual-arduino/fault-harness';
+import { expectServosHold } from '../../test-support/virtual-arduino/fault-helpers';
 import { App } from '../state/app';
 import { createArm3r } from './arm3r';
 import type { Arm3r } from '../public/arm3r-api';
@@ -68,5 +69,28 @@ describe('window.arm3r on the Virtual Arduino', { timeout: 180_000 }, () => {
     // plan() starts where the run does: from the command.
     const p = await settle(env, api.plan({ kind: 'wait', seconds: 1 }));
     expect(p.ok && p.endJoints.map((v, j) => Math.abs(v - held[j]!) <= 0.011)).toEqual([true, true, true]);
+  });
+
+  it('disconnect() mid-move stops the arm where it is before the port closes: the board runs no queued setpoint on', async () => {
+    const env = await setup();
+    const { api, h } = env;
+    const moving = api.moveJoints([120, -40, 60], { duration: 4 });
+    let closing: Promise<unknown> | null = null;
+    const off = api.on('progress', (j) => {
+      if (j.fraction > 0.3 && !closing) {
+        off();
+        closing = api.disconnect();
+      }
+    });
+    const why = await settle(env, moving).then(
+      () => 'it finished',
+      (e: Error) => e.message,
+    );
+    expect(why).toBe('The joint move was aborted: the link was closed.');
+    await settle(env, closing!);
+    expect(api.state.connection.state).toBe('disconnected');
+    // From the moment disconnect() has resolved, every servo pulse is the same: the setpoints
+    // that were queued on the board were cancelled, not left to run until its watchdog.
+    await expectServosHold(h, 600);
   });
 });

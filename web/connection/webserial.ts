@@ -248,4 +248,5 @@ export const webSerialEntry: ConnectionEntry = {
   label: WEBSERIAL_LABEL,
   unavailable: webSerialUnavailable,
   create: ({ arm }) => createWebSerialConnection(serialPorts, arm),
+  realArm: true,
 };

@@ -196,6 +196,8 @@ export class App {
   private pendingStatus: LinkStatus | null = null;
   /** Counts connect and disconnect requests, so a connect overtaken by a later request gives up. */
   private linkRequests = 0;
+  /** Links being closed (their job ending first): no new job starts on them. */
+  private readonly closing = new Set<Connection>();
   private readonly recorder: TraceRecorder;
   private active: ActiveJob | null = null;
   /** Id of the last job started (or refused). */
@@ -322,15 +324,28 @@ export class App {
   private async closeLink(): Promise<void> {
     const c = this.connection_;
     if (!c) return;
-    const running = this.abortJob('the link was closed');
-    this.unsubscribeLink?.();
-    this.unsubscribeLink = null;
-    this.connection_ = null;
-    // A status the link reported before it was let go is not applied at the next frame: it
-    // would show the closed link as idle again.
-    this.pendingStatus = null;
+    // The job running ends first, as Abort ends it: a stream's setpoints still queued on the board
+    // are cancelled there (the cancel byte, confirmed by the board's next report, at most about a
+    // second), a slew is told to stay where the arm is, a writing job lifts its pen; only then is
+    // the port closed. Closed first, a board runs the setpoints it holds on until its watchdog
+    // notices the silence (up to a second of motion no one is watching). Meanwhile no new job
+    // starts on this link (run() refuses it).
+    this.closing.add(c);
+    try {
+      await this.abortJob('the link was closed');
+    } finally {
+      this.closing.delete(c);
+    }
+    if (this.connection_ === c) {
+      this.unsubscribeLink?.();
+      this.unsubscribeLink = null;
+      this.connection_ = null;
+      // A status the link reported before it was let go is not applied at the next frame: it
+      // would show the closed link as idle again.
+      this.pendingStatus = null;
+    }
     await c.close();
-    await running;
+    if (this.connection_) return;
     this.store.set((s) => ({
       link: DISCONNECTED,
       commanded: null,
@@ -536,7 +551,7 @@ export class App {
       return { ok: false, job, message: 'replaced by a new move before it started' };
     }
     const c = this.connection_;
-    const refusal = startRefusal(c ? c.status().state : null);
+    const refusal = startRefusal(c && !this.closing.has(c) ? c.status().state : null);
     if (!c || refusal) {
       const message = refusal ?? 'No arm connected.';
       const job = refusedJobStatus(id, spec, message);

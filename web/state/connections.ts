@@ -22,6 +22,12 @@ export interface ConnectionEntry {
   /** null when usable in this browser, else the reason in plain words. */
   readonly unavailable?: () => string | null;
   readonly create: (ctx: ConnectionContext) => Connection;
+  /**
+   * True for a link to real hardware (the USB cable): a script (window.arm3r) may open it, or make
+   * its first move on it, only with a person's gesture (web/api/gesture.ts). The simulated arm and
+   * the Virtual Arduino move nothing real and need none.
+   */
+  readonly realArm?: boolean;
 }
 
 /** Whether this browser has the Web Serial API, and if not, why the serial link is missing. */
