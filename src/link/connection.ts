@@ -99,6 +99,8 @@ export class SerialLinkConnection implements Connection {
   /** The next open pulses the board's reset before waiting for its banner (resetBoard). */
   private resetOnOpen = false;
   private openFailure_: LinkError | null = null;
+  /** Ends an open still waiting for its transport (see doOpen), or null. */
+  private endOpen: (() => void) | null = null;
 
   constructor(options: SerialLinkOptions) {
     this.options = options;
@@ -175,11 +177,24 @@ export class SerialLinkConnection implements Connection {
     let transport: ByteTransport;
     const reset = this.resetOnOpen;
     this.resetOnOpen = false;
+    // Opening the transport can wait on a person (the browser's port chooser) or never end (a
+    // headless browser has no chooser): close() meanwhile ends the open at once, and a transport
+    // that opens after all is closed again.
+    const opened = this.options.openTransport();
+    const closed = new Promise<never>((_, reject) => {
+      this.endOpen = () => reject(new Error(`${this.label}: the connection was closed before it opened.`));
+    });
     try {
-      transport = await this.options.openTransport();
+      transport = await Promise.race([opened, closed]);
     } catch (e) {
+      void opened.then(
+        (t) => t.close().catch(() => undefined),
+        () => undefined,
+      );
       this.fail(e);
       throw e;
+    } finally {
+      this.endOpen = null;
     }
     if (reset) {
       try {
@@ -316,6 +331,7 @@ export class SerialLinkConnection implements Connection {
   }
 
   async close(): Promise<void> {
+    this.endOpen?.();
     const s = this.session_;
     this.runStop?.abort('the link was closed');
     this.session_ = null;

@@ -216,7 +216,10 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
       // At once, not queued: the call running rejects with the E-STOP's message, and the calls
       // waiting are refused until clear().
       app.stop();
-      // A connect still waiting for its link (a port chooser no one answers) ends too.
+      // Nothing made before the E-STOP runs after it: not a move (the latched link refuses those
+      // anyway), nor a connect to another link that would not be latched; and a connect still
+      // waiting for its link (a port chooser no one answers) ends.
+      queue.dropWaiting('not run: estop() was called before it started');
       opening?.end('ended by estop() before the link opened');
       return Promise.resolve(apiState(app));
     },

@@ -17,6 +17,16 @@
 import { describeOpenError, webSerialUnavailable } from './webserial-errors';
 
 /** The chooser's filters: Arduino boards and the USB-serial chips clones use. */
+/**
+ * How long Connect waits for the browser's port chooser to be answered. A person picks a board in
+ * seconds; a headless browser shows no chooser, and there `requestPort()` never settles, which
+ * would leave Connect (and every script call after it) waiting for ever.
+ */
+export const CHOOSER_TIMEOUT_MS = 60_000;
+
+/** Why Connect gave up on the chooser (the page shows it; window.arm3r.connect rejects with it). */
+export const CHOOSER_UNANSWERED = `No serial port was chosen within ${CHOOSER_TIMEOUT_MS / 1000} s, so nothing was opened: press Connect again and choose the board in the browser’s list. A browser with no list to show (a headless test) can only open a port allowed before, or use the Virtual Arduino.`;
+
 export const PORT_FILTERS: readonly SerialPortFilter[] = [
   { usbVendorId: 0x2341 },
   { usbVendorId: 0x2a03 },
@@ -131,16 +141,41 @@ export class SerialPorts {
       );
     this.chooseNext = false;
     let port: SerialPort;
+    const asked = navigator.serial.requestPort(this.showAll ? {} : { filters: [...PORT_FILTERS] });
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const unanswered = new Promise<null>((resolve) => {
+      timer = setTimeout(() => resolve(null), CHOOSER_TIMEOUT_MS);
+    });
     try {
-      port = await navigator.serial.requestPort(this.showAll ? {} : { filters: [...PORT_FILTERS] });
+      const chosen = await Promise.race([asked, unanswered]);
+      if (!chosen) {
+        // Chosen after all, later: the port is the page's to use (the Board list shows it).
+        void asked.then(
+          (p) => this.granted(p),
+          () => undefined,
+        );
+        throw new Error(CHOOSER_UNANSWERED);
+      }
+      port = chosen;
     } catch (e) {
+      if (e instanceof Error && e.message === CHOOSER_UNANSWERED) throw e;
       throw new Error(describeOpenError(e, this.showAll), { cause: e });
+    } finally {
+      clearTimeout(timer);
     }
     if (!this.ports.includes(port)) this.ports.push(port);
     this.selected = port;
     this.notice = null;
     this.changed();
     return port;
+  }
+
+  /** A port the user allowed in the chooser after the page stopped waiting for it. */
+  private granted(port: SerialPort): void {
+    if (this.ports.includes(port)) return;
+    this.ports.push(port);
+    if (!this.selected && this.ports.length === 1) this.selected = port;
+    this.changed();
   }
 
   /** Called with the port when a link opens on it. */
