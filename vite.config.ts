@@ -1,4 +1,5 @@
 import { defineConfig } from 'vite';
+import { SECURITY_HEADERS } from './tools/security-headers';
 
 // The page lives in web/; the pure library in src/ is imported from it.
 export default defineConfig({
@@ -12,5 +13,6 @@ export default defineConfig({
     sourcemap: true,
   },
   server: { host: '127.0.0.1', port: 5173, strictPort: false },
-  preview: { host: '127.0.0.1', port: 4173, strictPort: true },
+  // The headers a host should send (docs/hosting.md), so the previewed page runs under them.
+  preview: { host: '127.0.0.1', port: 4173, strictPort: true, headers: { ...SECURITY_HEADERS } },
 });
