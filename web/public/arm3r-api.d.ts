@@ -10,8 +10,15 @@
  * Every call that moves the arm returns a promise that resolves, with the arm's state, when the arm
  * has done it, and rejects with an Error whose message is the one the page shows (unreachable,
  * outside the joint limits, too fast for a servo, E-STOP, not connected). Calls are run one after
- * the other in the order they are made (a call waits for the one before it), except estop(), which
- * acts at once. A bad argument rejects with a message naming it and saying what is allowed.
+ * the other in the order they are made (a call waits for the one before it), except estop() and
+ * disconnect(), which act at once. A bad argument rejects with a message naming it and saying
+ * what is allowed.
+ *
+ * A real arm moves only after a person asked for it: on the USB cable ('webserial') connect(), and
+ * a script's first move on a link it did not open itself, must be made right after a click or key
+ * press in the page, or typed in the browser's console (Playwright's page.evaluate counts as one);
+ * otherwise they reject, saying so, and nothing is opened or sent. The simulated arm and the
+ * Virtual Arduino need no gesture.
  *
  * Documented in docs/api.md. Version 1: names and shapes here only grow (new optional fields,
  * new calls); a change that breaks a script gets a new major version.
@@ -173,7 +180,10 @@ export type Plan =
     };
 
 export interface PlanOptions {
-  /** Plan from these joints (degrees) instead of where the arm is. */
+  /**
+   * Plan from these joints (degrees, each within its joint's range, else a bad argument naming
+   * `from`) instead of where the arm is told to be.
+   */
   readonly from?: Joints;
   /** Include each move's samples (t, joints). */
   readonly trajectory?: boolean;
@@ -205,8 +215,17 @@ export interface Arm3r {
   /** A fresh snapshot of the arm. */
   readonly state: State;
 
-  /** Open a connection (closing the one in use); resolves when the arm is ready. */
+  /**
+   * Open a connection (closing the one in use); resolves when the arm is ready. 'webserial' needs
+   * a person's gesture (see above); its port chooser waits at most 60 s. A connect still opening
+   * gives way to a later connect(), disconnect() or estop(), and rejects saying so.
+   */
   connect(kind: ConnectionKind): Promise<State>;
+  /**
+   * Close the connection, at once: the move running ends (the setpoints queued on the board are
+   * cancelled and the arm stops where it is, a writing job lifts the pen, then the port closes) and
+   * rejects; calls made before this one that have not started reject without running.
+   */
   disconnect(): Promise<State>;
   /** Calls fn on every event of that kind; returns the function that stops it. At most 100 per event. */
   on<E extends EventName>(event: E, fn: (e: Events[E]) => void): () => void;
@@ -222,11 +241,14 @@ export interface Arm3r {
   pen(pen: PenState): Promise<State>;
   /** Write text with the pen (at most 200 characters); the pen is lifted at the end. */
   write(text: string, options?: WriteOptions): Promise<State>;
-  /** Hold still for `seconds` (0 to 300). */
+  /** Hold still for `seconds` (0 to 300), where the call before told the arm to be. */
   wait(seconds: number): Promise<State>;
   /** Back to the arm's home pose. */
   home(options?: Timing): Promise<State>;
-  /** E-STOP now: the arm holds still and stays stopped until clear(). The call running rejects. */
+  /**
+   * E-STOP now: the arm holds still and stays stopped until clear(). The call running rejects,
+   * and so do the calls made before this one that have not started, without running.
+   */
   estop(): Promise<State>;
   /** Clear the E-STOP (or a board's latched fault). */
   clear(): Promise<State>;
