@@ -145,7 +145,7 @@ test('an E-stop is said once: in the alert bar, not again in the header', async 
   await openApp(page);
   await page.keyboard.press('Escape');
   await expect(page.locator('#link-state')).toHaveText('stopped');
-  await expect(page.locator('#errors')).toContainText('E-stop');
+  await expect(page.locator('#errors')).toContainText('E-STOP: the arm holds still');
   await expect(page.locator('#link-msg')).toHaveText('');
   await expect(page.locator('#link-clear')).toBeVisible();
   // One row: the header does not grow.
