@@ -10,7 +10,8 @@
  * compiled there in turn and its trajectory handed over.
  */
 import { describeValue } from '../../src/errors';
-import { deg, type JointVector } from '../../src/arm';
+import { deg, type ArmModel, type JointVector } from '../../src/arm';
+import { startOutsideRanges } from '../../src/arm/start';
 import { PROGRAM_VERSION, type Program } from '../../src/program/types';
 import { parseProgram } from '../../src/program/validate';
 import type { App } from '../state/app';
@@ -36,8 +37,11 @@ export const oneStepProgram = (name: string, s: Program['steps'][number]): Progr
   steps: [s],
 });
 
-/** Reads plan()'s arguments. @throws ApiArgumentError naming the bad one. */
-export function planRequest(what: unknown, opts: unknown): PlanRequest {
+/**
+ * Reads plan()'s arguments for this arm: `from` must be within its joint ranges (the command
+ * line's --start-joints check, in its words). @throws ApiArgumentError naming the bad one.
+ */
+export function planRequest(arm: ArmModel, what: unknown, opts: unknown): PlanRequest {
   let program: Program;
   let single = false;
   if (isRecord(what) && what.arm3r === 'program') {
@@ -55,7 +59,11 @@ export function planRequest(what: unknown, opts: unknown): PlanRequest {
   let from: JointVector | null = null;
   if (o.from !== undefined) {
     const s = step('plan: from', { kind: 'joints', q: o.from });
-    if (s.kind === 'joints') from = [deg(s.q[0]), deg(s.q[1]), deg(s.q[2])];
+    if (s.kind === 'joints') {
+      const bad = startOutsideRanges(arm, s.q, 'from');
+      if (bad) throw new ApiArgumentError(`plan: ${bad}`);
+      from = [deg(s.q[0]), deg(s.q[1]), deg(s.q[2])];
+    }
   }
   if (o.trajectory !== undefined && typeof o.trajectory !== 'boolean')
     throw new ApiArgumentError(`plan: trajectory must be true or false, got ${describeValue(o.trajectory)}`);
@@ -66,7 +74,8 @@ export function planRequest(what: unknown, opts: unknown): PlanRequest {
 export async function planOnApp(app: App, req: PlanRequest, planner: ProgramPlanner): Promise<Api.Plan> {
   const s = app.state;
   const arm = s.arm;
-  const c = await planner.check(arm, req.program, { start: req.from ?? s.q, pen: s.link.pen });
+  // From where a run would start (App.planStart: the commanded joints), so plan and run agree.
+  const c = await planner.check(arm, req.program, { start: req.from ?? app.planStart(), pen: s.link.pen });
   if (!c.ok) return { ok: false, step: c.step, message: req.single ? c.reason : c.message };
   const steps: Api.PlannedStep[] = [];
   for (const cs of c.steps) {

@@ -107,8 +107,11 @@ export class ProgramRunner {
   async check(program: Program, from = 0): Promise<ProgramCheck> {
     const s = this.app.state;
     this.store.set({ checking: { done: 0, total: program.steps.length - from } });
-    const r = await this.planner.check(s.arm, program, { start: s.q, pen: s.link.pen, from }, (p) =>
-      this.store.set({ checking: p }),
+    const r = await this.planner.check(
+      s.arm,
+      program,
+      { start: this.app.planStart(), pen: s.link.pen, from },
+      (p) => this.store.set({ checking: p }),
     );
     this.store.set({ checking: null, refused: r.ok ? null : { step: r.step, message: r.message } });
     return r;
@@ -171,7 +174,7 @@ export class ProgramRunner {
     if (next >= program.steps.length) next = 0;
     let steps = this.stepped?.program === program ? this.stepped.steps : null;
     const first = steps?.[0];
-    if (!first || first.index !== next || !samePose(this.startOf(first), this.app.state.q)) {
+    if (!first || first.index !== next || !samePose(this.startOf(first), this.app.planStart())) {
       const c = await this.check(program, next);
       if (!c.ok) {
         this.stepped = null;
@@ -210,7 +213,7 @@ export class ProgramRunner {
   private startOf(step: CheckedStep): JointVector {
     // A step starts at the pose it was checked from; a pen step does not move, so it starts
     // wherever the arm is.
-    return step.step.kind === 'pen' ? this.app.state.q : step.startQ;
+    return step.step.kind === 'pen' ? this.app.planStart() : step.startQ;
   }
 
   private compile(step: CheckedStep): Promise<StepCompile> {
