@@ -5,6 +5,7 @@
  * marks the playback time.
  */
 import uPlot from 'uplot';
+import { minMaxColumns } from './decimate';
 
 export interface PlotPhase {
   readonly name: string;
@@ -60,6 +61,11 @@ export class Plots {
   private readonly charts: Chart[] = [];
   private input: PlotInput | null = null;
   private data: uPlot.AlignedData[] = [];
+  /** The plan's columns in degrees, full resolution (position, velocity, acceleration; 3 each). */
+  private full: Float64Array[][] = [];
+  /** Buckets the plots are drawn with (decimate.ts): one per pixel column of the widest plot. */
+  private buckets = 0;
+  /** The followed joint angles (degrees) at each sample of the plan, null where none was recorded. */
   private followed: (number | null)[][] | null = null;
   private phases: readonly PlotPhase[] = [];
   private cursorT: number | null = null;
@@ -140,23 +146,52 @@ export class Plots {
     this.followed = null;
     if (input) {
       const n = input.t.length;
-      const t = Float64Array.from(input.t);
-      const cols = (rows: readonly (readonly number[])[]) =>
-        [0, 1, 2].map((j) => {
-          const a = new Float64Array(n);
-          for (let i = 0; i < n; i++) a[i] = rows[i]![j]! * R2D;
-          return a;
-        });
+      const cols = (rows: readonly (readonly number[])[]) => {
+        const out = [new Float64Array(n), new Float64Array(n), new Float64Array(n)];
+        for (let i = 0; i < n; i++) {
+          const r = rows[i]!;
+          for (let j = 0; j < 3; j++) out[j]![i] = r[j]! * R2D;
+        }
+        return out;
+      };
+      this.full = [cols(input.q), cols(input.qd), cols(input.qdd)];
       this.followed = [0, 1, 2].map(() => new Array<number | null>(n).fill(null));
-      this.data = [
-        [t, ...cols(input.q), ...this.followed],
-        [t, ...cols(input.qd)],
-        [t, ...cols(input.qdd)],
-      ] as uPlot.AlignedData[];
     } else {
-      this.data = [];
+      this.full = [];
     }
+    this.decimate();
     this.update();
+  }
+
+  /**
+   * The drawn data: each plot's columns reduced to min/max per pixel column (decimate.ts), so a
+   * 300 s plan (15,001 samples) costs what the plot's width costs, with every peak still drawn.
+   * Built once per plan and per width; the followed trace is reduced again when it is redrawn.
+   */
+  private decimate(): void {
+    const input = this.input;
+    if (!input) {
+      this.data = [];
+      return;
+    }
+    const b = this.buckets;
+    const pos = minMaxColumns(input.t, [...this.full[0]!, ...this.followed!], b);
+    const vel = minMaxColumns(input.t, this.full[1]!, b);
+    const acc = minMaxColumns(input.t, this.full[2]!, b);
+    this.data = [
+      [pos.t, ...pos.cols],
+      [vel.t, ...vel.cols],
+      [acc.t, ...acc.cols],
+    ] as uPlot.AlignedData[];
+  }
+
+  /** The followed columns of the position plot, reduced as the plan is. */
+  private decimateFollowed(): void {
+    const input = this.input;
+    if (!input || !this.followed || !this.data[0]) return;
+    const f = minMaxColumns(input.t, this.followed, this.buckets);
+    const d = this.data[0] as unknown as unknown[];
+    for (let j = 0; j < 3; j++) d[4 + j] = f.cols[j];
   }
 
   /** Record the followed joint angles (radians) at sample index i of the plan; redraw with flush(). */
@@ -173,6 +208,7 @@ export class Plots {
   /** Redraw the position plot with the followed trace recorded so far. */
   flushFollowed(): void {
     if (!this.input || !this.data[0]) return;
+    this.decimateFollowed();
     const u = this.charts[0]!.plot;
     u.batch(() => u.setData(this.data[0]!, false));
     this.placeCursor();
@@ -199,6 +235,8 @@ export class Plots {
             .join(',')
         : '';
       c.host.dataset.samples = has ? String(this.input!.t.length) : '0';
+      // How many of them are drawn (min/max per pixel column: decimate.ts).
+      c.host.dataset.drawn = has ? String(this.data[k]![0].length) : '0';
       c.host.dataset.blends = String(this.phases.length);
     });
     this.placeCursor();
@@ -235,6 +273,15 @@ export class Plots {
   }
 
   private resize(): void {
+    // One bucket per CSS pixel of the widest plot: a bucket's span is then at most a pixel column.
+    const buckets = Math.max(60, ...this.charts.map((c) => Math.ceil(c.host.clientWidth)));
+    if (buckets !== this.buckets) {
+      this.buckets = buckets;
+      if (this.input) {
+        this.decimate();
+        this.update();
+      }
+    }
     for (const c of this.charts) {
       const w = Math.max(120, c.host.clientWidth);
       const h = Math.max(80, c.host.clientHeight);

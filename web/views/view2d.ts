@@ -18,6 +18,26 @@ import type { ArmModel, JointVector, Pose } from '../../src/arm';
 import { forwardFrames } from '../../src/kinematics';
 import type { PathPoint } from './view3d';
 import { AxisLabelLayer } from './axis-labels';
+import { simplifyPath } from './decimate';
+
+/**
+ * How far (CSS px) the drawn planned path may be from the full one: a quarter pixel, less than the
+ * line's own antialiasing shows. The trace skips points closer than TRACE_STEP_PX to the last
+ * one drawn (so it is within that of the full trace).
+ */
+export const PATH_TOL_PX = 0.25;
+const TRACE_STEP_PX = 0.25;
+
+/** A path as drawn: a Path2D in CSS px for one view transform, built once. */
+interface DrawnPath {
+  pts: readonly PathPoint[];
+  readonly key: string;
+  readonly path: Path2D;
+  /** Trace only: how many of pts are in path, and the last point added (screen px). */
+  n: number;
+  lastPx: number;
+  lastPy: number;
+}
 
 /** A reachability grid: cell (i, j) centred at (x0 + i cell, y0 + j cell), row-major by y. */
 export interface ShadeGrid {
@@ -76,6 +96,8 @@ export class View2D {
   private targetOk = true;
   private planned: readonly PathPoint[] = [];
   private traced: readonly PathPoint[] = [];
+  private plannedDrawn: DrawnPath | null = null;
+  private tracedDrawn: DrawnPath | null = null;
   private traceShown = true;
   /** The box (cm) the view is zoomed to, or null: the arm's whole reach. */
   private focus: ZoomBox | null = null;
@@ -318,8 +340,9 @@ export class View2D {
     ctx.drawImage(this.bg!, 0, 0);
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     if (this.arm && this.followed) this.drawLimits(this.arm, this.followed);
-    this.drawPath(this.planned, COLORS.planned, [6, 4], 2);
-    if (this.traceShown) this.drawPath(this.traced, COLORS.traced, [], 2.5);
+    if (this.planned.length >= 2) this.strokePath(this.plannedPath(), COLORS.planned, [6, 4], 2);
+    if (this.traceShown && this.traced.length >= 2)
+      this.strokePath(this.tracedPath(), COLORS.traced, [], 2.5);
     if (this.arm && this.commanded && this.followed && differs(this.commanded, this.followed))
       this.drawArm(this.arm, this.commanded, true);
     if (this.arm && this.followed) this.drawArm(this.arm, this.followed, false);
@@ -405,21 +428,67 @@ export class View2D {
     }
   }
 
-  private drawPath(pts: readonly PathPoint[], color: string, dash: number[], width: number): void {
-    if (pts.length < 2) return;
+  /** The view transform a Path2D was built for. */
+  private viewKey(): string {
+    return `${this.cx},${this.cy},${this.scale}`;
+  }
+
+  /**
+   * The planned path as a Path2D, simplified to PATH_TOL_PX (a 300 s move has 15,001 points, a
+   * few hundred of which the screen can tell apart), built once per plan and view transform and
+   * stroked every frame.
+   */
+  private plannedPath(): Path2D {
+    const key = this.viewKey();
+    const d = this.plannedDrawn;
+    if (d && d.pts === this.planned && d.key === key) return d.path;
+    const path = new Path2D();
+    simplifyPath(this.planned, PATH_TOL_PX / this.scale).forEach((p, i) => {
+      const { px, py } = this.toScreen(p.x, p.y);
+      if (i === 0) path.moveTo(px, py);
+      else path.lineTo(px, py);
+    });
+    this.plannedDrawn = { pts: this.planned, key, path, n: 0, lastPx: 0, lastPy: 0 };
+    return path;
+  }
+
+  /**
+   * The trace as a Path2D. It grows by a point or so a frame (the recorder's copy keeps the same
+   * point objects), so while it only grows the new points are appended to the same Path2D; a new
+   * trace or a new transform builds it again.
+   */
+  private tracedPath(): Path2D {
+    const pts = this.traced;
+    const key = this.viewKey();
+    let d = this.tracedDrawn;
+    const grows = d && d.key === key && d.n <= pts.length && d.n > 0 && pts[d.n - 1] === d.pts[d.n - 1];
+    if (!d || !grows) {
+      const { px, py } = this.toScreen(pts[0]!.x, pts[0]!.y);
+      const path = new Path2D();
+      path.moveTo(px, py);
+      d = this.tracedDrawn = { pts, key, path, n: 1, lastPx: px, lastPy: py };
+    }
+    for (let i = d.n; i < pts.length; i++) {
+      const { px, py } = this.toScreen(pts[i]!.x, pts[i]!.y);
+      // The last point is always drawn (the pen's place now), the others once they are apart.
+      if (i < pts.length - 1 && Math.hypot(px - d.lastPx, py - d.lastPy) < TRACE_STEP_PX) continue;
+      d.path.lineTo(px, py);
+      d.lastPx = px;
+      d.lastPy = py;
+    }
+    d.pts = pts;
+    d.n = pts.length;
+    return d.path;
+  }
+
+  private strokePath(path: Path2D, color: string, dash: number[], width: number): void {
     const ctx = this.ctx;
     ctx.save();
     ctx.strokeStyle = color;
     ctx.lineWidth = width;
     ctx.setLineDash(dash);
     ctx.lineJoin = 'round';
-    ctx.beginPath();
-    for (let i = 0; i < pts.length; i++) {
-      const { px, py } = this.toScreen(pts[i]!.x, pts[i]!.y);
-      if (i === 0) ctx.moveTo(px, py);
-      else ctx.lineTo(px, py);
-    }
-    ctx.stroke();
+    ctx.stroke(path);
     ctx.restore();
   }
 

@@ -36,10 +36,17 @@ import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { ArmModel, JointVector, Pose } from '../../src/arm';
 import { forwardFrames } from '../../src/kinematics';
 import { homeView, orbitControls } from './orbit';
+import { simplifyPath } from './decimate';
 
 /** Height of the arm's links above the paper, cm. */
 const LINK_Z = 3;
 const LINK_COLORS = [0x2563eb, 0x0891b2, 0x7c3aed];
+/**
+ * How far (cm) the drawn planned path may be from the full one. From the nearest the camera can
+ * come (ORBIT_MIN_DISTANCE, 5 cm, fov 40 degrees) the view is 2 * 5 * tan(20 deg) = 3.6 cm tall,
+ * so 0.002 cm is under 0.6 px of a 1000 px tall view: nothing a zoom can show.
+ */
+export const PATH_TOL_CM = 0.002;
 
 export interface PathPoint {
   readonly x: number;
@@ -183,7 +190,9 @@ export class View3D {
     // While a move plays only the trace grows: the planned line is rebuilt only when it changed.
     if (planned !== this.shownPlanned) {
       this.shownPlanned = planned;
-      setLine(this.planned, planned, 0.05);
+      // Simplified once per plan (a 300 s move has 15,001 points): fewer points to upload and
+      // measure for the dashes, and to draw every frame.
+      setLine(this.planned, simplifyPath(planned, PATH_TOL_CM), 0.05);
       this.planned.computeLineDistances();
       this.invalidate();
     }

@@ -1,0 +1,87 @@
+/**
+ * A long plan drawn at what the screen can show (issue 16, section 1: a 300 s move has 15,001
+ * samples, and drawing every one of them blocked the page for about a second). DOM-free, so the
+ * error bounds are unit-tested (decimate.test.ts).
+ *
+ * - Plots: min/max per bucket of samples (a bucket per pixel column of the plot). Each bucket is
+ *   drawn as two vertices at its first and last sample's time, carrying the bucket's minimum and
+ *   maximum in the order they occur. Vertically nothing is lost (every column spans exactly the
+ *   values its samples span, so a peak of one sample is still drawn at its height); horizontally
+ *   a value moves by less than one bucket, i.e. at most one pixel column.
+ * - Paths (top view, 3D): Ramer-Douglas-Peucker within a tolerance (src/writing/simplify.ts), so
+ *   the drawn polyline is within that distance of the full one (Hausdorff), and its ends are kept.
+ */
+import { simplifyPolyline } from '../../src/writing/simplify';
+import type { Point } from '../../src/writing/geometry';
+import type { PathPoint } from '../../src/app/plan';
+
+export interface MinMaxColumns {
+  /** The drawn times: two per bucket (its first and last sample's), or the samples' own. */
+  readonly t: Float64Array;
+  /** Per input column, the drawn values (null: no value in that bucket, a gap). */
+  readonly cols: (number | null)[][];
+}
+
+/**
+ * Sample columns reduced to min/max per bucket, at most 2 * buckets vertices each. `t` must be
+ * sorted; null values are gaps. With no more than 2 * buckets samples they are returned as they
+ * are (nothing to gain).
+ */
+export function minMaxColumns(
+  t: ArrayLike<number>,
+  cols: readonly ArrayLike<number | null>[],
+  buckets: number,
+): MinMaxColumns {
+  const n = t.length;
+  const b = Math.max(1, Math.floor(buckets));
+  if (n <= 2 * b) {
+    return {
+      t: Float64Array.from(t),
+      cols: cols.map((c) => Array.from({ length: n }, (_, i) => c[i] ?? null)),
+    };
+  }
+  const outT = new Float64Array(2 * b);
+  const out = cols.map(() => new Array<number | null>(2 * b).fill(null));
+  for (let k = 0; k < b; k++) {
+    // Bucket k holds samples [i0, i1]: at least two of them, as n > 2 b.
+    const i0 = Math.floor((k * n) / b);
+    const i1 = Math.floor(((k + 1) * n) / b) - 1;
+    outT[2 * k] = t[i0]!;
+    outT[2 * k + 1] = t[i1]!;
+    for (let c = 0; c < cols.length; c++) {
+      const col = cols[c]!;
+      let lo = Infinity,
+        hi = -Infinity,
+        iLo = -1,
+        iHi = -1;
+      for (let i = i0; i <= i1; i++) {
+        const v = col[i];
+        if (v == null) continue;
+        if (v < lo) {
+          lo = v;
+          iLo = i;
+        }
+        if (v > hi) {
+          hi = v;
+          iHi = i;
+        }
+      }
+      if (iLo < 0) continue;
+      const o = out[c]!;
+      // In the order they occur, so a rise is drawn rising and a fall falling.
+      o[2 * k] = iLo <= iHi ? lo : hi;
+      o[2 * k + 1] = iLo <= iHi ? hi : lo;
+    }
+  }
+  return { t: outT, cols: out };
+}
+
+/**
+ * The path with the vertices that can be dropped within `tol` (same unit as the points); both
+ * ends are kept. Short paths are returned as they are.
+ */
+export function simplifyPath(pts: readonly PathPoint[], tol: number): readonly PathPoint[] {
+  if (pts.length <= 2 || !(tol > 0)) return pts;
+  const tuples: Point[] = pts.map((p) => [p.x, p.y]);
+  return simplifyPolyline(tuples, tol).map(([x, y]) => ({ x, y }));
+}
