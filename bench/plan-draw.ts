@@ -52,6 +52,35 @@ function selfTimes(p: Profile, top: number): string[] {
     .map(([k, ms]) => `${ms.toFixed(0).padStart(6)} ms  ${k}`);
 }
 
+/**
+ * Total time (ms, the function and what it called) of the page's drawing entry points: the plots'
+ * setTrajectory and flushFollowed, the views' setPaths and their per-frame render (main.ts's
+ * updatePlots and updatePaths call the first ones; frame() calls the renders). A recursive call
+ * is counted once.
+ */
+const DRAWING = ['setTrajectory', 'flushFollowed', 'setPaths', 'render', 'unpackMove'];
+function inclusive(p: Profile): string {
+  const byId = new Map(p.nodes.map((n) => [n.id, n]));
+  const parent = new Map<number, number>();
+  for (const n of p.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
+  const total = new Map<string, number>();
+  p.samples.forEach((id, i) => {
+    const seen = new Set<string>();
+    for (let at: number | undefined = id; at !== undefined; at = parent.get(at)) {
+      const f = byId.get(at)!.callFrame;
+      if (!DRAWING.includes(f.functionName)) continue;
+      const key = `${f.functionName}:${f.lineNumber + 1}`;
+      if (seen.has(key)) continue;
+      seen.add(key);
+      total.set(key, (total.get(key) ?? 0) + (p.timeDeltas[i] ?? 0) / 1000);
+    }
+  });
+  return [...total]
+    .sort((a, b) => b[1] - a[1])
+    .map(([k, ms]) => `${k} ${ms.toFixed(0)} ms`)
+    .join(', ');
+}
+
 async function metrics(cdp: CDPSession): Promise<Record<string, number>> {
   const m = (await cdp.send('Performance.getMetrics')) as { metrics: { name: string; value: number }[] };
   return Object.fromEntries(m.metrics.map((x) => [x.name, x.value]));
@@ -110,7 +139,9 @@ const stage = async (what: string, act: () => Promise<void>) => {
   const tasks = await longTasks(page);
   if (profile) {
     const { profile: p } = (await cdp.send('Profiler.stop')) as { profile: Profile };
-    profiles.push(`### ${what}\n\n\`\`\`\n${selfTimes(p, 15).join('\n')}\n\`\`\``);
+    profiles.push(
+      `### ${what}\n\nincluding callees: ${inclusive(p)}\n\n\`\`\`\n${selfTimes(p, 15).join('\n')}\n\`\`\``,
+    );
   }
   const d = (k: string) => ((m1[k]! - m0[k]!) * 1000).toFixed(0);
   const longest = tasks.length ? Math.max(...tasks).toFixed(0) + ' ms' : 'none';

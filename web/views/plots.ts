@@ -67,6 +67,9 @@ export class Plots {
   private buckets = 0;
   /** The followed joint angles (degrees) at each sample of the plan, null where none was recorded. */
   private followed: (number | null)[][] | null = null;
+  /** The latest sample recorded in the followed trace, and the bucket drawn at the last flush. */
+  private followedAt = -1;
+  private flushedBucket = -1;
   private phases: readonly PlotPhase[] = [];
   private cursorT: number | null = null;
   private readonly empty: HTMLElement;
@@ -144,6 +147,8 @@ export class Plots {
     this.phases =
       input?.phases?.filter((p) => p.name === 'accel' || p.name === 'decel' || p.name === 'blend') ?? [];
     this.followed = null;
+    this.followedAt = -1;
+    this.flushedBucket = -1;
     if (input) {
       const n = input.t.length;
       const cols = (rows: readonly (readonly number[])[]) => {
@@ -198,16 +203,27 @@ export class Plots {
   recordFollowed(i: number, q: readonly number[]): void {
     if (!this.followed || i < 0 || i >= this.followed[0]!.length) return;
     for (let j = 0; j < 3; j++) this.followed[j]![i] = q[j]! * R2D;
+    this.followedAt = i;
   }
 
   /** Forget the followed trace (a new run starts). */
   clearFollowed(): void {
     if (this.followed) for (const f of this.followed) f.fill(null);
+    this.followedAt = -1;
+    this.flushedBucket = -1;
   }
 
   /** Redraw the position plot with the followed trace recorded so far. */
   flushFollowed(): void {
     if (!this.input || !this.data[0]) return;
+    // Redrawn when the trace reaches a new pixel column (a bucket): a 300 s move's column is half
+    // a second, so the plot is not rebuilt every few frames for a change it cannot show yet.
+    // (A short plan, drawn sample by sample, and the last sample are drawn at once.)
+    const n = this.input.t.length;
+    const bucket = Math.floor((this.followedAt * this.buckets) / n);
+    const decimated = n > 2 * this.buckets;
+    if (decimated && this.followedAt < n - 1 && bucket === this.flushedBucket) return this.placeCursor();
+    this.flushedBucket = bucket;
     this.decimateFollowed();
     const u = this.charts[0]!.plot;
     u.batch(() => u.setData(this.data[0]!, false));
