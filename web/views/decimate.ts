@@ -8,11 +8,11 @@
  *   maximum in the order they occur. Vertically nothing is lost (every column spans exactly the
  *   values its samples span, so a peak of one sample is still drawn at its height); horizontally
  *   a value moves by less than one bucket, i.e. at most one pixel column.
- * - Paths (top view, 3D): Ramer-Douglas-Peucker within a tolerance (src/writing/simplify.ts), so
- *   the drawn polyline is within that distance of the full one (Hausdorff), and its ends are kept.
+ * - Paths (top view, 3D): a point is kept when it is at least a tolerance away from the last one
+ *   kept (and the last point always), so the drawn polyline is within that distance of the full
+ *   one (see simplifyPath). Not Ramer-Douglas-Peucker (src/writing/simplify.ts keeps fewer
+ *   points): this is a few lines in the page's first load, whose size is budgeted (e2e/perf).
  */
-import { simplifyPolyline } from '../../src/writing/simplify';
-import type { Point } from '../../src/writing/geometry';
 import type { PathPoint } from '../../src/app/plan';
 
 export interface MinMaxColumns {
@@ -77,11 +77,22 @@ export function minMaxColumns(
 }
 
 /**
- * The path with the vertices that can be dropped within `tol` (same unit as the points); both
- * ends are kept. Short paths are returned as they are.
+ * The path without the points closer than `tol` to the last point kept (same unit as the points);
+ * both ends are kept. Within tol both ways (Hausdorff): a dropped point is within tol of the kept
+ * vertex before it; and on a drawn chord from kept a to kept b, the full path's last segment
+ * (p, b) has p within tol of a and shares b, so each point of the chord, the same mix of a and b
+ * as a point of (p, b) is of p and b, is within tol of that point.
  */
 export function simplifyPath(pts: readonly PathPoint[], tol: number): readonly PathPoint[] {
   if (pts.length <= 2 || !(tol > 0)) return pts;
-  const tuples: Point[] = pts.map((p) => [p.x, p.y]);
-  return simplifyPolyline(tuples, tol).map(([x, y]) => ({ x, y }));
+  const out: PathPoint[] = [pts[0]!];
+  let last = pts[0]!;
+  for (let i = 1; i < pts.length - 1; i++) {
+    const p = pts[i]!;
+    if (Math.hypot(p.x - last.x, p.y - last.y) < tol) continue;
+    out.push(p);
+    last = p;
+  }
+  out.push(pts[pts.length - 1]!);
+  return out;
 }
