@@ -197,9 +197,9 @@ test('via points: add, edit, reorder, remove, run', async ({ page }) => {
   await expect(rows).toHaveCount(3);
   // Move the last up, edit it, remove the second.
   await page.getByRole('button', { name: 'Move via 3 up' }).click();
-  await expect(page.getByRole('spinbutton', { name: 'via 2 x (cm)' })).toHaveValue('12.00');
-  await page.getByRole('spinbutton', { name: 'via 2 y (cm)' }).fill('11');
-  await page.getByRole('spinbutton', { name: 'via 2 y (cm)' }).press('Tab');
+  await expect(page.getByRole('textbox', { name: 'via 2 x (cm)' })).toHaveValue('12.00');
+  await page.getByRole('textbox', { name: 'via 2 y (cm)' }).fill('11');
+  await page.getByRole('textbox', { name: 'via 2 y (cm)' }).press('Tab');
   expect((await state(page)).qDeg).toEqual([0, 0, 0]);
   await page.getByRole('button', { name: 'Remove via 1' }).click();
   await expect(rows).toHaveCount(2);
@@ -209,8 +209,8 @@ test('via points: add, edit, reorder, remove, run', async ({ page }) => {
   // The path went near the first via point (12, 11).
   expect(Math.min(...s.trace.map((p) => Math.hypot(p.x - 12, p.y - 11)))).toBeLessThan(1.5);
   // An unreachable via point is refused by name.
-  await page.getByRole('spinbutton', { name: 'via 1 x (cm)' }).fill('40');
-  await page.getByRole('spinbutton', { name: 'via 1 x (cm)' }).press('Tab');
+  await page.getByRole('textbox', { name: 'via 1 x (cm)' }).fill('40');
+  await page.getByRole('textbox', { name: 'via 1 x (cm)' }).press('Tab');
   await page.locator('#vias-plan').click();
   await expect(page.locator('#vias-msg')).toHaveText(/via point 1 \(40, 11 cm, 90 deg\): beyond reach/);
 });
