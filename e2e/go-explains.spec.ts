@@ -37,6 +37,8 @@ const CASES = [
 
 const DEVICES = [
   { name: '1280x720', viewport: { width: 1280, height: 720 }, touch: false },
+  // A classroom projector's native size, in projector mode (large type, folded panels).
+  { name: '1024x768 projector', viewport: { width: 1024, height: 768 }, touch: false, projector: true },
   { name: '768x1024 touch', viewport: { width: 768, height: 1024 }, touch: true },
   { name: '390x844 touch', viewport: { width: 390, height: 844 }, touch: true },
 ] as const;
@@ -49,7 +51,14 @@ for (const d of DEVICES) {
       test(`Go with ${c.what} says why next to Go, and Stretch to fit there makes it go`, async ({
         page,
       }) => {
+        if ('projector' in d)
+          await page.addInitScript(() => localStorage.setItem('arm3r.display.projector', '1'));
         const { problems } = await openApp(page);
+        if ('projector' in d) {
+          await expect(page.locator('html')).toHaveClass(/\bprojector\b/);
+          // Projector mode folds the Trajectory panel: the teacher opens it to set the move.
+          await page.locator('details:has(#traj-duration) > summary').click();
+        }
         const before = await state(page);
         await c.set(page, d.touch);
         const go = page.locator('#pose-go');
