@@ -90,3 +90,18 @@ it('refuses a second flash while one runs', async () => {
   );
   expect((await t.bench.settle(first, 60_000)).ok).toBe(true);
 });
+
+it('a port that cannot reset the board: the flasher’s note is on the states a view shows, to the end', async () => {
+  const t = setup();
+  const target: FlashTarget = {
+    ...t.target,
+    reset: () => Promise.reject(new Error('Inappropriate ioctl for device')),
+  };
+  await t.bench.settle(t.ctrl.install(target, { name: 'echo.hex', image, arm3r: false }), 60_000);
+  const note =
+    /^The port cannot reset the board \(Inappropriate ioctl for device\); carrying on without resets/;
+  expect(t.states.some((s) => s.kind === 'running' && note.test(s.notice ?? ''))).toBe(true);
+  const end = t.ctrl.state;
+  expect(end.kind === 'done' || end.kind === 'failed').toBe(true);
+  expect(end.kind !== 'idle' && end.notice).toMatch(note);
+});

@@ -38,17 +38,26 @@ export interface FlashJob {
   readonly arm3r: boolean;
 }
 
+/**
+ * What the flasher said on the way that is not a failure (a port that cannot reset the board, so
+ * it carries on without resets), kept on every later state of the same install so a view can show
+ * it to the end.
+ */
+interface Noticed {
+  readonly notice?: string;
+}
+
 export type FlashState =
   | { readonly kind: 'idle' }
-  | { readonly kind: 'running'; readonly job: FlashJob; readonly progress: FlashProgress | null }
-  | {
+  | ({ readonly kind: 'running'; readonly job: FlashJob; readonly progress: FlashProgress | null } & Noticed)
+  | ({
       readonly kind: 'done';
       readonly job: FlashJob;
       readonly report: FlashReport;
       /** What the target said after (the banner it connected to, or why it could not). */
       readonly note?: string;
-    }
-  | { readonly kind: 'failed'; readonly job: FlashJob; readonly failure: FlashFailure };
+    } & Noticed)
+  | ({ readonly kind: 'failed'; readonly job: FlashJob; readonly failure: FlashFailure } & Noticed);
 
 /** How long closing the port after a flash may take (wall clock). */
 const CLOSE_MS = 2000;
@@ -90,7 +99,9 @@ export class FlashController {
     }
     const abort = new AbortController();
     this.abort = abort;
-    this.set({ kind: 'running', job, progress: null });
+    let notice: Noticed = {};
+    let progress: FlashProgress | null = null;
+    this.set({ kind: 'running', job, progress });
     let result: FlashResult;
     let transport: ByteTransport | null = null;
     try {
@@ -100,7 +111,14 @@ export class FlashController {
         reset: () => target.reset(),
         ...(target.clock ? { clock: target.clock } : {}),
         ...(target.slackMs !== undefined ? { slackMs: target.slackMs } : {}),
-        onProgress: (progress) => this.set({ kind: 'running', job, progress }),
+        onProgress: (p) => {
+          progress = p;
+          this.set({ kind: 'running', job, progress, ...notice });
+        },
+        onNotice: (message) => {
+          notice = { notice: message };
+          this.set({ kind: 'running', job, progress, ...notice });
+        },
       });
     } catch (e) {
       result = {
@@ -120,8 +138,8 @@ export class FlashController {
       .catch((e: unknown) => (e instanceof Error ? e.message : String(e)));
     this.set(
       result.ok
-        ? { kind: 'done', job, report: result.report, ...(note ? { note } : {}) }
-        : { kind: 'failed', job, failure: result.failure },
+        ? { kind: 'done', job, report: result.report, ...(note ? { note } : {}), ...notice }
+        : { kind: 'failed', job, failure: result.failure, ...notice },
     );
     return result;
   }

@@ -149,6 +149,8 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
   cancel.addEventListener('click', () => ctrl.cancel());
 
   const render = (s: FlashState) => {
+    // What the flasher noticed on the way (a port that cannot reset the board) stays in sight.
+    const noted = (text: string) => (s.kind !== 'idle' && s.notice ? `${text} Note: ${s.notice}` : text);
     const running = s.kind === 'running';
     install.disabled = running;
     file.disabled = running;
@@ -161,7 +163,7 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
         const p = s.progress;
         if (!p || p.phase === 'sync') {
           bar.removeAttribute('value'); // indeterminate while it finds the bootloader
-          say(`Installing ${s.job.name}: resetting the board and talking to its bootloader…`, 'note');
+          say(noted(`Installing ${s.job.name}: resetting the board and talking to its bootloader…`), 'note');
           return;
         }
         // Writing is the first half of the bar, checking the second.
@@ -170,7 +172,9 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
         const what = p.phase === 'write' ? 'writing' : p.phase === 'verify' ? 'checking' : 'starting it';
         const round = p.round > 1 ? ` (again: round ${p.round})` : '';
         say(
-          `Installing ${s.job.name}: ${what} ${Math.round(p.done / 1024)} of ${Math.round(p.total / 1024)} kB${round}…`,
+          noted(
+            `Installing ${s.job.name}: ${what} ${Math.round(p.done / 1024)} of ${Math.round(p.total / 1024)} kB${round}…`,
+          ),
           'note',
         );
         return;
@@ -178,16 +182,18 @@ export function flashSection(ctrl: FlashController, opts: FlashSectionOptions): 
       case 'done': {
         const r = s.report;
         say(
-          `Installed ${s.job.name}: ${r.bytes.toLocaleString('en')} bytes written and checked in ${(r.ms.total / 1000).toFixed(1)} s` +
-            (r.resends ? ` (${r.resends} ${r.resends === 1 ? 'message' : 'messages'} resent)` : '') +
-            (s.job.arm3r ? '.' : '. It is running now; install Arm3R firmware to drive the arm again.') +
-            (s.note ? ` ${s.note}` : ''),
+          noted(
+            `Installed ${s.job.name}: ${r.bytes.toLocaleString('en')} bytes written and checked in ${(r.ms.total / 1000).toFixed(1)} s` +
+              (r.resends ? ` (${r.resends} ${r.resends === 1 ? 'message' : 'messages'} resent)` : '') +
+              (s.job.arm3r ? '.' : '. It is running now; install Arm3R firmware to drive the arm again.') +
+              (s.note ? ` ${s.note}` : ''),
+          ),
           'ok',
         );
         return;
       }
       case 'failed':
-        say(s.failure.message, 'bad');
+        say(noted(s.failure.message), 'bad');
         return;
     }
   };
