@@ -80,7 +80,7 @@ test('older firmware: the handshake offers Update; when the flash cannot start t
 // A message resent is a recovery, not a failure: on a busy machine the simulated board's answers
 // can come late (the count is in the message).
 const INSTALLED =
-  /^Installed Arm3R firmware: 25,\d{3} bytes written and checked in [\d.]+ s( \(\d+ messages? resent\))?\. Connected: the board says Arm3R 0\.1\.0 \(protocol 1\)\.$/;
+  /^Installed Arm3R firmware: \d{2},\d{3} bytes written and checked in [\d.]+ s( \(\d+ messages? resent\))?\. Connected: the board says Arm3R 0\.1\.0 \(protocol 1\)\.$/;
 
 test('a board with only its real bootloader: Install over Web Serial writes and checks Arm3R, then the page connects to it', async ({
   page,

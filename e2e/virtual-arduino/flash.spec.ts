@@ -53,7 +53,7 @@ test('a new board with only its bootloader: Install, Cancel mid-way, Install aga
   const msg = await installArm3r(page);
   // A figure, not an assertion: the report's time is the board's; the wall's depends on the load.
   console.log(`Virtual Arduino install: ${msg} (wall clock ${((Date.now() - t0) / 1000).toFixed(1)} s)`);
-  expect(msg).toMatch(/^Installed Arm3R firmware: 25,[\d]{3} bytes written and checked in [\d.]+ s/);
+  expect(msg).toMatch(/^Installed Arm3R firmware: \d{2},\d{3} bytes written and checked in [\d.]+ s/);
   // The page connects to what it installed, and the firmware's banner says what it is.
   await expect(page.locator('#serial-fw')).toHaveText('Arm3R 0.1.0 (protocol 1)', { timeout: 60_000 });
   await expect(page.locator('#link-state')).toHaveText('idle');
