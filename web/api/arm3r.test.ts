@@ -7,65 +7,13 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { SimulatedArm } from '../../src/connection/simulated';
-import { manualClock, type ManualClock } from '../../test-support/clock';
+import { flushAsync, rejection, settle, setup } from '../../test-support/api/simulated-app';
 import { deg } from '../../src/arm';
 import { ESTOP_MESSAGE, startRefusal } from '../../src/app/job';
 import { PAPER_WRITING_DEMO } from '../../src/program';
-import { App } from '../state/app';
 import { ProgramRunner } from '../state/program-runner';
-import { createArm3r } from './arm3r';
 import { CallQueue, MAX_WAITING_CALLS } from './queue';
 import { MAX_LISTENERS } from './events';
-import type { Arm3r } from '../public/arm3r-api';
-
-const flushAsync = () => new Promise<void>((r) => setTimeout(r, 0));
-
-interface Env {
-  app: App;
-  api: Arm3r;
-  clock: ManualClock;
-}
-
-async function setup(): Promise<Env> {
-  const clock = manualClock();
-  const app = new App({
-    connections: [
-      { id: 'simulated', label: 'Simulated arm', create: ({ arm }) => new SimulatedArm({ arm, clock }) },
-    ],
-  });
-  await app.connect('simulated');
-  return { app, api: createArm3r(app), clock };
-}
-
-/**
- * Runs the simulation (10 ms steps) until the promise settles, at most `maxMs` of simulated time,
- * with the page's frame work (app.tick) every 20 ms.
- */
-async function settle<T>({ app, clock }: Env, p: Promise<T>, maxMs = 120_000): Promise<T> {
-  let settled = false;
-  p.then(
-    () => (settled = true),
-    () => (settled = true),
-  );
-  for (let t = 0; t < maxMs && !settled; t += 10) {
-    clock.advance(10);
-    if (t % 20 === 0) app.tick();
-    if (t % 50 === 0) await flushAsync();
-  }
-  await flushAsync();
-  return p;
-}
-
-/** The message a promise rejects with. */
-async function rejection(env: Env, p: Promise<unknown>): Promise<string> {
-  try {
-    await settle(env, p);
-  } catch (e) {
-    return e instanceof Error ? e.message : String(e);
-  }
-  throw new Error('it resolved');
-}
 
 const PAPER_GOAL = { x: 12, y: 10, phi: 90 };
 /** The shared fixture the example test, the Program panel and `arm3r run` run too. */

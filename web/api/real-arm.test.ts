@@ -6,6 +6,7 @@
  * with a manual clock; "a real board" is a connection entry marked as one (the page's USB entry is).
  */
 import { afterEach, describe, expect, it, vi } from 'vitest';
+import { flushAsync, rejection, settle, setup, type Env } from '../../test-support/api/simulated-app';
 import { SimulatedArm } from '../../src/connection/simulated';
 import { manualClock, type ManualClock } from '../../test-support/clock';
 import { App } from '../state/app';
@@ -17,50 +18,6 @@ import { PAPER_WRITING_DEMO } from '../../src/program';
 import type { Connection } from '../../src/connection/types';
 import { SerialLinkConnection } from '../../src/link/connection';
 import type { ByteTransport } from '../../src/link/transport';
-
-const flushAsync = () => new Promise<void>((r) => setTimeout(r, 0));
-
-interface Env {
-  app: App;
-  api: Arm3r;
-  clock: ManualClock;
-}
-
-async function setup(): Promise<Env> {
-  const clock = manualClock();
-  const app = new App({
-    connections: [
-      { id: 'simulated', label: 'Simulated arm', create: ({ arm }) => new SimulatedArm({ arm, clock }) },
-    ],
-  });
-  await app.connect('simulated');
-  return { app, api: createArm3r(app), clock };
-}
-
-/** Runs the simulation (10 ms steps, frames every 20 ms) until the promise settles. */
-async function settle<T>({ app, clock }: Env, p: Promise<T>, maxMs = 60_000): Promise<T> {
-  let settled = false;
-  p.then(
-    () => (settled = true),
-    () => (settled = true),
-  );
-  for (let t = 0; t < maxMs && !settled; t += 10) {
-    clock.advance(10);
-    if (t % 20 === 0) app.tick();
-    if (t % 50 === 0) await flushAsync();
-  }
-  await flushAsync();
-  return p;
-}
-
-async function rejection(env: Env, p: Promise<unknown>): Promise<string> {
-  try {
-    await settle(env, p);
-  } catch (e) {
-    return e instanceof Error ? e.message : String(e);
-  }
-  throw new Error('it resolved');
-}
 
 afterEach(() => {
   vi.unstubAllGlobals();
