@@ -3,10 +3,12 @@
  * is installed (the Virtual Arduino's panel): the port is opened as the Arduino IDE's Serial
  * Monitor opens it (which resets the board, so the program starts again and its first lines are
  * seen), and the text is shown as it comes, bounded by src/flash/program-output.ts (the last 40
- * lines). It stops when anything else opens the port (the page's link, the next flash).
+ * lines). It stops when anything else opens the port (the page's link, the next flash). The text
+ * model is fetched with the first program watched (it stays out of the page's first load); bytes
+ * that come before it has loaded are kept and given to it in order.
  */
 import type { ByteTransport } from '../../src/link/transport';
-import { ProgramOutput } from '../../src/flash/program-output';
+import type { ProgramOutput } from '../../src/flash/program-output';
 import { h } from '../panels/dom';
 
 export interface ProgramOutputView {
@@ -38,19 +40,28 @@ export function programOutputView(idPrefix: string): ProgramOutputView {
     clear,
     watch(name, transport) {
       clear();
-      const out = new ProgramOutput();
+      let out: ProgramOutput | null = null;
+      let early: Uint8Array[] | null = [];
       let timer: ReturnType<typeof setTimeout> | null = null;
       const render = () => {
         timer = null;
-        text.textContent = out.empty ? '(nothing yet)' : out.text();
+        text.textContent = !out || out.empty ? '(nothing yet)' : out.text();
       };
+      void import('../../src/flash/program-output').then(({ ProgramOutput }) => {
+        out = new ProgramOutput();
+        for (const b of early ?? []) out.push(b);
+        early = null;
+        render();
+      });
       note.textContent =
         `What ${name} prints on its serial port (the last 40 lines), read as the Arduino IDE’s ` +
         'Serial Monitor reads it: opening the port restarted the program.';
       render();
       element.hidden = false;
       const offData = transport.onData((b) => {
-        out.push(b);
+        // The transport may reuse its buffer: keep a copy until the text model has loaded.
+        if (early) early.push(b.slice());
+        else out?.push(b);
         timer ??= setTimeout(render, RENDER_MS);
       });
       const offClose = transport.onClose(() => {

@@ -1,9 +1,10 @@
 /**
  * Export panel: the planned trajectory as a CSV file (t, q, qd, qdd per joint, x, y, phi) for
  * MATLAB or a spreadsheet, in degrees or radians (the unit is in every column header). The CSV
- * is made by src/export.
+ * is made by src/export, fetched with the first download (most visits never export, so it stays
+ * out of the page's first load).
  */
-import { csvFileName, trajectoryCsv, type AngleUnit } from '../../src/export';
+import type { AngleUnit } from '../../src/export';
 import type { App } from '../state/app';
 import { h, segmented } from './dom';
 
@@ -30,10 +31,11 @@ function exportPanel(app: App): HTMLElement {
     else if (msg.dataset.kind !== 'done')
       msg.textContent = `${p.traj.t.length} samples over ${+p.duration.toFixed(2)} s (${p.profile}, ${p.space} space).`;
   }
-  button.addEventListener('click', () => {
+  button.addEventListener('click', async () => {
     const p = app.state.plan;
     if (!p) return;
     try {
+      const { csvFileName, trajectoryCsv } = await import('../../src/export');
       const text = trajectoryCsv(app.state.arm, p.traj, { units });
       const name = csvFileName(p.profile, p.space, p.duration);
       const url = URL.createObjectURL(new Blob([text], { type: 'text/csv' }));
