@@ -11,7 +11,7 @@
  *
  *   app.state                              // AppState: arm, q (followed, rad), commanded, target
  *                                          //   (cm, rad), targetCheck, settings (MoveSettings),
- *                                          //   vias, plan (PlannedMove: traj t/q/qd/qdd, pen path,
+ *                                          //   vias, plan (ColumnMove: traj t/q/qd/qdd, pen path,
  *                                          //   phases, duration), playback, trace, link
  *   app.store.subscribe((s, prev) => ...)  // called after every change, with the previous state
  *   app.mountPanel({ id, title, body, order, open })  // a <details> panel in the controls column;
@@ -19,6 +19,7 @@
  *   app.setArm(arm)                        // a preset or custom arm (validated by the caller)
  *   app.setTarget(pose) / app.setElbow(e) / app.setSettings(patch) / app.setVias(poses)
  *   app.plan() / app.planVias() / app.setPlan(move) / app.go() / app.play() / app.pause()
+ *                                          //   (plans are made in a worker: they resolve later)
  *   app.moveJoints(q) / app.home() / app.stop() / app.reportError(e)
  *
  * The panels are mounted in the order listed (each takes its place in the column by its `order`),
@@ -47,7 +48,8 @@ import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
 import { InkOverlay } from './views/ink';
-import { sampleIndex } from '../src/app/plan';
+import { columnsIndex } from '../src/app/move-columns';
+import { NO_PATH } from './views/decimate';
 import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
 import { wireWritingView } from './views/writing-focus';
@@ -145,7 +147,7 @@ function updateTarget(): void {
 
 function updatePaths(): void {
   const s = app.state;
-  const planned = s.plan?.pen ?? [];
+  const planned = s.plan?.pen ?? NO_PATH;
   view3d.setPaths(planned, s.trace);
   view2d.setPaths(planned, s.trace);
 }
@@ -188,7 +190,7 @@ app.store.subscribe((s, prev) => {
     if (pb.state === 'playing' && prev.playback.state === 'idle') plots.clearFollowed();
   }
   if (s.plan && s.playback.state !== 'idle' && s.q !== prev.q) {
-    plots.recordFollowed(sampleIndex(s.plan.traj, s.playback.t), s.q);
+    plots.recordFollowed(columnsIndex(s.plan.traj, s.playback.t), s.q);
     followedDirty = true;
   }
   if (s.errors !== prev.errors) renderErrors();
@@ -290,8 +292,9 @@ if (import.meta.env.MODE === 'e2e') installTestHooks({ app, view2d, frames: fram
 
 const started = app
   .connect(CONNECTIONS[0]!.id)
+  // Ready once the first preview (planned in the worker) is shown.
+  .then(() => app.preview())
   .then(() => {
-    app.preview();
     ready = true;
     document.body.dataset.ready = 'true';
     performance.mark('arm3r:ready');

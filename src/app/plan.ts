@@ -41,6 +41,7 @@ import {
   type Violation,
 } from '../trajectory';
 import type { MotionPlan, PenState } from '../connection/types';
+import { motionPlan } from './move-columns';
 
 export type Space = 'joint' | 'cartesian';
 
@@ -64,17 +65,8 @@ export interface MoveSettings {
   readonly periodS: number;
 }
 
-export const DEFAULT_SETTINGS: MoveSettings = Object.freeze({
-  profile: 'quintic',
-  space: 'joint',
-  duration: 2,
-  lspbV: null,
-  qd0: [0, 0, 0],
-  qdf: [0, 0, 0],
-  qdd0: [0, 0, 0],
-  qddf: [0, 0, 0],
-  periodS: 0.02,
-} as MoveSettings);
+/** The Move panel's settings at start (in their own module: the page's first load needs them, not the planners). */
+export { DEFAULT_SETTINGS } from './move-defaults';
 
 export interface PathPoint {
   readonly x: number;
@@ -577,30 +569,7 @@ export function toMotionPlan(
   move: PlannedMove,
   options: { fromT?: number; speed?: number; pen?: PenState } = {},
 ): MotionPlan {
-  const speed = options.speed ?? 1;
-  if (!(speed > 0) || !Number.isFinite(speed))
-    throw new InputError(`speed must be a positive factor, got ${speed}`, 'speed');
-  // Played `speed` times faster, speeds grow by speed and accelerations by speed^2: the check's
-  // usage (a time-scaling factor) grows by speed.
-  const usage = move.check.usage * speed;
-  if (usage > 1 + 1e-9) {
-    const by = move.check.limitedBy;
-    throw new InputError(
-      `at ${speed}× the move is too fast for ${by ? `${by.name}'s servo` : 'the servos'}; ` +
-        `it plays at up to ${Math.floor((100 * speed) / usage) / 100}×: choose a slower speed or a longer duration`,
-      'speed',
-    );
-  }
-  const fromT = Math.max(0, Math.min(move.duration, options.fromT ?? 0));
-  const pen = options.pen ?? 'up';
-  const dt = move.periodS;
-  const n = Math.max(1, Math.ceil((move.duration - fromT) / (dt * speed) - 1e-9));
-  const setpoints = [];
-  for (let k = 0; k <= n; k++) {
-    const t = Math.min(move.duration, fromT + k * dt * speed);
-    setpoints.push({ q: [...sampleAt(move.traj, t)] as unknown as JointVector, pen });
-  }
-  return { periodS: dt, setpoints };
+  return motionPlan(move, (t) => [...sampleAt(move.traj, t)] as unknown as JointVector, options);
 }
 
 /** Largest distance (cm) of a path's points from the straight line between its ends. */

@@ -3,6 +3,7 @@ import { PAPER } from '../arm/presets';
 import { checkProgram, compileStep } from './check';
 import { PAPER_WRITING_DEMO } from './examples';
 import { packStep, unpackStep } from './pack';
+import { rowsOf, toColumns } from '../app/move-columns';
 import { serveProgramPlanner, type FromProgramPlanner, type ToProgramPlanner } from './planner-service';
 
 describe('a compiled step packed for the page', () => {
@@ -18,7 +19,10 @@ describe('a compiled step packed for the page', () => {
     for (const c of compiled) {
       const { packed, transfer } = packStep(c);
       const copy = structuredClone(packed, { transfer });
-      expect(unpackStep(copy)).toEqual(c);
+      // The same step, its move in columns (the page reads those; rowsOf gives the rows back).
+      const back = unpackStep(copy);
+      expect(back).toEqual({ ...c, move: c.move ? toColumns(c.move) : null });
+      if (c.move) expect(rowsOf(back.move!.traj)).toEqual(c.move.traj);
       // Transferred, not copied: the worker's buffers are handed over.
       for (const b of transfer) expect(b.byteLength).toBe(0);
     }
@@ -45,6 +49,10 @@ describe('a compiled step packed for the page', () => {
     expect(sent.at(-1)).toEqual({ type: 'checked', id: 1, check });
     listener!({ data: { type: 'compile', id: 2, arm: PAPER, step: check.steps[2]! } });
     const m = sent.at(-1)!;
-    expect(m.type === 'compiled' && m.result.ok && unpackStep(m.result.step)).toEqual(compiled[2]);
+    const c = compiled[2]!;
+    expect(m.type === 'compiled' && m.result.ok && unpackStep(m.result.step)).toEqual({
+      ...c,
+      move: c.move ? toColumns(c.move) : null,
+    });
   });
 });

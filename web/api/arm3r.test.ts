@@ -55,7 +55,7 @@ describe('window.arm3r', () => {
     // Too fast: the page's Go with a 0.1 s duration says the same, with the duration that fits.
     app.setSettings({ duration: 0.1 });
     app.setTarget({ x: 12, y: 10, phi: deg(90) });
-    const go = app.plan();
+    const go = await app.plan();
     expect(go.ok).toBe(false);
     const message = await rejection(env, api.moveTo(PAPER_GOAL, { duration: 0.1 }));
     expect(message).toBe(!go.ok && go.message);

@@ -19,6 +19,7 @@ import type { ProgramPlanner } from '../state/program-planner';
 import type * as Api from '../public/arm3r-api';
 import { ApiArgumentError, isRecord, options, step } from './args';
 import { toJoints, toPose } from './state';
+import { rowsOf } from '../../src/app/move-columns';
 
 /** What plan() was asked, checked: a program, or one step as a program of one. */
 export interface PlanRequest {
@@ -83,7 +84,11 @@ export async function planOnApp(app: App, req: PlanRequest, planner: ProgramPlan
     if (req.trajectory && cs.step.kind !== 'pen' && cs.step.kind !== 'wait' && cs.step.kind !== 'write') {
       const m = await planner.compile(arm, cs);
       if (!m.ok) return { ok: false, step: cs.index + 1, message: m.message };
-      if (m.step.move) trajectory = { t: m.step.move.traj.t, joints: m.step.move.traj.q.map(toJoints) };
+      if (m.step.move) {
+        // Rows for the script (asked for with { trajectory: true }): built here, on demand.
+        const traj = rowsOf(m.step.move.traj);
+        trajectory = { t: traj.t, joints: traj.q.map(toJoints) };
+      }
     }
     steps.push({
       index: cs.index,

@@ -13,7 +13,6 @@
  */
 import uPlot from 'uplot';
 import { toDeg, type ArmModel, type JointVector } from '../../src/arm';
-import { planJointMove } from '../../src/app/plan';
 import {
   EXAMPLES,
   exampleSettings,
@@ -141,9 +140,8 @@ function profileView(ex: ProfileExample, width: number): HTMLElement {
 async function driveTo(app: App, q: JointVector): Promise<void> {
   const s = app.state;
   if (q.every((v, j) => Math.abs(v - s.q[j]!) < 1e-4)) return;
-  const r = planJointMove(s.arm, s.q, q, { ...s.settings, profile: 'quintic', duration: 'auto' });
+  const r = await app.planJoints(q, { ...s.settings, profile: 'quintic', duration: 'auto' });
   if (!r.ok) throw new Error(r.message);
-  app.setPlan(r.move);
   const run = await app.play({ kind: 'example', label: 'Driving to the example’s start' });
   if (!run.ok) throw new Error(run.message);
 }

@@ -5,6 +5,7 @@
  * out of the page's first load).
  */
 import type { AngleUnit } from '../../src/export';
+import { rowsOf } from '../../src/app/move-columns';
 import type { App } from '../state/app';
 import { h, segmented } from './dom';
 
@@ -36,7 +37,7 @@ function exportPanel(app: App): HTMLElement {
     if (!p) return;
     try {
       const { csvFileName, trajectoryCsv } = await import('../../src/export');
-      const text = trajectoryCsv(app.state.arm, p.traj, { units });
+      const text = trajectoryCsv(app.state.arm, rowsOf(p.traj), { units });
       const name = csvFileName(p.profile, p.space, p.duration);
       const url = URL.createObjectURL(new Blob([text], { type: 'text/csv' }));
       const a = h('a', { href: url, download: name });

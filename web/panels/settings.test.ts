@@ -61,6 +61,7 @@ describe('the settings panel’s mapping between the page state and settings', (
     a.setTarget({ x: 12, y: 10, phi: deg(90) });
     expect((await a.go()).ok).toBe(true); // the next move starts away from home
     a.setTarget({ x: 14, y: 8, phi: deg(60) });
+    await a.planned();
     const planA = a.state.plan!;
     const settings = currentSettings(a);
 
@@ -96,7 +97,7 @@ describe('the settings panel’s mapping between the page state and settings', (
       { x: 14, y: 8, phi: deg(60) },
       { x: 12, y: 10, phi: deg(90) },
     ]);
-    const r = a.planVias();
+    const r = await a.planVias();
     expect(r.ok).toBe(true);
     const s = currentSettings(a);
     expect(s.move?.throughVias).toBe(true);

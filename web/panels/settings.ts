@@ -9,7 +9,6 @@
  * simulated arm is connected (never a real arm: that only connects on a click, later).
  */
 import { PRESET_IDS, type ArmModel, type JointVector, type PresetId } from '../../src/arm';
-import { planJointMove } from '../../src/app/plan';
 import {
   MAX_SETTINGS_CHARS,
   MAX_SHARE_PROGRAM_CHARS,
@@ -99,19 +98,18 @@ export async function applySettings(app: App, st: Settings, driveToStart: boolea
   if (driveToStart && m.start && app.connection) {
     const far = m.start.some((v, j) => Math.abs(v - app.state.q[j]!) > 1e-4);
     if (far) {
-      const r = planJointMove(app.state.arm, app.state.q, m.start, {
+      const r = await app.planJoints(m.start, {
         ...app.state.settings,
         profile: 'quintic',
         duration: 'auto',
       });
-      if (r.ok) {
-        app.setPlan(r.move);
-        await app.play();
-      }
+      if (r.ok) await app.play();
     }
   }
   app.setTarget(m.target);
-  if (m.throughVias && m.vias.length > 0) app.planVias();
+  if (m.throughVias && m.vias.length > 0) await app.planVias();
+  // Resolved once the move these settings describe is shown (it is planned in a worker).
+  await app.planned();
 }
 
 /** Save text as a file the browser downloads. */

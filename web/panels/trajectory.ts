@@ -15,8 +15,13 @@
  */
 import type { JointVector } from '../../src/arm';
 import { numberIn, parseField } from '../../src/app/fields';
-import type { MoveSettings, PlannedMove, Space } from '../../src/app/plan';
-import { MAX_DURATION_S, PROFILES, type Profile, type ViolationKind } from '../../src/trajectory';
+import type { MoveSettings, Space } from '../../src/app/plan';
+import type { ColumnMove } from '../../src/app/move-columns';
+// From the modules, not the library's index: importing the index would put the whole trajectory
+// library (which runs in the planning workers) in the page's first load.
+import { MAX_DURATION_S } from '../../src/trajectory/bounds';
+import { PROFILES, type Profile } from '../../src/trajectory/types';
+import type { ViolationKind } from '../../src/trajectory/feasibility';
 import type { App } from '../state/app';
 import { D2R, field, fixed, h, numberInput, R2D, segmented, setDisabled, setText } from './dom';
 
@@ -273,8 +278,7 @@ export function trajectoryPanel(app: App): HTMLElement {
   }
 
   planBtn.addEventListener('click', () => {
-    app.plan();
-    showLocal();
+    void app.plan().then(showLocal);
   });
   playBtn.addEventListener('click', () => {
     const st = app.state.playback.state;
@@ -412,7 +416,7 @@ const LIMIT_WORDS: Record<ViolationKind, string> = {
  * The check of a plan that fits: the share of the nearest limit it uses. The check's usage is a
  * time-scaling factor k: a speed uses k of its limit, an acceleration k^2.
  */
-function checkNote(p: PlannedMove, auto: boolean): string {
+function checkNote(p: ColumnMove, auto: boolean): string {
   const by = p.check.limitedBy;
   if (!by) return 'Nothing moves.';
   const k = p.check.usage;

@@ -40,14 +40,16 @@ export function viasPanel(app: App): HTMLElement {
     set([...app.state.vias, { ...t }]);
   });
   clear.addEventListener('click', () => set([]));
-  const doPlan = () => {
-    const r = app.planVias();
+  const doPlan = async () => {
+    const r = await app.planVias();
     msg.textContent = r.ok ? '' : `Cannot plan: ${r.message}.`;
     return r.ok;
   };
-  plan.addEventListener('click', doPlan);
+  plan.addEventListener('click', () => void doPlan());
   run.addEventListener('click', () => {
-    if (doPlan()) app.play().catch((e: unknown) => app.reportError(e));
+    doPlan()
+      .then((ok) => (ok ? app.play() : null))
+      .catch((e: unknown) => app.reportError(e));
   });
 
   function render() {

@@ -55,6 +55,7 @@ describe('App (page state and actions, simulated arm)', () => {
   it('setTarget previews a plan from the current pose; scrub moves the playback time only', async () => {
     const app = await connectedApp();
     app.setTarget({ x: 16, y: 10, phi: deg(45) });
+    await app.planned(); // planned in the worker (here, where there is none, on the main thread)
     expect(app.state.plan).not.toBeNull();
     app.scrub(0.1);
     expect(app.state.playback.t).toBeCloseTo(0.1, 12);

@@ -17,19 +17,15 @@
  */
 import { PAPER, type ArmModel, type JointVector, type Pose } from '../../src/arm';
 import { createStore, type Store } from '../../src/app/store';
+import type { MoveSettings, PathPoint, PlanFailure } from '../../src/app/plan';
+import { DEFAULT_SETTINGS } from '../../src/app/move-defaults';
 import {
-  DEFAULT_SETTINGS,
-  planJointMove,
-  planMove,
-  sampleAt,
-  toMotionPlan,
-  type MoveSettings,
-  type PathPoint,
-  type PlannedMove,
-  type PlanFailure,
-  type PlanResult,
-} from '../../src/app/plan';
-import { planViaMove } from '../../src/app/via';
+  columnsMotionPlan,
+  sampleColumnsAt,
+  type ColumnMove,
+  type ColumnPlanResult,
+} from '../../src/app/move-columns';
+import type { MoveRequest } from '../../src/app/move-service';
 import {
   jobStep,
   newJobStatus,
@@ -49,6 +45,7 @@ import type { Program } from '../../src/program/types';
 import type { FontId } from '../../src/writing/font';
 import { simulatedEntry, type ConnectionEntry } from './connections';
 import { runAction } from './job-runner';
+import { MovePlanner } from './move-planner';
 
 export type PlaybackState = 'idle' | 'playing' | 'paused';
 
@@ -84,8 +81,11 @@ export interface AppState {
   readonly program: Program;
   /** The Writing panel's font, saved with the settings. */
   readonly writingFont: FontId;
-  /** The planned move (preview or about to play), or null. */
-  readonly plan: PlannedMove | null;
+  /**
+   * The planned move (preview or about to play), or null: planned in a worker (move-planner.ts),
+   * its samples in columns (src/app/move-columns.ts).
+   */
+  readonly plan: ColumnMove | null;
   /** Why the last planning failed (plain words), or null. */
   readonly planMessage: string | null;
   /** The same failure in full (its field, the servo check, the shortest duration that fits), or null. */
@@ -185,7 +185,7 @@ interface ActiveJob {
   status: JobStatus;
   readonly control: AbortController;
   /** The move shown in the trajectory panel that this job plays, if any. */
-  readonly move: PlannedMove | null;
+  readonly move: ColumnMove | null;
   readonly ended: Promise<JobResult>;
 }
 
@@ -207,6 +207,15 @@ export class App {
   private readonly panelHost: HTMLElement | null;
   /** The connection menu, in order (web/main.ts lists them). */
   readonly connections: readonly ConnectionEntry[];
+  /** Plans the Move panel's moves off the main thread. */
+  readonly movePlanner = new MovePlanner();
+  /**
+   * Counts plans asked for and moves shown otherwise (setPlan, a new arm): an answer is shown
+   * only when nothing newer was asked for or shown meanwhile.
+   */
+  private planSeq = 0;
+  /** The last plan asked for, until it is shown (or dropped). */
+  private planShownP: Promise<unknown> = Promise.resolve();
 
   constructor(
     options: {
@@ -426,6 +435,8 @@ export class App {
     this.recorder.takePath();
     this.recorder.takeInk();
     const s = this.state;
+    // A plan for the old arm still being made is not shown.
+    this.planSeq++;
     this.store.set({
       arm,
       plan: null,
@@ -495,30 +506,70 @@ export class App {
     if (writingFont !== this.state.writingFont) this.store.set({ writingFont });
   }
 
-  /** Plan from the current pose to the target (not played), unless a move is playing. */
-  preview(): PlanResult | null {
-    if (this.state.playback.state !== 'idle') return null;
-    return this.plan();
+  /**
+   * Plan from the current pose to the target (not played), unless a move is playing. Resolves with
+   * null when a newer plan was asked for before this one was made (it is then not shown).
+   */
+  preview(): Promise<ColumnPlanResult | null> {
+    if (this.state.playback.state !== 'idle') return Promise.resolve(null);
+    return this.planShown(this.poseRequest(), true);
   }
 
-  /** Plan from the current pose to the target and show it; returns the result. */
-  plan(): PlanResult {
-    const s = this.state;
-    const r = planMove(s.arm, s.q, s.target, s.elbow, s.settings);
-    this.applyPlan(r);
-    return r;
+  /** Plan from the current pose to the target and show it; resolves with the result. */
+  async plan(): Promise<ColumnPlanResult> {
+    return (await this.planShown(this.poseRequest()))!;
   }
 
   /** Plan from the current pose through the via points (the last via point is the goal). */
-  planVias(): PlanResult {
+  async planVias(): Promise<ColumnPlanResult> {
     const s = this.state;
-    const r = planViaMove(s.arm, s.q, s.vias, s.elbow, s.settings);
-    this.applyPlan(r);
-    return r;
+    const r = await this.planShown({
+      kind: 'vias',
+      arm: s.arm,
+      from: s.q,
+      vias: s.vias,
+      elbow: s.elbow,
+      settings: s.settings,
+    });
+    return r!;
   }
 
-  /** Show a move planned elsewhere (the examples panel); it plays from its own start pose. */
-  setPlan(move: PlannedMove | null): void {
+  /** Plan a joint move from the current pose to q (with these settings) and show it. */
+  async planJoints(q: JointVector, settings: MoveSettings = this.state.settings): Promise<ColumnPlanResult> {
+    const s = this.state;
+    return (await this.planShown({ kind: 'joints', arm: s.arm, from: s.q, to: q, settings }))!;
+  }
+
+  private poseRequest(): MoveRequest {
+    const s = this.state;
+    return { kind: 'pose', arm: s.arm, from: s.q, target: s.target, elbow: s.elbow, settings: s.settings };
+  }
+
+  /**
+   * Plans the request in the worker and shows the answer, unless something newer was asked for
+   * or shown meanwhile (a preview is also not shown once a move plays).
+   */
+  private planShown(request: MoveRequest, preview = false): Promise<ColumnPlanResult | null> {
+    const seq = ++this.planSeq;
+    const shown = this.movePlanner.plan(request, { preview }).then((r) => {
+      if (r && seq === this.planSeq && (!preview || this.state.playback.state === 'idle')) this.applyPlan(r);
+      return r;
+    });
+    this.planShownP = shown;
+    return shown;
+  }
+
+  /** Resolves once the plan asked for last (a preview too) is shown, or dropped for a newer one. */
+  async planned(): Promise<void> {
+    for (let p = this.planShownP; ; p = this.planShownP) {
+      await p;
+      if (p === this.planShownP) return;
+    }
+  }
+
+  /** Show a move planned elsewhere (the examples panel, a program's step); it plays from its own start pose. */
+  setPlan(move: ColumnMove | null): void {
+    this.planSeq++;
     this.store.set((s) => ({
       plan: move,
       planMessage: null,
@@ -527,7 +578,7 @@ export class App {
     }));
   }
 
-  private applyPlan(r: PlanResult): void {
+  private applyPlan(r: ColumnPlanResult): void {
     this.store.set((s) =>
       r.ok
         ? {
@@ -688,9 +739,9 @@ export class App {
    * Go: plan from here to the target and play it (a move running now is ended first, so the new
    * one starts where the arm holds). Nothing moves when the target cannot be reached.
    */
-  async go(options: MoveJobOptions = {}): Promise<PlanResult> {
+  async go(options: MoveJobOptions = {}): Promise<ColumnPlanResult> {
     await this.abortJob('replaced by a new move');
-    const r = this.plan();
+    const r = await this.plan();
     if (!r.ok) return r;
     const run = await this.play(options);
     return run.ok ? r : { ok: false, message: run.message };
@@ -716,15 +767,17 @@ export class App {
    * The pen stays as it is (up, unless it was put down).
    */
   async play(options: MoveJobOptions = {}): Promise<JobResult> {
-    const s = this.state;
     const a = this.active;
-    if (a?.spec.timing && a.move === s.plan) {
+    if (a?.spec.timing && a.move === this.state.plan) {
       if (a.status.phase === 'held') this.resume();
       return a.ended;
     }
+    // The plan asked for last (a preview of the fields just changed) is what plays, not the one before.
+    await this.planned();
+    const s = this.state;
     let move = s.plan;
     if (!move) {
-      const r = this.plan();
+      const r = await this.plan();
       if (!r.ok) return { ok: false, job: null, message: r.message };
       move = r.move;
     }
@@ -732,19 +785,13 @@ export class App {
     // The arm moved since planning (a slider, another move): plan again from where it is.
     if (fromT === 0 && !same(move.from, s.q, 0.005) && move.space !== 'via') {
       const r =
-        move.space === 'joint' && !s.targetCheck.ok
-          ? planJointMove(s.arm, s.q, move.to, s.settings)
-          : this.plan();
-      if (!r.ok) {
-        this.applyPlan(r);
-        return { ok: false, job: null, message: r.message };
-      }
+        move.space === 'joint' && !s.targetCheck.ok ? await this.planJoints(move.to) : await this.plan();
+      if (!r.ok) return { ok: false, job: null, message: r.message };
       move = r.move;
-      this.applyPlan(r);
       fromT = 0;
     }
     const speed = this.state.playback.speed;
-    const plan = toMotionPlan(move, { fromT, speed, pen: this.state.link.pen });
+    const plan = columnsMotionPlan(move, { fromT, speed, pen: this.state.link.pen });
     const kind = options.kind ?? (move.space === 'via' ? 'via' : 'move');
     return this.run({
       kind,
@@ -775,7 +822,7 @@ export class App {
   /** The commanded joint angles of the plan at the playback time (for the scrub ghost). */
   planPose(): JointVector | null {
     const s = this.state;
-    return s.plan ? sampleAt(s.plan.traj, s.playback.t) : null;
+    return s.plan ? sampleColumnsAt(s.plan.traj, s.playback.t) : null;
   }
 
   /** Forget the ink drawn so far. */

@@ -5,34 +5,32 @@
  * keep being served meanwhile. The page receives the check's few numbers per step (with progress)
  * and one compiled step at a time, its samples in typed arrays (src/program/pack.ts).
  *
- * Requests are answered in order. Where a browser has no Worker it plans on the main thread (the
- * checker is then loaded on demand, as it is kept out of the page's main bundle).
+ * Requests are answered in order (worker-client.ts). Where a browser has no Worker (and in Node,
+ * the unit tests) it plans on the main thread (the checker is then loaded on demand, as it is
+ * kept out of the page's main bundle).
  */
 import type { ArmModel } from '../../src/arm';
 import type { MoveSettings } from '../../src/app/plan';
-import type { CheckOptions, CheckedStep, ProgramCheck, StepCompile } from '../../src/program/check';
-import { unpackStep } from '../../src/program/pack';
+import type { CheckOptions, CheckedStep, ProgramCheck } from '../../src/program/check';
+import { packStep, unpackStep, type PageStepCompile } from '../../src/program/pack';
 import type { FromProgramPlanner, ToProgramPlanner } from '../../src/program/planner-service';
 import type { Program } from '../../src/program/types';
+import { WorkerClient, type Progress } from './worker-client';
 
-export interface CheckProgress {
-  readonly done: number;
-  readonly total: number;
-}
-
-interface Pending {
-  readonly resolve: (m: FromProgramPlanner | null) => void;
-  readonly onProgress?: (p: CheckProgress) => void;
-}
+export type CheckProgress = Progress;
 
 type SendOptions = Omit<CheckOptions, 'onStep'>;
 
 const loadChecker = () => import('../../src/program/check');
 
 export class ProgramPlanner {
-  private worker: Worker | null = null;
-  private readonly pending = new Map<number, Pending>();
-  private seq = 0;
+  private readonly client = new WorkerClient<ToProgramPlanner, FromProgramPlanner>(
+    () =>
+      new Worker(new URL('../workers/program.worker.ts', import.meta.url), {
+        type: 'module',
+        name: 'program-planner',
+      }),
+  );
 
   /** Checks a program (nothing moves); progress after each step. */
   async check(
@@ -48,62 +46,32 @@ export class ProgramPlanner {
         ...(onProgress ? { onStep: (done, total) => onProgress({ done, total }) } : {}),
       });
     }
-    const m = await this.send((id) => ({ type: 'check', id, arm, program, options }), onProgress);
-    if (m?.type === 'checked') return m.check;
-    const message = `the program could not be checked: ${m === null ? 'the planner stopped' : 'the planner answered out of turn'}`;
+    const m = await this.client.request((id) => ({ type: 'check', id, arm, program, options }), {
+      ...(onProgress ? { onProgress } : {}),
+    });
+    if (m.type === 'checked') return m.check;
+    const message = `the program could not be checked: ${m.type === 'ended' ? 'the planner stopped' : 'the planner answered out of turn'}`;
     return { ok: false, step: 0, message, reason: message, steps: [] };
   }
 
-  /** A checked step's job (and its move, for the plots), planned again as the check planned it. */
-  async compile(arm: ArmModel, step: CheckedStep, settings?: MoveSettings): Promise<StepCompile> {
-    if (typeof Worker === 'undefined') return (await loadChecker()).compileStep(arm, step, settings);
-    const m = await this.send((id) => ({
+  /**
+   * A checked step's job (and its move in columns, for the plots), planned again as the check
+   * planned it. Without a Worker it is planned here and packed as the worker packs it, so the
+   * page has one shape of compiled step.
+   */
+  async compile(arm: ArmModel, step: CheckedStep, settings?: MoveSettings): Promise<PageStepCompile> {
+    if (typeof Worker === 'undefined') {
+      const r = (await loadChecker()).compileStep(arm, step, settings);
+      return r.ok ? { ok: true, step: unpackStep(packStep(r.step).packed) } : r;
+    }
+    const m = await this.client.request((id) => ({
       type: 'compile',
       id,
       arm,
       step,
       ...(settings ? { settings } : {}),
     }));
-    if (m?.type !== 'compiled') return { ok: false, message: `step ${step.index + 1} could not be planned` };
+    if (m.type !== 'compiled') return { ok: false, message: `step ${step.index + 1} could not be planned` };
     return m.result.ok ? { ok: true, step: unpackStep(m.result.step) } : m.result;
-  }
-
-  private send(
-    make: (id: number) => ToProgramPlanner,
-    onProgress?: (p: CheckProgress) => void,
-  ): Promise<FromProgramPlanner | null> {
-    const id = ++this.seq;
-    return new Promise((resolve) => {
-      this.pending.set(id, { resolve, ...(onProgress ? { onProgress } : {}) });
-      this.ensureWorker().postMessage(make(id));
-    });
-  }
-
-  private ensureWorker(): Worker {
-    if (this.worker) return this.worker;
-    const w = new Worker(new URL('../workers/program.worker.ts', import.meta.url), {
-      type: 'module',
-      name: 'program-planner',
-    });
-    w.addEventListener('message', (ev: MessageEvent<FromProgramPlanner>) => this.onMessage(ev.data));
-    w.addEventListener('error', () => {
-      // A worker that failed answers nothing more: every request waiting on it ends, and the next
-      // one starts a fresh worker.
-      w.terminate();
-      if (this.worker === w) this.worker = null;
-      const waiting = [...this.pending.values()];
-      this.pending.clear();
-      for (const p of waiting) p.resolve(null);
-    });
-    this.worker = w;
-    return w;
-  }
-
-  private onMessage(m: FromProgramPlanner): void {
-    const p = this.pending.get(m.id);
-    if (!p) return;
-    if (m.type === 'progress') return p.onProgress?.({ done: m.done, total: m.total });
-    this.pending.delete(m.id);
-    p.resolve(m);
   }
 }

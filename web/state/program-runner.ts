@@ -23,7 +23,8 @@
 import type { JointVector } from '../../src/arm';
 import { createStore, type Store } from '../../src/app/store';
 import { fractionDone } from '../../src/app/job';
-import type { CheckedStep, ProgramCheck, StepCompile } from '../../src/program/check';
+import type { CheckedStep, ProgramCheck } from '../../src/program/check';
+import type { PageStepCompile } from '../../src/program/pack';
 import type { Program } from '../../src/program/types';
 import type { App } from './app';
 import { ProgramPlanner, type CheckProgress } from './program-planner';
@@ -216,7 +217,7 @@ export class ProgramRunner {
     return step.step.kind === 'pen' ? this.app.planStart() : step.startQ;
   }
 
-  private compile(step: CheckedStep): Promise<StepCompile> {
+  private compile(step: CheckedStep): Promise<PageStepCompile> {
     return this.planner.compile(this.app.state.arm, step);
   }
 
@@ -224,7 +225,7 @@ export class ProgramRunner {
     this.store.set({ totalS, doneS: 0 });
     let beforeS = 0;
     // The next step is compiled in the worker while this one runs.
-    let next: Promise<StepCompile> | null = steps[0] ? this.compile(steps[0]) : null;
+    let next: Promise<PageStepCompile> | null = steps[0] ? this.compile(steps[0]) : null;
     for (let i = 0; i < steps.length; i++) {
       const c = await next!;
       next = i + 1 < steps.length ? this.compile(steps[i + 1]!) : null;

@@ -23,7 +23,16 @@ export function snapshot(s: AppState) {
           samples: s.plan.traj.t.length,
           toDeg: deg(s.plan.to),
           phases: s.plan.phases.map((p) => ({ name: p.name, t0: p.t0, t1: p.t1 })),
-          pen: s.plan.pen.map((p) => ({ x: p.x, y: p.y })),
+          pen: Array.from(s.plan.pen.x, (x, i) => ({ x, y: s.plan!.pen.y[i]! })),
+          /** How the samples came: in columns (typed arrays), as the worker hands them over. */
+          columns: [
+            s.plan.traj.t,
+            ...s.plan.traj.q,
+            ...s.plan.traj.qd,
+            ...s.plan.traj.qdd,
+            s.plan.pen.x,
+            s.plan.pen.y,
+          ].every((c) => c instanceof Float64Array && c.length === s.plan!.traj.t.length),
         }
       : null,
     planMessage: s.planMessage,

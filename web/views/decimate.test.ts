@@ -90,6 +90,12 @@ function segDist(p: { x: number; y: number }, a: { x: number; y: number }, b: { 
   return Math.hypot(p.x - a.x - u * dx, p.y - a.y - u * dy);
 }
 
+/** Points as the plan holds them: in columns. */
+const cols = (pts: readonly { x: number; y: number }[]) => ({
+  x: Float64Array.from(pts, (p) => p.x),
+  y: Float64Array.from(pts, (p) => p.y),
+});
+
 describe('simplifyPath (the planned pen path at what the screen shows)', () => {
   // A 300 s joint move's pen path: a sweep of an arc with a small wobble, 15,001 points (cm).
   const path = Array.from({ length: N }, (_, i) => {
@@ -100,14 +106,14 @@ describe('simplifyPath (the planned pen path at what the screen shows)', () => {
   const TOL = 0.25 / 10; // a quarter pixel at the top view's 10 px/cm
 
   it('keeps both ends and draws far fewer points', () => {
-    const s = simplifyPath(path, TOL);
+    const s = simplifyPath(cols(path), TOL);
     expect(s[0]).toEqual(path[0]);
     expect(s[s.length - 1]).toEqual(path[N - 1]);
     expect(s.length).toBeLessThan(N / 5);
   });
 
   it('stays within the tolerance of the full path (each way)', () => {
-    const s = simplifyPath(path, TOL);
+    const s = simplifyPath(cols(path), TOL);
     const near = (p: { x: number; y: number }, line: readonly { x: number; y: number }[]) => {
       let m = Infinity;
       for (let k = 1; k < line.length; k++) m = Math.min(m, segDist(p, line[k - 1]!, line[k]!));
@@ -124,7 +130,7 @@ describe('simplifyPath (the planned pen path at what the screen shows)', () => {
       ...Array.from({ length: 500 }, (_, i) => ({ x: i / 1000, y: 0 })),
       ...Array.from({ length: 500 }, (_, i) => ({ x: 0.5, y: i / 1000 })),
     ];
-    const s = simplifyPath(corner, TOL);
+    const s = simplifyPath(cols(corner), TOL);
     let m = Infinity;
     for (let k = 1; k < s.length; k++) m = Math.min(m, segDist({ x: 0.5, y: 0 }, s[k - 1]!, s[k]!));
     expect(m).toBeLessThanOrEqual(TOL);

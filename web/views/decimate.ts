@@ -15,6 +15,15 @@
  */
 import type { PathPoint } from '../../src/app/plan';
 
+/** A path in columns: point i is (x[i], y[i]) (a plan's pen path: src/app/move-columns.ts). */
+export interface PathColumns {
+  readonly x: ArrayLike<number>;
+  readonly y: ArrayLike<number>;
+}
+
+/** The empty path. */
+export const NO_PATH: PathColumns = { x: [], y: [] };
+
 export interface MinMaxColumns {
   /** The drawn times: two per bucket (its first and last sample's), or the samples' own. */
   readonly t: Float64Array;
@@ -77,22 +86,26 @@ export function minMaxColumns(
 }
 
 /**
- * The path without the points closer than `tol` to the last point kept (same unit as the points);
+ * The path (in columns: only the points kept become objects) without the points closer than `tol` to the last point kept (same unit as the points);
  * both ends are kept. Within tol both ways (Hausdorff): a dropped point is within tol of the kept
  * vertex before it; and on a drawn chord from kept a to kept b, the full path's last segment
  * (p, b) has p within tol of a and shares b, so each point of the chord, the same mix of a and b
  * as a point of (p, b) is of p and b, is within tol of that point.
  */
-export function simplifyPath(pts: readonly PathPoint[], tol: number): readonly PathPoint[] {
-  if (pts.length <= 2 || !(tol > 0)) return pts;
-  const out: PathPoint[] = [pts[0]!];
-  let last = pts[0]!;
-  for (let i = 1; i < pts.length - 1; i++) {
-    const p = pts[i]!;
-    if (Math.hypot(p.x - last.x, p.y - last.y) < tol) continue;
-    out.push(p);
-    last = p;
+export function simplifyPath(pts: PathColumns, tol: number): PathPoint[] {
+  const { x, y } = pts;
+  const n = x.length;
+  const at = (i: number): PathPoint => ({ x: x[i]!, y: y[i]! });
+  if (n <= 2 || !(tol > 0)) return Array.from({ length: n }, (_, i) => at(i));
+  const out: PathPoint[] = [at(0)];
+  let lx = x[0]!,
+    ly = y[0]!;
+  for (let i = 1; i < n - 1; i++) {
+    if (Math.hypot(x[i]! - lx, y[i]! - ly) < tol) continue;
+    out.push(at(i));
+    lx = x[i]!;
+    ly = y[i]!;
   }
-  out.push(pts[pts.length - 1]!);
+  out.push(at(n - 1));
   return out;
 }

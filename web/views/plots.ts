@@ -13,13 +13,16 @@ export interface PlotPhase {
   readonly t1: number;
 }
 
+/** Three columns, one per joint (a plan's TrajColumns: src/app/move-columns.ts). */
+type Columns3 = readonly [ArrayLike<number>, ArrayLike<number>, ArrayLike<number>];
+
 export interface PlotInput {
   /** Sample times, s. */
-  readonly t: readonly number[];
-  /** Rows are samples, columns joints, in radians, rad/s, rad/s^2. */
-  readonly q: readonly (readonly number[])[];
-  readonly qd: readonly (readonly number[])[];
-  readonly qdd: readonly (readonly number[])[];
+  readonly t: ArrayLike<number>;
+  /** A column per joint, a value per sample, in radians, rad/s, rad/s^2. */
+  readonly q: Columns3;
+  readonly qd: Columns3;
+  readonly qdd: Columns3;
   readonly phases?: readonly PlotPhase[];
 }
 
@@ -151,14 +154,13 @@ export class Plots {
     this.flushedBucket = -1;
     if (input) {
       const n = input.t.length;
-      const cols = (rows: readonly (readonly number[])[]) => {
-        const out = [new Float64Array(n), new Float64Array(n), new Float64Array(n)];
-        for (let i = 0; i < n; i++) {
-          const r = rows[i]!;
-          for (let j = 0; j < 3; j++) out[j]![i] = r[j]! * R2D;
-        }
-        return out;
-      };
+      // The plan's columns in degrees (a typed-array loop: no per-sample objects).
+      const cols = (c: Columns3) =>
+        c.map((col) => {
+          const out = new Float64Array(n);
+          for (let i = 0; i < n; i++) out[i] = col[i]! * R2D;
+          return out;
+        });
       this.full = [cols(input.q), cols(input.qd), cols(input.qdd)];
       this.followed = [0, 1, 2].map(() => new Array<number | null>(n).fill(null));
     } else {

@@ -18,7 +18,7 @@ import type { ArmModel, JointVector, Pose } from '../../src/arm';
 import { forwardFrames } from '../../src/kinematics';
 import type { PathPoint } from './view3d';
 import { AxisLabelLayer } from './axis-labels';
-import { simplifyPath } from './decimate';
+import { NO_PATH, simplifyPath, type PathColumns } from './decimate';
 
 /**
  * How far (CSS px) the drawn planned path may be from the full one: a quarter pixel, less than the
@@ -94,9 +94,11 @@ export class View2D {
   private commanded: JointVector | null = null;
   private target: Pose | null = null;
   private targetOk = true;
-  private planned: readonly PathPoint[] = [];
+  private planned: PathColumns = NO_PATH;
   private traced: readonly PathPoint[] = [];
   private plannedDrawn: DrawnPath | null = null;
+  /** The planned path plannedDrawn was built from. */
+  private plannedOf: PathColumns | null = null;
   private tracedDrawn: DrawnPath | null = null;
   private traceShown = true;
   /** The box (cm) the view is zoomed to, or null: the arm's whole reach. */
@@ -202,7 +204,7 @@ export class View2D {
     this.invalidate();
   }
 
-  setPaths(planned: readonly PathPoint[], traced: readonly PathPoint[]): void {
+  setPaths(planned: PathColumns, traced: readonly PathPoint[]): void {
     this.planned = planned;
     this.traced = traced;
     this.invalidate();
@@ -340,7 +342,7 @@ export class View2D {
     ctx.drawImage(this.bg!, 0, 0);
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     if (this.arm && this.followed) this.drawLimits(this.arm, this.followed);
-    if (this.planned.length >= 2) this.strokePath(this.plannedPath(), COLORS.planned, [6, 4], 2);
+    if (this.planned.x.length >= 2) this.strokePath(this.plannedPath(), COLORS.planned, [6, 4], 2);
     if (this.traceShown && this.traced.length >= 2)
       this.strokePath(this.tracedPath(), COLORS.traced, [], 2.5);
     if (this.arm && this.commanded && this.followed && differs(this.commanded, this.followed))
@@ -441,14 +443,15 @@ export class View2D {
   private plannedPath(): Path2D {
     const key = this.viewKey();
     const d = this.plannedDrawn;
-    if (d && d.pts === this.planned && d.key === key) return d.path;
+    if (d && this.plannedOf === this.planned && d.key === key) return d.path;
     const path = new Path2D();
     simplifyPath(this.planned, PATH_TOL_PX / this.scale).forEach((p, i) => {
       const { px, py } = this.toScreen(p.x, p.y);
       if (i === 0) path.moveTo(px, py);
       else path.lineTo(px, py);
     });
-    this.plannedDrawn = { pts: this.planned, key, path, n: 0, lastPx: 0, lastPy: 0 };
+    this.plannedOf = this.planned;
+    this.plannedDrawn = { pts: [], key, path, n: 0, lastPx: 0, lastPy: 0 };
     return path;
   }
 

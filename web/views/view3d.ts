@@ -36,7 +36,7 @@ import type { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import type { ArmModel, JointVector, Pose } from '../../src/arm';
 import { forwardFrames } from '../../src/kinematics';
 import { homeView, orbitControls } from './orbit';
-import { simplifyPath } from './decimate';
+import { simplifyPath, type PathColumns } from './decimate';
 
 /** Height of the arm's links above the paper, cm. */
 const LINK_Z = 3;
@@ -74,7 +74,7 @@ export class View3D {
   private readonly planned: Line;
   private readonly traced: Line;
   private dirty = true;
-  private shownPlanned: readonly PathPoint[] | null = null;
+  private shownPlanned: PathColumns | null = null;
   private shownTraced: readonly PathPoint[] | null = null;
   /** The user orbited or zoomed: resizing no longer re-frames the camera. */
   private userMoved = false;
@@ -186,7 +186,7 @@ export class View3D {
   }
 
   /** The planned pen path (dashed) and the traced path of the last move, on the paper. */
-  setPaths(planned: readonly PathPoint[], traced: readonly PathPoint[]): void {
+  setPaths(planned: PathColumns, traced: readonly PathPoint[]): void {
     // While a move plays only the trace grows: the planned line is rebuilt only when it changed.
     if (planned !== this.shownPlanned) {
       this.shownPlanned = planned;
