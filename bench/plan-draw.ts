@@ -15,9 +15,10 @@
  * the names). The machine's load average is printed with the figures.
  */
 import { loadavg } from 'node:os';
-import { chromium, type CDPSession, type Page } from '@playwright/test';
+import { chromium, type CDPSession } from '@playwright/test';
 import type { Program, Step } from '../src/program/types';
 import { chromiumLaunchOptions } from '../test-support/chromium';
+import { longest, observeLongTasks, takeLongTasks } from './long-tasks';
 
 const url = process.argv[2];
 const profile = process.argv.includes('--profile');
@@ -58,7 +59,7 @@ function selfTimes(p: Profile, top: number): string[] {
  * updatePlots and updatePaths call the first ones; frame() calls the renders). A recursive call
  * is counted once.
  */
-const DRAWING = ['setTrajectory', 'flushFollowed', 'setPaths', 'render', 'unpackMove'];
+const DRAWING = ['setTrajectory', 'flushFollowed', 'setPaths', 'render', 'unpackStep'];
 function inclusive(p: Profile): string {
   const byId = new Map(p.nodes.map((n) => [n.id, n]));
   const parent = new Map<number, number>();
@@ -86,15 +87,6 @@ async function metrics(cdp: CDPSession): Promise<Record<string, number>> {
   return Object.fromEntries(m.metrics.map((x) => [x.name, x.value]));
 }
 
-async function longTasks(page: Page): Promise<number[]> {
-  return page.evaluate(() => {
-    const w = window as unknown as { __long: number[] };
-    const out = w.__long;
-    w.__long = [];
-    return out;
-  });
-}
-
 const program = (name: string, steps: Step[]): Program => ({ arm3r: 'program', version: 1, name, steps });
 const HOUR = program(
   'an hour of moves',
@@ -107,14 +99,7 @@ const HOUR = program(
 
 const browser = await chromium.launch(chromiumLaunchOptions);
 const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
-await page.addInitScript(() => {
-  const w = window as unknown as { __long: number[] };
-  w.__long = [];
-  new PerformanceObserver((l) => l.getEntries().forEach((e) => w.__long.push(e.duration))).observe({
-    type: 'longtask',
-    buffered: true,
-  });
-});
+await observeLongTasks(page);
 await page.goto(url);
 await page.waitForSelector('body[data-ready=true]');
 const cdp = await page.context().newCDPSession(page);
@@ -129,14 +114,14 @@ await page.waitForTimeout(3000);
 const rows: string[] = [];
 const profiles: string[] = [];
 const stage = async (what: string, act: () => Promise<void>) => {
-  await longTasks(page);
+  await takeLongTasks(page);
   if (profile) await cdp.send('Profiler.start');
   const m0 = await metrics(cdp);
   const t0 = performance.now();
   await act();
   const wall = performance.now() - t0;
   const m1 = await metrics(cdp);
-  const tasks = await longTasks(page);
+  const tasks = await takeLongTasks(page);
   if (profile) {
     const { profile: p } = (await cdp.send('Profiler.stop')) as { profile: Profile };
     profiles.push(
@@ -144,9 +129,8 @@ const stage = async (what: string, act: () => Promise<void>) => {
     );
   }
   const d = (k: string) => ((m1[k]! - m0[k]!) * 1000).toFixed(0);
-  const longest = tasks.length ? Math.max(...tasks).toFixed(0) + ' ms' : 'none';
   rows.push(
-    `| ${what} | ${(wall / 1000).toFixed(1)} s | ${tasks.length} | ${longest} | ${tasks.reduce((a, b) => a + b, 0).toFixed(0)} ms | ${d('ScriptDuration')} ms | ${d('TaskDuration')} ms |`,
+    `| ${what} | ${(wall / 1000).toFixed(1)} s | ${tasks.length} | ${longest(tasks)} | ${tasks.reduce((a, b) => a + b, 0).toFixed(0)} ms | ${d('ScriptDuration')} ms | ${d('TaskDuration')} ms |`,
   );
 };
 

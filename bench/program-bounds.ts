@@ -17,6 +17,7 @@ import { packStep, unpackStep } from '../src/program/pack';
 import { parseProgram } from '../src/program/validate';
 import type { Program, Step } from '../src/program/types';
 import { chromiumLaunchOptions } from '../test-support/chromium';
+import { longest, observeLongTasks, takeLongTasks } from './long-tasks';
 
 const url = process.argv[2];
 const gc = (globalThis as { gc?: () => void }).gc;
@@ -97,15 +98,6 @@ for (const p of [OVER, HOUR, WRITES]) {
   );
 }
 
-async function longTasks(page: Page): Promise<number[]> {
-  return page.evaluate(() => {
-    const w = window as unknown as { __long: number[] };
-    const out = w.__long;
-    w.__long = [];
-    return out;
-  });
-}
-
 async function pageHeapMB(page: Page): Promise<number> {
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('HeapProfiler.collectGarbage');
@@ -117,30 +109,22 @@ async function pageHeapMB(page: Page): Promise<number> {
 if (url) {
   const browser = await chromium.launch(chromiumLaunchOptions);
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
-  await page.addInitScript(() => {
-    const w = window as unknown as { __long: number[] };
-    w.__long = [];
-    new PerformanceObserver((l) => l.getEntries().forEach((e) => w.__long.push(e.duration))).observe({
-      type: 'longtask',
-      buffered: true,
-    });
-  });
+  await observeLongTasks(page);
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]');
   await page.locator('#panel-program summary').click();
   const msg = page.locator('#program-msg');
   const rows: string[] = [];
   const stage = async (what: string, act: () => Promise<void>) => {
-    await longTasks(page);
+    await takeLongTasks(page);
     const h0 = await pageHeapMB(page);
     const t0 = performance.now();
     await act();
     const wall = performance.now() - t0;
-    const tasks = await longTasks(page);
+    const tasks = await takeLongTasks(page);
     const h1 = await pageHeapMB(page);
-    const longest = tasks.length ? Math.max(...tasks).toFixed(0) + ' ms' : 'none over 50 ms';
     rows.push(
-      `| ${what} | ${(wall / 1000).toFixed(1)} s | ${tasks.length} | ${longest} | ${mb(h0)} → ${mb(h1)} |`,
+      `| ${what} | ${(wall / 1000).toFixed(1)} s | ${tasks.length} | ${longest(tasks, 'none over 50 ms')} | ${mb(h0)} → ${mb(h1)} |`,
     );
   };
   const load = (p: Program) =>
