@@ -161,6 +161,8 @@ await stage('Move panel: 3 s of the 300 s move playing', () => page.waitForTimeo
 await page.locator('#traj-duration').fill('2');
 await page.locator('#link-estop').click();
 await page.waitForTimeout(1500);
+await page.locator('#link-clear').click();
+await page.waitForTimeout(500);
 
 await page.locator('#panel-program summary').click();
 const msg = page.locator('#program-msg');

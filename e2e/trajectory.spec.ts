@@ -214,3 +214,25 @@ test('via points: add, edit, reorder, remove, run', async ({ page }) => {
   await page.locator('#vias-plan').click();
   await expect(page.locator('#vias-msg')).toHaveText(/via point 1 \(40, 11 cm, 90 deg\): beyond reach/);
 });
+
+test('a 300 s Move-panel move is planned in the move worker and handed over in columns', async ({ page }) => {
+  await openApp(page);
+  await page.getByRole('radio', { name: 'Duration', exact: true }).check();
+  await page.locator('#traj-duration').fill('300');
+  // The plots show the whole plan (15,001 samples at 20 ms) ...
+  await expect(page.locator('#plots .plot').first()).toHaveAttribute('data-samples', '15001');
+  const s = await state(page);
+  expect(s.plan).toMatchObject({ duration: 300, samples: 15_001, columns: true });
+  // ... which came from the Move panel's worker, its own chunk (not the page's first load).
+  const workers = await page.evaluate(() =>
+    performance
+      .getEntriesByType('resource')
+      .map((e) => new URL(e.name).pathname)
+      .filter((p) => /worker/.test(p)),
+  );
+  expect(workers.some((p) => /\/move\.worker-[\w-]+\.js$/.test(p))).toBe(true);
+  // Go plays it: the first setpoints are streamed and the playback runs along the plan.
+  await page.locator('#pose-go').click();
+  await expect.poll(async () => (await state(page)).playback.state).toBe('playing');
+  await page.locator('#link-estop').click();
+});
