@@ -23,6 +23,11 @@ export default defineConfig({
     baseURL: `http://127.0.0.1:${port}/`,
     viewport: { width: 1280, height: 720 },
     trace: 'retain-on-failure',
+    // The page registers a service worker (tools/pwa.ts) that precaches the whole build on every
+    // first visit; in a test that is a second copy of every file fetched behind its back, and a
+    // page served by it is not seen by page.route. Only e2e/offline.spec.ts, which is about it,
+    // lets it run.
+    serviceWorkers: 'block',
     screenshot: 'only-on-failure',
   },
   projects: [
@@ -39,7 +44,7 @@ export default defineConfig({
   webServer: {
     // The e2e build (--mode e2e) carries the test hooks (web/test-hooks/); it goes to its own
     // folder so dist/ only ever holds the production build.
-    command: `npx vite build --mode e2e --outDir ../dist-e2e --emptyOutDir --logLevel warn && npx vite preview --outDir ../dist-e2e --port ${port} --strictPort`,
+    command: `npx vite build --mode e2e --outDir ../dist-e2e --emptyOutDir --logLevel warn && npx vite preview --mode e2e --outDir ../dist-e2e --port ${port} --strictPort`,
     url: `http://127.0.0.1:${port}/`,
     reuseExistingServer: !process.env.CI,
     timeout: 120_000,

@@ -1,11 +1,16 @@
 import { defineConfig } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 import { SECURITY_HEADERS } from './tools/security-headers';
+import { PWA_OPTIONS } from './tools/pwa';
+import { e2eNextVersion } from './tools/e2e-next-version';
 
 // The page lives in web/; the pure library in src/ is imported from it.
 export default defineConfig({
   root: 'web',
   base: './',
   publicDir: 'public',
+  // Installable and offline after one visit (tools/pwa.ts says what and why).
+  plugins: [VitePWA(PWA_OPTIONS), e2eNextVersion()],
   build: {
     outDir: '../dist',
     emptyOutDir: true,

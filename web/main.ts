@@ -52,6 +52,8 @@ import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
 import { wireWritingView } from './views/writing-focus';
 import { installArm3r } from './api';
+import { virtualFlash } from './flash/virtual-flash';
+import { serialFlash } from './flash/serial-flash';
 
 /** The connection menu, in this order; the first is the one the page opens at load. */
 const CONNECTIONS: readonly ConnectionEntry[] = [simulatedEntry, webSerialEntry, virtualArduinoEntry];
@@ -283,6 +285,28 @@ function frame(): void {
   requestAnimationFrame(frame);
 }
 
+// ---------------------------------------------------------------- what a reload would cut short
+/** A flash, a program or a move running now, in the words of the update bar (web/pwa/), or null. */
+function busyWith(): string | null {
+  if (virtualFlash.busy || serialFlash.busy) return 'the flash';
+  if (programRunner.state.running) return 'the program';
+  const job = app.state.job;
+  if (
+    (job && (job.phase === 'running' || job.phase === 'held' || job.phase === 'aborting')) ||
+    app.state.playback.state === 'playing'
+  )
+    return 'the move';
+  return null;
+}
+function watchActivity(fn: () => void): void {
+  app.store.subscribe((s, prev) => {
+    if (s.job !== prev.job || s.playback.state !== prev.playback.state) fn();
+  });
+  programRunner.store.subscribe(fn);
+  virtualFlash.subscribe(fn);
+  serialFlash.subscribe(fn);
+}
+
 // ---------------------------------------------------------------- start
 let ready = false;
 // Vite replaces MODE by a constant, so the production build leaves the hooks out.
@@ -296,6 +320,10 @@ const started = app
     document.body.dataset.ready = 'true';
     performance.mark('arm3r:ready');
     setTimeout(() => void view3d.prewarm().catch(() => undefined), 50);
+    // Offline after this visit, and new versions offered, never swapped in (web/pwa/).
+    void import('./pwa')
+      .then((m) => m.startPwa({ host: $('pwa'), busyWith, watch: watchActivity }))
+      .catch(() => undefined);
   })
   .catch((e: unknown) => app.reportError(e));
 // The scripting API (docs/api.md), in every build; its calls wait for the page's start.
