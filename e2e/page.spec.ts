@@ -195,5 +195,9 @@ test('without Web Serial the page says why in place of the serial link', async (
   });
   await openApp(page);
   await expect(page.locator('#link-note')).toContainText('no Web Serial');
+  // Which browsers have it, a tablet's among them, and never "only on a desktop" (issue 18, §2).
+  await expect(page.locator('#link-note')).toContainText('Chrome on Android tablets and phones');
+  await expect(page.locator('#link-note')).toContainText('the Virtual Arduino work in every browser');
+  await expect(page.locator('#link-note')).not.toContainText(/desktop/i);
   await expect(page.locator('#link-state')).toHaveText('idle');
 });

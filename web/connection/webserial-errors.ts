@@ -11,8 +11,16 @@ export function webSerialUnavailable(): string | null {
       return 'Web Serial needs a secure page: open Arm3R over https:// or from localhost.';
     return null;
   }
-  return 'This browser has no Web Serial API (Firefox and Safari do not ship it), so it cannot talk to the Arduino over USB. Use Chrome or Edge on a desktop computer for the real arm; the simulated arm works here.';
+  return NO_WEB_SERIAL;
 }
+
+/**
+ * Where Web Serial is missing: which browsers have it (by what they ship, not by the device: a
+ * tablet user is told Chrome on Android works, with a USB OTG cable), and that everything but the
+ * real arm works here. The page decides by feature detection only (`'serial' in navigator`).
+ */
+export const NO_WEB_SERIAL =
+  'This browser has no Web Serial API, so it cannot reach an Arduino over USB. Chrome and Edge have it on Windows, macOS, Linux and ChromeOS, and Chrome on Android tablets and phones (with a USB OTG cable); Firefox and Safari do not. The simulated arm and the Virtual Arduino work in every browser, this one too.';
 
 /**
  * The Serial link panel's checkbox that lists every port (web/panels/serial-port.ts), as it reads:

@@ -8,7 +8,7 @@
  * A message already shown in the page's alert bar (an E-stop, a port that was not chosen) is not
  * repeated here. Where the browser has no Web Serial it says so, and why, in place of the link.
  */
-import { webSerialNote } from '../state/connections';
+import { NO_WEB_SERIAL } from '../connection/webserial-errors';
 import type { App } from '../state/app';
 import { h, setText } from './dom';
 
@@ -52,7 +52,7 @@ export function linkBar(app: App, host: HTMLElement): void {
       }),
     );
     // The reason Web Serial is missing: read out with the menu, and on the menu's tooltip.
-    const missing = webSerialNote();
+    const missing = 'serial' in navigator ? null : NO_WEB_SERIAL;
     note.textContent = missing ?? '';
     note.hidden = !missing;
     if (missing) select.setAttribute('aria-describedby', note.id);

@@ -30,11 +30,6 @@ export interface ConnectionEntry {
   readonly realArm?: boolean;
 }
 
-/** Whether this browser has the Web Serial API, and if not, why the serial link is missing. */
-export function webSerialNote(): string | null {
-  if (typeof navigator !== 'undefined' && 'serial' in navigator) return null;
-  return 'This browser has no Web Serial API (Firefox and Safari do not ship it), so it cannot talk to the Arduino over USB; use Chrome or Edge for the real arm. The simulated arm works here.';
-}
 
 export const SIMULATED_ID = 'simulated';
 
