@@ -30,25 +30,16 @@ import {
   type PlanResult,
 } from '../../src/app/plan';
 import { planViaMove } from '../../src/app/via';
-import {
-  jobStep,
-  newJobStatus,
-  refusedJobStatus,
-  startRefusal,
-  timeAt,
-  type JobEvent,
-  type JobKind,
-  type JobSpec,
-  type JobStatus,
-} from '../../src/app/job';
+import { startRefusal, timeAt, type JobKind, type JobSpec, type JobStatus } from '../../src/app/job';
+import { JobRunner, type JobResult, type JobRunnerEvent } from '../../src/app/job-runner';
+import { realClock, type Clock } from '../../src/clock';
 import { NO_INK, TraceRecorder, type Ink } from '../../src/app/job-trace';
 import { solve, type ElbowPreference } from '../../src/kinematics';
-import type { Connection, LinkStatus, PenState, RunProgress } from '../../src/connection/types';
+import type { Connection, LinkStatus, PenState } from '../../src/connection/types';
 import { emptyProgram } from '../../src/program/validate';
 import type { Program } from '../../src/program/types';
 import type { FontId } from '../../src/writing/font';
 import { simulatedEntry, type ConnectionEntry } from './connections';
-import { runAction } from './job-runner';
 
 export type PlaybackState = 'idle' | 'playing' | 'paused';
 
@@ -168,25 +159,12 @@ const DISCONNECTED: LinkStatus = {
 
 const same = (a: JointVector, b: JointVector, tol = 1e-9) => a.every((v, i) => Math.abs(v - b[i]!) <= tol);
 
-/** How a job action ended: ok, or the message the page shows (and the job's final status). */
-export type JobResult =
-  | { readonly ok: true; readonly job: JobStatus }
-  | { readonly ok: false; readonly job: JobStatus | null; readonly message: string };
+export type { JobResult };
 
 /** Options of the move actions (go, play): what the job is called in the page. */
 export interface MoveJobOptions {
   readonly kind?: Extract<JobKind, 'move' | 'via' | 'example'>;
   readonly label?: string;
-}
-
-/** The job running now: its spec, its status (kept here, applied to the store once a frame). */
-interface ActiveJob {
-  readonly spec: JobSpec;
-  status: JobStatus;
-  readonly control: AbortController;
-  /** The move shown in the trajectory panel that this job plays, if any. */
-  readonly move: PlannedMove | null;
-  readonly ended: Promise<JobResult>;
 }
 
 export class App {
@@ -199,9 +177,13 @@ export class App {
   /** Links being closed (their job ending first): no new job starts on them. */
   private readonly closing = new Set<Connection>();
   private readonly recorder: TraceRecorder;
-  private active: ActiveJob | null = null;
-  /** Id of the last job started (or refused). */
-  private jobSeq = 0;
+  /**
+   * Runs every job (src/app/job-runner.ts: the one runner, the CLI's too). The App hears its
+   * events and keeps the store, the trace and the playback from them.
+   */
+  readonly jobs: JobRunner;
+  /** The move shown in the trajectory panel that the running job plays, if any. */
+  private activeMove: PlannedMove | null = null;
   /** The active job's status or playback time changed since the store last heard. */
   private jobDirty = false;
   private readonly panelHost: HTMLElement | null;
@@ -214,6 +196,8 @@ export class App {
       panelHost?: HTMLElement | null;
       /** The links the page offers (default: the simulated arm only). */
       connections?: readonly ConnectionEntry[];
+      /** The jobs' time (default the wall clock; tests pass simulated time). */
+      clock?: Clock;
     } = {},
   ) {
     this.connections = options.connections ?? [simulatedEntry];
@@ -243,6 +227,14 @@ export class App {
     });
     this.recorder = new TraceRecorder(arm);
     this.panelHost = options.panelHost ?? null;
+    this.jobs = new JobRunner({
+      connection: () => this.connection_,
+      clock: options.clock ?? realClock,
+      // A link being closed takes no new job (its job is ending first).
+      refuse: (c) => (this.closing.has(c) ? startRefusal(null) : null),
+      onError: (e) => this.reportError(e),
+    });
+    this.jobs.subscribe((e) => this.onJob(e));
   }
 
   get state(): AppState {
@@ -332,7 +324,7 @@ export class App {
     // starts on this link (run() refuses it).
     this.closing.add(c);
     try {
-      await this.abortJob('the link was closed');
+      await this.jobs.abort('the link was closed');
     } finally {
       this.closing.delete(c);
     }
@@ -355,8 +347,7 @@ export class App {
 
   /** E-stop: the arm holds still now and the link latches until clearFault(). Never throws. */
   stop(): void {
-    const a = this.active;
-    if (a) this.dispatch(a, { type: 'estop' });
+    this.jobs.estop();
     this.connection_?.stop();
     this.store.set((s) => ({ playback: { ...s.playback, state: 'idle' } }));
   }
@@ -367,7 +358,7 @@ export class App {
 
   private onStatus(s: LinkStatus): void {
     this.pendingStatus = s;
-    this.recorder.sample(s, this.active !== null || s.state === 'moving' || s.state === 'hold');
+    this.recorder.sample(s, this.jobs.active !== null || s.state === 'moving' || s.state === 'hold');
   }
 
   /**
@@ -393,12 +384,12 @@ export class App {
     if (path) patch.trace = path;
     const ink = this.recorder.takeInk();
     if (ink) patch.ink = ink;
-    if (this.jobDirty && this.active) {
+    const a = this.jobs.active;
+    if (this.jobDirty && a) {
       this.jobDirty = false;
-      const a = this.active;
       patch.job = a.status;
       const timing = a.spec.timing;
-      if (timing && a.spec.action.type === 'stream' && a.move === this.state.plan) {
+      if (timing && a.spec.action.type === 'stream' && this.activeMove === this.state.plan) {
         const t = timeAt(timing, a.spec.action.plan.periodS, a.status.done);
         if (t !== this.state.playback.t) patch.playback = { ...this.state.playback, t };
       }
@@ -420,7 +411,7 @@ export class App {
   // ---------------------------------------------------------------- arm and target
 
   setArm(arm: ArmModel): void {
-    void this.abortJob('the arm model changed');
+    void this.jobs.abort('the arm model changed');
     this.connection_?.setArm(arm);
     this.recorder.setArm(arm);
     this.recorder.takePath();
@@ -548,60 +539,65 @@ export class App {
   // ---------------------------------------------------------------- jobs
 
   /**
-   * Run a job: the one running is ended first (aborted: replaced by this one). Resolves when the
-   * job has ended, with ok or the message the page shows; a failure is also shown in the page's
-   * alert bar (an abort or an e-stop is not: the e-stop says so itself).
+   * Run a job (on the one job runner, src/app/job-runner.ts): the one running is ended first
+   * (aborted: replaced by this one). Resolves when the job has ended, with ok or the message the
+   * page shows; a failure is also shown in the page's alert bar (an abort or an e-stop is not: the
+   * e-stop says so itself).
    */
-  async run(spec: JobSpec): Promise<JobResult> {
-    const id = ++this.jobSeq;
-    const replacing = this.active;
-    if (replacing) await this.abortJob('replaced by a new move', { holdSlew: spec.action.type !== 'slew' });
-    if (id !== this.jobSeq) {
-      // Another job was started while this one waited for the previous to end: it never runs.
-      const job = { ...refusedJobStatus(id, spec, ''), phase: 'aborted' as const };
-      return { ok: false, job, message: 'replaced by a new move before it started' };
-    }
-    const c = this.connection_;
-    const refusal = startRefusal(c && !this.closing.has(c) ? c.status().state : null);
-    if (!c || refusal) {
-      const message = refusal ?? 'No arm connected.';
-      const job = refusedJobStatus(id, spec, message);
-      this.store.set({ job });
-      this.reportError(message);
-      return { ok: false, job, message };
-    }
-    const control = new AbortController();
-    let resolveEnded!: (r: JobResult) => void;
-    const ended = new Promise<JobResult>((r) => (resolveEnded = r));
-    const move = spec.timing ? this.state.plan : null;
-    const a: ActiveJob = { spec, status: newJobStatus(id, spec), control, move, ended };
-    this.active = a;
-    const continuePath = spec.action.type === 'slew' && replacing?.spec.action.type === 'slew';
-    this.recorder.startJob(spec.action.type === 'stream' ? spec.action.plan : null, {
-      ...(spec.freshInk ? { freshInk: true } : {}),
-      continuePath,
-    });
-    this.store.set((st) => ({
-      job: a.status,
-      ...(spec.timing
-        ? { playback: { ...st.playback, t: spec.timing.fromT, state: 'playing' as const } }
-        : {}),
-    }));
-    this.flush();
+  run(spec: JobSpec): Promise<JobResult> {
+    return this.jobs.run(spec);
+  }
 
-    const end = await runAction(c, spec.action, control.signal, (p) => this.onProgress(a, p));
-    if (a.status.phase === 'aborting' && spec.liftOnAbort && this.connection_ === c) {
-      const st = c.status().state;
-      if (st !== 'disconnected' && st !== 'stopped' && st !== 'fault')
-        await c.setPen('up').catch((e: unknown) => this.reportError(e));
+  /** What the page does as the runner reports a job: the store, the trace, the playback, errors. */
+  private onJob(e: JobRunnerEvent): void {
+    switch (e.type) {
+      case 'start': {
+        const spec = e.spec;
+        this.activeMove = spec.timing ? this.state.plan : null;
+        const continuePath = spec.action.type === 'slew' && e.replaced?.action.type === 'slew';
+        this.recorder.startJob(spec.action.type === 'stream' ? spec.action.plan : null, {
+          ...(spec.freshInk ? { freshInk: true } : {}),
+          continuePath,
+        });
+        this.store.set((st) => ({
+          job: e.job,
+          ...(spec.timing
+            ? { playback: { ...st.playback, t: spec.timing.fromT, state: 'playing' as const } }
+            : {}),
+        }));
+        this.flush();
+        return;
+      }
+      case 'change':
+        // Progress comes at the link's rate: applied to the store once a frame (tick).
+        if (e.event.type === 'progress') {
+          this.jobDirty = true;
+          this.recorder.progress(e.job.done);
+        } else this.store.set({ job: e.job });
+        return;
+      case 'end':
+        return this.onJobEnd(e);
     }
-    if (end.completed) this.recorder.progress(a.status.total);
+  }
+
+  private onJobEnd(e: Extract<JobRunnerEvent, { type: 'end' }>): void {
+    const { spec, result } = e;
+    const status = result.job;
+    if (!e.started) {
+      // Refused at its start (no link, an e-stop): shown. Replaced before it started: not news.
+      if (status?.phase === 'failed' && !result.ok) {
+        this.store.set({ job: status });
+        this.reportError(result.message);
+      }
+      return;
+    }
+    if (!status) return;
+    if (status.phase === 'done') this.recorder.progress(status.total);
     this.recorder.endJob();
-    a.status = jobStep(a.status, { type: 'end', ...end });
-    this.active = null;
     this.jobDirty = false;
     this.flush();
-    const status = a.status;
+    const move = this.activeMove;
+    this.activeMove = null;
     this.store.set((st) => ({
       job: status,
       ...(spec.timing && move === st.plan
@@ -616,34 +612,22 @@ export class App {
     }));
     // A move ended by a lost link whose loss the alert bar already says (a pulled cable) is not
     // reported a second time: one event, one message.
-    const lost = c.status();
+    const lost = e.connection?.status();
     const said =
-      lost.state === 'disconnected' && lost.message !== null && this.state.errors.includes(lost.message);
+      lost?.state === 'disconnected' && lost.message !== null && this.state.errors.includes(lost.message);
     if (status.phase === 'failed' && status.message && !said) this.reportError(status.message);
-    const result: JobResult =
-      status.phase === 'done'
-        ? { ok: true, job: status }
-        : { ok: false, job: status, message: status.message ?? 'not completed' };
-    resolveEnded(result);
-    return result;
   }
 
   /** Feed hold of the running stream (writing, a move): the arm pauses where it is. */
   hold(): void {
-    const a = this.active;
-    if (!a || a.status.phase !== 'running' || a.spec.action.type !== 'stream') return;
-    this.connection_?.hold();
-    this.dispatch(a, { type: 'hold' });
-    if (a.spec.timing) this.store.set((s) => ({ playback: { ...s.playback, state: 'paused' } }));
+    if (this.jobs.hold() && this.jobs.active?.spec.timing)
+      this.store.set((s) => ({ playback: { ...s.playback, state: 'paused' } }));
   }
 
   /** Resume the held job. */
   resume(): void {
-    const a = this.active;
-    if (!a || a.status.phase !== 'held') return;
-    this.connection_?.resume();
-    this.dispatch(a, { type: 'resume' });
-    if (a.spec.timing) this.store.set((s) => ({ playback: { ...s.playback, state: 'playing' } }));
+    if (this.jobs.resume() && this.jobs.active?.spec.timing)
+      this.store.set((s) => ({ playback: { ...s.playback, state: 'playing' } }));
   }
 
   /**
@@ -651,35 +635,7 @@ export class App {
    * Resolves when it has ended.
    */
   abort(): Promise<void> {
-    return this.abortJob(null);
-  }
-
-  private async abortJob(reason: string | null, options: { holdSlew?: boolean } = {}): Promise<void> {
-    const a = this.active;
-    if (!a) return;
-    if (a.status.phase === 'held') this.connection_?.resume();
-    this.dispatch(a, { type: 'abort', ...(reason ? { reason } : {}) });
-    a.control.abort(reason ?? 'cancelled');
-    // A slew has nothing queued to cancel: command the arm to stay where it is measured.
-    const c = this.connection_;
-    const m = c?.status().measured;
-    if (a.spec.action.type === 'slew' && (options.holdSlew ?? true) && c && m)
-      await c.moveTo(m).catch(() => undefined);
-    await a.ended;
-  }
-
-  private dispatch(a: ActiveJob, e: JobEvent): void {
-    const next = jobStep(a.status, e);
-    if (next === a.status) return;
-    a.status = next;
-    if (e.type === 'progress') this.jobDirty = true;
-    else this.store.set({ job: next });
-  }
-
-  private onProgress(a: ActiveJob, p: RunProgress): void {
-    if (this.active !== a) return;
-    this.dispatch(a, { type: 'progress', sent: p.sent, done: p.done });
-    this.recorder.progress(a.status.done);
+    return this.jobs.abort(null);
   }
 
   // ---------------------------------------------------------------- moving
@@ -689,7 +645,7 @@ export class App {
    * one starts where the arm holds). Nothing moves when the target cannot be reached.
    */
   async go(options: MoveJobOptions = {}): Promise<PlanResult> {
-    await this.abortJob('replaced by a new move');
+    await this.jobs.abort('replaced by a new move');
     const r = this.plan();
     if (!r.ok) return r;
     const run = await this.play(options);
@@ -717,8 +673,8 @@ export class App {
    */
   async play(options: MoveJobOptions = {}): Promise<JobResult> {
     const s = this.state;
-    const a = this.active;
-    if (a?.spec.timing && a.move === s.plan) {
+    const a = this.jobs.active;
+    if (a?.spec.timing && this.activeMove === s.plan) {
       if (a.status.phase === 'held') this.resume();
       return a.ended;
     }
@@ -763,7 +719,7 @@ export class App {
   scrub(t: number): void {
     const s = this.state;
     if (!s.plan || s.playback.state === 'playing') return;
-    if (s.playback.state === 'paused') void this.abortJob('the time was moved');
+    if (s.playback.state === 'paused') void this.jobs.abort('the time was moved');
     const tt = Math.max(0, Math.min(s.plan.duration, t));
     this.store.set({ playback: { ...this.state.playback, t: tt, state: 'idle' } });
   }

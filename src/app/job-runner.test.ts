@@ -5,7 +5,7 @@
  * next stream must not be refused as "busy".
  */
 import { describe, expect, it } from 'vitest';
-import type { Connection, LinkStatus } from '../../src/connection/types';
+import type { Connection, LinkStatus } from '../connection/types';
 import { runAction } from './job-runner';
 
 /** A link whose setPen resolves at once and whose status says the pen moved only on report(). */
