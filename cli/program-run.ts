@@ -1,24 +1,28 @@
 /**
- * Running a program on a Connection from the command line: checked as a whole from where the arm
- * is (src/program's checkProgram: every step within reach, the joints' ranges and the servos'
- * speeds, the whole within an hour and 200,000 setpoints) before anything moves, then each step
- * compiled (compileStep: planned again from where the check planned it) and its job run in order,
- * as the page's Program panel runs them (a stream through Connection.run, the pen through setPen).
- * Only the running step's setpoints are in memory. A step that does not finish ends the run with
- * its number and the link's reason.
+ * Running a program on a Connection from the command line, on the page's own sequencer and job
+ * runner (src/app/program-runner.ts, src/app/job-runner.ts): checked as a whole from where the arm
+ * is (every step within reach, the joints' ranges and the servos' speeds, the whole within an hour
+ * and 200,000 setpoints) before anything moves, then each step's job run in order, done by the
+ * same rule as in the page. Only the running step's setpoints are in memory. This file only maps
+ * the sequencer's events to the CLI's hooks and its ends to exit codes.
  */
 import type { ArmModel, JointVector } from '../src/arm';
-import type { JobAction } from '../src/app/job';
-import type { Connection, LinkStatus, RunProgress } from '../src/connection/types';
-import { checkProgram, compileStep, type CompiledStep, type Program } from '../src/program';
+import { JobRunner } from '../src/app/job-runner';
+import { inThreadPlanner } from '../src/app/program-planning';
+import { ProgramRunner, type ProgramEvent } from '../src/app/program-runner';
+import type { Clock } from '../src/clock';
+import type { Connection, RunProgress } from '../src/connection/types';
+import type { Program } from '../src/program';
 import { linkFailure, refused } from './exit-codes';
 
 export interface ProgramRunHooks {
   /** The program passed its check: its steps and planned seconds, before anything moves. */
   readonly onChecked?: (steps: number, durationS: number) => void;
-  /** A step starts (0-based index among the compiled steps, the count). */
-  readonly onStep?: (step: CompiledStep, i: number, n: number) => void;
-  readonly onProgress?: (step: CompiledStep, p: RunProgress) => void;
+  /** A step starts (0-based position among the steps run, the count), with its label. */
+  readonly onStep?: (step: { readonly index: number; readonly label: string }, i: number, n: number) => void;
+  readonly onProgress?: (p: RunProgress) => void;
+  /** Every event of the run, as the sequencer reports it (the tests compare them with the page's). */
+  readonly onEvent?: (e: ProgramEvent) => void;
   readonly signal?: AbortSignal;
 }
 
@@ -30,79 +34,72 @@ export interface ProgramRunEnd {
   readonly plannedEnd: JointVector;
 }
 
-/** A slew (moveTo) is done when the link is idle with its command at q (the wire's 0.01°, rounded). */
-const ARRIVED_RAD = 2e-4;
-
-function arrived(c: Connection, q: JointVector): Promise<void> {
-  return new Promise((resolve, reject) => {
-    const check = (s: LinkStatus) => {
-      if (s.state === 'stopped' || s.state === 'fault' || s.state === 'disconnected') {
-        off();
-        reject(new Error(s.message ?? `the link is ${s.state}`));
-      } else if (s.state === 'idle' && s.commanded?.every((v, j) => Math.abs(v - q[j]!) <= ARRIVED_RAD)) {
-        off();
-        resolve();
-      }
-    };
-    const off = c.subscribe(check);
-    check(c.status());
-  });
-}
-
-async function runAction(
-  c: Connection,
-  action: JobAction,
-  onProgress: (p: RunProgress) => void,
-  signal: AbortSignal | undefined,
-): Promise<string | null> {
-  switch (action.type) {
-    case 'stream': {
-      const r = await c.run(action.plan, { onProgress, ...(signal ? { signal } : {}) });
-      return r.completed ? null : (r.reason ?? 'it was not completed');
-    }
-    case 'pen':
-      await c.setPen(action.pen);
-      return null;
-    case 'slew':
-      await c.moveTo(action.q);
-      await arrived(c, action.q);
-      return null;
-  }
-}
-
 /**
- * Checks `program` from where the link's arm is and runs it. @throws CliError: refused (exit 1)
- * when the check fails, a link failure (exit 3) when a step does not finish.
+ * Checks `program` from where the link's arm is and runs it, on `clock` (the link's).
+ * @throws CliError: refused (exit 1) when the check fails, a link failure (exit 3) when a step
+ * does not finish or the run was interrupted.
  */
 export async function runProgramOn(
   c: Connection,
   arm: ArmModel,
   program: Program,
+  clock: Clock,
   hooks: ProgramRunHooks = {},
 ): Promise<ProgramRunEnd> {
-  const s = c.status();
-  const check = checkProgram(arm, program, { start: s.commanded ?? arm.home, pen: s.pen });
-  if (!check.ok) throw refused(`the program was refused, nothing moved: ${check.message}`);
-  const n = check.steps.length;
-  hooks.onChecked?.(n, check.durationS);
-  for (let i = 0; i < n; i++) {
-    const checked = check.steps[i]!;
-    const compiled = compileStep(arm, checked);
-    if (!compiled.ok)
-      throw refused(`the program was refused at step ${checked.index + 1}: ${compiled.message}`);
-    const step = compiled.step;
-    if (hooks.signal?.aborted)
-      throw linkFailure(
-        `stopped before step ${step.index + 1} (${step.label}): ${String(hooks.signal.reason)}`,
-      );
-    hooks.onStep?.(step, i, n);
-    let why: string | null;
-    try {
-      why = await runAction(c, step.job.action, (p) => hooks.onProgress?.(step, p), hooks.signal);
-    } catch (e) {
-      why = e instanceof Error ? e.message : String(e);
+  const jobs = new JobRunner({ connection: () => c, clock });
+  const runner = new ProgramRunner({
+    jobs,
+    planner: inThreadPlanner,
+    arm: () => arm,
+    start: () => {
+      const s = c.status();
+      return { q: s.commanded ?? arm.home, pen: s.pen };
+    },
+  });
+  let checked: Extract<ProgramEvent, { type: 'checked' }> | null = null;
+  let started = 0;
+  let last: { readonly index: number; readonly label: string } | null = null;
+  runner.subscribe((e) => {
+    hooks.onEvent?.(e);
+    if (e.type === 'checked') {
+      checked = e;
+      hooks.onChecked?.(e.steps, e.durationS);
+    } else if (e.type === 'step') {
+      last = e;
+      hooks.onStep?.(e, started++, checked?.steps ?? 0);
     }
-    if (why !== null) throw linkFailure(`step ${step.index + 1} (${step.label}) did not finish: ${why}`);
+  });
+  jobs.subscribe((e) => {
+    if (e.type === 'change' && e.event.type === 'progress')
+      hooks.onProgress?.({ sent: e.job.sent, done: e.job.done, total: e.job.total });
+  });
+  if (hooks.signal?.aborted) throw linkFailure(`stopped before it started: ${String(hooks.signal.reason)}`);
+  // Ctrl-C: the step running is aborted (the arm comes to rest where it is) and the run ends.
+  const onAbort = () => void runner.stop();
+  hooks.signal?.addEventListener('abort', onAbort);
+  try {
+    const r = await runner.run(program);
+    const c = checked as Extract<ProgramEvent, { type: 'checked' }> | null;
+    if (r.ok && c) return { steps: c.steps, durationS: c.durationS, plannedEnd: c.endQ };
+    if (r.ok) throw linkFailure('the program ran without being checked');
+    // The sequencer's own words, as the page says them (the step, its label, the job's message).
+    if (r.end === 'refused')
+      throw refused(
+        started === 0
+          ? `the program was refused, nothing moved: ${r.message}`
+          : `the program was refused at step ${r.step}: ${r.message}`,
+      );
+    if (r.end === 'stopped') {
+      const why = String(hooks.signal?.reason ?? 'interrupted');
+      const at = last as { readonly index: number; readonly label: string } | null;
+      throw linkFailure(
+        at
+          ? `step ${at.index + 1} (${at.label}) did not finish: ${why}`
+          : `stopped before it started: ${why}`,
+      );
+    }
+    throw linkFailure(r.message);
+  } finally {
+    hooks.signal?.removeEventListener('abort', onAbort);
   }
-  return { steps: n, durationS: check.durationS, plannedEnd: check.endQ };
 }

@@ -42,7 +42,6 @@ import { mountSettingsPanel } from './panels/settings';
 import { mountExportPanel } from './panels/export';
 import { mountSerialPanels } from './panels/serial';
 import { mountVirtualArduinoPanel } from './panels/virtual-arduino';
-import { ProgramRunner } from './state/program-runner';
 import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
@@ -60,8 +59,6 @@ const $ = (id: string) => document.getElementById(id)!;
 
 const controls = $('controls');
 export const app = new App({ panelHost: controls, connections: CONNECTIONS });
-/** Runs the Program panel's programs (and a script's): one sequencer for the page. */
-export const programRunner = new ProgramRunner(app);
 
 // ---------------------------------------------------------------- errors shown in the page
 const errorsEl = $('errors');
@@ -233,7 +230,7 @@ const PANELS: readonly ((app: App) => void)[] = [
       order: 41,
       open: false,
       body: {
-        load: () => import('./panels/program').then((m) => m.programPanel(a, programRunner)),
+        load: () => import('./panels/program').then((m) => m.programPanel(a, a.programs)),
       },
     }),
   (a) => writingPanel(a, inkOverlay),

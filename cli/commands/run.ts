@@ -133,7 +133,7 @@ async function runVirtual(io: CliIo, arm: ArmModel, program: Program, json: bool
   let limitMs = 60_000;
   const hooks = progressHooks(io);
   const run = await desk.settle(
-    runProgramOn(c, arm, program, {
+    runProgramOn(c, arm, program, desk.clock, {
       ...hooks,
       onChecked: (n, s) => {
         limitMs = 30_000 + 2000 * s;
@@ -187,7 +187,7 @@ export async function runOnBoard(
   const onInterrupt = () => c.stop();
   io.interrupt?.addEventListener('abort', onInterrupt);
   try {
-    const run = await runProgramOn(c, arm, program, progressHooks(io));
+    const run = await runProgramOn(c, arm, program, clock, progressHooks(io));
     await new Promise((r) => clock.setTimeout(() => r(undefined), SETTLE_MS));
     const status = c.status();
     printSummary(io, summarise(arm, program, link, status, run, null), status, arm, json);

@@ -11,7 +11,6 @@ import { flushAsync, rejection, settle, setup } from '../../test-support/api/sim
 import { deg } from '../../src/arm';
 import { ESTOP_MESSAGE, startRefusal } from '../../src/app/job';
 import { PAPER_WRITING_DEMO } from '../../src/program';
-import { ProgramRunner } from '../state/program-runner';
 import { CallQueue, MAX_WAITING_CALLS } from './queue';
 import { MAX_LISTENERS } from './events';
 
@@ -253,15 +252,19 @@ describe('window.arm3r', () => {
 });
 
 describe('window.arm3r beside the Program panel', () => {
-  it('a script’s moves run on their own sequencer: the panel’s runner shows none of them', async () => {
+  it('a script’s moves run on the page’s one sequencer, as programs that are not the panel’s', async () => {
     const env = await setup();
-    const panel = new ProgramRunner(env.app);
-    const seen: (number | null)[] = [];
-    panel.store.subscribe((s) => seen.push(s.current));
+    const runner = env.app.programs;
+    const ran: unknown[] = [];
+    runner.subscribe((e) => {
+      if (e.type === 'step') ran.push(runner.state.program);
+    });
     await settle(env, env.api.moveTo(PAPER_GOAL));
     await settle(env, env.api.runProgram(SQUARE));
-    expect(seen).toEqual([]);
-    expect(panel.state).toMatchObject({ running: false, current: null, mode: null });
+    expect(ran.length).toBeGreaterThan(2);
+    // The Program panel highlights only the steps of its own program (app.state.program).
+    expect(ran.every((p) => p !== null && p !== env.app.state.program)).toBe(true);
+    expect(runner.state.running).toBe(false);
   });
 });
 

@@ -28,7 +28,7 @@ import { describeValue } from '../../src/errors';
 import type { Program, Step } from '../../src/program/types';
 import { parseProgram } from '../../src/program/validate';
 import type { App } from '../state/app';
-import { ProgramRunner, type ProgramRunResult } from '../state/program-runner';
+import type { ProgramRunResult } from '../../src/app/program-runner';
 import type * as Api from '../public/arm3r-api';
 import { ApiArgumentError, MOVE, options, step, TIMING, VIA, WRITE } from './args';
 import { ApiEvents } from './events';
@@ -47,7 +47,7 @@ export const API_VERSION = '1.0.0';
  * before it has settled wait for it.
  */
 export function createArm3r(app: App, started: Promise<unknown> = Promise.resolve()): Api.Arm3r {
-  const runner = new ProgramRunner(app);
+  const runner = app.programs;
   const events = new ApiEvents(app);
   const queue = new CallQueue(started);
   /** Real-arm links a person asked a script to drive (./gesture.ts): by a gesture at a call. */

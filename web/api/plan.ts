@@ -15,7 +15,7 @@ import { startOutsideRanges } from '../../src/arm/start';
 import { PROGRAM_VERSION, type Program } from '../../src/program/types';
 import { parseProgram } from '../../src/program/validate';
 import type { App } from '../state/app';
-import type { ProgramPlanner } from '../state/program-planner';
+import type { ProgramPlanning } from '../../src/app/program-runner';
 import type * as Api from '../public/arm3r-api';
 import { ApiArgumentError, isRecord, options, step } from './args';
 import { toJoints, toPose } from './state';
@@ -71,7 +71,7 @@ export function planRequest(arm: ArmModel, what: unknown, opts: unknown): PlanRe
 }
 
 /** Plans the request from where the App's arm is (or `from`); nothing moves. */
-export async function planOnApp(app: App, req: PlanRequest, planner: ProgramPlanner): Promise<Api.Plan> {
+export async function planOnApp(app: App, req: PlanRequest, planner: ProgramPlanning): Promise<Api.Plan> {
   const s = app.state;
   const arm = s.arm;
   // From where a run would start (App.planStart: the commanded joints), so plan and run agree.

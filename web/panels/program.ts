@@ -16,7 +16,7 @@ import { TEACH_KINDS, pagePoseOf, teachStep, type TeachKind } from '../../src/pr
 import { STEP_KINDS, type Program, type Step, type StepKind } from '../../src/program/types';
 import { MAX_PROGRAM_CHARS, parseProgram, programToJson } from '../../src/program/validate';
 import type { App } from '../state/app';
-import type { ProgramRunner, ProgramRunResult } from '../state/program-runner';
+import type { ProgramRunner, ProgramRunResult } from '../../src/app/program-runner';
 import { field, fixed, h, setDisabled, setText } from './dom';
 import { jsonImport } from './json-import';
 import { stepForm, type StepForm } from './program-step-form';
@@ -273,11 +273,14 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
   /** The running (or last run) step highlighted; the step a check refused marked, with why. */
   function mark(): void {
     const r = runner.state;
-    const refused = r.refused && r.refused.step > 0 ? r.refused.step - 1 : -1;
+    // The page has one sequencer (a script's moves run on it too): only this program's steps show.
+    const mine = r.program === program();
+    const refused = mine && r.refused && r.refused.step > 0 ? r.refused.step - 1 : -1;
+    const current = mine && r.running ? r.current : null;
     [...list.children].forEach((li, i) => {
-      li.classList.toggle('running', r.running && r.current === i);
+      li.classList.toggle('running', current === i);
       li.classList.toggle('failed', i === refused);
-      if (r.running && r.current === i) li.setAttribute('aria-current', 'step');
+      if (current === i) li.setAttribute('aria-current', 'step');
       else li.removeAttribute('aria-current');
       let why = li.querySelector<HTMLElement>('.step-why');
       if (i === refused) {
@@ -291,14 +294,17 @@ export function programPanel(app: App, runner: ProgramRunner): HTMLElement {
     const r = runner.state;
     const job = app.state.job;
     const n = program().steps.length;
-    setDisabled(run, r.running || n === 0);
-    setDisabled(step, r.running || n === 0);
-    setDisabled(loop, r.running || n === 0);
-    setDisabled(check, r.running || r.checking !== null || n === 0);
-    setDisabled(stop, !r.running);
+    // A script's run on the page's one sequencer leaves the panel's buttons as they are: Run
+    // replaces it, as a move started in the page replaces a script's.
+    const busy = r.running && r.program === program();
+    setDisabled(run, busy || n === 0);
+    setDisabled(step, busy || n === 0);
+    setDisabled(loop, busy || n === 0);
+    setDisabled(check, busy || r.checking !== null || n === 0);
+    setDisabled(stop, !busy);
     const total = r.totalS;
     bar.value = total > 0 ? Math.min(1, r.doneS / total) : 0;
-    if (r.current === null || r.mode === null)
+    if (r.current === null || r.mode === null || r.program !== program())
       return setText(progress, n ? `${n} step${n === 1 ? '' : 's'}.` : '');
     const s = program().steps[r.current];
     const where = `Step ${r.current + 1} of ${n}${s ? `: ${stepLabel(s)}` : ''}`;

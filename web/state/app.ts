@@ -32,6 +32,7 @@ import {
 import { planViaMove } from '../../src/app/via';
 import { startRefusal, timeAt, type JobKind, type JobSpec, type JobStatus } from '../../src/app/job';
 import { JobRunner, type JobResult, type JobRunnerEvent } from '../../src/app/job-runner';
+import { ProgramRunner, type ProgramPlanning } from '../../src/app/program-runner';
 import { realClock, type Clock } from '../../src/clock';
 import { NO_INK, TraceRecorder, type Ink } from '../../src/app/job-trace';
 import { solve, type ElbowPreference } from '../../src/kinematics';
@@ -40,6 +41,7 @@ import { emptyProgram } from '../../src/program/validate';
 import type { Program } from '../../src/program/types';
 import type { FontId } from '../../src/writing/font';
 import { simulatedEntry, type ConnectionEntry } from './connections';
+import { ProgramPlanner } from './program-planner';
 
 export type PlaybackState = 'idle' | 'playing' | 'paused';
 
@@ -182,6 +184,11 @@ export class App {
    * events and keeps the store, the trace and the playback from them.
    */
   readonly jobs: JobRunner;
+  /**
+   * Runs programs, the page's one sequencer (src/app/program-runner.ts): the Program panel's and
+   * the scripting API's, on one planner worker (./program-planner.ts).
+   */
+  readonly programs: ProgramRunner;
   /** The move shown in the trajectory panel that the running job plays, if any. */
   private activeMove: PlannedMove | null = null;
   /** The active job's status or playback time changed since the store last heard. */
@@ -198,6 +205,8 @@ export class App {
       connections?: readonly ConnectionEntry[];
       /** The jobs' time (default the wall clock; tests pass simulated time). */
       clock?: Clock;
+      /** Where programs are checked and compiled (default the page's worker, ./program-planner.ts). */
+      programPlanner?: ProgramPlanning;
     } = {},
   ) {
     this.connections = options.connections ?? [simulatedEntry];
@@ -235,6 +244,13 @@ export class App {
       onError: (e) => this.reportError(e),
     });
     this.jobs.subscribe((e) => this.onJob(e));
+    this.programs = new ProgramRunner({
+      jobs: this.jobs,
+      planner: options.programPlanner ?? new ProgramPlanner(),
+      arm: () => this.state.arm,
+      start: () => ({ q: this.planStart(), pen: this.state.link.pen }),
+      showPlan: (move) => this.setPlan(move),
+    });
   }
 
   get state(): AppState {

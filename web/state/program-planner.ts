@@ -15,10 +15,9 @@ import { unpackStep } from '../../src/program/pack';
 import type { FromProgramPlanner, ToProgramPlanner } from '../../src/program/planner-service';
 import type { Program } from '../../src/program/types';
 
-export interface CheckProgress {
-  readonly done: number;
-  readonly total: number;
-}
+import type { CheckProgress, ProgramPlanning } from '../../src/app/program-runner';
+
+export type { CheckProgress };
 
 interface Pending {
   readonly resolve: (m: FromProgramPlanner | null) => void;
@@ -29,7 +28,7 @@ type SendOptions = Omit<CheckOptions, 'onStep'>;
 
 const loadChecker = () => import('../../src/program/check');
 
-export class ProgramPlanner {
+export class ProgramPlanner implements ProgramPlanning {
   private worker: Worker | null = null;
   private readonly pending = new Map<number, Pending>();
   private seq = 0;

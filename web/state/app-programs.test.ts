@@ -11,7 +11,7 @@ import { SimulatedArm } from '../../src/connection/simulated';
 import { manualClock, type ManualClock } from '../../test-support/clock';
 import type { Program, Step } from '../../src/program';
 import { App } from './app';
-import { ProgramRunner } from './program-runner';
+import type { ProgramRunner } from '../../src/app/program-runner';
 
 const flushAsync = () => new Promise<void>((r) => setTimeout(r, 0));
 
@@ -23,7 +23,7 @@ async function setup(): Promise<{ app: App; clock: ManualClock; runner: ProgramR
     ],
   });
   await app.connect('sim');
-  return { app, clock, runner: new ProgramRunner(app) };
+  return { app, clock, runner: app.programs };
 }
 
 /** Advance simulated time in 10 ms steps until `p` settles (at most `maxS` simulated seconds). */
@@ -139,11 +139,18 @@ describe('ProgramRunner', () => {
     expect(runner.state).toMatchObject({ next: 1, current: 0 });
   });
 
-  it('refuses to start a second run while one runs', async () => {
+  it('a second run replaces the one running, as a new job replaces the one running', async () => {
     const { app, clock, runner } = await setup();
     const first = runner.run(THREE);
-    const second = await runner.run(THREE);
-    expect(second).toMatchObject({ ok: false, step: null, message: 'a program is running: stop it first' });
-    expect((await settle(app, clock, first)).ok).toBe(true);
+    await until(app, clock, () => runner.state.current === 1);
+    const second = runner.run(THREE);
+    expect(await settle(app, clock, first)).toMatchObject({
+      ok: false,
+      step: 2,
+      end: 'failed',
+      message: 'step 2 (Move to (0, 17, 90°)): The move was aborted: replaced by a new move.',
+    });
+    expect(await settle(app, clock, second)).toEqual({ ok: true, passes: 1 });
+    expect(runner.state).toMatchObject({ running: false, passes: 1, current: 2, program: THREE });
   });
 });
