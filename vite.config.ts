@@ -1,9 +1,32 @@
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 import { SECURITY_HEADERS } from './tools/security-headers';
+
+const PAGE_ENTRY = 'src="./main.ts"';
+
+/**
+ * The e2e build (`vite build --mode e2e`, playwright.config.ts) loads the page through its own
+ * entry module, web/test-hooks/entry.ts (the page, then the test hooks), instead of main.ts: the
+ * hooks come only through that module, so the production build, whose entry is main.ts, has none.
+ */
+function e2eEntry(): Plugin {
+  return {
+    name: 'arm3r-e2e-entry',
+    apply: (_config, env) => env.mode === 'e2e',
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html) {
+        if (!html.includes(PAGE_ENTRY))
+          throw new Error(`web/index.html no longer loads the page by ${PAGE_ENTRY}`);
+        return html.replace(PAGE_ENTRY, 'src="./test-hooks/entry.ts"');
+      },
+    },
+  };
+}
 
 // The page lives in web/; the pure library in src/ is imported from it.
 export default defineConfig({
   root: 'web',
+  plugins: [e2eEntry()],
   base: './',
   publicDir: 'public',
   build: {

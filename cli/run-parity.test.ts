@@ -161,8 +161,9 @@ async function throughThePage(): Promise<Ran> {
   });
   await app.connect('board-pen');
   const events: ProgramEvent[] = [];
-  app.programs.subscribe((e) => events.push(e));
-  const r = await settle(clock, app.programs.run(PROGRAM), () => app.tick());
+  const programs = await app.programs();
+  programs.subscribe((e) => events.push(e));
+  const r = await settle(clock, programs.run(PROGRAM), () => app.tick());
   expect(r).toEqual({ ok: true, passes: 1 });
   return { events, end: app.connection!.status() };
 }

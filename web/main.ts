@@ -25,7 +25,9 @@
  * before the simulated arm connects, so the settings panel can app.setArm() a saved arm first.
  *
  * Scripts drive the page through `window.arm3r` (web/api/, docs/api.md), in every build. Test hooks
- * (`window.__arm3r` and friends) exist only in the e2e build: see web/test-hooks/.
+ * (`window.__arm3r` and friends) exist only in the e2e build, whose entry module is
+ * web/test-hooks/entry.ts (it imports this module, then installs them from what it exports):
+ * nothing here imports them.
  */
 import { sampleWorkspace } from '../src/kinematics';
 import { App } from './state/app';
@@ -37,7 +39,7 @@ import { jointsPanel } from './panels/joints';
 import { trajectoryPanel } from './panels/trajectory';
 import { viasPanel } from './panels/vias';
 import { linkBar } from './panels/link';
-import { writingPanel } from './panels/writing';
+import { writingPanel, type WritingPanelView } from './panels/writing';
 import { mountSettingsPanel } from './panels/settings';
 import { mountExportPanel } from './panels/export';
 import { mountSerialPanels } from './panels/serial';
@@ -47,7 +49,6 @@ import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
 import { InkOverlay } from './views/ink';
 import { sampleIndex } from '../src/app/plan';
-import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
 import { wireWritingView } from './views/writing-focus';
 import { installArm3r } from './api';
@@ -83,7 +84,7 @@ function renderErrors(): void {
 // ---------------------------------------------------------------- views
 let pendingPick: { x: number; y: number } | null = null;
 const view3d = new View3D($('view3d'));
-const view2d = new View2D($('view2d'), {
+export const view2d = new View2D($('view2d'), {
   onPick: (x, y) => {
     pendingPick = { x, y };
   },
@@ -192,6 +193,8 @@ app.store.subscribe((s, prev) => {
 });
 
 // ---------------------------------------------------------------- panels
+/** What the Writing panel has planned (read by the e2e build's hooks only), once it is mounted. */
+export let writingView: WritingPanelView | null = null;
 /** Every panel of the page, mounted in this order (each finds its place in the column by `order`). */
 const PANELS: readonly ((app: App) => void)[] = [
   (a) => a.mountPanel({ id: 'pose', title: 'Target pose', body: posePanel(a), order: 10 }),
@@ -230,10 +233,15 @@ const PANELS: readonly ((app: App) => void)[] = [
       order: 41,
       open: false,
       body: {
-        load: () => import('./panels/program').then((m) => m.programPanel(a, a.programs)),
+        load: () =>
+          Promise.all([import('./panels/program'), a.programs()]).then(([m, runner]) =>
+            m.programPanel(a, runner),
+          ),
       },
     }),
-  (a) => writingPanel(a, inkOverlay),
+  (a) => {
+    writingView = writingPanel(a, inkOverlay);
+  },
 ];
 
 linkBar(app, $('link'));
@@ -250,8 +258,19 @@ wireWritingView(app, view2d, inkOverlay);
 
 // ---------------------------------------------------------------- frame loop
 const FRAME_LOG = 2000;
+
+/** One animation frame's work, as the frame loop records it. */
+export interface FrameRecord {
+  /** Script time of the frame's work (ms). */
+  readonly ms: number;
+  readonly drag: boolean;
+  readonly playing: boolean;
+  /** When the frame started (ms, performance.now()). */
+  readonly at: number;
+}
+
 /** Script time (ms) of each recent frame's work, and what the frame did. */
-const frameLog: FrameRecord[] = [];
+export const frameLog: FrameRecord[] = [];
 let frameCount = 0;
 function frame(): void {
   const t0 = performance.now();
@@ -282,8 +301,8 @@ function frame(): void {
 
 // ---------------------------------------------------------------- start
 let ready = false;
-// Vite replaces MODE by a constant, so the production build leaves the hooks out.
-if (import.meta.env.MODE === 'e2e') installTestHooks({ app, view2d, frames: frameLog, ready: () => ready });
+/** Whether the page has finished starting (the first link connected, the first plan drawn). */
+export const isReady = (): boolean => ready;
 
 const started = app
   .connect(CONNECTIONS[0]!.id)

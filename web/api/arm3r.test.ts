@@ -254,7 +254,7 @@ describe('window.arm3r', () => {
 describe('window.arm3r beside the Program panel', () => {
   it('a script’s moves run on the page’s one sequencer, as programs that are not the panel’s', async () => {
     const env = await setup();
-    const runner = env.app.programs;
+    const runner = await env.app.programs();
     const ran: unknown[] = [];
     runner.subscribe((e) => {
       if (e.type === 'step') ran.push(runner.state.program);

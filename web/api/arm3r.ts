@@ -47,7 +47,6 @@ export const API_VERSION = '1.0.0';
  * before it has settled wait for it.
  */
 export function createArm3r(app: App, started: Promise<unknown> = Promise.resolve()): Api.Arm3r {
-  const runner = app.programs;
   const events = new ApiEvents(app);
   const queue = new CallQueue(started);
   /** Real-arm links a person asked a script to drive (./gesture.ts): by a gesture at a call. */
@@ -75,6 +74,7 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
 
   /** Runs a checked program on the runner; a refusal rejects with `say` of it. */
   async function runOnRunner(program: Program, say: (r: Extract<ProgramRunResult, { ok: false }>) => string) {
+    const runner = await app.programs();
     const r = await runner.run(program);
     if (r.ok) return apiState(app);
     const message = say(r);
@@ -113,7 +113,7 @@ export function createArm3r(app: App, started: Promise<unknown> = Promise.resolv
   function plan(what: unknown, opts?: unknown): Promise<Api.Plan> {
     try {
       const req = planRequest(app.state.arm, what, opts);
-      return queue.run('plan', () => planOnApp(app, req, runner.planner));
+      return queue.run('plan', async () => planOnApp(app, req, (await app.programs()).planner));
     } catch (e) {
       return Promise.reject(e);
     }

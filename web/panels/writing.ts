@@ -201,8 +201,19 @@ function jobLine(job: JobStatus, wallS: number): string {
   }
 }
 
+/**
+ * What the panel has planned, read-only: the e2e build's writing hook reads it
+ * (web/test-hooks/writing.ts, `window.__arm3rWriting`); nothing in the page needs it.
+ */
+export interface WritingPanelView {
+  /** The last writing planned (its strokes and plan), or null. */
+  readonly build: () => WritingBuild | null;
+  /** Whether the planner is planning now. */
+  readonly planning: () => boolean;
+}
+
 /** Builds the panel and mounts it (order 40); `overlay` draws the draft and ink over the top view. */
-export function writingPanel(app: App, overlay: InkOverlay | null): void {
+export function writingPanel(app: App, overlay: InkOverlay | null): WritingPanelView {
   const f = writingForm();
   app.mountPanel({ id: 'writing', title: 'Writing', body: f.body, order: 40 });
   const planner = new WritingPlanner();
@@ -429,20 +440,6 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
     }
   });
 
-  // Test hook (read-only, e2e build only: see web/test-hooks/): the ink (cm: commanded and
-  // measured) and the job's strokes.
-  const runs = (r: readonly (readonly { x: number; y: number }[])[]) =>
-    r.map((l) => l.map((p) => [p.x, p.y]));
-  if (import.meta.env.MODE === 'e2e')
-    (window as unknown as { __arm3rWriting?: unknown }).__arm3rWriting = Object.freeze({
-      ink: () => runs(app.state.ink.commanded),
-      measuredInk: () => runs(app.state.ink.measured),
-      strokes: () => build?.strokes.map((s) => s.points.map((p) => [p[0], p[1]])) ?? [],
-      plan: () =>
-        build?.ok ? { durationS: build.plan.durationS, setpoints: build.plan.plan.setpoints.length } : null,
-      planning: () => planner.busy,
-    });
-
   // The planner (a worker with the font data, the SVG parser and the planner: about 30 kB) is
   // loaded when the panel is first used, not with the page: until then nothing is planned or
   // drawn over the top view.
@@ -457,6 +454,7 @@ export function writingPanel(app: App, overlay: InkOverlay | null): void {
   f.body.addEventListener('focusin', start);
   f.body.addEventListener('pointerdown', start);
   f.info.textContent = 'Click or type here to plan the writing: its time, and a preview in the top view.';
+  return { build: () => build, planning: () => planner.busy };
 }
 
 /** Inline styles through the CSSOM (the page's CSP forbids style attributes). */

@@ -23,7 +23,7 @@ async function setup(): Promise<{ app: App; clock: ManualClock; runner: ProgramR
     ],
   });
   await app.connect('sim');
-  return { app, clock, runner: app.programs };
+  return { app, clock, runner: await app.programs() };
 }
 
 /** Advance simulated time in 10 ms steps until `p` settles (at most `maxS` simulated seconds). */

@@ -32,7 +32,7 @@ import {
 import { planViaMove } from '../../src/app/via';
 import { startRefusal, timeAt, type JobKind, type JobSpec, type JobStatus } from '../../src/app/job';
 import { JobRunner, type JobResult, type JobRunnerEvent } from '../../src/app/job-runner';
-import { ProgramRunner, type ProgramPlanning } from '../../src/app/program-runner';
+import type { ProgramPlanning, ProgramRunner } from '../../src/app/program-runner';
 import { realClock, type Clock } from '../../src/clock';
 import { NO_INK, TraceRecorder, type Ink } from '../../src/app/job-trace';
 import { solve, type ElbowPreference } from '../../src/kinematics';
@@ -41,7 +41,6 @@ import { emptyProgram } from '../../src/program/validate';
 import type { Program } from '../../src/program/types';
 import type { FontId } from '../../src/writing/font';
 import { simulatedEntry, type ConnectionEntry } from './connections';
-import { ProgramPlanner } from './program-planner';
 
 export type PlaybackState = 'idle' | 'playing' | 'paused';
 
@@ -184,11 +183,9 @@ export class App {
    * events and keeps the store, the trace and the playback from them.
    */
   readonly jobs: JobRunner;
-  /**
-   * Runs programs, the page's one sequencer (src/app/program-runner.ts): the Program panel's and
-   * the scripting API's, on one planner worker (./program-planner.ts).
-   */
-  readonly programs: ProgramRunner;
+  /** The page's one program sequencer, once asked for (see programs()). */
+  private programs_: Promise<ProgramRunner> | null = null;
+  private readonly programPlanner: ProgramPlanning | undefined;
   /** The move shown in the trajectory panel that the running job plays, if any. */
   private activeMove: PlannedMove | null = null;
   /** The active job's status or playback time changed since the store last heard. */
@@ -244,13 +241,7 @@ export class App {
       onError: (e) => this.reportError(e),
     });
     this.jobs.subscribe((e) => this.onJob(e));
-    this.programs = new ProgramRunner({
-      jobs: this.jobs,
-      planner: options.programPlanner ?? new ProgramPlanner(),
-      arm: () => this.state.arm,
-      start: () => ({ q: this.planStart(), pen: this.state.link.pen }),
-      showPlan: (move) => this.setPlan(move),
-    });
+    this.programPlanner = options.programPlanner;
   }
 
   get state(): AppState {
@@ -259,6 +250,17 @@ export class App {
 
   get connection(): Connection | null {
     return this.connection_;
+  }
+
+  /**
+   * The page's one program sequencer (src/app/program-runner.ts, built in ./programs.ts): the
+   * Program panel's and the scripting API's, on one planner worker. Loaded when first asked for,
+   * so it is not in the page's first load; the same instance every time.
+   */
+  programs(): Promise<ProgramRunner> {
+    return (this.programs_ ??= import('./programs').then((m) =>
+      m.pageProgramRunner(this, this.programPlanner),
+    ));
   }
 
   // ---------------------------------------------------------------- panels

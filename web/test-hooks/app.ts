@@ -10,15 +10,9 @@ import type { App } from '../state/app';
 import type { View2D } from '../views/view2d';
 import { snapshot } from './snapshot';
 
-/** One animation frame's work, as main.ts's frame loop records it. */
-export interface FrameRecord {
-  /** Script time of the frame's work (ms). */
-  readonly ms: number;
-  readonly drag: boolean;
-  readonly playing: boolean;
-  /** When the frame started (ms, performance.now()). */
-  readonly at: number;
-}
+import type { FrameRecord } from '../main';
+
+export type { FrameRecord };
 
 export interface AppHookDeps {
   readonly app: App;
