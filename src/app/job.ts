@@ -2,8 +2,8 @@
  * A job: one thing the arm is asked to do, from start to end (a planned move, a via path, writing,
  * a paper example, a joint slew, the pen). This file is the plain-data part: what a job is
  * (JobSpec), where it stands (JobStatus) and how it moves between states (jobStep, a pure
- * reducer). The page's App (web/state/app.ts) runs jobs against the Connection and is the one
- * place that holds the current JobStatus.
+ * reducer). The job runner (./job-runner.ts) runs jobs against the Connection and drives this
+ * reducer; the page's App (web/state/app.ts) keeps its current JobStatus in the store.
  *
  *   running --hold--> held --resume--> running
  *   running | held --abort--> aborting --end--> aborted

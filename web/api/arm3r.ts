@@ -3,16 +3,16 @@
  * docs/api.md). A feature of the page, in the production build, unlike the e2e test hooks.
  *
  * No second code path: every call that moves the arm is a program of one step (src/program's
- * step, validated as a program file is), run by the page's program sequencer
- * (web/state/program-runner.ts, the Program panel's): planned and checked from where the arm is
- * with the page's planners and servo checks, then App.run, as the page's own moves are. So a call
- * rejects with the words the page uses, and the page shows what a script does (the plan, the
- * job's progress, the trace, the E-STOP, a refusal in the alert bar).
+ * step, validated as a program file is), run by the page's one program sequencer
+ * (src/app/program-runner.ts, App.programs(): the Program panel's too, on one planner worker):
+ * planned and checked from where the arm is with the page's planners and servo checks, then run on
+ * the App's job runner, as the page's own moves are. So a call rejects with the words the page
+ * uses, and the page shows what a script does (the plan, the job's progress, the trace, the
+ * E-STOP, a refusal in the alert bar).
  *
- * Scripts get their own ProgramRunner (the same class, another instance), so the Program panel's
- * highlighted step is always a step of its own program. The App still runs one job at a time for
- * both: a script's move started while the panel runs a program ends the panel's step ("replaced by
- * a new move"), as the page's Go does.
+ * The Program panel highlights only the steps of its own program. One program and one job run at
+ * a time: a script's move started while the panel runs a program ends the panel's step ("replaced
+ * by a new move"), as the page's Go does.
  *
  * Calls run one after the other, in the order they are made (./queue.ts). estop() and disconnect()
  * act at once: estop() latches the E-STOP, disconnect() ends the move running (the App aborts its

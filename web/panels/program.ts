@@ -4,8 +4,8 @@
  * now (after a drag, a slider move, or jogging a relaxed board by hand) as a step; each step can be
  * edited, moved up or down, duplicated or deleted. Check plans the whole program from where the
  * arm is and marks the first step it cannot do, with why; Run, Step and Loop check first, so
- * nothing moves until the whole program passes (web/state/program-runner.ts runs it through the
- * App, one job per step). The running step is highlighted and the progress shown. The program is
+ * nothing moves until the whole program passes (src/app/program-runner.ts, the App's one sequencer,
+ * runs it on the App's job runner, one job per step). The running step is highlighted and the progress shown. The program is
  * the App's (saved with the settings, in the share link); it is exported and imported as a
  * versioned JSON file here.
  */

@@ -1,15 +1,17 @@
 /**
  * The page's one state store and the actions that change it. Views and panels read the store and
  * call actions; only this file talks to the Connection (through the interface, never knowing
- * which link it is). The maths is in src/: IK and planning come from src/app/plan.ts.
+ * which link it is), itself and through the job runner it holds (src/app/job-runner.ts). The
+ * maths is in src/: IK and planning come from src/app/plan.ts.
  *
  * Everything that moves the arm is a job (src/app/job.ts: a planned move, a via path, writing, a
  * paper example, a joint slew, the pen), started here with run(spec) or one of the actions built
- * on it (go, play, moveJoints, home, setPen). `state.job` is the one place that says what runs:
- * its kind, progress and phase. One job runs at a time: starting one ends the one running (it is
- * aborted, "replaced by a new move"). hold(), resume() and abort() act on the running job; stop()
- * is the e-stop. The trace (the followed pen path, and the ink where the pen was down) is
- * recorded here only (src/app/job-trace.ts).
+ * on it (go, play, moveJoints, home, setPen), run by the job runner (the same one `arm3r run`
+ * uses). `state.job` is the one place that says what runs: its kind, progress and phase. One job
+ * runs at a time: starting one ends the one running (it is aborted, "replaced by a new move").
+ * hold(), resume() and abort() act on the running job; stop() is the e-stop. The trace (the
+ * followed pen path, and the ink where the pen was down) is recorded here only
+ * (src/app/job-trace.ts).
  *
  * Every job action returns a promise of a JobResult that resolves when the arm has done it (or
  * the job ended otherwise); a result that is not ok carries the message the page shows. The
