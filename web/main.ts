@@ -26,7 +26,9 @@
  * before the simulated arm connects, so the settings panel can app.setArm() a saved arm first.
  *
  * Scripts drive the page through `window.arm3r` (web/api/, docs/api.md), in every build. Test hooks
- * (`window.__arm3r` and friends) exist only in the e2e build: see web/test-hooks/.
+ * (`window.__arm3r` and friends) exist only in the e2e build, whose entry module is
+ * web/test-hooks/entry.ts (it imports this module, then installs them from what it exports):
+ * nothing here imports them.
  */
 import { sampleWorkspace } from '../src/kinematics';
 import { App } from './state/app';
@@ -38,19 +40,17 @@ import { jointsPanel } from './panels/joints';
 import { trajectoryPanel } from './panels/trajectory';
 import { viasPanel } from './panels/vias';
 import { linkBar } from './panels/link';
-import { writingPanel } from './panels/writing';
+import { writingPanel, type WritingPanelView } from './panels/writing';
 import { mountSettingsPanel } from './panels/settings';
 import { mountExportPanel } from './panels/export';
 import { mountSerialPanels } from './panels/serial';
 import { mountVirtualArduinoPanel } from './panels/virtual-arduino';
-import { ProgramRunner } from './state/program-runner';
 import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
 import { InkOverlay } from './views/ink';
 import { columnsIndex } from '../src/app/move-columns';
 import { NO_PATH } from './views/decimate';
-import { installTestHooks, type FrameRecord } from './test-hooks';
 import { setupDisplay } from './panels/display';
 import { wireWritingView } from './views/writing-focus';
 import { installArm3r } from './api';
@@ -64,8 +64,6 @@ const $ = (id: string) => document.getElementById(id)!;
 
 const controls = $('controls');
 export const app = new App({ panelHost: controls, connections: CONNECTIONS });
-/** Runs the Program panel's programs (and a script's): one sequencer for the page. */
-export const programRunner = new ProgramRunner(app);
 
 // ---------------------------------------------------------------- errors shown in the page
 const errorsEl = $('errors');
@@ -90,7 +88,7 @@ function renderErrors(): void {
 // ---------------------------------------------------------------- views
 let pendingPick: { x: number; y: number } | null = null;
 const view3d = new View3D($('view3d'));
-const view2d = new View2D($('view2d'), {
+export const view2d = new View2D($('view2d'), {
   onPick: (x, y) => {
     pendingPick = { x, y };
   },
@@ -199,6 +197,8 @@ app.store.subscribe((s, prev) => {
 });
 
 // ---------------------------------------------------------------- panels
+/** What the Writing panel has planned (read by the e2e build's hooks only), once it is mounted. */
+export let writingView: WritingPanelView | null = null;
 /** Every panel of the page, mounted in this order (each finds its place in the column by `order`). */
 const PANELS: readonly ((app: App) => void)[] = [
   (a) => a.mountPanel({ id: 'pose', title: 'Target pose', body: posePanel(a), order: 10 }),
@@ -237,10 +237,15 @@ const PANELS: readonly ((app: App) => void)[] = [
       order: 41,
       open: false,
       body: {
-        load: () => import('./panels/program').then((m) => m.programPanel(a, programRunner)),
+        load: () =>
+          Promise.all([import('./panels/program'), a.programs()]).then(([m, runner]) =>
+            m.programPanel(a, runner),
+          ),
       },
     }),
-  (a) => writingPanel(a, inkOverlay),
+  (a) => {
+    writingView = writingPanel(a, inkOverlay);
+  },
 ];
 
 linkBar(app, $('link'));
@@ -257,8 +262,19 @@ wireWritingView(app, view2d, inkOverlay);
 
 // ---------------------------------------------------------------- frame loop
 const FRAME_LOG = 2000;
+
+/** One animation frame's work, as the frame loop records it. */
+export interface FrameRecord {
+  /** Script time of the frame's work (ms). */
+  readonly ms: number;
+  readonly drag: boolean;
+  readonly playing: boolean;
+  /** When the frame started (ms, performance.now()). */
+  readonly at: number;
+}
+
 /** Script time (ms) of each recent frame's work, and what the frame did. */
-const frameLog: FrameRecord[] = [];
+export const frameLog: FrameRecord[] = [];
 let frameCount = 0;
 function frame(): void {
   const t0 = performance.now();
@@ -291,7 +307,7 @@ function frame(): void {
 /** A flash, a program or a move running now, in the words of the update bar (web/pwa/), or null. */
 function busyWith(): string | null {
   if (virtualFlash.busy || serialFlash.busy) return 'the flash';
-  if (programRunner.state.running) return 'the program';
+  if (app.loadedPrograms?.state.running) return 'the program';
   const job = app.state.job;
   if (
     (job && (job.phase === 'running' || job.phase === 'held' || job.phase === 'aborting')) ||
@@ -301,18 +317,25 @@ function busyWith(): string | null {
   return null;
 }
 function watchActivity(fn: () => void): void {
+  // The program sequencer is loaded with the first program (App.programs()); every program step is
+  // a job, so it is heard from the first job after it is loaded.
+  let programs = false;
   app.store.subscribe((s, prev) => {
-    if (s.job !== prev.job || s.playback.state !== prev.playback.state) fn();
+    if (s.job === prev.job && s.playback.state === prev.playback.state) return;
+    if (!programs && app.loadedPrograms) {
+      programs = true;
+      app.loadedPrograms.store.subscribe(fn);
+    }
+    fn();
   });
-  programRunner.store.subscribe(fn);
   virtualFlash.subscribe(fn);
   serialFlash.subscribe(fn);
 }
 
 // ---------------------------------------------------------------- start
 let ready = false;
-// Vite replaces MODE by a constant, so the production build leaves the hooks out.
-if (import.meta.env.MODE === 'e2e') installTestHooks({ app, view2d, frames: frameLog, ready: () => ready });
+/** Whether the page has finished starting (the first link connected, the first plan drawn). */
+export const isReady = (): boolean => ready;
 
 const started = app
   .connect(CONNECTIONS[0]!.id)

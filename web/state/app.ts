@@ -1,15 +1,17 @@
 /**
  * The page's one state store and the actions that change it. Views and panels read the store and
  * call actions; only this file talks to the Connection (through the interface, never knowing
- * which link it is). The maths is in src/: IK and planning come from src/app/plan.ts.
+ * which link it is), itself and through the job runner it holds (src/app/job-runner.ts). The
+ * maths is in src/: IK and planning come from src/app/plan.ts.
  *
  * Everything that moves the arm is a job (src/app/job.ts: a planned move, a via path, writing, a
  * paper example, a joint slew, the pen), started here with run(spec) or one of the actions built
- * on it (go, play, moveJoints, home, setPen). `state.job` is the one place that says what runs:
- * its kind, progress and phase. One job runs at a time: starting one ends the one running (it is
- * aborted, "replaced by a new move"). hold(), resume() and abort() act on the running job; stop()
- * is the e-stop. The trace (the followed pen path, and the ink where the pen was down) is
- * recorded here only (src/app/job-trace.ts).
+ * on it (go, play, moveJoints, home, setPen), run by the job runner (the same one `arm3r run`
+ * uses). `state.job` is the one place that says what runs: its kind, progress and phase. One job
+ * runs at a time: starting one ends the one running (it is aborted, "replaced by a new move").
+ * hold(), resume() and abort() act on the running job; stop() is the e-stop. The trace (the
+ * followed pen path, and the ink where the pen was down) is recorded here only
+ * (src/app/job-trace.ts).
  *
  * Every job action returns a promise of a JobResult that resolves when the arm has done it (or
  * the job ended otherwise); a result that is not ok carries the message the page shows. The
@@ -26,25 +28,17 @@ import {
   type ColumnPlanResult,
 } from '../../src/app/move-columns';
 import type { MoveRequest } from '../../src/app/move-service';
-import {
-  jobStep,
-  newJobStatus,
-  refusedJobStatus,
-  startRefusal,
-  timeAt,
-  type JobEvent,
-  type JobKind,
-  type JobSpec,
-  type JobStatus,
-} from '../../src/app/job';
+import { startRefusal, timeAt, type JobKind, type JobSpec, type JobStatus } from '../../src/app/job';
+import { JobRunner, type JobResult, type JobRunnerEvent } from '../../src/app/job-runner';
+import type { ProgramPlanning, ProgramRunner } from '../../src/app/program-runner';
+import { realClock, type Clock } from '../../src/clock';
 import { NO_INK, TraceRecorder, type Ink } from '../../src/app/job-trace';
 import { solve, type ElbowPreference } from '../../src/kinematics';
-import type { Connection, LinkStatus, PenState, RunProgress } from '../../src/connection/types';
+import type { Connection, LinkStatus, PenState } from '../../src/connection/types';
 import { emptyProgram } from '../../src/program/validate';
 import type { Program } from '../../src/program/types';
 import type { FontId } from '../../src/writing/font';
 import { simulatedEntry, type ConnectionEntry } from './connections';
-import { runAction } from './job-runner';
 import { MovePlanner } from './move-planner';
 
 export type PlaybackState = 'idle' | 'playing' | 'paused';
@@ -168,25 +162,12 @@ const DISCONNECTED: LinkStatus = {
 
 const same = (a: JointVector, b: JointVector, tol = 1e-9) => a.every((v, i) => Math.abs(v - b[i]!) <= tol);
 
-/** How a job action ended: ok, or the message the page shows (and the job's final status). */
-export type JobResult =
-  | { readonly ok: true; readonly job: JobStatus }
-  | { readonly ok: false; readonly job: JobStatus | null; readonly message: string };
+export type { JobResult };
 
 /** Options of the move actions (go, play): what the job is called in the page. */
 export interface MoveJobOptions {
   readonly kind?: Extract<JobKind, 'move' | 'via' | 'example'>;
   readonly label?: string;
-}
-
-/** The job running now: its spec, its status (kept here, applied to the store once a frame). */
-interface ActiveJob {
-  readonly spec: JobSpec;
-  status: JobStatus;
-  readonly control: AbortController;
-  /** The move shown in the trajectory panel that this job plays, if any. */
-  readonly move: ColumnMove | null;
-  readonly ended: Promise<JobResult>;
 }
 
 export class App {
@@ -199,9 +180,17 @@ export class App {
   /** Links being closed (their job ending first): no new job starts on them. */
   private readonly closing = new Set<Connection>();
   private readonly recorder: TraceRecorder;
-  private active: ActiveJob | null = null;
-  /** Id of the last job started (or refused). */
-  private jobSeq = 0;
+  /**
+   * Runs every job (src/app/job-runner.ts: the one runner, the CLI's too). The App hears its
+   * events and keeps the store, the trace and the playback from them.
+   */
+  readonly jobs: JobRunner;
+  /** The page's one program sequencer, once asked for (see programs()). */
+  private programs_: Promise<ProgramRunner<ColumnMove>> | null = null;
+  private programsLoaded: ProgramRunner<ColumnMove> | null = null;
+  private readonly programPlanner: ProgramPlanning<ColumnMove> | undefined;
+  /** The move shown in the trajectory panel that the running job plays, if any. */
+  private activeMove: ColumnMove | null = null;
   /** The active job's status or playback time changed since the store last heard. */
   private jobDirty = false;
   private readonly panelHost: HTMLElement | null;
@@ -223,6 +212,10 @@ export class App {
       panelHost?: HTMLElement | null;
       /** The links the page offers (default: the simulated arm only). */
       connections?: readonly ConnectionEntry[];
+      /** The jobs' time (default the wall clock; tests pass simulated time). */
+      clock?: Clock;
+      /** Where programs are checked and compiled (default the page's worker, ./program-planner.ts). */
+      programPlanner?: ProgramPlanning<ColumnMove>;
     } = {},
   ) {
     this.connections = options.connections ?? [simulatedEntry];
@@ -252,6 +245,15 @@ export class App {
     });
     this.recorder = new TraceRecorder(arm);
     this.panelHost = options.panelHost ?? null;
+    this.jobs = new JobRunner({
+      connection: () => this.connection_,
+      clock: options.clock ?? realClock,
+      // A link being closed takes no new job (its job is ending first).
+      refuse: (c) => (this.closing.has(c) ? startRefusal(null) : null),
+      onError: (e) => this.reportError(e),
+    });
+    this.jobs.subscribe((e) => this.onJob(e));
+    this.programPlanner = options.programPlanner;
   }
 
   get state(): AppState {
@@ -260,6 +262,22 @@ export class App {
 
   get connection(): Connection | null {
     return this.connection_;
+  }
+
+  /**
+   * The page's one program sequencer (src/app/program-runner.ts, built in ./programs.ts): the
+   * Program panel's and the scripting API's, on one planner worker. Loaded when first asked for,
+   * so it is not in the page's first load; the same instance every time.
+   */
+  programs(): Promise<ProgramRunner<ColumnMove>> {
+    return (this.programs_ ??= import('./programs').then(
+      (m) => (this.programsLoaded = m.pageProgramRunner(this, this.programPlanner)),
+    ));
+  }
+
+  /** The page's program sequencer if programs() has loaded it, else null (no program ran yet). */
+  get loadedPrograms(): ProgramRunner<ColumnMove> | null {
+    return this.programsLoaded;
   }
 
   // ---------------------------------------------------------------- panels
@@ -341,7 +359,7 @@ export class App {
     // starts on this link (run() refuses it).
     this.closing.add(c);
     try {
-      await this.abortJob('the link was closed');
+      await this.jobs.abort('the link was closed');
     } finally {
       this.closing.delete(c);
     }
@@ -364,8 +382,7 @@ export class App {
 
   /** E-stop: the arm holds still now and the link latches until clearFault(). Never throws. */
   stop(): void {
-    const a = this.active;
-    if (a) this.dispatch(a, { type: 'estop' });
+    this.jobs.estop();
     this.connection_?.stop();
     this.store.set((s) => ({ playback: { ...s.playback, state: 'idle' } }));
   }
@@ -376,7 +393,7 @@ export class App {
 
   private onStatus(s: LinkStatus): void {
     this.pendingStatus = s;
-    this.recorder.sample(s, this.active !== null || s.state === 'moving' || s.state === 'hold');
+    this.recorder.sample(s, this.jobs.active !== null || s.state === 'moving' || s.state === 'hold');
   }
 
   /**
@@ -402,12 +419,12 @@ export class App {
     if (path) patch.trace = path;
     const ink = this.recorder.takeInk();
     if (ink) patch.ink = ink;
-    if (this.jobDirty && this.active) {
+    const a = this.jobs.active;
+    if (this.jobDirty && a) {
       this.jobDirty = false;
-      const a = this.active;
       patch.job = a.status;
       const timing = a.spec.timing;
-      if (timing && a.spec.action.type === 'stream' && a.move === this.state.plan) {
+      if (timing && a.spec.action.type === 'stream' && this.activeMove === this.state.plan) {
         const t = timeAt(timing, a.spec.action.plan.periodS, a.status.done);
         if (t !== this.state.playback.t) patch.playback = { ...this.state.playback, t };
       }
@@ -429,7 +446,7 @@ export class App {
   // ---------------------------------------------------------------- arm and target
 
   setArm(arm: ArmModel): void {
-    void this.abortJob('the arm model changed');
+    void this.jobs.abort('the arm model changed');
     this.connection_?.setArm(arm);
     this.recorder.setArm(arm);
     this.recorder.takePath();
@@ -599,60 +616,65 @@ export class App {
   // ---------------------------------------------------------------- jobs
 
   /**
-   * Run a job: the one running is ended first (aborted: replaced by this one). Resolves when the
-   * job has ended, with ok or the message the page shows; a failure is also shown in the page's
-   * alert bar (an abort or an e-stop is not: the e-stop says so itself).
+   * Run a job (on the one job runner, src/app/job-runner.ts): the one running is ended first
+   * (aborted: replaced by this one). Resolves when the job has ended, with ok or the message the
+   * page shows; a failure is also shown in the page's alert bar (an abort or an e-stop is not: the
+   * e-stop says so itself).
    */
-  async run(spec: JobSpec): Promise<JobResult> {
-    const id = ++this.jobSeq;
-    const replacing = this.active;
-    if (replacing) await this.abortJob('replaced by a new move', { holdSlew: spec.action.type !== 'slew' });
-    if (id !== this.jobSeq) {
-      // Another job was started while this one waited for the previous to end: it never runs.
-      const job = { ...refusedJobStatus(id, spec, ''), phase: 'aborted' as const };
-      return { ok: false, job, message: 'replaced by a new move before it started' };
-    }
-    const c = this.connection_;
-    const refusal = startRefusal(c && !this.closing.has(c) ? c.status().state : null);
-    if (!c || refusal) {
-      const message = refusal ?? 'No arm connected.';
-      const job = refusedJobStatus(id, spec, message);
-      this.store.set({ job });
-      this.reportError(message);
-      return { ok: false, job, message };
-    }
-    const control = new AbortController();
-    let resolveEnded!: (r: JobResult) => void;
-    const ended = new Promise<JobResult>((r) => (resolveEnded = r));
-    const move = spec.timing ? this.state.plan : null;
-    const a: ActiveJob = { spec, status: newJobStatus(id, spec), control, move, ended };
-    this.active = a;
-    const continuePath = spec.action.type === 'slew' && replacing?.spec.action.type === 'slew';
-    this.recorder.startJob(spec.action.type === 'stream' ? spec.action.plan : null, {
-      ...(spec.freshInk ? { freshInk: true } : {}),
-      continuePath,
-    });
-    this.store.set((st) => ({
-      job: a.status,
-      ...(spec.timing
-        ? { playback: { ...st.playback, t: spec.timing.fromT, state: 'playing' as const } }
-        : {}),
-    }));
-    this.flush();
+  run(spec: JobSpec): Promise<JobResult> {
+    return this.jobs.run(spec);
+  }
 
-    const end = await runAction(c, spec.action, control.signal, (p) => this.onProgress(a, p));
-    if (a.status.phase === 'aborting' && spec.liftOnAbort && this.connection_ === c) {
-      const st = c.status().state;
-      if (st !== 'disconnected' && st !== 'stopped' && st !== 'fault')
-        await c.setPen('up').catch((e: unknown) => this.reportError(e));
+  /** What the page does as the runner reports a job: the store, the trace, the playback, errors. */
+  private onJob(e: JobRunnerEvent): void {
+    switch (e.type) {
+      case 'start': {
+        const spec = e.spec;
+        this.activeMove = spec.timing ? this.state.plan : null;
+        const continuePath = spec.action.type === 'slew' && e.replaced?.action.type === 'slew';
+        this.recorder.startJob(spec.action.type === 'stream' ? spec.action.plan : null, {
+          ...(spec.freshInk ? { freshInk: true } : {}),
+          continuePath,
+        });
+        this.store.set((st) => ({
+          job: e.job,
+          ...(spec.timing
+            ? { playback: { ...st.playback, t: spec.timing.fromT, state: 'playing' as const } }
+            : {}),
+        }));
+        this.flush();
+        return;
+      }
+      case 'change':
+        // Progress comes at the link's rate: applied to the store once a frame (tick).
+        if (e.event.type === 'progress') {
+          this.jobDirty = true;
+          this.recorder.progress(e.job.done);
+        } else this.store.set({ job: e.job });
+        return;
+      case 'end':
+        return this.onJobEnd(e);
     }
-    if (end.completed) this.recorder.progress(a.status.total);
+  }
+
+  private onJobEnd(e: Extract<JobRunnerEvent, { type: 'end' }>): void {
+    const { spec, result } = e;
+    const status = result.job;
+    if (!e.started) {
+      // Refused at its start (no link, an e-stop): shown. Replaced before it started: not news.
+      if (status?.phase === 'failed' && !result.ok) {
+        this.store.set({ job: status });
+        this.reportError(result.message);
+      }
+      return;
+    }
+    if (!status) return;
+    if (status.phase === 'done') this.recorder.progress(status.total);
     this.recorder.endJob();
-    a.status = jobStep(a.status, { type: 'end', ...end });
-    this.active = null;
     this.jobDirty = false;
     this.flush();
-    const status = a.status;
+    const move = this.activeMove;
+    this.activeMove = null;
     this.store.set((st) => ({
       job: status,
       ...(spec.timing && move === st.plan
@@ -667,34 +689,22 @@ export class App {
     }));
     // A move ended by a lost link whose loss the alert bar already says (a pulled cable) is not
     // reported a second time: one event, one message.
-    const lost = c.status();
+    const lost = e.connection?.status();
     const said =
-      lost.state === 'disconnected' && lost.message !== null && this.state.errors.includes(lost.message);
+      lost?.state === 'disconnected' && lost.message !== null && this.state.errors.includes(lost.message);
     if (status.phase === 'failed' && status.message && !said) this.reportError(status.message);
-    const result: JobResult =
-      status.phase === 'done'
-        ? { ok: true, job: status }
-        : { ok: false, job: status, message: status.message ?? 'not completed' };
-    resolveEnded(result);
-    return result;
   }
 
   /** Feed hold of the running stream (writing, a move): the arm pauses where it is. */
   hold(): void {
-    const a = this.active;
-    if (!a || a.status.phase !== 'running' || a.spec.action.type !== 'stream') return;
-    this.connection_?.hold();
-    this.dispatch(a, { type: 'hold' });
-    if (a.spec.timing) this.store.set((s) => ({ playback: { ...s.playback, state: 'paused' } }));
+    if (this.jobs.hold() && this.jobs.active?.spec.timing)
+      this.store.set((s) => ({ playback: { ...s.playback, state: 'paused' } }));
   }
 
   /** Resume the held job. */
   resume(): void {
-    const a = this.active;
-    if (!a || a.status.phase !== 'held') return;
-    this.connection_?.resume();
-    this.dispatch(a, { type: 'resume' });
-    if (a.spec.timing) this.store.set((s) => ({ playback: { ...s.playback, state: 'playing' } }));
+    if (this.jobs.resume() && this.jobs.active?.spec.timing)
+      this.store.set((s) => ({ playback: { ...s.playback, state: 'playing' } }));
   }
 
   /**
@@ -702,35 +712,7 @@ export class App {
    * Resolves when it has ended.
    */
   abort(): Promise<void> {
-    return this.abortJob(null);
-  }
-
-  private async abortJob(reason: string | null, options: { holdSlew?: boolean } = {}): Promise<void> {
-    const a = this.active;
-    if (!a) return;
-    if (a.status.phase === 'held') this.connection_?.resume();
-    this.dispatch(a, { type: 'abort', ...(reason ? { reason } : {}) });
-    a.control.abort(reason ?? 'cancelled');
-    // A slew has nothing queued to cancel: command the arm to stay where it is measured.
-    const c = this.connection_;
-    const m = c?.status().measured;
-    if (a.spec.action.type === 'slew' && (options.holdSlew ?? true) && c && m)
-      await c.moveTo(m).catch(() => undefined);
-    await a.ended;
-  }
-
-  private dispatch(a: ActiveJob, e: JobEvent): void {
-    const next = jobStep(a.status, e);
-    if (next === a.status) return;
-    a.status = next;
-    if (e.type === 'progress') this.jobDirty = true;
-    else this.store.set({ job: next });
-  }
-
-  private onProgress(a: ActiveJob, p: RunProgress): void {
-    if (this.active !== a) return;
-    this.dispatch(a, { type: 'progress', sent: p.sent, done: p.done });
-    this.recorder.progress(a.status.done);
+    return this.jobs.abort(null);
   }
 
   // ---------------------------------------------------------------- moving
@@ -740,7 +722,7 @@ export class App {
    * one starts where the arm holds). Nothing moves when the target cannot be reached.
    */
   async go(options: MoveJobOptions = {}): Promise<ColumnPlanResult> {
-    await this.abortJob('replaced by a new move');
+    await this.jobs.abort('replaced by a new move');
     const r = await this.plan();
     if (!r.ok) return r;
     const run = await this.play(options);
@@ -767,8 +749,8 @@ export class App {
    * The pen stays as it is (up, unless it was put down).
    */
   async play(options: MoveJobOptions = {}): Promise<JobResult> {
-    const a = this.active;
-    if (a?.spec.timing && a.move === this.state.plan) {
+    const a = this.jobs.active;
+    if (a?.spec.timing && this.activeMove === this.state.plan) {
       if (a.status.phase === 'held') this.resume();
       return a.ended;
     }
@@ -810,7 +792,7 @@ export class App {
   scrub(t: number): void {
     const s = this.state;
     if (!s.plan || s.playback.state === 'playing') return;
-    if (s.playback.state === 'paused') void this.abortJob('the time was moved');
+    if (s.playback.state === 'paused') void this.jobs.abort('the time was moved');
     const tt = Math.max(0, Math.min(s.plan.duration, t));
     this.store.set({ playback: { ...this.state.playback, t: tt, state: 'idle' } });
   }

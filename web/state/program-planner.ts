@@ -15,15 +15,17 @@ import type { CheckOptions, CheckedStep, ProgramCheck } from '../../src/program/
 import { packStep, unpackStep, type PageStepCompile } from '../../src/program/pack';
 import type { FromProgramPlanner, ToProgramPlanner } from '../../src/program/planner-service';
 import type { Program } from '../../src/program/types';
-import { WorkerClient, type Progress } from './worker-client';
+import type { ColumnMove } from '../../src/app/move-columns';
+import type { CheckProgress, ProgramPlanning } from '../../src/app/program-runner';
+import { WorkerClient } from './worker-client';
 
-export type CheckProgress = Progress;
+export type { CheckProgress };
 
 type SendOptions = Omit<CheckOptions, 'onStep'>;
 
 const loadChecker = () => import('../../src/program/check');
 
-export class ProgramPlanner {
+export class ProgramPlanner implements ProgramPlanning<ColumnMove> {
   private readonly client = new WorkerClient<ToProgramPlanner, FromProgramPlanner>(
     () =>
       new Worker(new URL('../workers/program.worker.ts', import.meta.url), {
