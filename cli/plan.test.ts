@@ -132,7 +132,7 @@ describe('arm3r plan', () => {
     [['plan', '--to', '12,ten,90'], /Each of x,y,phi must be a number/],
     [
       ['plan', '--to', '12,10,90', '--profile', 'sine'],
-      /argument 'sine' is invalid\. Allowed choices are cubic, quintic, lspb/,
+      /argument 'sine' is invalid\. Allowed choices are cubic, quintic, lspb, jerk/,
     ],
     [['plan', '--to', '12,10,90', '--duration', '0'], /above 0 and at most 300, or auto/],
     [['plan', '--to', '12,10,90', '--duration', '1e400'], /above 0 and at most 300/],
@@ -153,7 +153,7 @@ describe('arm3r plan', () => {
     expect(r.code).toBe(0);
     expect(r.out).toMatch(/^Usage: arm3r plan \[options\]/);
     expect(r.out).toMatch(
-      /--profile <name>\s+time profile \(choices: "cubic", "quintic", "lspb",\s+default: "quintic"\)/,
+      /--profile <name>\s+time profile \(choices: "cubic", "quintic", "lspb",\s+"jerk", default: "quintic"\)/,
     );
     expect(r.out).toMatch(/Exit codes: 0 planned, 1 refused/);
     expect(r.out).toMatch(

@@ -15,7 +15,7 @@
  *
  * Units: radians, cm, seconds (the panels convert to degrees).
  */
-import type { ArmModel, JointVector, Pose } from '../arm';
+import { armJerk, type ArmModel, type JointVector, type Pose } from '../arm';
 import { InputError } from '../errors';
 import { forward, forwardInto, solve, type Elbow, type ElbowPreference } from '../kinematics';
 import {
@@ -39,6 +39,8 @@ import {
   type Profile,
   type TrajectoryN,
   type Violation,
+  PROFILE_TABLE,
+  type BoundaryName,
 } from '../trajectory';
 import type { MotionPlan, PenState } from '../connection/types';
 
@@ -258,12 +260,11 @@ function jointTraj(
       V = [0, 1, 2].map((j) => (used * Math.abs(to[j]! - from[j]!)) / Math.abs(D));
     }
   }
-  const traj = jtraj(from, to, t, {
-    profile: s.profile,
-    ...(s.profile !== 'lspb' ? { qd0: s.qd0, qdf: s.qdf } : {}),
-    ...(s.profile === 'quintic' ? { qdd0: s.qdd0, qddf: s.qddf } : {}),
-    ...(V ? { V } : {}),
-  });
+  // The boundary conditions the profile's table entry takes, no others.
+  const takes: readonly BoundaryName[] = PROFILE_TABLE[s.profile].accepts;
+  const bc: Record<string, readonly number[]> = {};
+  for (const n of ['qd0', 'qdf', 'qdd0', 'qddf'] as const) if (takes.includes(n)) bc[n] = s[n];
+  const traj = jtraj(from, to, t, { profile: s.profile, ...bc, ...(V ? { V } : {}) });
   return { traj, speedRange };
 }
 
@@ -291,18 +292,19 @@ export function planJointMove(
     let speedRange: SpeedRange | null = null;
     if (s.duration === 'auto') {
       // The page's bound, before anything is sampled: minDuration is closed-form.
-      const tmin = minDuration(from, to, {
+      // The limits and the boundary conditions the profile's table entry times with.
+      const timedTakes: readonly string[] = PROFILE_TABLE[s.profile].timedAccepts;
+      const limits = {
         maxSpeed: arm.maxSpeed,
         maxAccel: arm.maxAccel,
+        maxJerk: armJerk(arm),
         profile: s.profile,
-      });
+        ...(timedTakes.includes('qd0') ? { qd0: s.qd0 } : {}),
+        ...(timedTakes.includes('qdf') ? { qdf: s.qdf } : {}),
+      };
+      const tmin = minDuration(from, to, limits);
       if (tmin > MAX_DURATION_S) return tooLong(tmin, 'this move', 'choose a nearer target');
-      traj = scaledJtraj(from, to, {
-        maxSpeed: arm.maxSpeed,
-        maxAccel: arm.maxAccel,
-        profile: s.profile,
-        dt: s.periodS,
-      });
+      traj = scaledJtraj(from, to, { ...limits, dt: s.periodS });
       T = traj.t[traj.t.length - 1]!;
       if (s.profile === 'lspb') {
         const k = farthestJoint(from, to);

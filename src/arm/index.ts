@@ -8,6 +8,8 @@ export {
   armById,
   MG995_SPEED_RAD_S,
   MG995_ACCEL_RAD_S2,
+  MG995_JERK_RAD_S3,
+  armJerk,
 } from './presets';
 export type { PresetId } from './presets';
 export {

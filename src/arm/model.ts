@@ -51,6 +51,12 @@ export interface ArmModel extends Chain {
   readonly maxSpeed: Vec3;
   /** Largest joint acceleration of each servo in rad/s^2. */
   readonly maxAccel: Vec3;
+  /**
+   * Largest joint jerk of each servo in rad/s^3, used by the jerk-limited profile. Optional so that
+   * arms saved before it existed still load: without it, {@link armJerk} gives the MG995 default
+   * (MG995_JERK_RAD_S3, arm/presets.ts).
+   */
+  readonly maxJerk?: Vec3;
   /** The home configuration in radians. */
   readonly home: JointVector;
 }

@@ -3,7 +3,7 @@
  * a3 = 1 cm (home x = 21.3 cm), the text gives home x = 30.3 cm (a3 = 10 cm, a pen holder). Only the
  * first reading reaches the goal poses of Figs 14-15 within Table 1's ranges, so it is the default.
  */
-import type { ArmModel, JointRange } from './model';
+import type { ArmModel, JointRange, Vec3 } from './model';
 import { deg } from './units';
 
 /**
@@ -18,11 +18,25 @@ export const MG995_SPEED_RAD_S = deg(60) / 0.17;
  */
 export const MG995_ACCEL_RAD_S2 = 30;
 
+/**
+ * MG995 jerk limit, rad/s^3. The datasheet gives none (as for the acceleration); 300 rad/s^3 is a
+ * chosen figure: the acceleration limit ({@link MG995_ACCEL_RAD_S2}) is reached in 0.1 s, five
+ * stream periods of 20 ms, so each corner of LSPB's trapezoid is rounded over several setpoints
+ * (smooth enough to stop the pen shaking) while a 90 deg move takes 0.57 s against LSPB's 0.46 s.
+ */
+export const MG995_JERK_RAD_S3 = 300;
+
+/** The arm's jerk limits: its own, or the MG995 default for an arm that gives none. */
+export function armJerk(arm: Pick<ArmModel, 'maxJerk'>): Vec3 {
+  return arm.maxJerk ?? JERK;
+}
+
 const range = (minDeg: number, maxDeg: number): JointRange =>
   Object.freeze([deg(minDeg), deg(maxDeg)] as const);
 
 const SPEED = Object.freeze([MG995_SPEED_RAD_S, MG995_SPEED_RAD_S, MG995_SPEED_RAD_S] as const);
 const ACCEL = Object.freeze([MG995_ACCEL_RAD_S2, MG995_ACCEL_RAD_S2, MG995_ACCEL_RAD_S2] as const);
+const JERK = Object.freeze([MG995_JERK_RAD_S3, MG995_JERK_RAD_S3, MG995_JERK_RAD_S3] as const);
 const ZERO = Object.freeze([0, 0, 0] as const);
 
 function freezeArm(arm: ArmModel): ArmModel {
@@ -45,6 +59,7 @@ export const PAPER: ArmModel = freezeArm({
   limits: [range(0, 180), range(-120, 0), range(0, 150)],
   maxSpeed: SPEED,
   maxAccel: ACCEL,
+  maxJerk: JERK,
   home: ZERO,
 });
 
@@ -63,6 +78,7 @@ export const PAPER_PEN_HOLDER: ArmModel = freezeArm({
   limits: [range(0, 180), range(-165, 0), range(0, 150)],
   maxSpeed: SPEED,
   maxAccel: ACCEL,
+  maxJerk: JERK,
   home: ZERO,
 });
 

@@ -135,7 +135,7 @@ export function validateChain(value: unknown): ChainValidation {
 
 /**
  * Checks that `model` is a usable {@link ArmModel}: a non-empty name; links, maxSpeed and maxAccel
- * three positive finite numbers; limits three [min, max] pairs of finite radians with min < max,
+ * (and maxJerk, when given) three positive finite numbers; limits three [min, max] pairs of finite radians with min < max,
  * each within +-{@link MAX_JOINT_LIMIT_RAD} (10 turns);
  * home three finite radians within the limits. Returns a frozen copy, or every problem found.
  */
@@ -151,6 +151,9 @@ export function validateArm(model: unknown): ArmValidation {
   const links = checkVec3(errors, m.links, 'links', 'length in cm', true);
   const maxSpeed = checkVec3(errors, m.maxSpeed, 'maxSpeed', 'speed in rad/s', true);
   const maxAccel = checkVec3(errors, m.maxAccel, 'maxAccel', 'acceleration in rad/s^2', true);
+  // The jerk limit is optional (arms saved before it existed); when given, checked as the others.
+  const maxJerk =
+    m.maxJerk === undefined ? undefined : checkVec3(errors, m.maxJerk, 'maxJerk', 'jerk in rad/s^3', true);
   const home = checkVec3(errors, m.home, 'home', 'angle in radians', false);
   const limits = checkLimits(errors, m.limits);
 
@@ -166,13 +169,15 @@ export function validateArm(model: unknown): ArmValidation {
     }
   }
 
-  if (errors.length > 0 || !links || !maxSpeed || !maxAccel || !home || !limits) return { ok: false, errors };
+  if (errors.length > 0 || !links || !maxSpeed || !maxAccel || maxJerk === null || !home || !limits)
+    return { ok: false, errors };
   const arm: ArmModel = Object.freeze({
     name: m.name as string,
     links: Object.freeze(links),
     limits: Object.freeze(limits),
     maxSpeed: Object.freeze(maxSpeed),
     maxAccel: Object.freeze(maxAccel),
+    ...(maxJerk ? { maxJerk: Object.freeze(maxJerk) } : {}),
     home: Object.freeze(home),
   });
   validated.add(arm);

@@ -16,7 +16,7 @@
 import { ELBOW_PREFERENCES } from '../kinematics/elbow';
 import { describe, isQuotable } from '../quote';
 import { MAX_DURATION_S, MIN_PERIOD_S } from '../trajectory/bounds';
-import { PROFILES } from '../trajectory/types';
+import { PROFILES } from '../trajectory/profiles';
 import { WRITING_MAX_TEXT_CHARS } from '../writing/limits';
 import {
   PROGRAM_FONTS,

@@ -35,7 +35,8 @@
  */
 import { PRESET_IDS, validateArm, deg, toDeg } from '../arm';
 import { ELBOW_PREFERENCES, type ElbowPreference } from '../kinematics/elbow';
-import { PROFILES, type Profile } from '../trajectory/types';
+import { PROFILES } from '../trajectory/profiles';
+import type { Profile } from '../trajectory/types';
 import type { ArmModel, JointVector, Pose, PresetId } from '../arm';
 import { MAX_DURATION_S } from '../trajectory/bounds';
 import { parseProgram } from '../program/validate';

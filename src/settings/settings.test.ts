@@ -237,7 +237,7 @@ describe('settings JSON', () => {
     [
       'an unknown profile',
       withMove({ profile: 'septic' }),
-      /profile must be one of cubic, quintic, lspb; got "septic"/,
+      /profile must be one of cubic, quintic, lspb, jerk; got "septic"/,
     ],
     [
       'an unknown preset',

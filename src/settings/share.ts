@@ -27,7 +27,7 @@ import { PRESET_IDS, deg } from '../arm';
 import type { JointVector, Pose, PresetId } from '../arm';
 import { Problems, charName, checkChoice, checkName, checkNumber, describe, type NumberRule } from './check';
 import { ELBOW_PREFERENCES } from '../kinematics/elbow';
-import { PROFILES } from '../trajectory/types';
+import { PROFILES } from '../trajectory/profiles';
 import {
   MAX_VIAS,
   PRESET_ID_LIST,

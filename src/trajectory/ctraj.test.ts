@@ -202,7 +202,7 @@ describe('ctraj', () => {
     expect(() => ctraj(PAPER, HOME, { x: 1, y: 0 } as Pose, t)).toThrow(/pose1.phi/);
     expect(() => ctraj(PAPER, HOME, GOALS[0]!, [0, 1, 0.5])).toThrow(/strictly increasing/);
     expect(() => ctraj(PAPER, HOME, GOALS[0]!, t, { profile: 'linear' as never })).toThrow(
-      /profile must be one of cubic, quintic, lspb, got "linear"/,
+      /profile must be one of cubic, quintic, lspb, jerk, got "linear"/,
     );
     expect(() => ctraj({ ...PAPER, links: [10, -1, 1] }, HOME, GOALS[0]!, t)).toThrow(/links\[1\]/);
   });

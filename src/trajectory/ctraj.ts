@@ -5,7 +5,6 @@
 import type { Pose } from '../arm/model';
 import { angleDiff } from '../arm/units';
 import { checkPose } from '../kinematics/check';
-import { cubic } from './cubic';
 import {
   followCartesian,
   type CartesianPath,
@@ -13,10 +12,9 @@ import {
   type FollowChain,
   type FollowOptions,
 } from './follow';
-import { lspb } from './lspb';
-import { quintic } from './quintic';
+import { PROFILE_TABLE, checkProfile } from './profiles';
 import type { Profile, Trajectory1 } from './types';
-import { profile as checkProfile, timeVector } from './validate';
+import { timeVector } from './validate';
 import { InputError, describeValue } from '../errors';
 
 /** The path parameter with its rates: s from 0 (pose0) to 1 (pose1), sd per second, sdd per second^2. */
@@ -50,9 +48,8 @@ export interface CtrajOptions extends FollowOptions {
  * profile from 0 to 1 (lspb with its default V = 1.5 / tf, as the toolbox's ctraj). @internal
  */
 export function pathParameter(t: readonly number[], profile: Profile, V?: number): Trajectory1 {
-  if (profile === 'cubic') return cubic(0, 1, t);
-  if (profile === 'quintic') return quintic(0, 1, t);
-  return V === undefined ? lspb(0, 1, t) : lspb(0, 1, t, { V });
+  // The table's shape; a name not in the table is refused (it used to run as LSPB).
+  return PROFILE_TABLE[checkProfile(profile, 'profile')].path(t, V);
 }
 
 /**
@@ -217,11 +214,6 @@ export function ctraj(
     return followCartesian(arm, t, path.pose, path.velocity, path.acceleration, 'ctraj', options);
   }
   const prof = checkProfile(options.profile, 'profile', 'lspb');
-  if (options.V !== undefined && prof !== 'lspb')
-    throw new InputError(
-      `V is the cruise rate of an LSPB profile; the profile is '${prof}' (leave V out, or use 'lspb')`,
-      'V',
-    );
   const s = pathParameter(t, prof, options.V);
   const path = linePath(pose0, pose1, t, { s: s.q, sd: s.qd, sdd: s.qdd });
   const r = followCartesian(arm, t, path.pose, path.velocity, path.acceleration, 'ctraj', options);

@@ -6,7 +6,10 @@
  * Every generator returns plain data {t, q, qd, qdd}: time-major, seconds from 0, radians / cm.
  */
 export type { Phase, Trajectory1, TrajectoryN, Profile } from './types';
-export { PROFILES } from './types';
+export { PROFILES, PROFILE_TABLE, checkProfile, isProfile, profileEntry } from './profiles';
+export type { ProfileEntry, ProfileName, BoundaryName } from './profiles';
+export { scurveOptimal, scurveFixed, evalScurve } from './scurve';
+export type { ScurveProfile, JerkLimits, JerkPhase } from './scurve';
 export { time, timeVector, fixedRateDuration } from './time';
 export { cubic } from './cubic';
 export type { CubicOptions } from './cubic';
@@ -20,7 +23,7 @@ export { ctraj, linePath } from './ctraj';
 export type { CtrajOptions, PathParameter } from './ctraj';
 export { followPath } from './follow';
 export type { CartesianPath, CartesianResult, FollowChain, FollowOptions, FollowFailure } from './follow';
-export { minDuration, timing, scaledJtraj, scaledCtraj, stretchToFit, PROFILE_PEAKS } from './scale';
+export { minDuration, timing, scaledJtraj, scaledCtraj, stretchToFit } from './scale';
 export { checkTrajectory, checkSetpoints, violationMessage } from './feasibility';
 export type {
   Feasibility,

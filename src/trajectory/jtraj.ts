@@ -1,8 +1,10 @@
 import { InputError } from '../errors';
 import { evalLspb, lspbPhases, lspbProfile, type LspbProfile } from './lspb';
+import { PROFILE_TABLE, checkProfile, type BoundaryName } from './profiles';
 import { quinticCoefficients } from './quintic';
+import { UNIT_SCURVE, evalScurve } from './scurve';
 import type { Phase, Profile, TrajectoryN } from './types';
-import { finiteOutput, profile as checkProfile, timeVector, vector } from './validate';
+import { finiteOutput, timeVector, vector } from './validate';
 
 export interface JtrajOptions {
   /** The time profile every joint follows (default 'quintic', as the toolbox's jtraj). */
@@ -49,22 +51,27 @@ export function jtraj(
   const tf = timeVector(t);
   const prof = checkProfile(options.profile, 'profile', 'quintic');
   const zeros = new Array<number>(nj).fill(0);
-  const opt = (name: 'qd0' | 'qdf' | 'qdd0' | 'qddf' | 'V', allowed: readonly Profile[]) => {
+  // The options the profile takes come from its table entry; any other is refused.
+  const accepts: readonly BoundaryName[] = PROFILE_TABLE[prof].accepts;
+  const opt = (name: BoundaryName) => {
     const v = options[name];
     if (v === undefined) return undefined;
-    if (!allowed.includes(prof)) {
+    if (!accepts.includes(name)) {
+      const takers = (Object.keys(PROFILE_TABLE) as Profile[]).filter((p) =>
+        (PROFILE_TABLE[p].accepts as readonly BoundaryName[]).includes(name),
+      );
       throw new InputError(
-        `${name} applies to the ${allowed.join(' and ')} profile${allowed.length > 1 ? 's' : ''} only, not '${prof}'`,
+        `${name} applies to the ${takers.join(' and ')} profile${takers.length > 1 ? 's' : ''} only, not '${prof}'`,
         name,
       );
     }
     return vector(v, name, nj);
   };
-  const qd0 = opt('qd0', ['cubic', 'quintic']) ?? zeros;
-  const qdf = opt('qdf', ['cubic', 'quintic']) ?? zeros;
-  const qdd0 = opt('qdd0', ['quintic']) ?? zeros;
-  const qddf = opt('qddf', ['quintic']) ?? zeros;
-  const V = opt('V', ['lspb']);
+  const qd0 = opt('qd0') ?? zeros;
+  const qdf = opt('qdf') ?? zeros;
+  const qdd0 = opt('qdd0') ?? zeros;
+  const qddf = opt('qddf') ?? zeros;
+  const V = opt('V');
 
   const n = t.length;
   const q: number[][] = new Array(n);
@@ -72,78 +79,164 @@ export function jtraj(
   const qdd: number[][] = new Array(n);
   let phases: Phase[] | undefined;
 
-  if (prof === 'lspb') {
-    const profiles: LspbProfile[] = [];
-    phases = [];
-    for (let j = 0; j < nj; j++) {
-      let p: LspbProfile;
-      try {
-        p = lspbProfile(a[j]!, b[j]!, tf, V?.[j]);
-      } catch (e) {
-        if (e instanceof InputError) throw new InputError(`joint ${j}: ${e.message}`, `V[${j}]`);
-        throw e;
-      }
-      profiles.push(p);
-      phases.push(...lspbPhases(p, j));
-    }
-    const out = [0, 0, 0];
-    for (let k = 0; k < n; k++) {
-      const rq = new Array<number>(nj);
-      const rqd = new Array<number>(nj);
-      const rqdd = new Array<number>(nj);
-      for (let j = 0; j < nj; j++) {
-        evalLspb(profiles[j]!, t[k]!, out);
-        rq[j] = out[0]!;
-        rqd[j] = out[1]!;
-        rqdd[j] = out[2]!;
-      }
-      q[k] = rq;
-      qd[k] = rqd;
-      qdd[k] = rqdd;
-    }
-  } else {
-    // A cubic is a quintic whose tau^4 and tau^5 terms vanish: same evaluation, other coefficients.
-    const coeffs = a.map((_, j) => {
-      const D = b[j]! - a[j]!;
-      const v0 = qd0[j]! * tf;
-      const vf = qdf[j]! * tf;
-      return prof === 'cubic'
-        ? [a[j]!, v0, 3 * D - 2 * v0 - vf, -2 * D + v0 + vf, 0, 0]
-        : quinticCoefficients(a[j]!, b[j]!, tf, qd0[j]!, qdf[j]!, qdd0[j]!, qddf[j]!);
-    });
-    const tf2 = tf * tf;
-    const c = coeffs.flat();
-    for (let k = 0; k < n; k++) {
-      const s = t[k]! / tf;
-      const rq = new Array<number>(nj);
-      const rqd = new Array<number>(nj);
-      const rqdd = new Array<number>(nj);
-      for (let j = 0, o = 0; j < nj; j++, o += 6) {
-        const c0 = c[o]!,
-          c1 = c[o + 1]!,
-          c2 = c[o + 2]!,
-          c3 = c[o + 3]!,
-          c4 = c[o + 4]!,
-          c5 = c[o + 5]!;
-        rq[j] = c0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
-        rqd[j] = (c1 + s * (2 * c2 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / tf;
-        rqdd[j] = (2 * c2 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))) / tf2;
-      }
-      q[k] = rq;
-      qd[k] = rqd;
-      qdd[k] = rqdd;
-    }
-    // Boundary values exactly.
-    q[0] = [...a];
-    qd[0] = [...qd0];
-    q[n - 1] = [...b];
-    qd[n - 1] = [...qdf];
-    if (prof === 'quintic') {
-      qdd[0] = [...qdd0];
-      qdd[n - 1] = [...qddf];
+  switch (prof) {
+    case 'lspb':
+      phases = lspbJoints(a, b, t, tf, V, q, qd, qdd);
+      break;
+    case 'jerk':
+      jerkJoints(a, b, t, tf, q, qd, qdd);
+      break;
+    case 'cubic':
+    case 'quintic':
+      polynomialJoints(prof, a, b, t, tf, qd0, qdf, qdd0, qddf, q, qd, qdd);
+      break;
+    default: {
+      const never: never = prof;
+      throw new InputError(`unknown profile ${String(never)}`, 'profile');
     }
   }
   finiteOutput('jtraj', q, qd, qdd);
   const result: TrajectoryN = { t: [...t], q, qd, qdd, source: 'jtraj' };
   return phases ? { ...result, phases } : result;
+}
+
+/** LSPB per joint, each with its own V (the rows of q, qd, qdd filled in place); its phases. */
+function lspbJoints(
+  a: readonly number[],
+  b: readonly number[],
+  t: readonly number[],
+  tf: number,
+  V: readonly number[] | undefined,
+  q: number[][],
+  qd: number[][],
+  qdd: number[][],
+): Phase[] {
+  const nj = a.length;
+  const n = t.length;
+  const profiles: LspbProfile[] = [];
+  const phases: Phase[] = [];
+  for (let j = 0; j < nj; j++) {
+    let p: LspbProfile;
+    try {
+      p = lspbProfile(a[j]!, b[j]!, tf, V?.[j]);
+    } catch (e) {
+      if (e instanceof InputError) throw new InputError(`joint ${j}: ${e.message}`, `V[${j}]`);
+      throw e;
+    }
+    profiles.push(p);
+    phases.push(...lspbPhases(p, j));
+  }
+  const out = [0, 0, 0];
+  for (let k = 0; k < n; k++) {
+    const rq = new Array<number>(nj);
+    const rqd = new Array<number>(nj);
+    const rqdd = new Array<number>(nj);
+    for (let j = 0; j < nj; j++) {
+      evalLspb(profiles[j]!, t[k]!, out);
+      rq[j] = out[0]!;
+      rqd[j] = out[1]!;
+      rqdd[j] = out[2]!;
+    }
+    q[k] = rq;
+    qd[k] = rqd;
+    qdd[k] = rqdd;
+  }
+  return phases;
+}
+
+/**
+ * The jerk-limited shape over the duration for every joint: q_j = a_j + D_j s(t / tf), so the
+ * shape is evaluated once per sample for all joints (rest to rest; the shape of UNIT_SCURVE).
+ */
+function jerkJoints(
+  a: readonly number[],
+  b: readonly number[],
+  t: readonly number[],
+  tf: number,
+  q: number[][],
+  qd: number[][],
+  qdd: number[][],
+): void {
+  const nj = a.length;
+  const D = a.map((x, j) => b[j]! - x);
+  const out = [0, 0, 0, 0];
+  const u = UNIT_SCURVE.tf;
+  const n = t.length;
+  for (let k = 0; k < n; k++) {
+    evalScurve(UNIT_SCURVE, (t[k]! / tf) * u, out);
+    const s = out[0]!,
+      sd = out[1]! / tf,
+      sdd = out[2]! / (tf * tf);
+    const rq = new Array<number>(nj),
+      rqd = new Array<number>(nj),
+      rqdd = new Array<number>(nj);
+    for (let j = 0; j < nj; j++) {
+      rq[j] = a[j]! + D[j]! * s;
+      rqd[j] = D[j]! * sd;
+      rqdd[j] = D[j]! * sdd;
+    }
+    q[k] = rq;
+    qd[k] = rqd;
+    qdd[k] = rqdd;
+  }
+  q[n - 1] = [...b];
+}
+
+/** Cubic or quintic per joint, with the boundary conditions. */
+function polynomialJoints(
+  prof: 'cubic' | 'quintic',
+  a: readonly number[],
+  b: readonly number[],
+  t: readonly number[],
+  tf: number,
+  qd0: readonly number[],
+  qdf: readonly number[],
+  qdd0: readonly number[],
+  qddf: readonly number[],
+  q: number[][],
+  qd: number[][],
+  qdd: number[][],
+): void {
+  const n = t.length;
+  const nj = a.length;
+  // A cubic is a quintic whose tau^4 and tau^5 terms vanish: same evaluation, other coefficients.
+  const coeffs = a.map((_, j) => {
+    const D = b[j]! - a[j]!;
+    const v0 = qd0[j]! * tf;
+    const vf = qdf[j]! * tf;
+    return prof === 'cubic'
+      ? [a[j]!, v0, 3 * D - 2 * v0 - vf, -2 * D + v0 + vf, 0, 0]
+      : quinticCoefficients(a[j]!, b[j]!, tf, qd0[j]!, qdf[j]!, qdd0[j]!, qddf[j]!);
+  });
+  const tf2 = tf * tf;
+  const c = coeffs.flat();
+  for (let k = 0; k < n; k++) {
+    const s = t[k]! / tf;
+    const rq = new Array<number>(nj);
+    const rqd = new Array<number>(nj);
+    const rqdd = new Array<number>(nj);
+    for (let j = 0, o = 0; j < nj; j++, o += 6) {
+      const c0 = c[o]!,
+        c1 = c[o + 1]!,
+        c2 = c[o + 2]!,
+        c3 = c[o + 3]!,
+        c4 = c[o + 4]!,
+        c5 = c[o + 5]!;
+      rq[j] = c0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
+      rqd[j] = (c1 + s * (2 * c2 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / tf;
+      rqdd[j] = (2 * c2 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))) / tf2;
+    }
+    q[k] = rq;
+    qd[k] = rqd;
+    qdd[k] = rqdd;
+  }
+  // Boundary values exactly.
+  q[0] = [...a];
+  qd[0] = [...qd0];
+  q[n - 1] = [...b];
+  qd[n - 1] = [...qdf];
+  if (prof === 'quintic') {
+    qdd[0] = [...qdd0];
+    qdd[n - 1] = [...qddf];
+  }
 }

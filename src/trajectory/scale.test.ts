@@ -115,7 +115,8 @@ describe('scaledJtraj', () => {
         (q0, qf, v, a, profile, dt) => {
           // Sometimes a joint does not move at all.
           qf[1] = q0[1];
-          const o = { maxSpeed: v, maxAccel: a, profile };
+          // The jerk limit (used by the jerk-limited profile only): ten times the acceleration's.
+          const o = { maxSpeed: v, maxAccel: a, maxJerk: a.map((x) => 10 * x), profile };
           const tr = scaledJtraj(q0, qf, { ...o, dt });
           expect(peakRatio(tr.qd, v)).toBeLessThanOrEqual(1 + 1e-9);
           expect(peakRatio(tr.qdd, a)).toBeLessThanOrEqual(1 + 1e-9);
@@ -124,13 +125,14 @@ describe('scaledJtraj', () => {
           const tmin = minDuration(q0, qf, o);
           // Whole periods: tf is tmin rounded up, but a tmin within rounding of a whole number of
           // periods may round down by an ulp or two (22.5 for 22.500000000000004).
-          expect(tf).toBeGreaterThanOrEqual(tmin * (1 - 1e-12));
+          expect(tf).toBeGreaterThanOrEqual(tmin - 1e-9 * dt); // fixedRateDuration's tolerance
           expect(tf).toBeLessThan(Math.max(tmin, 0) + dt * (1 + 1e-9));
           // Shortest: at tmin itself, some joint reaches a limit (sampled finely, within 0.1 %). The
           // profile is sampled at 1 s and scaled to tmin (speeds / tmin, accelerations / tmin^2), as
           // tmin can be shorter than the shortest trajectory the generators accept.
           if (tmin > 0) {
-            if (profile !== 'lspb') {
+            // lspb and jerk are solved exactly (their own tests, jerk in scurve.test.ts).
+            if (profile !== 'lspb' && profile !== 'jerk') {
               const fine = jtraj(q0, qf, timeVector(1, 1001), { profile });
               const r = Math.max(peakRatio(fine.qd, v) / tmin, peakRatio(fine.qdd, a) / (tmin * tmin));
               expect(r).toBeGreaterThan(0.998);

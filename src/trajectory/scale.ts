@@ -20,37 +20,37 @@ import {
   type Violation,
 } from './feasibility';
 import { fixedRateDuration, time, timeVector } from './time';
+import { PROFILE_TABLE, checkProfile } from './profiles';
+import { evalScurve, scurveFixed, scurveOptimal, type ScurveProfile } from './scurve';
 import type { Profile, TrajectoryN } from './types';
-import { positive, profile as checkProfile, vector } from './validate';
+import { positive, vector } from './validate';
 
 export interface JointLimits {
   /** Largest speed of each joint, rad/s (> 0), e.g. arm.maxSpeed. */
   readonly maxSpeed: readonly number[];
   /** Largest acceleration of each joint, rad/s^2 (> 0), e.g. arm.maxAccel. */
   readonly maxAccel: readonly number[];
+  /** Largest jerk of each joint, rad/s^3 (> 0), e.g. arm.maxJerk: needed by the 'jerk' profile only. */
+  readonly maxJerk?: readonly number[];
 }
 
 export interface MinDurationOptions extends JointLimits {
   /** Default 'quintic' (as jtraj). */
   readonly profile?: Profile;
+  /**
+   * Start and end joint velocities, rad/s (each within maxSpeed; default zeros). Only profiles
+   * whose table entry lists them in `timedAccepts` take them (the jerk-limited one).
+   */
+  readonly qd0?: readonly number[];
+  readonly qdf?: readonly number[];
 }
-
-/**
- * Peak |sd| tf and peak |sdd| tf^2 of the rest-to-rest normalized profiles s: 0 -> 1 in tf:
- * cubic 3 tau^2 - 2 tau^3: 1.5 and 6 (at the ends); quintic 10 tau^3 - 15 tau^4 + 6 tau^5: 15/8 and
- * 10 / sqrt(3) (at tau = 1/2 -+ sqrt(3)/6). lspb is solved exactly instead (see {@link timing}).
- */
-export const PROFILE_PEAKS: Readonly<Record<Exclude<Profile, 'lspb'>, { speed: number; accel: number }>> = {
-  cubic: { speed: 1.5, accel: 6 },
-  quintic: { speed: 15 / 8, accel: 10 / Math.sqrt(3) },
-};
 
 /** The result of {@link timing}. */
 export interface MoveTiming {
   /** The shortest duration in seconds (0 when no joint moves). */
   readonly tf: number;
   /** The joint whose limit sets tf, and which limit (null when nothing moves). */
-  readonly limitedBy: { readonly joint: number; readonly limit: 'speed' | 'accel' } | null;
+  readonly limitedBy: { readonly joint: number; readonly limit: 'speed' | 'accel' | 'jerk' } | null;
 }
 
 function checkLimits(q0: readonly number[], qf: readonly number[], o: JointLimits) {
@@ -86,41 +86,122 @@ export function timing(
 ): MoveTiming {
   const { a, b, v, acc } = checkLimits(q0, qf, options);
   const prof = checkProfile(options.profile, 'profile', 'quintic');
-  let vs = Infinity,
-    as = Infinity,
-    jv = -1,
-    ja = -1;
-  for (let j = 0; j < a.length; j++) {
-    const D = Math.abs(b[j]! - a[j]!);
-    if (negligibleMove(a[j]!, b[j]!)) continue;
-    if (v[j]! / D < vs) {
-      vs = v[j]! / D;
-      jv = j;
-    }
-    if (acc[j]! / D < as) {
-      as = acc[j]! / D;
-      ja = j;
-    }
-  }
-  if (jv < 0) return { tf: 0, limitedBy: null };
+  const entry = PROFILE_TABLE[prof];
+  boundarySpeeds(options, prof, a.length);
   let r: MoveTiming;
-  if (prof === 'lspb') {
-    r =
-      vs * vs <= as
-        ? { tf: 1 / vs + vs / as, limitedBy: { joint: jv, limit: 'speed' } }
-        : { tf: 2 / Math.sqrt(as), limitedBy: { joint: ja, limit: 'accel' } };
-  } else {
-    const k = PROFILE_PEAKS[prof];
-    const tv = k.speed / vs;
-    const ta = Math.sqrt(k.accel / as);
-    r =
-      tv >= ta
-        ? { tf: tv, limitedBy: { joint: jv, limit: 'speed' } }
-        : { tf: ta, limitedBy: { joint: ja, limit: 'accel' } };
+  switch (prof) {
+    case 'jerk':
+      r = jerkTiming(jerkProfiles(a, b, options));
+      break;
+    case 'cubic':
+    case 'quintic':
+    case 'lspb': {
+      let vs = Infinity,
+        as = Infinity,
+        jv = -1,
+        ja = -1;
+      for (let j = 0; j < a.length; j++) {
+        const D = Math.abs(b[j]! - a[j]!);
+        if (negligibleMove(a[j]!, b[j]!)) continue;
+        if (v[j]! / D < vs) {
+          vs = v[j]! / D;
+          jv = j;
+        }
+        if (acc[j]! / D < as) {
+          as = acc[j]! / D;
+          ja = j;
+        }
+      }
+      if (jv < 0) return { tf: 0, limitedBy: null };
+      if (entry.timing.kind === 'exact') {
+        // lspb: the time-optimal trapezoid of s.
+        r =
+          vs * vs <= as
+            ? { tf: 1 / vs + vs / as, limitedBy: { joint: jv, limit: 'speed' } }
+            : { tf: 2 / Math.sqrt(as), limitedBy: { joint: ja, limit: 'accel' } };
+      } else {
+        const k = entry.timing;
+        const tv = k.speed / vs;
+        const ta = Math.sqrt(k.accel / as);
+        r =
+          tv >= ta
+            ? { tf: tv, limitedBy: { joint: jv, limit: 'speed' } }
+            : { tf: ta, limitedBy: { joint: ja, limit: 'accel' } };
+      }
+      break;
+    }
+    default: {
+      const never: never = prof;
+      throw new InputError(`unknown profile ${String(never)}`, 'profile');
+    }
   }
   if (!Number.isFinite(r.tf))
     throw new InputError('the move is too long to time: its duration overflows', 'qf');
   return r;
+}
+
+/** qd0 / qdf checked: refused for a profile that does not take them, each within maxSpeed. */
+function boundarySpeeds(o: MinDurationOptions, prof: Profile, nj: number) {
+  const takes: readonly string[] = PROFILE_TABLE[prof].timedAccepts;
+  const out: number[][] = [];
+  for (const name of ['qd0', 'qdf'] as const) {
+    const x = o[name];
+    if (x === undefined) {
+      out.push(new Array<number>(nj).fill(0));
+      continue;
+    }
+    if (!takes.includes(name))
+      throw new InputError(
+        `${name} cannot be given to a '${prof}' move timed to the limits (it is rest to rest); the jerk-limited profile takes it`,
+        name,
+      );
+    const w = vector(x, name, nj);
+    w.forEach((y, j) => {
+      if (Math.abs(y) > o.maxSpeed[j]!)
+        throw new InputError(
+          `${name}[${j}] must lie within the joint's speed limit ±${o.maxSpeed[j]} rad/s, got ${y}`,
+          `${name}[${j}]`,
+        );
+    });
+    out.push(w);
+  }
+  return { qd0: out[0]!, qdf: out[1]! };
+}
+
+/** Each joint's own time-optimal jerk-limited profile (scurve.ts). */
+function jerkProfiles(a: readonly number[], b: readonly number[], o: MinDurationOptions): ScurveProfile[] {
+  const jm = vector(o.maxJerk, 'maxJerk', a.length);
+  jm.forEach((x, j) => positive(x, `maxJerk[${j}]`, 'rad/s^3'));
+  const { qd0, qdf } = boundarySpeeds(o, 'jerk', a.length);
+  return a.map((x, j) => {
+    const moving = !negligibleMove(x, b[j]!) || qd0[j] !== 0 || qdf[j] !== 0;
+    return scurveOptimal(x, moving ? b[j]! - x : 0, qd0[j]!, qdf[j]!, {
+      V: o.maxSpeed[j]!,
+      A: o.maxAccel[j]!,
+      J: jm[j]!,
+    });
+  });
+}
+
+/**
+ * The synchronised shortest duration: the slowest joint's own shortest (every other joint can take
+ * longer, see {@link scaledJtraj}), with the limit that binds it: speed if it cruises at its
+ * limit, else acceleration if it reaches it, else jerk.
+ */
+function jerkTiming(ps: readonly ScurveProfile[]): MoveTiming {
+  let jmax = -1,
+    tf = 0;
+  ps.forEach((p, j) => {
+    if (p.tf > tf) {
+      tf = p.tf;
+      jmax = j;
+    }
+  });
+  if (jmax < 0) return { tf: 0, limitedBy: null };
+  const p = ps[jmax]!;
+  const cruises = p.phases.some((ph, i) => ph.j === 0 && Math.abs(p.starts[4 * i + 3]!) === 0);
+  const atAccel = p.phases.some((ph, i) => ph.j === 0 && Math.abs(p.starts[4 * i + 3]!) > 0);
+  return { tf, limitedBy: { joint: jmax, limit: cruises ? 'speed' : atAccel ? 'accel' : 'jerk' } };
 }
 
 /** The cruise speed of s in the time-optimal lspb: vs, or sqrt(as) for the triangle. */
@@ -172,6 +253,7 @@ export function scaledJtraj(
   const prof = checkProfile(options.profile, 'profile', 'quintic');
   const tf = fixedRateDuration(tmin, dt);
   const t = time(tf, dt);
+  if (prof === 'jerk') return scaledJerk(q0, qf, t, tf, options);
   if (prof !== 'lspb' || tmin === 0) return jtraj(q0, qf, t, { profile: prof === 'lspb' ? 'quintic' : prof });
   // The optimal profile stretched in time by tf / tmin: the cruise speed of s scales by tmin / tf
   // (and its acceleration by (tmin / tf)^2), the blend keeps its share of the duration.
@@ -179,6 +261,61 @@ export function scaledJtraj(
   const Vopt = lspbOptimalSpeed(a, b, options);
   const Vs = (Vopt * tmin) / tf;
   return jtraj(a, b, t, { profile: 'lspb', V: a.map((x, j) => (b[j]! - x) * Vs) });
+}
+
+/**
+ * The jerk-limited move over t (tf at least every joint's shortest): each joint re-solved to take
+ * exactly tf (its peak speed lowered, its cruise lengthened; scurveFixed), so all arrive together.
+ */
+function scaledJerk(
+  q0: readonly number[],
+  qf: readonly number[],
+  t: readonly number[],
+  tf: number,
+  o: MinDurationOptions,
+): TrajectoryN {
+  const { a, b } = checkLimits(q0, qf, o);
+  const jm = vector(o.maxJerk, 'maxJerk', a.length);
+  const { qd0, qdf } = boundarySpeeds(o, 'jerk', a.length);
+  const ps = a.map((x, j) => {
+    const moving = !negligibleMove(x, b[j]!) || qd0[j] !== 0 || qdf[j] !== 0;
+    const p = scurveFixed(
+      x,
+      moving ? b[j]! - x : 0,
+      qd0[j]!,
+      qdf[j]!,
+      { V: o.maxSpeed[j]!, A: o.maxAccel[j]!, J: jm[j]! },
+      tf,
+    );
+    if (!p)
+      throw new InputError(
+        `joint ${j} cannot arrive with the others in ${tf} s with these start and end velocities: give it other velocities`,
+        `qdf[${j}]`,
+      );
+    return p;
+  });
+  const n = t.length,
+    nj = a.length;
+  const q: number[][] = new Array(n),
+    qd: number[][] = new Array(n),
+    qdd: number[][] = new Array(n);
+  const out = [0, 0, 0, 0];
+  for (let k = 0; k < n; k++) {
+    const rq = new Array<number>(nj),
+      rqd = new Array<number>(nj),
+      rqdd = new Array<number>(nj);
+    for (let j = 0; j < nj; j++) {
+      // A joint that needs less than tf is motionless after its own end (its profile is then qf).
+      evalScurve(ps[j]!, k === n - 1 ? Infinity : t[k]!, out);
+      rq[j] = out[0]!;
+      rqd[j] = out[1]!;
+      rqdd[j] = out[2]!;
+    }
+    q[k] = rq;
+    qd[k] = rqd;
+    qdd[k] = rqdd;
+  }
+  return { t: [...t], q, qd, qdd, source: 'jtraj' };
 }
 
 export interface StretchOptions extends FeasibilityOptions {

@@ -46,8 +46,7 @@ export interface TrajectoryN {
   readonly phases?: Phase[];
 }
 
-/** The time profiles every generator can use, in the order the page lists them. */
-export const PROFILES = ['cubic', 'quintic', 'lspb'] as const;
+import type { ProfileName } from './profiles';
 
-/** A time profile: cubic, quintic or LSPB (trapezoidal velocity). */
-export type Profile = (typeof PROFILES)[number];
+/** A time profile: a name of the profile table (src/trajectory/profiles.ts). */
+export type Profile = ProfileName;

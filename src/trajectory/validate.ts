@@ -1,7 +1,6 @@
 /** Input checks shared by the trajectory generators; each throws an InputError that says what is allowed. */
 import { InputError, describeValue } from '../errors';
 import { MIN_PERIOD_S, checkSampleCount } from './bounds';
-import { PROFILES, type Profile } from './types';
 
 export function finite(value: unknown, field: string, what = 'a finite number'): number {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
@@ -82,17 +81,6 @@ export function timeVector(t: unknown, field = 't'): number {
     );
   }
   return prev;
-}
-
-export function profile(value: unknown, field = 'profile', fallback: Profile = 'quintic'): Profile {
-  if (value === undefined) return fallback;
-  if (!PROFILES.includes(value as Profile)) {
-    throw new InputError(
-      `${field} must be one of ${PROFILES.join(', ')}, got ${describeValue(value)}`,
-      field,
-    );
-  }
-  return value as Profile;
 }
 
 /**

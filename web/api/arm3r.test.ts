@@ -79,7 +79,7 @@ describe('window.arm3r', () => {
       'moveTo: options has an unknown field “speed”; allowed: elbow, profile, duration',
     );
     expect(await bad(api.moveTo(PAPER_GOAL, { profile: 'smooth' } as never))).toBe(
-      'moveTo: profile must be one of cubic, quintic, lspb, got "smooth"',
+      'moveTo: profile must be one of cubic, quintic, lspb, jerk, got "smooth"',
     );
     expect(await bad(api.moveTo(PAPER_GOAL, { duration: 1e9 }))).toMatch(
       /^moveTo: duration must be a number of s/,

@@ -6,7 +6,7 @@
  * field the message names is marked invalid.
  */
 import { ELBOW_PREFERENCES } from '../../src/kinematics/elbow';
-import { PROFILES } from '../../src/trajectory/types';
+import { PROFILES } from '../../src/trajectory/profiles';
 import { PROGRAM_FONTS, type Step } from '../../src/program/types';
 import { parseStep } from '../../src/program/validate';
 import { readNumber } from '../../src/app/fields';

@@ -1,5 +1,5 @@
 /**
- * Trajectory panel: from the current pose to the target. Profile (cubic, quintic, LSPB), space
+ * Trajectory panel: from the current pose to the target. Profile (the profile table's entries), space
  * (joint, Cartesian straight line), a duration or "as fast as the servos allow", the LSPB cruise
  * speed with its valid range, the quintic's boundary velocities and accelerations; Plan, Play /
  * Pause, a scrub slider and the playback speed.
@@ -16,11 +16,16 @@
 import type { JointVector } from '../../src/arm';
 import { numberIn, parseField } from '../../src/app/fields';
 import type { MoveSettings, PlannedMove, Space } from '../../src/app/plan';
-import { MAX_DURATION_S, PROFILES, type Profile, type ViolationKind } from '../../src/trajectory';
+import {
+  MAX_DURATION_S,
+  PROFILES,
+  PROFILE_TABLE,
+  type BoundaryName,
+  type Profile,
+  type ViolationKind,
+} from '../../src/trajectory';
 import type { App } from '../state/app';
 import { D2R, field, fixed, h, numberInput, R2D, segmented, setDisabled, setText } from './dom';
-
-const PROFILE_LABELS: Record<Profile, string> = { cubic: 'Cubic', quintic: 'Quintic', lspb: 'LSPB' };
 
 export function trajectoryPanel(app: App): HTMLElement {
   const root = h('div', { role: 'group', 'aria-label': 'Trajectory' });
@@ -29,7 +34,7 @@ export function trajectoryPanel(app: App): HTMLElement {
   const profile = segmented<Profile>(
     'Profile',
     'traj-profile',
-    PROFILES.map((value) => ({ value, label: PROFILE_LABELS[value] })),
+    PROFILES.map((value) => ({ value, label: PROFILE_TABLE[value].label })),
     s0.profile,
     (v) => apply({ profile: v }),
   );
@@ -288,8 +293,11 @@ export function trajectoryPanel(app: App): HTMLElement {
     const s = app.state.settings;
     profile.set(s.profile);
     space.set(s.space);
-    const lspb = s.profile === 'lspb';
-    vRow.hidden = !lspb;
+    // The fields the profile's table entry asks for: fixed duration (fields), 'auto' (timedAccepts).
+    const entry = PROFILE_TABLE[s.profile];
+    const fields: readonly BoundaryName[] = entry.fields;
+    const timed: readonly BoundaryName[] = entry.timedAccepts;
+    vRow.hidden = !fields.includes('V');
     const cart = s.space === 'cartesian';
     const auto = s.duration === 'auto';
     // Settings applied from elsewhere (a share link, a file, Stretch to fit) show in the fields.
@@ -308,30 +316,33 @@ export function trajectoryPanel(app: App): HTMLElement {
         ? 'Empty: the default 1.5 L / T (L: the line’s length).'
         : 'Empty: the default 1.5 D / T.';
     const joint = !cart;
-    bBox.hidden = s.profile === 'lspb';
+    bBox.hidden = !bNames.some((n) => fields.includes(n) || timed.includes(n));
     // Conditions that are not rest to rest are never hidden.
     if (bNames.some((n) => s[n].some((v) => v !== 0))) bFold.open = true;
     for (const n of bNames) {
-      const on = joint && !auto && (s.profile === 'quintic' || !n.startsWith('qdd'));
+      const on = joint && (auto ? timed : fields).includes(n);
       for (const i of bInputs[n]) i.disabled = !on;
       bRows[n]!.classList.toggle('is-off', !on);
     }
     bNote.textContent = !joint
       ? 'A Cartesian line starts and ends at rest. From full stretch (home) its start needs time; as fast as the servos allow slows only there.'
       : auto
-        ? 'As fast as the servos allow plans rest to rest.'
-        : s.profile === 'cubic'
-          ? 'A cubic sets velocities only; its accelerations follow.'
-          : '';
+        ? timed.length
+          ? `As fast as the servos allow takes the start and end velocities (${entry.label}).`
+          : 'As fast as the servos allow plans rest to rest.'
+        : !fields.some((n) => n.startsWith('qd'))
+          ? `A ${entry.label.toLowerCase()} move with a set duration is rest to rest; as fast as the servos allow takes velocities.`
+          : !fields.includes('qdd0')
+            ? `A ${entry.label.toLowerCase()} sets velocities only; its accelerations follow.`
+            : '';
   }
 
   function renderPlan() {
     const s = app.state;
     const p = s.plan;
     if (p) {
-      const names = { cubic: 'Cubic', quintic: 'Quintic', lspb: 'LSPB' } as const;
       const where = p.space === 'via' ? 'via points' : p.space === 'joint' ? 'joint space' : 'Cartesian line';
-      info.textContent = `${names[p.profile]} · ${where} · ${fixed(p.duration, 2)} s · ${p.traj.t.length} samples`;
+      info.textContent = `${PROFILE_TABLE[p.profile].label} · ${where} · ${fixed(p.duration, 2)} s · ${p.traj.t.length} samples`;
       scrub.max = String(p.duration);
       scrub.disabled = false;
       playBtn.disabled = false;

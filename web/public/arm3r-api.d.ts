@@ -31,7 +31,7 @@ export type ConnectionKind = 'simulated' | 'webserial' | 'virtual-arduino';
 export type LinkState = 'disconnected' | 'connecting' | 'idle' | 'moving' | 'hold' | 'stopped' | 'fault';
 
 /** The trajectory profile of a move. */
-export type Profile = 'cubic' | 'quintic' | 'lspb';
+export type Profile = 'cubic' | 'quintic' | 'lspb' | 'jerk';
 
 /** Which elbow solution of the inverse kinematics: the one nearest the arm's pose, or a branch. */
 export type Elbow = 'nearest' | 'up' | 'down';
