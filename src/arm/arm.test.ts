@@ -14,6 +14,8 @@ import {
   validateChain,
   wrapAngle,
   MAX_JOINT_LIMIT_RAD,
+  MG995_JERK_RAD_S3,
+  armJerk,
 } from './index';
 import { InputError } from '../errors';
 import type { ArmModel } from './model';
@@ -216,5 +218,23 @@ describe('ensureArm', () => {
     expect(ensureArm(PAPER)).toBe(PAPER);
     expect(() => ensureArm(undefined as unknown as ArmModel)).toThrow(InputError);
     expect(() => ensureArm({ ...PAPER, links: [1, -1, 1] })).toThrow(/links\[1\]/);
+  });
+});
+
+describe('the jerk limit', () => {
+  it('the presets carry the MG995 default; an arm without one gets it; a bad one is refused like the others', () => {
+    expect(PAPER.maxJerk).toEqual([MG995_JERK_RAD_S3, MG995_JERK_RAD_S3, MG995_JERK_RAD_S3]);
+    const { maxJerk: _, ...old } = PAPER;
+    const v = validateArm(old);
+    expect(v.ok && armJerk(v.arm)).toEqual(PAPER.maxJerk);
+    const bad = validateArm({ ...PAPER, maxJerk: [300, 0, Infinity] });
+    expect(bad.ok).toBe(false);
+    if (!bad.ok) {
+      expect(bad.errors).toContain('maxJerk[1] must be a positive finite jerk in rad/s^3, got 0');
+      expect(bad.errors).toContain('maxJerk[2] must be a positive finite jerk in rad/s^3, got Infinity');
+    }
+    expect(validateArm({ ...PAPER, maxJerk: [1, 2] }).ok).toBe(false);
+    const ok = validateArm({ ...PAPER, maxJerk: [100, 200, 300] });
+    expect(ok.ok && ok.arm.maxJerk).toEqual([100, 200, 300]);
   });
 });

@@ -33,7 +33,7 @@
  * prototype-polluting keys refused, every number finite and within a stated range, names without
  * markup) and returns every problem with the field's path and what is allowed.
  */
-import { PRESET_IDS, validateArm, deg, toDeg } from '../arm';
+import { PRESET_IDS, armJerk, validateArm, deg, toDeg } from '../arm';
 import { ELBOW_PREFERENCES, type ElbowPreference } from '../kinematics/elbow';
 import { PROFILES } from '../trajectory/profiles';
 import type { Profile } from '../trajectory/types';
@@ -164,6 +164,7 @@ function sameArm(a: ArmModel, b: ArmModel): boolean {
     a.limits.every((r, i) => eq(r, b.limits[i]!)) &&
     eq(a.maxSpeed, b.maxSpeed) &&
     eq(a.maxAccel, b.maxAccel) &&
+    eq(armJerk(a), armJerk(b)) &&
     eq(a.home, b.home)
   );
 }
@@ -183,6 +184,7 @@ export const RULES = {
   jointDeg: { min: -360, max: 360, unit: 'deg', what: 'a joint angle' },
   speedDegPerS: { min: 0, minExclusive: true, max: 3600, unit: 'deg/s', what: 'a joint speed' },
   accelDegPerS2: { min: 0, minExclusive: true, max: 36000, unit: 'deg/s^2', what: 'a joint acceleration' },
+  jerkDegPerS3: { min: 0, minExclusive: true, max: 3600000, unit: 'deg/s^3', what: 'a joint jerk' },
   boundaryVelDegPerS: { min: -3600, max: 3600, unit: 'deg/s', what: 'a boundary velocity' },
   boundaryAccDegPerS2: { min: -36000, max: 36000, unit: 'deg/s^2', what: 'a boundary acceleration' },
   positionCm: { min: -1000, max: 1000, unit: 'cm', what: 'a position' },
@@ -209,6 +211,8 @@ export type ArmDocument =
       limitsDeg: number[][];
       maxSpeedDegPerS: number[];
       maxAccelDegPerS2: number[];
+      /** Optional (documents saved before the jerk limit existed): the MG995 default then. */
+      maxJerkDegPerS3?: number[];
       homeDeg: number[];
     };
 
@@ -262,6 +266,7 @@ export function toDocument(s: Settings): SettingsDocument {
           limitsDeg: s.arm.limits.map((r) => vecDeg(r)),
           maxSpeedDegPerS: vecDeg(s.arm.maxSpeed),
           maxAccelDegPerS2: vecDeg(s.arm.maxAccel),
+          ...(s.arm.maxJerk ? { maxJerkDegPerS3: vecDeg(s.arm.maxJerk) } : {}),
           homeDeg: vecDeg(s.arm.home),
         };
   const m = s.move;
@@ -381,6 +386,8 @@ export interface CustomArmFields {
   limitsDeg: readonly (readonly number[])[];
   maxSpeedDegPerS: readonly number[];
   maxAccelDegPerS2: readonly number[];
+  /** Optional: without it the arm has the MG995 default (armJerk). */
+  maxJerkDegPerS3?: readonly number[] | undefined;
   homeDeg: readonly number[];
 }
 
@@ -400,6 +407,7 @@ export function buildCustomArm(f: CustomArmFields, path: string, problems: Probl
     limits: limitsRad,
     maxSpeed: vecRad(f.maxSpeedDegPerS),
     maxAccel: vecRad(f.maxAccelDegPerS2),
+    ...(f.maxJerkDegPerS3 ? { maxJerk: vecRad(f.maxJerkDegPerS3) } : {}),
     home: vecRad(f.homeDeg),
   });
   if (!v.ok) {
@@ -441,7 +449,7 @@ function readArm(
   const get = ownFields(
     raw,
     path,
-    ['name', 'linksCm', 'limitsDeg', 'maxSpeedDegPerS', 'maxAccelDegPerS2', 'homeDeg'],
+    ['name', 'linksCm', 'limitsDeg', 'maxSpeedDegPerS', 'maxAccelDegPerS2', 'maxJerkDegPerS3', 'homeDeg'],
     problems,
   );
   const name = checkName(get('name'), `${path}.name`, problems);
@@ -472,11 +480,16 @@ function readArm(
     RULES.accelDegPerS2,
     problems,
   );
+  const jerkRaw = get('maxJerkDegPerS3');
+  const maxJerkDegPerS3 =
+    jerkRaw === undefined
+      ? undefined
+      : checkNumbers(jerkRaw, `${path}.maxJerkDegPerS3`, 3, RULES.jerkDegPerS3, problems);
   const homeDeg = checkNumbers(get('homeDeg'), `${path}.homeDeg`, 3, RULES.jointDeg, problems);
   if (!name || !linksCm || !limitsDeg || !maxSpeedDegPerS || !maxAccelDegPerS2 || !homeDeg || !problems.ok)
     return undefined;
   const arm = buildCustomArm(
-    { name, linksCm, limitsDeg, maxSpeedDegPerS, maxAccelDegPerS2, homeDeg },
+    { name, linksCm, limitsDeg, maxSpeedDegPerS, maxAccelDegPerS2, maxJerkDegPerS3, homeDeg },
     path,
     problems,
   );

@@ -344,6 +344,38 @@ describe('settings JSON', () => {
   });
 });
 
+describe('the jerk limit in settings and share links', () => {
+  const arm: ArmModel = { ...PAPER, name: 'Stiff', maxJerk: [deg(1000), deg(2000), deg(3000)] };
+  const s: Settings = { ...sample, arm, preset: null };
+  it('a custom arm keeps its jerk limit through JSON and a share link', () => {
+    const doc = JSON.parse(settingsToJson(s));
+    expect(doc.arm.maxJerkDegPerS3).toEqual([1000, 2000, 3000]);
+    const back = settingsFromJson(settingsToJson(s));
+    expect(back.ok && back.settings.arm.maxJerk!.map((x) => Math.round(x / deg(1)))).toEqual([
+      1000, 2000, 3000,
+    ]);
+    const frag = encodeShareFragment(s);
+    expect(frag).toContain('&jerk=1000,2000,3000&');
+    const r = decodeShareFragment(frag);
+    expect(r.kind === 'ok' && r.settings.arm.maxJerk!.map((x) => Math.round(x / deg(1)))).toEqual([
+      1000, 2000, 3000,
+    ]);
+  });
+  it('a jerk out of range is refused with the field and the range; one left out is the default', () => {
+    const frag = encodeShareFragment(s).replace('jerk=1000,', 'jerk=0,');
+    const r = decodeShareFragment(frag);
+    expect(r.kind).toBe('error');
+    if (r.kind === 'error') expect(r.errors.join('\n')).toMatch(/jerk/);
+    const old = decodeShareFragment(encodeShareFragment(s).replace('&jerk=1000,2000,3000', ''));
+    expect(old.kind === 'ok' && old.settings.arm.maxJerk).toBeUndefined();
+  });
+  it('takes the jerk-limited profile', () => {
+    const j: Settings = { ...sample, move: { ...sample.move!, profile: 'jerk' } };
+    const r = decodeShareFragment(encodeShareFragment(j));
+    expect(r.kind === 'ok' && r.settings.move!.profile).toBe('jerk');
+  });
+});
+
 describe('share link', () => {
   it('is short and readable for a preset and a move', () => {
     expect(encodeShareFragment(sample)).toBe(

@@ -9,7 +9,7 @@
  * Parameters (UI units: cm, degrees, seconds):
  * - `v` format version (1), required;
  * - `arm` a preset id (`paper`, `paper-pen-holder`) or `custom` with `name`, `links` (3 cm),
- *   `limits` (min,max for each joint, 6 deg), `speed` (3 deg/s), `accel` (3 deg/s^2), `home` (3 deg);
+ *   `limits` (min,max for each joint, 6 deg), `speed` (3 deg/s), `accel` (3 deg/s^2), `jerk` (3 deg/s^3, optional: the MG995 default), `home` (3 deg);
  * - the move, all optional but `to` if any is given: `from` (3 joint deg), `to` (x cm, y cm, phi deg),
  *   `elbow` (nearest|up|down), `profile` (cubic|quintic|lspb), `space` (joint|cartesian),
  *   `T` (seconds or `auto`), `V` (LSPB cruise speed: deg/s of the farthest joint in joint space,
@@ -48,7 +48,7 @@ import type { Program } from '../program/types';
  */
 export const MAX_FRAGMENT_CHARS = 4000 + MAX_SHARE_PROGRAM_CHARS;
 
-const ARM_KEYS = ['name', 'links', 'limits', 'speed', 'accel', 'home'] as const;
+const ARM_KEYS = ['name', 'links', 'limits', 'speed', 'accel', 'jerk', 'home'] as const;
 const MOVE_KEYS = [
   'from',
   'to',
@@ -87,6 +87,7 @@ export function encodeShareFragment(s: Settings): string {
       ['limits', listDeg(a.limits.flat())],
       ['speed', listDeg(a.maxSpeed)],
       ['accel', listDeg(a.maxAccel)],
+      ...(a.maxJerk ? [['jerk', listDeg(a.maxJerk)] as [string, string]] : []),
       ['home', listDeg(a.home)],
     );
   }
@@ -224,8 +225,10 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
     const limits = reader.required('limits', 6, RULES.limitDeg);
     const speed = reader.required('speed', 3, RULES.speedDegPerS);
     const accel = reader.required('accel', 3, RULES.accelDegPerS2);
+    // Optional: links made before the jerk limit existed leave it out (the MG995 default then).
+    const jerk = params.has('jerk') ? reader.required('jerk', 3, RULES.jerkDegPerS3) : null;
     const home = reader.required('home', 3, RULES.jointDeg);
-    if (name && links && limits && speed && accel && home && problems.ok) {
+    if (name && links && limits && speed && accel && jerk !== undefined && home && problems.ok) {
       const built = buildCustomArm(
         {
           name,
@@ -233,6 +236,7 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
           limitsDeg: [limits.slice(0, 2), limits.slice(2, 4), limits.slice(4, 6)],
           maxSpeedDegPerS: speed,
           maxAccelDegPerS2: accel,
+          ...(jerk ? { maxJerkDegPerS3: jerk } : {}),
           homeDeg: home,
         },
         'custom arm',

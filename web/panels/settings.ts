@@ -8,7 +8,7 @@
  * in the URL, the saved settings, the defaults. A link's start pose is driven to once the
  * simulated arm is connected (never a real arm: that only connects on a click, later).
  */
-import { PRESET_IDS, type ArmModel, type JointVector, type PresetId } from '../../src/arm';
+import { PRESET_IDS, armJerk, type ArmModel, type JointVector, type PresetId } from '../../src/arm';
 import { planJointMove } from '../../src/app/plan';
 import {
   MAX_SETTINGS_CHARS,
@@ -158,6 +158,14 @@ const ACCEL_SPEC = (j: number): FieldSpec => ({
   minExclusive: true,
   max: 36000,
 });
+const JERK_SPEC = (j: number): FieldSpec => ({
+  label: `${LIMIT_LABELS[j]} servo jerk`,
+  unit: '°/s³',
+  what: 'a jerk',
+  min: 0,
+  minExclusive: true,
+  max: 3600000,
+});
 
 /**
  * A message of src/settings about the custom arm ("custom arm.limitsDeg[1][0] must be ...") in the
@@ -179,8 +187,13 @@ export function pageWording(message: string): string {
       /^custom arm\.maxAccelDegPerS2\[(\d)\]/,
       (_, j: string) => `${LIMIT_LABELS[Number(j)]} servo acceleration`,
     )
+    .replace(
+      /^custom arm\.maxJerkDegPerS3\[(\d)\]/,
+      (_, j: string) => `${LIMIT_LABELS[Number(j)]} servo jerk`,
+    )
     .replace(/^custom arm joint (\d) limits/, (_, j: string) => `${LIMIT_LABELS[Number(j) - 1]} limits`)
     .replace(/^custom arm: /, '')
+    .replace(/ deg\/s\^3\b/g, ' °/s³')
     .replace(/ deg\/s\^2\b/g, ' °/s²')
     .replace(/ deg\/s\b/g, ' °/s')
     .replace(/ deg\b/g, '°');
@@ -206,6 +219,10 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   );
   const accels = [1, 2, 3].map((i) =>
     numberInput({ id: `custom-accel${i}`, min: 0, 'aria-label': `θ${i} servo acceleration (°/s²)` }),
+  );
+  // The jerk limit: what the jerk-limited profile respects.
+  const jerks = [1, 2, 3].map((i) =>
+    numberInput({ id: `custom-jerk${i}`, min: 0, 'aria-label': `θ${i} servo jerk (°/s³)` }),
   );
   const applyArm = h('button', { type: 'button', id: 'custom-apply' }, 'Use this arm');
   // Each field's own message, under it; the field is marked invalid while it has one.
@@ -240,6 +257,8 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     h('div', { class: 'row' }, ...speeds.map((v, j) => withMsg(`${LIMIT_LABELS[j]}`, v))),
     h('p', { class: 'custom-arm-group' }, 'Servo acceleration (°/s²)'),
     h('div', { class: 'row' }, ...accels.map((v, j) => withMsg(`${LIMIT_LABELS[j]}`, v))),
+    h('p', { class: 'custom-arm-group' }, 'Servo jerk (°/s³, for the jerk-limited profile)'),
+    h('div', { class: 'row' }, ...jerks.map((v, j) => withMsg(`${LIMIT_LABELS[j]}`, v))),
     h('div', { class: 'row' }, applyArm),
   );
 
@@ -293,6 +312,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     const deg = (v: number, digits: number) => fixed(v * R2D, digits).replace(/\.?0+$/, '');
     speeds.forEach((i, j) => (i.value = deg(arm.maxSpeed[j]!, 2)));
     accels.forEach((i, j) => (i.value = deg(arm.maxAccel[j]!, 1))); // 1718.9: fits its box
+    jerks.forEach((i, j) => (i.value = deg(armJerk(arm)[j]!, 0)));
   }
 
   function syncArm(): void {
@@ -335,6 +355,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     });
     speeds.forEach((v, j) => check(v, SPEED_SPEC(j)));
     accels.forEach((v, j) => check(v, ACCEL_SPEC(j)));
+    jerks.forEach((v, j) => check(v, JERK_SPEC(j)));
     setFieldMsg(name, name.value.trim() === '' ? 'Name is empty: give the arm a name.' : '');
     return ok && name.value.trim() !== '';
   }
@@ -360,6 +381,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
       limitsDeg: lim,
       maxSpeedDegPerS: speeds.map(num),
       maxAccelDegPerS2: accels.map(num),
+      maxJerkDegPerS3: jerks.map(num),
       // Home: all zeros where the range allows, else the nearer limit.
       homeDeg: lim.map(([lo, hi]) => Math.min(Math.max(0, lo!), hi!)),
     };
