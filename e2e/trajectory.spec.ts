@@ -33,11 +33,12 @@ async function planAndCheckPlots(page: Page, profile: string) {
   const s = await state(page);
   expect(s.plan).not.toBeNull();
   const plots = page.locator('#plots .plot');
-  await expect(plots).toHaveCount(3);
+  await expect(plots).toHaveCount(4);
   await expect(plots.nth(0)).toHaveAttribute('data-series', 'θ1,θ2,θ3,θ1 followed,θ2 followed,θ3 followed');
   await expect(plots.nth(1)).toHaveAttribute('data-series', 'θ1,θ2,θ3');
   await expect(plots.nth(2)).toHaveAttribute('data-series', 'θ1,θ2,θ3');
-  for (let k = 0; k < 3; k++)
+  await expect(plots.nth(3)).toHaveAttribute('data-series', 'θ1,θ2,θ3');
+  for (let k = 0; k < 4; k++)
     await expect(plots.nth(k)).toHaveAttribute('data-samples', String(s.plan!.samples));
   await expect(page.locator('.plots-empty')).toBeHidden();
   const blends = Number(await plots.nth(0).getAttribute('data-blends'));
@@ -47,13 +48,14 @@ async function planAndCheckPlots(page: Page, profile: string) {
     'Position (deg)',
     'Velocity (deg/s)',
     'Acceleration (deg/s²)',
+    'Jerk (deg/s³)',
   ]);
   const st = await canvasStats(page, '#plots .plot >> nth=1 >> canvas');
   expect(st.drawnShare).toBeGreaterThan(0.01);
   return s;
 }
 
-for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
+for (const profile of ['Cubic', 'Quintic', 'LSPB', 'Jerk-limited']) {
   test(`${profile}: joint space and a Cartesian line plan, plot and play to the target`, async ({ page }) => {
     await installClock(page);
     const { problems } = await openApp(page);
@@ -62,7 +64,7 @@ for (const profile of ['Cubic', 'Quintic', 'LSPB']) {
     await setPose(page, 16, 10, 45);
     const planned = await planAndCheckPlots(page, profile);
     expect(planned.plan!.space).toBe('joint');
-    expect(planned.plan!.profile).toBe(profile.toLowerCase());
+    expect(planned.plan!.profile).toBe(profile === 'Jerk-limited' ? 'jerk' : profile.toLowerCase());
     expect(planned.plan!.duration).toBe(1);
     await expect(page.locator('#traj-info')).toContainText(`${profile} · joint space · 1.00 s`);
     let done = await playToEnd(page, '#traj-play');

@@ -246,3 +246,16 @@ describe('planWriting: lower case in the Hershey font at 1 cm letters', () => {
     expect(worst).toBeLessThanOrEqual(0.05);
   });
 });
+
+describe('writing with the jerk-limited profile', () => {
+  it('plans the same strokes with the jerk-limited profile (slower than LSPB), and refuses an unknown profile', () => {
+    const text = layoutText('17', DEFAULT_AREA, DEFAULT_STYLE).strokes;
+    const lspb = plan(text);
+    const jerk = plan(text, { profile: 'jerk' });
+    // Jerk-limited corners take longer than LSPB's steps of acceleration.
+    expect(jerk.durationS).toBeGreaterThan(lspb.durationS);
+    expect(() => planWriting(PAPER, text, { profile: 'septic' as never })).toThrow(
+      /profile must be one of cubic, quintic, lspb, jerk/,
+    );
+  });
+});

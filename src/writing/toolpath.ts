@@ -26,7 +26,15 @@ import { ensureArm } from '../arm/validate';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { inverse, solveInto } from '../kinematics';
-import { MAX_DURATION_S, checkSetpoints, scaledJtraj } from '../trajectory';
+import {
+  MAX_DURATION_S,
+  checkProfile,
+  checkSetpoints,
+  minDuration,
+  scaledJtraj,
+  type Profile,
+} from '../trajectory';
+import { armJerk } from '../arm/presets';
 import type { MotionPlan, PenState, Setpoint } from '../connection/types';
 import { dedupe, distToPolyline, type Point, type Stroke } from './geometry';
 import { WRITING_MAX_DURATION_S, checkDrawing } from './limits';
@@ -61,6 +69,12 @@ export interface ToolPathOptions {
   /** Joint speed / acceleration limits (default arm.maxSpeed / arm.maxAccel). */
   readonly maxSpeed?: readonly number[];
   readonly maxAccel?: readonly number[];
+  /**
+   * The time profile of the pen-up travels and of the pen along each run (default 'lspb'; 'jerk'
+   * for the jerk-limited one: the joints' jerk limit is armJerk(arm), the pen's along a run its
+   * acceleration cap / 0.1 s, the MG995 preset's ratio). Any name of the profile table.
+   */
+  readonly profile?: Profile;
   /** Called after each stroke is planned (strokes done, of all), for a progress bar. */
   readonly onProgress?: (strokesDone: number, strokes: number) => void;
 }
@@ -108,6 +122,8 @@ export interface PlanFailure {
 }
 
 interface Opts {
+  profile: Profile;
+  jmax: readonly number[];
   phi: number | 'auto';
   dt: number;
   settle: number;
@@ -167,6 +183,8 @@ function options(arm: ArmModel, o: ToolPathOptions): Opts {
     tol: num(o.toleranceCm, 'toleranceCm', 'a distance in cm', 0.001, 1, 0.02),
     start: [start[0], start[1], start[2]],
     ret: o.returnToStart ?? true,
+    profile: checkProfile(o.profile, 'profile', 'lspb'),
+    jmax: armJerk(arm),
     vmax: lim(o.maxSpeed, arm.maxSpeed, 'maxSpeed', 'rad/s'),
     amax: lim(o.maxAccel, arm.maxAccel, 'maxAccel', 'rad/s^2'),
   };
@@ -404,7 +422,13 @@ export function planWriting(
     segments.push({ kind, stroke, first, last: sp.length - 1 });
   };
   const travel = (from: readonly number[], to: readonly number[], stroke: number | null) => {
-    const tr = scaledJtraj(from, to, { maxSpeed: o.vmax, maxAccel: o.amax, profile: 'lspb', dt: o.dt });
+    const tr = scaledJtraj(from, to, {
+      maxSpeed: o.vmax,
+      maxAccel: o.amax,
+      maxJerk: o.jmax,
+      profile: o.profile,
+      dt: o.dt,
+    });
     const first = sp.length;
     for (let k = 1; k < tr.q.length; k++) push(tr.q[k]!, 'up');
     segments.push({ kind: 'travel', stroke, first, last: sp.length - 1 });
@@ -514,11 +538,12 @@ function drawSection(
   let V = lim.V;
   const [a1, a2, a3] = arm.links;
   for (let attempt = 0; attempt < 10; attempt++) {
-    // Rest to rest at cruise V and acceleration A: L / V + V / A, or 2 sqrt(L / A) when V is not reached.
-    const T = L >= (V * V) / A ? L / V + V / A : 2 * Math.sqrt(L / A);
+    // Rest to rest at cruise V and acceleration A (and jerk A / 0.1 s): the profile's shortest.
+    const run = { maxSpeed: [V], maxAccel: [A], maxJerk: [A / 0.1], profile: o.profile };
+    const T = minDuration([0], [L], run);
     if (!(T <= MAX_DURATION_S))
       return `a run of ${f2(L)} cm would take ${Math.ceil(T)} s at the ${f2(V)} cm/s the joints allow there; at most ${MAX_DURATION_S} s per run`;
-    const tr = scaledJtraj([0], [L], { maxSpeed: [V], maxAccel: [A], profile: 'lspb', dt: o.dt });
+    const tr = scaledJtraj([0], [L], { ...run, dt: o.dt });
     const out: number[][] = [];
     const prev = [...q0];
     const pt: [number, number] = [0, 0];

@@ -1,5 +1,5 @@
 /**
- * Plots of a planned move (uPlot): position, velocity and acceleration of each joint against time,
+ * Plots of a planned move (uPlot): position, velocity, acceleration and jerk of each joint against time,
  * like the paper's Figures 6-9, in degrees. LSPB blend phases (accel/decel) are shaded; the position
  * plot also shows the followed joint angles (dashed) recorded while the move plays; a cursor line
  * marks the playback time.
@@ -55,13 +55,28 @@ const KINDS = [
   { key: 'q', title: 'Position', unit: 'deg' },
   { key: 'qd', title: 'Velocity', unit: 'deg/s' },
   { key: 'qdd', title: 'Acceleration', unit: 'deg/s²' },
+  { key: 'qddd', title: 'Jerk', unit: 'deg/s³' },
 ] as const;
+
+/**
+ * The jerk of each joint: the change of acceleration over each sample interval, d(qdd)/dt between
+ * samples k - 1 and k (0 at the first sample). Every profile gets it the same way, so LSPB's steps
+ * of acceleration show as spikes of a / dt and the jerk-limited profile's plateaus at its limit.
+ */
+function jerkColumns(t: readonly number[], acc: readonly Float64Array[]): Float64Array[] {
+  const n = t.length;
+  return acc.map((a) => {
+    const out = new Float64Array(n);
+    for (let i = 1; i < n; i++) out[i] = (a[i]! - a[i - 1]!) / (t[i]! - t[i - 1]!);
+    return out;
+  });
+}
 
 export class Plots {
   private readonly charts: Chart[] = [];
   private input: PlotInput | null = null;
   private data: uPlot.AlignedData[] = [];
-  /** The plan's columns in degrees, full resolution (position, velocity, acceleration; 3 each). */
+  /** The plan's columns in degrees, full resolution (position, velocity, acceleration, jerk; 3 each). */
   private full: Float64Array[][] = [];
   /** Buckets the plots are drawn with (decimate.ts): one per pixel column of the widest plot. */
   private buckets = 0;
@@ -159,7 +174,8 @@ export class Plots {
         }
         return out;
       };
-      this.full = [cols(input.q), cols(input.qd), cols(input.qdd)];
+      const acc = cols(input.qdd);
+      this.full = [cols(input.q), cols(input.qd), acc, jerkColumns(input.t, acc)];
       this.followed = [0, 1, 2].map(() => new Array<number | null>(n).fill(null));
     } else {
       this.full = [];
@@ -183,10 +199,12 @@ export class Plots {
     const pos = minMaxColumns(input.t, [...this.full[0]!, ...this.followed!], b);
     const vel = minMaxColumns(input.t, this.full[1]!, b);
     const acc = minMaxColumns(input.t, this.full[2]!, b);
+    const jerk = minMaxColumns(input.t, this.full[3]!, b);
     this.data = [
       [pos.t, ...pos.cols],
       [vel.t, ...vel.cols],
       [acc.t, ...acc.cols],
+      [jerk.t, ...jerk.cols],
     ] as uPlot.AlignedData[];
   }
 
