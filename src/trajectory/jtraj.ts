@@ -199,6 +199,35 @@ function polynomialJoints(
 ): void {
   const n = t.length;
   const nj = a.length;
+  const still = (v: readonly number[]) => v.every((x) => x === 0);
+  if (still(qd0) && still(qdf) && still(qdd0) && still(qddf)) {
+    // Rest to rest every joint is q_j = a_j + D_j s(tau) with the same normalised s: evaluate s and
+    // its rates once per sample for all joints (the toolbox's jtraj case, and the page's usual one).
+    const D = a.map((x, j) => b[j]! - x);
+    const tf2 = tf * tf;
+    const quin = prof === 'quintic';
+    for (let k = 0; k < n; k++) {
+      const u = t[k]! / tf;
+      // cubic 3u^2 - 2u^3; quintic 10u^3 - 15u^4 + 6u^5 (and their derivatives in u).
+      const s = quin ? u * u * u * (10 + u * (-15 + 6 * u)) : u * u * (3 - 2 * u);
+      const sd = (quin ? u * u * (30 + u * (-60 + 30 * u)) : 6 * u * (1 - u)) / tf;
+      const sdd = (quin ? u * (60 + u * (-180 + 120 * u)) : 6 - 12 * u) / tf2;
+      const rq = new Array<number>(nj),
+        rqd = new Array<number>(nj),
+        rqdd = new Array<number>(nj);
+      for (let j = 0; j < nj; j++) {
+        rq[j] = a[j]! + D[j]! * s;
+        rqd[j] = D[j]! * sd;
+        rqdd[j] = D[j]! * sdd;
+      }
+      q[k] = rq;
+      qd[k] = rqd;
+      qdd[k] = rqdd;
+    }
+    q[0] = [...a];
+    q[n - 1] = [...b];
+    return;
+  }
   // A cubic is a quintic whose tau^4 and tau^5 terms vanish: same evaluation, other coefficients.
   const coeffs = a.map((_, j) => {
     const D = b[j]! - a[j]!;
