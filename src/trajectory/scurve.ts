@@ -29,6 +29,19 @@
  *
  * A longer duration T (to arrive with slower joints) lowers vp and cruises longer:
  * d(vp) + vp (T - Tc(vp)) = D, with Tc the time of the two changes ({@link scurveFixed}).
+ *
+ * Against Ruckig (scripts/ruckig/make_reference.py, test-support/trajectory/ruckig.json): every
+ * one-axis case and every synchronised three-axis rest-to-rest case agrees to 1e-14 s or better
+ * (the test asks 1e-6 s). Where we differ, by design:
+ * - boundary accelerations: Ruckig takes them, we do not (the page starts and ends moves with a = 0);
+ * - a synchronised move with start or end velocities: Ruckig may find that some durations after
+ *   the slowest axis's shortest are impossible for another axis ("blocked intervals") and pick a
+ *   later common time; we re-solve the other axes at the slowest axis's time within the family
+ *   above and refuse the move, naming the joint, when one cannot take it (rest to rest this never
+ *   happens: lowering vp reaches any longer time).
+ * - Ruckig's time synchronisation re-solves the other axes with its own profile choice; ours keep
+ *   the fastest velocity changes and lower the cruise speed, so the other axes' shapes differ while
+ *   the common duration is the same.
  */
 import { InputError } from '../errors';
 
