@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { MAX_JOINT_LIMIT_RAD, PAPER, assertArm, deg, type JointVector } from '../arm';
+import { MAX_JOINT_LIMIT_RAD, PAPER, armJerk, assertArm, deg, type JointVector } from '../arm';
 import { forward, solve } from '../kinematics';
 import {
   DEFAULT_SETTINGS,
@@ -12,7 +12,7 @@ import {
   toMotionPlan,
   type MoveSettings,
 } from './plan';
-import { checkTrajectory } from '../trajectory';
+import { checkTrajectory, minDuration } from '../trajectory';
 import { planViaMove } from './via';
 
 const home: JointVector = [0, 0, 0];
@@ -508,5 +508,40 @@ describe('planViaMove never throws: bad arguments get planMove’s failure shape
       }),
       { numRuns: 300 },
     );
+  });
+});
+
+describe('the jerk-limited profile through the planner', () => {
+  const from: JointVector = [0, 0, 0];
+  const to: JointVector = [deg(90), deg(-60), deg(30)];
+  it("'auto' takes the arm's jerk limit: the shortest whole-period duration, every joint together", () => {
+    const r = planJointMove(PAPER, from, to, { ...DEFAULT_SETTINGS, profile: 'jerk', duration: 'auto' });
+    if (!r.ok) throw new Error(r.message);
+    const tmin = minDuration(from, to, {
+      maxSpeed: PAPER.maxSpeed,
+      maxAccel: PAPER.maxAccel,
+      maxJerk: armJerk(PAPER),
+      profile: 'jerk',
+    });
+    expect(r.move.duration).toBeCloseTo(Math.ceil(tmin / 0.02 - 1e-9) * 0.02, 12);
+    expect(r.move.traj.q[r.move.traj.q.length - 1]).toEqual(to);
+    // A stiffer arm (a larger jerk limit) is faster: the limit is read from the arm.
+    const stiff = planJointMove({ ...PAPER, maxJerk: [3000, 3000, 3000] }, from, to, {
+      ...DEFAULT_SETTINGS,
+      profile: 'jerk',
+      duration: 'auto',
+    });
+    expect(stiff.ok && stiff.move.duration).toBeLessThan(r.move.duration);
+  });
+  it('a set duration plans the normalised S-curve, and a Cartesian line takes it too', () => {
+    const r = planJointMove(PAPER, from, to, { ...DEFAULT_SETTINGS, profile: 'jerk', duration: 2 });
+    expect(r.ok && r.move.duration).toBe(2);
+    const line = planMove(PAPER, PAPER.home, { x: 16, y: 10, phi: deg(45) }, 'nearest', {
+      ...DEFAULT_SETTINGS,
+      profile: 'jerk',
+      space: 'cartesian',
+      duration: 'auto',
+    });
+    expect(line.ok).toBe(true);
   });
 });

@@ -25,7 +25,6 @@ import {
   ctraj,
   durationProblem,
   jtraj,
-  lspb,
   lspbSpeedRange,
   minDuration,
   scaledCtraj,
@@ -227,6 +226,11 @@ function penPath(arm: ArmModel, q: readonly (readonly number[])[]): PathPoint[] 
   });
 }
 
+/** Whether the profile's table entry has a cruise speed V field (LSPB). */
+function takesV(p: Profile): boolean {
+  return (PROFILE_TABLE[p].fields as readonly BoundaryName[]).includes('V');
+}
+
 function farthestJoint(from: JointVector, to: JointVector): number {
   let best = 0;
   for (let j = 1; j < 3; j++) if (Math.abs(to[j]! - from[j]!) > Math.abs(to[best]! - from[best]!)) best = j;
@@ -245,7 +249,7 @@ function jointTraj(
   const t = time(T, s.periodS);
   let V: number[] | undefined;
   let speedRange: SpeedRange | null = null;
-  if (s.profile === 'lspb') {
+  if (takesV(s.profile)) {
     const range = lspbSpeedRange(D, T);
     const used = s.lspbV ?? (1.5 * Math.abs(D)) / T;
     speedRange = { ...range, unit: 'rad/s', used };
@@ -306,7 +310,7 @@ export function planJointMove(
       if (tmin > MAX_DURATION_S) return tooLong(tmin, 'this move', 'choose a nearer target');
       traj = scaledJtraj(from, to, { ...limits, dt: s.periodS });
       T = traj.t[traj.t.length - 1]!;
-      if (s.profile === 'lspb') {
+      if (takesV(s.profile)) {
         const k = farthestJoint(from, to);
         const used = traj.qd.reduce((m, row) => Math.max(m, Math.abs(row[k]!)), 0);
         speedRange = { ...lspbSpeedRange(to[k]! - from[k]!, T), unit: 'rad/s', used };
@@ -330,7 +334,7 @@ export function planJointMove(
             const r = jointTraj(from, to, s, T2);
             return 'ok' in r ? r.message : r.traj;
           },
-      (s.profile === 'lspb' &&
+      (takesV(s.profile) &&
         s.duration !== 'auto' &&
         lspbLongest(to[k]! - from[k]!, s.lspbV, s.periodS, `${fmtDeg(s.lspbV ?? 0)} °/s`)) ||
         PAGE_LONGEST,
@@ -373,7 +377,7 @@ function cartesianLine(
 ): CartesianResult | PlanFailure {
   // The cruise speed along the line, cm/s: the path parameter's rate V / L.
   let V: number | undefined;
-  if (s.profile === 'lspb' && s.lspbV !== null) {
+  if (takesV(s.profile) && s.lspbV !== null) {
     const L = Math.hypot(target.x - p0.x, target.y - p0.y);
     const range = lspbSpeedRange(L, T);
     if (L < 1e-6)
@@ -446,7 +450,7 @@ export function planCartesianMove(
             const c = cartesianLine(arm, p0, target, follow, s, T2);
             return 'message' in c ? c.message : c.ok ? c.traj : c.reason;
           },
-      (s.profile === 'lspb' &&
+      (takesV(s.profile) &&
         s.duration !== 'auto' &&
         lspbLongest(L, s.lspbV, s.periodS, `${+(s.lspbV ?? 0).toFixed(2)} cm/s`)) ||
         PAGE_LONGEST,
@@ -454,16 +458,14 @@ export function planCartesianMove(
     if (!check.ok) return check;
     const usedV = s.duration !== 'auto' && s.lspbV !== null ? s.lspbV : (1.5 * L) / T;
     const speedRange: SpeedRange | null =
-      s.profile === 'lspb' && !alongPath ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;
+      takesV(s.profile) && !alongPath ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;
     const to = traj.q[traj.q.length - 1]! as unknown as JointVector;
     // The line's blends are those of its path parameter s(t) (none when timed along the path).
     const phases = alongPath
       ? []
       : traj.phases?.length
         ? traj.phases
-        : s.profile === 'lspb'
-          ? (lspb(0, 1, traj.t).phases ?? [])
-          : [];
+        : (PROFILE_TABLE[s.profile].path(traj.t, undefined).phases ?? []);
     return {
       ok: true,
       move: {
