@@ -311,3 +311,28 @@ test('a hostile settings file is refused and changes nothing', async ({ page }, 
   ]);
   expect((await state(page)).arm).toBe('Paper (Table 1)');
 });
+
+test('a custom arm takes its servos’ jerk limit: the jerk-limited profile plans slower with a softer one; a bad one is refused', async ({
+  page,
+}) => {
+  await open(page);
+  await setPose(page, 12, 10, 90);
+  await page.getByRole('radio', { name: 'Jerk-limited', exact: true }).check();
+  await page.getByRole('radio', { name: 'As fast as the servos allow' }).check();
+  await expect.poll(async () => (await state(page)).plan?.duration ?? 0).toBeGreaterThan(0);
+  const fast = (await state(page)).plan!.duration;
+  await openSettings(page);
+  await page.locator('#settings-arm').selectOption('custom');
+  // The MG995 default: 300 rad/s^3.
+  await expect(page.locator('#custom-jerk1')).toHaveValue('17189');
+  await page.locator('#custom-name').fill('Soft servos');
+  await page.locator('#custom-jerk2').fill('-5');
+  await page.locator('#custom-apply').click();
+  await expect(page.locator('#custom-jerk2')).toHaveAttribute('aria-invalid', 'true');
+  await expect(page.locator('#custom-jerk2-msg')).toContainText('θ2 servo jerk = -5°/s³ is out of range');
+  for (const j of [1, 2, 3]) await page.locator(`#custom-jerk${j}`).fill('500');
+  await page.locator('#custom-apply').click();
+  await expect(page.locator('#settings-status')).toHaveText('Arm: Soft servos.');
+  await page.locator('#traj-plan').click();
+  await expect.poll(async () => (await state(page)).plan?.duration ?? 0).toBeGreaterThan(fast * 2);
+});
