@@ -15,7 +15,7 @@
  *
  * Units: radians, cm, seconds (the panels convert to degrees).
  */
-import type { ArmModel, JointVector, Pose } from '../arm';
+import { armJerk, type ArmModel, type JointVector, type Pose } from '../arm';
 import { InputError } from '../errors';
 import { forward, forwardInto, solve, type Elbow, type ElbowPreference } from '../kinematics';
 import {
@@ -25,7 +25,6 @@ import {
   ctraj,
   durationProblem,
   jtraj,
-  lspb,
   lspbSpeedRange,
   minDuration,
   scaledCtraj,
@@ -39,6 +38,8 @@ import {
   type Profile,
   type TrajectoryN,
   type Violation,
+  PROFILE_TABLE,
+  type BoundaryName,
 } from '../trajectory';
 import type { MotionPlan, PenState } from '../connection/types';
 import { motionPlan } from './move-columns';
@@ -217,6 +218,11 @@ function penPath(arm: ArmModel, q: readonly (readonly number[])[]): PathPoint[] 
   });
 }
 
+/** Whether the profile's table entry has a cruise speed V field (LSPB). */
+function takesV(p: Profile): boolean {
+  return (PROFILE_TABLE[p].fields as readonly BoundaryName[]).includes('V');
+}
+
 function farthestJoint(from: JointVector, to: JointVector): number {
   let best = 0;
   for (let j = 1; j < 3; j++) if (Math.abs(to[j]! - from[j]!) > Math.abs(to[best]! - from[best]!)) best = j;
@@ -235,7 +241,7 @@ function jointTraj(
   const t = time(T, s.periodS);
   let V: number[] | undefined;
   let speedRange: SpeedRange | null = null;
-  if (s.profile === 'lspb') {
+  if (takesV(s.profile)) {
     const range = lspbSpeedRange(D, T);
     const used = s.lspbV ?? (1.5 * Math.abs(D)) / T;
     speedRange = { ...range, unit: 'rad/s', used };
@@ -250,12 +256,11 @@ function jointTraj(
       V = [0, 1, 2].map((j) => (used * Math.abs(to[j]! - from[j]!)) / Math.abs(D));
     }
   }
-  const traj = jtraj(from, to, t, {
-    profile: s.profile,
-    ...(s.profile !== 'lspb' ? { qd0: s.qd0, qdf: s.qdf } : {}),
-    ...(s.profile === 'quintic' ? { qdd0: s.qdd0, qddf: s.qddf } : {}),
-    ...(V ? { V } : {}),
-  });
+  // The boundary conditions the profile's table entry takes, no others.
+  const takes: readonly BoundaryName[] = PROFILE_TABLE[s.profile].accepts;
+  const bc: Record<string, readonly number[]> = {};
+  for (const n of ['qd0', 'qdf', 'qdd0', 'qddf'] as const) if (takes.includes(n)) bc[n] = s[n];
+  const traj = jtraj(from, to, t, { profile: s.profile, ...bc, ...(V ? { V } : {}) });
   return { traj, speedRange };
 }
 
@@ -283,20 +288,21 @@ export function planJointMove(
     let speedRange: SpeedRange | null = null;
     if (s.duration === 'auto') {
       // The page's bound, before anything is sampled: minDuration is closed-form.
-      const tmin = minDuration(from, to, {
+      // The limits and the boundary conditions the profile's table entry times with.
+      const timedTakes: readonly string[] = PROFILE_TABLE[s.profile].timedAccepts;
+      const limits = {
         maxSpeed: arm.maxSpeed,
         maxAccel: arm.maxAccel,
+        maxJerk: armJerk(arm),
         profile: s.profile,
-      });
+        ...(timedTakes.includes('qd0') ? { qd0: s.qd0 } : {}),
+        ...(timedTakes.includes('qdf') ? { qdf: s.qdf } : {}),
+      };
+      const tmin = minDuration(from, to, limits);
       if (tmin > MAX_DURATION_S) return tooLong(tmin, 'this move', 'choose a nearer target');
-      traj = scaledJtraj(from, to, {
-        maxSpeed: arm.maxSpeed,
-        maxAccel: arm.maxAccel,
-        profile: s.profile,
-        dt: s.periodS,
-      });
+      traj = scaledJtraj(from, to, { ...limits, dt: s.periodS });
       T = traj.t[traj.t.length - 1]!;
-      if (s.profile === 'lspb') {
+      if (takesV(s.profile)) {
         const k = farthestJoint(from, to);
         const used = traj.qd.reduce((m, row) => Math.max(m, Math.abs(row[k]!)), 0);
         speedRange = { ...lspbSpeedRange(to[k]! - from[k]!, T), unit: 'rad/s', used };
@@ -320,7 +326,7 @@ export function planJointMove(
             const r = jointTraj(from, to, s, T2);
             return 'ok' in r ? r.message : r.traj;
           },
-      (s.profile === 'lspb' &&
+      (takesV(s.profile) &&
         s.duration !== 'auto' &&
         lspbLongest(to[k]! - from[k]!, s.lspbV, s.periodS, `${fmtDeg(s.lspbV ?? 0)} °/s`)) ||
         PAGE_LONGEST,
@@ -363,7 +369,7 @@ function cartesianLine(
 ): CartesianResult | PlanFailure {
   // The cruise speed along the line, cm/s: the path parameter's rate V / L.
   let V: number | undefined;
-  if (s.profile === 'lspb' && s.lspbV !== null) {
+  if (takesV(s.profile) && s.lspbV !== null) {
     const L = Math.hypot(target.x - p0.x, target.y - p0.y);
     const range = lspbSpeedRange(L, T);
     if (L < 1e-6)
@@ -436,7 +442,7 @@ export function planCartesianMove(
             const c = cartesianLine(arm, p0, target, follow, s, T2);
             return 'message' in c ? c.message : c.ok ? c.traj : c.reason;
           },
-      (s.profile === 'lspb' &&
+      (takesV(s.profile) &&
         s.duration !== 'auto' &&
         lspbLongest(L, s.lspbV, s.periodS, `${+(s.lspbV ?? 0).toFixed(2)} cm/s`)) ||
         PAGE_LONGEST,
@@ -444,16 +450,14 @@ export function planCartesianMove(
     if (!check.ok) return check;
     const usedV = s.duration !== 'auto' && s.lspbV !== null ? s.lspbV : (1.5 * L) / T;
     const speedRange: SpeedRange | null =
-      s.profile === 'lspb' && !alongPath ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;
+      takesV(s.profile) && !alongPath ? { ...lspbSpeedRange(L, T), unit: 'cm/s', used: usedV } : null;
     const to = traj.q[traj.q.length - 1]! as unknown as JointVector;
     // The line's blends are those of its path parameter s(t) (none when timed along the path).
     const phases = alongPath
       ? []
       : traj.phases?.length
         ? traj.phases
-        : s.profile === 'lspb'
-          ? (lspb(0, 1, traj.t).phases ?? [])
-          : [];
+        : (PROFILE_TABLE[s.profile].path(traj.t, undefined).phases ?? []);
     return {
       ok: true,
       move: {
