@@ -15,7 +15,7 @@ import { CliError, EXIT, linkFailure, usage } from '../exit-codes';
 import { bootloaderHex, shippedHex, SHIPPED_HEX } from '../firmware-files';
 import { readTextFile, type CliIo } from '../io';
 import { openSerialPort, pulseReset, type SerialTransport } from '../link/serial-transport';
-import { VirtualDesk } from '../link/virtual-desk';
+import { BoardDesk } from '../../src/virtual-arduino/desk';
 
 /** An Intel HEX file of the whole 256 kB flash is about 720 kB; more is not an image for this chip. */
 export const MAX_HEX_BYTES = 1_000_000;
@@ -73,7 +73,7 @@ function outputWatch(t: ByteTransport): { banner(): string | null; output: Progr
 }
 
 async function flashVirtual(io: CliIo, hex: string): Promise<void> {
-  const desk = new VirtualDesk(null, { bootloader: await bootloaderHex(), stepMs: 0.25 });
+  const desk = new BoardDesk(null, { bootloader: await bootloaderHex(), stepMs: 0.25, failure: linkFailure });
   const t = desk.openTransport();
   const r = await desk.settle(
     flashImage(t, hex, {

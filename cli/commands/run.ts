@@ -18,7 +18,7 @@ import { jointsText, poseText } from '../format';
 import { readTextFile, type CliIo } from '../io';
 import { openSerialPort, type SerialTransport } from '../link/serial-transport';
 import { realClock, type Clock } from '../../src/clock';
-import { VirtualDesk } from '../link/virtual-desk';
+import { BoardDesk } from '../../src/virtual-arduino/desk';
 import { runProgramOn, type ProgramRunHooks } from '../program-run';
 
 interface RunOptions {
@@ -114,7 +114,7 @@ function printSummary(io: CliIo, s: RunSummary, status: LinkStatus, arm: ArmMode
 }
 
 async function runVirtual(io: CliIo, arm: ArmModel, program: Program, json: boolean): Promise<void> {
-  const desk = new VirtualDesk(await shippedHex());
+  const desk = new BoardDesk(await shippedHex(), { failure: linkFailure });
   const link = 'the Virtual Arduino (Arm3R firmware in avr8js)';
   const c = new SerialLinkConnection({
     kind: 'virtual-arduino',

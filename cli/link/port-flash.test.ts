@@ -11,12 +11,12 @@ import { buildFixture } from '../../test-support/virtual-arduino/avr-fixtures/bu
 import { CliError } from '../exit-codes';
 import { flashOnPort } from '../commands/flash';
 import { serialTransport, type PortLike } from './serial-transport';
-import { VirtualDesk } from './virtual-desk';
+import { BoardDesk } from '../../src/virtual-arduino/desk';
 
 const PATH = '/dev/ttyPTY0';
 afterEach(() => SerialPortMock.binding.reset());
 
-async function flashThrough(desk: VirtualDesk, bridge: ReturnType<typeof mockPortTo>, hex: string) {
+async function flashThrough(desk: BoardDesk, bridge: ReturnType<typeof mockPortTo>, hex: string) {
   const transport = await serialTransport(withoutModemSignals(bridge.port as unknown as PortLike));
   bridge.connect(desk);
   // Opening the port reset the board (DTR), as it does a Mega.
@@ -40,7 +40,7 @@ async function flashThrough(desk: VirtualDesk, bridge: ReturnType<typeof mockPor
 describe('arm3r flash --port on a port that cannot set DTR/RTS', { timeout: 600_000 }, () => {
   it('says so, carries on without resets (opening the port reset the board) and flashes', async () => {
     const bridge = mockPortTo(PATH);
-    const desk = new VirtualDesk(null, { bootloader: bootloaderHex(), stepMs: 0.25, afterStep: bridge.step });
+    const desk = new BoardDesk(null, { bootloader: bootloaderHex(), stepMs: 0.25, afterStep: bridge.step });
     const hex = buildFixture('uart_echo');
     const r = await flashThrough(desk, bridge, hex);
     expect(r.result).toBeNull();
@@ -56,7 +56,7 @@ describe('arm3r flash --port on a port that cannot set DTR/RTS', { timeout: 600_
   it('with no bootloader answering either, says to press the reset button', async () => {
     const bridge = mockPortTo(PATH);
     // A board without a bootloader: the echo program runs.
-    const desk = new VirtualDesk(buildFixture('uart_echo'), { stepMs: 0.25, afterStep: bridge.step });
+    const desk = new BoardDesk(buildFixture('uart_echo'), { stepMs: 0.25, afterStep: bridge.step });
     const r = await flashThrough(desk, bridge, buildFixture('blink'));
     expect(r.result).toBeInstanceOf(CliError);
     expect((r.result as CliError).message).toMatch(

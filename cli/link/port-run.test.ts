@@ -11,7 +11,7 @@ import { parseProgram } from '../../src/program';
 import { runOnBoard } from '../commands/run';
 import { shippedHex } from '../firmware-files';
 import { serialTransport, type PortLike } from './serial-transport';
-import { VirtualDesk } from './virtual-desk';
+import { BoardDesk } from '../../src/virtual-arduino/desk';
 
 const PATH = '/dev/ttyMEGA';
 afterEach(() => SerialPortMock.binding.reset());
@@ -40,8 +40,8 @@ describe(
       // The cable: what the host wrote to the mock port goes to the board; the board's bytes come
       // back as the port's received data.
       let forwarded = 0;
-      let cable: ReturnType<VirtualDesk['openTransport']> | null = null;
-      const desk = new VirtualDesk(await shippedHex(), {
+      let cable: ReturnType<BoardDesk['openTransport']> | null = null;
+      const desk = new BoardDesk(await shippedHex(), {
         afterStep: () => {
           const rec = port.port!.recording;
           if (cable && rec.length > forwarded) {

@@ -4,7 +4,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { TransportEvents, type ByteTransport } from '../link/transport';
-import { drivenClock } from '../../test-support/clock';
+import { drivenClock } from '../driven-clock';
 import { ClientError, Stk500Client } from './client';
 import { encodeFrame, FrameDecoder } from './frame';
 import * as cmd from './commands';

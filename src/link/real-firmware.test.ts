@@ -1,18 +1,17 @@
 /**
  * The link against the real Arm3R firmware: the ATmega2560 build of firmware/ running in avr8js
- * (src/virtual-arduino's ArmRig), its USART0 as the ByteTransport. Time is the simulation's: the
- * session's clock and the streamer's `now` read the simulated clock, and the test steps the CPU
- * 1 ms at a time, delivering the bytes and firing due timers in between. One whole session end
- * to end, the pulse widths it ends on checked against docs/protocol.md's calibration formula.
+ * on the board desk (src/virtual-arduino/desk.ts), its USART0 as the ByteTransport. Time is the
+ * simulation's: the session's clock and the streamer's `now` read the simulated clock, and the
+ * desk steps the CPU 1 ms at a time, delivering the bytes and firing due timers in between. One
+ * whole session end to end, the pulse widths it ends on checked against docs/protocol.md's
+ * calibration formula.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
 import { buildFirmware } from '../../tools/firmware-image';
-import { ArmRig } from '../virtual-arduino/rig';
+import { BoardDesk } from '../virtual-arduino/desk';
 import { expectedUs, DEFAULT_CAL } from '../../test-support/virtual-arduino/firmware-session';
 import type { MotionPlan } from '../connection/types';
 import { SerialLinkConnection } from './connection';
-import { TransportEvents, type ByteTransport } from './transport';
-import { drivenClock } from '../../test-support/clock';
 
 const D = Math.PI / 180;
 let hex = '';
@@ -21,47 +20,20 @@ beforeAll(() => {
 }, 180_000);
 
 function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
-  const rig = new ArmRig(hex, { startDeg: [0, 0, 0, 0] });
-  const vm = rig.vm;
-  const now = () => vm.timeS * 1000;
-  const clock = drivenClock(now);
-  const events = new TransportEvents();
-  let inbox: number[] = [];
-  vm.serial.onByte((b) => inbox.push(b));
-  let written = '';
-  const transport: ByteTransport = {
-    async write(bytes) {
-      for (const b of bytes) written += String.fromCharCode(b);
-      vm.serial.write(options.corrupt ? options.corrupt(bytes) : bytes);
-    },
-    onData: (l) => events.onData(l),
-    onClose: (l) => events.onClose(l),
-    async close() {
-      events.emitClose(null);
-    },
-  };
-  /** Runs the simulation for ms, with the host's work in between every millisecond. */
-  const run = async (ms: number, until?: () => boolean) => {
-    const end = now() + ms;
-    while (now() < end && !(until && until())) {
-      vm.runMs(1);
-      if (inbox.length) {
-        const b = Uint8Array.from(inbox);
-        inbox = [];
-        events.emitData(b);
-      }
-      clock.fireDue();
-      await new Promise((r) => setImmediate(r));
-    }
-  };
+  const desk = new BoardDesk(hex, {
+    rig: { startDeg: [0, 0, 0, 0] },
+    ...(options.corrupt ? { toBoard: options.corrupt } : {}),
+  });
   const c = new SerialLinkConnection({
     kind: 'virtual-arduino',
     label: 'Arm3R firmware in avr8js',
-    openTransport: async () => transport,
-    session: { clock },
-    now,
+    openTransport: async () => desk.openTransport(),
+    session: { clock: desk.clock },
+    now: () => desk.now(),
   });
-  return { rig, c, run, written: () => written };
+  /** Runs the simulation for ms, with the host's work in between every millisecond. */
+  const run = (ms: number, until?: () => boolean) => desk.run(ms, until ? { until } : {});
+  return { rig: desk.board.rig, c, run };
 }
 
 async function opened(s: ReturnType<typeof simulated>) {

@@ -6,7 +6,7 @@
  */
 import { SerialPortMock } from 'serialport';
 import type { PortLike } from '../../cli/link/serial-transport';
-import type { VirtualDesk } from '../../cli/link/virtual-desk';
+import type { BoardDesk } from '../../src/virtual-arduino/desk';
 
 /** `port`, except that setting DTR/RTS fails with ENOTTY, as on a port without modem lines. */
 export function withoutModemSignals(port: PortLike): PortLike {
@@ -30,13 +30,13 @@ export function withoutModemSignals(port: PortLike): PortLike {
  */
 export function mockPortTo(path: string): {
   port: SerialPortMock;
-  connect(desk: VirtualDesk): void;
+  connect(desk: BoardDesk): void;
   step(): void;
 } {
   SerialPortMock.binding.createPort(path, { record: true });
   const port = new SerialPortMock({ path, baudRate: 115200, autoOpen: false });
   let forwarded = 0;
-  let cable: ReturnType<VirtualDesk['openTransport']> | null = null;
+  let cable: ReturnType<BoardDesk['openTransport']> | null = null;
   return {
     port,
     connect(desk) {

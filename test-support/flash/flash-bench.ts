@@ -1,7 +1,7 @@
 /**
  * A Mega 2560 with the real stk500v2 bootloader (Debian's arduino-core-avr build, the one real
- * Megas ship) in avr8js, on a desk with a host: for the flasher's tests and figures, on simulated
- * time only.
+ * Megas ship) in avr8js, on the board desk (src/virtual-arduino/desk.ts) with a host: for the
+ * flasher's tests and figures, on simulated time only.
  *
  * - `transport`: the host's end of the USB cable, a ByteTransport (what Web Serial gives the page).
  *   The host's writes reach the board's wire, and the board's bytes reach the host, `latencyMs`
@@ -14,10 +14,10 @@
  */
 import { readFileSync } from 'node:fs';
 import type { Clock } from '../../src/clock';
-import { TransportEvents, type ByteTransport } from '../../src/link/transport';
-import { VirtualBoard } from '../../src/virtual-arduino/board';
+import type { ByteTransport } from '../../src/link/transport';
+import type { VirtualBoard } from '../../src/virtual-arduino/board';
+import { BoardDesk } from '../../src/virtual-arduino/desk';
 import { parseIntelHex, type FlashImage } from '../../src/virtual-arduino/hex';
-import { drivenClock } from '../clock';
 
 /** Where Debian's arduino-core-avr installs the Mega 2560's bootloader (GPL-2.0; scripts/setup.sh installs it). */
 export const BOOTLOADER_HEX =
@@ -64,94 +64,24 @@ export interface FlashBench {
 }
 
 export function flashBench(options: BenchOptions = {}): FlashBench {
-  const board = new VirtualBoard(options.app ?? null, {
+  const desk = new BoardDesk(options.app ?? null, {
     ...(options.noBootloader ? {} : { bootloader: bootloaderHex() }),
-    ...(options.eeprom ? { eeprom: options.eeprom } : {}),
+    ...(options.eeprom ? { rig: { eeprom: options.eeprom } } : {}),
+    stepMs: options.stepMs ?? 0.1,
+    latencyMs: options.latencyMs ?? 0,
   });
-  const vm = board.rig.vm;
-  const now = () => vm.timeS * 1000;
-  const clock = drivenClock(now);
-  const stepMs = options.stepMs ?? 0.1;
-  const latency = options.latencyMs ?? 0;
-  /** Bytes on their way through the USB link, either direction, with when they arrive. */
-  const inFlight: { at: number; toBoard: boolean; bytes: Uint8Array }[] = [];
-  let events: TransportEvents | null = null;
-  let current: ByteTransport | null = null;
-  let text = '';
-
-  const open = (): ByteTransport => {
-    const ev = new TransportEvents();
-    events = ev;
-    board.open();
-    current = {
-      async write(bytes) {
-        if (ev.isClosed) throw new Error('the port is closed');
-        inFlight.push({ at: now() + latency, toBoard: true, bytes: bytes.slice() });
-      },
-      onData: (l) => ev.onData(l),
-      onClose: (l) => ev.onClose(l),
-      async close() {
-        board.close();
-        ev.emitClose(null);
-      },
-    };
-    return current;
-  };
-  open();
-
-  const deliver = () => {
-    const out = board.takeOutput();
-    if (out.length) {
-      for (const b of out) text += String.fromCharCode(b);
-      inFlight.push({ at: now() + latency, toBoard: false, bytes: out });
-    }
-    while (inFlight.length && inFlight[0]!.at <= now()) {
-      const m = inFlight.shift()!;
-      if (m.toBoard) board.write(m.bytes);
-      else if (events && !events.isClosed) events.emitData(m.bytes);
-    }
-  };
-
-  const run = async (ms: number, until?: () => boolean) => {
-    const end = now() + ms;
-    while (now() < end && !(until && until())) {
-      deliver();
-      vm.runMs(stepMs);
-      deliver();
-      clock.fireDue();
-      await new Promise((r) => setImmediate(r));
-    }
-  };
-
+  desk.openTransport();
   return {
-    board,
-    clock,
-    transport: () => current!,
-    now,
-    run,
-    async settle<T>(p: Promise<T>, maxMs: number): Promise<T> {
-      let done = false;
-      const q = p.finally(() => (done = true));
-      q.catch(() => undefined);
-      await run(maxMs, () => done);
-      if (!done) throw new Error(`not settled within ${maxMs} ms of simulated time`);
-      return q;
-    },
-    async reset() {
-      board.setSignals({ dataTerminalReady: false });
-      board.setSignals({ dataTerminalReady: true });
-    },
-    unplug(reason = 'the USB cable was unplugged') {
-      board.close();
-      inFlight.length = 0;
-      events?.emitClose(reason);
-    },
-    replug: open,
-    takeText() {
-      const t = text;
-      text = '';
-      return t;
-    },
+    board: desk.board,
+    clock: desk.clock,
+    transport: () => desk.transport!,
+    now: () => desk.now(),
+    run: (ms, until) => desk.run(ms, until ? { until } : {}),
+    settle: (p, maxMs) => desk.settle(p, maxMs),
+    reset: () => desk.reset(),
+    unplug: (reason) => desk.unplug(reason),
+    replug: () => desk.openTransport(),
+    takeText: () => desk.takeText(),
   };
 }
 

@@ -1,9 +1,9 @@
 /**
  * A ByteTransport wired to the real Arm3R firmware (the ATmega2560 build of firmware/, run in
- * avr8js by src/virtual-arduino's ArmRig), for the Node tests of src/link. Time is the board's:
- * `clock` and `now()` read its simulated clock, and `run(ms)` steps the CPU 1 ms at a time,
- * delivering the bytes and firing the host's due timers in between, so a test is the same on a
- * quiet machine and a busy one.
+ * avr8js on the board desk, src/virtual-arduino/desk.ts), for the Node tests of src/link. Time is
+ * the board's: `clock` and `now()` read its simulated clock, and `run(ms)` steps the CPU 1 ms at a
+ * time, delivering the bytes and firing the host's due timers in between, so a test is the same
+ * on a quiet machine and a busy one.
  *
  * Like a real cable it carries only bytes: the board's replies reach the host in chunks of
  * `chunk` bytes (split replies), hooks damage or drop them on the way (per write to the board,
@@ -12,8 +12,9 @@
  * checks what the firmware itself took, not what the host thinks it sent.
  */
 import { TransportEvents, type ByteTransport } from '../../src/link/transport';
-import { ArmRig, type RigOptions } from '../../src/virtual-arduino/rig';
-import { drivenClock, type DrivenClock } from '../clock';
+import type { DrivenClock } from '../../src/driven-clock';
+import { BoardDesk } from '../../src/virtual-arduino/desk';
+import type { ArmRig, RigOptions } from '../../src/virtual-arduino/rig';
 import { bootloaderHex } from '../flash/flash-bench';
 
 export interface FirmwareLinkOptions {
@@ -110,13 +111,17 @@ export function linesOf(text: string): string[] {
 const STATUS = /^<(\w+)\|C:(-?\d+),(-?\d+),(-?\d+)\|.*\|Q:(\d+)\|.*\|N:(\d+)\|/;
 
 export function firmwareLink(hex: string, options: FirmwareLinkOptions = {}): FirmwareLink {
-  const rig = new ArmRig(hex, {
+  // The desk's board, clock and step loop; the cable is this file's own (deliver below): it
+  // reads the board's UART itself, so the port is open from power-on and hooks see every line.
+  const desk = new BoardDesk(hex, {
     ...(options.bootloader ? { bootloader: bootloaderHex() } : {}),
-    ...options.rig,
+    ...(options.rig ? { rig: options.rig } : {}),
+    deliver: () => deliver(),
   });
+  const rig = desk.board.rig;
   const vm = rig.vm;
-  const now = () => vm.timeS * 1000;
-  const clock = drivenClock(now);
+  const now = () => desk.now();
+  const clock = desk.clock;
   const events = new TransportEvents();
   const chunk = options.chunk ?? 7;
   let open = true;
@@ -174,16 +179,7 @@ export function firmwareLink(hex: string, options: FirmwareLinkOptions = {}): Fi
     for (let i = 0; i < all.length; i += chunk) events.emitData(Uint8Array.from(all.slice(i, i + chunk)));
   };
 
-  const run: FirmwareLink['run'] = async (ms, opts = {}) => {
-    const end = now() + ms;
-    while (now() < end - 1e-9 && !opts.until?.()) {
-      vm.runMs(1);
-      deliver();
-      clock.fireDue();
-      await new Promise((r) => setImmediate(r));
-      opts.each?.();
-    }
-  };
+  const run: FirmwareLink['run'] = (ms, opts = {}) => desk.run(ms, opts);
 
   const transport: ByteTransport = {
     async write(bytes) {
@@ -224,13 +220,7 @@ export function firmwareLink(hex: string, options: FirmwareLinkOptions = {}): Fi
     clock,
     now,
     run,
-    async settle(p, maxMs = 30_000) {
-      let done = false;
-      const q = p.finally(() => (done = true));
-      await run(maxMs, { until: () => done });
-      if (!done) throw new Error(`not settled within ${maxMs} ms of board time`);
-      return q;
-    },
+    settle: (p, maxMs = 30_000) => desk.settle(p, maxMs),
     board: {
       rig,
       heard,

@@ -1,15 +1,16 @@
 /**
  * The page's link (src/link: SerialLinkConnection, ProtocolSession, streamer) against the real
- * Arm3R firmware on a VirtualBoard, on the simulation's clock, for the fault-injection tests:
- * the session's timers and the streamer's `now` read simulated time, and `run()` steps the CPU
- * 1 ms at a time, delivering the firmware's bytes and firing due timers in between. Between the
+ * Arm3R firmware on the board desk (src/virtual-arduino/desk.ts), on the board's clock, for the
+ * fault-injection tests: the session's timers and the streamer's `now` read simulated time, and
+ * `run()` steps the board 1 ms at a time, delivering the firmware's bytes and firing due timers
+ * in between. Between the
  * link and the board sits a fault-injecting transport (fault-transport.ts), and the board's
  * servo pulses are recorded, so a test can check what the arm really did.
  */
 import { SerialLinkConnection } from '../../src/link/connection';
-import { drivenClock } from '../clock';
-import { TransportEvents, type ByteTransport } from '../../src/link/transport';
-import { VirtualBoard } from '../../src/virtual-arduino/board';
+import type { ByteTransport } from '../../src/link/transport';
+import type { VirtualBoard } from '../../src/virtual-arduino/board';
+import { BoardDesk } from '../../src/virtual-arduino/desk';
 import { faultyTransport, type FaultSettings, type FaultyTransport } from './fault-transport';
 import type { Pulse } from '../../src/virtual-arduino/servo-pulses';
 
@@ -49,36 +50,18 @@ export interface HarnessOptions {
 }
 
 export function harness(hex: string, options: HarnessOptions = {}): Harness {
-  const board = new VirtualBoard(hex, { history: true });
-  const vm = board.rig.vm;
-  const now = () => vm.timeS * 1000;
-  const clock = drivenClock(now);
+  const desk = new BoardDesk(hex, {
+    rig: { history: true },
+    ...(options.toBoard ? { toBoard: options.toBoard } : {}),
+  });
+  const board = desk.board;
+  const now = () => desk.now();
   const faults: FaultSettings = { rate: 0 };
-  let events: TransportEvents | null = null;
   let current: FaultyTransport | null = null;
   let opens = 0;
-  let written = '';
-  let muted = false;
 
   const openTransport = async (): Promise<ByteTransport> => {
-    const ev = new TransportEvents();
-    events = ev;
-    board.open();
-    const raw: ByteTransport = {
-      async write(bytes) {
-        if (ev.isClosed) throw new Error('the port is closed');
-        const out = options.toBoard ? options.toBoard(bytes) : bytes;
-        for (const b of out) written += String.fromCharCode(b);
-        board.write(out);
-      },
-      onData: (l) => ev.onData(l),
-      onClose: (l) => ev.onClose(l),
-      async close() {
-        board.close();
-        ev.emitClose(null);
-      },
-    };
-    current = faultyTransport(raw, faults, (options.seed ?? 1) + opens++);
+    current = faultyTransport(desk.openTransport(), faults, (options.seed ?? 1) + opens++);
     return current;
   };
 
@@ -86,29 +69,9 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
     kind: 'virtual-arduino',
     label: 'Virtual Arduino',
     openTransport,
-    session: { clock, stallMs: options.stallMs ?? 1500 },
+    session: { clock: desk.clock, stallMs: options.stallMs ?? 1500 },
     now,
   });
-
-  const run = async (ms: number, until?: () => boolean) => {
-    const end = now() + ms;
-    while (now() < end && !(until && until())) {
-      vm.runMs(1);
-      const out = board.takeOutput();
-      if (out.length && events && !events.isClosed && !muted) events.emitData(out);
-      clock.fireDue();
-      await new Promise((r) => setImmediate(r));
-    }
-  };
-
-  const settle = async <T>(p: Promise<T>, maxMs: number): Promise<T> => {
-    let done = false;
-    const q = p.finally(() => (done = true));
-    q.catch(() => undefined);
-    await run(maxMs, () => done);
-    if (!done) throw new Error(`not settled within ${maxMs} ms of simulated time`);
-    return q;
-  };
 
   return {
     board,
@@ -116,16 +79,11 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
     faults,
     transport: () => current,
     now,
-    run,
-    settle,
-    unplug(reason = 'the USB cable was unplugged') {
-      board.close();
-      events?.emitClose(reason);
-    },
-    mute(on = true) {
-      muted = on;
-    },
-    written: () => written,
+    run: (ms, until) => desk.run(ms, until ? { until } : {}),
+    settle: (p, maxMs) => desk.settle(p, maxMs),
+    unplug: (reason) => desk.unplug(reason),
+    mute: (on) => desk.mute(on),
+    written: () => desk.written(),
     pulses: (j) => board.rig.pulses.history(board.rig.pins[j]!),
     clearPulses: () => board.rig.pulses.clear(),
   };
