@@ -153,7 +153,9 @@ test.describe('projector mode', () => {
     await expect(page.locator('#panel-trajectory')).not.toHaveAttribute('open');
     expect(new URL(page.url()).searchParams.get('projector')).toBe('1');
     const after = (await page.locator('#view2d-canvas').boundingBox())!;
-    expect(after.height).toBeGreaterThan(before.height * 1.1);
+    // Larger, though the read-out band above them (e2e/projector.spec.ts) takes some of the height.
+    expect(after.height).toBeGreaterThan(before.height);
+    await expect(page.locator('#stage-readout')).toBeVisible();
     await keepPage(page, 'projector-1280.png', info);
     // Remembered across a visit without the parameter.
     await page.goto('/');

@@ -48,6 +48,7 @@ import { View3D } from './views/view3d';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
 import { InkOverlay } from './views/ink';
+import { StageReadout } from './views/readout';
 import { columnsIndex } from '../src/app/move-columns';
 import { NO_PATH } from './views/decimate';
 import { installTestHooks, type FrameRecord } from './test-hooks';
@@ -105,6 +106,8 @@ const view2d = new View2D($('view2d'), {
   },
 });
 const plots = new Plots($('plots'));
+/** Projector mode's large read-out of the pen, the joints and the latest message. */
+const readout = new StageReadout($('stage-readout'));
 /** The writing draft and the ink, over the top view. */
 const inkOverlay = new InkOverlay(view2d);
 
@@ -196,6 +199,7 @@ app.store.subscribe((s, prev) => {
     followedDirty = true;
   }
   if (s.errors !== prev.errors) renderErrors();
+  readout.update(s);
 });
 
 // ---------------------------------------------------------------- panels
@@ -253,6 +257,7 @@ for (const mount of PANELS) {
   }
 }
 setupDisplay();
+readout.update(app.state);
 wireWritingView(app, view2d, inkOverlay);
 
 // ---------------------------------------------------------------- frame loop

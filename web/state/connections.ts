@@ -30,7 +30,6 @@ export interface ConnectionEntry {
   readonly realArm?: boolean;
 }
 
-
 export const SIMULATED_ID = 'simulated';
 
 /** The page's default link: a simulated arm, no hardware needed. */
