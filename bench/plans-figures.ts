@@ -6,7 +6,7 @@
  * `npx tsx bench/plans-figures.ts`.
  */
 import { PAPER, deg } from '../src/arm';
-import { DEFAULT_SETTINGS, planMove, type MoveSettings } from '../src/app/plan';
+import { DEFAULT_MOVE, planMove, type MoveRequest } from '../src/app/plan';
 import { decodeShareFragment } from '../src/settings';
 
 const R2D = 180 / Math.PI;
@@ -31,8 +31,8 @@ function peaks(t: readonly number[], qd: readonly number[][], qdd: readonly numb
   return { v: v * R2D, a: a * R2D, dv: dv * R2D, bad };
 }
 
-function row(label: string, s: Partial<MoveSettings>): void {
-  const settings = { ...DEFAULT_SETTINGS, ...s } as MoveSettings;
+function row(label: string, s: Partial<MoveRequest>): void {
+  const settings = { ...DEFAULT_MOVE, ...s } as MoveRequest;
   const t0 = performance.now();
   const r = planMove(PAPER, PAPER.home, goal, 'nearest', settings);
   const ms = performance.now() - t0;

@@ -24,7 +24,7 @@ import {
   viaPath,
 } from '../src/trajectory';
 import { timeAlongLine } from '../src/trajectory/path-timing';
-import { DEFAULT_SETTINGS, planMove, type MoveSettings } from '../src/app/plan';
+import { DEFAULT_MOVE, planMove, type MoveRequest } from '../src/app/plan';
 
 const t1000 = timeVector(2, 1000);
 
@@ -118,7 +118,7 @@ export const cases: BenchCase[] = [
     name,
     targetNs: null,
     setup: () => {
-      const settings = { ...DEFAULT_SETTINGS, ...s } as MoveSettings;
+      const settings = { ...DEFAULT_MOVE, ...s } as MoveRequest;
       const goal = { x: 12, y: 10, phi: deg(90) };
       return () => planMove(PAPER, PAPER.home, goal, 'nearest', settings);
     },

@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { PAPER, deg } from '../src/arm';
-import { DEFAULT_SETTINGS, planMove } from '../src/app/plan';
+import { DEFAULT_MOVE, planMove } from '../src/app/plan';
 import { trajectoryCsv } from '../src/export';
 import { PAGE_DEFAULT_MOVE } from '../test-support/cli/page-moves';
 import { runCli, scratchDir } from '../test-support/cli/run-cli';
@@ -18,7 +18,7 @@ describe('arm3r plan', () => {
       /^Planned a quintic joint move from \(21\.3 cm, 0 cm, 0°\) to \(12 cm, 10 cm, 90°\): 2 s, 101 samples/,
     );
     // What the page does: App.plan (planMove from the arm's joints, home) then trajectoryCsv.
-    const page = planMove(PAPER, PAPER.home, { x: 12, y: 10, phi: deg(90) }, 'nearest', DEFAULT_SETTINGS);
+    const page = planMove(PAPER, PAPER.home, { x: 12, y: 10, phi: deg(90) }, 'nearest', DEFAULT_MOVE);
     if (!page.ok) throw new Error(page.message);
     expect(readFileSync(join(dir, 'out.csv'), 'utf8')).toBe(trajectoryCsv(PAPER, page.move.traj));
   });
@@ -83,7 +83,7 @@ describe('arm3r plan', () => {
       /^Planned a quintic joint move from \(-5\.89 cm, 19\.66 cm, 130°\) to \(12 cm, 10 cm, 90°\)/,
     );
     const from = [deg(120), deg(-30), deg(40)] as const;
-    const page = planMove(PAPER, from, { x: 12, y: 10, phi: deg(90) }, 'nearest', DEFAULT_SETTINGS);
+    const page = planMove(PAPER, from, { x: 12, y: 10, phi: deg(90) }, 'nearest', DEFAULT_MOVE);
     if (!page.ok) throw new Error(page.message);
     const csv = readFileSync(join(dir, 'start.csv'), 'utf8');
     expect(csv).toBe(trajectoryCsv(PAPER, page.move.traj));

@@ -10,7 +10,7 @@
  * can use of the App:
  *
  *   app.state                              // AppState: arm, q (followed, rad), commanded, target
- *                                          //   (cm, rad), targetCheck, settings (MoveSettings),
+ *                                          //   (cm, rad), targetCheck, settings (MoveRequest),
  *                                          //   vias, plan (PlannedMove: traj t/q/qd/qdd, pen path,
  *                                          //   phases, duration), playback, trace, link
  *   app.store.subscribe((s, prev) => ...)  // called after every change, with the previous state

@@ -6,7 +6,7 @@
  */
 import { Option, type Command } from 'commander';
 import { deg, type ArmModel, type JointVector } from '../../src/arm';
-import { DEFAULT_SETTINGS, planMove, type MoveSettings } from '../../src/app/plan';
+import { DEFAULT_MOVE, planMove, type MoveRequest } from '../../src/app/plan';
 import { trajectoryCsv, type AngleUnit } from '../../src/export';
 import { forward, solve, ELBOW_PREFERENCES, type ElbowPreference } from '../../src/kinematics';
 import { PROFILES, type Profile } from '../../src/trajectory';
@@ -51,8 +51,8 @@ function startOf(arm: ArmModel, o: PlanOptions): JointVector {
 
 export async function runPlan(io: CliIo, o: PlanOptions): Promise<void> {
   const arm = armOf(o.arm);
-  const settings: MoveSettings = {
-    ...DEFAULT_SETTINGS,
+  const settings: MoveRequest = {
+    ...DEFAULT_MOVE,
     profile: o.profile,
     space: o.space,
     duration: o.duration,
@@ -100,9 +100,7 @@ export function planCommand(program: Command, io: CliIo): void {
       'start from these joints instead (degrees, within the arm’s ranges): where the page’s arm stands',
       parseJointsDeg,
     )
-    .addOption(
-      new Option('--profile <name>', 'time profile').choices(PROFILES).default(DEFAULT_SETTINGS.profile),
-    )
+    .addOption(new Option('--profile <name>', 'time profile').choices(PROFILES).default(DEFAULT_MOVE.profile))
     .option('--duration <s|auto>', `seconds, or auto: as fast as the servos allow`, parseDuration, 2)
     .addOption(
       new Option('--space <space>', 'joint space, or a straight line of the pen')

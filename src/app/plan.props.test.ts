@@ -16,7 +16,7 @@ import fc from 'fast-check';
 import type { ArmModel, JointVector, Pose } from '../arm';
 import { forward, type ElbowPreference } from '../kinematics';
 import type { TrajectoryN } from '../trajectory';
-import { DEFAULT_SETTINGS, planMove, type MoveSettings, type PlanResult } from './plan';
+import { DEFAULT_MOVE, planMove, type MoveRequest, type PlanResult } from './plan';
 import { planViaMove } from './via';
 import { armArb, between, fractions, within } from '../../test-support/random-arm';
 
@@ -95,7 +95,7 @@ const boundaryArb = (max: number) =>
     },
   );
 
-const settingsArb: fc.Arbitrary<MoveSettings> = fc
+const settingsArb: fc.Arbitrary<MoveRequest> = fc
   .record({
     profile: fc.constantFrom('cubic', 'quintic', 'lspb'),
     space: fc.constantFrom('joint', 'cartesian'),
@@ -108,7 +108,7 @@ const settingsArb: fc.Arbitrary<MoveSettings> = fc
     qdd0: boundaryArb(10),
     qddf: boundaryArb(10),
   })
-  .map((p) => ({ ...DEFAULT_SETTINGS, ...p }) as MoveSettings);
+  .map((p) => ({ ...DEFAULT_MOVE, ...p }) as MoveRequest);
 
 const elbowArb = fc.constantFrom<ElbowPreference>('nearest', 'nearest', 'up', 'down');
 

@@ -3,21 +3,21 @@ import fc from 'fast-check';
 import { MAX_JOINT_LIMIT_RAD, PAPER, assertArm, deg, type JointVector } from '../arm';
 import { forward, solve } from '../kinematics';
 import {
-  DEFAULT_SETTINGS,
+  DEFAULT_MOVE,
   maxDeviationFromLine,
   planJointMove,
   planMove,
   sampleAt,
   sampleIndex,
   toMotionPlan,
-  type MoveSettings,
+  type MoveRequest,
 } from './plan';
 import { checkTrajectory } from '../trajectory';
 import { planViaMove } from './via';
 
 const home: JointVector = [0, 0, 0];
 const goal = { x: 12, y: 10, phi: deg(90) };
-const settings = (p: Partial<MoveSettings> = {}): MoveSettings => ({ ...DEFAULT_SETTINGS, ...p });
+const settings = (p: Partial<MoveRequest> = {}): MoveRequest => ({ ...DEFAULT_MOVE, ...p });
 
 describe('planMove', () => {
   it('joint space: ends exactly on the IK solution of the goal, starts at the current pose', () => {
@@ -144,7 +144,7 @@ describe('planMove', () => {
 });
 
 describe('planMove: a plan the servos cannot follow is never ok', () => {
-  const at = (duration: number | 'auto', p: Partial<MoveSettings> = {}) =>
+  const at = (duration: number | 'auto', p: Partial<MoveRequest> = {}) =>
     planMove(PAPER, home, goal, 'nearest', settings({ duration, ...p }));
 
   it('a 0.2 s quintic is refused on the duration, with the joint, the peak, the limit and the shortest', () => {
@@ -475,22 +475,22 @@ describe('planViaMove never throws: bad arguments get planMove’s failure shape
     null,
     undefined,
     {},
-    { ...DEFAULT_SETTINGS, periodS: 0 },
-    { ...DEFAULT_SETTINGS, duration: -1 },
-    { ...DEFAULT_SETTINGS, duration: 'x' },
-    { ...DEFAULT_SETTINGS, space: 'sideways' },
+    { ...DEFAULT_MOVE, periodS: 0 },
+    { ...DEFAULT_MOVE, duration: -1 },
+    { ...DEFAULT_MOVE, duration: 'x' },
+    { ...DEFAULT_MOVE, space: 'sideways' },
   ];
 
   it('returns { ok: false, message } for every bad input, as planMove does', () => {
     const cases: [unknown, unknown, unknown][] = [
-      ...badVias.map((v) => [home, v, DEFAULT_SETTINGS] as [unknown, unknown, unknown]),
-      ...badFrom.map((f) => [f, good, DEFAULT_SETTINGS] as [unknown, unknown, unknown]),
+      ...badVias.map((v) => [home, v, DEFAULT_MOVE] as [unknown, unknown, unknown]),
+      ...badFrom.map((f) => [f, good, DEFAULT_MOVE] as [unknown, unknown, unknown]),
       ...badSettings.map((s) => [home, good, s] as [unknown, unknown, unknown]),
     ];
     for (const [from, vias, s] of cases) {
       let r: ReturnType<typeof planViaMove> | undefined;
       expect(() => {
-        r = planViaMove(PAPER, from as JointVector, vias as never, 'nearest', s as MoveSettings);
+        r = planViaMove(PAPER, from as JointVector, vias as never, 'nearest', s as MoveRequest);
       }).not.toThrow();
       expect(r).toMatchObject({ ok: false, message: expect.any(String) });
       expect(
@@ -503,7 +503,7 @@ describe('planViaMove never throws: bad arguments get planMove’s failure shape
   it('fuzzed arguments never throw and never plan anything that is not ok', () => {
     fc.assert(
       fc.property(fc.anything(), fc.anything(), fc.anything(), (from, vias, s) => {
-        const r = planViaMove(PAPER, from as JointVector, vias as never, 'nearest', s as MoveSettings);
+        const r = planViaMove(PAPER, from as JointVector, vias as never, 'nearest', s as MoveRequest);
         return r.ok === false ? typeof r.message === 'string' : r.move.check.ok;
       }),
       { numRuns: 300 },

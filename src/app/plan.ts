@@ -41,40 +41,9 @@ import {
   type Violation,
 } from '../trajectory';
 import type { MotionPlan, PenState } from '../connection/types';
+import type { MoveRequest, Space } from './move';
 
-export type Space = 'joint' | 'cartesian';
-
-export interface MoveSettings {
-  readonly profile: Profile;
-  readonly space: Space;
-  /** Duration in seconds, or 'auto': as fast as the servos allow (speed and acceleration limits). */
-  readonly duration: number | 'auto';
-  /**
-   * LSPB cruise speed, or null for the default 1.5 D / T. Joint space: rad/s of the joint that
-   * travels farthest (the others scale with their travel, so all blend together); Cartesian space:
-   * cm/s along the line.
-   */
-  readonly lspbV: number | null;
-  /** Quintic (and cubic, velocities only) boundary conditions per joint, joint space only. */
-  readonly qd0: JointVector;
-  readonly qdf: JointVector;
-  readonly qdd0: JointVector;
-  readonly qddf: JointVector;
-  /** Sample period in seconds (the rate the arm is streamed at). */
-  readonly periodS: number;
-}
-
-export const DEFAULT_SETTINGS: MoveSettings = Object.freeze({
-  profile: 'quintic',
-  space: 'joint',
-  duration: 2,
-  lspbV: null,
-  qd0: [0, 0, 0],
-  qdf: [0, 0, 0],
-  qdd0: [0, 0, 0],
-  qddf: [0, 0, 0],
-  periodS: 0.02,
-} as MoveSettings);
+export { DEFAULT_MOVE, SPACES, type MoveRequest, type Space } from './move';
 
 export interface PathPoint {
   readonly x: number;
@@ -167,7 +136,7 @@ function lspbLongest(distance: number, V: number | null, dt: number, words: stri
 function refuse(
   arm: ArmModel,
   traj: TrajectoryN,
-  s: MoveSettings,
+  s: MoveRequest,
   replan: ((T: number) => TrajectoryN | string) | null,
   longest: Longest = PAGE_LONGEST,
 ): PlanFailure | Feasible {
@@ -204,7 +173,7 @@ export function tooLong(T: number, what: string, advice: string): PlanFailure {
 }
 
 /** Why the panel's duration cannot be planned at its period, or null. @internal (plan.ts and via.ts) */
-export function timingProblem(s: MoveSettings): PlanFailure | null {
+export function timingProblem(s: MoveRequest): PlanFailure | null {
   checkPeriod(s.periodS, 'periodS');
   if (s.duration === 'auto') return null;
   const p = durationProblem(s.duration, s.periodS, 'duration');
@@ -235,7 +204,7 @@ function farthestJoint(from: JointVector, to: JointVector): number {
 function jointTraj(
   from: JointVector,
   to: JointVector,
-  s: MoveSettings,
+  s: MoveRequest,
   T: number,
 ): { traj: TrajectoryN; speedRange: SpeedRange | null } | PlanFailure {
   const k = farthestJoint(from, to);
@@ -274,12 +243,7 @@ function jointTraj(
  * A fixed duration is planned as asked and checked; if the servos cannot follow it, the refusal
  * says why and which duration would do (`shortest`).
  */
-export function planJointMove(
-  arm: ArmModel,
-  from: JointVector,
-  to: JointVector,
-  s: MoveSettings,
-): PlanResult {
+export function planJointMove(arm: ArmModel, from: JointVector, to: JointVector, s: MoveRequest): PlanResult {
   try {
     const bad = timingProblem(s);
     if (bad) return bad;
@@ -366,7 +330,7 @@ function cartesianLine(
   p0: Pose,
   target: Pose,
   follow: { current: JointVector; elbow?: Elbow },
-  s: MoveSettings,
+  s: MoveRequest,
   T: number,
 ): CartesianResult | PlanFailure {
   // The cruise speed along the line, cm/s: the path parameter's rate V / L.
@@ -408,7 +372,7 @@ export function planCartesianMove(
   from: JointVector,
   target: Pose,
   elbow: ElbowPreference,
-  s: MoveSettings,
+  s: MoveRequest,
 ): PlanResult {
   try {
     const bad = timingProblem(s);
@@ -492,7 +456,7 @@ export function planMove(
   from: JointVector,
   target: Pose,
   elbow: ElbowPreference,
-  s: MoveSettings,
+  s: MoveRequest,
 ): PlanResult {
   try {
     const ik = solve(arm, target, { current: from, prefer: elbow, strictElbow: elbow !== 'nearest' });

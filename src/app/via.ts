@@ -33,7 +33,7 @@ import { InputError, describeValue } from '../errors';
 import {
   PAGE_LONGEST,
   timingProblem,
-  type MoveSettings,
+  type MoveRequest,
   type PathPoint,
   type PlanFailure,
   type PlanResult,
@@ -94,7 +94,7 @@ interface ViaPlan {
  * 'auto' runs each segment at the servos' speed with blends for their acceleration (T0 = 1), and
  * generate(k) plans it with those limits divided by k and k^2: the same path, k times slower.
  */
-function jointShape(arm: ArmModel, pts: readonly JointVector[], s: MoveSettings): ViaShape {
+function jointShape(arm: ArmModel, pts: readonly JointVector[], s: MoveRequest): ViaShape {
   const dt = s.periodS;
   const penOfTraj = (traj: TrajectoryN): ViaPlan => ({ traj, pen: penOf(arm, traj.q) });
   if (s.duration === 'auto') {
@@ -128,7 +128,7 @@ function cartesianShape(
   from: JointVector,
   vias: readonly Pose[],
   elbow: ElbowPreference,
-  s: MoveSettings,
+  s: MoveRequest,
 ): ViaShape | { ok: false; message: string } {
   const dt = s.periodS;
   const poses = [forward(arm, from), ...vias];
@@ -206,7 +206,7 @@ export function planViaMove(
   from: JointVector,
   vias: readonly Pose[],
   elbow: ElbowPreference,
-  s: MoveSettings,
+  s: MoveRequest,
 ): PlanResult {
   try {
     if (!Array.isArray(vias))

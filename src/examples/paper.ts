@@ -23,7 +23,7 @@ import {
   type Pose,
   type PresetId,
 } from '../arm';
-import { defaultMove, type MovePlan, type Settings } from '../settings';
+import { defaultMove, type SavedMove, type Settings } from '../settings';
 import type { Profile } from '../trajectory';
 
 /** Table 1 with its joint ranges as printed (0 < theta2 < 120), no reversed servo. */
@@ -90,7 +90,7 @@ export interface MoveExample extends ExampleBase {
   readonly preset: PresetId | null;
   readonly arm: ArmModel;
   /** Home to the goal: start joints, target pose and how to get there. */
-  readonly move: MovePlan;
+  readonly move: SavedMove;
 }
 
 export type Example = ProfileExample | PoseExample | MoveExample;

@@ -20,11 +20,11 @@
 import type { ArmModel, JointVector, Pose } from '../arm/model';
 import { deg } from '../arm/units';
 import {
-  DEFAULT_SETTINGS,
+  DEFAULT_MOVE,
   planJointMove,
   planMove,
   toMotionPlan,
-  type MoveSettings,
+  type MoveRequest,
   type PlannedMove,
 } from '../app/plan';
 import { planViaMove } from '../app/via';
@@ -49,7 +49,7 @@ export interface CheckOptions {
   /** The pen when it starts (default up). */
   readonly pen?: PenState;
   /** The page's move settings the steps' own options override (default: quintic, periodS 0.02). */
-  readonly settings?: MoveSettings;
+  readonly settings?: MoveRequest;
   /**
    * Plan from this step on (0-based, default 0), `start` being where the arm is before it: the
    * rest of a program stepped through one at a time, after the arm was moved in between. Steps
@@ -109,14 +109,14 @@ export type ProgramCheck =
 const toPose = (p: PagePose): Pose => ({ x: p.x, y: p.y, phi: deg(p.phi) });
 
 function settingsFor(
-  base: MoveSettings,
-  s: { profile?: MoveSettings['profile']; duration?: number | 'auto' },
-  space: MoveSettings['space'],
-): MoveSettings {
+  base: MoveRequest,
+  s: { profile?: MoveRequest['profile']; duration?: number | 'auto' },
+  space: MoveRequest['space'],
+): MoveRequest {
   // A step's own timing, else 'auto': a program is planned as fast as the servos allow unless told.
   // The panel's boundary conditions and cruise speed belong to its own move, not to a program.
   return {
-    ...DEFAULT_SETTINGS,
+    ...DEFAULT_MOVE,
     periodS: base.periodS,
     profile: s.profile ?? base.profile,
     duration: s.duration ?? 'auto',
@@ -151,7 +151,7 @@ function planSafely(
   s: Step,
   q: JointVector,
   pen: PenState,
-  base: MoveSettings,
+  base: MoveRequest,
   label: string,
 ): Planned {
   try {
@@ -166,7 +166,7 @@ function planStep(
   s: Step,
   q: JointVector,
   pen: PenState,
-  base: MoveSettings,
+  base: MoveRequest,
   label: string,
 ): Planned {
   const streamed = (move: PlannedMove, kind: JobSpec['kind']): Planned => ({
@@ -283,7 +283,7 @@ export function checkProgram(arm: ArmModel, program: Program, options: CheckOpti
       reason: `there is no step ${from + 1}`,
       steps: [],
     };
-  const base = options.settings ?? DEFAULT_SETTINGS;
+  const base = options.settings ?? DEFAULT_MOVE;
   let q = options.start;
   let pen: PenState = options.pen ?? 'up';
   let total = 0;
@@ -346,7 +346,7 @@ const SAME_END_RAD = 1e-9;
 export function compileStep(
   arm: ArmModel,
   checked: CheckedStep,
-  settings: MoveSettings = DEFAULT_SETTINGS,
+  settings: MoveRequest = DEFAULT_MOVE,
 ): StepCompile {
   const { index, step, label, startQ, startPen } = checked;
   const r = planSafely(arm, step, startQ, startPen, settings, label);

@@ -9,7 +9,7 @@
  * Requests are answered in order, one at a time (a check is one synchronous computation).
  */
 import type { ArmModel } from '../arm/model';
-import type { MoveSettings } from '../app/plan';
+import type { MoveRequest } from '../app/plan';
 import { checkProgram, compileStep, type CheckOptions, type CheckedStep, type ProgramCheck } from './check';
 import { packStep, type PackedStep } from './pack';
 import type { Program } from './types';
@@ -27,7 +27,7 @@ export type ToProgramPlanner =
       readonly id: number;
       readonly arm: ArmModel;
       readonly step: CheckedStep;
-      readonly settings?: MoveSettings;
+      readonly settings?: MoveRequest;
     };
 
 export type PackedCompile =

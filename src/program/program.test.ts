@@ -16,7 +16,7 @@ import {
 } from './index';
 import { PROGRAM_FONTS } from './types';
 import { compileStep, type CheckedStep, type CompiledStep } from './check';
-import { DEFAULT_SETTINGS } from '../app/plan';
+import { DEFAULT_MOVE } from '../app/plan';
 
 const prog = (steps: unknown[], extra: Record<string, unknown> = {}) => ({
   arm3r: 'program',
@@ -406,7 +406,7 @@ describe('checkProgram', () => {
       const steps = Array.from({ length: 4 }, (_, i) => ({ ...joints300(i), duration: 250 }));
       const r = checkProgram(PAPER, { ...emptyProgram('t'), steps } as Program, {
         start: PAPER.home,
-        settings: { ...DEFAULT_SETTINGS, periodS: 0.005 },
+        settings: { ...DEFAULT_MOVE, periodS: 0.005 },
       });
       expect(r).toMatchObject({ ok: false, step: 4 });
       if (!r.ok)

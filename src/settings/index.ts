@@ -16,7 +16,7 @@ export {
 } from './schema';
 export type {
   Space,
-  MovePlan,
+  SavedMove,
   Settings,
   SettingsDocument,
   SettingsResult,
@@ -25,6 +25,9 @@ export type {
   WritingSettings,
 } from './schema';
 export { settingsToJson, settingsFromJson, MAX_SETTINGS_CHARS } from './file';
+export { toSettings, applySettings } from './page';
+export type { SettingsState, SettingsSink } from './page';
+export { DEFAULT_MOVE, type MoveRequest } from '../app/move';
 export {
   encodeShareProgram,
   decodeShareProgram,

@@ -38,6 +38,7 @@ import { ELBOW_PREFERENCES, type ElbowPreference } from '../kinematics/elbow';
 import { PROFILES, type Profile } from '../trajectory/types';
 import type { ArmModel, JointVector, Pose, PresetId } from '../arm';
 import { MAX_DURATION_S } from '../trajectory/bounds';
+import { DEFAULT_MOVE, PAGE_PERIOD_S, SPACES, isRest, type MoveRequest, type Space } from '../app/move';
 import { parseProgram } from '../program/validate';
 import { PROGRAM_FONTS, type Program } from '../program/types';
 import type { FontId } from '../writing/font';
@@ -57,35 +58,23 @@ import {
 export const SETTINGS_FORMAT = 'arm3r-settings';
 export const SETTINGS_VERSION = 1;
 
-export const SPACES = ['joint', 'cartesian'] as const;
-export type Space = (typeof SPACES)[number];
+export { SPACES, type Space } from '../app/move';
 
 /** Most via points a move may carry. */
 export const MAX_VIAS = 32;
 
-/** A planned move, in library units (cm, radians, seconds). */
-export interface MovePlan {
+/**
+ * A move as the settings keep it: where it goes (start, target, elbow, via points) and the
+ * {@link MoveRequest} that times and shapes it, the same record the page plans with. The document
+ * form carries no period: the page streams at {@link PAGE_PERIOD_S}, which a read move gets.
+ */
+export interface SavedMove extends MoveRequest {
   /** Joint angles (rad) the move starts from; null: wherever the arm is when it is planned. */
   readonly start: JointVector | null;
   /** The goal pose of the pen (cm, cm, rad). */
   readonly target: Pose;
   /** Which IK branch to aim for. */
   readonly elbow: ElbowPreference;
-  readonly profile: Profile;
-  readonly space: Space;
-  /** Duration in seconds, or 'auto': as fast as the servos allow. */
-  readonly duration: number | 'auto';
-  /**
-   * LSPB cruise speed, or null for the toolbox default 1.5 D / T (as src/app/plan.ts): joint space,
-   * rad/s of the joint that travels farthest (the others scale with their travel); Cartesian space,
-   * cm/s along the line.
-   */
-  readonly lspbV: number | null;
-  /** Boundary velocities (rad/s) and accelerations (rad/s^2) per joint; null: zero. */
-  readonly qd0: JointVector | null;
-  readonly qdf: JointVector | null;
-  readonly qdd0: JointVector | null;
-  readonly qddf: JointVector | null;
   /** Via points between start and target, in order. */
   readonly vias: readonly Pose[];
   /** The planned move runs through the via points (the last one is the goal), not to the target. */
@@ -98,7 +87,7 @@ export interface Settings {
   /** The arm model (the preset's own object when preset is set). */
   readonly arm: ArmModel;
   /** The planned move, or null when none is planned. */
-  readonly move: MovePlan | null;
+  readonly move: SavedMove | null;
   /**
    * The Program panel's program (src/program, validated), or null/absent: none. Settings written
    * before programs existed have none, and read as they did.
@@ -124,23 +113,13 @@ export const DEFAULT_SETTINGS: Settings = Object.freeze({
   move: null,
 });
 
-/** A move with the page's defaults for everything but the target. */
-export function defaultMove(target: Pose, start: JointVector | null = null): MovePlan {
-  return {
-    start,
-    target,
-    elbow: 'nearest',
-    profile: 'quintic',
-    space: 'joint',
-    duration: 'auto',
-    lspbV: null,
-    qd0: null,
-    qdf: null,
-    qdd0: null,
-    qddf: null,
-    vias: [],
-    throughVias: false,
-  };
+/**
+ * A move with the page's defaults ({@link DEFAULT_MOVE}) for everything but the target, as a
+ * document or link that names only the target reads: its duration is 'auto' (as fast as the
+ * servos allow), the document format's rule for a move that names no duration.
+ */
+export function defaultMove(target: Pose, start: JointVector | null = null): SavedMove {
+  return { ...DEFAULT_MOVE, duration: 'auto', start, target, elbow: 'nearest', vias: [], throughVias: false };
 }
 
 export const PRESET_ID_LIST = Object.keys(PRESET_IDS) as PresetId[];
@@ -171,10 +150,10 @@ function sameArm(a: ArmModel, b: ArmModel): boolean {
 // Ranges (UI units). Generous enough for any classroom arm, small enough to refuse nonsense.
 
 /**
- * The page streams at 20 ms (src/app/plan.ts DEFAULT_SETTINGS.periodS): a move lasts at least one
- * period and at most the trajectory library's MAX_DURATION_S (300 s, 5 minutes).
+ * The page streams at PAGE_PERIOD_S (20 ms, src/app/move.ts): a move lasts at least one period and
+ * at most the trajectory library's MAX_DURATION_S (300 s, 5 minutes).
  */
-export const PAGE_PERIOD_S = 0.02;
+export { PAGE_PERIOD_S };
 
 export const RULES = {
   linkCm: { min: 0, minExclusive: true, max: 200, unit: 'cm', what: 'a link length' },
@@ -280,10 +259,10 @@ export function toDocument(s: Settings): SettingsDocument {
               : m.space === 'joint'
                 ? { value: degOut(m.lspbV), unit: 'deg/s' }
                 : { value: m.lspbV, unit: 'cm/s' },
-          qd0DegPerS: m.qd0 ? vecDeg(m.qd0) : null,
-          qdfDegPerS: m.qdf ? vecDeg(m.qdf) : null,
-          qdd0DegPerS2: m.qdd0 ? vecDeg(m.qdd0) : null,
-          qddfDegPerS2: m.qddf ? vecDeg(m.qddf) : null,
+          qd0DegPerS: isRest(m.qd0) ? null : vecDeg(m.qd0),
+          qdfDegPerS: isRest(m.qdf) ? null : vecDeg(m.qdf),
+          qdd0DegPerS2: isRest(m.qdd0) ? null : vecDeg(m.qdd0),
+          qddfDegPerS2: isRest(m.qddf) ? null : vecDeg(m.qddf),
           vias: m.vias.map(poseDoc),
           throughVias: m.throughVias,
         };
@@ -509,7 +488,7 @@ function optionalVec(
   return v === undefined ? undefined : vecRad(v);
 }
 
-function readMove(raw: unknown, path: string, problems: Problems): MovePlan | undefined {
+function readMove(raw: unknown, path: string, problems: Problems): SavedMove | undefined {
   if (!isRecord(raw)) {
     problems.add(`${path} must be an object with at least a "target", or null; got ${describe(raw)}`);
     return undefined;
@@ -539,8 +518,13 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
   const target = readPose(get('target'), `${path}.target`, problems);
   const or = <T>(v: unknown, d: T) => (v === undefined ? d : v);
   const elbow = checkChoice(or(get('elbow'), 'nearest'), `${path}.elbow`, ELBOW_PREFERENCES, problems);
-  const profile = checkChoice(or(get('profile'), 'quintic'), `${path}.profile`, PROFILES, problems);
-  const space = checkChoice(or(get('space'), 'joint'), `${path}.space`, SPACES, problems);
+  const profile = checkChoice(
+    or(get('profile'), DEFAULT_MOVE.profile),
+    `${path}.profile`,
+    PROFILES,
+    problems,
+  );
+  const space = checkChoice(or(get('space'), DEFAULT_MOVE.space), `${path}.space`, SPACES, problems);
   const durRaw = or(get('durationS'), 'auto');
   const duration: number | 'auto' | undefined =
     durRaw === 'auto' ? 'auto' : checkDuration(durRaw, `${path}.durationS`, problems);
@@ -573,10 +557,11 @@ function readMove(raw: unknown, path: string, problems: Problems): MovePlan | un
     space: space!,
     duration: duration!,
     lspbV: lspbV!,
-    qd0: qd0!,
-    qdf: qdf!,
-    qdd0: qdd0!,
-    qddf: qddf!,
+    qd0: qd0 ?? DEFAULT_MOVE.qd0,
+    qdf: qdf ?? DEFAULT_MOVE.qdf,
+    qdd0: qdd0 ?? DEFAULT_MOVE.qdd0,
+    qddf: qddf ?? DEFAULT_MOVE.qddf,
+    periodS: PAGE_PERIOD_S,
     vias,
     throughVias: through === true,
   };

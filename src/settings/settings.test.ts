@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER, PAPER_PEN_HOLDER, deg } from '../arm';
 import type { ArmModel, JointVector, Pose } from '../arm';
+import { PAGE_PERIOD_S } from '../app/move';
 import {
   DEFAULT_SETTINGS,
   MAX_FRAGMENT_CHARS,
@@ -16,7 +17,7 @@ import {
   settingsFromJson,
   settingsToJson,
   type KeyValueStore,
-  type MovePlan,
+  type SavedMove,
   type Settings,
 } from './index';
 
@@ -74,8 +75,10 @@ const poseArb: fc.Arbitrary<Pose> = fc.record({
 });
 
 const optVec = (maxDeg: number) => fc.option(vec3(finite(deg(-maxDeg), deg(maxDeg))), { nil: null });
+/** A boundary condition: 3 numbers, often all zero (at rest: the document writes null). */
+const bcVec = (maxDeg: number) => optVec(maxDeg).map((v) => v ?? ([0, 0, 0] as JointVector));
 
-const moveArb: fc.Arbitrary<MovePlan> = fc
+const moveArb: fc.Arbitrary<SavedMove> = fc
   .record({
     start: optVec(360),
     target: poseArb,
@@ -84,10 +87,11 @@ const moveArb: fc.Arbitrary<MovePlan> = fc
     space: fc.constantFrom('joint', 'cartesian'),
     duration: fc.oneof(fc.constant('auto' as const), finite(0.02, 300)),
     lspbV: fc.option(finite(0.001, 17), { nil: null }),
-    qd0: optVec(3600),
-    qdf: optVec(3600),
-    qdd0: optVec(36000),
-    qddf: optVec(36000),
+    qd0: bcVec(3600),
+    qdf: bcVec(3600),
+    qdd0: bcVec(36000),
+    qddf: bcVec(36000),
+    periodS: fc.constant(PAGE_PERIOD_S),
     vias: fc.array(poseArb, { maxLength: 32 }),
     throughVias: fc.boolean(),
   })

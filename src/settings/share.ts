@@ -36,9 +36,10 @@ import {
   SPACES,
   buildCustomArm,
   degOut,
-  type MovePlan,
+  type SavedMove,
   type Settings,
 } from './schema';
+import { DEFAULT_MOVE, PAGE_PERIOD_S, isRest } from '../app/move';
 import { MAX_SHARE_PROGRAM_CHARS, decodeShareProgram, encodeShareProgram } from './share-program';
 import type { Program } from '../program/types';
 
@@ -96,10 +97,10 @@ export function encodeShareFragment(s: Settings): string {
     p.push(['to', poseText(m.target)], ['elbow', m.elbow], ['profile', m.profile], ['space', m.space]);
     p.push(['T', m.duration === 'auto' ? 'auto' : fmt(m.duration)]);
     if (m.lspbV !== null) p.push(['V', fmt(m.space === 'joint' ? degOut(m.lspbV) : m.lspbV)]);
-    if (m.qd0) p.push(['qd0', listDeg(m.qd0)]);
-    if (m.qdf) p.push(['qdf', listDeg(m.qdf)]);
-    if (m.qdd0) p.push(['qdd0', listDeg(m.qdd0)]);
-    if (m.qddf) p.push(['qddf', listDeg(m.qddf)]);
+    if (!isRest(m.qd0)) p.push(['qd0', listDeg(m.qd0)]);
+    if (!isRest(m.qdf)) p.push(['qdf', listDeg(m.qdf)]);
+    if (!isRest(m.qdd0)) p.push(['qdd0', listDeg(m.qdd0)]);
+    if (!isRest(m.qddf)) p.push(['qddf', listDeg(m.qddf)]);
     if (m.vias.length > 0) p.push(['via', m.vias.map(poseText).join(';')]);
     if (m.throughVias) p.push(['path', 'vias']);
   }
@@ -249,15 +250,15 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
     }
   }
 
-  let move: MovePlan | null = null;
+  let move: SavedMove | null = null;
   const anyMove = MOVE_KEYS.some((k) => params.has(k));
   if (anyMove) {
     if (!params.has('to')) problems.add('a move in the share link needs "to" (x cm, y cm, phi deg)');
     const from = reader.optional('from', 3, RULES.jointDeg);
     const to = reader.pose('to', params.get('to'));
     const elbow = checkChoice(params.get('elbow') ?? 'nearest', 'elbow', ELBOW_PREFERENCES, problems);
-    const profile = checkChoice(params.get('profile') ?? 'quintic', 'profile', PROFILES, problems);
-    const space = checkChoice(params.get('space') ?? 'joint', 'space', SPACES, problems);
+    const profile = checkChoice(params.get('profile') ?? DEFAULT_MOVE.profile, 'profile', PROFILES, problems);
+    const space = checkChoice(params.get('space') ?? DEFAULT_MOVE.space, 'space', SPACES, problems);
     const T = params.get('T') ?? 'auto';
     const duration = T === 'auto' ? 'auto' : reader.number('T', T, RULES.durationS, '"auto" or ');
     const vText = params.get('V');
@@ -302,10 +303,11 @@ export function decodeShareFragment(fragment: unknown): ShareResult {
         space,
         duration,
         lspbV,
-        qd0: qd0 as JointVector | null,
-        qdf: qdf as JointVector | null,
-        qdd0: qdd0 as JointVector | null,
-        qddf: qddf as JointVector | null,
+        qd0: (qd0 as JointVector | null) ?? DEFAULT_MOVE.qd0,
+        qdf: (qdf as JointVector | null) ?? DEFAULT_MOVE.qdf,
+        qdd0: (qdd0 as JointVector | null) ?? DEFAULT_MOVE.qdd0,
+        qddf: (qddf as JointVector | null) ?? DEFAULT_MOVE.qddf,
+        periodS: PAGE_PERIOD_S,
         vias,
         throughVias: path === 'vias',
       };

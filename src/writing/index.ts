@@ -30,9 +30,9 @@ export type { WritingArea, TextStyle, TextLayout } from './layout';
 export { layoutText, checkArea } from './layout';
 export type { PhiChoice, ReachProblem, ReachReport, ReachOptions } from './reach';
 export { jointMargin, bestPhi, checkReach, checkStrokes } from './reach';
-export type { ToolPathOptions, PlanSegment, SegmentKind, WritingPlan, PlanFailure } from './toolpath';
+export type { ToolPathOptions, PlanSegment, SegmentKind, WritingPlan, WritingFailure } from './toolpath';
 export { planWriting, strokeSections } from './toolpath';
-export type { DrawingCheck, JobTiming } from './limits';
+export type { DrawingCheck, DrawingPace } from './limits';
 export {
   checkDrawing,
   textTooLong,

@@ -33,7 +33,7 @@ export function textTooLong(text: string): string | null {
 }
 
 /** What the duration lower bound needs from the tool path options. */
-export interface JobTiming {
+export interface DrawingPace {
   /** Pen lift or drop, s. */
   readonly settle: number;
   /** Wait before each drop, s. */
@@ -54,7 +54,7 @@ const lengthText = (cm: number) =>
  * possible duration (every lift, dwell and drop, and the ink at the pen speed cap) against
  * WRITING_MAX_DURATION_S. O(points); nothing is sampled.
  */
-export function checkDrawing(strokes: readonly Stroke[], t: JobTiming): DrawingCheck {
+export function checkDrawing(strokes: readonly Stroke[], t: DrawingPace): DrawingCheck {
   if (strokes.length > WRITING_MAX_STROKES)
     return {
       ok: false,

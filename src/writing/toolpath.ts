@@ -100,7 +100,7 @@ export interface WritingPlan {
   readonly maxDeviationCm: number;
 }
 
-export interface PlanFailure {
+export interface WritingFailure {
   readonly ok: false;
   readonly message: string;
   /** The reach check, when that is what failed (which strokes, which points). */
@@ -369,7 +369,7 @@ export function planWriting(
   arm: ArmModel,
   strokes: readonly Stroke[],
   opts: ToolPathOptions = {},
-): WritingPlan | PlanFailure {
+): WritingPlan | WritingFailure {
   ensureArm(arm);
   checkStrokes(strokes);
   const o = options(arm, opts);

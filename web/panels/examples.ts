@@ -27,7 +27,7 @@ import {
 import { forward, solve } from '../../src/kinematics';
 import type { App } from '../state/app';
 import { fixed, h } from './dom';
-import { applySettings } from './settings';
+import { applySettings } from '../../src/settings';
 
 const CURVE_COLORS = ['#2563eb', '#dc2626', '#059669'];
 

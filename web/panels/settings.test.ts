@@ -1,13 +1,17 @@
 import { describe, expect, it } from 'vitest';
 import { PAPER, PAPER_PEN_HOLDER, deg } from '../../src/arm';
 import {
+  applySettings,
   decodeShareFragment,
   encodeShareFragment,
   settingsFromJson,
+  settingsToDocument,
   settingsToJson,
+  toSettings,
 } from '../../src/settings';
 import { App } from '../state/app';
-import { applySettings, currentSettings } from './settings';
+
+const currentSettings = (app: App) => toSettings(app.state);
 
 async function connectedApp() {
   const app = new App();
@@ -33,9 +37,11 @@ describe('the settings panel’s mapping between the page state and settings', (
       space: 'joint',
       duration: 2.5,
       lspbV: deg(90),
-      qd0: null, // zero boundary conditions are left out
+      qd0: [0, 0, 0],
       vias: [],
     });
+    // Zero boundary conditions (at rest) are left out of the document.
+    expect(settingsToDocument(s).move).toMatchObject({ qd0DegPerS: null, qddfDegPerS2: null });
     await app.disconnect();
   });
 

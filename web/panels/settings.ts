@@ -8,8 +8,7 @@
  * in the URL, the saved settings, the defaults. A link's start pose is driven to once the
  * simulated arm is connected (never a real arm: that only connects on a click, later).
  */
-import { PRESET_IDS, type ArmModel, type JointVector, type PresetId } from '../../src/arm';
-import { planJointMove } from '../../src/app/plan';
+import { PRESET_IDS, type ArmModel, type PresetId } from '../../src/arm';
 import {
   MAX_SETTINGS_CHARS,
   MAX_SHARE_PROGRAM_CHARS,
@@ -22,18 +21,15 @@ import {
   saveSettings,
   settingsFromJson,
   settingsToJson,
+  applySettings,
+  toSettings,
   shareProgramChars,
   type KeyValueStore,
-  type MovePlan,
-  type Settings,
 } from '../../src/settings';
 import type { App } from '../state/app';
 import { numberIn, parseField, type FieldSpec } from '../../src/app/fields';
 import { R2D, field, fixed, h, numberInput } from './dom';
 import { jsonImport } from './json-import';
-
-const ZERO: JointVector = [0, 0, 0];
-const isZero = (v: JointVector) => v.every((x) => x === 0);
 
 /** The page's storage, or null where the browser refuses it (private mode, file://). */
 function browserStorage(): KeyValueStore | null {
@@ -42,76 +38,6 @@ function browserStorage(): KeyValueStore | null {
   } catch {
     return null;
   }
-}
-
-/** What the page holds now, as settings: the arm and the move it would plan. */
-export function currentSettings(app: App): Settings {
-  const s = app.state;
-  const m = s.settings;
-  const move: MovePlan = {
-    start: s.plan?.from ?? s.q,
-    target: s.target,
-    elbow: s.elbow,
-    profile: m.profile,
-    space: m.space,
-    duration: m.duration,
-    lspbV: m.lspbV,
-    qd0: isZero(m.qd0) ? null : m.qd0,
-    qdf: isZero(m.qdf) ? null : m.qdf,
-    qdd0: isZero(m.qdd0) ? null : m.qdd0,
-    qddf: isZero(m.qddf) ? null : m.qddf,
-    vias: s.vias,
-    throughVias: s.plan?.space === 'via' && s.vias.length > 0,
-  };
-  return {
-    preset: presetIdOf(s.arm),
-    arm: s.arm,
-    move,
-    program: s.program,
-    writing: { font: s.writingFont },
-  };
-}
-
-/**
- * Applies settings to the app: arm, then the move's options and target (which re-plans the
- * preview). With `driveToStart`, a move's start pose is driven to first when the arm is elsewhere.
- */
-export async function applySettings(app: App, st: Settings, driveToStart: boolean): Promise<void> {
-  if (app.state.arm !== st.arm) app.setArm(st.arm);
-  // Settings without a program (older files, links without one) leave the program as it is.
-  if (st.program) app.setProgram(st.program);
-  // Likewise the Writing panel's font: settings that name none (older ones) leave it as it is.
-  if (st.writing) app.setWritingFont(st.writing.font);
-  const m = st.move;
-  if (!m) return;
-  if (app.state.elbow !== m.elbow) app.setElbow(m.elbow);
-  app.setSettings({
-    profile: m.profile,
-    space: m.space,
-    duration: m.duration,
-    lspbV: m.lspbV,
-    qd0: m.qd0 ?? ZERO,
-    qdf: m.qdf ?? ZERO,
-    qdd0: m.qdd0 ?? ZERO,
-    qddf: m.qddf ?? ZERO,
-  });
-  app.setVias(m.vias);
-  if (driveToStart && m.start && app.connection) {
-    const far = m.start.some((v, j) => Math.abs(v - app.state.q[j]!) > 1e-4);
-    if (far) {
-      const r = planJointMove(app.state.arm, app.state.q, m.start, {
-        ...app.state.settings,
-        profile: 'quintic',
-        duration: 'auto',
-      });
-      if (r.ok) {
-        app.setPlan(r.move);
-        await app.play();
-      }
-    }
-  }
-  app.setTarget(m.target);
-  if (m.throughVias && m.vias.length > 0) app.planVias();
 }
 
 /** Save text as a file the browser downloads. */
@@ -377,7 +303,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   });
 
   exportBtn.addEventListener('click', () => {
-    download('arm3r-settings.json', settingsToJson(currentSettings(app)), 'application/json');
+    download('arm3r-settings.json', settingsToJson(toSettings(app.state)), 'application/json');
     showStatus('Exported arm3r-settings.json.');
   });
 
@@ -398,7 +324,7 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
   });
 
   shareBtn.addEventListener('click', async () => {
-    const settings = currentSettings(app);
+    const settings = toSettings(app.state);
     const fragment = encodeShareFragment(settings);
     const url = location.href.split('#')[0] + fragment;
     history.replaceState(null, '', fragment);
@@ -447,14 +373,14 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     if (saved.source === 'saved') void applySettings(app, saved.settings, false);
   }
   window.addEventListener('hashchange', () => {
-    if (location.hash !== encodeShareFragment(currentSettings(app))) loadFromLink(location.hash);
+    if (location.hash !== encodeShareFragment(toSettings(app.state))) loadFromLink(location.hash);
   });
 
   let saveTimer: ReturnType<typeof setTimeout> | null = null;
   const save = (): void => {
     if (saveTimer) clearTimeout(saveTimer);
     saveTimer = null;
-    const why = saveSettings(storage, currentSettings(app));
+    const why = saveSettings(storage, toSettings(app.state));
     if (why) showErrors('Settings were not saved:', [why]);
   };
   // A change saved within the debounce is not lost to a reload or a closed tab.

@@ -15,7 +15,7 @@
  */
 import type { JointVector } from '../../src/arm';
 import { numberIn, parseField } from '../../src/app/fields';
-import type { MoveSettings, PlannedMove, Space } from '../../src/app/plan';
+import type { MoveRequest, PlannedMove, Space } from '../../src/app/plan';
 import { MAX_DURATION_S, PROFILES, type Profile, type ViolationKind } from '../../src/trajectory';
 import type { App } from '../state/app';
 import { D2R, field, fixed, h, numberInput, R2D, segmented, setDisabled, setText } from './dom';
@@ -193,7 +193,7 @@ export function trajectoryPanel(app: App): HTMLElement {
   // The same action as the pose panel's, next to Go (App.stretchToFit); the field follows the settings.
   stretchBtn.addEventListener('click', () => app.stretchToFit());
 
-  function apply(patch: Partial<MoveSettings>) {
+  function apply(patch: Partial<MoveRequest>) {
     app.setSettings(patch);
   }
 

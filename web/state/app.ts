@@ -18,12 +18,12 @@
 import { PAPER, type ArmModel, type JointVector, type Pose } from '../../src/arm';
 import { createStore, type Store } from '../../src/app/store';
 import {
-  DEFAULT_SETTINGS,
+  DEFAULT_MOVE,
   planJointMove,
   planMove,
   sampleAt,
   toMotionPlan,
-  type MoveSettings,
+  type MoveRequest,
   type PathPoint,
   type PlannedMove,
   type PlanFailure,
@@ -77,7 +77,7 @@ export interface AppState {
   readonly elbow: ElbowPreference;
   readonly targetCheck: TargetCheck;
   /** Trajectory panel settings. */
-  readonly settings: MoveSettings;
+  readonly settings: MoveRequest;
   /** Via points (pen poses) of a multi-segment move. */
   readonly vias: readonly Pose[];
   /** The program in the Program panel (validated: src/program), saved with the settings. */
@@ -228,7 +228,7 @@ export class App {
       target,
       elbow: 'nearest',
       targetCheck: this.check(arm, target, 'nearest', arm.home),
-      settings: DEFAULT_SETTINGS,
+      settings: DEFAULT_MOVE,
       vias: [],
       program: emptyProgram(),
       writingFont: 'arm3r',
@@ -465,7 +465,7 @@ export class App {
     this.setTarget(this.state.target);
   }
 
-  setSettings(patch: Partial<MoveSettings>): void {
+  setSettings(patch: Partial<MoveRequest>): void {
     this.store.set((s) => ({ settings: { ...s.settings, ...patch } }));
     if (this.state.playback.state === 'idle') this.preview();
   }

@@ -9,7 +9,7 @@
  * checker is then loaded on demand, as it is kept out of the page's main bundle).
  */
 import type { ArmModel } from '../../src/arm';
-import type { MoveSettings } from '../../src/app/plan';
+import type { MoveRequest } from '../../src/app/plan';
 import type { CheckOptions, CheckedStep, ProgramCheck, StepCompile } from '../../src/program/check';
 import { unpackStep } from '../../src/program/pack';
 import type { FromProgramPlanner, ToProgramPlanner } from '../../src/program/planner-service';
@@ -55,7 +55,7 @@ export class ProgramPlanner {
   }
 
   /** A checked step's job (and its move, for the plots), planned again as the check planned it. */
-  async compile(arm: ArmModel, step: CheckedStep, settings?: MoveSettings): Promise<StepCompile> {
+  async compile(arm: ArmModel, step: CheckedStep, settings?: MoveRequest): Promise<StepCompile> {
     if (typeof Worker === 'undefined') return (await loadChecker()).compileStep(arm, step, settings);
     const m = await this.send((id) => ({
       type: 'compile',
