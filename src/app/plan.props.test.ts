@@ -13,7 +13,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import type { ArmModel, JointVector, Pose } from '../arm';
+import { withinRange, type ArmModel, type JointVector, type Pose } from '../arm';
 import { forward, type ElbowPreference } from '../kinematics';
 import type { TrajectoryN } from '../trajectory';
 import { DEFAULT_MOVE, planMove, type MoveRequest, type PlanResult } from './plan';
@@ -37,7 +37,8 @@ function breaks(arm: ArmModel, tr: TrajectoryN): string | null {
       const vmax = arm.maxSpeed[j]! * (1 + REL),
         amax = arm.maxAccel[j]! * (1 + REL);
       if (![q, v, a].every(Number.isFinite)) return `non-finite at ${k}`;
-      if (q < lo - 1e-9 || q > hi + 1e-9) return `range at ${k}, joint ${j}`;
+      // The one joint-limit tolerance (src/arm/limits.ts), the same every door to the arm uses.
+      if (!withinRange(q, lo, hi)) return `range at ${k}, joint ${j}`;
       if (Math.abs(v) > vmax) return `speed at ${k}, joint ${j}`;
       if (Math.abs(a) > amax) return `accel at ${k}, joint ${j}`;
       const dq = k > 0 ? q - tr.q[k - 1]![j]! : 0;

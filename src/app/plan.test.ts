@@ -322,7 +322,11 @@ describe('planViaMove', () => {
 describe('planJointMove', () => {
   it('refuses a goal outside a joint’s range as the goal’s fault, naming the joint and its range', () => {
     const r = planJointMove(PAPER, home, [0, deg(10), 0], settings());
-    expect(r).toEqual({ ok: false, field: 'target', message: 'θ2 = 10° is outside its range -120° to 0°' });
+    expect(r).toEqual({
+      ok: false,
+      field: 'target',
+      message: 'target: θ2 = 10° is outside its range on the arm “Paper (Table 1)”: allowed -120° to 0°',
+    });
     expect(planJointMove(PAPER, home, [deg(45), deg(-45), deg(45)], settings()).ok).toBe(true);
   });
 });

@@ -15,7 +15,7 @@
  *
  * Units: radians, cm, seconds (the panels convert to degrees).
  */
-import type { ArmModel, JointVector, Pose } from '../arm';
+import { outsideLimits, type ArmModel, type JointVector, type Pose } from '../arm';
 import { InputError } from '../errors';
 import { forward, forwardInto, solve, type Elbow, type ElbowPreference } from '../kinematics';
 import {
@@ -248,7 +248,7 @@ export function planJointMove(arm: ArmModel, from: JointVector, to: JointVector,
     const bad = timingProblem(s);
     if (bad) return bad;
     // A goal outside a joint's range is the goal's fault, not the profile's: say so before planning.
-    const outside = targetOutsideLimits(arm, to);
+    const outside = outsideLimits(arm, to, 'target');
     if (outside) return fail(outside, 'target');
     let traj: TrajectoryN;
     let T: number;
@@ -475,32 +475,13 @@ export function planMove(
  */
 function firstLimitBreak(arm: ArmModel, q: readonly (readonly number[])[]): string | null {
   for (let i = 0; i < q.length; i++) {
-    for (let j = 0; j < 3; j++) {
-      const v = q[i]![j]!;
-      const [min, max] = arm.limits[j]!;
-      if (v < min - 1e-9 || v > max + 1e-9) {
-        return (
-          `θ${j + 1} would reach ${fmtDeg(v)}°, outside its range ${fmtDeg(min)}° to ${fmtDeg(max)}°: ` +
-          `check the boundary velocities and accelerations`
-        );
-      }
-    }
+    const out = outsideLimits(arm, q[i]!, 'the move');
+    if (out) return `${out}: check the boundary velocities and accelerations`;
   }
   return null;
 }
 
 const fmtDeg = (rad: number) => String(+((rad * 180) / Math.PI).toFixed(1));
-
-/** The first joint of a goal q (rad) outside its range, in the page's words, or null. */
-function targetOutsideLimits(arm: ArmModel, q: JointVector): string | null {
-  for (let j = 0; j < 3; j++) {
-    const [min, max] = arm.limits[j]!;
-    const v = q[j]!;
-    if (!(v >= min - 1e-9 && v <= max + 1e-9))
-      return `θ${j + 1} = ${fmtDeg(v)}° is outside its range ${fmtDeg(min)}° to ${fmtDeg(max)}°`;
-  }
-  return null;
-}
 
 /** Joint angles of a trajectory at time t (s), linearly interpolated, clamped to [0, duration]. */
 export function sampleAt(traj: TrajectoryN, t: number, out: number[] = [0, 0, 0]): JointVector {

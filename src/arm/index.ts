@@ -21,4 +21,6 @@ export {
 export type { ChainValidation } from './validate';
 export type { ArmValidation } from './validate';
 export { deg, toDeg, wrapAngle, angleDiff, TWO_PI } from './units';
+export { LIMIT_TOL_RAD, withinRange, firstOutside, limitMessage, outsideLimits } from './limits';
+export type { LimitedArm } from './limits';
 export { InputError } from '../errors';

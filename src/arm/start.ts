@@ -5,12 +5,8 @@
  * the same bad start is refused in the same words everywhere.
  */
 import type { ArmModel } from './model';
-import { deg, toDeg } from './units';
-
-/** A start on a limit, given in degrees, is on it: this much (rad) past it is the conversion's rounding. */
-const LIMIT_SLACK_RAD = 1e-9;
-
-const shown = (rad: number) => String(+toDeg(rad).toFixed(2));
+import { deg } from './units';
+import { outsideLimits } from './limits';
 
 /**
  * Null when every joint of `jointsDeg` (degrees, finite: checked before) is within `arm`'s range,
@@ -22,14 +18,6 @@ export function startOutsideRanges(
   jointsDeg: readonly number[],
   field: string,
 ): string | null {
-  for (let j = 0; j < 3; j++) {
-    const [min, max] = arm.limits[j]!;
-    const q = deg(jointsDeg[j]!);
-    if (!(q >= min - LIMIT_SLACK_RAD && q <= max + LIMIT_SLACK_RAD))
-      return (
-        `${field}: θ${j + 1} = ${jointsDeg[j]}° is outside its range on the arm “${arm.name}”: ` +
-        `allowed ${shown(min)}° to ${shown(max)}°`
-      );
-  }
-  return null;
+  // The one limit check (src/arm/limits.ts): a start on a limit, given in degrees, is on it.
+  return outsideLimits(arm, [deg(jointsDeg[0]!), deg(jointsDeg[1]!), deg(jointsDeg[2]!)], field);
 }

@@ -5,6 +5,7 @@
 import { InputError, describeValue } from '../errors';
 import type { ArmModel, Chain, JointRange, JointRanges, Vec3 } from './model';
 import { toDeg } from './units';
+import { withinRange } from './limits';
 
 export type ArmValidation = { ok: true; arm: ArmModel } | { ok: false; errors: string[] };
 
@@ -158,7 +159,7 @@ export function validateArm(model: unknown): ArmValidation {
     for (let i = 0; i < 3; i++) {
       const [lo, hi] = limits[i]!;
       const h = home[i]!;
-      if (h < lo || h > hi) {
+      if (!withinRange(h, lo, hi)) {
         errors.push(
           `home[${i}] must lie within limits[${i}] = [${fmtRad(lo)}, ${fmtRad(hi)}], got ${fmtRad(h)}`,
         );

@@ -78,7 +78,7 @@ describe('SimulatedArm', () => {
   it('refuses a target outside the limits, naming the joint and range, and does not move', async () => {
     const { clock, sim } = await connected();
     await expect(sim.moveTo([0, d(30), 0])).rejects.toThrow(
-      /joint 2 = 30.0 deg is outside its limits \[-120.0, 0.0\]/,
+      /target: θ2 = 30° is outside its range on the arm “test”: allowed -120° to 0°/,
     );
     await expect(sim.moveTo([Number.NaN, 0, 0])).rejects.toThrow(/joint 1 must be a finite angle/);
     clock.advance(500);
@@ -114,7 +114,9 @@ describe('SimulatedArm', () => {
     const { sim } = await connected();
     const r = await sim.run(linePlan([0, 0, 0], [d(200), 0, 0], 5));
     expect(r.completed).toBe(false);
-    expect(r.reason).toMatch(/setpoint 4: joint 1 = 200.0 deg/);
+    expect(r.reason).toMatch(
+      /setpoint 4: θ1 = 200° is outside its range on the arm “test”: allowed 0° to 180°/,
+    );
     expect(sim.status().commanded).toEqual([0, 0, 0]);
     expect((await sim.run({ periodS: 0, setpoints: [] })).reason).toMatch(/period/);
   });

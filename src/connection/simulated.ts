@@ -16,6 +16,7 @@
  * instantly on simulated time (test-support/clock.ts, `manualClock()`).
  */
 import type { ArmModel, JointVector } from '../arm/model';
+import { limitMessage, withinRange } from '../arm/limits';
 import { every, realClock, type Clock } from '../clock';
 import type {
   Connection,
@@ -48,7 +49,6 @@ const FIRMWARE: FirmwareInfo = {
 
 /** Joint angles within this of the commanded count as arrived (0.05 deg). */
 const SETTLED_RAD = (0.05 * Math.PI) / 180;
-const LIMIT_SLACK_RAD = 1e-6;
 /** A run waits at most this long after its last setpoint for the joints to settle. */
 const SETTLE_TIMEOUT_MS = 1500;
 
@@ -61,8 +61,6 @@ interface ActiveRun {
   resolve: (r: RunResult) => void;
   onAbort: (() => void) | null;
 }
-
-const toDeg = (r: number) => (r * 180) / Math.PI;
 
 export class SimulatedArm implements Connection {
   readonly kind = 'simulated' as const;
@@ -243,11 +241,7 @@ export class SimulatedArm implements Connection {
       const v = q[j]!;
       const [min, max] = this.arm.limits[j]!;
       if (!Number.isFinite(v)) return `${what}: joint ${j + 1} must be a finite angle, got ${v}`;
-      if (v < min - LIMIT_SLACK_RAD || v > max + LIMIT_SLACK_RAD)
-        return (
-          `${what}: joint ${j + 1} = ${toDeg(v).toFixed(1)} deg is outside its limits ` +
-          `[${toDeg(min).toFixed(1)}, ${toDeg(max).toFixed(1)}] deg`
-        );
+      if (!withinRange(v, min, max)) return limitMessage(this.arm, what, j, v);
       out.push(Math.min(max, Math.max(min, v)));
     }
     return out;

@@ -9,16 +9,18 @@
  * (-inf, inf).
  */
 import { TWO_PI, wrapAngle } from '../arm/units';
+import { LIMIT_TOL_RAD } from '../arm/limits';
 
 /**
- * A joint value may lie this far (radians) outside its range and still count as within it. Near
- * full stretch or fold the joint angles are ill-conditioned (the rounding of r moves theta2 by up
- * to sqrt of it, about 1e-7 rad), so a configuration on a limit next to a singularity can come back
- * a little past the limit. 1e-6 rad is 6e-5 deg, far below the wire's 0.01 deg steps. Such values
- * are left as computed, so that forward() of the solution is still the pose to rounding; only an
- * excess below {@link LIMIT_CLAMP_RAD} is clamped onto the limit.
+ * A joint value may lie LIMIT_TOL_RAD (1e-6 rad, src/arm/limits.ts: the one tolerance every limit
+ * check uses) outside its range and still count as within it. Near full stretch or fold the joint
+ * angles are ill-conditioned (the rounding of r moves theta2 by up to sqrt of it, about 1e-7 rad),
+ * so a configuration on a limit next to a singularity can come back a little past the limit. 1e-6
+ * rad is 6e-5 deg, far below the wire's 0.01 deg steps. Such values are left as computed, so that
+ * forward() of the solution is still the pose to rounding; only an excess below
+ * {@link LIMIT_CLAMP_RAD} is clamped onto the limit.
  */
-export const LIMIT_TOL_RAD = 1e-6;
+export { LIMIT_TOL_RAD };
 
 /**
  * Joint values at most this far past a limit (pure rounding: 1e-12 rad moves a 30 cm arm's pen by

@@ -22,12 +22,12 @@ describe(
       c.setArm(NARROW);
       const before = link.writtenLines().length;
       await expect(c.moveTo([deg(120), deg(-30), deg(30)])).rejects.toThrow(
-        /target: joint 1 = 120\.0 deg is outside the limits of the arm “Narrow” \[0\.0, 90\.0\] deg/,
+        /target: θ1 = 120° is outside its range on the arm “Narrow”: allowed 0° to 90°/,
       );
       const plan = { periodS: 0.02, setpoints: [{ q: [deg(100), 0, 0] as const, pen: 'up' as const }] };
       const r = await c.run(plan);
       expect(r.completed).toBe(false);
-      expect(r.reason).toMatch(/setpoint 0: joint 1 = 100\.0 deg is outside the limits of the arm “Narrow”/);
+      expect(r.reason).toMatch(/setpoint 0: θ1 = 100° is outside its range on the arm “Narrow”/);
       expect(link.writtenLines().length).toBe(before);
       // Within the arm's limits it is sent as before.
       const sent = c.moveTo([deg(60), deg(-30), deg(30)]);

@@ -8,6 +8,7 @@
  * (potentiometer feedback) pose the page traces against the command.
  */
 import type { ArmModel, JointVector } from '../arm/model';
+import { outsideLimits } from '../arm/limits';
 import type {
   Connection,
   FirmwareInfo,
@@ -55,10 +56,6 @@ export interface SerialLinkOptions {
    */
   readonly resetBoard?: () => Promise<void>;
 }
-
-/** Commands within this of an arm limit (rad) are the planner's rounding, not a violation. */
-const ARM_LIMIT_SLACK_RAD = 1e-6;
-const toDeg = (r: number) => (r * 180) / Math.PI;
 
 const STATE: Record<StatusReport['state'], LinkState> = {
   Idle: 'idle',
@@ -120,16 +117,7 @@ export class SerialLinkConnection implements Connection {
   private outsideArm(q: JointVector, what: string): string | null {
     const arm = this.arm;
     if (!arm) return null;
-    for (let j = 0; j < 3; j++) {
-      const v = q[j]!;
-      const [min, max] = arm.limits[j]!;
-      if (v < min - ARM_LIMIT_SLACK_RAD || v > max + ARM_LIMIT_SLACK_RAD)
-        return (
-          `${what}: joint ${j + 1} = ${toDeg(v).toFixed(1)} deg is outside the limits of the arm ` +
-          `“${arm.name}” [${toDeg(min).toFixed(1)}, ${toDeg(max).toFixed(1)}] deg`
-        );
-    }
-    return null;
+    return outsideLimits(arm, q, what);
   }
 
   /** The protocol session while open (for the console and the status panel). */

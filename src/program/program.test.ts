@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER } from '../arm/presets';
+import { withinRange } from '../arm/limits';
 import { forward } from '../kinematics';
 import { FONTS } from '../writing/font';
 import {
@@ -318,8 +319,8 @@ describe('checkProgram', () => {
           for (const sp of s.job.action.plan.setpoints)
             sp.q.forEach((v, j) => {
               expect(Number.isFinite(v)).toBe(true);
-              expect(v).toBeGreaterThanOrEqual(PAPER.limits[j]![0] - 1e-9);
-              expect(v).toBeLessThanOrEqual(PAPER.limits[j]![1] + 1e-9);
+              // The one joint-limit check (src/arm/limits.ts), which every door to the arm applies.
+              expect(withinRange(v, PAPER.limits[j]![0], PAPER.limits[j]![1])).toBe(true);
             });
         }
       }),

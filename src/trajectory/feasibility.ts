@@ -25,6 +25,7 @@
  * it by planning again.
  */
 import { InputError } from '../errors';
+import { LIMIT_TOL_RAD } from '../arm/limits';
 import { MAX_SAMPLES } from './bounds';
 import type { TrajectoryN } from './types';
 
@@ -87,7 +88,10 @@ export interface Feasible {
 
 export type Feasibility = Feasible | Violation;
 
-/** Ratios within this of 1 count as within the limit (rounding of limits stated in degrees). */
+/**
+ * Ratios within this of 1 count as within the limit (rounding of limits stated in degrees). A
+ * joint's range is checked with the one joint-limit tolerance, LIMIT_TOL_RAD (src/arm/limits.ts).
+ */
 const TOL = 1e-9;
 
 /** Tracks the worst excess found: the largest time-scaling factor k, or the first unfixable problem. */
@@ -215,8 +219,8 @@ export function checkTrajectory(
         w.fail('nonfinite', j, k, t[k]!, Number.isFinite(x) ? (Number.isFinite(v) ? a : v) : x, 0);
         continue;
       }
-      if (x < lo[j]! - TOL) w.fail('range', j, k, t[k]!, x, lo[j]!);
-      else if (x > hi[j]! + TOL) w.fail('range', j, k, t[k]!, x, hi[j]!);
+      if (x < lo[j]! - LIMIT_TOL_RAD) w.fail('range', j, k, t[k]!, x, lo[j]!);
+      else if (x > hi[j]! + LIMIT_TOL_RAD) w.fail('range', j, k, t[k]!, x, hi[j]!);
       // Speed-like ratios are the factor k itself, acceleration-like ones k^2: each is compared
       // with the worst so far before anything else is computed.
       const rv = Math.abs(v) * invV[j]!;
@@ -285,8 +289,8 @@ export function checkSetpoints(
         w.fail('nonfinite', j, k, at(k), x, 0);
         continue;
       }
-      if (x < lo[j]! - TOL) w.fail('range', j, k, at(k), x, lo[j]!);
-      else if (x > hi[j]! + TOL) w.fail('range', j, k, at(k), x, hi[j]!);
+      if (x < lo[j]! - LIMIT_TOL_RAD) w.fail('range', j, k, at(k), x, lo[j]!);
+      else if (x > hi[j]! + LIMIT_TOL_RAD) w.fail('range', j, k, at(k), x, hi[j]!);
       // The speed toward the next setpoint (0 after the last one when the plan ends at rest).
       const v = (nextRow[j]! - x) * idt;
       if (!Number.isFinite(v)) {

@@ -210,7 +210,7 @@ describe('planWriting: the tool path of "0123456789" at the default area', () =>
       /settleS must be a pen settle time in s from 0 to 5, got -1/,
     );
     expect(() => planWriting(PAPER, digits, { start: [deg(200), 0, 0] })).toThrow(
-      /start: theta1 = 200 deg is outside its limits/,
+      /start: θ1 = 200° is outside its range on the arm .*: allowed 0° to 180°/,
     );
   });
 

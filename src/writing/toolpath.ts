@@ -23,6 +23,7 @@
  */
 import type { ArmModel, JointVector } from '../arm/model';
 import { ensureArm } from '../arm/validate';
+import { outsideLimits } from '../arm/limits';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
 import { inverse, solveInto } from '../kinematics';
@@ -146,14 +147,8 @@ function options(arm: ArmModel, o: ToolPathOptions): Opts {
       `start must be 3 finite joint angles in radians, got ${describeValue(start)}`,
       'start',
     );
-  start.forEach((v, j) => {
-    const [lo, hi] = arm.limits[j]!;
-    if (v < lo - 1e-9 || v > hi + 1e-9)
-      throw new InputError(
-        `start: theta${j + 1} = ${+toDeg(v).toFixed(1)} deg is outside its limits [${+toDeg(lo).toFixed(1)}, ${+toDeg(hi).toFixed(1)}] deg`,
-        'start',
-      );
-  });
+  const outside = outsideLimits(arm, start, 'start');
+  if (outside) throw new InputError(outside, 'start');
   return {
     phi: o.phi ?? 'auto',
     dt: num(o.periodS, 'periodS', 'a period in s', 0.005, 1, 0.02),

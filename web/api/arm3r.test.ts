@@ -85,8 +85,10 @@ describe('window.arm3r', () => {
       /^moveTo: duration must be a number of s/,
     );
     expect(await bad(api.moveJoints([1, 2] as never))).toMatch(/^moveJoints: q must be three joint angles/);
-    // In range for the format, outside the arm's limits: the planner's words, with no prefix.
-    expect(await bad(api.moveJoints([0, 10, 0]))).toBe('θ2 = 10° is outside its range -120° to 0°');
+    // In range for the format, outside the arm's limits: the one limit check's words (src/arm/limits.ts).
+    expect(await bad(api.moveJoints([0, 10, 0]))).toBe(
+      'target: θ2 = 10° is outside its range on the arm “Paper (Table 1)”: allowed -120° to 0°',
+    );
     expect(await bad(api.pen('sideways' as never))).toBe('pen: pen must be one of up, down, got "sideways"');
     expect(await bad(api.write('x'.repeat(201)))).toMatch(/^write: text is 201 characters long; at most 200/);
     expect(await bad(api.wait(-1))).toMatch(/^wait: seconds must be a number of s from 0 to/);
