@@ -26,6 +26,13 @@ const kin = await import(`${root}/src/kinematics/index.ts`);
 const traj = await import(`${root}/src/trajectory/index.ts`);
 const { mulberry32: rng } = await import(`${root}/src/math/random.ts`);
 const PAPER = arm.PAPER;
+// The IK hot path: an ArmSolver's solveInto (trees before it had a free solveInto(chain, ...)).
+const solveInto = kin.ArmSolver
+  ? (
+      (s) => (pose: unknown, out: unknown, o: unknown) =>
+        s.solveInto(pose, out, o)
+    )(new kin.ArmSolver(PAPER))
+  : (pose: unknown, out: unknown, o: unknown) => kin.solveInto(PAPER, pose, out, o);
 
 const N = 1024;
 const MASK = N - 1;
@@ -58,7 +65,7 @@ const rows: [string, () => unknown, number][] = [
     'solveInto (IK, both branches, limits, choice nearest current)',
     () => {
       const j = k++ & MASK;
-      return kin.solveInto(PAPER, poses[j]!, out, opts[(j + 1) & MASK]);
+      return solveInto(poses[j]!, out, opts[(j + 1) & MASK]);
     },
     1_000_000,
   ],

@@ -17,7 +17,7 @@ import {
   sampleWorkspace,
   solve,
   solveBranches,
-  solveInto,
+  ArmSolver,
 } from '../src/kinematics/index';
 import { mulberry32 as rng } from '../src/math/random';
 
@@ -71,6 +71,18 @@ export const cases: BenchCase[] = [
     },
   },
   {
+    name: 'kinematics: ArmSolver.forwardInto (FK, chain checked once, no allocation)',
+    targetNs: 50,
+    batch: 1000,
+    setup: () => {
+      const { qs } = inputs();
+      const out = new Float64Array(3);
+      const fk = new ArmSolver(PAPER);
+      let i = 0;
+      return () => fk.forwardInto(qs[i++ & MASK]!, out);
+    },
+  },
+  {
     name: 'kinematics: solveBranches (closed form, both branches + limit fit, no allocation)',
     targetNs: null,
     batch: 1000,
@@ -108,17 +120,18 @@ export const cases: BenchCase[] = [
     },
   },
   {
-    name: 'kinematics: solveInto (IK both branches + limit check + choice nearest current)',
+    name: 'kinematics: ArmSolver.solveInto (IK both branches + limit check + choice nearest current)',
     targetNs: 150,
     batch: 1000,
     setup: () => {
       const { qs, poses } = inputs();
       const out = new Float64Array(3);
       const opts = qs.map((current) => ({ current }));
+      const ik = new ArmSolver(PAPER);
       let i = 0;
       return () => {
         const k = i++ & MASK;
-        return solveInto(PAPER, poses[k]!, out, opts[(k + 1) & MASK]!);
+        return ik.solveInto(poses[k]!, out, opts[(k + 1) & MASK]!);
       };
     },
   },

@@ -9,7 +9,10 @@ import { withinRange } from './limits';
 
 export type ArmValidation = { ok: true; arm: ArmModel } | { ok: false; errors: string[] };
 
-/** Models already checked (by identity). Models are treated as immutable values. */
+/**
+ * Models already checked (by identity). Models are treated as immutable values, so these sets are
+ * memos of a pure check, invisible to callers; no "last model" is remembered beside them.
+ */
 const validated = new WeakSet<object>();
 /** Chains already checked (by identity), every checked arm among them. */
 const validatedChains = new WeakSet<object>();
@@ -194,22 +197,14 @@ export function assertArm(model: unknown): ArmModel {
  * Models must be treated as immutable: mutating one after first use is not detected.
  */
 export function ensureArm(arm: ArmModel): ArmModel {
-  if (arm === lastArm) return arm;
-  if (validated.has(arm)) {
-    lastArm = arm;
-    return arm;
-  }
+  // A WeakSet refuses a primitive key (it answers false), so null and numbers go on to validation.
+  if (validated.has(arm)) return arm;
   const v = validateArm(arm);
   if (!v.ok) throw new InputError(v.errors, 'arm');
   validated.add(arm);
   validatedChains.add(arm);
-  lastArm = arm;
   return arm;
 }
-// A sentinel, not null: ensureArm(null) must fail validation, not match the fast path.
-let lastArm: unknown = {};
-
-let lastChain: unknown = {};
 
 /**
  * Used by the kinematics functions: checks `chain` once (cached by object identity, like
@@ -217,12 +212,10 @@ let lastChain: unknown = {};
  * {@link Chain}. Chains must be treated as immutable: mutating one after first use is not detected.
  */
 export function ensureChain<C extends Chain>(chain: C): C {
-  if (chain === lastChain) return chain;
   if (!validatedChains.has(chain)) {
     const v = validateChain(chain);
     if (!v.ok) throw new InputError(v.errors, 'chain');
     validatedChains.add(chain);
   }
-  lastChain = chain;
   return chain;
 }

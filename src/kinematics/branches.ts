@@ -70,10 +70,12 @@ export class IkBranches implements BranchFacts {
    */
   travelUp = NaN;
   travelDown = NaN;
+  /**
+   * Scratch: the current joints brought into the ranges ({@link currentIn}), NaN where not known.
+   * Kept in the record, not in the module, so each caller's record is its whole working state.
+   */
+  readonly currentIn = new Float64Array(3);
 }
-
-/** The current joints brought into the ranges ({@link currentIn}); NaN where not known. */
-const cIn = new Float64Array(3);
 
 /**
  * Eqs 13-16 for the pen pose (x, y, phi): the wrist point, r, and cos / sin of theta2, into `out`.
@@ -144,17 +146,25 @@ function fitBranch(
   q: Float64Array,
   excess: Float64Array,
   full: boolean,
+  cIn: Float64Array,
 ): boolean {
-  let ok = fitOne(t2, 1, p, q, excess);
+  let ok = fitOne(t2, 1, p, q, excess, cIn);
   if (!ok && !full) return false;
   const t1 = Math.atan2(sy, sx);
-  ok = fitOne(t1, 0, p, q, excess) && ok;
+  ok = fitOne(t1, 0, p, q, excess, cIn) && ok;
   if (!ok && !full) return false;
-  return fitOne(phi - t1 - t2, 2, p, q, excess) && ok;
+  return fitOne(phi - t1 - t2, 2, p, q, excess, cIn) && ok;
 }
 
 /** Joint j's raw value v into its range: q[j] and excess[j]; whether it fits. */
-function fitOne(v: number, j: number, p: ChainParams, q: Float64Array, excess: Float64Array): boolean {
+function fitOne(
+  v: number,
+  j: number,
+  p: ChainParams,
+  q: Float64Array,
+  excess: Float64Array,
+  cIn: Float64Array,
+): boolean {
   const lo = p[3 + 2 * j]!,
     hi = p[4 + 2 * j]!;
   const w = fitJoint(v, lo, hi, cIn[j]!);
@@ -169,7 +179,7 @@ function fitOne(v: number, j: number, p: ChainParams, q: Float64Array, excess: F
   return false;
 }
 
-function travel2(q: Float64Array, current: ArrayLike<number>): number {
+function travel2(q: Float64Array, current: ArrayLike<number>, cIn: Float64Array): number {
   let d = 0;
   for (let j = 0; j < 3; j++) {
     const t = jointTravel(q[j]!, current[j]!, cIn[j]!);
@@ -206,6 +216,7 @@ export function branchesOf(
   full = true,
 ): IkBranches {
   const phi = wrapAngle(phiRad);
+  const cIn = out.currentIn;
   for (let j = 0; j < 3; j++) {
     cIn[j] = current === undefined ? NaN : currentIn(current[j]!, p[3 + 2 * j]!, p[4 + 2 * j]!);
   }
@@ -221,20 +232,30 @@ export function branchesOf(
   const k1 = c2 >= 0 ? a1 + a2 - a2 * (1 - c2) : a1 - a2 + a2 * (1 + c2);
   const k2 = a2 * s2;
   const t2 = Math.atan2(s2, c2);
-  out.downOk = fitBranch(t2, k1 * wy - k2 * wx, k1 * wx + k2 * wy, phi, p, out.down, out.downExcess, full);
+  out.downOk = fitBranch(
+    t2,
+    k1 * wy - k2 * wx,
+    k1 * wx + k2 * wy,
+    phi,
+    p,
+    out.down,
+    out.downExcess,
+    full,
+    cIn,
+  );
   if (out.count === 1) {
     out.up.set(out.down);
     out.upExcess.set(out.downExcess);
     out.upOk = false;
     out.merged = true;
   } else {
-    out.upOk = fitBranch(-t2, k1 * wy + k2 * wx, k1 * wx - k2 * wy, phi, p, out.up, out.upExcess, full);
+    out.upOk = fitBranch(-t2, k1 * wy + k2 * wx, k1 * wx - k2 * wy, phi, p, out.up, out.upExcess, full, cIn);
     out.merged = s2 <= singularTol;
   }
   // The rule compares travel only between two branches that both qualify.
   if (current !== undefined && out.upOk && out.downOk) {
-    out.travelDown = travel2(out.down, current);
-    out.travelUp = travel2(out.up, current);
+    out.travelDown = travel2(out.down, current, cIn);
+    out.travelUp = travel2(out.up, current, cIn);
   }
   return out;
 }

@@ -12,7 +12,7 @@ import {
   manipulability,
   sampleWorkspace,
   solve,
-  solveInto,
+  ArmSolver,
 } from './index';
 import { InputError } from '../errors';
 
@@ -67,7 +67,7 @@ describe('a plain chain { links, limits? }', () => {
         const chain = { links };
         const pose = forward(chain, q);
         const out = [NaN, NaN, NaN];
-        const elbow = solveInto(chain, pose, out);
+        const elbow = new ArmSolver(chain).solveInto(pose, out);
         if (elbow === null) return false;
         const back = forward(chain, out as unknown as JointVector);
         const scale = links[0] + links[1] + links[2];

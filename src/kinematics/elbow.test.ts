@@ -10,7 +10,7 @@ import {
   inverse,
   pickElbow,
   solve,
-  solveInto,
+  ArmSolver,
   type BranchFacts,
   type ElbowPreference,
 } from './index';
@@ -66,7 +66,9 @@ describe('pickElbow: one rule', () => {
     expect(() => solve(PAPER, { x: 12, y: 10, phi: 0 }, bad)).toThrow(
       /prefer must be one of nearest, up, down, got "left"/,
     );
-    expect(() => solveInto(PAPER, { x: 12, y: 10, phi: 0 }, [0, 0, 0], bad)).toThrow(/prefer must be one of/);
+    expect(() => new ArmSolver(PAPER).solveInto({ x: 12, y: 10, phi: 0 }, [0, 0, 0], bad)).toThrow(
+      /prefer must be one of/,
+    );
   });
 });
 
@@ -90,7 +92,7 @@ describe('every caller chooses by the same rule', () => {
       fc.property(arm, coord, coord, ang, fc.tuple(ang, ang, ang), pref, (a, x, y, phi, current, prefer) => {
         const pose: Pose = { x, y, phi };
         const out = [NaN, NaN, NaN];
-        const e = solveInto(a, pose, out, { current, prefer });
+        const e = new ArmSolver(a).solveInto(pose, out, { current, prefer });
         const c = chooseSolution(inverse(a, pose, { current }), { current, prefer });
         if ((e === null) !== (c === null)) return false;
         const line = ctraj(a, pose, pose, [0, 1], { current, elbow: prefer });
@@ -112,7 +114,7 @@ describe('every caller chooses by the same rule', () => {
     const home = { x: 21.3, y: 0, phi: 0 };
     const s = solve(PAPER, home, { prefer: 'up', strictElbow: true });
     expect(s.ok && s.solution.singular).toBe(true);
-    expect(solveInto(PAPER, home, [0, 0, 0], { prefer: 'up', strictElbow: true })).toBe('down');
+    expect(new ArmSolver(PAPER).solveInto(home, [0, 0, 0], { prefer: 'up', strictElbow: true })).toBe('down');
     expect(ctraj(PAPER, home, home, [0, 1], { elbow: 'up' }).ok).toBe(true);
     // |sin theta2| just under the tolerance: two solutions listed, both flagged singular.
     const q: JointVector = [deg(10), -5e-7, deg(20)];
@@ -122,6 +124,8 @@ describe('every caller chooses by the same rule', () => {
     const r = inverse(PAPER, pose);
     expect(r.solutions.map((x) => x.singular)).toEqual([true, true]);
     const strictDown = { prefer: 'down', strictElbow: true } as const;
-    expect(chooseSolution(r, strictDown)?.elbow).toBe(solveInto(PAPER, pose, [0, 0, 0], strictDown));
+    expect(chooseSolution(r, strictDown)?.elbow).toBe(
+      new ArmSolver(PAPER).solveInto(pose, [0, 0, 0], strictDown),
+    );
   });
 });

@@ -20,10 +20,18 @@ import type { Mat4 } from './mat4';
  * @throws InputError on a non-finite q or an invalid chain.
  */
 export function forward(chain: Chain, q: JointVector): Pose {
-  const out = forwardInto(chain, q, xyphi);
-  return { x: out[0]!, y: out[1]!, phi: out[2]! };
+  // Eq 8 written out (as forwardInto), so no scratch array is shared between calls.
+  const p = chainParams(chain);
+  checkJoints(q);
+  const t1 = q[0],
+    t12 = t1 + q[1],
+    t123 = t12 + q[2];
+  return {
+    x: p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123),
+    y: p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123),
+    phi: wrapAngle(t123),
+  };
 }
-const xyphi = new Float64Array(3);
 
 /**
  * Allocation-free {@link forward}: writes [x (cm), y (cm), phi (rad, wrapped)] into `out` and

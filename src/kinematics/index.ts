@@ -7,7 +7,8 @@
 export type { Mat4 } from './mat4';
 export { dhTransform, identity, multiply, at } from './mat4';
 export { forward, forwardInto, forwardFrames } from './forward';
-export { inverse, chooseSolution, solve, solveInto, describeViolation } from './inverse';
+export { inverse, chooseSolution, solve, describeViolation } from './inverse';
+export { ArmSolver } from './solver';
 export type {
   LimitViolation,
   IkSolution,
@@ -22,6 +23,8 @@ export { IkBranches, solveBranches } from './branches';
 export type { Reach, BranchOptions } from './branches';
 export { ELBOWS, ELBOW_PREFERENCES, elbowOf, pickElbow, elbowsInRange } from './elbow';
 export type { Elbow, ElbowPreference, BranchFacts } from './elbow';
+export { checkJoints, checkPose } from './check';
+export { checkPreference } from './elbow';
 export { jacobian, manipulability, isSingular } from './jacobian';
 export { sampleWorkspace } from './workspace';
 export type { WorkspaceOptions, WorkspaceGrid } from './workspace';

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER, PAPER_PEN_HOLDER, deg, wrapAngle } from '../arm/index';
 import type { ArmModel, JointVector, Pose } from '../arm/index';
-import { chooseSolution, forward, inverse, solve, solveInto } from './index';
+import { chooseSolution, forward, inverse, solve, ArmSolver } from './index';
 import { LIMIT_TOL_RAD } from './ranges';
 import { ELBOW_PREFERENCES, type IkResult } from './index';
 
@@ -157,7 +157,7 @@ describe('inverse: properties', () => {
       fc.property(armArb, coord, coord, ang, opts, (arm, x, y, phi, o) => {
         const s = solve(arm, { x, y, phi }, o);
         out.fill(NaN);
-        const e = solveInto(arm, { x, y, phi }, out, o);
+        const e = new ArmSolver(arm).solveInto({ x, y, phi }, out, o);
         if (!s.ok) return e === null;
         return e === s.solution.elbow && out[0] === s.q[0] && out[1] === s.q[1] && out[2] === s.q[2];
       }),

@@ -155,7 +155,6 @@ function describeReach(reach: Reach, steps: IkSteps): string {
 
 const NO_VIOLATIONS: readonly LimitViolation[] = Object.freeze([]);
 const NO_SOLUTIONS: readonly IkSolution[] = Object.freeze([]);
-const scratch = new IkBranches();
 
 function violationsOf(
   q: Float64Array,
@@ -207,7 +206,8 @@ export function inverse(chain: Chain, pose: Pose, options?: IkOptions): IkResult
   const tol = checkSingularTol(options?.singularTol);
   const current = options?.current;
   if (current !== undefined) checkJoints(current, 'current');
-  const b = branchesOf(p, pose.x, pose.y, pose.phi, current, tol, scratch);
+  // A record of its own: the report is built from it, and nothing is kept between calls.
+  const b = branchesOf(p, pose.x, pose.y, pose.phi, current, tol, new IkBranches());
   const a1 = p[0]!,
     a2 = p[1]!;
   const steps: IkSteps = {
@@ -324,35 +324,4 @@ export function solve(chain: Chain, pose: Pose, options: SolveOptions = {}): Sol
       : `no elbow-${options.prefer} solution for this pose`;
   }
   return { ok: false, message, result };
-}
-
-/**
- * Allocation-free {@link solve} for loops (Cartesian paths, samplers): the closed-form IK with both
- * branches, the limit check and the choice of {@link chooseSolution} (same options, the same rule),
- * writing the chosen joint angles (rad) into out[0..2]. Returns the chosen elbow, or null when no
- * solution is within limits (then out is untouched; call {@link inverse} or {@link solve} for the
- * reason). A singular pose's single solution is reported as 'down' (theta2 = 0 or pi).
- * @throws InputError on a non-finite pose, bad options or an invalid chain.
- */
-export function solveInto(
-  chain: Chain,
-  pose: Pose,
-  out: Float64Array | number[],
-  options?: SolveOptions,
-): Elbow | null {
-  const p = chainParams(chain);
-  checkPose(pose);
-  const tol = checkSingularTol(options?.singularTol);
-  const current = options?.current;
-  if (current !== undefined) checkJoints(current, 'current');
-  checkPreference(options?.prefer);
-  const b = branchesOf(p, pose.x, pose.y, pose.phi, current, tol, scratch, false);
-  const pick = pickElbow(b, options?.prefer, options?.strictElbow);
-  if (pick !== null) {
-    const q = pick === 'up' ? b.up : b.down;
-    out[0] = q[0]!;
-    out[1] = q[1]!;
-    out[2] = q[2]!;
-  }
-  return pick;
 }

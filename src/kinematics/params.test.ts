@@ -4,7 +4,7 @@ import type { ArmModel } from '../arm/index';
 import { InputError } from '../errors';
 import { chainParams } from './params';
 import { forward, forwardInto } from './forward';
-import { solveInto } from './inverse';
+import { ArmSolver } from './solver';
 
 describe('chainParams (per-chain copy of the numbers the kinematics read)', () => {
   it('holds links then [min, max] per joint, and follows the arm passed when arms alternate', () => {
@@ -37,7 +37,7 @@ describe('chainParams (per-chain copy of the numbers the kinematics read)', () =
     const bad = { ...PAPER, links: [10, -1, 1] } as unknown as ArmModel;
     for (let n = 0; n < 2; n++) {
       expect(() => forward(bad, [0, 0, 0])).toThrow(InputError);
-      expect(() => solveInto(bad, { x: 10, y: 0, phi: 0 }, new Float64Array(3))).toThrow(
+      expect(() => new ArmSolver(bad).solveInto({ x: 10, y: 0, phi: 0 }, new Float64Array(3))).toThrow(
         /links\[1\] must be a positive finite length in cm, got -1/,
       );
     }

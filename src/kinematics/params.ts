@@ -10,14 +10,15 @@ import { ensureChain } from '../arm/validate';
 /** Layout: [0..2] links a1, a2, a3 (cm); [3 + 2j], [4 + 2j] min and max of joint j (rad). */
 export type ChainParams = Float64Array;
 
+/**
+ * The numbers of every chain seen, keyed by the chain object: a memo of a pure function of an
+ * immutable object, so no caller can tell it is there (a weak map: a chain no longer used is
+ * collected with its numbers). It is the only state here: no "last chain" is remembered.
+ */
 const cache = new WeakMap<Chain, ChainParams>();
-/** The chain of the last call and its numbers: loops call with one chain many times in a row. */
-let lastChain: unknown = cache; // a sentinel no caller can pass
-let lastParams: ChainParams = new Float64Array(9);
 
 /** The validated numbers of `chain` (see {@link ChainParams}). @throws InputError on an invalid chain. */
 export function chainParams(chain: Chain): ChainParams {
-  if (chain === lastChain) return lastParams;
   let p = cache.get(chain);
   if (p === undefined) {
     ensureChain(chain);
@@ -28,7 +29,5 @@ export function chainParams(chain: Chain): ChainParams {
       : Float64Array.of(a1, a2, a3, -Infinity, Infinity, -Infinity, Infinity, -Infinity, Infinity);
     cache.set(chain, p);
   }
-  lastChain = chain;
-  lastParams = p;
   return p;
 }

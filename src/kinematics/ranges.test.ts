@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { deg, toDeg, type ArmModel, type JointVector } from '../arm/index';
-import { chooseSolution, forward, inverse, solve, solveInto } from './index';
+import { chooseSolution, forward, inverse, solve, ArmSolver } from './index';
 import { ctraj } from '../trajectory/ctraj';
 import { timeVector } from '../trajectory/time';
 import { currentIn, fitJoint, shiftInto } from './ranges';
@@ -31,7 +31,7 @@ describe('a joint range wider than a turn', () => {
     if (!s.ok) return;
     expect(toDeg(s.q[0])).toBeCloseTo(190, 9);
     const out = [0, 0, 0];
-    expect(solveInto(WIDE, target, out, { current: from })).toBe(s.solution.elbow);
+    expect(new ArmSolver(WIDE).solveInto(target, out, { current: from })).toBe(s.solution.elbow);
     expect(toDeg(out[0]!)).toBeCloseTo(190, 9);
     // chooseSolution on a result solved without the current joints drives the same way.
     const c = chooseSolution(inverse(WIDE, target), { current: from });
@@ -72,7 +72,7 @@ describe('a joint range wider than a turn', () => {
           const qq: JointVector = [q[0], neg ? -q[1] : q[1], q[2]];
           const current: JointVector = [c0, qq[1], c2];
           const out = [0, 0, 0];
-          if (solveInto(WIDE, forward(WIDE, qq), out, { current }) === null) return false;
+          if (new ArmSolver(WIDE).solveInto(forward(WIDE, qq), out, { current }) === null) return false;
           // No other value a whole turn away that is within the range is nearer the current one.
           return [0, 2].every((j) => {
             const [lo, hi] = WIDE.limits[j]!;

@@ -13,9 +13,8 @@
  * Between two sample poses the path is taken as the straight chord (x, y and phi linear), which
  * for a Cartesian line is the line itself.
  */
-import { IkBranches, branchesOf, SINGULAR_TOL } from '../kinematics/branches';
-import { pickElbow } from '../kinematics/elbow';
-import type { ChainParams } from '../kinematics/params';
+import type { Chain, JointVector } from '../arm/model';
+import { IkBranches, pickElbow, solveBranches } from '../kinematics';
 
 /** Largest joint step (rad, 1 deg) taken as continuous without looking between the samples. */
 export const JUMP_STEP_RAD = Math.PI / 180;
@@ -44,8 +43,6 @@ function jointOfMaxStep(a: ArrayLike<number>, b: ArrayLike<number>): 0 | 1 | 2 {
   return d[0]! >= d[1]! && d[0]! >= d[2]! ? 0 : d[1]! >= d[2]! ? 1 : 2;
 }
 
-const scratch = new IkBranches();
-
 /** Where the joints reached at the end of the interval, or where the solution breaks. */
 export type Track = { readonly ok: true; readonly q: readonly number[] } | ({ readonly ok: false } & Break);
 
@@ -54,16 +51,18 @@ export type Track = { readonly ok: true; readonly q: readonly number[] } | ({ re
  * (cm, rad), joints rad.
  */
 export function trackBetween(
-  p: ChainParams,
+  chain: Chain,
   xa: readonly number[],
   qa: readonly number[],
   xb: readonly number[],
 ): Track {
-  return track(p, xa, qa, 0, xb, 1, 0);
+  // One IK record for the halvings of this interval (each reads it before the next writes it).
+  return track(chain, new IkBranches(), xa, qa, 0, xb, 1, 0);
 }
 
 function track(
-  p: ChainParams,
+  chain: Chain,
+  b: IkBranches,
   xa: readonly number[],
   qa: readonly number[],
   ua: number,
@@ -71,7 +70,7 @@ function track(
   ub: number,
   depth: number,
 ): Track {
-  const b = branchesOf(p, xb[0]!, xb[1]!, xb[2]!, qa, SINGULAR_TOL, scratch, false);
+  solveBranches(chain, xb[0]!, xb[1]!, xb[2]!, b, { current: qa as unknown as JointVector });
   const pick = pickElbow(b);
   const src = pick === 'up' ? b.up : b.down;
   const qb = [src[0]!, src[1]!, src[2]!];
@@ -95,6 +94,6 @@ function track(
   // along the path.
   const xm = [(xa[0]! + xb[0]!) / 2, (xa[1]! + xb[1]!) / 2, (xa[2]! + xb[2]!) / 2];
   const um = (ua + ub) / 2;
-  const left = track(p, xa, qa, ua, xm, um, depth + 1);
-  return left.ok ? track(p, xm, left.q, um, xb, ub, depth + 1) : left;
+  const left = track(chain, b, xa, qa, ua, xm, um, depth + 1);
+  return left.ok ? track(chain, b, xm, left.q, um, xb, ub, depth + 1) : left;
 }

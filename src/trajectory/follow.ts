@@ -4,11 +4,20 @@
  */
 import type { Chain, JointVector, Pose } from '../arm/model';
 import { toDeg } from '../arm/units';
-import { describeViolation, inverse, type Elbow, type ElbowPreference, type IkSolution } from '../kinematics';
-import { IkBranches, branchesOf, SINGULAR_TOL } from '../kinematics/branches';
-import { checkPreference, elbowOf, pickElbow } from '../kinematics/elbow';
-import { chainParams } from '../kinematics/params';
-import { checkJoints } from '../kinematics/check';
+import { ensureChain } from '../arm/validate';
+import {
+  IkBranches,
+  checkJoints,
+  checkPreference,
+  describeViolation,
+  elbowOf,
+  inverse,
+  pickElbow,
+  solveBranches,
+  type Elbow,
+  type ElbowPreference,
+  type IkSolution,
+} from '../kinematics';
 import type { TrajectoryN } from './types';
 import { trackBetween, JUMP_STEP_RAD, type Break } from './continuity';
 import { timeVector } from './validate';
@@ -141,7 +150,7 @@ export function followCartesian(
   source: string,
   options: FollowOptions,
 ): CartesianResult {
-  const p = chainParams(arm);
+  ensureChain(arm);
   checkPreference(options.elbow, 'elbow');
   const n = t.length;
   const poses: Pose[] = new Array(n);
@@ -187,10 +196,11 @@ export function followCartesian(
 
   // First sample: the one rule (kinematics/elbow.ts), from the joints before the move, on the
   // preferred elbow when one is given.
-  const b = scratch;
+  // This path's own IK record (kinematics' public solveBranches writes into it, no allocation).
+  const b = new IkBranches();
   if (options.current !== undefined) checkJoints(options.current, 'current');
   const start = options.current ?? arm.home;
-  branchesOf(p, X[0]!, X[1]!, X[2]!, start, SINGULAR_TOL, b, false);
+  solveBranches(arm, X[0]!, X[1]!, X[2]!, b, start === undefined ? undefined : { current: start });
   const first = pickElbow(b, options.elbow ?? 'nearest');
   if (first === null) {
     const r = inverse(arm, poses[0]!);
@@ -218,7 +228,7 @@ export function followCartesian(
       prev[0] = p0;
       prev[1] = p1;
       prev[2] = p2;
-      branchesOf(p, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, prev, SINGULAR_TOL, b, false);
+      solveBranches(arm, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, b, { current: prev });
       if (b.count === 0)
         return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, poses[k]!).reason}`);
       const pick = pickElbow(b);
@@ -235,7 +245,7 @@ export function followCartesian(
         // that the sample takes the continuation of the path, or the break is reported.
         const xa = [X[3 * k - 3]!, X[3 * k - 2]!, X[3 * k - 1]!];
         const xb = [X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!];
-        const tr = trackBetween(p, xa, prev, xb);
+        const tr = trackBetween(arm, xa, prev, xb);
         if (!tr.ok) return failBetween(k, tr);
         c0 = tr.q[0]!;
         c1 = tr.q[1]!;
@@ -289,8 +299,6 @@ export function followCartesian(
   };
 }
 
-const scratch = new IkBranches();
-
 function limitText(arm: Chain, p: Pose, elbow: Elbow): string {
   const res = inverse(arm, p);
   const sol: IkSolution | undefined = res.solutions.find((s) => s.elbow === elbow) ?? res.solutions[0];
@@ -335,10 +343,7 @@ export function jointRates(
   qd: number[],
   qdd: number[],
 ): boolean {
-  const p = chainParams(arm);
-  const a1 = p[0]!,
-    a2 = p[1]!,
-    a3 = p[2]!;
+  const [a1, a2, a3] = arm.links;
   const xd = Xd[i]!,
     yd = Xd[i + 1]!,
     pd = Xd[i + 2]!,

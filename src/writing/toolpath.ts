@@ -26,7 +26,7 @@ import { ensureArm } from '../arm/validate';
 import { outsideLimits } from '../arm/limits';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
-import { inverse, solveInto } from '../kinematics';
+import { ArmSolver, inverse } from '../kinematics';
 import { MAX_DURATION_S, checkSetpoints, scaledJtraj } from '../trajectory';
 import type { MotionPlan, PenState, Setpoint } from '../connection/types';
 import { dedupe, distToPolyline, type Point, type Stroke } from './geometry';
@@ -123,6 +123,8 @@ interface Opts {
   ret: boolean;
   vmax: number[];
   amax: number[];
+  /** This job's IK solver for the arm (its scratch record is this job's alone). */
+  ik: ArmSolver;
 }
 
 function num(v: unknown, field: string, what: string, lo: number, hi: number, fallback: number): number {
@@ -164,6 +166,7 @@ function options(arm: ArmModel, o: ToolPathOptions): Opts {
     ret: o.returnToStart ?? true,
     vmax: lim(o.maxSpeed, arm.maxSpeed, 'maxSpeed', 'rad/s'),
     amax: lim(o.maxAccel, arm.maxAccel, 'maxAccel', 'rad/s^2'),
+    ik: new ArmSolver(arm),
   };
 }
 
@@ -269,14 +272,14 @@ function pointAt(sec: Piece[], u: number, out: [number, number], hint: { i: numb
  * one rule), into `out`. Returns false when there is none.
  */
 function ikNear(
-  arm: ArmModel,
+  ik: ArmSolver,
   x: number,
   y: number,
   phi: number,
   prev: readonly number[],
   out: number[],
 ): boolean {
-  return solveInto(arm, { x, y, phi }, out, { current: prev as JointVector }) !== null;
+  return ik.solveInto({ x, y, phi }, out, { current: prev as JointVector }) !== null;
 }
 
 const f2 = (v: number) => (+v.toFixed(2)).toString();
@@ -313,7 +316,7 @@ function sectionLimits(
   for (let k = 0; k <= n; k++) {
     pointAt(sec, k * h, pt, hint);
     const q = [0, 0, 0];
-    if (!ikNear(arm, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
+    if (!ikNear(o.ik, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
     qs.push(q);
     prev[0] = q[0]!;
     prev[1] = q[1]!;
@@ -418,7 +421,7 @@ export function planWriting(
       // A simplified stroke is planned within what simplification left of the tolerance.
       const slack = pts.length < clean[si]!.points.length ? simplifyTol : 0;
       const q0 = [0, 0, 0];
-      if (!ikNear(arm, pts[0]![0], pts[0]![1], phi, q, q0)) {
+      if (!ikNear(o.ik, pts[0]![0], pts[0]![1], phi, q, q0)) {
         return {
           ok: false,
           message: `stroke ${si} cannot start: ${whyNot(arm, pts[0]![0], pts[0]![1], phi)}`,
@@ -523,7 +526,7 @@ function drawSection(
       const u = Math.min(L, Math.max(0, tr.q[k]![0]!));
       pointAt(sec, u, pt, hint);
       const q = [0, 0, 0];
-      if (!ikNear(arm, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
+      if (!ikNear(o.ik, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
       out.push(q);
       // Forward kinematics of the sample and of the midpoint the firmware interpolates to.
       for (const w of k === 0 ? [1] : [0.5, 1]) {
