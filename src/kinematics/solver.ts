@@ -12,7 +12,7 @@ import type { Chain, JointVector, Pose } from '../arm/model';
 import { wrapAngle } from '../arm/units';
 import { checkJoints, checkPose } from './check';
 import { chainParams, type ChainParams } from './params';
-import { IkBranches, branchesOf, checkSingularTol } from './branches';
+import { IkBranches, SINGULAR_TOL, branchesOf, checkSingularTol } from './branches';
 import { checkPreference, pickElbow, type Elbow } from './elbow';
 import type { SolveOptions } from './inverse';
 
@@ -65,5 +65,19 @@ export class ArmSolver {
       out[2] = q[2]!;
     }
     return pick;
+  }
+
+  /**
+   * Both IK branches of the pen pose (x, y in cm, phi in rad) into `out`, for path followers that
+   * apply {@link pickElbow} themselves (the Cartesian follower, its continuity check): with no
+   * lookup and no allocation, and exact in what the elbow rule reads (upOk, downOk, merged, travel,
+   * the branch that qualifies; a branch out of range is left at its first joint that does not fit).
+   * `current`, when given, is 3 finite joint angles (rad) the travel is measured from.
+   * @throws InputError on a non-finite x, y, phi or current.
+   */
+  branchesInto(x: number, y: number, phi: number, out: IkBranches, current?: ArrayLike<number>): IkBranches {
+    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(phi))) checkPose({ x, y, phi });
+    if (current !== undefined) checkJoints(current as JointVector, 'current');
+    return branchesOf(this.p, x, y, phi, current, SINGULAR_TOL, out, false);
   }
 }

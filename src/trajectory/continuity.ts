@@ -13,8 +13,7 @@
  * Between two sample poses the path is taken as the straight chord (x, y and phi linear), which
  * for a Cartesian line is the line itself.
  */
-import type { Chain, JointVector } from '../arm/model';
-import { IkBranches, pickElbow, solveBranches } from '../kinematics';
+import { IkBranches, pickElbow, type ArmSolver } from '../kinematics';
 
 /** Largest joint step (rad, 1 deg) taken as continuous without looking between the samples. */
 export const JUMP_STEP_RAD = Math.PI / 180;
@@ -51,17 +50,17 @@ export type Track = { readonly ok: true; readonly q: readonly number[] } | ({ re
  * (cm, rad), joints rad.
  */
 export function trackBetween(
-  chain: Chain,
+  ik: ArmSolver,
   xa: readonly number[],
   qa: readonly number[],
   xb: readonly number[],
 ): Track {
   // One IK record for the halvings of this interval (each reads it before the next writes it).
-  return track(chain, new IkBranches(), xa, qa, 0, xb, 1, 0);
+  return track(ik, new IkBranches(), xa, qa, 0, xb, 1, 0);
 }
 
 function track(
-  chain: Chain,
+  ik: ArmSolver,
   b: IkBranches,
   xa: readonly number[],
   qa: readonly number[],
@@ -70,7 +69,7 @@ function track(
   ub: number,
   depth: number,
 ): Track {
-  solveBranches(chain, xb[0]!, xb[1]!, xb[2]!, b, { current: qa as unknown as JointVector });
+  ik.branchesInto(xb[0]!, xb[1]!, xb[2]!, b, qa);
   const pick = pickElbow(b);
   const src = pick === 'up' ? b.up : b.down;
   const qb = [src[0]!, src[1]!, src[2]!];
@@ -94,6 +93,6 @@ function track(
   // along the path.
   const xm = [(xa[0]! + xb[0]!) / 2, (xa[1]! + xb[1]!) / 2, (xa[2]! + xb[2]!) / 2];
   const um = (ua + ub) / 2;
-  const left = track(chain, b, xa, qa, ua, xm, um, depth + 1);
-  return left.ok ? track(chain, b, xm, left.q, um, xb, ub, depth + 1) : left;
+  const left = track(ik, b, xa, qa, ua, xm, um, depth + 1);
+  return left.ok ? track(ik, b, xm, left.q, um, xb, ub, depth + 1) : left;
 }

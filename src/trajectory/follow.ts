@@ -4,8 +4,8 @@
  */
 import type { Chain, JointVector, Pose } from '../arm/model';
 import { toDeg } from '../arm/units';
-import { ensureChain } from '../arm/validate';
 import {
+  ArmSolver,
   IkBranches,
   checkJoints,
   checkPreference,
@@ -13,7 +13,6 @@ import {
   elbowOf,
   inverse,
   pickElbow,
-  solveBranches,
   type Elbow,
   type ElbowPreference,
   type IkSolution,
@@ -150,7 +149,7 @@ export function followCartesian(
   source: string,
   options: FollowOptions,
 ): CartesianResult {
-  ensureChain(arm);
+  const ik = new ArmSolver(arm);
   checkPreference(options.elbow, 'elbow');
   const n = t.length;
   const poses: Pose[] = new Array(n);
@@ -196,11 +195,11 @@ export function followCartesian(
 
   // First sample: the one rule (kinematics/elbow.ts), from the joints before the move, on the
   // preferred elbow when one is given.
-  // This path's own IK record (kinematics' public solveBranches writes into it, no allocation).
+  // This path's own IK record (the solver's branchesInto writes into it, no allocation).
   const b = new IkBranches();
   if (options.current !== undefined) checkJoints(options.current, 'current');
   const start = options.current ?? arm.home;
-  solveBranches(arm, X[0]!, X[1]!, X[2]!, b, start === undefined ? undefined : { current: start });
+  ik.branchesInto(X[0]!, X[1]!, X[2]!, b, start);
   const first = pickElbow(b, options.elbow ?? 'nearest');
   if (first === null) {
     const r = inverse(arm, poses[0]!);
@@ -228,7 +227,7 @@ export function followCartesian(
       prev[0] = p0;
       prev[1] = p1;
       prev[2] = p2;
-      solveBranches(arm, X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, b, { current: prev });
+      ik.branchesInto(X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!, b, prev);
       if (b.count === 0)
         return fail(k, 'unreachable', `leaves the workspace: ${inverse(arm, poses[k]!).reason}`);
       const pick = pickElbow(b);
@@ -245,7 +244,7 @@ export function followCartesian(
         // that the sample takes the continuation of the path, or the break is reported.
         const xa = [X[3 * k - 3]!, X[3 * k - 2]!, X[3 * k - 1]!];
         const xb = [X[3 * k]!, X[3 * k + 1]!, X[3 * k + 2]!];
-        const tr = trackBetween(arm, xa, prev, xb);
+        const tr = trackBetween(ik, xa, prev, xb);
         if (!tr.ok) return failBetween(k, tr);
         c0 = tr.q[0]!;
         c1 = tr.q[1]!;
@@ -343,7 +342,10 @@ export function jointRates(
   qd: number[],
   qdd: number[],
 ): boolean {
-  const [a1, a2, a3] = arm.links;
+  const l = arm.links;
+  const a1 = l[0],
+    a2 = l[1],
+    a3 = l[2];
   const xd = Xd[i]!,
     yd = Xd[i + 1]!,
     pd = Xd[i + 2]!,
