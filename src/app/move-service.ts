@@ -10,19 +10,19 @@
  */
 import type { ArmModel, JointVector, Pose } from '../arm/model';
 import type { ElbowPreference } from '../kinematics';
-import { planJointMove, planMove, type MoveSettings } from './plan';
+import { planJointMove, planMove, type MoveRequest } from './plan';
 import { planViaMove } from './via';
 import { moveBuffers, resultColumns, type ColumnPlanResult } from './move-columns';
 
 /** What to plan, from `from` with the Move panel's settings. */
-export type MoveRequest =
+export type PlanRequest =
   | {
       readonly kind: 'pose';
       readonly arm: ArmModel;
       readonly from: JointVector;
       readonly target: Pose;
       readonly elbow: ElbowPreference;
-      readonly settings: MoveSettings;
+      readonly settings: MoveRequest;
     }
   | {
       readonly kind: 'vias';
@@ -30,17 +30,17 @@ export type MoveRequest =
       readonly from: JointVector;
       readonly vias: readonly Pose[];
       readonly elbow: ElbowPreference;
-      readonly settings: MoveSettings;
+      readonly settings: MoveRequest;
     }
   | {
       readonly kind: 'joints';
       readonly arm: ArmModel;
       readonly from: JointVector;
       readonly to: JointVector;
-      readonly settings: MoveSettings;
+      readonly settings: MoveRequest;
     };
 
-export type ToMovePlanner = { readonly type: 'move'; readonly id: number; readonly request: MoveRequest };
+export type ToMovePlanner = { readonly type: 'move'; readonly id: number; readonly request: PlanRequest };
 export type FromMovePlanner = {
   readonly type: 'planned';
   readonly id: number;
@@ -48,7 +48,7 @@ export type FromMovePlanner = {
 };
 
 /** Plans a request (never throws: the planners return a failure), the move in columns. */
-export function planRequest(r: MoveRequest): ColumnPlanResult {
+export function planRequest(r: PlanRequest): ColumnPlanResult {
   switch (r.kind) {
     case 'pose':
       return resultColumns(planMove(r.arm, r.from, r.target, r.elbow, r.settings));

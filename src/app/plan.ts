@@ -15,7 +15,7 @@
  *
  * Units: radians, cm, seconds (the panels convert to degrees).
  */
-import { armJerk, type ArmModel, type JointVector, type Pose } from '../arm';
+import { armJerk, outsideLimits, type ArmModel, type JointVector, type Pose } from '../arm';
 import { InputError } from '../errors';
 import { forward, forwardInto, solve, type Elbow, type ElbowPreference } from '../kinematics';
 import {
@@ -43,31 +43,9 @@ import {
 } from '../trajectory';
 import type { MotionPlan, PenState } from '../connection/types';
 import { motionPlan } from './move-columns';
+import type { MoveRequest, Space } from './move';
 
-export type Space = 'joint' | 'cartesian';
-
-export interface MoveSettings {
-  readonly profile: Profile;
-  readonly space: Space;
-  /** Duration in seconds, or 'auto': as fast as the servos allow (speed and acceleration limits). */
-  readonly duration: number | 'auto';
-  /**
-   * LSPB cruise speed, or null for the default 1.5 D / T. Joint space: rad/s of the joint that
-   * travels farthest (the others scale with their travel, so all blend together); Cartesian space:
-   * cm/s along the line.
-   */
-  readonly lspbV: number | null;
-  /** Quintic (and cubic, velocities only) boundary conditions per joint, joint space only. */
-  readonly qd0: JointVector;
-  readonly qdf: JointVector;
-  readonly qdd0: JointVector;
-  readonly qddf: JointVector;
-  /** Sample period in seconds (the rate the arm is streamed at). */
-  readonly periodS: number;
-}
-
-/** The Move panel's settings at start (in their own module: the page's first load needs them, not the planners). */
-export { DEFAULT_SETTINGS } from './move-defaults';
+export { DEFAULT_MOVE, SPACES, type MoveRequest, type Space } from './move';
 
 export interface PathPoint {
   readonly x: number;
@@ -160,7 +138,7 @@ function lspbLongest(distance: number, V: number | null, dt: number, words: stri
 function refuse(
   arm: ArmModel,
   traj: TrajectoryN,
-  s: MoveSettings,
+  s: MoveRequest,
   replan: ((T: number) => TrajectoryN | string) | null,
   longest: Longest = PAGE_LONGEST,
 ): PlanFailure | Feasible {
@@ -197,7 +175,7 @@ export function tooLong(T: number, what: string, advice: string): PlanFailure {
 }
 
 /** Why the panel's duration cannot be planned at its period, or null. @internal (plan.ts and via.ts) */
-export function timingProblem(s: MoveSettings): PlanFailure | null {
+export function timingProblem(s: MoveRequest): PlanFailure | null {
   checkPeriod(s.periodS, 'periodS');
   if (s.duration === 'auto') return null;
   const p = durationProblem(s.duration, s.periodS, 'duration');
@@ -233,7 +211,7 @@ function farthestJoint(from: JointVector, to: JointVector): number {
 function jointTraj(
   from: JointVector,
   to: JointVector,
-  s: MoveSettings,
+  s: MoveRequest,
   T: number,
 ): { traj: TrajectoryN; speedRange: SpeedRange | null } | PlanFailure {
   const k = farthestJoint(from, to);
@@ -271,17 +249,12 @@ function jointTraj(
  * A fixed duration is planned as asked and checked; if the servos cannot follow it, the refusal
  * says why and which duration would do (`shortest`).
  */
-export function planJointMove(
-  arm: ArmModel,
-  from: JointVector,
-  to: JointVector,
-  s: MoveSettings,
-): PlanResult {
+export function planJointMove(arm: ArmModel, from: JointVector, to: JointVector, s: MoveRequest): PlanResult {
   try {
     const bad = timingProblem(s);
     if (bad) return bad;
     // A goal outside a joint's range is the goal's fault, not the profile's: say so before planning.
-    const outside = targetOutsideLimits(arm, to);
+    const outside = outsideLimits(arm, to, 'target');
     if (outside) return fail(outside, 'target');
     let traj: TrajectoryN;
     let T: number;
@@ -364,7 +337,7 @@ function cartesianLine(
   p0: Pose,
   target: Pose,
   follow: { current: JointVector; elbow?: Elbow },
-  s: MoveSettings,
+  s: MoveRequest,
   T: number,
 ): CartesianResult | PlanFailure {
   // The cruise speed along the line, cm/s: the path parameter's rate V / L.
@@ -406,7 +379,7 @@ export function planCartesianMove(
   from: JointVector,
   target: Pose,
   elbow: ElbowPreference,
-  s: MoveSettings,
+  s: MoveRequest,
 ): PlanResult {
   try {
     const bad = timingProblem(s);
@@ -488,7 +461,7 @@ export function planMove(
   from: JointVector,
   target: Pose,
   elbow: ElbowPreference,
-  s: MoveSettings,
+  s: MoveRequest,
 ): PlanResult {
   try {
     const ik = solve(arm, target, { current: from, prefer: elbow, strictElbow: elbow !== 'nearest' });
@@ -507,32 +480,13 @@ export function planMove(
  */
 function firstLimitBreak(arm: ArmModel, q: readonly (readonly number[])[]): string | null {
   for (let i = 0; i < q.length; i++) {
-    for (let j = 0; j < 3; j++) {
-      const v = q[i]![j]!;
-      const [min, max] = arm.limits[j]!;
-      if (v < min - 1e-9 || v > max + 1e-9) {
-        return (
-          `θ${j + 1} would reach ${fmtDeg(v)}°, outside its range ${fmtDeg(min)}° to ${fmtDeg(max)}°: ` +
-          `check the boundary velocities and accelerations`
-        );
-      }
-    }
+    const out = outsideLimits(arm, q[i]!, 'the move');
+    if (out) return `${out}: check the boundary velocities and accelerations`;
   }
   return null;
 }
 
 const fmtDeg = (rad: number) => String(+((rad * 180) / Math.PI).toFixed(1));
-
-/** The first joint of a goal q (rad) outside its range, in the page's words, or null. */
-function targetOutsideLimits(arm: ArmModel, q: JointVector): string | null {
-  for (let j = 0; j < 3; j++) {
-    const [min, max] = arm.limits[j]!;
-    const v = q[j]!;
-    if (!(v >= min - 1e-9 && v <= max + 1e-9))
-      return `θ${j + 1} = ${fmtDeg(v)}° is outside its range ${fmtDeg(min)}° to ${fmtDeg(max)}°`;
-  }
-  return null;
-}
 
 /** Joint angles of a trajectory at time t (s), linearly interpolated, clamped to [0, duration]. */
 export function sampleAt(traj: TrajectoryN, t: number, out: number[] = [0, 0, 0]): JointVector {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { PAPER } from '../arm/presets';
+import { withinRange } from '../arm/limits';
 import { forward } from '../kinematics';
 import { FONTS } from '../writing/font';
 import {
@@ -16,7 +17,7 @@ import {
 } from './index';
 import { PROGRAM_FONTS } from './types';
 import { compileStep, type CheckedStep, type CompiledStep } from './check';
-import { DEFAULT_SETTINGS } from '../app/plan';
+import { DEFAULT_MOVE } from '../app/plan';
 
 const prog = (steps: unknown[], extra: Record<string, unknown> = {}) => ({
   arm3r: 'program',
@@ -318,8 +319,8 @@ describe('checkProgram', () => {
           for (const sp of s.job.action.plan.setpoints)
             sp.q.forEach((v, j) => {
               expect(Number.isFinite(v)).toBe(true);
-              expect(v).toBeGreaterThanOrEqual(PAPER.limits[j]![0] - 1e-9);
-              expect(v).toBeLessThanOrEqual(PAPER.limits[j]![1] + 1e-9);
+              // The one joint-limit check (src/arm/limits.ts), which every door to the arm applies.
+              expect(withinRange(v, PAPER.limits[j]![0], PAPER.limits[j]![1])).toBe(true);
             });
         }
       }),
@@ -406,7 +407,7 @@ describe('checkProgram', () => {
       const steps = Array.from({ length: 4 }, (_, i) => ({ ...joints300(i), duration: 250 }));
       const r = checkProgram(PAPER, { ...emptyProgram('t'), steps } as Program, {
         start: PAPER.home,
-        settings: { ...DEFAULT_SETTINGS, periodS: 0.005 },
+        settings: { ...DEFAULT_MOVE, periodS: 0.005 },
       });
       expect(r).toMatchObject({ ok: false, step: 4 });
       if (!r.ok)

@@ -23,9 +23,10 @@
  */
 import type { ArmModel, JointVector } from '../arm/model';
 import { ensureArm } from '../arm/validate';
+import { outsideLimits } from '../arm/limits';
 import { deg, toDeg } from '../arm/units';
 import { InputError, describeValue } from '../errors';
-import { inverse, solveInto } from '../kinematics';
+import { ArmSolver, inverse } from '../kinematics';
 import {
   MAX_DURATION_S,
   checkProfile,
@@ -114,7 +115,7 @@ export interface WritingPlan {
   readonly maxDeviationCm: number;
 }
 
-export interface PlanFailure {
+export interface WritingFailure {
   readonly ok: false;
   readonly message: string;
   /** The reach check, when that is what failed (which strokes, which points). */
@@ -138,6 +139,8 @@ interface Opts {
   ret: boolean;
   vmax: number[];
   amax: number[];
+  /** This job's IK solver for the arm (its scratch record is this job's alone). */
+  ik: ArmSolver;
 }
 
 function num(v: unknown, field: string, what: string, lo: number, hi: number, fallback: number): number {
@@ -162,14 +165,8 @@ function options(arm: ArmModel, o: ToolPathOptions): Opts {
       `start must be 3 finite joint angles in radians, got ${describeValue(start)}`,
       'start',
     );
-  start.forEach((v, j) => {
-    const [lo, hi] = arm.limits[j]!;
-    if (v < lo - 1e-9 || v > hi + 1e-9)
-      throw new InputError(
-        `start: theta${j + 1} = ${+toDeg(v).toFixed(1)} deg is outside its limits [${+toDeg(lo).toFixed(1)}, ${+toDeg(hi).toFixed(1)}] deg`,
-        'start',
-      );
-  });
+  const outside = outsideLimits(arm, start, 'start');
+  if (outside) throw new InputError(outside, 'start');
   return {
     phi: o.phi ?? 'auto',
     dt: num(o.periodS, 'periodS', 'a period in s', 0.005, 1, 0.02),
@@ -187,6 +184,7 @@ function options(arm: ArmModel, o: ToolPathOptions): Opts {
     jmax: armJerk(arm),
     vmax: lim(o.maxSpeed, arm.maxSpeed, 'maxSpeed', 'rad/s'),
     amax: lim(o.maxAccel, arm.maxAccel, 'maxAccel', 'rad/s^2'),
+    ik: new ArmSolver(arm),
   };
 }
 
@@ -292,14 +290,14 @@ function pointAt(sec: Piece[], u: number, out: [number, number], hint: { i: numb
  * one rule), into `out`. Returns false when there is none.
  */
 function ikNear(
-  arm: ArmModel,
+  ik: ArmSolver,
   x: number,
   y: number,
   phi: number,
   prev: readonly number[],
   out: number[],
 ): boolean {
-  return solveInto(arm, { x, y, phi }, out, { current: prev as JointVector }) !== null;
+  return ik.solveInto({ x, y, phi }, out, { current: prev as JointVector }) !== null;
 }
 
 const f2 = (v: number) => (+v.toFixed(2)).toString();
@@ -336,7 +334,7 @@ function sectionLimits(
   for (let k = 0; k <= n; k++) {
     pointAt(sec, k * h, pt, hint);
     const q = [0, 0, 0];
-    if (!ikNear(arm, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
+    if (!ikNear(o.ik, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
     qs.push(q);
     prev[0] = q[0]!;
     prev[1] = q[1]!;
@@ -387,7 +385,7 @@ export function planWriting(
   arm: ArmModel,
   strokes: readonly Stroke[],
   opts: ToolPathOptions = {},
-): WritingPlan | PlanFailure {
+): WritingPlan | WritingFailure {
   ensureArm(arm);
   checkStrokes(strokes);
   const o = options(arm, opts);
@@ -447,7 +445,7 @@ export function planWriting(
       // A simplified stroke is planned within what simplification left of the tolerance.
       const slack = pts.length < clean[si]!.points.length ? simplifyTol : 0;
       const q0 = [0, 0, 0];
-      if (!ikNear(arm, pts[0]![0], pts[0]![1], phi, q, q0)) {
+      if (!ikNear(o.ik, pts[0]![0], pts[0]![1], phi, q, q0)) {
         return {
           ok: false,
           message: `stroke ${si} cannot start: ${whyNot(arm, pts[0]![0], pts[0]![1], phi)}`,
@@ -553,7 +551,7 @@ function drawSection(
       const u = Math.min(L, Math.max(0, tr.q[k]![0]!));
       pointAt(sec, u, pt, hint);
       const q = [0, 0, 0];
-      if (!ikNear(arm, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
+      if (!ikNear(o.ik, pt[0], pt[1], phi, prev, q)) return whyNot(arm, pt[0], pt[1], phi);
       out.push(q);
       // Forward kinematics of the sample and of the midpoint the firmware interpolates to.
       for (const w of k === 0 ? [1] : [0.5, 1]) {

@@ -15,7 +15,7 @@
  */
 import type { JointVector } from '../../src/arm';
 import { numberIn, parseField } from '../../src/app/fields';
-import type { MoveSettings, Space } from '../../src/app/plan';
+import type { MoveRequest, Space } from '../../src/app/plan';
 import type { ColumnMove } from '../../src/app/move-columns';
 // From the modules, not the library's index: importing the index would put the whole trajectory
 // library (which runs in the planning workers) in the page's first load.
@@ -197,7 +197,7 @@ export function trajectoryPanel(app: App): HTMLElement {
   // The same action as the pose panel's, next to Go (App.stretchToFit); the field follows the settings.
   stretchBtn.addEventListener('click', () => app.stretchToFit());
 
-  function apply(patch: Partial<MoveSettings>) {
+  function apply(patch: Partial<MoveRequest>) {
     app.setSettings(patch);
   }
 

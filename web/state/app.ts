@@ -19,15 +19,15 @@
  */
 import { PAPER, type ArmModel, type JointVector, type Pose } from '../../src/arm';
 import { createStore, type Store } from '../../src/app/store';
-import type { MoveSettings, PathPoint, PlanFailure } from '../../src/app/plan';
-import { DEFAULT_SETTINGS } from '../../src/app/move-defaults';
+import type { MoveRequest, PathPoint, PlanFailure } from '../../src/app/plan';
+import { DEFAULT_MOVE } from '../../src/app/move';
 import {
   columnsMotionPlan,
   sampleColumnsAt,
   type ColumnMove,
   type ColumnPlanResult,
 } from '../../src/app/move-columns';
-import type { MoveRequest } from '../../src/app/move-service';
+import type { PlanRequest } from '../../src/app/move-service';
 import { startRefusal, timeAt, type JobKind, type JobSpec, type JobStatus } from '../../src/app/job';
 import { JobRunner, type JobResult, type JobRunnerEvent } from '../../src/app/job-runner';
 import type { ProgramPlanning, ProgramRunner } from '../../src/app/program-runner';
@@ -68,7 +68,7 @@ export interface AppState {
   readonly elbow: ElbowPreference;
   readonly targetCheck: TargetCheck;
   /** Trajectory panel settings. */
-  readonly settings: MoveSettings;
+  readonly settings: MoveRequest;
   /** Via points (pen poses) of a multi-segment move. */
   readonly vias: readonly Pose[];
   /** The program in the Program panel (validated: src/program), saved with the settings. */
@@ -230,7 +230,7 @@ export class App {
       target,
       elbow: 'nearest',
       targetCheck: this.check(arm, target, 'nearest', arm.home),
-      settings: DEFAULT_SETTINGS,
+      settings: DEFAULT_MOVE,
       vias: [],
       program: emptyProgram(),
       writingFont: 'arm3r',
@@ -493,7 +493,7 @@ export class App {
     this.setTarget(this.state.target);
   }
 
-  setSettings(patch: Partial<MoveSettings>): void {
+  setSettings(patch: Partial<MoveRequest>): void {
     this.store.set((s) => ({ settings: { ...s.settings, ...patch } }));
     if (this.state.playback.state === 'idle') this.preview();
   }
@@ -552,12 +552,12 @@ export class App {
   }
 
   /** Plan a joint move from the current pose to q (with these settings) and show it. */
-  async planJoints(q: JointVector, settings: MoveSettings = this.state.settings): Promise<ColumnPlanResult> {
+  async planJoints(q: JointVector, settings: MoveRequest = this.state.settings): Promise<ColumnPlanResult> {
     const s = this.state;
     return (await this.planShown({ kind: 'joints', arm: s.arm, from: s.q, to: q, settings }))!;
   }
 
-  private poseRequest(): MoveRequest {
+  private poseRequest(): PlanRequest {
     const s = this.state;
     return { kind: 'pose', arm: s.arm, from: s.q, target: s.target, elbow: s.elbow, settings: s.settings };
   }
@@ -566,7 +566,7 @@ export class App {
    * Plans the request in the worker and shows the answer, unless something newer was asked for
    * or shown meanwhile (a preview is also not shown once a move plays).
    */
-  private planShown(request: MoveRequest, preview = false): Promise<ColumnPlanResult | null> {
+  private planShown(request: PlanRequest, preview = false): Promise<ColumnPlanResult | null> {
     const seq = ++this.planSeq;
     const shown = this.movePlanner.plan(request, { preview }).then((r) => {
       if (r && seq === this.planSeq && (!preview || this.state.playback.state === 'idle')) this.applyPlan(r);

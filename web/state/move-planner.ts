@@ -15,11 +15,11 @@
  * planned on the main thread, the planner loaded on demand (it is kept out of the page's first load).
  */
 import type { ColumnPlanResult } from '../../src/app/move-columns';
-import type { FromMovePlanner, MoveRequest, ToMovePlanner } from '../../src/app/move-service';
+import type { FromMovePlanner, PlanRequest, ToMovePlanner } from '../../src/app/move-service';
 import { WorkerClient } from './worker-client';
 
 interface Waiting {
-  readonly request: MoveRequest;
+  readonly request: PlanRequest;
   readonly preview: boolean;
   readonly resolve: (r: ColumnPlanResult | null) => void;
 }
@@ -37,7 +37,7 @@ export class MovePlanner {
    * Plans the request after those before it; null when it was a preview and a newer request came
    * before it was planned.
    */
-  plan(request: MoveRequest, options: { preview?: boolean } = {}): Promise<ColumnPlanResult | null> {
+  plan(request: PlanRequest, options: { preview?: boolean } = {}): Promise<ColumnPlanResult | null> {
     // A newer request makes every preview still waiting stale.
     for (let i = this.queue.length - 1; i >= 0; i--)
       if (this.queue[i]!.preview) this.queue.splice(i, 1)[0]!.resolve(null);
@@ -72,7 +72,7 @@ export class MovePlanner {
     void this.next();
   }
 
-  private async planNow(request: MoveRequest): Promise<ColumnPlanResult> {
+  private async planNow(request: PlanRequest): Promise<ColumnPlanResult> {
     if (this.where === 'main') return (await import('../../src/app/move-service')).planRequest(request);
     const m = await this.client.request((id) => ({ type: 'move', id, request }));
     if (m.type === 'planned') return m.result;

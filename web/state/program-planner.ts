@@ -10,7 +10,7 @@
  * kept out of the page's main bundle).
  */
 import type { ArmModel } from '../../src/arm';
-import type { MoveSettings } from '../../src/app/plan';
+import type { MoveRequest } from '../../src/app/plan';
 import type { CheckOptions, CheckedStep, ProgramCheck } from '../../src/program/check';
 import { packStep, unpackStep, type PageStepCompile } from '../../src/program/pack';
 import type { FromProgramPlanner, ToProgramPlanner } from '../../src/program/planner-service';
@@ -61,7 +61,7 @@ export class ProgramPlanner implements ProgramPlanning<ColumnMove> {
    * planned it. Without a Worker it is planned here and packed as the worker packs it, so the
    * page has one shape of compiled step.
    */
-  async compile(arm: ArmModel, step: CheckedStep, settings?: MoveSettings): Promise<PageStepCompile> {
+  async compile(arm: ArmModel, step: CheckedStep, settings?: MoveRequest): Promise<PageStepCompile> {
     if (typeof Worker === 'undefined') {
       const r = (await loadChecker()).compileStep(arm, step, settings);
       return r.ok ? { ok: true, step: unpackStep(packStep(r.step).packed) } : r;
