@@ -24,6 +24,20 @@ const noCssImport = {
 };
 const restrict = (...patterns) => ['error', { paths: noTestRunners, patterns }];
 
+// The protocol is the only door to the board: a command line is built by src/protocol's builders
+// (commands.ts), never written as a string (docs/new-protocol-command.md). A string or template
+// literal that starts like a `$` command (`'$E 0'`, `\`$C ${j} ...\``, `'\n$I\n'`) is refused
+// outside src/protocol; tests, test doubles and docs examples speak the wire and are not linted
+// by this rule.
+const COMMAND_LITERAL = '/^\\s*\\$[A-Za-z]/';
+const commandMessage =
+  'Build protocol commands with src/protocol (commands.ts) and send them through a typed Connection method, not as a string literal (docs/new-protocol-command.md).';
+const noCommandLiterals = [
+  'error',
+  { selector: `Literal[value=${COMMAND_LITERAL}]`, message: commandMessage },
+  { selector: `TemplateLiteral[quasis.0.value.raw=${COMMAND_LITERAL}]`, message: commandMessage },
+];
+
 export default tseslint.config(
   {
     ignores: [
@@ -67,6 +81,11 @@ export default tseslint.config(
       'no-restricted-globals': ['error', 'document', 'window', 'localStorage', 'navigator'],
       'no-restricted-imports': restrict(noNode, noTestSupport),
     },
+  },
+  {
+    files: ['src/**/*.ts', 'web/**/*.ts', 'cli/**/*.ts'],
+    ignores: ['src/protocol/**', '**/*.test.ts', 'web/test-hooks/**'],
+    rules: { 'no-restricted-syntax': noCommandLiterals },
   },
   {
     // cli/ is the product's command line (Node): no test runner, nothing from test-support/ or tools/.

@@ -122,7 +122,6 @@ async function runVirtual(io: CliIo, arm: ArmModel, program: Program, json: bool
     arm,
     openTransport: async () => desk.openTransport(),
     session: { clock: desk.clock },
-    now: () => desk.now(),
   });
   try {
     await desk.settle(c.open(), OPEN_MS, 'connecting to the Virtual Arduino');
@@ -175,7 +174,6 @@ export async function runOnBoard(
     arm,
     openTransport: async () => transport,
     session: { clock },
-    now: () => clock.now(),
   });
   try {
     await c.open();

@@ -173,3 +173,46 @@ describe('SimulatedArm', () => {
     expect(sim.status().state).toBe('disconnected');
   });
 });
+
+describe('SimulatedArm: servo power and calibration (the Connection capabilities a board has)', () => {
+  it('servos off: the run ends, the joints stay, moves are refused until they are on again', async () => {
+    const { clock, sim } = await connected();
+    const run = sim.run(linePlan([0, 0, 0], [d(60), d(-60), d(60)], 100));
+    clock.advance(500);
+    await sim.setServosEnabled(false);
+    expect((await run).completed).toBe(false);
+    expect(sim.status().servosEnabled).toBe(false);
+    const where = sim.status().measured!;
+    expect(sim.status().commanded).toEqual(where);
+    clock.advance(1000);
+    expect(sim.status().measured).toEqual(where);
+    await expect(sim.moveTo([0, 0, 0])).rejects.toThrow(/servos are off/);
+    expect((await sim.run(linePlan([0, 0, 0], [0, 0, 0], 2))).reason).toMatch(/servos are off/);
+    await sim.setServosEnabled(true);
+    expect(sim.status().servosEnabled).toBe(true);
+    await sim.moveTo([0, 0, 0]);
+  });
+
+  it('calibration in memory: write, read, save, restore; unsaved said in the status', async () => {
+    const { sim } = await connected();
+    expect((await sim.calibration.read())[1]).toEqual({
+      joint: 2,
+      offset: -9000,
+      dir: -1,
+      uspd: 1000,
+      center: 1500,
+    });
+    expect(sim.status().calibrationUnsaved).toBe(false);
+    await sim.calibration.write(2, { offset: -8900, dir: -1, uspd: 1000, center: 1500 });
+    expect((await sim.calibration.read())[1]!.offset).toBe(-8900);
+    expect(sim.status().calibrationUnsaved).toBe(true);
+    await sim.calibration.save();
+    expect(sim.status().calibrationUnsaved).toBe(false);
+    await sim.calibration.restore();
+    expect((await sim.calibration.read())[1]!.offset).toBe(-9000);
+    expect(sim.status().calibrationUnsaved).toBe(true);
+    await expect(sim.calibration.write(1, { offset: 0, dir: 1, uspd: 100, center: 1500 })).rejects.toThrow(
+      /uspd \(0\.01 us\/deg\) must be an integer in 500\.\.2000, got 100/,
+    );
+  });
+});

@@ -17,7 +17,9 @@
  */
 import type { ArmModel, JointVector } from '../arm/model';
 import { every, realClock, type Clock } from '../clock';
+import { DEFAULT_CALIBRATION, setJointCalibration, type JointCalibrationData } from '../protocol';
 import type {
+  CalibrationAccess,
   Connection,
   FirmwareInfo,
   LinkStatus,
@@ -64,6 +66,17 @@ interface ActiveRun {
 
 const toDeg = (r: number) => (r * 180) / Math.PI;
 
+const SERVOS_OFF = 'the servos are off (relaxed): turn them on before moving';
+
+const defaultCalibration = (): JointCalibrationData[] =>
+  DEFAULT_CALIBRATION.map((c, j) => ({
+    joint: (j + 1) as 1 | 2 | 3,
+    offset: c.offset,
+    dir: c.dir,
+    uspd: c.uspd,
+    center: c.center,
+  }));
+
 export class SimulatedArm implements Connection {
   readonly kind = 'simulated' as const;
   readonly label = 'Simulated arm';
@@ -83,6 +96,11 @@ export class SimulatedArm implements Connection {
   private lastTick = 0;
   private readonly listeners = new Set<(s: LinkStatus) => void>();
   private snapshot: LinkStatus | null = null;
+  /** Servos on; off (setServosEnabled(false)) the joints are limp and no move is taken. */
+  private servosOn = true;
+  /** The calibration in use and the stored one, in wire units, as a board keeps them. */
+  private calibrationNow: JointCalibrationData[] = defaultCalibration();
+  private calibrationStored: JointCalibrationData[] = defaultCalibration();
 
   constructor(options: SimulatedArmOptions) {
     this.arm = options.arm;
@@ -131,6 +149,58 @@ export class SimulatedArm implements Connection {
     this.emit();
   }
 
+  /**
+   * Servos off: the run ends, the command stays where the joints are and nothing moves them (no
+   * hand moves a simulated arm); moves are refused until they are on again, which starts them
+   * where the joints are, as the firmware's soft start does.
+   */
+  async setServosEnabled(on: boolean): Promise<void> {
+    if (this.state === 'disconnected') throw new Error('the simulated arm is not connected');
+    if (on === this.servosOn) return;
+    if (!on) {
+      this.finishRun(false, 'the servos were switched off');
+      this.velocity = [0, 0, 0];
+      this.stopTimer();
+      if (this.state === 'moving' || this.state === 'hold') this.state = 'idle';
+    }
+    this.commanded = [...this.measured];
+    this.servosOn = on;
+    this.emit();
+  }
+
+  /** The calibration a board would keep: in memory, its stored copy standing for the EEPROM. */
+  readonly calibration: CalibrationAccess = {
+    read: async () => {
+      if (this.state === 'disconnected') throw new Error('the simulated arm is not connected');
+      return this.calibrationNow.map((c) => ({ ...c }));
+    },
+    write: async (joint, c) => {
+      if (this.state === 'disconnected') throw new Error('the simulated arm is not connected');
+      if (this.state === 'moving' || this.state === 'hold')
+        throw new Error('The calibration cannot change while the arm moves: wait until it is idle.');
+      // The same checks as the line a board would get (src/protocol's builder).
+      const [, offset, dir, uspd, center] = setJointCalibration(joint, c).args;
+      this.calibrationNow[joint - 1] = {
+        joint,
+        offset: offset!,
+        dir: dir as 1 | -1,
+        uspd: uspd!,
+        center: center!,
+      };
+      this.emit();
+    },
+    save: async () => {
+      if (this.state === 'disconnected') throw new Error('the simulated arm is not connected');
+      this.calibrationStored = this.calibrationNow.map((c) => ({ ...c }));
+      this.emit();
+    },
+    restore: async () => {
+      if (this.state === 'disconnected') throw new Error('the simulated arm is not connected');
+      this.calibrationNow = defaultCalibration();
+      this.emit();
+    },
+  };
+
   async setPen(pen: PenState): Promise<void> {
     this.requireReady();
     this.pen = pen;
@@ -145,6 +215,7 @@ export class SimulatedArm implements Connection {
     };
     if (this.state === 'disconnected') return fail('the simulated arm is not connected');
     if (this.state === 'stopped') return fail('the e-stop is latched: clear it before moving');
+    if (!this.servosOn) return fail(SERVOS_OFF);
     if (!(plan.periodS > 0) || !Number.isFinite(plan.periodS))
       return fail(`the plan's period must be a positive number of seconds, got ${plan.periodS}`);
     if (plan.setpoints.length === 0) return fail('the plan has no setpoints');
@@ -216,6 +287,14 @@ export class SimulatedArm implements Connection {
         queueFree: null,
         firmware: this.state === 'disconnected' ? null : FIRMWARE,
         message: this.message,
+        ...(this.state === 'disconnected'
+          ? {}
+          : {
+              servosEnabled: this.servosOn,
+              calibrationUnsaved: this.calibrationNow.some(
+                (c, j) => JSON.stringify(c) !== JSON.stringify(this.calibrationStored[j]),
+              ),
+            }),
       };
     }
     return this.snapshot;
@@ -233,6 +312,7 @@ export class SimulatedArm implements Connection {
   private requireReady(): void {
     if (this.state === 'disconnected') throw new Error('the simulated arm is not connected');
     if (this.state === 'stopped') throw new Error('the e-stop is latched: clear it before moving');
+    if (!this.servosOn) throw new Error(SERVOS_OFF);
   }
 
   /** The command clamped into the limits, or a message saying which joint is out and by how much. */

@@ -7,6 +7,7 @@
  * wire's 0.01 degree units and to servo pulses happens behind the interface.
  */
 import type { ArmModel, JointVector } from '../arm/model';
+import type { Banner, JointCalibration, JointCalibrationData, StatusReport } from '../protocol';
 
 export type PenState = 'up' | 'down';
 
@@ -61,6 +62,68 @@ export interface LinkStatus {
   readonly firmware: FirmwareInfo | null;
   /** The last thing the user should know (an error, a warning), in plain words. */
   readonly message: string | null;
+  /**
+   * False while the servos are off (limp: setServosEnabled(false), or the board's own word in its
+   * status reports); absent where the link cannot switch them.
+   */
+  readonly servosEnabled?: boolean;
+  /**
+   * True when the calibration in use differs from the stored one (written or restored to the
+   * defaults and not saved since); absent where the link has no calibration.
+   */
+  readonly calibrationUnsaved?: boolean;
+}
+
+/**
+ * The output calibration of a link whose servos are calibrated (docs/protocol.md 5.4: `$C`, `$S`,
+ * `$R`). Each call rejects with an Error in the page's words when the link refuses it.
+ */
+export interface CalibrationAccess {
+  /** The three joints' calibration as the device has it now. */
+  read(): Promise<readonly JointCalibrationData[]>;
+  /** Sets one joint's calibration (not stored until save()). */
+  write(joint: 1 | 2 | 3, c: JointCalibration): Promise<void>;
+  /** Stores the calibration in use (EEPROM): it is restored at every start. */
+  save(): Promise<void>;
+  /** Puts the defaults back in use (not stored until save()). */
+  restore(): Promise<void>;
+}
+
+/** Line counts of a serial link's session (see src/link/session.ts, SessionStats). */
+export interface SerialLineStats {
+  readonly linesSent: number;
+  readonly rejected: number;
+  readonly resent: number;
+  readonly corrupt: number;
+}
+
+/** Why a serial link's last open failed when the board answered, but not as this page's firmware. */
+export interface SerialOpenFailure {
+  /** 'no-banner' (with what was heard) or 'protocol' (with the board's banner). */
+  readonly kind: string;
+  readonly detail: { readonly banner?: Banner; readonly heard?: readonly string[] };
+}
+
+/**
+ * What a link to a board over a byte line (Web Serial, the Virtual Arduino) tells the serial
+ * panels and the console beyond LinkStatus: the protocol's sizes, counts and traffic, Reset board.
+ */
+export interface SerialDetails {
+  /** The board's last status report, or null. */
+  readonly lastReport: StatusReport | null;
+  /** The board's setpoint queue size (its banner's `queue=`). */
+  readonly queueSize: number;
+  /** The board's receive buffer size (its banner's `rx=`). */
+  readonly rxBytes: number;
+  /** Bytes of sent lines not yet answered. */
+  readonly unansweredBytes: number;
+  readonly stats: SerialLineStats | null;
+  readonly openFailure: SerialOpenFailure | null;
+  /** Whether Reset board can work on this link. */
+  readonly canReset: boolean;
+  resetBoard(): Promise<void>;
+  /** Every line on the wire, both ways; returns the unsubscribe function. */
+  onTraffic(listener: (dir: 'in' | 'out', text: string) => void): () => void;
 }
 
 export interface RunProgress {
@@ -117,6 +180,19 @@ export interface Connection {
   /** Called on every status change; returns the unsubscribe function. */
   subscribe(listener: (status: LinkStatus) => void): () => void;
 
-  /** Send one raw protocol line and collect its reply lines (serial consoles only). */
+  /**
+   * Servos on or off (off: limp, no pulses, the queue dropped, so a hand can move the arm); the
+   * new state shows in LinkStatus.servosEnabled. Absent where the link cannot switch them.
+   */
+  setServosEnabled?(on: boolean): Promise<void>;
+  /** The servos' calibration, where the link has one (see CalibrationAccess). */
+  readonly calibration?: CalibrationAccess;
+  /** Sizes, counts, traffic and Reset board of a link to a board over a byte line. */
+  readonly serial?: SerialDetails;
+
+  /**
+   * Send one raw protocol line and collect its reply lines: for the serial console only (the
+   * person types the protocol). Everything else the page sends goes through a typed method.
+   */
   readonly raw?: (line: string) => Promise<readonly string[]>;
 }

@@ -9,6 +9,7 @@
  */
 import type { ArmModel, JointVector } from '../arm/model';
 import type {
+  CalibrationAccess,
   Connection,
   FirmwareInfo,
   LinkState,
@@ -17,6 +18,7 @@ import type {
   PenState,
   RunOptions,
   RunResult,
+  SerialDetails,
 } from '../connection/types';
 import { ESTOP_MESSAGE } from '../connection/types';
 import type { ByteTransport } from './transport';
@@ -28,12 +30,20 @@ import {
   RX_BUFFER_BYTES,
   clearFault,
   commandBody,
+  enable,
+  getCalibration,
   getLimits,
   move,
+  parseCalibrationData,
   parseLimitData,
+  parseLine,
   penDown,
   penUp,
+  restoreDefaults,
+  save,
+  setJointCalibration,
   type Banner,
+  type JointCalibrationData,
   type StatusReport,
 } from '../protocol';
 
@@ -45,8 +55,6 @@ export interface SerialLinkOptions {
   readonly session?: SessionOptions;
   /** Speed of moveTo (`M`), 0.01 deg/s (default 6000 = 60 deg/s; capped by the board's vmax). */
   readonly moveSpeed?: number;
-  /** Time source for the streamer (ms). */
-  readonly now?: () => number;
   /** The arm model the page plans for (see setArm); none: only the board's limits apply. */
   readonly arm?: ArmModel;
   /**
@@ -98,6 +106,10 @@ export class SerialLinkConnection implements Connection {
   /** The next open pulses the board's reset before waiting for its banner (resetBoard). */
   private resetOnOpen = false;
   private openFailure_: LinkError | null = null;
+  /** The servos' state as last switched (setServosEnabled), until the board's next report says. */
+  private servos: boolean | null = null;
+  /** A calibration was written or the defaults restored, and not saved since (until a reset). */
+  private calibrationUnsaved = false;
   /** Ends an open still waiting for its transport (see doOpen), or null. */
   private endOpen: (() => void) | null = null;
 
@@ -132,9 +144,19 @@ export class SerialLinkConnection implements Connection {
     return null;
   }
 
-  /** The protocol session while open (for the console and the status panel). */
+  /** The protocol session while open (for tests). */
   get session(): ProtocolSession | null {
     return this.session_;
+  }
+
+  /** What the serial panels and the console read (Connection.serial). */
+  get serial(): SerialDetails {
+    return this;
+  }
+
+  /** Bytes of sent lines not yet answered. */
+  get unansweredBytes(): number {
+    return this.session_?.unansweredBytes ?? 0;
   }
 
   get limits(): readonly WireLimit[] {
@@ -226,6 +248,9 @@ export class SerialLinkConnection implements Connection {
               : 'the board reset in the middle of the move (its banner arrived again); the stream was aborted',
           );
           this.localState = null;
+          // The board starts from what it stored: what was not saved is gone.
+          this.calibrationUnsaved = false;
+          this.servos = null;
           this.emit();
           void this.fetchLimits().catch(() => undefined);
         },
@@ -354,7 +379,7 @@ export class SerialLinkConnection implements Connection {
     return this.session_;
   }
 
-  private async command(body: string): Promise<void> {
+  private async command(body: string): Promise<readonly string[]> {
     const r = await this.requireSession().send(body);
     if (!r.ok && r.reply.kind === 'error') {
       const msg = `The board refused “${body}”: ${r.reply.text} (error ${r.reply.code}).`;
@@ -362,7 +387,49 @@ export class SerialLinkConnection implements Connection {
       this.emit();
       throw new Error(msg);
     }
+    return r.data;
   }
+
+  /** `$E 1` / `$E 0`: servos on (a soft start at the measured pose) or off (limp). */
+  async setServosEnabled(on: boolean): Promise<void> {
+    await this.command(commandBody(enable(on)));
+    this.servos = on;
+    this.emit();
+  }
+
+  /** The board's calibration: `$C` (read, write), `$S` (save), `$R` (restore the defaults). */
+  readonly calibration: CalibrationAccess = {
+    read: async (): Promise<readonly JointCalibrationData[]> => {
+      const data = await this.command(commandBody(getCalibration()));
+      const joints = data.map(parseCalibrationData).filter((c) => c !== null);
+      if (joints.length !== 3 || new Set(joints.map((c) => c.joint)).size !== 3)
+        throw new Error(
+          `The board's calibration could not be read: its answer to $C had ${joints.length} valid joint lines of the 3 expected.`,
+        );
+      return joints.sort((a, b) => a.joint - b.joint);
+    },
+    write: async (joint, c) => {
+      await this.command(commandBody(setJointCalibration(joint, c)));
+      this.calibrationUnsaved = true;
+      this.emit();
+    },
+    save: async () => {
+      await this.command(commandBody(save()));
+      this.calibrationUnsaved = false;
+      this.emit();
+    },
+    restore: async () => {
+      // The defaults change the board's limits too: its reports are not checked against the old
+      // ones until they are asked again (queued behind it).
+      const s = this.requireSession();
+      s.setJointLimits(null);
+      const done = this.command(commandBody(restoreDefaults()));
+      void this.fetchLimits().catch(() => undefined);
+      await done;
+      this.calibrationUnsaved = true;
+      this.emit();
+    },
+  };
 
   async moveTo(q: JointVector): Promise<void> {
     this.requireSession();
@@ -460,7 +527,6 @@ export class SerialLinkConnection implements Connection {
       },
       stop: stop.signal,
       replace: replace.signal,
-      ...(this.options.now ? { now: this.options.now } : {}),
     };
     const done = streamPlan(ctx, plan, options);
     const mine = { replace, done };
@@ -518,18 +584,27 @@ export class SerialLinkConnection implements Connection {
       );
     if (/[^\x20-\x7e]/.test(text)) throw new Error('Only printable ASCII characters can be sent.');
     const session = this.requireSession();
-    // `$L <j> ...` and `$R` change the board's limits: its reports are not checked against the old
-    // ones meanwhile, and the new ones are asked for after it (queued behind it, so before any
-    // move typed next).
-    const limitsChange = /^\$(l\s|r$)/i.test(text);
+    // What the line is decides what the connection must know (src/protocol's parser, as the
+    // firmware reads it). `$L <j> ...` and `$R` change the board's limits: its reports are not
+    // checked against the old ones meanwhile, and the new ones are asked for after it (queued
+    // behind it, so before any move typed next).
+    const parsed = parseLine(text);
+    const cmd = parsed.ok ? parsed.command : null;
+    const is = (c: { word: string }, fields?: number) =>
+      cmd !== null && cmd.word === c.word && (fields === undefined || cmd.args.length === fields);
+    const limitsChange = is(getLimits(), 4) || is(restoreDefaults());
     if (limitsChange) session.setJointLimits(null);
     const sent = session.send(text);
     if (limitsChange) void this.fetchLimits().catch(() => undefined);
     const r = await sent;
     const reply =
       r.reply.kind === 'ok' ? `ok Q${r.reply.q} R${r.reply.r}` : `error:${r.reply.code} ${r.reply.text}`;
-    if (text.toUpperCase() === '$X' && r.ok) {
-      this.localState = null;
+    if (r.ok) {
+      if (is(clearFault())) this.localState = null;
+      if (is(getCalibration(), 5) || is(getCalibration(), 4) || is(restoreDefaults()))
+        this.calibrationUnsaved = true;
+      if (is(save())) this.calibrationUnsaved = false;
+      if (is(enable(true), 1)) this.servos = cmd!.args[0] !== 0;
       this.emit();
     }
     return [...r.data, reply];
@@ -550,6 +625,12 @@ export class SerialLinkConnection implements Connection {
         queueFree: rep && this.phase === 'ready' ? rep.q : null,
         firmware: this.phase === 'disconnected' ? null : this.firmware,
         message: this.message,
+        ...(this.phase === 'ready'
+          ? {
+              servosEnabled: this.servos ?? rep?.enabled ?? true,
+              calibrationUnsaved: this.calibrationUnsaved,
+            }
+          : {}),
       };
     }
     return this.snapshot;
@@ -564,6 +645,8 @@ export class SerialLinkConnection implements Connection {
 
   private onReport(s: StatusReport): void {
     this.report = s;
+    // The board's word on its servos wins once it has reported (after the `$E` took effect).
+    this.servos = null;
     // The firmware's word wins once it has caught up with what the host did.
     if (this.localState === 'stopped' && s.state === 'Stop') this.localState = null;
     // 'moving' lasts as long as the host streams the move: a board that runs its queue dry between

@@ -849,7 +849,6 @@ describe('the silence rules on a hand-made transport', () => {
         queueSize: 32,
         onStatus: () => () => undefined,
         stop: stop.signal,
-        now: () => manual.now(),
       },
       sweep(5),
     ).then((r) => (result = r.reason));

@@ -59,7 +59,6 @@ function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
     label: 'Arm3R firmware in avr8js',
     openTransport: async () => transport,
     session: { clock },
-    now,
   });
   return { rig, c, run, written: () => written };
 }

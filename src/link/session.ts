@@ -51,6 +51,8 @@ import {
   QUEUE_SLOTS,
   WIRE_RANGE,
   capSize,
+  commandBody,
+  info,
   okFault,
   statusFault,
   frameLine,
@@ -64,6 +66,9 @@ import {
   type StatusReport,
 } from '../protocol';
 import { realClock, type Clock } from '../clock';
+
+/** `$I`: the probe and the first numbered line after a banner. */
+const INFO = commandBody(info());
 
 /**
  * What a Mega 2560 does after a reset before the Arm3R firmware speaks, measured on the real
@@ -319,7 +324,7 @@ export class ProtocolSession {
     let banner = await this.waitBanner(this.opts.bannerTimeoutMs);
     if (!banner && !this.closedNow()) {
       // A board that did not reset on open (or a banner lost to noise): ask.
-      this.writeRaw('\n$I\n');
+      this.writeRaw(`\n${INFO}\n`);
       banner = await this.waitBanner(this.opts.probeTimeoutMs);
     }
     if (this.closedNow()) throw new LinkError('closed', this.closeReason ?? 'the link closed');
@@ -350,7 +355,7 @@ export class ProtocolSession {
     this.adopt(banner);
     this.phase = 'ready';
     this.startWatch();
-    await this.send('$I');
+    await this.send(INFO);
     this.startPolling();
     return banner;
   }
@@ -487,7 +492,7 @@ export class ProtocolSession {
       if (this.resetWait !== wait) return;
       if (!wait.probed) {
         wait.probed = true;
-        this.writeRaw('\n$I\n', false, true);
+        this.writeRaw(`\n${INFO}\n`, false, true);
         wait.timer = this.clock.setTimeout(overdue, this.opts.probeTimeoutMs);
         return;
       }
@@ -820,7 +825,7 @@ export class ProtocolSession {
     this.nextN = 0;
     this.statusOutstandingSince = null;
     // Resynchronise: numbering starts again at N0 (before the listener sends anything).
-    this.send('$I').catch(() => undefined);
+    this.send(INFO).catch(() => undefined);
     this.events.reset?.(banner, expected);
   }
 

@@ -76,7 +76,6 @@ export interface StreamContext {
    * a few ms each. A second is five status polls, room for a cancel or report lost to noise.
    */
   readonly cancelWaitMs?: number;
-  readonly now?: () => number;
 }
 
 /**
@@ -143,7 +142,8 @@ export async function streamPlan(
   const { lines, periodMs } = prepared;
   const total = lines.length;
   const window = ctx.window ?? 8;
-  const now = ctx.now ?? (() => Date.now());
+  // One time base: the session's clock (the board's in a simulation, the wall's on a real line).
+  const now = () => session.clock.now();
 
   /** Tags this stream's lines in the session, so cancelling drops only them. */
   const owner = {};

@@ -16,7 +16,9 @@ import {
   parseLine,
   capSize,
   parseBanner,
+  parseCalibrationData,
   parseLimitData,
+  setJointCalibration,
   parsePeriodData,
   parseReply,
   radToCentideg,
@@ -203,6 +205,22 @@ describe('replies', () => {
     expect(parseLimitData('[LIM:2 -12000 0 65536]')).toBeNull();
     expect(parseLimitData('[LIM:4 0 1 1]')).toBeNull();
     expect(parseLimitData('[LIM:1 10 -10 1]')).toBeNull();
+    expect(parseCalibrationData('[CAL:2 -9000 -1 1000 1500]')).toEqual({
+      joint: 2,
+      offset: -9000,
+      dir: -1,
+      uspd: 1000,
+      center: 1500,
+    });
+    expect(parseCalibrationData('[CAL:4 1100 1900 300]')).toBeNull(); // the pen's line
+    expect(parseCalibrationData('[CAL:1 18001 1 1000 1500]')).toBeNull(); // offset beyond what $C takes
+    expect(parseCalibrationData('[CAL:1 9000 0 1000 1500]')).toBeNull(); // dir is 1 or -1
+    expect(parseCalibrationData('[CAL:1 9000 1 99999999999999999999 1500]')).toBeNull();
+    expect(parseCalibrationData('[CAL:1 9000 1 1000 2001]')).toBeNull();
+    expect(parseCalibrationData('[LIM:1 0 18000 20000]')).toBeNull();
+    expect(() => setJointCalibration(1, { offset: 18001, dir: 1, uspd: 1000, center: 1500 })).toThrow(
+      /offset \(0.01 deg\) must be an integer in -18000..18000, got 18001/,
+    );
     expect(parsePeriodData('[PERIOD:20]')).toBe(20);
     expect(parsePeriodData('[PERIOD:1000]')).toBe(1000);
     expect(parsePeriodData('[PERIOD:4]')).toBeNull(); // below the 5 ms $P takes

@@ -6,7 +6,7 @@
  * Units on the wire: angles in 0.01 degree (integers), speeds in 0.01 degree/s, times in ms,
  * pulses in microseconds.
  */
-import { ERROR, LINE_MAX, LINE_NUMBER_MAX, PERIOD_MS } from './constants';
+import { ERROR, JOINT_CAL_RANGE, LINE_MAX, LINE_NUMBER_MAX, PERIOD_MS } from './constants';
 import { crc16, hex4 } from './crc';
 
 export type CommandWord =
@@ -69,7 +69,6 @@ export function move(angles: Centideg3, speed?: number): WireCommand {
 
 export const penUp = (): WireCommand => ({ word: 'U', args: [] });
 export const penDown = (): WireCommand => ({ word: 'D', args: [] });
-export const help = (): WireCommand => ({ word: '$', args: [] });
 /** `$P ms` sets the stream period; `$P` alone asks for it. */
 export const period = (ms?: number): WireCommand => ({
   word: '$P',
@@ -94,28 +93,17 @@ export interface JointCalibration {
   readonly center: number;
 }
 
+/** `$C j offset dir uspd center`: a joint's output calibration, each field within what `$C` takes. */
 export const setJointCalibration = (joint: 1 | 2 | 3, c: JointCalibration): WireCommand => ({
   word: '$C',
-  args: [joint, checkInt('offset', c.offset), c.dir, checkInt('uspd', c.uspd), checkInt('center', c.center)],
+  args: [
+    joint,
+    checkInt('offset (0.01 deg)', c.offset, ...JOINT_CAL_RANGE.offset),
+    c.dir === -1 ? -1 : 1,
+    checkInt('uspd (0.01 us/deg)', c.uspd, ...JOINT_CAL_RANGE.uspd),
+    checkInt('center (us)', c.center, ...JOINT_CAL_RANGE.center),
+  ],
 });
-export const setPenCalibration = (upUs: number, downUs: number, settleMs: number): WireCommand => ({
-  word: '$C',
-  args: [4, checkInt('up (us)', upUs), checkInt('down (us)', downUs), checkInt('settle (ms)', settleMs)],
-});
-/** Correction table (us) at servo angles -90, -60, ..., 90 degrees: seven values. */
-export function setCorrection(joint: 1 | 2 | 3, table: readonly number[]): WireCommand {
-  if (table.length !== 7) throw new RangeError(`the correction table needs 7 values, got ${table.length}`);
-  return { word: '$T', args: [joint, ...table.map((v, i) => checkInt(`correction ${i + 1} (us)`, v))] };
-}
-export const setFeedback = (joint: 1 | 2 | 3, lo: number, hi: number): WireCommand => ({
-  word: '$F',
-  args: [joint, checkInt('lo (ADC counts)', lo, 0, 1023), checkInt('hi (ADC counts)', hi, 0, 1023)],
-});
-export const setLimits = (joint: 1 | 2 | 3, min: number, max: number, vmax: number): WireCommand => ({
-  word: '$L',
-  args: [joint, checkInt('min', min), checkInt('max', max), checkInt('vmax', vmax)],
-});
-
 /** The command's text: `S 9000 -4500 3000 1`. */
 export function commandBody(c: WireCommand): string {
   return [c.word, ...c.args.map((a) => String(a))].join(' ');

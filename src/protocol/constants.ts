@@ -76,3 +76,13 @@ export const isResendCode = (code: number): boolean => code >= 1 && code <= 9;
 
 /** Alarm codes (section 3.5). */
 export const ALARM = { hostSilent: 1 } as const;
+
+/**
+ * The ranges `$C j offset dir uspd center` takes for a joint (firmware/arm3r/settings.cpp,
+ * validate_joint_cal): offset 0.01 deg, uspd 0.01 us per degree, center us.
+ */
+export const JOINT_CAL_RANGE = {
+  offset: [-18000, 18000],
+  uspd: [500, 2000],
+  center: [1000, 2000],
+} as const satisfies Record<string, readonly [number, number]>;

@@ -16,8 +16,10 @@ import {
   PERIOD_MS,
   START_MARGIN,
   isResendCode,
+  JOINT_CAL_RANGE,
 } from './constants';
 import { crc16, hex4 } from './crc';
+import type { JointCalibration } from './commands';
 
 /** The ranges of the numbers in replies: the C types of firmware/arm3r/report.h. */
 export const WIRE_RANGE = {
@@ -200,6 +202,29 @@ export function parseLimitData(line: string): JointLimitData | null {
     vmax = wireInt(m[4], WIRE_RANGE.u16);
   if (joint === null || min === null || max === null || vmax === null || min > max) return null;
   return { joint, min, max, vmax };
+}
+
+/** One joint's output calibration as `$C` lists it (docs/protocol.md 5.4), in wire units. */
+export interface JointCalibrationData extends JointCalibration {
+  readonly joint: 1 | 2 | 3;
+}
+
+/**
+ * The data line `[CAL:j offset dir uspd center]` (a joint's line of the `$C` answer, with its
+ * brackets), each number within the range `$C` takes (JOINT_CAL_RANGE) and j a joint; null
+ * otherwise, and for the pen's line `[CAL:4 up down settle]`.
+ */
+export function parseCalibrationData(line: string): JointCalibrationData | null {
+  const m = /^\[CAL:([0-9]+) (-?[0-9]+) (-?[0-9]+) ([0-9]+) ([0-9]+)\]$/.exec(line);
+  if (!m) return null;
+  const joint = wireInt(m[1], [1, 3]),
+    offset = wireInt(m[2], JOINT_CAL_RANGE.offset),
+    dir = wireInt(m[3], [-1, 1]),
+    uspd = wireInt(m[4], JOINT_CAL_RANGE.uspd),
+    center = wireInt(m[5], JOINT_CAL_RANGE.center);
+  if (joint === null || offset === null || uspd === null || center === null || (dir !== 1 && dir !== -1))
+    return null;
+  return { joint: joint as 1 | 2 | 3, offset, dir, uspd, center };
 }
 
 /** The data line `[PERIOD:ms]` (the answer to `$P` alone): the stream period in ms, or null. */

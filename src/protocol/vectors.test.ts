@@ -6,8 +6,23 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import {
+  clearFault,
   crc16,
+  enable,
   encodeLine,
+  getCalibration,
+  getLimits,
+  info,
+  move,
+  parseCalibrationData,
+  penDown,
+  penUp,
+  period,
+  restoreDefaults,
+  save,
+  setJointCalibration,
+  setpoint,
+  type WireCommand,
   feedbackAngle,
   hex4,
   parseLine,
@@ -105,6 +120,42 @@ describe('shared protocol vectors', () => {
       expect(canonicalReply(parseReply(raw))).toBe(want);
     },
   );
+
+  it('every builder the page sends with writes an encode vector byte for byte', () => {
+    // The lines the page sends come from these builders (src/link, the Connection methods), so the
+    // vectors the firmware's tests read check the codec the page uses.
+    const built: [WireCommand, number][] = [
+      [setpoint([9000, -4500, 3000], 1), 12],
+      [info(), 0],
+      [period(10), 1],
+      [setpoint([12345, -6789, 150], 0, 40), 3],
+      [move([9000, -9000, 9000]), 4],
+      [move([9000, -9000, 9000], 3000), 5],
+      [penUp(), 6],
+      [penDown(), 7],
+      [enable(true), 8],
+      [enable(false), 9],
+      [clearFault(), 10],
+      [getCalibration(), 11],
+      [setJointCalibration(2, { offset: -9000, dir: -1, uspd: 1000, center: 1500 }), 12],
+      [getLimits(), 16],
+      [save(), 18],
+      [restoreDefaults(), 19],
+      [period(), 999_999_999],
+    ];
+    const encoded = new Set(of('encode').map((v) => v.fields[0]!));
+    for (const [c, n] of built) expect(encoded, encodeLine(c, n)).toContain(encodeLine(c, n));
+  });
+
+  it('every joint calibration line of the vectors reads as the numbers it holds', () => {
+    const cal = [...of('reply'), ...of('<')].filter((v) => /^\[CAL:[123] /.test(v.fields[0]!));
+    expect(cal.length).toBeGreaterThanOrEqual(4);
+    for (const v of cal) {
+      const text = v.fields[0]!.replace(/\*[0-9A-F]{4}$/, '');
+      const [j, offset, dir, uspd, center] = /^\[CAL:(.*)\]$/.exec(text)![1]!.split(' ').map(Number);
+      expect(parseCalibrationData(text), `line ${v.line}`).toEqual({ joint: j, offset, dir, uspd, center });
+    }
+  });
 
   it('session lines the host sends parse the same as the firmware took them', () => {
     // Every '>' line of a session either parses or is one of the damaged lines the session

@@ -28,7 +28,6 @@ export function connection(
     label: 'Test board',
     openTransport: async () => link.transport,
     session: { clock: link.clock, ...session },
-    now: () => link.now(),
     ...more,
   });
 }

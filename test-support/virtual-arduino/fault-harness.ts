@@ -87,7 +87,6 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
     label: 'Virtual Arduino',
     openTransport,
     session: { clock, stallMs: options.stallMs ?? 1500 },
-    now,
   });
 
   const run = async (ms: number, until?: () => boolean) => {

@@ -1,6 +1,7 @@
 /**
  * Waiting for an E-STOP to clear: clearFault() resolves when the link has sent the clear, and a
- * board says it is cleared in its next status report, so clear() resolves on that report.
+ * board says it is cleared in its next status report, so clear() resolves on that report (heard
+ * through the App, which follows the link in use).
  */
 import type { App } from '../state/app';
 
@@ -9,18 +10,17 @@ export const CLEAR_BACKSTOP_MS = 60_000;
 
 /** Resolves once the link no longer reports the E-STOP (or a fault); rejects past the backstop. */
 export function untilCleared(app: App): Promise<void> {
-  const c = app.connection;
   const latched = () => {
-    const s = c?.status().state;
+    const s = app.liveLink.state;
     return s === 'stopped' || s === 'fault';
   };
-  if (!c || !latched()) return Promise.resolve();
+  if (!latched()) return Promise.resolve();
   return new Promise((resolve, reject) => {
     const timer = setTimeout(() => {
       off();
-      reject(new Error(`The E-STOP did not clear: ${c.status().message ?? 'the link still reports it'}.`));
+      reject(new Error(`The E-STOP did not clear: ${app.liveLink.message ?? 'the link still reports it'}.`));
     }, CLEAR_BACKSTOP_MS);
-    const off = c.subscribe(() => {
+    const off = app.onLinkStatus(() => {
       if (latched()) return;
       clearTimeout(timer);
       off();

@@ -343,7 +343,6 @@ export function createVirtualArduinoConnection(
     ...(arm ? { arm } : {}),
     openTransport: () => board.openTransport(),
     session: { clock: board.clock },
-    now: () => board.clock.now(),
   });
 }
 

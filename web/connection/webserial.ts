@@ -190,11 +190,6 @@ export async function openSerialTransport(
   };
 }
 
-/** The serial link the page drives (Web Serial or the Virtual Arduino), or null. */
-export function serialLink(app: { readonly connection: unknown }): SerialLinkConnection | null {
-  return app.connection instanceof SerialLinkConnection ? app.connection : null;
-}
-
 /**
  * The clock a Web Serial link's session and streamer run on: the wall clock, as a real board keeps
  * real time. A seam for the e2e build, whose mocked port has the real firmware on a simulated
@@ -224,7 +219,6 @@ export function createWebSerialConnection(
     label: WEBSERIAL_LABEL,
     ...(arm ? { arm } : {}),
     session: { clock },
-    now: () => clock.now(),
     openTransport: async () => {
       const port = await ports.pick();
       const t = await openSerialTransport(port);

@@ -9,21 +9,18 @@
  *   offset' = offset + 100 * (theta_true - theta_commanded)      (0.01 degree)
  *
  * so that the same pulse now means theta_true (docs/protocol.md 5.4: u = dir * (theta - offset/100)),
- * sent as `$C j offset' dir uspd center` and followed by a move to theta_true, which keeps the
- * servo where it is. "Save" stores everything with `$S`; "Read" lists the board's values (`$C`).
+ * written to the board (Connection.calibration.write: `$C j offset' dir uspd center`) and followed
+ * by a move to theta_true, which keeps the servo where it is. "Save" stores everything
+ * (calibration.save: `$S`); "Read" lists the board's values (calibration.read: `$C`).
  */
 import type { JointVector } from '../../src/arm';
+import type { CalibrationAccess } from '../../src/connection/types';
+import type { JointCalibration } from '../../src/protocol';
 import type { App } from '../state/app';
-import { serialLink } from '../connection/webserial';
 import { parseField } from '../../src/app/fields';
 import { fixed, h, numberInput, R2D, D2R, setDisabled, setText } from './dom';
 
-interface Cal {
-  offset: number;
-  dir: number;
-  uspd: number;
-  center: number;
-}
+type Cal = { -readonly [K in keyof JointCalibration]: JointCalibration[K] };
 
 const STEPS = [-5, -1, -0.1, 0.1, 1, 5];
 
@@ -38,23 +35,20 @@ export function calibrationPanel(app: App): HTMLElement {
     msg.textContent = text;
     msg.className = `msg ${bad ? 'msg-bad' : 'msg-ok'}`;
   };
-  const link = () => serialLink(app);
+  /** The calibration of a board (a serial link); the simulated arm has no servos to calibrate. */
+  const link = (): CalibrationAccess | null =>
+    app.connection?.serial && app.connection.calibration ? app.connection.calibration : null;
   const commanded = (): JointVector | null => app.state.link.commanded;
 
-  const raw = async (line: string): Promise<readonly string[] | null> => {
+  /** Runs one calibration call; its refusal is said in the panel. */
+  const act = async <T>(call: (c: CalibrationAccess) => Promise<T>): Promise<{ value: T } | null> => {
     const l = link();
     if (!l) {
       say('Connect to a board first (Serial link panel).', true);
       return null;
     }
     try {
-      const out = await l.raw(line);
-      const err = out.find((x) => x.startsWith('error:'));
-      if (err) {
-        say(`The board refused “${line}”: ${err}`, true);
-        return null;
-      }
-      return out;
+      return { value: await call(l) };
     } catch (e) {
       say(e instanceof Error ? e.message : String(e), true);
       return null;
@@ -62,18 +56,10 @@ export function calibrationPanel(app: App): HTMLElement {
   };
 
   const read = async () => {
-    const out = await raw('$C');
-    if (!out) return;
-    for (const line of out) {
-      const m = /^\[CAL:([123]) (-?\d+) (-?1) (\d+) (\d+)\]$/.exec(line);
-      if (m)
-        cals[Number(m[1]) - 1] = {
-          offset: Number(m[2]),
-          dir: Number(m[3]),
-          uspd: Number(m[4]),
-          center: Number(m[5]),
-        };
-    }
+    const got = await act((c) => c.read());
+    if (!got) return;
+    for (const c of got.value)
+      cals[c.joint - 1] = { offset: c.offset, dir: c.dir, uspd: c.uspd, center: c.center };
     render();
     say('Read the calibration from the board.');
   };
@@ -109,7 +95,7 @@ export function calibrationPanel(app: App): HTMLElement {
     const offset = Math.round(cal.offset + 100 * delta);
     if (offset < -18000 || offset > 18000)
       return say(`The offset would be ${offset}, outside -18000..18000.`, true);
-    const ok = await raw(`$C ${j + 1} ${offset} ${cal.dir} ${cal.uspd} ${cal.center}`);
+    const ok = await act((c) => c.write((j + 1) as 1 | 2 | 3, { ...cal, offset }));
     if (!ok) return;
     cal.offset = offset;
     const q = [...c] as [number, number, number];
@@ -157,10 +143,10 @@ export function calibrationPanel(app: App): HTMLElement {
   const defaults = h('button', { type: 'button', id: 'cal-defaults' }, 'Defaults');
   readBtn.addEventListener('click', () => void read());
   save.addEventListener('click', async () => {
-    if (await raw('$S')) say('Saved in the board’s EEPROM: it is restored at every start.');
+    if (await act((c) => c.save())) say('Saved in the board’s EEPROM: it is restored at every start.');
   });
   defaults.addEventListener('click', async () => {
-    if (await raw('$R')) {
+    if (await act((c) => c.restore())) {
       await read();
       say('Defaults restored in the board (not saved: press Save to keep them).');
     }

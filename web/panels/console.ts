@@ -4,7 +4,7 @@
  * on the wire, both ways, status reports included.
  */
 import type { App } from '../state/app';
-import { serialLink } from '../connection/webserial';
+import { commandBody, getLimits, info, move } from '../../src/protocol';
 import { field, h } from './dom';
 
 const MAX_LOG = 300;
@@ -22,7 +22,7 @@ export function consolePanel(app: App): HTMLElement {
     id: 'console-input',
     autocomplete: 'off',
     spellcheck: 'false',
-    placeholder: '$I, $L, M 9000 -9000 9000 …',
+    placeholder: `${[info(), getLimits(), move([9000, -9000, 9000])].map(commandBody).join(', ')} …`,
     maxlength: 64,
   });
   const send = h('button', { type: 'button', id: 'console-send' }, 'Send');
@@ -55,9 +55,9 @@ export function consolePanel(app: App): HTMLElement {
   const history: string[] = [];
   let hi = 0;
   const submit = async () => {
-    const link = serialLink(app);
+    const raw = app.connection?.serial ? app.connection.raw : undefined;
     const text = input.value;
-    if (!link || !link.raw) {
+    if (!raw) {
       hint.textContent = 'Connect to a board (USB cable) first: the console talks to its firmware.';
       return;
     }
@@ -67,7 +67,7 @@ export function consolePanel(app: App): HTMLElement {
     hi = history.length;
     input.value = '';
     try {
-      for (const line of await link.raw(text)) add(line.startsWith('error') ? 'err' : 'in', line);
+      for (const line of await raw(text)) add(line.startsWith('error') ? 'err' : 'in', line);
     } catch (e) {
       add('err', e instanceof Error ? e.message : String(e));
     }
@@ -85,7 +85,7 @@ export function consolePanel(app: App): HTMLElement {
   let unhook: (() => void) | null = null;
   let hooked: unknown = null;
   const hook = () => {
-    const link = serialLink(app);
+    const link = app.connection?.serial ?? null;
     if (link === hooked) return;
     unhook?.();
     unhook = null;

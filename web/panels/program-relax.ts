@@ -1,11 +1,12 @@
 /**
- * Teaching by hand on a board: "Relax servos" sends the protocol's `$E 0` (no pulses: the servos
- * go limp, the queue is dropped), so a student moves the arm by hand while the page follows its
- * potentiometers (the board's measured angles); Teach then records that pose. "Servos on" sends
- * `$E 1`: the firmware starts the command at the measured angle (a soft start), so the arm holds
- * where it was left. Offered only on a link that talks the protocol (`raw`) to firmware that
- * reports potentiometer feedback (the `feedback` capability); the simulated arm has no hands to
- * move it, so the panel says so.
+ * Teaching by hand on a board: "Relax servos" switches the servos off (Connection.setServosEnabled:
+ * on a board the protocol's `$E 0`, no pulses, the queue dropped), so a student moves the arm by
+ * hand while the page follows its potentiometers (the board's measured angles); Teach then records
+ * that pose. "Servos on" switches them on again: the firmware starts the command at the measured
+ * angle (a soft start), so the arm holds where it was left. Whether they are off is the link's word
+ * (LinkStatus.servosEnabled, in the App's state). Offered only on a board (a serial link) whose
+ * firmware reports potentiometer feedback (the `feedback` capability); the simulated arm has no
+ * hands to move it, so the panel says so.
  */
 import type { App } from '../state/app';
 import { h, setText } from './dom';
@@ -17,7 +18,12 @@ export interface RelaxControl {
 const canRelax = (app: App): boolean => {
   const c = app.connection;
   const caps = app.state.link.firmware?.capabilities ?? [];
-  return Boolean(c?.raw) && caps.includes('feedback') && app.state.link.state !== 'disconnected';
+  return (
+    c?.setServosEnabled !== undefined &&
+    c.serial !== undefined &&
+    caps.includes('feedback') &&
+    app.state.link.state !== 'disconnected'
+  );
 };
 
 export function relaxControl(app: App): RelaxControl {
@@ -28,12 +34,10 @@ export function relaxControl(app: App): RelaxControl {
   );
   const note = h('span', { class: 'msg msg-note', id: 'program-relax-note' });
   const element = h('div', { class: 'row program-relax' }, button, note);
-  let relaxed = false;
-
   const render = () => {
     const can = canRelax(app);
+    const relaxed = can && app.state.link.servosEnabled === false;
     button.hidden = !can;
-    if (!can) relaxed = false;
     button.setAttribute('aria-pressed', String(relaxed));
     setText(button, relaxed ? 'Servos on (hold here)' : 'Relax servos');
     setText(
@@ -47,17 +51,14 @@ export function relaxControl(app: App): RelaxControl {
   };
 
   button.addEventListener('click', async () => {
-    const raw = app.connection?.raw;
-    if (!raw) return render();
-    const want = !relaxed;
+    const c = app.connection;
+    if (!c?.setServosEnabled) return render();
+    const on = app.state.link.servosEnabled === false;
     try {
-      const reply = await raw(want ? '$E 0' : '$E 1');
-      const last = reply[reply.length - 1] ?? '';
-      if (!last.startsWith('ok')) throw new Error(`the board answered “${last.slice(0, 60)}”`);
-      relaxed = want;
+      await c.setServosEnabled(on);
     } catch (e) {
       app.reportError(
-        `The servos were not switched ${want ? 'off' : 'on'}: ${e instanceof Error ? e.message : String(e)}`,
+        `The servos were not switched ${on ? 'on' : 'off'}: ${e instanceof Error ? e.message : String(e)}`,
       );
     }
     render();
@@ -67,6 +68,7 @@ export function relaxControl(app: App): RelaxControl {
     if (
       s.link.state !== prev.link.state ||
       s.link.firmware !== prev.link.firmware ||
+      s.link.servosEnabled !== prev.link.servosEnabled ||
       s.connectionId !== prev.connectionId
     )
       render();

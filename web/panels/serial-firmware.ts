@@ -9,9 +9,8 @@
  * chosen, its own panel has the same section, so this one is hidden.
  */
 import type { App } from '../state/app';
-import type { SerialLinkConnection } from '../../src/link/connection';
+import type { Connection, SerialDetails } from '../../src/connection/types';
 import { describeHandshake, handshake, type Handshake } from '../../src/link/firmware-version';
-import { serialLink } from '../connection/webserial';
 import { shippedFirmware } from '../connection/shipped-firmware';
 import { serialFlashSection } from '../flash/serial-flash';
 import { VIRTUAL_ID } from '../connection/virtual-arduino';
@@ -26,10 +25,11 @@ export interface FirmwareStatus {
 
 /** What the link's last open tells: its banner when it opened, else why it was refused. */
 function boardSaid(
-  link: SerialLinkConnection,
+  connection: Connection,
+  link: SerialDetails,
   state: string,
 ): { key: string; h: (page: Parameters<typeof handshake>[1]) => Handshake } | null {
-  const fw = link.status().firmware;
+  const fw = connection.status().firmware;
   if (fw && state !== 'disconnected' && state !== 'connecting')
     return { key: `fw:${fw.name} ${fw.version} ${fw.protocol}`, h: (page) => handshake(fw, page) };
   const f = link.openFailure;
@@ -49,7 +49,7 @@ export function firmwareStatus(app: App, onHandshake: () => void = () => undefin
   const element = h('div', { class: 'serial-firmware', id: 'serial-firmware' }, msg, install.element);
   let shownKey = '';
   let current: Handshake | null = null;
-  let link: SerialLinkConnection | null = null;
+  let link: SerialDetails | null = null;
 
   const show = (hs: Handshake | null) => {
     current = hs;
@@ -63,14 +63,15 @@ export function firmwareStatus(app: App, onHandshake: () => void = () => undefin
 
   const render = () => {
     install.element.hidden = app.state.connectionId === VIRTUAL_ID;
-    const l = serialLink(app);
+    const c = app.connection;
+    const l = c?.serial ?? null;
     if (l !== link) {
       link = l;
       shownKey = '';
       show(null);
     }
-    if (!l) return;
-    const said = boardSaid(l, app.state.link.state);
+    if (!c || !l) return;
+    const said = boardSaid(c, l, app.state.link.state);
     const key = said?.key ?? (app.state.link.state === 'connecting' ? 'connecting' : shownKey);
     if (key === shownKey) return;
     shownKey = key;

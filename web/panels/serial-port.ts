@@ -6,7 +6,7 @@
  * board). The rules are in web/connection/serial-ports.ts.
  */
 import type { App } from '../state/app';
-import { identifyPort, serialLink, WEBSERIAL_ID } from '../connection/webserial';
+import { identifyPort, WEBSERIAL_ID } from '../connection/webserial';
 import { portName, serialPorts } from '../connection/serial-ports';
 import { SHOW_ALL_PORTS_LABEL, webSerialUnavailable } from '../connection/webserial-errors';
 import { h, setDisabled, setText } from './dom';
@@ -51,9 +51,10 @@ export function portControls(app: App, unplugged: () => boolean): PortControls {
   const unavailable = webSerialUnavailable();
   if (unavailable) for (const b of [connect, choose, identify, reset, showAll, select]) b.disabled = true;
 
+  /** The Web Serial link in use (its serial details), or null. */
   const mine = () => {
-    const link = serialLink(app);
-    return link && link.kind === 'webserial' ? link : null;
+    const c = app.connection;
+    return c?.kind === 'webserial' ? (c.serial ?? null) : null;
   };
   const fail = (e: unknown) => app.reportError(e);
 

@@ -4,8 +4,8 @@
  * (serial-port.ts: which board, Connect/Disconnect, Identify, Reset board), the firmware's version
  * against the page's (serial-firmware.ts), and the link's state, queue level, feedback angles
  * against the commanded ones and line statistics (here). The console and calibration panels are in
- * console.ts and calibration.ts; all of them work with any SerialLinkConnection (Web Serial or the
- * Virtual Arduino).
+ * console.ts and calibration.ts; all of them work with any link to a board over a byte line (Web
+ * Serial or the Virtual Arduino: Connection.serial).
  *
  * At load it asks getPorts() for the ports the user allowed before (one: Connect opens it without
  * the chooser; several: the user picks); when the board that was unplugged while connected comes
@@ -13,7 +13,7 @@
  * from a safe state: a new session, nothing resumed.
  */
 import type { App } from '../state/app';
-import { serialLink, WEBSERIAL_ID } from '../connection/webserial';
+import { WEBSERIAL_ID } from '../connection/webserial';
 import { serialPorts } from '../connection/serial-ports';
 import { VIRTUAL_ID } from '../connection/virtual-arduino';
 import { webSerialUnavailable } from '../connection/webserial-errors';
@@ -44,7 +44,7 @@ function serialPanel(app: App): HTMLElement {
   const render = () => {
     port.render();
     firmware.render();
-    const link = serialLink(app);
+    const link = app.connection?.serial ?? null;
     const s = app.state.link;
     const on = !!link && s.state !== 'disconnected';
     const fw = on ? s.firmware : null;
@@ -75,7 +75,7 @@ function serialPanel(app: App): HTMLElement {
     setText(
       stats,
       st
-        ? `Lines sent ${st.linesSent}, rejected ${st.rejected}, resent ${st.resent}; replies dropped (bad CRC) ${st.corrupt}; unanswered ${link!.session?.unansweredBytes ?? 0} bytes`
+        ? `Lines sent ${st.linesSent}, rejected ${st.rejected}, resent ${st.resent}; replies dropped (bad CRC) ${st.corrupt}; unanswered ${link!.unansweredBytes} bytes`
         : '',
     );
     // The Virtual Arduino's pulled cable is said in the alert bar (its panel reports it), not

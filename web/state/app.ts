@@ -194,6 +194,7 @@ export class App {
   private connection_: Connection | null = null;
   private unsubscribeLink: (() => void) | null = null;
   private pendingStatus: LinkStatus | null = null;
+  private readonly linkListeners = new Set<(s: LinkStatus) => void>();
   /** Counts connect and disconnect requests, so a connect overtaken by a later request gives up. */
   private linkRequests = 0;
   /** Links being closed (their job ending first): no new job starts on them. */
@@ -365,8 +366,26 @@ export class App {
     await this.connection_?.clearFault();
   }
 
+  /**
+   * The link in use's status now (the store has it once a frame): what it last reported, or
+   * disconnected when there is none.
+   */
+  get liveLink(): LinkStatus {
+    return this.connection_?.status() ?? DISCONNECTED;
+  }
+
+  /**
+   * Every status the link in use reports, as it comes (the store applies them once a frame), for
+   * waits that must not miss one (the scripting API's clear()); returns the unsubscribe function.
+   */
+  onLinkStatus(listener: (s: LinkStatus) => void): () => void {
+    this.linkListeners.add(listener);
+    return () => void this.linkListeners.delete(listener);
+  }
+
   private onStatus(s: LinkStatus): void {
     this.pendingStatus = s;
+    for (const l of [...this.linkListeners]) l(s);
     this.recorder.sample(s, this.active !== null || s.state === 'moving' || s.state === 'hold');
   }
 
