@@ -1,7 +1,15 @@
 /**
  * The protocol session: one conversation with the Arm3R firmware over a ByteTransport
  * (docs/protocol.md). It owns the transport's only reader (a LineSplitter) and its only writer
- * (a queue: one write at a time, in order), and implements the host's side of the rules:
+ * (a queue: one write at a time, in order), and is a facade over three parts with one job each,
+ * to which it routes every line received:
+ *
+ * - the line window (line-window.ts): numbering, the receive budget, resend and acceptance;
+ * - liveness (liveness.ts): status polls, the stall and silence watch, on the injected Clock;
+ * - the board lifecycle (board-lifecycle.ts): banner, probe, the board's sizes and limits, the
+ *   host's reset and the bootloader's wait.
+ *
+ * Together they implement the host's side of the rules:
  *
  * - **Banner**: `start()` waits for `Arm3R <version> proto:<p> caps:...` (opening resets the
  *   board). If none comes within `bannerTimeoutMs` (a board that did not reset), it asks with
@@ -46,29 +54,22 @@ import type { ByteTransport } from './transport';
 import { asciiBytes } from './transport';
 import { LineSplitter } from './lines';
 import {
-  DATA_BYTES_MAX,
-  DATA_LINES_MAX,
-  QUEUE_SLOTS,
-  WIRE_RANGE,
-  capSize,
-  commandBody,
-  info,
   okFault,
   statusFault,
-  frameLine,
   parseBanner,
-  PROTOCOL_VERSION,
   parseReply,
   REALTIME,
   type Banner,
   type RealtimeByte,
-  type Reply,
   type StatusReport,
 } from '../protocol';
 import { realClock, type Clock } from '../clock';
+import { BoardLifecycle, INFO } from './board-lifecycle';
+import { LineWindow, type PendingLine } from './line-window';
+import { Liveness } from './liveness';
+import { LinkError, type LineReply, type SessionStats } from './link-error';
 
-/** `$I`: the probe and the first numbered line after a banner. */
-const INFO = commandBody(info());
+export { LinkError, type LinkErrorKind, type LineReply, type SessionStats } from './link-error';
 
 /**
  * What a Mega 2560 does after a reset before the Arm3R firmware speaks, measured on the real
@@ -116,41 +117,6 @@ export interface SessionOptions {
   readonly silenceMs?: number;
 }
 
-export type LinkErrorKind =
-  'closed' | 'reset' | 'timeout' | 'cancelled' | 'protocol' | 'no-banner' | 'bad-report';
-
-/**
- * A line that could not be answered (the link closed, the board reset, ...), or a session that
- * could not start: 'no-banner' (nothing announced itself as the Arm3R firmware: another sketch,
- * an empty board; `heard` holds what came instead) or 'protocol' (`banner` is the board's).
- * 'bad-report': the board sent a line it cannot have sent (ProtocolSession, "Impossible reports").
- */
-export class LinkError extends Error {
-  constructor(
-    readonly kind: LinkErrorKind,
-    message: string,
-    readonly detail: { readonly banner?: Banner; readonly heard?: readonly string[] } = {},
-  ) {
-    super(message);
-    this.name = 'LinkError';
-  }
-}
-
-/** The answer to one line: `ok` or a command error, with the data lines printed before it. */
-export interface LineReply {
-  readonly ok: boolean;
-  /** The numbered line as sent (without line end). */
-  readonly line: string;
-  readonly reply: Extract<Reply, { kind: 'ok' } | { kind: 'error' }>;
-  /** `[...]` lines received before the reply (data and messages), without CRC. */
-  readonly data: readonly string[];
-  /**
-   * True when the reply itself was lost and the line is known accepted from a later reply (rule 3)
-   * or a status report; q and r are then the last status report's, not the reply's.
-   */
-  readonly inferred?: boolean;
-}
-
 export interface SessionEvents {
   status?(s: StatusReport): void;
   message?(text: string): void;
@@ -165,99 +131,78 @@ export interface SessionEvents {
   traffic?(dir: 'in' | 'out', text: string): void;
 }
 
-export interface SessionStats {
-  /** Lines written (first sends and resends). */
-  linesSent: number;
-  /** Error replies received (transmission and command). */
-  rejected: number;
-  /** Lines written again after a transmission error or a stall. */
-  resent: number;
-  /** Received lines dropped because their CRC was wrong. */
-  corrupt: number;
-}
-
-interface Entry {
-  n: number;
-  body: string;
-  framed: string;
-  bytes: number;
-  data: string[];
-  /** Bytes of `data` (the cap: DATA_BYTES_MAX). */
-  dataBytes: number;
-  sent: boolean;
-  /** Who sent it (the streamer), so its unsent lines can be cancelled and others kept. */
-  owner: object | undefined;
-  /**
-   * Cancelled after it was written (cancelUnsent): it ran or is answered as it stands, but is
-   * never written again; if it comes back for a resend it rejects with LinkError('cancelled').
-   */
-  cancelled?: string;
-  resolve(r: LineReply): void;
-  reject(e: Error): void;
-}
-
 type Phase = 'new' | 'banner' | 'ready' | 'closed';
 
+/**
+ * The session: the transport's one reader and one writer, and the facade over its three parts
+ * (the line window, liveness, the board lifecycle), which it routes each received line to.
+ */
 export class ProtocolSession {
   readonly stats: SessionStats = { linesSent: 0, rejected: 0, resent: 0, corrupt: 0 };
-  /** The session's time source (its timers, `lastByteAt`); the streamer's silence watch uses it. */
+  /** The session's time source (its timers, `lastByteAt`); the streamer's clock too. */
   readonly clock: Clock;
-  private readonly opts: Required<Omit<SessionOptions, 'clock'>>;
   private readonly splitter: LineSplitter;
   private phase: Phase = 'new';
-  private banner_: Banner | null = null;
-  private rxSize = 128;
-  private queueSize_ = QUEUE_SLOTS;
-  /** The board's joint limits (`$L`), once the connection has them (setJointLimits). */
-  private jointLimits: readonly { readonly min: number; readonly max: number }[] | null = null;
-  private nextN = 0;
-  private waiting: Entry[] = [];
-  private inflight: Entry[] = [];
-  private inflightBytes = 0;
-  private retry: Entry[] = [];
-  private resending = false;
-  private writeChain: Promise<void> = Promise.resolve();
-  private lastReplyAt = 0;
-  /** The one LF of the current stall has been sent (see poll). */
-  private stallLfSent = false;
-  private statusOutstandingSince: number | null = null;
-  private pollTimer: unknown = null;
   private lastStatus_: StatusReport | null = null;
-  private earlyBanner: Banner | null = null;
-  private bannerWaiter: ((b: Banner | null) => void) | null = null;
-  private heard: string[] = [];
+  private writeChain: Promise<void> = Promise.resolve();
   private readonly unsubscribe: (() => void)[] = [];
   private closeReason: string | null = null;
-  private lastByteAt_: number;
-  /** Runs covered by the silence watch (watchRun): each is told when the board went silent. */
-  private readonly runs = new Set<(reason: string) => void>();
-  private watchTimer: unknown = null;
-  /** The silence count starts here at the earliest (watch start, a page stall, new work). */
-  private quietFrom = 0;
-  private lastCheck = 0;
-  /** The host reset the board (expectReset) and its banner has not come yet. */
-  private resetWait: { timer: unknown; probed: boolean } | null = null;
+  private readonly window: LineWindow;
+  private readonly liveness: Liveness;
+  private readonly board: BoardLifecycle;
 
   constructor(
     private readonly transport: ByteTransport,
     private readonly events: SessionEvents = {},
     options: SessionOptions = {},
   ) {
-    this.clock = options.clock ?? realClock;
-    this.opts = {
-      bannerTimeoutMs: options.bannerTimeoutMs ?? BANNER_TIMEOUT_MS,
-      probeTimeoutMs: options.probeTimeoutMs ?? 1000,
-      pollMs: options.pollMs ?? 200,
-      stallMs: options.stallMs ?? 1500,
-      silenceMs: options.silenceMs ?? 3000,
-    };
-    if (!(this.opts.silenceMs >= 0))
-      throw new RangeError(`silenceMs must be 0 or more, got ${this.opts.silenceMs}`);
-    this.lastByteAt_ = this.clock.now();
+    const clock = options.clock ?? realClock;
+    this.clock = clock;
+    this.board = new BoardLifecycle(
+      {
+        bannerTimeoutMs: options.bannerTimeoutMs ?? BANNER_TIMEOUT_MS,
+        probeTimeoutMs: options.probeTimeoutMs ?? 1000,
+      },
+      {
+        clock,
+        write: (text, evenResetting) => this.writeRaw(text, false, evenResetting),
+        abandon: (reason) => this.abandon(reason),
+        closed: () => this.phase === 'closed',
+      },
+    );
+    this.window = new LineWindow({
+      clock,
+      stats: this.stats,
+      rxBytes: () => this.board.rxBytes,
+      canSend: () => this.phase === 'ready' && !this.board.resetting,
+      write: (framed) => {
+        this.events.traffic?.('out', framed);
+        this.writeRaw(framed + '\n');
+      },
+      lastStatus: () => this.lastStatus_,
+    });
+    this.liveness = new Liveness(
+      {
+        pollMs: options.pollMs ?? 200,
+        stallMs: options.stallMs ?? 1500,
+        silenceMs: options.silenceMs ?? 3000,
+      },
+      {
+        clock,
+        ready: () => this.phase === 'ready',
+        resetting: () => this.board.resetting,
+        write: (text) => this.writeRaw(text),
+        unanswered: () => this.window.unanswered,
+        pendingLines: () => this.window.size,
+        lastReplyAt: () => this.window.lastReplyAt,
+        silent: (quiet) => this.silent(quiet),
+        probe: () => this.probe(),
+      },
+    );
     this.splitter = new LineSplitter((l) => this.onLine(l));
     this.unsubscribe.push(
       transport.onData((b) => {
-        if (b.length) this.lastByteAt_ = this.clock.now();
+        if (b.length) this.liveness.byte();
         this.splitter.push(b);
       }),
     );
@@ -265,7 +210,7 @@ export class ProtocolSession {
   }
 
   get banner(): Banner | null {
-    return this.banner_;
+    return this.board.banner;
   }
 
   get lastStatus(): StatusReport | null {
@@ -277,12 +222,12 @@ export class ProtocolSession {
    * dropped for its CRC (the board is alive, the line is noisy). The session's creation before any.
    */
   get lastByteAt(): number {
-    return this.lastByteAt_;
+    return this.liveness.lastByteAt;
   }
 
   /** The silence limit (SessionOptions.silenceMs): 0 = no silence watch. */
   get silenceMs(): number {
-    return this.opts.silenceMs;
+    return this.liveness.silenceMs;
   }
 
   get isOpen(): boolean {
@@ -291,12 +236,12 @@ export class ProtocolSession {
 
   /** The board's setpoint queue size: the banner's `queue=` (1..255), else QUEUE_SLOTS. */
   get queueSize(): number {
-    return this.queueSize_;
+    return this.board.queueSize;
   }
 
   /** The board's receive buffer size: the banner's `rx=` (32..255), else 128. */
   get rxBytes(): number {
-    return this.rxSize;
+    return this.board.rxBytes;
   }
 
   /**
@@ -305,58 +250,30 @@ export class ProtocolSession {
    * answered, while a `$L` or `$R` that may change them is under way, after a reset).
    */
   setJointLimits(limits: readonly { readonly min: number; readonly max: number }[] | null): void {
-    this.jointLimits = limits ? limits.map((l) => ({ min: l.min, max: l.max })) : null;
+    this.board.setJointLimits(limits);
   }
 
   /** Bytes of sent lines not yet answered (for tests and the status panel). */
   get unansweredBytes(): number {
-    return this.inflightBytes;
+    return this.window.unansweredBytes;
   }
 
   get queuedLines(): number {
-    return this.waiting.length + this.inflight.length + this.retry.length;
+    return this.window.size;
   }
 
   /** Waits for the banner, checks the protocol, starts numbering (`N0 $I`) and polling. */
   async start(): Promise<Banner> {
     if (this.phase !== 'new') throw new Error('the session was already started');
     this.phase = 'banner';
-    let banner = await this.waitBanner(this.opts.bannerTimeoutMs);
-    if (!banner && !this.closedNow()) {
-      // A board that did not reset on open (or a banner lost to noise): ask.
-      this.writeRaw(`\n${INFO}\n`);
-      banner = await this.waitBanner(this.opts.probeTimeoutMs);
-    }
-    if (this.closedNow()) throw new LinkError('closed', this.closeReason ?? 'the link closed');
-    if (!banner) {
-      const total = ((this.opts.bannerTimeoutMs + this.opts.probeTimeoutMs) / 1000).toFixed(1);
-      const heard = this.heard.filter((l) => l.trim()).slice(0, 2);
-      const what = heard.length
-        ? `it sent “${heard.join(' / ').slice(0, 80)}”, which is not the Arm3R firmware (or the baud rate is not 115200)`
-        : 'nothing was received';
-      this.failAll(new LinkError('no-banner', 'no banner'));
-      throw new LinkError(
-        'no-banner',
-        `The board did not announce itself within ${total} s: ${what}. ` +
-          'If it is a Mega 2560 without the Arm3R firmware (new, or running another sketch), install the firmware; else check that no other program (the Arduino IDE’s Serial Monitor) holds the port, then connect again.',
-        { heard },
-      );
-    }
-    if (banner.protocol !== PROTOCOL_VERSION) {
-      throw new LinkError(
-        'protocol',
-        `The board runs ${banner.name} ${banner.version} speaking protocol ${banner.protocol}; this page speaks protocol ${PROTOCOL_VERSION}. ` +
-          (banner.protocol < PROTOCOL_VERSION
-            ? 'Its firmware is older than this page: update it (install the firmware this page ships).'
-            : 'This page is older than the board’s firmware: open the Arm3R page that came with that firmware.'),
-        { banner },
-      );
-    }
-    this.adopt(banner);
+    const banner = await this.board.awaitBanner(
+      () => this.closeReason,
+      (e) => this.window.failAll(e),
+    );
     this.phase = 'ready';
-    this.startWatch();
+    this.liveness.startWatch();
     await this.send(INFO);
-    this.startPolling();
+    this.liveness.startPolling();
     return banner;
   }
 
@@ -369,24 +286,8 @@ export class ProtocolSession {
     if (this.phase === 'closed')
       return Promise.reject(new LinkError('closed', this.closeReason ?? 'the link is closed'));
     if (/[\r\n]/.test(body)) return Promise.reject(new Error('a command line cannot contain a line end'));
-    this.beginWatched();
-    return new Promise<LineReply>((resolve, reject) => {
-      const n = this.nextN++;
-      const framed = frameLine(n, body);
-      this.waiting.push({
-        n,
-        body,
-        framed,
-        bytes: framed.length + 1,
-        data: [],
-        dataBytes: 0,
-        sent: false,
-        owner,
-        resolve,
-        reject,
-      });
-      this.pump();
-    });
+    this.liveness.beginWatched();
+    return this.window.send(body, owner);
   }
 
   /**
@@ -399,22 +300,7 @@ export class ProtocolSession {
    * and the lines after them are renumbered), so at most the window already on the wire runs.
    */
   cancelUnsent(reason = 'cancelled', owner?: object): number {
-    for (const e of [...this.inflight, ...this.retry])
-      if (owner === undefined || e.owner === owner) e.cancelled ??= reason;
-    if (!this.waiting.length) return 0;
-    const start = this.waiting[0]!.n;
-    const dropped = this.waiting.filter((e) => owner === undefined || e.owner === owner);
-    if (!dropped.length) return 0;
-    this.waiting = this.waiting.filter((e) => !dropped.includes(e));
-    this.waiting.forEach((e, i) => {
-      e.n = start + i;
-      e.framed = frameLine(e.n, e.body);
-      e.bytes = e.framed.length + 1;
-    });
-    this.nextN = start + this.waiting.length;
-    for (const e of dropped) e.reject(new LinkError('cancelled', reason));
-    this.pump();
-    return dropped.length;
+    return this.window.cancelUnsent(reason, owner);
   }
 
   /**
@@ -423,25 +309,13 @@ export class ProtocolSession {
    * LF ends a partial line left by a line end lost to noise (an empty line is ignored).
    */
   realtime(cmd: RealtimeByte): void {
-    if (this.phase === 'closed' || this.phase === 'new' || this.resetWait) return;
+    if (this.phase === 'closed' || this.phase === 'new' || this.board.resetting) return;
     this.writeRaw(cmd === REALTIME.stop || cmd === REALTIME.cancel ? '\n' + cmd : cmd);
   }
 
   /** Asks for a status report now (unless one is outstanding). */
   poll(): void {
-    if (this.phase !== 'ready' || this.resetWait) return;
-    const now = this.clock.now();
-    if (this.statusOutstandingSince !== null && now - this.statusOutstandingSince < 1000) return;
-    // Real-time bytes count only at a line start, so a partial line in the firmware swallows every
-    // '?': one left by a line end lost to noise (stalled with lines unanswered), or one begun by a
-    // '?' that noise turned into a printable character (the last poll went unanswered). An LF
-    // first ends it (an empty line is ignored; a partial one gets its error reply): once per
-    // stall, and after each unanswered poll.
-    const lostPoll = this.statusOutstandingSince !== null;
-    const stalled = this.inflight.length > 0 && now - this.lastReplyAt >= this.opts.stallMs;
-    this.statusOutstandingSince = now;
-    this.writeRaw((stalled && !this.stallLfSent) || lostPoll ? '\n?' : '?');
-    if (stalled) this.stallLfSent = true;
+    this.liveness.poll();
   }
 
   /**
@@ -450,9 +324,7 @@ export class ProtocolSession {
    * long. Harmless to a live board (an empty line is ignored).
    */
   probe(): void {
-    if (this.phase !== 'ready' || this.resetWait) return;
-    this.statusOutstandingSince ??= this.clock.now();
-    this.writeRaw('\n?');
+    this.liveness.probe();
   }
 
   /**
@@ -464,10 +336,7 @@ export class ProtocolSession {
    * (the queue draining) and its reason says "during the move".
    */
   watchRun(onSilent: (reason: string) => void): () => void {
-    this.beginWatched();
-    const f = (reason: string) => onSilent(reason);
-    this.runs.add(f);
-    return () => void this.runs.delete(f);
+    return this.liveness.watchRun(onSilent);
   }
 
   /**
@@ -481,34 +350,17 @@ export class ProtocolSession {
    * started). Resolves when every byte queued before the call has been written: pulse then.
    */
   expectReset(reason = 'the board was reset'): Promise<void> {
-    if (this.phase !== 'ready' || this.resetWait) return this.writeChain.catch(() => undefined);
-    this.failAll(new LinkError('reset', reason));
-    this.jointLimits = null;
-    this.nextN = 0;
-    this.statusOutstandingSince = null;
-    const wait = { timer: null as unknown, probed: false };
-    this.resetWait = wait;
-    const overdue = () => {
-      if (this.resetWait !== wait) return;
-      if (!wait.probed) {
-        wait.probed = true;
-        this.writeRaw(`\n${INFO}\n`, false, true);
-        wait.timer = this.clock.setTimeout(overdue, this.opts.probeTimeoutMs);
-        return;
-      }
-      this.resetWait = null;
-      const total = ((this.opts.bannerTimeoutMs + this.opts.probeTimeoutMs) / 1000).toFixed(1);
-      this.abandon(
-        `the board did not start again after the reset: no Arm3R banner within ${total} s (an empty board, or one running another program). Install the Arm3R firmware, or check the cable and connect again`,
-      );
-    };
-    wait.timer = this.clock.setTimeout(overdue, this.opts.bannerTimeoutMs);
+    if (this.phase !== 'ready' || this.board.resetting) return this.writeChain.catch(() => undefined);
+    this.window.failAll(new LinkError('reset', reason));
+    this.window.restart();
+    this.liveness.reset();
+    this.board.expectReset();
     return this.writeChain.catch(() => undefined);
   }
 
   /** True between expectReset and the board's banner. */
   get resetting(): boolean {
-    return this.resetWait !== null;
+    return this.board.resetting;
   }
 
   async close(): Promise<void> {
@@ -537,41 +389,6 @@ export class ProtocolSession {
 
   // ------------------------------------------------------------------ internals
 
-  /** Read through a call so TypeScript does not narrow the phase across awaits. */
-  private closedNow(): boolean {
-    return this.phase === 'closed';
-  }
-
-  private adopt(banner: Banner): void {
-    this.banner_ = banner;
-    // The firmware reports free receive bytes as a uint8, so its buffer is at most 255 bytes.
-    const rx = capSize(banner, 'rx', 32, WIRE_RANGE.u8[1]);
-    this.rxSize = rx ?? 128;
-    // Free slots are a uint8 too.
-    this.queueSize_ = capSize(banner, 'queue', 1, WIRE_RANGE.u8[1]) ?? QUEUE_SLOTS;
-  }
-
-  private waitBanner(ms: number): Promise<Banner | null> {
-    const early = this.earlyBanner;
-    this.earlyBanner = null;
-    if (early) return Promise.resolve(early);
-    return new Promise((resolve) => {
-      const t = this.clock.setTimeout(() => {
-        this.bannerWaiter = null;
-        resolve(null);
-      }, ms);
-      this.bannerWaiter = (b) => {
-        this.clock.clearTimeout(t);
-        this.bannerWaiter = null;
-        resolve(b);
-      };
-      if (this.phase === 'closed') {
-        this.clock.clearTimeout(t);
-        resolve(null);
-      }
-    });
-  }
-
   /**
    * Queues a write; once the session is closed only `evenClosed` ones (abandon's stop) go out,
    * and while the board resets (expectReset) only `evenResetting` ones (its `$I` probe).
@@ -580,7 +397,7 @@ export class ProtocolSession {
     const bytes = asciiBytes(text);
     this.writeChain = this.writeChain
       .then(() =>
-        (this.phase === 'closed' && !evenClosed) || (this.resetWait && !evenResetting && !evenClosed)
+        (this.phase === 'closed' && !evenClosed) || (this.board.resetting && !evenResetting && !evenClosed)
           ? undefined
           : this.transport.write(bytes),
       )
@@ -589,79 +406,37 @@ export class ProtocolSession {
       });
   }
 
-  private pump(): void {
-    if (this.phase !== 'ready' || this.resending || this.resetWait) return;
-    while (this.waiting.length) {
-      const e = this.waiting[0]!;
-      if (this.inflight.length && this.inflightBytes + e.bytes > this.rxSize) break;
-      this.waiting.shift();
-      if (e.sent) this.stats.resent++;
-      e.sent = true;
-      this.stats.linesSent++;
-      if (this.inflight.length === 0) this.lastReplyAt = this.clock.now();
-      this.inflight.push(e);
-      this.inflightBytes += e.bytes;
-      this.events.traffic?.('out', e.framed);
-      this.writeRaw(e.framed + '\n');
-    }
-  }
-
-  private take(e: Entry): void {
-    const i = this.inflight.indexOf(e);
-    if (i >= 0) {
-      this.inflight.splice(i, 1);
-      this.inflightBytes -= e.bytes;
-    }
-  }
-
-  /** Accept every unanswered line numbered below n (their replies were lost: rule 3). */
-  private acceptBelow(n: number): void {
-    while (this.inflight.length && this.inflight[0]!.n < n) {
-      const e = this.inflight[0]!;
-      this.take(e);
-      const q = this.lastStatus_?.q ?? 0;
-      const r = this.lastStatus_?.r ?? 0;
-      e.resolve({
-        ok: true,
-        line: e.framed,
-        reply: { kind: 'ok', n: e.n, q, r },
-        data: e.data,
-        inferred: true,
-      });
-    }
-  }
-
   private onLine(line: string): void {
     let r = parseReply(line);
     this.events.traffic?.('in', line);
     // Bytes garbled by the reset (bootloader noise) may precede the banner on its line.
     const at = line.indexOf('Arm3R ');
     if (r.kind === 'corrupt' && at > 0) r = parseReply(line.slice(at));
+    const early = this.phase === 'banner' || this.phase === 'new';
     if (r.kind === 'corrupt') {
       this.stats.corrupt++;
-      if (this.phase === 'banner' || this.phase === 'new') this.heard.push(line);
+      if (early) this.board.heardCorrupt(line);
       return;
     }
-    if (this.phase === 'banner' || this.phase === 'new') {
-      const b = r.kind === 'banner' ? r : r.kind === 'data' && r.tag === 'INFO' ? parseBanner(r.text) : null;
-      if (b) {
-        if (this.bannerWaiter) this.bannerWaiter(b);
-        else this.earlyBanner = b;
-      } else this.heard.push(line);
+    if (early) {
+      this.board.hear(line, r);
       return;
     }
     if (this.phase !== 'ready') return;
-    if (this.resetWait && r.kind === 'data' && r.tag === 'INFO') {
+    if (this.board.resetting && r.kind === 'data' && r.tag === 'INFO') {
       const b = parseBanner(r.text);
       if (b) {
         this.boardReset(b);
         return;
       }
     }
-    if (this.resetWait && r.kind !== 'banner') return; // the old firmware's last words
-    const bounds = () => ({ queue: this.queueSize_, rx: this.rxSize, limits: this.jointLimits });
+    if (this.board.resetting && r.kind !== 'banner') return; // the old firmware's last words
     const bad =
-      r.kind === 'status' ? statusFault(r, bounds()) : r.kind === 'ok' ? okFault(r, bounds()) : null;
+      r.kind === 'status'
+        ? statusFault(r, this.board.bounds())
+        : r.kind === 'ok'
+          ? okFault(r, this.board.bounds())
+          : null;
     if (bad) {
       this.fault(bad);
       return;
@@ -671,230 +446,70 @@ export class ProtocolSession {
         this.boardReset(r);
         return;
       case 'status':
-        this.statusOutstandingSince = null;
+        this.liveness.statusArrived();
         this.lastStatus_ = r;
         // Expecting N0 after N0 was answered: the board reset and its banner was lost.
-        if (
-          r.next === 0 &&
-          this.nextN > 1 &&
-          ![...this.inflight, ...this.retry, ...this.waiting].some((e) => e.n === 0)
-        ) {
+        if (this.window.expectsN0AfterReset(r.next, false)) {
           this.boardReset(null);
           return;
         }
-        this.checkStall(r);
+        // A lost reply stalls the count; a status with an empty receive buffer settles it.
+        if (this.liveness.settlesStall(r, this.board.rxBytes)) {
+          this.liveness.replied();
+          this.window.settleStall(r);
+        }
         this.events.status?.(r);
         return;
       case 'alarm':
         this.events.alarm?.(r.code, r.text);
         return;
-      case 'message': {
-        // Messages are pushed (hold, resume, ...), as many as the host's real-time bytes ask
-        // for: kept with the reply up to the caps, not counted as the command's data.
-        const e = this.inflight[0];
-        const line = `[MSG:${r.text}]`;
-        if (e && e.data.length < DATA_LINES_MAX && e.dataBytes + line.length <= DATA_BYTES_MAX) {
-          e.data.push(line);
-          e.dataBytes += line.length;
-        }
+      case 'message':
+        this.window.message(`[MSG:${r.text}]`);
         this.events.message?.(r.text);
         return;
-      }
       case 'data': {
-        const e = this.inflight[0];
-        if (!e) return;
-        const line = `[${r.tag}:${r.text}]`;
-        const count = e.data.filter((d) => !d.startsWith('[MSG:')).length + 1;
-        if (count > DATA_LINES_MAX || e.dataBytes + line.length > DATA_BYTES_MAX) {
-          this.fault(
-            `${count > DATA_LINES_MAX ? `${count} data lines` : `${e.dataBytes + line.length} bytes of data lines`} ` +
-              `before the reply to \`${e.body}\` (allowed: at most ${DATA_LINES_MAX} lines and ${DATA_BYTES_MAX} bytes; no command prints more than 10)`,
-          );
-          return;
-        }
-        e.data.push(line);
-        e.dataBytes += line.length;
+        const impossible = this.window.data(`[${r.tag}:${r.text}]`);
+        if (impossible) this.fault(impossible);
         return;
       }
       case 'ok':
-        this.onOk(r);
+        if (r.n !== null) this.liveness.replied();
+        this.window.ok(r);
         return;
       case 'error':
-        this.onError(r);
+        if (r.n === null) return;
+        this.liveness.replied();
+        // Expecting N0 while none of our unanswered lines is N0: the board reset and its banner was
+        // lost (noise). Resending would only be rejected again.
+        if (r.resend && this.window.expectsN0AfterReset(r.n, true)) {
+          this.stats.rejected++;
+          this.boardReset(null);
+          return;
+        }
+        this.window.error(r);
         return;
       default:
         return;
     }
   }
 
-  private onOk(r: Extract<Reply, { kind: 'ok' }>): void {
-    if (r.n === null) return; // not ours: every line this session sends is numbered
-    this.lastReplyAt = this.clock.now();
-    this.stallLfSent = false;
-    const e = this.inflight.find((x) => x.n === r.n);
-    if (!e) return;
-    this.acceptBelow(r.n);
-    this.take(e);
-    e.resolve({ ok: true, line: e.framed, reply: r, data: e.data });
-    this.afterReply();
-  }
-
-  private onError(r: Extract<Reply, { kind: 'error' }>): void {
-    if (r.n === null) return;
-    this.lastReplyAt = this.clock.now();
-    this.stallLfSent = false;
-    this.stats.rejected++;
-    if (r.resend) {
-      // Expecting N0 while none of our unanswered lines is N0: the board reset and its banner was
-      // lost (noise). Resending would only be rejected again.
-      if (
-        r.n === 0 &&
-        this.nextN > 1 &&
-        this.inflight.every((e) => e.n > 0) &&
-        this.retry.every((e) => e.n > 0)
-      ) {
-        this.boardReset(null);
-        return;
-      }
-      this.acceptBelow(r.n);
-      const e = this.inflight[0];
-      if (!e) return;
-      // This reply answers the oldest unanswered line; it and all after it go again.
-      this.take(e);
-      this.retry.push(e);
-      this.resending = true;
-      this.afterReply();
-      return;
-    }
-    const e = this.inflight.find((x) => x.n === r.n);
-    if (!e) return;
-    this.acceptBelow(r.n);
-    this.take(e);
-    e.resolve({ ok: false, line: e.framed, reply: r, data: e.data });
-    this.afterReply();
-  }
-
-  private afterReply(): void {
-    if (this.resending && this.inflight.length === 0) {
-      this.retry.sort((a, b) => a.n - b.n);
-      const dead = this.retry.filter((e) => e.cancelled !== undefined);
-      if (dead.length) {
-        // Cancelled lines are not written again. None of these lines was executed (each was
-        // rejected with a transmission error, or never written), so the rest are renumbered
-        // from the line the firmware expects, the first of the resend list.
-        const start = this.retry[0]!.n;
-        this.waiting = [...this.retry.filter((e) => e.cancelled === undefined), ...this.waiting];
-        this.waiting.forEach((e, i) => {
-          e.n = start + i;
-          e.framed = frameLine(e.n, e.body);
-          e.bytes = e.framed.length + 1;
-        });
-        this.nextN = start + this.waiting.length;
-        this.retry = [];
-        this.resending = false;
-        for (const e of dead) e.reject(new LinkError('cancelled', e.cancelled!));
-      } else {
-        this.waiting.unshift(...this.retry.splice(0));
-        this.resending = false;
-      }
-    }
-    this.pump();
-  }
-
-  /** A lost reply stalls the count; a status with an empty receive buffer settles it. */
-  private checkStall(s: StatusReport): void {
-    if (!this.inflight.length || this.clock.now() - this.lastReplyAt < this.opts.stallMs) return;
-    if (s.r < this.rxSize) return; // the firmware still holds bytes (a line waiting for the queue)
-    this.acceptBelow(s.next);
-    this.retry.push(...this.inflight.splice(0));
-    this.inflightBytes = 0;
-    this.resending = true;
-    this.lastReplyAt = this.clock.now();
-    this.stallLfSent = false;
-    this.afterReply();
-  }
-
   private boardReset(banner: Banner | null): void {
-    const expected = this.resetWait !== null;
-    if (this.resetWait) this.clock.clearTimeout(this.resetWait.timer);
-    this.resetWait = null;
-    if (banner) this.adopt(banner);
-    // Settings not saved are gone with the reset: its limits are asked again (the connection).
-    this.jointLimits = null;
-    this.failAll(new LinkError('reset', 'the board reset'));
-    this.nextN = 0;
-    this.statusOutstandingSince = null;
+    const expected = this.board.reset(banner);
+    this.window.failAll(new LinkError('reset', 'the board reset'));
+    this.window.restart();
+    this.liveness.reset();
     // Resynchronise: numbering starts again at N0 (before the listener sends anything).
     this.send(INFO).catch(() => undefined);
     this.events.reset?.(banner, expected);
   }
 
-  private failAll(err: Error): void {
-    const all = [...this.inflight, ...this.retry, ...this.waiting];
-    this.inflight = [];
-    this.retry = [];
-    this.waiting = [];
-    this.inflightBytes = 0;
-    this.resending = false;
-    for (const e of all) e.reject(err);
-  }
-
-  /** Is anything waiting for the board (so that its silence matters)? */
-  private watched(): boolean {
-    return (
-      this.opts.pollMs > 0 ||
-      this.runs.size > 0 ||
-      this.inflight.length + this.retry.length + this.waiting.length > 0
-    );
-  }
-
-  /** New work after nothing was watched (no polling): its silence counts from now, not before. */
-  private beginWatched(): void {
-    if (!this.watched()) this.quietFrom = Math.max(this.quietFrom, this.clock.now());
-  }
-
-  /**
-   * The silence watch, from `ready` to the end: every `tick` it compares the time since the last
-   * byte (or since `quietFrom`) with `silenceMs`. Past half the limit each check also asks for a
-   * status report itself (`\n?`), in case noise swallowed the polls: a live board then gets
-   * several more chances to answer, a dead one changes nothing. A check that runs far later than
-   * asked means this page itself was stalled (a busy main thread, a throttled background tab):
-   * bytes may be waiting undelivered, so the count restarts there instead of blaming the board.
-   */
-  private startWatch(): void {
-    const limit = this.opts.silenceMs;
-    if (!limit) return;
-    const tick = Math.max(20, Math.min(250, limit / 8));
-    const now0 = this.clock.now();
-    this.quietFrom = Math.max(this.quietFrom, now0);
-    this.lastCheck = now0;
-    const check = () => {
-      this.watchTimer = null;
-      if (this.phase !== 'ready') return;
-      const t = this.clock.now();
-      if (t - this.lastCheck > tick + limit / 2) this.quietFrom = t;
-      this.lastCheck = t;
-      if (!this.watched() || this.resetWait) this.quietFrom = t;
-      else {
-        const quiet = t - Math.max(this.lastByteAt_, this.quietFrom);
-        if (quiet >= limit) {
-          this.silent(quiet);
-          return;
-        }
-        if (quiet >= limit / 2) this.probe();
-      }
-      this.watchTimer = this.clock.setTimeout(check, tick);
-    };
-    this.watchTimer = this.clock.setTimeout(check, tick);
-  }
-
-  /** The board went silent (see startWatch): end the runs, fail the lines, abandon the link. */
+  /** The board went silent (see Liveness): end the runs, fail the lines, abandon the link. */
   private silent(quiet: number): void {
     const head = `the board stopped answering: nothing was received from it for ${(quiet / 1000).toFixed(1)} s`;
     const tail = 'check the USB cable and the board’s power, then connect again (that resets the board)';
-    const pending = [...this.inflight, ...this.retry, ...this.waiting].sort((a, b) => a.n - b.n);
-    const waitingFor = (e: Entry) => `${head} while waiting for the reply to \`${e.body}\``;
-    const reason = this.runs.size
+    const pending = this.window.pending();
+    const waitingFor = (e: PendingLine) => `${head} while waiting for the reply to \`${e.body}\``;
+    const reason = this.liveness.running
       ? `${head} during the move. The move was abandoned and a stop was sent; ${tail}`
       : pending.length
         ? `${waitingFor(pending[0]!)}. A stop was sent and the link closed; ${tail}`
@@ -916,41 +531,20 @@ export class ProtocolSession {
   }
 
   /** Ends the runs and fails every pending line (each with its error), then abandons the link. */
-  private giveUp(reason: string, lineError: (e: Entry) => Error): void {
-    const pending = [...this.inflight, ...this.retry, ...this.waiting].sort((a, b) => a.n - b.n);
-    for (const r of [...this.runs]) r(reason);
-    this.runs.clear();
-    this.inflight = [];
-    this.retry = [];
-    this.waiting = [];
-    this.inflightBytes = 0;
-    this.resending = false;
-    for (const e of pending) e.reject(lineError(e));
+  private giveUp(reason: string, lineError: (e: PendingLine) => Error): void {
+    this.liveness.endRuns(reason);
+    this.window.failAll(lineError, true);
     this.abandon(reason);
-  }
-
-  private startPolling(): void {
-    if (!this.opts.pollMs) return;
-    const loop = () => {
-      if (this.phase !== 'ready') return;
-      this.poll();
-      this.pollTimer = this.clock.setTimeout(loop, this.opts.pollMs);
-    };
-    loop();
   }
 
   private shutdown(reason: string): void {
     if (this.phase === 'closed') return;
     this.phase = 'closed';
     this.closeReason = reason;
-    if (this.pollTimer !== null) this.clock.clearTimeout(this.pollTimer);
-    if (this.watchTimer !== null) this.clock.clearTimeout(this.watchTimer);
-    if (this.resetWait) this.clock.clearTimeout(this.resetWait.timer);
-    this.resetWait = null;
-    this.runs.clear();
-    this.bannerWaiter?.(null);
+    this.liveness.stop();
+    this.board.shutdown();
     for (const u of this.unsubscribe.splice(0)) u();
-    this.failAll(new LinkError('closed', reason));
+    this.window.failAll(new LinkError('closed', reason));
   }
 
   private onTransportClosed(reason: string): void {
