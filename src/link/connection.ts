@@ -24,26 +24,22 @@ import { ESTOP_MESSAGE } from '../connection/types';
 import type { ByteTransport } from './transport';
 import { LinkError, ProtocolSession, type SessionOptions, type SessionStats } from './session';
 import { streamPlan } from './streamer';
-import { checkWireJoints, jointsFromWire, jointsToWire, type WireLimit } from './units';
+import { checkWireJoints, jointsToWire, type WireLimit } from './units';
+import { boardCalibration } from './board-calibration';
+import { linkStatusOf } from './link-status';
+import { consoleLineEffect, consoleLineError } from './console-line';
 import {
   QUEUE_SLOTS,
   RX_BUFFER_BYTES,
   clearFault,
   commandBody,
   enable,
-  getCalibration,
   getLimits,
   move,
-  parseCalibrationData,
   parseLimitData,
-  parseLine,
   penDown,
   penUp,
-  restoreDefaults,
-  save,
-  setJointCalibration,
   type Banner,
-  type JointCalibrationData,
   type StatusReport,
 } from '../protocol';
 
@@ -67,14 +63,6 @@ export interface SerialLinkOptions {
 /** Commands within this of an arm limit (rad) are the planner's rounding, not a violation. */
 const ARM_LIMIT_SLACK_RAD = 1e-6;
 const toDeg = (r: number) => (r * 180) / Math.PI;
-
-const STATE: Record<StatusReport['state'], LinkState> = {
-  Idle: 'idle',
-  Run: 'moving',
-  Hold: 'hold',
-  Stop: 'stopped',
-  Alarm: 'fault',
-};
 
 /** The default limits (docs/protocol.md 5.4), used until `$L` answers. */
 const DEFAULT_LIMITS: readonly WireLimit[] = [
@@ -398,38 +386,26 @@ export class SerialLinkConnection implements Connection {
   }
 
   /** The board's calibration: `$C` (read, write), `$S` (save), `$R` (restore the defaults). */
-  readonly calibration: CalibrationAccess = {
-    read: async (): Promise<readonly JointCalibrationData[]> => {
-      const data = await this.command(commandBody(getCalibration()));
-      const joints = data.map(parseCalibrationData).filter((c) => c !== null);
-      if (joints.length !== 3 || new Set(joints.map((c) => c.joint)).size !== 3)
-        throw new Error(
-          `The board's calibration could not be read: its answer to $C had ${joints.length} valid joint lines of the 3 expected.`,
-        );
-      return joints.sort((a, b) => a.joint - b.joint);
-    },
-    write: async (joint, c) => {
-      await this.command(commandBody(setJointCalibration(joint, c)));
-      this.calibrationUnsaved = true;
+  readonly calibration: CalibrationAccess = boardCalibration({
+    command: (body) => this.command(body),
+    changingLimits: (send) => this.changingLimits(send),
+    changed: (unsaved) => {
+      this.calibrationUnsaved = unsaved;
       this.emit();
     },
-    save: async () => {
-      await this.command(commandBody(save()));
-      this.calibrationUnsaved = false;
-      this.emit();
-    },
-    restore: async () => {
-      // The defaults change the board's limits too: its reports are not checked against the old
-      // ones until they are asked again (queued behind it).
-      const s = this.requireSession();
-      s.setJointLimits(null);
-      const done = this.command(commandBody(restoreDefaults()));
-      void this.fetchLimits().catch(() => undefined);
-      await done;
-      this.calibrationUnsaved = true;
-      this.emit();
-    },
-  };
+  });
+
+  /**
+   * Sends a line that changes the board's limits (`$L <j> ...`, `$R`): its reports are not
+   * checked against the old ones meanwhile, and the new ones are asked for after it (queued
+   * behind it, so before any move sent next).
+   */
+  private changingLimits<T>(send: () => Promise<T>): Promise<T> {
+    this.requireSession().setJointLimits(null);
+    const sent = send();
+    void this.fetchLimits().catch(() => undefined);
+    return sent;
+  }
 
   async moveTo(q: JointVector): Promise<void> {
     this.requireSession();
@@ -570,69 +546,40 @@ export class SerialLinkConnection implements Connection {
     this.emit();
   }
 
-  /** A raw line from the console: sent numbered like any other; its reply lines come back. */
+  /**
+   * A raw line from the console (only there: everything else goes through a typed method): sent
+   * numbered like any other; its reply lines come back. What it changes that the connection
+   * tracks (limits, the latch, calibration, servos) is read with src/protocol's parser.
+   */
   readonly raw = async (line: string): Promise<readonly string[]> => {
     const text = line.trim();
-    if (!text) throw new Error('Type a command first (for example $I, or M 9000 -9000 9000).');
-    if (/^n\d/i.test(text) || text.includes('*'))
-      throw new Error(
-        'Type the command without a line number or checksum: the link adds “N<n>” and “*<crc>” itself.',
-      );
-    if (text.length > 64)
-      throw new Error(
-        `That line is ${text.length} characters; the board takes at most 64 before the link’s N/CRC framing.`,
-      );
-    if (/[^\x20-\x7e]/.test(text)) throw new Error('Only printable ASCII characters can be sent.');
+    const refused = consoleLineError(text);
+    if (refused) throw new Error(refused);
     const session = this.requireSession();
-    // What the line is decides what the connection must know (src/protocol's parser, as the
-    // firmware reads it). `$L <j> ...` and `$R` change the board's limits: its reports are not
-    // checked against the old ones meanwhile, and the new ones are asked for after it (queued
-    // behind it, so before any move typed next).
-    const parsed = parseLine(text);
-    const cmd = parsed.ok ? parsed.command : null;
-    const is = (c: { word: string }, fields?: number) =>
-      cmd !== null && cmd.word === c.word && (fields === undefined || cmd.args.length === fields);
-    const limitsChange = is(getLimits(), 4) || is(restoreDefaults());
-    if (limitsChange) session.setJointLimits(null);
-    const sent = session.send(text);
-    if (limitsChange) void this.fetchLimits().catch(() => undefined);
-    const r = await sent;
+    const effect = consoleLineEffect(text);
+    const r = await (effect.limits ? this.changingLimits(() => session.send(text)) : session.send(text));
     const reply =
       r.reply.kind === 'ok' ? `ok Q${r.reply.q} R${r.reply.r}` : `error:${r.reply.code} ${r.reply.text}`;
     if (r.ok) {
-      if (is(clearFault())) this.localState = null;
-      if (is(getCalibration(), 5) || is(getCalibration(), 4) || is(restoreDefaults()))
-        this.calibrationUnsaved = true;
-      if (is(save())) this.calibrationUnsaved = false;
-      if (is(enable(true), 1)) this.servos = cmd!.args[0] !== 0;
+      if (effect.clearsFault) this.localState = null;
+      if (effect.calibration) this.calibrationUnsaved = effect.calibration === 'unsaved';
+      if (effect.servos !== null) this.servos = effect.servos;
       this.emit();
     }
     return [...r.data, reply];
   };
 
   status(): LinkStatus {
-    if (!this.snapshot) {
-      const rep = this.report;
-      let state: LinkState = this.phase === 'ready' ? (rep ? STATE[rep.state] : 'idle') : this.phase;
-      if (this.phase === 'ready' && this.session_?.resetting) state = 'connecting';
-      if (this.phase === 'ready' && this.localState && (state === 'idle' || state === 'moving'))
-        state = this.localState;
-      this.snapshot = {
-        state,
-        commanded: rep && this.phase === 'ready' ? jointsFromWire(rep.c) : null,
-        measured: rep && this.phase === 'ready' ? jointsFromWire(rep.f) : null,
-        pen: rep?.pen === 1 ? 'down' : 'up',
-        queueFree: rep && this.phase === 'ready' ? rep.q : null,
-        firmware: this.phase === 'disconnected' ? null : this.firmware,
-        message: this.message,
-        ...(this.phase === 'ready'
-          ? {
-              servosEnabled: this.servos ?? rep?.enabled ?? true,
-              calibrationUnsaved: this.calibrationUnsaved,
-            }
-          : {}),
-      };
-    }
+    this.snapshot ??= linkStatusOf({
+      phase: this.phase,
+      report: this.report,
+      resetting: this.session_?.resetting ?? false,
+      localState: this.localState,
+      firmware: this.firmware,
+      message: this.message,
+      servos: this.servos,
+      calibrationUnsaved: this.calibrationUnsaved,
+    });
     return this.snapshot;
   }
 
