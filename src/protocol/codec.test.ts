@@ -9,7 +9,6 @@ import {
   statusFault,
   pulseUs,
   crc16,
-  encodeLine,
   frameLine,
   hex4,
   move,
@@ -26,7 +25,12 @@ import {
   withCrc,
   type Centideg3,
   type WireCommand,
+  commandBody,
 } from './index';
+
+/** The line for a command as the vectors write it: numbered and checked when n is given, plain otherwise. */
+const encodeLine = (c: WireCommand, n?: number | null): string =>
+  n === undefined || n === null ? commandBody(c) : frameLine(n, commandBody(c));
 
 const angle = fc.integer({ min: -18000, max: 18000 });
 const angles: fc.Arbitrary<Centideg3> = fc.tuple(angle, angle, angle);

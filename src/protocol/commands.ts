@@ -116,12 +116,6 @@ export function frameLine(n: number, body: string): string {
   return `${head}*${hex4(crc16(head))}`;
 }
 
-/** The line to send for a command: numbered and checked when n is given, plain otherwise. */
-export function encodeLine(c: WireCommand, n?: number | null): string {
-  const body = commandBody(c);
-  return n === undefined || n === null ? body : frameLine(n, body);
-}
-
 export type ParsedLine =
   | { readonly ok: true; readonly n: number | null; readonly checked: boolean; readonly command: WireCommand }
   | { readonly ok: false; readonly code: number };

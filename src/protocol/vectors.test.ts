@@ -9,7 +9,6 @@ import {
   clearFault,
   crc16,
   enable,
-  encodeLine,
   getCalibration,
   getLimits,
   info,
@@ -32,7 +31,13 @@ import {
   type ParsedLine,
   type Reply,
   type ServoCalibration,
+  commandBody,
+  frameLine,
 } from './index';
+
+/** The line for a command as the vectors write it: numbered and checked when n is given, plain otherwise. */
+const encodeLine = (c: WireCommand, n?: number | null): string =>
+  n === undefined || n === null ? commandBody(c) : frameLine(n, commandBody(c));
 
 interface Vector {
   readonly kind: string;
