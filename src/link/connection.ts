@@ -23,11 +23,9 @@ import type {
 import { ESTOP_MESSAGE } from '../connection/types';
 import type { ByteTransport } from './transport';
 import { LinkError, ProtocolSession, type SessionOptions, type SessionStats } from './session';
-import { streamPlan } from './streamer';
 import { checkWireJoints, jointsToWire, type WireLimit } from './units';
 import { boardCalibration } from './board-calibration';
 import { linkStatusOf } from './link-status';
-import { consoleLineEffect, consoleLineError } from './console-line';
 import {
   QUEUE_SLOTS,
   RX_BUFFER_BYTES,
@@ -63,6 +61,18 @@ export interface SerialLinkOptions {
 /** Commands within this of an arm limit (rad) are the planner's rounding, not a violation. */
 const ARM_LIMIT_SLACK_RAD = 1e-6;
 const toDeg = (r: number) => (r * 180) / Math.PI;
+
+/**
+ * The streamer (streamer.ts), fetched when a link first opens rather than with the page: a page
+ * that never connects a board does not load it, and a run finds it loaded (a failed fetch is
+ * tried again at the next open or run).
+ */
+let streamer: Promise<typeof import('./streamer')> | null = null;
+const loadStreamer = () =>
+  (streamer ??= import('./streamer').catch((e: unknown) => {
+    streamer = null;
+    throw e;
+  }));
 
 /** The default limits (docs/protocol.md 5.4), used until `$L` answers. */
 const DEFAULT_LIMITS: readonly WireLimit[] = [
@@ -179,6 +189,7 @@ export class SerialLinkConnection implements Connection {
   }
 
   private async doOpen(): Promise<void> {
+    void loadStreamer().catch(() => undefined);
     this.phase = 'connecting';
     this.message = null;
     this.report = null;
@@ -471,6 +482,16 @@ export class SerialLinkConnection implements Connection {
       const bad = this.outsideArm(sp.q, `setpoint ${i}`);
       if (bad) return { completed: false, reason: bad, stats: { linesSent: 0, rejected: 0, resent: 0 } };
     }
+    let streamPlan: (typeof import('./streamer'))['streamPlan'];
+    try {
+      ({ streamPlan } = await loadStreamer());
+    } catch (e) {
+      return {
+        completed: false,
+        reason: `the page could not load its streaming code (${(e as Error).message}): reload the page`,
+        stats: { linesSent: 0, rejected: 0, resent: 0 },
+      };
+    }
     try {
       await this.replaceRun('replaced by a new move');
     } catch (e) {
@@ -553,6 +574,8 @@ export class SerialLinkConnection implements Connection {
    */
   readonly raw = async (line: string): Promise<readonly string[]> => {
     const text = line.trim();
+    // The console's rules are fetched with its first line (the page's first load does without).
+    const { consoleLineEffect, consoleLineError } = await import('./console-line');
     const refused = consoleLineError(text);
     if (refused) throw new Error(refused);
     const session = this.requireSession();
