@@ -10,6 +10,7 @@
 import type { ArmModel, JointVector } from '../arm/model';
 import { outsideLimits } from '../arm/limits';
 import type {
+  CalibrationAccess,
   Connection,
   FirmwareInfo,
   LinkState,
@@ -18,17 +19,20 @@ import type {
   PenState,
   RunOptions,
   RunResult,
+  SerialDetails,
 } from '../connection/types';
 import { ESTOP_MESSAGE } from '../connection/types';
 import type { ByteTransport } from './transport';
 import { LinkError, ProtocolSession, type SessionOptions, type SessionStats } from './session';
-import { streamPlan } from './streamer';
-import { checkWireJoints, jointsFromWire, jointsToWire, type WireLimit } from './units';
+import { checkWireJoints, jointsToWire, type WireLimit } from './units';
+import { boardCalibration } from './board-calibration';
+import { linkStatusOf } from './link-status';
 import {
   QUEUE_SLOTS,
   RX_BUFFER_BYTES,
   clearFault,
   commandBody,
+  enable,
   getLimits,
   move,
   parseLimitData,
@@ -46,8 +50,6 @@ export interface SerialLinkOptions {
   readonly session?: SessionOptions;
   /** Speed of moveTo (`M`), 0.01 deg/s (default 6000 = 60 deg/s; capped by the board's vmax). */
   readonly moveSpeed?: number;
-  /** Time source for the streamer (ms). */
-  readonly now?: () => number;
   /** The arm model the page plans for (see setArm); none: only the board's limits apply. */
   readonly arm?: ArmModel;
   /**
@@ -57,13 +59,17 @@ export interface SerialLinkOptions {
   readonly resetBoard?: () => Promise<void>;
 }
 
-const STATE: Record<StatusReport['state'], LinkState> = {
-  Idle: 'idle',
-  Run: 'moving',
-  Hold: 'hold',
-  Stop: 'stopped',
-  Alarm: 'fault',
-};
+/**
+ * The streamer (streamer.ts), fetched when a link first opens rather than with the page: a page
+ * that never connects a board does not load it, and a run finds it loaded (a failed fetch is
+ * tried again at the next open or run).
+ */
+let streamer: Promise<typeof import('./streamer')> | null = null;
+const loadStreamer = () =>
+  (streamer ??= import('./streamer').catch((e: unknown) => {
+    streamer = null;
+    throw e;
+  }));
 
 /** The default limits (docs/protocol.md 5.4), used until `$L` answers. */
 const DEFAULT_LIMITS: readonly WireLimit[] = [
@@ -95,6 +101,10 @@ export class SerialLinkConnection implements Connection {
   /** The next open pulses the board's reset before waiting for its banner (resetBoard). */
   private resetOnOpen = false;
   private openFailure_: LinkError | null = null;
+  /** The servos' state as last switched (setServosEnabled), until the board's next report says. */
+  private servos: boolean | null = null;
+  /** A calibration was written or the defaults restored, and not saved since (until a reset). */
+  private calibrationUnsaved = false;
   /** Ends an open still waiting for its transport (see doOpen), or null. */
   private endOpen: (() => void) | null = null;
 
@@ -120,9 +130,19 @@ export class SerialLinkConnection implements Connection {
     return outsideLimits(arm, q, what);
   }
 
-  /** The protocol session while open (for the console and the status panel). */
+  /** The protocol session while open (for tests). */
   get session(): ProtocolSession | null {
     return this.session_;
+  }
+
+  /** What the serial panels and the console read (Connection.serial). */
+  get serial(): SerialDetails {
+    return this;
+  }
+
+  /** Bytes of sent lines not yet answered. */
+  get unansweredBytes(): number {
+    return this.session_?.unansweredBytes ?? 0;
   }
 
   get limits(): readonly WireLimit[] {
@@ -157,6 +177,7 @@ export class SerialLinkConnection implements Connection {
   }
 
   private async doOpen(): Promise<void> {
+    void loadStreamer().catch(() => undefined);
     this.phase = 'connecting';
     this.message = null;
     this.report = null;
@@ -214,6 +235,9 @@ export class SerialLinkConnection implements Connection {
               : 'the board reset in the middle of the move (its banner arrived again); the stream was aborted',
           );
           this.localState = null;
+          // The board starts from what it stored: what was not saved is gone.
+          this.calibrationUnsaved = false;
+          this.servos = null;
           this.emit();
           void this.fetchLimits().catch(() => undefined);
         },
@@ -342,7 +366,7 @@ export class SerialLinkConnection implements Connection {
     return this.session_;
   }
 
-  private async command(body: string): Promise<void> {
+  private async command(body: string): Promise<readonly string[]> {
     const r = await this.requireSession().send(body);
     if (!r.ok && r.reply.kind === 'error') {
       const msg = `The board refused “${body}”: ${r.reply.text} (error ${r.reply.code}).`;
@@ -350,6 +374,36 @@ export class SerialLinkConnection implements Connection {
       this.emit();
       throw new Error(msg);
     }
+    return r.data;
+  }
+
+  /** `$E 1` / `$E 0`: servos on (a soft start at the measured pose) or off (limp). */
+  async setServosEnabled(on: boolean): Promise<void> {
+    await this.command(commandBody(enable(on)));
+    this.servos = on;
+    this.emit();
+  }
+
+  /** The board's calibration: `$C` (read, write), `$S` (save), `$R` (restore the defaults). */
+  readonly calibration: CalibrationAccess = boardCalibration({
+    command: (body) => this.command(body),
+    changingLimits: (send) => this.changingLimits(send),
+    changed: (unsaved) => {
+      this.calibrationUnsaved = unsaved;
+      this.emit();
+    },
+  });
+
+  /**
+   * Sends a line that changes the board's limits (`$L <j> ...`, `$R`): its reports are not
+   * checked against the old ones meanwhile, and the new ones are asked for after it (queued
+   * behind it, so before any move sent next).
+   */
+  private changingLimits<T>(send: () => Promise<T>): Promise<T> {
+    this.requireSession().setJointLimits(null);
+    const sent = send();
+    void this.fetchLimits().catch(() => undefined);
+    return sent;
   }
 
   async moveTo(q: JointVector): Promise<void> {
@@ -416,6 +470,16 @@ export class SerialLinkConnection implements Connection {
       const bad = this.outsideArm(sp.q, `setpoint ${i}`);
       if (bad) return { completed: false, reason: bad, stats: { linesSent: 0, rejected: 0, resent: 0 } };
     }
+    let streamPlan: (typeof import('./streamer'))['streamPlan'];
+    try {
+      ({ streamPlan } = await loadStreamer());
+    } catch (e) {
+      return {
+        completed: false,
+        reason: `the page could not load its streaming code (${(e as Error).message}): reload the page`,
+        stats: { linesSent: 0, rejected: 0, resent: 0 },
+      };
+    }
     try {
       await this.replaceRun('replaced by a new move');
     } catch (e) {
@@ -448,7 +512,6 @@ export class SerialLinkConnection implements Connection {
       },
       stop: stop.signal,
       replace: replace.signal,
-      ...(this.options.now ? { now: this.options.now } : {}),
     };
     const done = streamPlan(ctx, plan, options);
     const mine = { replace, done };
@@ -492,54 +555,42 @@ export class SerialLinkConnection implements Connection {
     this.emit();
   }
 
-  /** A raw line from the console: sent numbered like any other; its reply lines come back. */
+  /**
+   * A raw line from the console (only there: everything else goes through a typed method): sent
+   * numbered like any other; its reply lines come back. What it changes that the connection
+   * tracks (limits, the latch, calibration, servos) is read with src/protocol's parser.
+   */
   readonly raw = async (line: string): Promise<readonly string[]> => {
     const text = line.trim();
-    if (!text) throw new Error('Type a command first (for example $I, or M 9000 -9000 9000).');
-    if (/^n\d/i.test(text) || text.includes('*'))
-      throw new Error(
-        'Type the command without a line number or checksum: the link adds “N<n>” and “*<crc>” itself.',
-      );
-    if (text.length > 64)
-      throw new Error(
-        `That line is ${text.length} characters; the board takes at most 64 before the link’s N/CRC framing.`,
-      );
-    if (/[^\x20-\x7e]/.test(text)) throw new Error('Only printable ASCII characters can be sent.');
+    // The console's rules are fetched with its first line (the page's first load does without).
+    const { consoleLineEffect, consoleLineError } = await import('./console-line');
+    const refused = consoleLineError(text);
+    if (refused) throw new Error(refused);
     const session = this.requireSession();
-    // `$L <j> ...` and `$R` change the board's limits: its reports are not checked against the old
-    // ones meanwhile, and the new ones are asked for after it (queued behind it, so before any
-    // move typed next).
-    const limitsChange = /^\$(l\s|r$)/i.test(text);
-    if (limitsChange) session.setJointLimits(null);
-    const sent = session.send(text);
-    if (limitsChange) void this.fetchLimits().catch(() => undefined);
-    const r = await sent;
+    const effect = consoleLineEffect(text);
+    const r = await (effect.limits ? this.changingLimits(() => session.send(text)) : session.send(text));
     const reply =
       r.reply.kind === 'ok' ? `ok Q${r.reply.q} R${r.reply.r}` : `error:${r.reply.code} ${r.reply.text}`;
-    if (text.toUpperCase() === '$X' && r.ok) {
-      this.localState = null;
+    if (r.ok) {
+      if (effect.clearsFault) this.localState = null;
+      if (effect.calibration) this.calibrationUnsaved = effect.calibration === 'unsaved';
+      if (effect.servos !== null) this.servos = effect.servos;
       this.emit();
     }
     return [...r.data, reply];
   };
 
   status(): LinkStatus {
-    if (!this.snapshot) {
-      const rep = this.report;
-      let state: LinkState = this.phase === 'ready' ? (rep ? STATE[rep.state] : 'idle') : this.phase;
-      if (this.phase === 'ready' && this.session_?.resetting) state = 'connecting';
-      if (this.phase === 'ready' && this.localState && (state === 'idle' || state === 'moving'))
-        state = this.localState;
-      this.snapshot = {
-        state,
-        commanded: rep && this.phase === 'ready' ? jointsFromWire(rep.c) : null,
-        measured: rep && this.phase === 'ready' ? jointsFromWire(rep.f) : null,
-        pen: rep?.pen === 1 ? 'down' : 'up',
-        queueFree: rep && this.phase === 'ready' ? rep.q : null,
-        firmware: this.phase === 'disconnected' ? null : this.firmware,
-        message: this.message,
-      };
-    }
+    this.snapshot ??= linkStatusOf({
+      phase: this.phase,
+      report: this.report,
+      resetting: this.session_?.resetting ?? false,
+      localState: this.localState,
+      firmware: this.firmware,
+      message: this.message,
+      servos: this.servos,
+      calibrationUnsaved: this.calibrationUnsaved,
+    });
     return this.snapshot;
   }
 
@@ -552,6 +603,8 @@ export class SerialLinkConnection implements Connection {
 
   private onReport(s: StatusReport): void {
     this.report = s;
+    // The board's word on its servos wins once it has reported (after the `$E` took effect).
+    this.servos = null;
     // The firmware's word wins once it has caught up with what the host did.
     if (this.localState === 'stopped' && s.state === 'Stop') this.localState = null;
     // 'moving' lasts as long as the host streams the move: a board that runs its queue dry between

@@ -29,7 +29,6 @@ function simulated(options: { corrupt?: (b: Uint8Array) => Uint8Array } = {}) {
     label: 'Arm3R firmware in avr8js',
     openTransport: async () => desk.openTransport(),
     session: { clock: desk.clock },
-    now: () => desk.now(),
   });
   /** Runs the simulation for ms, with the host's work in between every millisecond. */
   const run = (ms: number, until?: () => boolean) => desk.run(ms, until ? { until } : {});

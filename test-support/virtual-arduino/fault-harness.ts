@@ -70,7 +70,6 @@ export function harness(hex: string, options: HarnessOptions = {}): Harness {
     label: 'Virtual Arduino',
     openTransport,
     session: { clock: desk.clock, stallMs: options.stallMs ?? 1500 },
-    now,
   });
 
   return {
