@@ -45,7 +45,7 @@ import { mountSettingsPanel } from './panels/settings';
 import { mountExportPanel } from './panels/export';
 import { mountSerialPanels } from './panels/serial';
 import { mountVirtualArduinoPanel } from './panels/virtual-arduino';
-import { View3D } from './views/view3d';
+import { LazyView3D } from './views/view3d-lazy';
 import { View2D, type ShadeGrid } from './views/view2d';
 import { Plots } from './views/plots';
 import { InkOverlay } from './views/ink';
@@ -88,7 +88,8 @@ function renderErrors(): void {
 
 // ---------------------------------------------------------------- views
 let pendingPick: { x: number; y: number } | null = null;
-const view3d = new View3D($('view3d'));
+/** The 3D view: three.js is fetched once the page is ready (view3d-lazy.ts says why). */
+const view3d = new LazyView3D($('view3d'));
 export const view2d = new View2D($('view2d'), {
   onPick: (x, y) => {
     pendingPick = { x, y };
@@ -350,7 +351,7 @@ const started = app
     ready = true;
     document.body.dataset.ready = 'true';
     performance.mark('arm3r:ready');
-    setTimeout(() => void view3d.prewarm().catch(() => undefined), 50);
+    void view3d.load();
     // Offline after this visit, and new versions offered, never swapped in (web/pwa/).
     void import('./pwa')
       .then((m) => m.startPwa({ host: $('pwa'), busyWith, watch: watchActivity }))

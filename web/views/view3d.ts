@@ -210,6 +210,9 @@ export class View3D {
     this.invalidate();
   }
 
+  /** The materials are being compiled (prewarm): frames wait. */
+  private prewarming = false;
+
   invalidate(): void {
     this.dirty = true;
   }
@@ -222,16 +225,20 @@ export class View3D {
     const ghost = this.ghost?.root;
     const hidden = [ghost, this.planned, this.traced].filter((o) => o && !o.visible);
     for (const o of hidden) o!.visible = true;
+    // While the hidden objects are shown for the compiler, no frame is drawn (it would show them).
+    this.prewarming = true;
     try {
       await this.renderer.compileAsync(this.scene, this.camera);
     } finally {
       for (const o of hidden) o!.visible = false;
+      this.prewarming = false;
+      this.invalidate();
     }
   }
 
   /** Draw if anything changed since the last frame; returns whether it drew. */
   render(): boolean {
-    if (!this.dirty) return false;
+    if (!this.dirty || this.prewarming) return false;
     this.dirty = false;
     this.renderer.render(this.scene, this.camera);
     return true;
