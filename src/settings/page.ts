@@ -49,7 +49,8 @@ export function toSettings(s: SettingsState): Settings {
 }
 
 /** The App's setters that applying settings calls (web/state/app.ts implements them). */
-export interface SettingsSink {
+/** `M` is the planned move's shape (the page's are in columns); applying only hands it back. */
+export interface SettingsSink<M = unknown> {
   readonly state: SettingsState;
   /** Non-null when an arm is connected (a start pose is driven to only then). */
   readonly connection: unknown;
@@ -61,7 +62,12 @@ export interface SettingsSink {
   setVias(vias: readonly Pose[]): void;
   setTarget(target: Pose): unknown;
   /** Plans a joint move from where the arm is to q and shows it (planned off the main thread). */
-  planJoints(q: JointVector, settings: MoveRequest): Promise<{ readonly ok: boolean }>;
+  planJoints(
+    q: JointVector,
+    settings: MoveRequest,
+  ): Promise<{ readonly ok: true; readonly move: M } | { readonly ok: false }>;
+  /** Shows this move (a newer plan still being made is then not shown) so that play() plays it. */
+  setPlan(move: M): void;
   play(): Promise<unknown>;
   planVias(): Promise<unknown>;
   /** Resolves once the plan asked for last is shown. */
@@ -73,7 +79,11 @@ export interface SettingsSink {
  * preview). With `driveToStart`, a move's start pose is driven to first when the arm is elsewhere
  * (as fast as the servos allow, a quintic in joint space).
  */
-export async function applySettings(app: SettingsSink, st: Settings, driveToStart: boolean): Promise<void> {
+export async function applySettings<M>(
+  app: SettingsSink<M>,
+  st: Settings,
+  driveToStart: boolean,
+): Promise<void> {
   if (app.state.arm !== st.arm) app.setArm(st.arm);
   // Settings without a program (older files, links without one) leave the program as it is.
   if (st.program) app.setProgram(st.program);
@@ -90,7 +100,12 @@ export async function applySettings(app: SettingsSink, st: Settings, driveToStar
     const far = start.some((v, j) => Math.abs(v - app.state.q[j]!) > 1e-4);
     if (far) {
       const r = await app.planJoints(start, { ...app.state.settings, profile: 'quintic', duration: 'auto' });
-      if (r.ok) await app.play();
+      // Shown again: a preview asked for meanwhile (the page's first, when the arm connects) may
+      // have taken its place, and the drive to the start is what must play.
+      if (r.ok) {
+        app.setPlan(r.move);
+        await app.play();
+      }
     }
   }
   app.setTarget(target);

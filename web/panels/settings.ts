@@ -376,13 +376,19 @@ export function settingsPanel(app: App, storage: KeyValueStore | null): HTMLElem
     }
     const s = r.settings;
     void applySettings(app, s, false).then(() => {
-      // The start pose is reached once the simulated arm is connected.
+      // The start pose is reached once the simulated arm is connected: now, if it already is (the
+      // first apply waits for its plan, which the arm's connection may have overtaken), else at
+      // the first change that finds it connected.
       if (!s.move?.start) return;
-      const unsubscribe = app.store.subscribe((st) => {
-        if (st.link.state === 'disconnected') return;
-        unsubscribe();
+      const drive = (st: typeof app.state): boolean => {
+        if (st.link.state === 'disconnected') return false;
         if (st.connectionId === 'simulated')
           void applySettings(app, s, true).catch((e: unknown) => app.reportError(e));
+        return true;
+      };
+      if (drive(app.state)) return;
+      const unsubscribe = app.store.subscribe((st) => {
+        if (drive(st)) unsubscribe();
       });
     });
     showStatus(`Loaded the arm and the move${s.program ? ' and the program' : ''} from the share link.`);
