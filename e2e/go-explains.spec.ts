@@ -6,7 +6,7 @@
  * view brings back the start view; a pulled Virtual Arduino cable is said once, with what to do.
  */
 import { expect, test, type Locator, type Page } from '@playwright/test';
-import { openApp, state, waitIdle } from './fixtures/app';
+import { canvasPixels, openApp, settledPixels, state, waitIdle } from './fixtures/app';
 import { connectVirtual } from './virtual-arduino/va';
 
 /** Press a control as the device would: a tap on a touch screen, a click elsewhere. */
@@ -167,17 +167,9 @@ for (const d of [DEVICES[0], DEVICES[2]]) {
       // A phone shows one view at a time: the 3D one is a tab.
       if (d.viewport.width < 600) await press(page.locator('#show-3d'), d.touch);
       const canvas = page.locator('#view3d-canvas');
-      const pixels = () => canvas.evaluate((c: HTMLCanvasElement) => c.toDataURL());
+      const pixels = () => canvasPixels(canvas);
       // The start view, once it is drawn and stays so.
-      let start = '';
-      await expect
-        .poll(async () => {
-          const a = await pixels();
-          const same = a === start;
-          start = a;
-          return same;
-        })
-        .toBe(true);
+      const start = await settledPixels(canvas);
       const box = (await canvas.boundingBox())!;
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
       await page.mouse.down();

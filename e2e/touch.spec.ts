@@ -8,7 +8,7 @@
  * receives as pointer events of type "touch").
  */
 import { expect, test, type CDPSession, type Page } from '@playwright/test';
-import { openApp, setPose, state } from './fixtures/app';
+import { canvasPixels, openApp, setPose, settledPixels, state } from './fixtures/app';
 
 type Point = { x: number; y: number };
 
@@ -136,29 +136,13 @@ for (const viewport of [
       await page.evaluate(() => window.scrollTo(0, 0));
       if (viewport.width < 600) await page.locator('#show-3d').tap();
       const view = page.locator('#view3d-canvas');
-      const pixels = () => view.evaluate((c: HTMLCanvasElement) => c.toDataURL());
-      let start = '';
-      await expect
-        .poll(async () => {
-          const a = await pixels();
-          const same = a === start;
-          start = a;
-          return same;
-        })
-        .toBe(true);
+      const pixels = () => canvasPixels(view);
+      const start = await settledPixels(view);
       const v = (await view.boundingBox())!;
       const c = { x: v.x + v.width / 2, y: v.y + v.height / 2 };
       await touchDrag(cdp, [c], [{ x: c.x + 60, y: c.y - 40 }]);
       await expect.poll(pixels).not.toBe(start);
-      let orbited = '';
-      await expect
-        .poll(async () => {
-          const a = await pixels();
-          const same = a === orbited;
-          orbited = a;
-          return same;
-        })
-        .toBe(true);
+      const orbited = await settledPixels(view);
       await touchDrag(
         cdp,
         [
