@@ -5,6 +5,7 @@ import { quinticCoefficients } from './quintic';
 import { UNIT_SCURVE, evalScurve } from './scurve';
 import type { Phase, Profile, TrajectoryN } from './types';
 import { finiteOutput, timeVector, vector } from './validate';
+import { jointRows, scaledRows } from './rows';
 
 export interface JtrajOptions {
   /** The time profile every joint follows (default 'quintic', as the toolbox's jtraj). */
@@ -126,21 +127,7 @@ function lspbJoints(
     profiles.push(p);
     phases.push(...lspbPhases(p, j));
   }
-  const out = [0, 0, 0];
-  for (let k = 0; k < n; k++) {
-    const rq = new Array<number>(nj);
-    const rqd = new Array<number>(nj);
-    const rqdd = new Array<number>(nj);
-    for (let j = 0; j < nj; j++) {
-      evalLspb(profiles[j]!, t[k]!, out);
-      rq[j] = out[0]!;
-      rqd[j] = out[1]!;
-      rqdd[j] = out[2]!;
-    }
-    q[k] = rq;
-    qd[k] = rqd;
-    qdd[k] = rqdd;
-  }
+  jointRows(n, nj, (k, j, out) => evalLspb(profiles[j]!, t[k]!, out), q, qd, qdd);
   return phases;
 }
 
@@ -157,28 +144,22 @@ function jerkJoints(
   qd: number[][],
   qdd: number[][],
 ): void {
-  const nj = a.length;
-  const D = a.map((x, j) => b[j]! - x);
-  const out = [0, 0, 0, 0];
   const u = UNIT_SCURVE.tf;
   const n = t.length;
-  for (let k = 0; k < n; k++) {
-    evalScurve(UNIT_SCURVE, (t[k]! / tf) * u, out);
-    const s = out[0]!,
-      sd = out[1]! / tf,
-      sdd = out[2]! / (tf * tf);
-    const rq = new Array<number>(nj),
-      rqd = new Array<number>(nj),
-      rqdd = new Array<number>(nj);
-    for (let j = 0; j < nj; j++) {
-      rq[j] = a[j]! + D[j]! * s;
-      rqd[j] = D[j]! * sd;
-      rqdd[j] = D[j]! * sdd;
-    }
-    q[k] = rq;
-    qd[k] = rqd;
-    qdd[k] = rqdd;
-  }
+  scaledRows(
+    a,
+    b,
+    n,
+    (k, s) => {
+      // The unit shape runs over UNIT_SCURVE.tf: its rates scale by u / tf per derivative.
+      evalScurve(UNIT_SCURVE, (t[k]! / tf) * u, s);
+      s[1] = s[1]! / tf;
+      s[2] = s[2]! / (tf * tf);
+    },
+    q,
+    qd,
+    qdd,
+  );
   q[n - 1] = [...b];
 }
 
@@ -203,27 +184,23 @@ function polynomialJoints(
   if (still(qd0) && still(qdf) && still(qdd0) && still(qddf)) {
     // Rest to rest every joint is q_j = a_j + D_j s(tau) with the same normalised s: evaluate s and
     // its rates once per sample for all joints (the toolbox's jtraj case, and the page's usual one).
-    const D = a.map((x, j) => b[j]! - x);
     const tf2 = tf * tf;
     const quin = prof === 'quintic';
-    for (let k = 0; k < n; k++) {
-      const u = t[k]! / tf;
-      // cubic 3u^2 - 2u^3; quintic 10u^3 - 15u^4 + 6u^5 (and their derivatives in u).
-      const s = quin ? u * u * u * (10 + u * (-15 + 6 * u)) : u * u * (3 - 2 * u);
-      const sd = (quin ? u * u * (30 + u * (-60 + 30 * u)) : 6 * u * (1 - u)) / tf;
-      const sdd = (quin ? u * (60 + u * (-180 + 120 * u)) : 6 - 12 * u) / tf2;
-      const rq = new Array<number>(nj),
-        rqd = new Array<number>(nj),
-        rqdd = new Array<number>(nj);
-      for (let j = 0; j < nj; j++) {
-        rq[j] = a[j]! + D[j]! * s;
-        rqd[j] = D[j]! * sd;
-        rqdd[j] = D[j]! * sdd;
-      }
-      q[k] = rq;
-      qd[k] = rqd;
-      qdd[k] = rqdd;
-    }
+    scaledRows(
+      a,
+      b,
+      n,
+      (k, s) => {
+        const u = t[k]! / tf;
+        // cubic 3u^2 - 2u^3; quintic 10u^3 - 15u^4 + 6u^5 (and their derivatives in u).
+        s[0] = quin ? u * u * u * (10 + u * (-15 + 6 * u)) : u * u * (3 - 2 * u);
+        s[1] = (quin ? u * u * (30 + u * (-60 + 30 * u)) : 6 * u * (1 - u)) / tf;
+        s[2] = (quin ? u * (60 + u * (-180 + 120 * u)) : 6 - 12 * u) / tf2;
+      },
+      q,
+      qd,
+      qdd,
+    );
     q[0] = [...a];
     q[n - 1] = [...b];
     return;

@@ -24,6 +24,7 @@ import { PROFILE_TABLE, checkProfile } from './profiles';
 import { evalScurve, scurveFixed, scurveOptimal, type ScurveProfile } from './scurve';
 import type { Profile, TrajectoryN } from './types';
 import { positive, vector } from './validate';
+import { jointRows } from './rows';
 
 export interface JointLimits {
   /** Largest speed of each joint, rad/s (> 0), e.g. arm.maxSpeed. */
@@ -299,22 +300,8 @@ function scaledJerk(
   const q: number[][] = new Array(n),
     qd: number[][] = new Array(n),
     qdd: number[][] = new Array(n);
-  const out = [0, 0, 0, 0];
-  for (let k = 0; k < n; k++) {
-    const rq = new Array<number>(nj),
-      rqd = new Array<number>(nj),
-      rqdd = new Array<number>(nj);
-    for (let j = 0; j < nj; j++) {
-      // A joint that needs less than tf is motionless after its own end (its profile is then qf).
-      evalScurve(ps[j]!, k === n - 1 ? Infinity : t[k]!, out);
-      rq[j] = out[0]!;
-      rqd[j] = out[1]!;
-      rqdd[j] = out[2]!;
-    }
-    q[k] = rq;
-    qd[k] = rqd;
-    qdd[k] = rqdd;
-  }
+  // A joint that needs less than tf is motionless after its own end (its profile is then qf).
+  jointRows(n, nj, (k, j, out) => evalScurve(ps[j]!, k === n - 1 ? Infinity : t[k]!, out), q, qd, qdd);
   return { t: [...t], q, qd, qdd, source: 'jtraj' };
 }
 
