@@ -4,7 +4,7 @@
 import type { Chain, JointVector, Pose } from '../arm/model';
 import { wrapAngle } from '../arm/units';
 import { checkJoints } from './check';
-import { chainParams } from './params';
+import { chainParams, type ChainParams } from './params';
 import { identity } from './mat4';
 import type { Mat4 } from './mat4';
 
@@ -20,25 +20,17 @@ import type { Mat4 } from './mat4';
  * @throws InputError on a non-finite q or an invalid chain.
  */
 export function forward(chain: Chain, q: JointVector): Pose {
-  // Eq 8 written out (as forwardInto), so no scratch array is shared between calls.
-  const p = chainParams(chain);
-  checkJoints(q);
-  const t1 = q[0],
-    t12 = t1 + q[1],
-    t123 = t12 + q[2];
-  return {
-    x: p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123),
-    y: p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123),
-    phi: wrapAngle(t123),
-  };
+  // Its own small record (no scratch array shared between calls).
+  const out = eq8Into(chainParams(chain), q, [0, 0, 0]);
+  return { x: out[0]!, y: out[1]!, phi: out[2]! };
 }
 
 /**
- * Allocation-free {@link forward}: writes [x (cm), y (cm), phi (rad, wrapped)] into `out` and
- * returns it. For hot loops (plots, samplers); same maths as eq 8.
+ * Eq 8 on a checked chain's link lengths `p` (kinematics-internal: forward, forwardInto and
+ * ArmSolver.forwardInto): writes [x, y, phi] into `out`.
+ * @throws InputError on a non-finite q.
  */
-export function forwardInto<T extends Float64Array | number[]>(chain: Chain, q: JointVector, out: T): T {
-  const p = chainParams(chain);
+export function eq8Into<T extends Float64Array | number[]>(p: ChainParams, q: JointVector, out: T): T {
   checkJoints(q);
   const t1 = q[0],
     t12 = t1 + q[1],
@@ -47,6 +39,14 @@ export function forwardInto<T extends Float64Array | number[]>(chain: Chain, q: 
   out[1] = p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123);
   out[2] = wrapAngle(t123);
   return out;
+}
+
+/**
+ * Allocation-free {@link forward}: writes [x (cm), y (cm), phi (rad, wrapped)] into `out` and
+ * returns it. For hot loops (plots, samplers); same maths as eq 8.
+ */
+export function forwardInto<T extends Float64Array | number[]>(chain: Chain, q: JointVector, out: T): T {
+  return eq8Into(chainParams(chain), q, out);
 }
 
 /** Writes the planar frame (rotation angle theta about z, origin (px, py)) as a column-major Mat4. */

@@ -9,10 +9,10 @@
  * calls; they look the chain's numbers up by identity each time.
  */
 import type { Chain, JointVector, Pose } from '../arm/model';
-import { wrapAngle } from '../arm/units';
 import { checkJoints, checkPose } from './check';
 import { chainParams, type ChainParams } from './params';
 import { IkBranches, SINGULAR_TOL, branchesOf, checkSingularTol } from './branches';
+import { eq8Into } from './forward';
 import { checkPreference, pickElbow, type Elbow } from './elbow';
 import type { SolveOptions } from './inverse';
 
@@ -31,15 +31,7 @@ export class ArmSolver {
    * @throws InputError on a non-finite q.
    */
   forwardInto<T extends Float64Array | number[]>(q: JointVector, out: T): T {
-    const p = this.p;
-    checkJoints(q);
-    const t1 = q[0],
-      t12 = t1 + q[1],
-      t123 = t12 + q[2];
-    out[0] = p[0]! * Math.cos(t1) + p[1]! * Math.cos(t12) + p[2]! * Math.cos(t123);
-    out[1] = p[0]! * Math.sin(t1) + p[1]! * Math.sin(t12) + p[2]! * Math.sin(t123);
-    out[2] = wrapAngle(t123);
-    return out;
+    return eq8Into(this.p, q, out);
   }
 
   /**
